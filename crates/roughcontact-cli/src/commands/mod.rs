@@ -1,0 +1,4 @@
+//! One module per subcommand: parse typed options, call the library, hand the result to
+//! an exporter.
+
+pub mod hertz;

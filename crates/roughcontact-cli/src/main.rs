@@ -1,0 +1,54 @@
+//! `roughcontact`: command-line interface to the rough sphere-flat contact models.
+//!
+//! Thin by design: parse arguments into typed options, call the library, print.
+//! Exit codes: 0 success, 2 invalid input, 3 solver did not converge, 1 other errors.
+
+mod case_input;
+mod commands;
+mod error;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::error::{CliError, EXIT_OTHER};
+
+/// Contact mechanics and thermal contact resistance of rough sphere-flat contacts
+/// (Bahrami, Culham, Yovanovich and Schneider 2004).
+///
+/// Numbers are SI or carry a unit: 25mm, 1.41um, 112.1GPa, 50N.
+#[derive(Debug, Parser)]
+#[command(name = "roughcontact", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Smooth (Hertz) contact: a_Hz, P0_Hz, approach, alpha and tau.
+    Hertz(commands::hertz::HertzArgs),
+}
+
+fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Hertz(args) => commands::hertz::run(&args),
+    }
+}
+
+fn main() -> ExitCode {
+    // A bug must never print a stack trace at the user: say what happened, in one line.
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("internal error (please report): {info}");
+    }));
+    let cli = Cli::parse();
+    match std::panic::catch_unwind(|| run(cli)) {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code())
+        }
+        Err(_) => ExitCode::from(EXIT_OTHER),
+    }
+}

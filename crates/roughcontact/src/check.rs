@@ -1,0 +1,79 @@
+//! Parameter checks shared by all constructors. Each returns the value or a
+//! [`ParamError`] naming the parameter and the rule.
+
+use crate::error::ParamError;
+
+/// `value` must be finite and strictly positive.
+pub fn positive(name: &str, value: f64) -> Result<f64, ParamError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ParamError::invalid(name, value, "must be finite and > 0"))
+    }
+}
+
+/// `value` must be finite and >= 0.
+pub fn non_negative(name: &str, value: f64) -> Result<f64, ParamError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(ParamError::invalid(name, value, "must be finite and >= 0"))
+    }
+}
+
+/// `value` must be finite.
+pub fn finite(name: &str, value: f64) -> Result<f64, ParamError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ParamError::invalid(name, value, "must be finite"))
+    }
+}
+
+/// `value` must lie in the half-open interval (lo, hi].
+pub fn in_open_closed(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64, ParamError> {
+    if value.is_finite() && value > lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(ParamError::invalid(
+            name,
+            value,
+            format!("must be finite and in ({lo}, {hi}]"),
+        ))
+    }
+}
+
+/// `value` must be finite and strictly positive, or +infinity (a flat surface).
+pub fn positive_or_infinite(name: &str, value: f64) -> Result<f64, ParamError> {
+    if value > 0.0 && !value.is_nan() {
+        Ok(value)
+    } else {
+        Err(ParamError::invalid(
+            name,
+            value,
+            "must be > 0 (or infinite for a flat surface)",
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rules() {
+        assert!(positive("x", 1.0).is_ok());
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(positive("x", bad).is_err(), "{bad}");
+        }
+        assert!(non_negative("x", 0.0).is_ok());
+        assert!(non_negative("x", -1e-300).is_err());
+        assert!(in_open_closed("nu", 0.5, -1.0, 0.5).is_ok());
+        assert!(in_open_closed("nu", -1.0, -1.0, 0.5).is_err());
+        assert!(in_open_closed("nu", 0.51, -1.0, 0.5).is_err());
+        assert!(positive_or_infinite("r", f64::INFINITY).is_ok());
+        assert!(positive_or_infinite("r", f64::NAN).is_err());
+        let msg = positive("load", -2.0).unwrap_err().to_string();
+        assert_eq!(msg, "load = -2: must be finite and > 0");
+    }
+}

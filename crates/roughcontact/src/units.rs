@@ -1,0 +1,256 @@
+//! Parsing of quantities with unit suffixes, for the command-line and Python edges.
+//!
+//! The library itself works in SI `f64` throughout; this module turns user text such as
+//! `"25mm"`, `"1.41 um"`, `"112.1GPa"`, `"50N"` or a plain SI number (`"0.025"`) into SI
+//! values, checking that the unit is of the expected kind.
+//!
+//! ```
+//! use roughcontact::units::{parse, Quantity};
+//! assert_eq!(parse("25mm", Quantity::Length).unwrap(), 0.025);
+//! assert!((parse("1.41um", Quantity::Length).unwrap() - 1.41e-6).abs() < 1e-20);
+//! assert_eq!(parse("112.1GPa", Quantity::Pressure).unwrap(), 112.1e9);
+//! assert!(parse("50mm", Quantity::Force).is_err()); // a length is not a force
+//! ```
+
+use std::fmt;
+
+/// The kind of quantity a text must denote.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Metres: m, cm, mm, um (also µm, μm, micron), nm, in.
+    Length,
+    /// Newtons: N, mN, kN, MN, lbf.
+    Force,
+    /// Pascals: Pa, kPa, MPa, GPa, psi.
+    Pressure,
+    /// Thermal conductivity, W/(m K): W/mK, W/m/K, W/(m K), W/(m·K).
+    Conductivity,
+    /// A pure number; no unit allowed.
+    Dimensionless,
+}
+
+impl Quantity {
+    fn name(self) -> &'static str {
+        match self {
+            Quantity::Length => "a length",
+            Quantity::Force => "a force",
+            Quantity::Pressure => "a pressure",
+            Quantity::Conductivity => "a thermal conductivity",
+            Quantity::Dimensionless => "a dimensionless number",
+        }
+    }
+
+    fn examples(self) -> &'static str {
+        match self {
+            Quantity::Length => "m, cm, mm, um, nm, in",
+            Quantity::Force => "N, mN, kN, MN, lbf",
+            Quantity::Pressure => "Pa, kPa, MPa, GPa, psi",
+            Quantity::Conductivity => "W/mK",
+            Quantity::Dimensionless => "no unit",
+        }
+    }
+
+    fn units(self) -> &'static [(&'static str, f64)] {
+        match self {
+            Quantity::Length => &[
+                ("m", 1.0),
+                ("cm", 1e-2),
+                ("mm", 1e-3),
+                ("um", 1e-6),
+                ("µm", 1e-6),
+                ("μm", 1e-6),
+                ("micron", 1e-6),
+                ("microns", 1e-6),
+                ("nm", 1e-9),
+                ("in", 0.0254),
+            ],
+            Quantity::Force => &[
+                ("N", 1.0),
+                ("mN", 1e-3),
+                ("kN", 1e3),
+                ("MN", 1e6),
+                ("lbf", 4.448_221_615_260_5),
+            ],
+            Quantity::Pressure => &[
+                ("Pa", 1.0),
+                ("kPa", 1e3),
+                ("MPa", 1e6),
+                ("GPa", 1e9),
+                ("psi", 6_894.757_293_168_361),
+            ],
+            Quantity::Conductivity => &[
+                ("W/mK", 1.0),
+                ("W/m/K", 1.0),
+                ("W/(mK)", 1.0),
+                ("W/(m K)", 1.0),
+                ("W/(m·K)", 1.0),
+                ("W/m·K", 1.0),
+            ],
+            Quantity::Dimensionless => &[],
+        }
+    }
+}
+
+/// A text that is not a number of the expected kind.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnitError {
+    text: String,
+    message: String,
+}
+
+impl fmt::Display for UnitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "cannot read {:?}: {}", self.text, self.message)
+    }
+}
+
+impl std::error::Error for UnitError {}
+
+/// Splits "1.41um" into ("1.41", "um"): the longest prefix that parses as a float.
+fn split_number(text: &str) -> (&str, &str) {
+    let bytes = text.as_bytes();
+    let mut end = 0;
+    let mut seen_digit = false;
+    let mut i = 0;
+    if i < bytes.len() && (bytes[i] == b'+' || bytes[i] == b'-') {
+        i += 1;
+    }
+    while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+        seen_digit |= bytes[i].is_ascii_digit();
+        i += 1;
+        end = i;
+    }
+    if seen_digit && i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
+        let mut j = i + 1;
+        if j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-') {
+            j += 1;
+        }
+        let digits_start = j;
+        while j < bytes.len() && bytes[j].is_ascii_digit() {
+            j += 1;
+        }
+        if j > digits_start {
+            end = j;
+        }
+    }
+    // "inf", "infinity" and "nan" are accepted by f64::from_str; let them through so
+    // that the parameter checks report them with the parameter's own rule.
+    if !seen_digit {
+        for word in [
+            "+inf",
+            "-inf",
+            "inf",
+            "+infinity",
+            "-infinity",
+            "infinity",
+            "nan",
+        ] {
+            if text.len() >= word.len() && text[..word.len()].eq_ignore_ascii_case(word) {
+                return (&text[..word.len()], &text[word.len()..]);
+            }
+        }
+    }
+    (&text[..end], &text[end..])
+}
+
+/// Parses `text` as a quantity of kind `kind` and returns its SI value.
+///
+/// A bare number is taken as SI. Whitespace between number and unit is allowed. Units are
+/// case-sensitive (`mm` is not `MM`) except that `GPA`/`gpa` style typos are refused with
+/// the list of accepted units.
+pub fn parse(text: &str, kind: Quantity) -> Result<f64, UnitError> {
+    let trimmed = text.trim();
+    let err = |message: String| UnitError {
+        text: text.to_string(),
+        message,
+    };
+    if trimmed.is_empty() {
+        return Err(err(format!("expected {}, got nothing", kind.name())));
+    }
+    let (number, unit) = split_number(trimmed);
+    let value: f64 = number.parse().map_err(|_| {
+        err(format!(
+            "expected {} (a number, optionally with a unit: {})",
+            kind.name(),
+            kind.examples()
+        ))
+    })?;
+    let unit = unit.trim();
+    if unit.is_empty() {
+        return Ok(value);
+    }
+    if let Some((_, factor)) = kind.units().iter().find(|(name, _)| *name == unit) {
+        return Ok(value * factor);
+    }
+    // Say what the unit is if it belongs to another kind.
+    for other in [
+        Quantity::Length,
+        Quantity::Force,
+        Quantity::Pressure,
+        Quantity::Conductivity,
+    ] {
+        if other != kind && other.units().iter().any(|(name, _)| *name == unit) {
+            return Err(err(format!(
+                "'{unit}' is a unit of {}, expected {} ({})",
+                other.name(),
+                kind.name(),
+                kind.examples()
+            )));
+        }
+    }
+    Err(err(format!(
+        "unknown unit '{unit}', expected {} ({})",
+        kind.name(),
+        kind.examples()
+    )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn suffixes_and_plain_numbers() {
+        let cases = [
+            ("25mm", Quantity::Length, 0.025),
+            ("25 mm", Quantity::Length, 0.025),
+            ("1.41um", Quantity::Length, 1.41e-6),
+            ("1.41µm", Quantity::Length, 1.41e-6),
+            ("1.41e-6", Quantity::Length, 1.41e-6),
+            ("1e3nm", Quantity::Length, 1e-6),
+            ("112.1GPa", Quantity::Pressure, 112.1e9),
+            ("6.27GPa", Quantity::Pressure, 6.27e9),
+            ("50N", Quantity::Force, 50.0),
+            ("10kN", Quantity::Force, 1e4),
+            ("-3.5", Quantity::Dimensionless, -3.5),
+            ("16.6W/mK", Quantity::Conductivity, 16.6),
+            ("1in", Quantity::Length, 0.0254),
+        ];
+        for (text, kind, want) in cases {
+            let got = parse(text, kind).unwrap();
+            assert_relative_eq!(got, want, max_relative = 1e-15);
+        }
+    }
+
+    #[test]
+    fn infinities_reach_the_checks() {
+        assert!(parse("inf", Quantity::Length).unwrap().is_infinite());
+        assert!(parse("nan", Quantity::Force).unwrap().is_nan());
+    }
+
+    #[test]
+    fn refusals_name_the_problem() {
+        let e = parse("25mm", Quantity::Force).unwrap_err().to_string();
+        assert!(e.contains("'mm' is a unit of a length"), "{e}");
+        let e = parse("25 furlongs", Quantity::Length)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unknown unit 'furlongs'"), "{e}");
+        let e = parse("abc", Quantity::Length).unwrap_err().to_string();
+        assert!(e.contains("expected a length"), "{e}");
+        assert!(parse("", Quantity::Length).is_err());
+        assert!(parse("0.1mm", Quantity::Dimensionless).is_err());
+        assert!(parse("1.2.3mm", Quantity::Length).is_err());
+    }
+}
