@@ -97,13 +97,12 @@ pub enum SolveError {
     /// The microcontact law cannot carry the load: with local (Vickers) microhardness
     /// the equivalent pressure P = H_mic(lambda) erfc(lambda)/2 has a maximum.
     #[error(
-        "the local microhardness law cannot carry this load: the pressure needed \
-         ({needed:.4e} Pa) exceeds the largest pressure the law gives ({limit:.4e} Pa, \
-         at A_r/A_a = {area_ratio:.3}); use a constant microhardness (--hardness) or a smaller load"
+        "the local microhardness law cannot carry this load: the equivalent pressure of \
+         the Vickers law, H_mic(lambda) erfc(lambda)/2, peaks at {limit:.4e} Pa (at \
+         A_r/A_a = {area_ratio:.3}) and the contact needs more; use a constant \
+         microhardness (--hardness) or a smaller load"
     )]
     HardnessLawExceeded {
-        /// Pressure the solution needed at the centre, Pa.
-        needed: f64,
         /// Maximum of P(lambda) for the Vickers law, Pa.
         limit: f64,
         /// Real-to-apparent area ratio at the maximum.

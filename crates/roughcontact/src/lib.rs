@@ -23,10 +23,12 @@ pub mod case;
 pub mod check;
 pub mod correlations;
 pub mod error;
+pub mod halfspace;
 pub mod hardness;
 pub mod hertz;
 pub mod micro;
 pub mod nondim;
+pub mod solver;
 pub mod surface;
 pub mod units;
 

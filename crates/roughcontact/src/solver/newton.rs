@@ -1,0 +1,489 @@
+//! Newton's method with a line search on the discrete governing equations, in
+//! dimensionless form.
+//!
+//! Scales: lengths in the plane by `a_Hz` (`x = r / a_Hz`), separations and displacements
+//! by the Hertz approach `omega_0 = a_Hz^2 / rho` (`y = Y / omega_0`), pressure by `P0_Hz`
+//! (`p = P / P0_Hz`). Since `P0_Hz rho / (E' a_Hz) = 2 / pi`, Eqs. (6), (8), (14), (15)
+//! become, on `n` rings of width `h` with midpoints `x_i`,
+//!
+//! ```text
+//! R_i = y_i - (2h/pi) sum_j G_ij p(y_j) + u - x_i^2 / 2 = 0      (Eqs. 6, 8, 15)
+//! L   = 3 h sum_j p(y_j) x_j - 1 = 0                            (Eq. 14: F = 2 pi a^2 P0_Hz / 3)
+//! ```
+//!
+//! with `G` the unit-width ring influence matrix ([`crate::halfspace`]) and `u = u0 / omega_0`.
+//! The unknowns are `y` and `u`. The Jacobian is `J = I - (2h/pi) G diag(p')` bordered by
+//! the load row and the column of ones. Columns whose `p'` is negligible (no contact, or
+//! a saturated plastic zone) are identity columns; they are eliminated, so each step
+//! factorises only the contact part. A backtracking line search on
+//! `phi = (|R / s|^2 + L^2) / 2`, with `s = sqrt(2) alpha` (so `R / s` is in units of
+//! `lambda`), makes the iteration globally convergent in practice; separations are kept
+//! above the law's lower limit (the pressure maximum of the Vickers law).
+
+use std::f64::consts::PI;
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::{factor as lu_factor, solve as lu_solve};
+use faer::{Mat, Par};
+
+use crate::halfspace::InfluenceMatrix;
+use crate::micro::MicrocontactLaw;
+
+/// A microcontact law in the solver's scales.
+pub(crate) struct ScaledLaw<'a> {
+    law: &'a dyn MicrocontactLaw,
+    omega0: f64,
+    p_hz: f64,
+    pub y_min: f64,
+}
+
+impl<'a> ScaledLaw<'a> {
+    pub fn new(law: &'a dyn MicrocontactLaw, omega0: f64, p_hz: f64) -> Self {
+        Self {
+            law,
+            omega0,
+            p_hz,
+            y_min: law.min_separation() / omega0,
+        }
+    }
+
+    /// The separation `y >= y_min` at which the pressure is `target`, by safeguarded Newton
+    /// iteration in `lambda = y / s`; `y_min` (or the saturated end) when `target` is at or
+    /// above the law's ceiling.
+    pub fn separation_for(&self, target: f64, s: f64) -> f64 {
+        let lo_limit = if self.y_min.is_finite() {
+            self.y_min / s
+        } else {
+            -40.0
+        };
+        let (mut lo, mut hi) = (lo_limit, 40.0);
+        if self.eval(lo * s).0 <= target {
+            return lo * s;
+        }
+        let mut l = 0.0f64.clamp(lo, hi);
+        for _ in 0..100 {
+            let (p, dp) = self.eval(l * s);
+            let f = p - target;
+            if f > 0.0 {
+                lo = l;
+            } else {
+                hi = l;
+            }
+            if f.abs() <= 1e-12 * target || hi - lo < 1e-12 {
+                break;
+            }
+            let newton = l - f / (dp * s);
+            l = if newton.is_finite() && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+        }
+        l * s
+    }
+
+    /// `(p, dp/dy)` at dimensionless separation `y`.
+    #[inline]
+    pub fn eval(&self, y: f64) -> (f64, f64) {
+        let (p, dp) = self.law.pressure(y * self.omega0);
+        (p / self.p_hz, dp * self.omega0 / self.p_hz)
+    }
+}
+
+/// A uniform grid of `n` rings on `[0, outer]` (units of `a_Hz`).
+pub(crate) struct Grid<'k> {
+    pub kernel: &'k InfluenceMatrix,
+    pub h: f64,
+    pub x: Vec<f64>,
+    /// `2 h / pi`: the kernel's scale in these units.
+    pub c: f64,
+}
+
+impl<'k> Grid<'k> {
+    pub fn new(kernel: &'k InfluenceMatrix, outer: f64) -> Self {
+        let h = outer / kernel.len() as f64;
+        Self {
+            kernel,
+            h,
+            x: kernel.nodes().iter().map(|&t| t * h).collect(),
+            c: 2.0 * h / PI,
+        }
+    }
+
+    pub fn outer(&self) -> f64 {
+        self.h * self.x.len() as f64
+    }
+
+    /// Relative load error `3 h sum p_j x_j - 1`.
+    pub fn load_error(&self, p: &[f64]) -> f64 {
+        3.0 * self.h * p.iter().zip(&self.x).map(|(p, x)| p * x).sum::<f64>() - 1.0
+    }
+}
+
+/// Unknowns: separations at the nodes and the approach.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct State {
+    pub y: Vec<f64>,
+    pub u: f64,
+}
+
+/// Everything computed from a state.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Eval {
+    pub p: Vec<f64>,
+    pub dp: Vec<f64>,
+    pub w: Vec<f64>,
+    pub r: Vec<f64>,
+    pub load_error: f64,
+    /// `max |R_i| / s`.
+    pub residual: f64,
+    /// Rounding floor of the residual in the same units.
+    pub floor: f64,
+    pub merit: f64,
+}
+
+pub(crate) fn evaluate(grid: &Grid, law: &ScaledLaw, s: f64, state: &State, ev: &mut Eval) {
+    let n = grid.x.len();
+    ev.p.resize(n, 0.0);
+    ev.dp.resize(n, 0.0);
+    ev.w.resize(n, 0.0);
+    ev.r.resize(n, 0.0);
+    for (j, &y) in state.y.iter().enumerate() {
+        let (p, dp) = law.eval(y);
+        ev.p[j] = p;
+        ev.dp[j] = dp;
+    }
+    grid.kernel.apply(&ev.p, grid.c, &mut ev.w);
+    let mut worst = 0.0f64;
+    let mut magnitude = state.u.abs();
+    let mut sum = 0.0;
+    for i in 0..n {
+        let half_x2 = 0.5 * grid.x[i] * grid.x[i];
+        let r = state.y[i] - ev.w[i] + state.u - half_x2;
+        ev.r[i] = r;
+        worst = worst.max(r.abs());
+        magnitude = magnitude.max(state.y[i].abs() + ev.w[i].abs() + half_x2);
+        sum += (r / s) * (r / s);
+    }
+    ev.load_error = grid.load_error(&ev.p);
+    ev.residual = worst / s;
+    ev.floor = 64.0 * f64::EPSILON * magnitude / s;
+    ev.merit = 0.5 * (sum + ev.load_error * ev.load_error);
+    if !ev.merit.is_finite() {
+        ev.merit = f64::INFINITY;
+    }
+}
+
+/// Result of one Newton run.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Outcome {
+    pub iterations: usize,
+    pub residual: f64,
+    pub load_error: f64,
+    pub converged: bool,
+}
+
+/// Tolerances of a Newton run.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Tolerances {
+    pub residual: f64,
+    pub load: f64,
+    pub max_iterations: usize,
+}
+
+fn converged(ev: &Eval, tol: &Tolerances) -> bool {
+    ev.residual <= tol.residual.max(ev.floor) && ev.load_error.abs() <= tol.load
+}
+
+/// A factorised reduced Jacobian, reusable for chord steps at later iterates.
+struct Factorization {
+    /// Active columns (rings whose pressure responds to the separation).
+    active: Vec<usize>,
+    is_active: Vec<bool>,
+    /// `c dp_j` at the factorisation point (zero for inactive columns).
+    weight: Vec<f64>,
+    /// LU factors, column-major `m x m` in the leading block.
+    lu: Mat<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    scratch: MemBuffer,
+    rhs: Mat<f64>,
+    coupled: Vec<f64>,
+}
+
+impl Factorization {
+    fn new(n: usize) -> Self {
+        let m = n + 1;
+        let par = Par::Seq;
+        let req = lu_factor::lu_in_place_scratch::<usize, f64>(m, m, par, Default::default())
+            .or(lu_solve::solve_in_place_scratch::<usize, f64>(m, 1, par));
+        Self {
+            active: Vec::with_capacity(n),
+            is_active: vec![false; n],
+            weight: vec![0.0; n],
+            lu: Mat::zeros(m, m),
+            perm: vec![0; m],
+            perm_inv: vec![0; m],
+            scratch: MemBuffer::new(req),
+            rhs: Mat::zeros(m, 1),
+            coupled: vec![0.0; n],
+        }
+    }
+
+    /// Factorises the reduced Jacobian at the point evaluated in `ev`.
+    fn factor(&mut self, grid: &Grid, ev: &Eval) {
+        let n = grid.x.len();
+        let g = grid.kernel;
+        let c = grid.c;
+        self.active.clear();
+        for j in 0..n {
+            let load_coef = 3.0 * grid.h * grid.x[j] * ev.dp[j];
+            let on = (c * ev.dp[j] * g.get(j, j)).abs() > ACTIVE_THRESHOLD
+                || load_coef.abs() > ACTIVE_THRESHOLD;
+            self.is_active[j] = on;
+            self.weight[j] = if on { c * ev.dp[j] } else { 0.0 };
+            if on {
+                self.active.push(j);
+            }
+        }
+        let na = self.active.len();
+        let m = na + 1;
+        let mut a = self.lu.as_mut().submatrix_mut(0, 0, m, m);
+        for (col, &j) in self.active.iter().enumerate() {
+            let wj = self.weight[j];
+            for (row, &i) in self.active.iter().enumerate() {
+                let diag = if i == j { 1.0 } else { 0.0 };
+                a[(row, col)] = diag - g.get(i, j) * wj;
+            }
+            a[(na, col)] = 3.0 * grid.h * grid.x[j] * ev.dp[j];
+        }
+        for row in 0..na {
+            a[(row, na)] = 1.0;
+        }
+        a[(na, na)] = 0.0;
+        lu_factor::lu_in_place(
+            a,
+            &mut self.perm[..m],
+            &mut self.perm_inv[..m],
+            Par::Seq,
+            MemStack::new(&mut self.scratch),
+            Default::default(),
+        );
+    }
+
+    /// Solves `J d = -(r, load_error)` with the stored factors; returns the approach step.
+    fn solve(&mut self, grid: &Grid, r: &[f64], load_error: f64, step: &mut [f64]) -> Option<f64> {
+        let n = grid.x.len();
+        let g = grid.kernel;
+        let na = self.active.len();
+        if na == 0 {
+            return None; // no contact at all: the load equation cannot be met
+        }
+        let m = na + 1;
+        for (a, &i) in self.active.iter().enumerate() {
+            self.rhs[(a, 0)] = -r[i];
+        }
+        self.rhs[(na, 0)] = -load_error;
+        let lu = self.lu.as_ref().submatrix(0, 0, m, m);
+        // SAFETY-free: the permutation arrays were filled by `lu_in_place` for size m.
+        let perm = faer::perm::PermRef::new_checked(&self.perm[..m], &self.perm_inv[..m], m);
+        lu_solve::solve_in_place(
+            lu,
+            lu,
+            perm,
+            self.rhs.as_mut().submatrix_mut(0, 0, m, 1),
+            Par::Seq,
+            MemStack::new(&mut self.scratch),
+        );
+        let du = self.rhs[(na, 0)];
+        if !du.is_finite() {
+            return None;
+        }
+        for (a, &j) in self.active.iter().enumerate() {
+            let d = self.rhs[(a, 0)];
+            if !d.is_finite() {
+                return None;
+            }
+            step[j] = d;
+            self.coupled[j] = self.weight[j] * d;
+        }
+        // Inactive rows: d_i = -r_i + sum_j G_ij c dp_j d_j - du.
+        for i in 0..n {
+            if !self.is_active[i] {
+                let row = g.row(i);
+                let coupling: f64 = self.active.iter().map(|&j| row[j] * self.coupled[j]).sum();
+                step[i] = -r[i] + coupling - du;
+            }
+        }
+        Some(du)
+    }
+}
+
+/// A Jacobian column is dropped (treated as an identity column) when its coupling is
+/// below this; the Newton step is then exact to this relative accuracy.
+const ACTIVE_THRESHOLD: f64 = 1e-13;
+
+/// A chord step (old factorisation) is kept if it cuts the merit at least this much;
+/// otherwise the Jacobian is refactorised at the current point.
+const CHORD_REDUCTION: f64 = 0.1;
+
+/// Newton's method from `state`; on return `state` holds the last iterate and `ev` its
+/// evaluation. The first step factorises the Jacobian; later steps reuse the factors
+/// (chord steps, O(n^2)) while they reduce the merit by the factor `CHORD_REDUCTION`, and
+/// refactorise otherwise.
+pub(crate) fn newton(
+    grid: &Grid,
+    law: &ScaledLaw,
+    s: f64,
+    state: &mut State,
+    tol: &Tolerances,
+    ev: &mut Eval,
+) -> Outcome {
+    let n = grid.x.len();
+    evaluate(grid, law, s, state, ev);
+    let mut trial = state.clone();
+    let mut ev_trial = Eval::default();
+    let mut step = vec![0.0; n];
+    let mut fact = Factorization::new(n);
+    let mut have_factors = false;
+    let mut fresh = false;
+    let mut iterations = 0;
+    let outcome = |it, ev: &Eval, ok| Outcome {
+        iterations: it,
+        residual: ev.residual,
+        load_error: ev.load_error,
+        converged: ok,
+    };
+    loop {
+        if converged(ev, tol) {
+            return outcome(iterations, ev, true);
+        }
+        if iterations >= tol.max_iterations || !ev.merit.is_finite() {
+            return outcome(iterations, ev, false);
+        }
+        if !have_factors {
+            fact.factor(grid, ev);
+            have_factors = true;
+            fresh = true;
+        }
+        let Some(du) = fact.solve(grid, &ev.r, ev.load_error, &mut step) else {
+            return outcome(iterations, ev, false);
+        };
+        let phi0 = ev.merit;
+        let try_step = |t: f64, trial: &mut State, ev_trial: &mut Eval| {
+            for ((yt, &y), &d) in trial.y.iter_mut().zip(&state.y).zip(&step) {
+                *yt = (y + t * d).max(law.y_min);
+            }
+            trial.u = state.u + t * du;
+            evaluate(grid, law, s, trial, ev_trial);
+        };
+        if !fresh {
+            // Chord step: full step only, kept if it contracts well.
+            try_step(1.0, &mut trial, &mut ev_trial);
+            if ev_trial.merit <= CHORD_REDUCTION * phi0 {
+                iterations += 1;
+                std::mem::swap(state, &mut trial);
+                std::mem::swap(ev, &mut ev_trial);
+            } else {
+                have_factors = false;
+            }
+            continue;
+        }
+        // Newton step with backtracking line search (Armijo, quadratic interpolation).
+        iterations += 1;
+        let mut t = 1.0;
+        let accepted = loop {
+            try_step(t, &mut trial, &mut ev_trial);
+            if ev_trial.merit <= (1.0 - 1e-4 * t) * phi0 {
+                break true;
+            }
+            if t < 1e-10 {
+                break false;
+            }
+            let curvature = (ev_trial.merit - phi0 + 2.0 * t * phi0) / (t * t);
+            let t_min = if curvature.is_finite() && curvature > 0.0 {
+                phi0 / curvature
+            } else {
+                0.1 * t
+            };
+            t = t_min.clamp(0.1 * t, 0.5 * t);
+        };
+        if !accepted {
+            return outcome(iterations, ev, false);
+        }
+        // After a damped step the old Jacobian is a poor model: refactorise next time.
+        have_factors = t >= 1.0;
+        fresh = false;
+        std::mem::swap(state, &mut trial);
+        std::mem::swap(ev, &mut ev_trial);
+    }
+}
+
+/// The approach `u` that balances the load for separations `y_i = base_i - u`, by a
+/// safeguarded secant (Illinois) iteration; `None` if the domain cannot carry the load
+/// even where the law saturates.
+pub(crate) fn balance_approach(grid: &Grid, law: &ScaledLaw, base: &[f64], s: f64) -> Option<f64> {
+    let load = |u: f64| {
+        let p: Vec<f64> = base
+            .iter()
+            .map(|&b| law.eval((b - u).max(law.y_min)).0)
+            .collect();
+        grid.load_error(&p)
+    };
+    let centre = base.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut step = s.max(1e-3);
+    let (mut lo, mut hi) = (centre - step, centre);
+    let (mut f_lo, mut f_hi) = (load(lo), load(hi));
+    let mut guard = 0;
+    while f_lo > 0.0 {
+        step *= 2.0;
+        lo -= step;
+        f_lo = load(lo);
+        guard += 1;
+        if guard > 200 {
+            return None;
+        }
+    }
+    step = s.max(1e-3);
+    guard = 0;
+    while f_hi < 0.0 {
+        let previous = f_hi;
+        hi += step;
+        step *= 2.0;
+        f_hi = load(hi);
+        guard += 1;
+        // Saturated everywhere and still short of the load: the domain is too small.
+        if guard > 200 || (f_hi < 0.0 && (f_hi - previous).abs() < 1e-15 && guard > 60) {
+            return None;
+        }
+    }
+    let mut side = 0;
+    for _ in 0..200 {
+        let mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        let mid = if mid.is_finite() && mid > lo && mid < hi {
+            mid
+        } else {
+            0.5 * (lo + hi)
+        };
+        let f_mid = load(mid);
+        if f_mid.abs() < 1e-6 || (hi - lo) < 1e-14 * (1.0 + hi.abs()) {
+            return Some(mid);
+        }
+        if f_mid < 0.0 {
+            lo = mid;
+            f_lo = f_mid;
+            if side == -1 {
+                f_hi *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = mid;
+            f_hi = f_mid;
+            if side == 1 {
+                f_lo *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}

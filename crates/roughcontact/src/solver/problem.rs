@@ -1,0 +1,125 @@
+//! The physics of one case, immutable: equivalent contact, load and microcontact law.
+
+use crate::error::ParamError;
+use crate::hardness::Microhardness;
+use crate::hertz::HertzContact;
+use crate::micro::plastic::PlasticLaw;
+use crate::micro::MicrocontactLaw;
+use crate::nondim;
+use crate::surface::EquivalentContact;
+use crate::{Metre, Newton};
+
+/// How the asperities deform.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum AsperityModel {
+    /// Plastic microcontacts (Cooper, Mikic and Yovanovich; the paper's model) at the
+    /// given microhardness.
+    Plastic(Microhardness),
+}
+
+/// A concrete microcontact law for a given roughness.
+#[derive(Debug, Clone)]
+pub(crate) enum Law {
+    Plastic(PlasticLaw),
+}
+
+impl Law {
+    pub(crate) fn as_dyn(&self) -> &dyn MicrocontactLaw {
+        match self {
+            Law::Plastic(l) => l,
+        }
+    }
+}
+
+/// One rough sphere-flat case: what the full numerical model solves.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    contact: EquivalentContact,
+    load: Newton,
+    model: AsperityModel,
+    hertz: HertzContact,
+    law: Option<Law>,
+}
+
+impl Problem {
+    /// The case of `contact` under `load` (N, > 0) with asperity model `model`. A smooth
+    /// contact (roughness 0) is accepted: its solution is Hertz's.
+    pub fn new(
+        contact: EquivalentContact,
+        load: Newton,
+        model: AsperityModel,
+    ) -> Result<Self, ParamError> {
+        let hertz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
+        let law = Self::law_for(&contact, contact.roughness(), model)?;
+        Ok(Self {
+            contact,
+            load,
+            model,
+            hertz,
+            law,
+        })
+    }
+
+    /// Plastic microcontacts with microhardness `hardness` (the paper's model).
+    pub fn plastic(
+        contact: EquivalentContact,
+        load: Newton,
+        hardness: Microhardness,
+    ) -> Result<Self, ParamError> {
+        Self::new(contact, load, AsperityModel::Plastic(hardness))
+    }
+
+    fn law_for(
+        contact: &EquivalentContact,
+        roughness: Metre,
+        model: AsperityModel,
+    ) -> Result<Option<Law>, ParamError> {
+        if roughness == 0.0 {
+            return Ok(None);
+        }
+        Ok(Some(match model {
+            AsperityModel::Plastic(h) => {
+                Law::Plastic(PlasticLaw::new(roughness, contact.slope(), h)?)
+            }
+        }))
+    }
+
+    /// The microcontact law at another roughness (continuation), same slope and model.
+    pub(crate) fn law_at_roughness(&self, roughness: Metre) -> Result<Option<Law>, ParamError> {
+        Self::law_for(&self.contact, roughness, self.model)
+    }
+
+    pub(crate) fn law(&self) -> Option<&Law> {
+        self.law.as_ref()
+    }
+
+    /// The equivalent contact.
+    pub fn contact(&self) -> &EquivalentContact {
+        &self.contact
+    }
+    /// The load, N.
+    pub fn load(&self) -> Newton {
+        self.load
+    }
+    /// The asperity model.
+    pub fn model(&self) -> AsperityModel {
+        self.model
+    }
+    /// The Hertz solution of the same bodies and load.
+    pub fn hertz(&self) -> &HertzContact {
+        &self.hertz
+    }
+    /// Roughness parameter alpha, Eq. (22).
+    pub fn alpha(&self) -> f64 {
+        nondim::roughness_parameter(
+            self.contact.roughness(),
+            self.contact.radius(),
+            self.hertz.contact_radius,
+        )
+    }
+    /// Geometric parameter tau, Eq. (23).
+    pub fn tau(&self) -> f64 {
+        nondim::geometric_parameter(self.contact.radius(), self.hertz.contact_radius)
+    }
+}

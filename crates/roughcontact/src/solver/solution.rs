@@ -1,0 +1,106 @@
+//! What the full model returns: scalars, profiles and convergence information.
+
+use serde::Serialize;
+
+use crate::hertz::HertzContact;
+use crate::{Metre, Newton, Pascal};
+
+/// Radial profiles on the solver's grid: `r = 0` then the ring midpoints. Equal lengths.
+/// Quantities a law does not define (e.g. microhardness of elastic asperities, or any
+/// microcontact statistic of a smooth surface) are NaN (`null` in JSON).
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct Profile {
+    /// Radial position, m.
+    pub r: Vec<Metre>,
+    /// Equivalent contact pressure P(r), Pa (Eq. 15).
+    pub pressure: Vec<Pascal>,
+    /// Local mean-plane separation Y(r), m (Eq. 8).
+    pub separation: Vec<Metre>,
+    /// Bulk normal deformation w_b(r), m (Eq. 6).
+    pub bulk_deformation: Vec<Metre>,
+    /// Mean microcontact radius a_s(r), m (Eq. 11).
+    pub microcontact_radius: Vec<Metre>,
+    /// Microcontacts per unit apparent area n_s(r), 1/m^2 (Eq. 2).
+    pub microcontact_density: Vec<f64>,
+    /// Local microhardness H_mic(r), Pa (Eq. 10).
+    pub microhardness: Vec<Pascal>,
+    /// Real over apparent area A_r/A_a(r) (Eq. 9).
+    pub real_area_ratio: Vec<f64>,
+}
+
+impl Profile {
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.r.len()
+    }
+    /// Whether there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.r.is_empty()
+    }
+    /// `(name, unit, values)` for every column, in output order.
+    pub fn columns(&self) -> [(&'static str, &'static str, &[f64]); 8] {
+        [
+            ("r", "m", &self.r),
+            ("pressure", "Pa", &self.pressure),
+            ("separation", "m", &self.separation),
+            ("bulk_deformation", "m", &self.bulk_deformation),
+            ("microcontact_radius", "m", &self.microcontact_radius),
+            ("microcontact_density", "1/m^2", &self.microcontact_density),
+            ("microhardness", "Pa", &self.microhardness),
+            ("real_area_ratio", "-", &self.real_area_ratio),
+        ]
+    }
+}
+
+/// How a solution was obtained.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Convergence {
+    /// Newton iterations, all passes together.
+    pub iterations: usize,
+    /// Final max-norm residual of the discrete separation equations, in units of
+    /// `sqrt(2) sigma` (0 for the smooth Hertz answer).
+    pub residual: f64,
+    /// Final relative load error `F_integrated / F - 1`.
+    pub load_error: f64,
+    /// Number of rings of the final grid.
+    pub grid_points: usize,
+    /// Outer radius of the final domain, m.
+    pub domain_radius: Metre,
+    /// Passes over the domain (domain re-sizing) and continuation steps used.
+    pub passes: usize,
+    /// Whether continuation in roughness was needed.
+    pub continuation: bool,
+}
+
+/// Result of the full numerical model for one case.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Solution {
+    /// Maximum (central) pressure P0, Pa.
+    pub max_pressure: Pascal,
+    /// Macrocontact radius a_L, m: where P(a_L) = 0.01 P0 (paper, after Eq. 15).
+    pub macrocontact_radius: Metre,
+    /// Approach u0 of the sphere, m (Eq. 7).
+    pub approach: Metre,
+    /// Load recovered by integrating the pressure (Eq. 14), N.
+    pub load: Newton,
+    /// Real contact area, m^2.
+    pub real_contact_area: f64,
+    /// Total number of microcontacts (null for a smooth surface).
+    pub microcontact_count: Option<f64>,
+    /// P0 / P0_Hz.
+    pub max_pressure_ratio: f64,
+    /// a_L / a_Hz.
+    pub macrocontact_radius_ratio: f64,
+    /// Roughness parameter alpha, Eq. (22).
+    pub alpha: f64,
+    /// Geometric parameter tau, Eq. (23).
+    pub tau: f64,
+    /// The Hertz solution of the same case.
+    pub hertz: HertzContact,
+    /// Convergence information.
+    pub convergence: Convergence,
+    /// Remarks on how the answer was obtained (e.g. "smooth surface: Hertz").
+    pub notes: Vec<String>,
+    /// Radial profiles.
+    pub profile: Profile,
+}
