@@ -215,3 +215,48 @@ mod tests {
             .contains("unit of a length"));
     }
 }
+
+/// The full model's problem for a case: plastic asperities with the case's microhardness
+/// (required when the surface is rough), or the smooth (Hertz) case.
+pub fn plastic_problem(spec: &CaseSpec) -> Result<roughcontact::solver::Problem, CliError> {
+    use roughcontact::solver::Problem;
+    let contact = spec.contact(true)?;
+    let load = spec.load()?;
+    let hardness = spec.microhardness()?;
+    Ok(match hardness {
+        Some(h) => Problem::plastic(contact, load, h)?,
+        None => Problem::smooth(contact, load)?,
+    })
+}
+
+/// Numerical settings of the full model.
+#[derive(Debug, Clone, Default, Args)]
+pub struct SolverArgs {
+    /// Number of rings of the radial grid (default: automatic, 200 for alpha >= 1e-3).
+    #[arg(long, value_name = "N", help_heading = "Solver")]
+    pub grid_points: Option<usize>,
+    /// Maximum Newton iterations per pass (default 60).
+    #[arg(long, value_name = "N", help_heading = "Solver")]
+    pub max_iterations: Option<usize>,
+    /// Residual tolerance in units of sqrt(2) sigma (default 1e-9).
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true, help_heading = "Solver")]
+    pub tolerance: Option<f64>,
+}
+
+impl SolverArgs {
+    /// The solver these settings describe.
+    pub fn solver(&self) -> Result<roughcontact::solver::Solver, CliError> {
+        use roughcontact::solver::{Solver, SolverConfig};
+        let mut config = SolverConfig::default();
+        if let Some(n) = self.grid_points {
+            config = config.grid_points(n)?;
+        }
+        if let Some(n) = self.max_iterations {
+            config = config.max_iterations(n)?;
+        }
+        if let Some(t) = self.tolerance {
+            config = config.tolerance(t)?;
+        }
+        Ok(Solver::new(config))
+    }
+}

@@ -29,11 +29,14 @@ struct Cli {
 enum Command {
     /// Smooth (Hertz) contact: a_Hz, P0_Hz, approach, alpha and tau.
     Hertz(commands::hertz::HertzArgs),
+    /// Rough contact: pressure, macrocontact radius, microcontacts (full model).
+    Solve(commands::solve::SolveArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Hertz(args) => commands::hertz::run(&args),
+        Command::Solve(args) => commands::solve::run(&args),
     }
 }
 

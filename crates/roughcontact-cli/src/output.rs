@@ -78,6 +78,11 @@ pub fn force(n: f64) -> String {
     scaled(n, &[("MN", 1e6), ("kN", 1e3), ("N", 1.0), ("mN", 1e-3)])
 }
 
+/// An area in m^2, mm^2 or um^2.
+pub fn area(m2: f64) -> String {
+    scaled(m2, &[("m^2", 1.0), ("mm^2", 1e-6), ("um^2", 1e-12)])
+}
+
 /// A two-column table with a title.
 #[derive(Debug, Default)]
 pub struct Table {

@@ -327,7 +327,7 @@ fn agrees_with_the_papers_algorithm() {
     ] {
         let s = solve(&p);
         let c = p.contact();
-        let roughcontact::solver::AsperityModel::Plastic(h) = p.model() else {
+        let Some(roughcontact::solver::AsperityModel::Plastic(h)) = p.model() else {
             unreachable!("plastic cases only")
         };
         let law = PlasticLaw::new(c.roughness(), c.slope(), h).unwrap();

@@ -2,3 +2,4 @@
 //! an exporter.
 
 pub mod hertz;
+pub mod solve;

@@ -123,6 +123,7 @@ impl Solver {
         let mut state: Option<State> = None;
         let mut previous_x: Vec<f64> = Vec::new();
         let mut iterations = 0;
+        let mut factorizations = 0;
         let mut continuation = false;
         let mut shrunk = false;
         let mut ev = Eval::default();
@@ -145,14 +146,17 @@ impl Solver {
             };
             let mut outcome = newton::newton(&grid, &scaled, s, &mut st, &tol, &mut ev);
             iterations += outcome.iterations;
+            factorizations += outcome.factorizations;
             if !outcome.converged {
                 match self.continuation(problem, &grid, &tol, &mut ev) {
-                    Ok((st_c, it)) => {
+                    Ok((st_c, it, fa)) => {
                         iterations += it;
+                        factorizations += fa;
                         continuation = true;
                         st = st_c;
                         outcome = Outcome {
                             iterations: it,
+                            factorizations: fa,
                             residual: ev.residual,
                             load_error: ev.load_error,
                             converged: true,
@@ -205,6 +209,7 @@ impl Solver {
             &ev,
             Convergence {
                 iterations,
+                factorizations,
                 residual: ev.residual,
                 load_error: ev.load_error,
                 grid_points: n,
@@ -223,12 +228,13 @@ impl Solver {
         grid: &Grid,
         tol: &Tolerances,
         ev: &mut Eval,
-    ) -> Result<(State, usize), usize> {
+    ) -> Result<(State, usize, usize), usize> {
         let hz = problem.hertz();
         let sigma = problem.contact().roughness();
         let alpha = problem.alpha();
         let tau = problem.tau();
         let mut iterations = 0;
+        let mut factorizations = 0;
         // Find a rough enough start.
         let mut factor: f64 = 10.0;
         let mut start: Option<(State, f64)> = None;
@@ -241,6 +247,7 @@ impl Solver {
             if let Some(mut st) = initial_state(grid, &scaled, alpha * factor, tau, s) {
                 let out = newton::newton(grid, &scaled, s, &mut st, tol, ev);
                 iterations += out.iterations;
+                factorizations += out.factorizations;
                 if out.converged {
                     start = Some((st, factor));
                     break;
@@ -267,6 +274,7 @@ impl Solver {
             let mut trial = st.clone();
             let out = newton::newton(grid, &scaled, s, &mut trial, tol, ev);
             iterations += out.iterations;
+            factorizations += out.factorizations;
             if out.converged {
                 st = trial;
                 factor = next;
@@ -276,7 +284,7 @@ impl Solver {
             }
         }
         // `ev` holds the evaluation at the target roughness (factor = 1).
-        Ok((st, iterations))
+        Ok((st, iterations, factorizations))
     }
 
     fn build_solution(
@@ -393,6 +401,7 @@ impl Solver {
             hertz: hz,
             convergence: Convergence {
                 iterations: 0,
+                factorizations: 0,
                 residual: 0.0,
                 load_error: 0.0,
                 grid_points: n,

@@ -178,6 +178,8 @@ pub(crate) fn evaluate(grid: &Grid, law: &ScaledLaw, s: f64, state: &State, ev: 
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Outcome {
     pub iterations: usize,
+    /// LU factorisations of the Jacobian (the rest of the iterations are chord steps).
+    pub factorizations: usize,
     pub residual: f64,
     pub load_error: f64,
     pub converged: bool,
@@ -348,26 +350,29 @@ pub(crate) fn newton(
     let mut have_factors = false;
     let mut fresh = false;
     let mut iterations = 0;
-    let outcome = |it, ev: &Eval, ok| Outcome {
+    let mut factorizations = 0;
+    let outcome = |it, fa, ev: &Eval, ok| Outcome {
         iterations: it,
+        factorizations: fa,
         residual: ev.residual,
         load_error: ev.load_error,
         converged: ok,
     };
     loop {
         if converged(ev, tol) {
-            return outcome(iterations, ev, true);
+            return outcome(iterations, factorizations, ev, true);
         }
         if iterations >= tol.max_iterations || !ev.merit.is_finite() {
-            return outcome(iterations, ev, false);
+            return outcome(iterations, factorizations, ev, false);
         }
         if !have_factors {
             fact.factor(grid, ev);
+            factorizations += 1;
             have_factors = true;
             fresh = true;
         }
         let Some(du) = fact.solve(grid, &ev.r, ev.load_error, &mut step) else {
-            return outcome(iterations, ev, false);
+            return outcome(iterations, factorizations, ev, false);
         };
         let phi0 = ev.merit;
         let try_step = |t: f64, trial: &mut State, ev_trial: &mut Eval| {
@@ -409,7 +414,7 @@ pub(crate) fn newton(
             t = t_min.clamp(0.1 * t, 0.5 * t);
         };
         if !accepted {
-            return outcome(iterations, ev, false);
+            return outcome(iterations, factorizations, ev, false);
         }
         // After a damped step the old Jacobian is a poor model: refactorise next time.
         have_factors = t >= 1.0;

@@ -37,7 +37,8 @@ impl Law {
 pub struct Problem {
     contact: EquivalentContact,
     load: Newton,
-    model: AsperityModel,
+    /// `None` for a smooth surface given without an asperity model.
+    model: Option<AsperityModel>,
     hertz: HertzContact,
     law: Option<Law>,
 }
@@ -55,9 +56,28 @@ impl Problem {
         Ok(Self {
             contact,
             load,
-            model,
+            model: Some(model),
             hertz,
             law,
+        })
+    }
+
+    /// A smooth contact (roughness 0): no asperity model is needed; the answer is Hertz's.
+    pub fn smooth(contact: EquivalentContact, load: Newton) -> Result<Self, ParamError> {
+        if contact.roughness() > 0.0 {
+            return Err(ParamError::missing(
+                "hardness",
+                "a rough surface needs an asperity model (for the plastic model, the \
+                 microhardness)",
+            ));
+        }
+        let hertz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
+        Ok(Self {
+            contact,
+            load,
+            model: None,
+            hertz,
+            law: None,
         })
     }
 
@@ -87,7 +107,10 @@ impl Problem {
 
     /// The microcontact law at another roughness (continuation), same slope and model.
     pub(crate) fn law_at_roughness(&self, roughness: Metre) -> Result<Option<Law>, ParamError> {
-        Self::law_for(&self.contact, roughness, self.model)
+        match self.model {
+            Some(model) => Self::law_for(&self.contact, roughness, model),
+            None => Ok(None),
+        }
     }
 
     pub(crate) fn law(&self) -> Option<&Law> {
@@ -102,8 +125,8 @@ impl Problem {
     pub fn load(&self) -> Newton {
         self.load
     }
-    /// The asperity model.
-    pub fn model(&self) -> AsperityModel {
+    /// The asperity model (`None` for a smooth contact built with [`Problem::smooth`]).
+    pub fn model(&self) -> Option<AsperityModel> {
         self.model
     }
     /// The Hertz solution of the same bodies and load.

@@ -57,6 +57,8 @@ impl Profile {
 pub struct Convergence {
     /// Newton iterations, all passes together.
     pub iterations: usize,
+    /// LU factorisations of the Jacobian among them (the others are chord steps, O(n^2)).
+    pub factorizations: usize,
     /// Final max-norm residual of the discrete separation equations, in units of
     /// `sqrt(2) sigma` (0 for the smooth Hertz answer).
     pub residual: f64,
