@@ -239,7 +239,12 @@ pub struct SolverArgs {
     #[arg(long, value_name = "N", help_heading = "Solver")]
     pub max_iterations: Option<usize>,
     /// Residual tolerance in units of sqrt(2) sigma (default 1e-9).
-    #[arg(long, value_name = "TOL", allow_hyphen_values = true, help_heading = "Solver")]
+    #[arg(
+        long,
+        value_name = "TOL",
+        allow_hyphen_values = true,
+        help_heading = "Solver"
+    )]
     pub tolerance: Option<f64>,
 }
 

@@ -27,8 +27,18 @@ fn solve_json(extra: &[&str]) -> Value {
 fn json_has_the_documented_keys() {
     let v = solve_json(&[]);
     for key in [
-        "max_pressure", "macrocontact_radius", "approach", "alpha", "tau", "hertz", "profile",
-        "load", "real_contact_area", "microcontact_count", "iterations", "residual",
+        "max_pressure",
+        "macrocontact_radius",
+        "approach",
+        "alpha",
+        "tau",
+        "hertz",
+        "profile",
+        "load",
+        "real_contact_area",
+        "microcontact_count",
+        "iterations",
+        "residual",
     ] {
         assert!(!v[key].is_null(), "missing {key}");
     }
@@ -39,8 +49,14 @@ fn json_has_the_documented_keys() {
     let n = profile["r"].as_array().unwrap().len();
     assert!(n > 100);
     for key in [
-        "r", "pressure", "separation", "bulk_deformation", "microcontact_radius",
-        "microcontact_density", "microhardness", "real_area_ratio",
+        "r",
+        "pressure",
+        "separation",
+        "bulk_deformation",
+        "microcontact_radius",
+        "microcontact_density",
+        "microhardness",
+        "real_area_ratio",
     ] {
         assert_eq!(profile[key].as_array().unwrap().len(), n, "{key}");
     }
@@ -55,9 +71,23 @@ fn flags_equal_the_case_file() {
     let a = solve_json(&[]);
     let out = bin()
         .args([
-            "solve", "--load", "50N", "--radius", "25mm", "--roughness", "1.41um", "--slope",
-            "0.107", "--modulus", "112.1GPa", "--vickers-c1", "6.27GPa", "--vickers-c2", "-0.15",
-            "--format", "json",
+            "solve",
+            "--load",
+            "50N",
+            "--radius",
+            "25mm",
+            "--roughness",
+            "1.41um",
+            "--slope",
+            "0.107",
+            "--modulus",
+            "112.1GPa",
+            "--vickers-c1",
+            "6.27GPa",
+            "--vickers-c2",
+            "-0.15",
+            "--format",
+            "json",
         ])
         .assert()
         .success();
@@ -103,8 +133,17 @@ fn table_summary_is_readable() {
 fn smooth_surface_is_hertz_and_needs_no_hardness() {
     let out = bin()
         .args([
-            "solve", "--load", "50N", "--radius", "25mm", "--roughness", "0", "--modulus",
-            "112.1GPa", "--format", "json",
+            "solve",
+            "--load",
+            "50N",
+            "--radius",
+            "25mm",
+            "--roughness",
+            "0",
+            "--modulus",
+            "112.1GPa",
+            "--format",
+            "json",
         ])
         .assert()
         .success();
@@ -117,12 +156,23 @@ fn refused(args: &[&str], code: i32, needle: &str) {
     let out = bin().args(args).assert().code(code);
     let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
     assert!(stderr.contains(needle), "{stderr:?} lacks {needle:?}");
-    assert!(!stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"), "{stderr}");
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"),
+        "{stderr}"
+    );
 }
 
 #[test]
 fn refusals_and_failures() {
-    let base = ["solve", "--load", "50N", "--radius", "25mm", "--modulus", "112.1GPa"];
+    let base = [
+        "solve",
+        "--load",
+        "50N",
+        "--radius",
+        "25mm",
+        "--modulus",
+        "112.1GPa",
+    ];
     let with = |extra: &[&'static str]| {
         let mut v = base.to_vec();
         v.extend_from_slice(extra);
@@ -130,15 +180,76 @@ fn refusals_and_failures() {
     };
     refused(&with(&["--roughness", "1um"]), 2, "hardness is missing");
     refused(&with(&["--hardness", "3GPa"]), 2, "roughness is missing");
-    refused(&with(&["--roughness", "1um", "--hardness", "3GPa", "--vickers-c1", "6GPa", "--vickers-c2", "-0.1"]), 2, "hardness given twice");
-    refused(&with(&["--roughness", "1um", "--hardness", "3GPa", "--grid-points", "2"]), 2, "grid_points = 2");
-    refused(&with(&["--roughness", "1um", "--hardness", "3GPa", "--tolerance", "-1"]), 2, "tolerance = -1");
+    refused(
+        &with(&[
+            "--roughness",
+            "1um",
+            "--hardness",
+            "3GPa",
+            "--vickers-c1",
+            "6GPa",
+            "--vickers-c2",
+            "-0.1",
+        ]),
+        2,
+        "hardness given twice",
+    );
+    refused(
+        &with(&[
+            "--roughness",
+            "1um",
+            "--hardness",
+            "3GPa",
+            "--grid-points",
+            "2",
+        ]),
+        2,
+        "grid_points = 2",
+    );
+    refused(
+        &with(&[
+            "--roughness",
+            "1um",
+            "--hardness",
+            "3GPa",
+            "--tolerance",
+            "-1",
+        ]),
+        2,
+        "tolerance = -1",
+    );
     // A solver that does not converge says so, with iterations and residual: exit code 3.
-    refused(&with(&["--roughness", "0.01um", "--hardness", "3GPa", "--max-iterations", "1"]), 3, "did not converge after");
+    refused(
+        &with(&[
+            "--roughness",
+            "0.01um",
+            "--hardness",
+            "3GPa",
+            "--max-iterations",
+            "1",
+        ]),
+        3,
+        "did not converge after",
+    );
     // The Vickers law cannot carry a fully plastic contact: exit code 3, with the reason.
     refused(
-        &["solve", "--load", "1e6N", "--radius", "1mm", "--modulus", "112.1GPa", "--roughness", "1um",
-          "--slope", "0.1", "--vickers-c1", "1GPa", "--vickers-c2", "-0.3"],
+        &[
+            "solve",
+            "--load",
+            "1e6N",
+            "--radius",
+            "1mm",
+            "--modulus",
+            "112.1GPa",
+            "--roughness",
+            "1um",
+            "--slope",
+            "0.1",
+            "--vickers-c1",
+            "1GPa",
+            "--vickers-c2",
+            "-0.3",
+        ],
         3,
         "local microhardness law cannot carry this load",
     );

@@ -121,61 +121,92 @@ pub fn summary_table(problem: &roughcontact::solver::Problem, s: &Solution) -> T
         .row("equivalent radius rho", output::length(c.radius()))
         .row("roughness sigma", output::length(c.roughness()))
         .row("slope m", output::significant(c.slope(), 4))
-        .row("alpha, tau (Eqs. 22, 23)", format!(
-            "{}, {}",
-            output::significant(s.alpha, 5),
-            output::significant(s.tau, 5)
-        ))
+        .row(
+            "alpha, tau (Eqs. 22, 23)",
+            format!(
+                "{}, {}",
+                output::significant(s.alpha, 5),
+                output::significant(s.tau, 5)
+            ),
+        )
         .gap()
-        .row("max pressure P0", format!(
-            "{}   (P0/P0_Hz = {})",
-            output::pressure(s.max_pressure),
-            output::significant(s.max_pressure_ratio, 5)
-        ))
-        .row("macrocontact radius a_L", format!(
-            "{}   (a_L/a_Hz = {})",
-            output::length(s.macrocontact_radius),
-            output::significant(s.macrocontact_radius_ratio, 5)
-        ))
-        .row("approach u0 (Eq. 7)", format!("{}   (from the mean plane)", output::length(s.approach)))
-        .row("Hertz P0_Hz, a_Hz", format!(
-            "{}, {}",
-            output::pressure(s.hertz.max_pressure),
-            output::length(s.hertz.contact_radius)
-        ));
+        .row(
+            "max pressure P0",
+            format!(
+                "{}   (P0/P0_Hz = {})",
+                output::pressure(s.max_pressure),
+                output::significant(s.max_pressure_ratio, 5)
+            ),
+        )
+        .row(
+            "macrocontact radius a_L",
+            format!(
+                "{}   (a_L/a_Hz = {})",
+                output::length(s.macrocontact_radius),
+                output::significant(s.macrocontact_radius_ratio, 5)
+            ),
+        )
+        .row(
+            "approach u0 (Eq. 7)",
+            format!("{}   (from the mean plane)", output::length(s.approach)),
+        )
+        .row(
+            "Hertz P0_Hz, a_Hz",
+            format!(
+                "{}, {}",
+                output::pressure(s.hertz.max_pressure),
+                output::length(s.hertz.contact_radius)
+            ),
+        );
     if let Some(count) = s.microcontact_count {
         t.row("real contact area", output::area(s.real_contact_area))
             .row("microcontacts", output::significant(count, 4));
     }
     t.gap()
-        .row("load recovered", format!(
-            "{}   (relative error {:.1e})",
-            output::force(s.load),
-            s.convergence.load_error
-        ))
-        .row("iterations, residual", format!(
-            "{} ({} factorisations), {:.1e}   ({} rings to {})",
-            s.convergence.iterations,
-            s.convergence.factorizations,
-            s.convergence.residual,
-            s.convergence.grid_points,
-            output::length(s.convergence.domain_radius)
-        ));
+        .row(
+            "load recovered",
+            format!(
+                "{}   (relative error {:.1e})",
+                output::force(s.load),
+                s.convergence.load_error
+            ),
+        )
+        .row(
+            "iterations, residual",
+            format!(
+                "{} ({} factorisations), {:.1e}   ({} rings to {})",
+                s.convergence.iterations,
+                s.convergence.factorizations,
+                s.convergence.residual,
+                s.convergence.grid_points,
+                output::length(s.convergence.domain_radius)
+            ),
+        );
     t
 }
 
 /// Writes the profiles as CSV: one column per quantity, header `name [unit]`.
 pub fn write_profile_csv(path: &Path, profile: &Profile) -> Result<(), CliError> {
     let open = || std::fs::File::create(path);
-    let file = open().map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+    let file =
+        open().map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
     let mut w = std::io::BufWriter::new(file);
     let columns = profile.columns();
-    let header: Vec<String> = columns.iter().map(|(n, u, _)| format!("{n} [{u}]")).collect();
+    let header: Vec<String> = columns
+        .iter()
+        .map(|(n, u, _)| format!("{n} [{u}]"))
+        .collect();
     writeln!(w, "{}", header.join(","))?;
     for i in 0..profile.len() {
         let row: Vec<String> = columns
             .iter()
-            .map(|(_, _, v)| if v[i].is_finite() { format!("{:e}", v[i]) } else { String::new() })
+            .map(|(_, _, v)| {
+                if v[i].is_finite() {
+                    format!("{:e}", v[i])
+                } else {
+                    String::new()
+                }
+            })
             .collect();
         writeln!(w, "{}", row.join(","))?;
     }
