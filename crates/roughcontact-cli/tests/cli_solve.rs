@@ -117,7 +117,7 @@ fn profile_csv_has_named_columns_with_units() {
         .collect();
     assert!(rows.len() > 100);
     assert!(rows.iter().all(|r| r.len() == 8));
-    assert_eq!(rows[0][0], 0.0);
+    assert!(rows[0][0].abs() < f64::MIN_POSITIVE, "first point is r = 0");
 }
 
 #[test]
