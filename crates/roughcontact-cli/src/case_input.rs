@@ -51,6 +51,13 @@ pub struct CaseArgs {
     )]
     pub vickers_c2: Option<String>,
 
+    /// Radius of the bodies (flux tube) b_L, e.g. 12.5mm: finite-body effects (Eqs. 27-30).
+    #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
+    pub body_radius: Option<String>,
+    /// Maximum out-of-flatness delta instead of a radius: rho = b_L^2/(2 delta) (Eq. 31).
+    #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
+    pub out_of_flatness: Option<String>,
+
     /// Young's modulus of body 1 (key body1.modulus).
     #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
     pub modulus1: Option<String>,
@@ -86,7 +93,7 @@ pub struct CaseArgs {
 impl CaseArgs {
     /// (flag, key, value) for every flag that was given.
     fn given(&self) -> Vec<(&'static str, &'static str, &str)> {
-        let table: [(&'static str, &'static str, &Option<String>); 18] = [
+        let table: [(&'static str, &'static str, &Option<String>); 20] = [
             ("--load", "load", &self.load),
             ("--radius", "radius", &self.radius),
             ("--roughness", "roughness", &self.roughness),
@@ -95,6 +102,12 @@ impl CaseArgs {
             ("--hardness", "hardness", &self.hardness),
             ("--vickers-c1", "vickers_c1", &self.vickers_c1),
             ("--vickers-c2", "vickers_c2", &self.vickers_c2),
+            ("--body-radius", "body_radius", &self.body_radius),
+            (
+                "--out-of-flatness",
+                "out_of_flatness",
+                &self.out_of_flatness,
+            ),
             ("--modulus1", "body1.modulus", &self.modulus1),
             ("--poisson1", "body1.poisson", &self.poisson1),
             ("--radius1", "body1.radius", &self.radius1),

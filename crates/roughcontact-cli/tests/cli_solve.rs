@@ -254,3 +254,188 @@ fn refusals_and_failures() {
         "local microhardness law cannot carry this load",
     );
 }
+
+#[test]
+fn approximate_model_keys_and_values() {
+    let v = solve_json(&["--model", "approx"]);
+    for key in [
+        "max_pressure",
+        "macrocontact_radius",
+        "alpha",
+        "tau",
+        "hertz",
+        "profile",
+        "gamma",
+        "regime",
+        "warnings",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert!(v["approach"].is_null());
+    assert!(v["critical_load"].is_null()); // no body radius
+    assert_eq!(v["regime"], "half_space");
+    // Eq. 24 at Table 1: 0.55038; Eq. 26: 1.76676; gamma by Eq. 19.
+    let p = v["max_pressure_ratio"].as_f64().unwrap();
+    let a = v["macrocontact_radius_ratio"].as_f64().unwrap();
+    assert!((p - 0.55038).abs() < 1e-5 && (a - 1.76676).abs() < 1e-5);
+    assert!((v["gamma"].as_f64().unwrap() - (1.5 * p * a * a - 1.0)).abs() < 1e-12);
+    let eq25 = solve_json(&["--model", "approx", "--radius-correlation", "eq25"]);
+    assert!(eq25["macrocontact_radius"] != v["macrocontact_radius"]);
+}
+
+#[test]
+fn both_models_side_by_side() {
+    let v = solve_json(&["--model", "both"]);
+    let full = v["full"]["max_pressure"].as_f64().unwrap();
+    let approx = v["approx"]["max_pressure"].as_f64().unwrap();
+    let d = v["relative_difference"]["max_pressure"].as_f64().unwrap();
+    assert!((d - (approx / full - 1.0)).abs() < 1e-12);
+    let out = bin()
+        .args(["solve", &table1(), "--model", "both"])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(
+        text.contains("difference") && text.contains("+1.5 %"),
+        "{text}"
+    );
+}
+
+#[test]
+fn finite_bodies_and_flatness() {
+    // Fig. 16 case above the critical load.
+    let out = bin()
+        .args([
+            "solve",
+            "--model",
+            "approx",
+            "--radius",
+            "10m",
+            "--modulus",
+            "112GPa",
+            "--roughness",
+            "2um",
+            "--load",
+            "50kN",
+            "--body-radius",
+            "12mm",
+            "--format",
+            "json",
+        ])
+        .assert()
+        .success();
+    let v: Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(v["regime"], "elastic_compression");
+    assert!((v["macrocontact_radius"].as_f64().unwrap() - 0.012).abs() < 1e-15);
+    let f29 = v["critical_load_eq29"].as_f64().unwrap();
+    assert!((f29 / 14_710.0 - 1.0).abs() < 1e-3);
+    // Out-of-flatness instead of a radius (Eq. 31), flat by Eq. 32: warned on stderr.
+    let out = bin()
+        .args([
+            "solve",
+            "--model",
+            "approx",
+            "--out-of-flatness",
+            "2um",
+            "--body-radius",
+            "12.5mm",
+            "--modulus",
+            "112GPa",
+            "--roughness",
+            "2um",
+            "--load",
+            "500N",
+        ])
+        .assert()
+        .success();
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(stderr.contains("warning: flat surface"), "{stderr}");
+    // Outside the correlations' range: warned, never silent (JSON field, stderr line).
+    let out = bin()
+        .args([
+            "solve",
+            "--model",
+            "approx",
+            "--radius",
+            "1mm",
+            "--modulus",
+            "112GPa",
+            "--roughness",
+            "1um",
+            "--load",
+            "1kN",
+        ])
+        .assert()
+        .success();
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(stderr.contains("warning: tau"), "{stderr}");
+    // The full model warns when its macrocontact exceeds the body.
+    let out = bin()
+        .args([
+            "solve",
+            &table1(),
+            "--body-radius",
+            "0.3mm",
+            "--format",
+            "json",
+        ])
+        .assert()
+        .success();
+    let v: Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert!(v["warnings"][0]
+        .as_str()
+        .unwrap()
+        .contains("exceeds the body radius"));
+}
+
+#[test]
+fn unphysical_finite_body_inputs_are_refused() {
+    let base = [
+        "solve",
+        "--model",
+        "approx",
+        "--modulus",
+        "112GPa",
+        "--roughness",
+        "2um",
+        "--load",
+        "500N",
+    ];
+    let with = |extra: &[&'static str]| {
+        let mut v = base.to_vec();
+        v.extend_from_slice(extra);
+        v
+    };
+    refused(
+        &with(&["--radius", "10m", "--body-radius", "0"]),
+        2,
+        "body_radius = 0",
+    );
+    refused(
+        &with(&["--radius", "10m", "--body-radius", "-1mm"]),
+        2,
+        "body_radius = -0.001",
+    );
+    refused(
+        &with(&["--out-of-flatness", "-2um", "--body-radius", "12mm"]),
+        2,
+        "out_of_flatness = -0.000002",
+    );
+    refused(
+        &with(&["--out-of-flatness", "2um"]),
+        2,
+        "body_radius is missing",
+    );
+    refused(
+        &with(&[
+            "--out-of-flatness",
+            "2um",
+            "--body-radius",
+            "12mm",
+            "--radius",
+            "1m",
+        ]),
+        2,
+        "curvature is given more than once",
+    );
+}

@@ -87,6 +87,18 @@ impl Microhardness {
     pub fn vickers(c1: Pascal, c2: f64) -> Result<Self, ParamError> {
         Ok(Self::Vickers(VickersCorrelation::new(c1, c2)?))
     }
+
+    /// A representative constant value, Pa: the constant itself, or for the Vickers law
+    /// the microhardness at `lambda = 0` (mean plane at the surface, `A_r/A_a = 1/2`):
+    /// `c1 (4 sigma / (m d0))^c2`, since `a_s(0) = sqrt(8/pi) sigma/m` (Eqs. 10, 11).
+    pub fn representative(&self, roughness: Metre, slope: f64) -> Pascal {
+        match self {
+            Self::Constant(h) => *h,
+            Self::Vickers(v) => {
+                v.local_microhardness((8.0 / std::f64::consts::PI).sqrt() * roughness / slope)
+            }
+        }
+    }
 }
 
 #[cfg(test)]

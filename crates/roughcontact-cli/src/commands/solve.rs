@@ -1,11 +1,12 @@
-//! `roughcontact solve`: the full numerical model for one case.
+//! `roughcontact solve`: the full numerical model, the approximate model, or both.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
-use roughcontact::solver::{Convergence, Profile, Solution};
-use roughcontact::{HertzContact, Microhardness};
+use roughcontact::correlations::{self, ApproxSolution, RadiusCorrelation};
+use roughcontact::solver::{Convergence, Problem, Profile, Solution};
+use roughcontact::{nondim, HertzContact, Microhardness};
 use serde::Serialize;
 
 use crate::case_input::{self, CaseArgs, SolverArgs};
@@ -19,6 +20,37 @@ pub enum Model {
     /// The full numerical model (Eqs. 6, 8, 10, 11, 14, 15).
     #[default]
     Full,
+    /// The approximate model: correlations and general profile (Eqs. 17-32).
+    Approx,
+    /// Both, side by side, with their relative differences.
+    Both,
+}
+
+/// `--radius-correlation`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum RadiusCorrelationArg {
+    /// Eq. (26): a_L'(alpha, tau) (default; used by the thermal model, Part 2).
+    #[default]
+    Eq26,
+    /// Eq. (25): a_L'(P0') with P0' from Eq. (24).
+    Eq25,
+}
+
+impl From<RadiusCorrelationArg> for RadiusCorrelation {
+    fn from(a: RadiusCorrelationArg) -> Self {
+        match a {
+            RadiusCorrelationArg::Eq26 => RadiusCorrelation::Eq26,
+            RadiusCorrelationArg::Eq25 => RadiusCorrelation::Eq25,
+        }
+    }
+}
+
+/// Options of the approximate model.
+#[derive(Debug, Clone, Args)]
+pub struct ApproxArgs {
+    /// Correlation for the macrocontact radius in the approximate model.
+    #[arg(long, value_enum, default_value_t = RadiusCorrelationArg::Eq26, help_heading = "Approximate model")]
+    pub radius_correlation: RadiusCorrelationArg,
 }
 
 /// Arguments of `roughcontact solve`.
@@ -30,6 +62,8 @@ pub struct SolveArgs {
     #[arg(long, value_enum, default_value_t = Model::Full)]
     model: Model,
     #[command(flatten)]
+    approx: ApproxArgs,
+    #[command(flatten)]
     solver: SolverArgs,
     /// Write the radial profiles as CSV (header names each column and its unit).
     #[arg(long, value_name = "FILE.csv")]
@@ -38,8 +72,9 @@ pub struct SolveArgs {
     format: FormatArgs,
 }
 
+/// JSON of the full model.
 #[derive(Serialize)]
-struct SolveReport<'a> {
+pub struct FullReport<'a> {
     command: &'static str,
     model: &'static str,
     asperity_model: &'static str,
@@ -60,60 +95,381 @@ struct SolveReport<'a> {
     residual: f64,
     load_error: f64,
     convergence: &'a Convergence,
+    warnings: Vec<String>,
     notes: &'a [String],
     profile: &'a Profile,
+}
+
+/// JSON of the approximate model: the full model's keys plus gamma, critical_load,
+/// regime, warnings.
+#[derive(Serialize)]
+pub struct ApproxReport<'a> {
+    command: &'static str,
+    model: &'static str,
+    input: InputEcho,
+    alpha: f64,
+    tau: f64,
+    hertz: HertzContact,
+    max_pressure: f64,
+    macrocontact_radius: f64,
+    /// The approximate model does not give the approach.
+    approach: Option<f64>,
+    load: f64,
+    max_pressure_ratio: f64,
+    macrocontact_radius_ratio: f64,
+    gamma: f64,
+    uniform_pressure: f64,
+    radius_correlation: RadiusCorrelation,
+    body_radius: Option<f64>,
+    critical_load: Option<f64>,
+    critical_load_eq29: Option<f64>,
+    regime: correlations::Regime,
+    flatness: Option<correlations::FlatnessCriterion>,
+    warnings: Vec<String>,
+    profile: &'a correlations::ApproxProfile,
+}
+
+#[derive(Serialize)]
+struct Differences {
+    max_pressure: f64,
+    macrocontact_radius: f64,
+}
+
+#[derive(Serialize)]
+struct BothReport<'a> {
+    command: &'static str,
+    model: &'static str,
+    full: FullReport<'a>,
+    approx: ApproxReport<'a>,
+    /// approx / full - 1.
+    relative_difference: Differences,
 }
 
 /// Runs the command.
 pub fn run(args: &SolveArgs) -> Result<(), CliError> {
     let spec = args.case.spec()?;
-    let problem = case_input::plastic_problem(&spec)?;
-    let solver = args.solver.solver()?;
-    let solution = solver.solve(&problem)?;
-    if let Some(path) = &args.profile {
-        write_profile_csv(path, &solution.profile)?;
-    }
+    let corr: RadiusCorrelation = args.approx.radius_correlation.into();
+    let contact = spec.contact(true)?;
+    let load = spec.load()?;
     let hardness = spec.microhardness()?;
-    match args.format.format {
-        Format::Json => output::print_json(&SolveReport {
-            command: "solve",
-            model: "full",
-            asperity_model: "plastic",
-            input: InputEcho {
-                load: problem.load(),
-                contact: problem.contact().clone(),
-            },
-            hardness,
-            alpha: solution.alpha,
-            tau: solution.tau,
-            hertz: solution.hertz,
-            max_pressure: solution.max_pressure,
-            macrocontact_radius: solution.macrocontact_radius,
-            approach: solution.approach,
-            load: solution.load,
-            real_contact_area: solution.real_contact_area,
-            microcontact_count: solution.microcontact_count,
-            max_pressure_ratio: solution.max_pressure_ratio,
-            macrocontact_radius_ratio: solution.macrocontact_radius_ratio,
-            iterations: solution.convergence.iterations,
-            residual: solution.convergence.residual,
-            load_error: solution.convergence.load_error,
-            convergence: &solution.convergence,
-            notes: &solution.notes,
-            profile: &solution.profile,
-        }),
-        Format::Table => {
-            print!("{}", summary_table(&problem, &solution).render());
-            for n in &solution.notes {
-                eprintln!("note: {n}");
+    let body_radius = spec
+        .body_radius
+        .map(|b| roughcontact::check::positive("body_radius", b))
+        .transpose()?;
+    let input = || InputEcho {
+        load,
+        contact: contact.clone(),
+    };
+    let approx = |warn: bool| -> Result<ApproxSolution, CliError> {
+        let mut s = correlations::approximate(&contact, load, body_radius, corr)?;
+        if warn {
+            if let Some(h) = hardness {
+                let eh = nondim::modulus_to_hardness(
+                    contact.modulus(),
+                    h.representative(contact.roughness(), contact.slope()),
+                );
+                s.warnings.extend(correlations::hardness_warning(eh));
             }
-            Ok(())
+        }
+        Ok(s)
+    };
+    let full = || -> Result<(Problem, Solution), CliError> {
+        let problem = case_input::plastic_problem(&spec)?;
+        let solution = args.solver.solver()?.solve(&problem)?;
+        Ok((problem, solution))
+    };
+    match args.model {
+        Model::Full => {
+            let (problem, s) = full()?;
+            if let Some(path) = &args.profile {
+                write_profile_csv(path, &s.profile.columns())?;
+            }
+            let warnings = full_warnings(&s, body_radius);
+            match args.format.format {
+                Format::Json => output::print_json(&full_report(input(), hardness, &s, warnings)),
+                Format::Table => {
+                    print!("{}", summary_table(&problem, &s).render());
+                    emit(&s.notes, &warnings);
+                    Ok(())
+                }
+            }
+        }
+        Model::Approx => {
+            let s = approx(true)?;
+            if let Some(path) = &args.profile {
+                write_profile_csv(path, &approx_columns(&s))?;
+            }
+            match args.format.format {
+                Format::Json => output::print_json(&approx_report(input(), &s)),
+                Format::Table => {
+                    print!("{}", approx_table(&s, load).render());
+                    emit(&[], &s.warnings);
+                    Ok(())
+                }
+            }
+        }
+        Model::Both => {
+            let (problem, f) = full()?;
+            let a = approx(true)?;
+            if let Some(path) = &args.profile {
+                write_profile_csv(path, &f.profile.columns())?;
+            }
+            let diff = Differences {
+                max_pressure: a.max_pressure / f.max_pressure - 1.0,
+                macrocontact_radius: a.macrocontact_radius / f.macrocontact_radius - 1.0,
+            };
+            let warnings = full_warnings(&f, body_radius);
+            match args.format.format {
+                Format::Json => output::print_json(&BothReport {
+                    command: "solve",
+                    model: "both",
+                    full: full_report(input(), hardness, &f, warnings),
+                    approx: approx_report(input(), &a),
+                    relative_difference: diff,
+                }),
+                Format::Table => {
+                    print!("{}", both_table(&problem, &f, &a).render());
+                    emit(&f.notes, &warnings);
+                    emit(&[], &a.warnings);
+                    Ok(())
+                }
+            }
         }
     }
 }
 
+fn emit(notes: &[String], warnings: &[String]) {
+    for n in notes {
+        eprintln!("note: {n}");
+    }
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+}
+
+/// Warnings of the full model: a macrocontact larger than the body.
+fn full_warnings(s: &Solution, body_radius: Option<f64>) -> Vec<String> {
+    let mut w = Vec::new();
+    if let Some(b) = body_radius {
+        if s.macrocontact_radius > b {
+            w.push(format!(
+                "the macrocontact radius ({}) exceeds the body radius ({}): the half-space \
+                 model is outside its range; the approximate model handles this (Eq. 27, \
+                 --model approx)",
+                output::length(s.macrocontact_radius),
+                output::length(b)
+            ));
+        }
+    }
+    w
+}
+
+fn full_report<'a>(
+    input: InputEcho,
+    hardness: Option<Microhardness>,
+    s: &'a Solution,
+    warnings: Vec<String>,
+) -> FullReport<'a> {
+    FullReport {
+        command: "solve",
+        model: "full",
+        asperity_model: "plastic",
+        input,
+        hardness,
+        alpha: s.alpha,
+        tau: s.tau,
+        hertz: s.hertz,
+        max_pressure: s.max_pressure,
+        macrocontact_radius: s.macrocontact_radius,
+        approach: s.approach,
+        load: s.load,
+        real_contact_area: s.real_contact_area,
+        microcontact_count: s.microcontact_count,
+        max_pressure_ratio: s.max_pressure_ratio,
+        macrocontact_radius_ratio: s.macrocontact_radius_ratio,
+        iterations: s.convergence.iterations,
+        residual: s.convergence.residual,
+        load_error: s.convergence.load_error,
+        convergence: &s.convergence,
+        warnings,
+        notes: &s.notes,
+        profile: &s.profile,
+    }
+}
+
+fn approx_report(input: InputEcho, s: &ApproxSolution) -> ApproxReport<'_> {
+    ApproxReport {
+        command: "solve",
+        model: "approx",
+        load: input.load,
+        input,
+        alpha: s.alpha,
+        tau: s.tau,
+        hertz: s.hertz,
+        max_pressure: s.max_pressure,
+        macrocontact_radius: s.macrocontact_radius,
+        approach: None,
+        max_pressure_ratio: s.max_pressure_ratio,
+        macrocontact_radius_ratio: s.macrocontact_radius_ratio,
+        gamma: s.gamma,
+        uniform_pressure: s.uniform_pressure,
+        radius_correlation: s.radius_correlation,
+        body_radius: s.body_radius,
+        critical_load: s.critical_load,
+        critical_load_eq29: s.critical_load_eq29,
+        regime: s.regime,
+        flatness: s.flatness,
+        warnings: s.warnings.clone(),
+        profile: &s.profile,
+    }
+}
+
+fn approx_columns(s: &ApproxSolution) -> Vec<(&'static str, &'static str, &[f64])> {
+    vec![
+        ("r", "m", &s.profile.r),
+        ("pressure", "Pa", &s.profile.pressure),
+    ]
+}
+
+fn regime_name(r: correlations::Regime) -> &'static str {
+    match r {
+        correlations::Regime::HalfSpace => "half-space",
+        correlations::Regime::BelowCriticalLoad => "below the critical load (a_L < b_L)",
+        correlations::Regime::ElasticCompression => {
+            "elastic compression (F >= F_c, a_L = b_L, Eq. 27)"
+        }
+    }
+}
+
+/// The readable summary of the approximate model.
+pub fn approx_table(s: &ApproxSolution, load: f64) -> Table {
+    let corr = match s.radius_correlation {
+        RadiusCorrelation::Eq26 => "Eq. 26",
+        RadiusCorrelation::Eq25 => "Eq. 25",
+    };
+    let mut t = Table::new(
+        "Rough sphere-flat contact, approximate model (Bahrami et al. 2004, Eqs. 17-32)",
+    );
+    t.row("load F", output::force(load))
+        .row(
+            "alpha, tau (Eqs. 22, 23)",
+            format!(
+                "{}, {}",
+                output::significant(s.alpha, 5),
+                output::significant(s.tau, 5)
+            ),
+        )
+        .gap()
+        .row(
+            "max pressure P0 (Eq. 24)",
+            format!(
+                "{}   (P0/P0_Hz = {})",
+                output::pressure(s.max_pressure),
+                output::significant(s.max_pressure_ratio, 5)
+            ),
+        )
+        .row(
+            format!("macrocontact radius a_L ({corr})"),
+            format!(
+                "{}   (a_L/a_Hz = {})",
+                output::length(s.macrocontact_radius),
+                output::significant(s.macrocontact_radius_ratio, 5)
+            ),
+        )
+        .row(
+            "profile exponent gamma (Eq. 19)",
+            output::significant(s.gamma, 5),
+        )
+        .row("regime", regime_name(s.regime));
+    if let (Some(b), Some(fc), Some(f29)) = (s.body_radius, s.critical_load, s.critical_load_eq29) {
+        t.row("body radius b_L", output::length(b))
+            .row(
+                format!("critical load F_c ({corr} reaches b_L)"),
+                output::force(fc),
+            )
+            .row(
+                "critical load F_c, Eq. 29",
+                format!(
+                    "{}   ({:+.1} %)",
+                    output::force(f29),
+                    100.0 * (f29 / fc - 1.0)
+                ),
+            );
+        if s.uniform_pressure > 0.0 {
+            t.row(
+                "uniform part (F - F_c)/(pi b_L^2)",
+                output::pressure(s.uniform_pressure),
+            );
+        }
+    }
+    if let Some(c) = s.flatness {
+        t.row(
+            "b_L^2/(sigma rho), delta/sigma (Eqs. 30, 32)",
+            format!(
+                "{}, {}   ({})",
+                output::significant(c.body_radius_squared_over_sigma_rho, 4),
+                output::significant(c.out_of_flatness_over_roughness, 4),
+                if c.flat { "flat" } else { "curved" }
+            ),
+        );
+    }
+    t
+}
+
+/// Full and approximate model side by side.
+fn both_table(problem: &Problem, f: &Solution, a: &ApproxSolution) -> Table {
+    let mut t = Table::new("Full model vs approximate model (approx / full - 1)");
+    let pct = |x: f64, y: f64| format!("{:+.1} %", 100.0 * (x / y - 1.0));
+    t.row(
+        "alpha, tau",
+        format!(
+            "{}, {}",
+            output::significant(f.alpha, 5),
+            output::significant(f.tau, 5)
+        ),
+    )
+    .row("load F", output::force(problem.load()))
+    .gap()
+    .row("", "full            approx          difference")
+    .row(
+        "max pressure P0",
+        format!(
+            "{:<15} {:<15} {}",
+            output::pressure(f.max_pressure),
+            output::pressure(a.max_pressure),
+            pct(a.max_pressure, f.max_pressure)
+        ),
+    )
+    .row(
+        "macrocontact radius a_L",
+        format!(
+            "{:<15} {:<15} {}",
+            output::length(f.macrocontact_radius),
+            output::length(a.macrocontact_radius),
+            pct(a.macrocontact_radius, f.macrocontact_radius)
+        ),
+    )
+    .row(
+        "P0/P0_Hz",
+        format!(
+            "{:<15} {:<15}",
+            output::significant(f.max_pressure_ratio, 5),
+            output::significant(a.max_pressure_ratio, 5)
+        ),
+    )
+    .row(
+        "a_L/a_Hz",
+        format!(
+            "{:<15} {:<15}",
+            output::significant(f.macrocontact_radius_ratio, 5),
+            output::significant(a.macrocontact_radius_ratio, 5)
+        ),
+    );
+    t
+}
+
 /// The readable summary of a full-model solution.
-pub fn summary_table(problem: &roughcontact::solver::Problem, s: &Solution) -> Table {
+pub fn summary_table(problem: &Problem, s: &Solution) -> Table {
     let c = problem.contact();
     let mut t = Table::new("Rough sphere-flat contact, full model (Bahrami et al. 2004)");
     t.row("load F", output::force(problem.load()))
@@ -185,19 +541,18 @@ pub fn summary_table(problem: &roughcontact::solver::Problem, s: &Solution) -> T
     t
 }
 
-/// Writes the profiles as CSV: one column per quantity, header `name [unit]`.
-pub fn write_profile_csv(path: &Path, profile: &Profile) -> Result<(), CliError> {
-    let open = || std::fs::File::create(path);
-    let file =
-        open().map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+/// Writes columns `(name, unit, values)` as CSV with header `name [unit]`.
+pub fn write_profile_csv(path: &Path, columns: &[(&str, &str, &[f64])]) -> Result<(), CliError> {
+    let file = std::fs::File::create(path)
+        .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
     let mut w = std::io::BufWriter::new(file);
-    let columns = profile.columns();
     let header: Vec<String> = columns
         .iter()
         .map(|(n, u, _)| format!("{n} [{u}]"))
         .collect();
     writeln!(w, "{}", header.join(","))?;
-    for i in 0..profile.len() {
+    let rows = columns.first().map_or(0, |c| c.2.len());
+    for i in 0..rows {
         let row: Vec<String> = columns
             .iter()
             .map(|(_, _, v)| {
