@@ -58,6 +58,10 @@ pub struct CaseArgs {
     #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
     pub out_of_flatness: Option<String>,
 
+    /// Effective (harmonic-mean) thermal conductivity k_s, e.g. 16.6W/mK.
+    #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
+    pub conductivity: Option<String>,
+
     /// Young's modulus of body 1 (key body1.modulus).
     #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
     pub modulus1: Option<String>,
@@ -73,6 +77,9 @@ pub struct CaseArgs {
     /// Mean absolute slope of body 1.
     #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
     pub slope1: Option<String>,
+    /// Thermal conductivity of body 1.
+    #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
+    pub conductivity1: Option<String>,
     /// Young's modulus of body 2.
     #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
     pub modulus2: Option<String>,
@@ -88,12 +95,15 @@ pub struct CaseArgs {
     /// Mean absolute slope of body 2.
     #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
     pub slope2: Option<String>,
+    /// Thermal conductivity of body 2.
+    #[arg(long, allow_hyphen_values = true, help_heading = "Per body (1 and 2)")]
+    pub conductivity2: Option<String>,
 }
 
 impl CaseArgs {
     /// (flag, key, value) for every flag that was given.
     fn given(&self) -> Vec<(&'static str, &'static str, &str)> {
-        let table: [(&'static str, &'static str, &Option<String>); 20] = [
+        let table: &[(&'static str, &'static str, &Option<String>)] = &[
             ("--load", "load", &self.load),
             ("--radius", "radius", &self.radius),
             ("--roughness", "roughness", &self.roughness),
@@ -118,10 +128,13 @@ impl CaseArgs {
             ("--radius2", "body2.radius", &self.radius2),
             ("--roughness2", "body2.roughness", &self.roughness2),
             ("--slope2", "body2.slope", &self.slope2),
+            ("--conductivity", "conductivity", &self.conductivity),
+            ("--conductivity1", "body1.conductivity", &self.conductivity1),
+            ("--conductivity2", "body2.conductivity", &self.conductivity2),
         ];
         table
-            .into_iter()
-            .filter_map(|(flag, key, v)| v.as_deref().map(|v| (flag, key, v)))
+            .iter()
+            .filter_map(|&(flag, key, v)| v.as_deref().map(|v| (flag, key, v)))
             .collect()
     }
 

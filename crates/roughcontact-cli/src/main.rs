@@ -7,6 +7,7 @@ mod case_input;
 mod commands;
 mod error;
 mod output;
+mod ranges;
 
 use std::process::ExitCode;
 
@@ -31,12 +32,18 @@ enum Command {
     Hertz(commands::hertz::HertzArgs),
     /// Rough contact: pressure, macrocontact radius, microcontacts (full model).
     Solve(commands::solve::SolveArgs),
+    /// Thermal joint resistance in a vacuum (micro + macro), one load or a load range.
+    Thermal(commands::thermal::ThermalArgs),
+    /// Check a model against measurements (validate thermal DATA.csv).
+    Validate(commands::validate::ValidateArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Hertz(args) => commands::hertz::run(&args),
         Command::Solve(args) => commands::solve::run(&args),
+        Command::Thermal(args) => commands::thermal::run(&args),
+        Command::Validate(args) => commands::validate::run(&args),
     }
 }
 

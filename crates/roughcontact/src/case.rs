@@ -611,3 +611,31 @@ mod parse_tests {
             .contains("unknown parameter"));
     }
 }
+
+impl CaseSpec {
+    /// The effective conductivity k_s (W/(m K)): given, or the harmonic mean of the two
+    /// bodies' conductivities; not both.
+    pub fn effective_conductivity(&self) -> Result<f64, ParamError> {
+        let (k1, k2) = (self.body1.conductivity, self.body2.conductivity);
+        match (self.conductivity, k1, k2) {
+            (Some(_), Some(_), _) | (Some(_), _, Some(_)) => Err(ParamError::Conflict(
+                "conductivity given both as the effective value and per body: give one".into(),
+            )),
+            (Some(k), None, None) => check::positive("conductivity", k),
+            (None, Some(k1), Some(k2)) => crate::thermal::harmonic_conductivity(k1, k2),
+            (None, Some(_), None) => Err(ParamError::missing("body2.conductivity", "per-body conductivities need both bodies")),
+            (None, None, Some(_)) => Err(ParamError::missing("body1.conductivity", "per-body conductivities need both bodies")),
+            (None, None, None) => Err(ParamError::missing(
+                "conductivity",
+                "the thermal model needs the effective conductivity k_s or both bodies' conductivities",
+            )),
+        }
+    }
+
+    /// The body radius b_L (m), if given (> 0).
+    pub fn body_radius(&self) -> Result<Option<f64>, ParamError> {
+        self.body_radius
+            .map(|b| check::positive("body_radius", b))
+            .transpose()
+    }
+}

@@ -30,6 +30,7 @@ pub mod micro;
 pub mod nondim;
 pub mod solver;
 pub mod surface;
+pub mod thermal;
 pub mod units;
 
 /// Length in metres.

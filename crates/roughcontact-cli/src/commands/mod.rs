@@ -3,3 +3,5 @@
 
 pub mod hertz;
 pub mod solve;
+pub mod thermal;
+pub mod validate;

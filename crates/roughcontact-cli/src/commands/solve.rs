@@ -248,7 +248,7 @@ fn emit(notes: &[String], warnings: &[String]) {
 }
 
 /// Warnings of the full model: a macrocontact larger than the body.
-fn full_warnings(s: &Solution, body_radius: Option<f64>) -> Vec<String> {
+pub fn full_warnings(s: &Solution, body_radius: Option<f64>) -> Vec<String> {
     let mut w = Vec::new();
     if let Some(b) = body_radius {
         if s.macrocontact_radius > b {
@@ -264,7 +264,7 @@ fn full_warnings(s: &Solution, body_radius: Option<f64>) -> Vec<String> {
     w
 }
 
-fn full_report<'a>(
+pub fn full_report<'a>(
     input: InputEcho,
     hardness: Option<Microhardness>,
     s: &'a Solution,
@@ -297,7 +297,7 @@ fn full_report<'a>(
     }
 }
 
-fn approx_report(input: InputEcho, s: &ApproxSolution) -> ApproxReport<'_> {
+pub fn approx_report(input: InputEcho, s: &ApproxSolution) -> ApproxReport<'_> {
     ApproxReport {
         command: "solve",
         model: "approx",

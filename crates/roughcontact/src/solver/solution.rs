@@ -37,6 +37,29 @@ impl Profile {
     pub fn is_empty(&self) -> bool {
         self.r.is_empty()
     }
+    /// Apparent area that each point stands for, m^2, so that `sum(f_i w_i)` is the
+    /// integral of `f` over the plane: 0 for the point at `r = 0`, the ring area
+    /// `2 pi r_i h` for the ring midpoints `r_i` (uniform width `h = 2 r_1`), the same
+    /// midpoint rule as the solver's own totals.
+    pub fn area_weights(&self) -> Vec<f64> {
+        let h = if self.r.len() > 1 {
+            2.0 * self.r[1]
+        } else {
+            0.0
+        };
+        self.r
+            .iter()
+            .enumerate()
+            .map(|(i, &r)| {
+                if i == 0 {
+                    0.0
+                } else {
+                    2.0 * std::f64::consts::PI * r * h
+                }
+            })
+            .collect()
+    }
+
     /// `(name, unit, values)` for every column, in output order.
     pub fn columns(&self) -> [(&'static str, &'static str, &[f64]); 8] {
         [

@@ -1,0 +1,210 @@
+//! `roughcontact thermal` and `roughcontact validate thermal` through the real binary.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::cargo_bin("roughcontact").expect("binary builds")
+}
+
+fn repo(path: &str) -> String {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = bin()
+        .args(args)
+        .args(["--format", "json"])
+        .assert()
+        .success();
+    serde_json::from_slice(&out.get_output().stdout).expect("valid JSON")
+}
+
+#[test]
+fn thermal_keys_and_series_sum() {
+    for model in ["full", "approx"] {
+        let v = json(&[
+            "thermal",
+            &repo("examples/table1.toml"),
+            "--conductivity",
+            "16.6W/mK",
+            "--body-radius",
+            "12.5mm",
+            "--model",
+            model,
+        ]);
+        let (rs, rl, rj) = (
+            v["micro_resistance"].as_f64().unwrap(),
+            v["macro_resistance"].as_f64().unwrap(),
+            v["joint_resistance"].as_f64().unwrap(),
+        );
+        assert!((rs + rl - rj).abs() < 1e-12 * rj, "{model}");
+        assert!(
+            v["mechanics"]["max_pressure"].is_f64(),
+            "{model}: mechanics underneath"
+        );
+        let area = v["conductance_area"].as_f64().unwrap();
+        assert!((area - std::f64::consts::PI * 0.0125f64.powi(2)).abs() < 1e-15);
+        assert!((v["joint_conductance"].as_f64().unwrap() * rj * area - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn per_body_conductivities_give_the_harmonic_mean() {
+    let v = json(&[
+        "thermal",
+        &repo("examples/table1.toml"),
+        "--conductivity1",
+        "10",
+        "--conductivity2",
+        "40",
+        "--model",
+        "approx",
+    ]);
+    assert!((v["conductivity"].as_f64().unwrap() - 16.0).abs() < 1e-12);
+}
+
+#[test]
+fn load_sweep_writes_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("rj.csv");
+    bin()
+        .args([
+            "thermal",
+            &repo("examples/table1.toml"),
+            "--conductivity",
+            "16.6",
+            "--body-radius",
+            "12.5mm",
+            "--load",
+            "10N:1kN:log:5",
+            "--output",
+            path.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].starts_with(
+        "load [N],micro_resistance [K/W],macro_resistance [K/W],joint_resistance [K/W]"
+    ));
+    assert_eq!(lines.len(), 6);
+    let rj: Vec<f64> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+        .collect();
+    assert!(
+        rj.windows(2).all(|w| w[1] < w[0]),
+        "R_j falls with load: {rj:?}"
+    );
+    assert!(lines[1].starts_with("1e1,"));
+}
+
+#[test]
+fn sweep_points_without_an_answer_are_marked_and_exit_3() {
+    let out = bin()
+        .args([
+            "thermal",
+            &repo("examples/table1.toml"),
+            "--conductivity",
+            "16.6",
+            "--load",
+            "10N:10kN:log:3",
+        ])
+        .assert()
+        .code(3);
+    let stdout = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    let last = stdout.lines().last().unwrap();
+    assert!(
+        last.starts_with("1e4,,,,,,\"the local microhardness law"),
+        "{last}"
+    );
+}
+
+#[test]
+fn thermal_refusals() {
+    let refused = |args: &[&str], needle: &str| {
+        let out = bin().args(args).assert().code(2);
+        let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(stderr.contains(needle), "{stderr}");
+        assert!(!stderr.contains("panicked"));
+    };
+    let t1 = repo("examples/table1.toml");
+    refused(&["thermal", &t1], "conductivity is missing");
+    refused(
+        &["thermal", &t1, "--conductivity", "-3"],
+        "conductivity = -3",
+    );
+    refused(
+        &[
+            "thermal",
+            &t1,
+            "--conductivity",
+            "3",
+            "--conductivity1",
+            "3",
+        ],
+        "conductivity given both",
+    );
+    refused(
+        &["thermal", &t1, "--conductivity1", "3"],
+        "body2.conductivity is missing",
+    );
+    refused(
+        &[
+            "thermal",
+            &t1,
+            "--conductivity",
+            "3",
+            "--load",
+            "1N:2N:cubic:3",
+        ],
+        "spacing must be log or lin",
+    );
+    refused(
+        &["thermal", &t1, "--conductivity", "3mm"],
+        "unit of a length",
+    );
+}
+
+#[test]
+fn validate_thermal_reports_per_programme_and_overall() {
+    let v = json(&[
+        "validate",
+        "thermal",
+        &repo("data/nonconforming-vacuum-bahrami2004.csv"),
+    ]);
+    assert_eq!(v["overall"]["compact"]["points"], 205);
+    assert_eq!(v["programmes"].as_array().unwrap().len(), 10);
+    let rms = v["overall"]["compact"]["rms_relative_error"]
+        .as_f64()
+        .unwrap();
+    // The note: about 16 % RMS against the measurements, 1.5 % against the thesis R_j.
+    assert!(rms > 0.10 && rms < 0.20, "{rms}");
+    let thesis = v["thesis_agreement"]["joint_resistance"]["rms_relative_error"]
+        .as_f64()
+        .unwrap();
+    assert!(thesis < 0.02, "{thesis}");
+    assert!(v["overall"]["full"]["points"].as_u64().unwrap() == 205);
+    let out = bin()
+        .args([
+            "validate",
+            "thermal",
+            &repo("data/nonconforming-vacuum-bahrami2004.csv"),
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(
+        text.contains("Clausing and Chao") && text.contains("all "),
+        "{text}"
+    );
+    bin()
+        .args(["validate", "thermal", "/nonexistent.csv"])
+        .assert()
+        .code(2);
+}

@@ -1,0 +1,402 @@
+//! Thermal joint resistance of a rough sphere-flat contact in a vacuum: microcontact and
+//! macrocontact resistances in series (Bahrami et al. 2004, Part 2; the companion note
+//! `thermal-model.md`). All quantities refer to the equivalent contact of Part 1.
+//!
+//! * `R_j = R_s + R_L`, `k_s = 2 k1 k2 / (k1 + k2)`.
+//! * Macrocontact (constriction) resistance of a circular macrocontact of radius `a_L`
+//!   in a flux tube of radius `b_L`: `R_L = (1 - a_L/b_L)^1.5 / (2 k_s a_L)` for
+//!   `a_L < b_L`, 0 at `a_L = b_L`; without a flux tube (`b_L -> infinity`),
+//!   `R_L = 1 / (2 k_s a_L)`.
+//! * Microcontact resistance, compact form: `R_s = 0.565 H* (sigma/m) / (k_s F)` with
+//!   `H* = c1 (sigma'/m)^c2`, `sigma' = sigma / 1 um` (constant hardness: `H* = H_mic`).
+//! * General form: `1/R_s = int h_s(r) 2 pi r dr` with the CMY correlation
+//!   `h_s = 1.25 k_s (m/sigma) (P/H_mic)^0.95` ([`ConductanceLaw::Correlation`], the
+//!   default) or the exact CMY expression
+//!   `h_s = k_s m / (2 sqrt(2 pi) sigma) exp(-lambda^2) / (1 - sqrt(A_r/A_a))^1.5`
+//!   ([`ConductanceLaw::Exact`]), integrated over the full model's profiles.
+//!
+//! **Default conductance law.** The correlation, because the compact `R_s` is the same
+//! correlation integrated at a typical `P/H_mic` (about 1e-3: `0.565 = 1 / (1.25 * 1053^0.05)`),
+//! so the full-model variant then differs from the compact model only in its mechanics.
+//!
+//! **Integration range.** The full-model `R_s` integrates over the whole solved domain
+//! (the note allows `0..a_L` or `0..infinity`; the conductance outside `a_L` is small but
+//! not zero).
+
+use std::f64::consts::PI;
+
+use serde::Serialize;
+
+use crate::check;
+use crate::correlations::{self, RadiusCorrelation};
+use crate::error::ParamError;
+use crate::hardness::{Microhardness, VICKERS_REFERENCE_DIAGONAL};
+use crate::micro::plastic::{erfc, real_area_ratio};
+use crate::solver::Solution;
+use crate::surface::EquivalentContact;
+use crate::{Metre, Newton, Pascal};
+
+/// Thermal conductivity, W/(m K).
+pub type Conductivity = f64;
+
+/// Harmonic-mean conductivity `k_s = 2 k1 k2 / (k1 + k2)`, W/(m K).
+pub fn harmonic_conductivity(
+    k1: Conductivity,
+    k2: Conductivity,
+) -> Result<Conductivity, ParamError> {
+    let k1 = check::positive("body1.conductivity", k1)?;
+    let k2 = check::positive("body2.conductivity", k2)?;
+    Ok(2.0 * k1 * k2 / (k1 + k2))
+}
+
+/// Effective microhardness of the compact model, `H* = c1 (sigma' / m)^c2` with
+/// `sigma' = sigma / 1 um`, Pa; a constant microhardness is used as is.
+pub fn effective_microhardness(hardness: &Microhardness, roughness: Metre, slope: f64) -> Pascal {
+    match hardness {
+        Microhardness::Constant(h) => *h,
+        Microhardness::Vickers(v) => {
+            v.c1() * ((roughness / VICKERS_REFERENCE_DIAGONAL) / slope).powf(v.c2())
+        }
+    }
+}
+
+/// Macrocontact (constriction) resistance, K/W: `(1 - a_L/b_L)^1.5 / (2 k_s a_L)`, zero when
+/// `a_L >= b_L`; `1 / (2 k_s a_L)` without a flux tube.
+pub fn macro_resistance(
+    macrocontact_radius: Metre,
+    body_radius: Option<Metre>,
+    k_s: Conductivity,
+) -> f64 {
+    match body_radius {
+        Some(b) if macrocontact_radius >= b => 0.0,
+        Some(b) => (1.0 - macrocontact_radius / b).powf(1.5) / (2.0 * k_s * macrocontact_radius),
+        None => 1.0 / (2.0 * k_s * macrocontact_radius),
+    }
+}
+
+/// Compact microcontact resistance, K/W: `0.565 H* (sigma/m) / (k_s F)`.
+pub fn micro_resistance_compact(
+    h_star: Pascal,
+    roughness: Metre,
+    slope: f64,
+    k_s: Conductivity,
+    load: Newton,
+) -> f64 {
+    0.565 * h_star * (roughness / slope) / (k_s * load)
+}
+
+/// Local microcontact conductance law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConductanceLaw {
+    /// `h_s = 1.25 k_s (m/sigma) (P/H_mic)^0.95` (CMY correlation; default).
+    #[default]
+    Correlation,
+    /// `h_s = k_s m / (2 sqrt(2 pi) sigma) exp(-lambda^2) / (1 - sqrt(A_r/A_a))^1.5` (exact CMY).
+    Exact,
+}
+
+impl ConductanceLaw {
+    /// Local conductance, W/(m^2 K), for pressure `P`, microhardness `H`, and dimensionless
+    /// separation `lambda = Y / (sqrt(2) sigma)`.
+    pub fn conductance(
+        self,
+        k_s: Conductivity,
+        roughness: Metre,
+        slope: f64,
+        pressure: Pascal,
+        hardness: Pascal,
+        lambda: f64,
+    ) -> f64 {
+        match self {
+            Self::Correlation => {
+                1.25 * k_s * (slope / roughness) * (pressure / hardness).max(0.0).powf(0.95)
+            }
+            Self::Exact => {
+                let ratio = real_area_ratio(lambda);
+                if erfc(lambda) <= 0.0 {
+                    return 0.0;
+                }
+                k_s * slope / (2.0 * (2.0 * PI).sqrt() * roughness) * (-lambda * lambda).exp()
+                    / (1.0 - ratio.sqrt()).powf(1.5)
+            }
+        }
+    }
+}
+
+/// Closed-form `R_s` (K/W) of the general profile `P0 (1 - (r/a_L)^2)^gamma` with the CMY
+/// correlation and a constant microhardness `H`:
+/// `1/R_s = 1.25 k_s (m/sigma) (P0/H)^0.95 pi a_L^2 / (0.95 gamma + 1)`.
+pub fn micro_resistance_general_profile(
+    max_pressure: Pascal,
+    gamma: f64,
+    macrocontact_radius: Metre,
+    hardness: Pascal,
+    roughness: Metre,
+    slope: f64,
+    k_s: Conductivity,
+) -> f64 {
+    let h0 = 1.25 * k_s * (slope / roughness) * (max_pressure / hardness).powf(0.95);
+    (0.95 * gamma + 1.0) / (h0 * PI * macrocontact_radius * macrocontact_radius)
+}
+
+/// Which mechanics gave the resistances.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ThermalModel {
+    /// Compact `R_s`, `a_L` from the correlations (the thesis' model).
+    Compact,
+    /// `R_s` integrated over the full numerical model's profiles, `a_L` from it.
+    Full,
+}
+
+/// Joint resistance and its parts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThermalResistance {
+    /// Microcontact resistance R_s, K/W.
+    pub micro_resistance: f64,
+    /// Macrocontact resistance R_L, K/W.
+    pub macro_resistance: f64,
+    /// Joint resistance R_j = R_s + R_L, K/W.
+    pub joint_resistance: f64,
+    /// Effective conductivity k_s, W/(m K).
+    pub conductivity: Conductivity,
+    /// Macrocontact radius used for R_L, m (capped at b_L).
+    pub macrocontact_radius: Metre,
+    /// Flux-tube radius b_L, m, if given.
+    pub body_radius: Option<Metre>,
+    /// Area A the conductances refer to, m^2: pi b_L^2 with a flux tube, else pi a_L^2.
+    pub conductance_area: f64,
+    /// Joint conductance h_j = 1/(R_j A), W/(m^2 K).
+    pub joint_conductance: f64,
+    /// Microcontact conductance h_s = 1/(R_s A), W/(m^2 K).
+    pub micro_conductance: f64,
+    /// Macrocontact conductance h_L = 1/(R_L A), W/(m^2 K) (infinite when R_L = 0).
+    pub macro_conductance: f64,
+    /// Mechanics used.
+    pub model: ThermalModel,
+    /// Conductance law (full model) or none (compact).
+    pub conductance_law: Option<ConductanceLaw>,
+    /// Effective microhardness H* of the compact model, Pa.
+    pub effective_microhardness: Option<Pascal>,
+}
+
+impl ThermalResistance {
+    fn new(
+        r_s: f64,
+        a_l: Metre,
+        body_radius: Option<Metre>,
+        k_s: Conductivity,
+        model: ThermalModel,
+        law: Option<ConductanceLaw>,
+        h_star: Option<Pascal>,
+    ) -> Self {
+        let a_used = body_radius.map_or(a_l, |b| a_l.min(b));
+        let r_l = macro_resistance(a_used, body_radius, k_s);
+        let area = PI * body_radius.unwrap_or(a_used).powi(2);
+        let r_j = r_s + r_l;
+        Self {
+            micro_resistance: r_s,
+            macro_resistance: r_l,
+            joint_resistance: r_j,
+            conductivity: k_s,
+            macrocontact_radius: a_used,
+            body_radius,
+            conductance_area: area,
+            joint_conductance: 1.0 / (r_j * area),
+            micro_conductance: 1.0 / (r_s * area),
+            macro_conductance: if r_l > 0.0 {
+                1.0 / (r_l * area)
+            } else {
+                f64::INFINITY
+            },
+            model,
+            conductance_law: law,
+            effective_microhardness: h_star,
+        }
+    }
+}
+
+/// The compact model (thesis): `R_s` compact, `a_L` by the approximate model (Eq. 26 by
+/// default; with `b_L`, `a_L = b_L` at and above the critical load).
+pub fn compact(
+    contact: &EquivalentContact,
+    load: Newton,
+    hardness: &Microhardness,
+    k_s: Conductivity,
+    body_radius: Option<Metre>,
+    corr: RadiusCorrelation,
+) -> Result<ThermalResistance, ParamError> {
+    let k_s = check::positive("conductivity", k_s)?;
+    let (sigma, m) = (contact.roughness(), contact.slope());
+    check::positive("roughness", sigma)?;
+    let approx = correlations::approximate(contact, load, body_radius, corr)?;
+    let h_star = effective_microhardness(hardness, sigma, m);
+    let r_s = micro_resistance_compact(h_star, sigma, m, k_s, load);
+    Ok(ThermalResistance::new(
+        r_s,
+        approx.macrocontact_radius,
+        body_radius,
+        k_s,
+        ThermalModel::Compact,
+        None,
+        Some(h_star),
+    ))
+}
+
+/// The full-model variant: `R_s` from the local conductance integrated over the
+/// solution's profiles (midpoint rule on the solver's rings), `a_L` from the solution.
+pub fn full(
+    solution: &Solution,
+    contact: &EquivalentContact,
+    k_s: Conductivity,
+    body_radius: Option<Metre>,
+    law: ConductanceLaw,
+) -> Result<ThermalResistance, ParamError> {
+    let k_s = check::positive("conductivity", k_s)?;
+    let body_radius = body_radius
+        .map(|b| check::positive("body_radius", b))
+        .transpose()?;
+    let (sigma, m) = (contact.roughness(), contact.slope());
+    check::positive("roughness", sigma)?;
+    let p = &solution.profile;
+    let weights = p.area_weights();
+    let conductance: f64 = (0..p.len())
+        .map(|i| {
+            let lambda = p.separation[i] / (std::f64::consts::SQRT_2 * sigma);
+            let h = law.conductance(k_s, sigma, m, p.pressure[i], p.microhardness[i], lambda);
+            h * weights[i]
+        })
+        .sum();
+    Ok(ThermalResistance::new(
+        1.0 / conductance,
+        solution.macrocontact_radius,
+        body_radius,
+        k_s,
+        ThermalModel::Full,
+        Some(law),
+        None,
+    ))
+}
+
+/// Golden-section search for the roughness (m) that minimises `resistance(sigma)` on
+/// `[lo, hi]` (log scale), to a relative width of 1e-6. Returns `(sigma, R_min)`, or
+/// `None` when the minimum is at an end of the interval (no interior minimum).
+pub fn minimise_in_roughness(
+    lo: Metre,
+    hi: Metre,
+    mut resistance: impl FnMut(Metre) -> Result<f64, ParamError>,
+) -> Result<Option<(Metre, f64)>, ParamError> {
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut a, mut b) = (lo.ln(), hi.ln());
+    let mut c = b - g * (b - a);
+    let mut d = a + g * (b - a);
+    let (mut fc, mut fd) = (resistance(c.exp())?, resistance(d.exp())?);
+    while (b - a) > 1e-6 {
+        if fc < fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = resistance(c.exp())?;
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = resistance(d.exp())?;
+        }
+    }
+    let x = 0.5 * (a + b);
+    let (f_lo, f_hi, f_x) = (resistance(lo)?, resistance(hi)?, resistance(x.exp())?);
+    Ok((f_x < f_lo && f_x < f_hi).then_some((x.exp(), f_x)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn harmonic_mean_and_macro_limits() {
+        assert_relative_eq!(
+            harmonic_conductivity(10.0, 40.0).unwrap(),
+            16.0,
+            max_relative = 1e-15
+        );
+        assert!(harmonic_conductivity(0.0, 1.0).is_err());
+        // R_L = 0 at and above a_L = b_L; -> 1/(2 k a) for b_L >> a_L.
+        assert!(macro_resistance(0.01, Some(0.01), 20.0).abs() < f64::MIN_POSITIVE);
+        assert!(macro_resistance(0.02, Some(0.01), 20.0).abs() < f64::MIN_POSITIVE);
+        let a = 1e-4;
+        let limit = 1.0 / (2.0 * 20.0 * a);
+        assert_relative_eq!(
+            macro_resistance(a, Some(1e3 * a), 20.0),
+            limit,
+            max_relative = 2e-3
+        );
+        assert_relative_eq!(
+            macro_resistance(a, Some(1e6 * a), 20.0),
+            limit,
+            max_relative = 2e-6
+        );
+        assert_relative_eq!(macro_resistance(a, None, 20.0), limit, max_relative = 1e-15);
+    }
+
+    #[test]
+    fn compact_rs_is_the_correlation_integrated_at_uniform_pressure() {
+        // Uniform P over A: 1/R_s = 1.25 k (m/s) (P/H)^0.95 A. The compact form equals it
+        // exactly where (H/P)^0.05 = 1/(0.565 * 1.25), i.e. H/P = 1053.5; elsewhere the
+        // ratio R_compact/R_integrated is (P/H * 1053.5)^-0.05 (within 12 % for
+        // 1e-4 <= P/H <= 1e-2).
+        let (k, s, m, h) = (20.0, 1e-6, 0.1, 3e9);
+        let area = PI * 0.01f64.powi(2);
+        let hp = (1.0 / (0.565 * 1.25f64)).powf(20.0);
+        for ratio in [1e-4, 1.0 / hp, 1e-2] {
+            let p = h * ratio;
+            let load = p * area;
+            let integrated = 1.0 / (1.25 * k * (m / s) * (p / h).powf(0.95) * area);
+            let compact = micro_resistance_compact(h, s, m, k, load);
+            assert_relative_eq!(
+                compact / integrated,
+                (ratio * hp).powf(-0.05),
+                max_relative = 1e-12
+            );
+        }
+        // General-profile closed form with gamma = 0 is the uniform case.
+        let p = 1e6;
+        let closed = micro_resistance_general_profile(p, 0.0, 0.01, h, s, m, k);
+        assert_relative_eq!(
+            closed,
+            1.0 / (1.25 * k * (m / s) * (p / h).powf(0.95) * area),
+            max_relative = 1e-14
+        );
+    }
+
+    #[test]
+    fn exact_cmy_is_close_to_its_correlation_at_light_loads() {
+        // CMY's correlation fits the exact expression for 1e-5 < P/H < 1e-2 within a few %.
+        let (k, s, m, h) = (20.0, 1e-6, 0.1, 3e9);
+        for lambda in [1.5f64, 2.0, 2.5, 3.0, 3.5] {
+            let ratio = real_area_ratio(lambda); // P/H = A_r/A_a
+            let exact = ConductanceLaw::Exact.conductance(k, s, m, ratio * h, h, lambda);
+            let corr = ConductanceLaw::Correlation.conductance(k, s, m, ratio * h, h, lambda);
+            assert!(
+                (exact / corr - 1.0).abs() < 0.06,
+                "lambda {lambda}: {exact} {corr}"
+            );
+        }
+    }
+
+    #[test]
+    fn golden_section_finds_a_parabola_minimum() {
+        let f = |s: f64| -> Result<f64, ParamError> { Ok((s.ln() - 1e-6f64.ln()).powi(2) + 1.0) };
+        let (s, r) = minimise_in_roughness(1e-8, 1e-4, f).unwrap().unwrap();
+        assert_relative_eq!(s, 1e-6, max_relative = 1e-5);
+        assert_relative_eq!(r, 1.0, max_relative = 1e-10);
+        let monotone = |s: f64| -> Result<f64, ParamError> { Ok(s) };
+        assert!(minimise_in_roughness(1e-8, 1e-4, monotone)
+            .unwrap()
+            .is_none());
+    }
+}
