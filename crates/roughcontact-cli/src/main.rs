@@ -34,6 +34,10 @@ enum Command {
     Solve(commands::solve::SolveArgs),
     /// Thermal joint resistance in a vacuum (micro + macro), one load or a load range.
     Thermal(commands::thermal::ThermalArgs),
+    /// Parametric study: the full model over a grid of alpha, tau, E'/H_mic or of loads.
+    Sweep(commands::sweep::SweepArgs),
+    /// Refit Eqs. (24), (26) and the improved correlation to a sweep.
+    Fit(commands::fit::FitArgs),
     /// Check a model against measurements (validate thermal DATA.csv).
     Validate(commands::validate::ValidateArgs),
 }
@@ -44,6 +48,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Solve(args) => commands::solve::run(&args),
         Command::Thermal(args) => commands::thermal::run(&args),
         Command::Validate(args) => commands::validate::run(&args),
+        Command::Sweep(args) => commands::sweep::run(&args),
+        Command::Fit(args) => commands::fit::run(&args),
     }
 }
 

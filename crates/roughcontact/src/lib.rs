@@ -23,6 +23,7 @@ pub mod case;
 pub mod check;
 pub mod correlations;
 pub mod error;
+pub mod fit;
 pub mod halfspace;
 pub mod hardness;
 pub mod hertz;
@@ -30,6 +31,8 @@ pub mod micro;
 pub mod nondim;
 pub mod solver;
 pub mod surface;
+pub mod sweep;
+
 pub mod thermal;
 pub mod units;
 

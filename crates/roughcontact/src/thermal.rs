@@ -227,10 +227,29 @@ pub fn compact(
     body_radius: Option<Metre>,
     corr: RadiusCorrelation,
 ) -> Result<ThermalResistance, ParamError> {
+    compact_with(
+        contact,
+        load,
+        hardness,
+        k_s,
+        body_radius,
+        &correlations::ApproxOptions::paper(corr),
+    )
+}
+
+/// [`compact`] with any correlation set for `a_L`.
+pub fn compact_with(
+    contact: &EquivalentContact,
+    load: Newton,
+    hardness: &Microhardness,
+    k_s: Conductivity,
+    body_radius: Option<Metre>,
+    options: &correlations::ApproxOptions,
+) -> Result<ThermalResistance, ParamError> {
     let k_s = check::positive("conductivity", k_s)?;
     let (sigma, m) = (contact.roughness(), contact.slope());
     check::positive("roughness", sigma)?;
-    let approx = correlations::approximate(contact, load, body_radius, corr)?;
+    let approx = correlations::approximate_with(contact, load, body_radius, options)?;
     let h_star = effective_microhardness(hardness, sigma, m);
     let r_s = micro_resistance_compact(h_star, sigma, m, k_s, load);
     Ok(ThermalResistance::new(

@@ -1,7 +1,9 @@
 //! One module per subcommand: parse typed options, call the library, hand the result to
 //! an exporter.
 
+pub mod fit;
 pub mod hertz;
 pub mod solve;
+pub mod sweep;
 pub mod thermal;
 pub mod validate;

@@ -45,12 +45,52 @@ impl From<RadiusCorrelationArg> for RadiusCorrelation {
     }
 }
 
+/// `--correlation`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum CorrelationArg {
+    /// The paper's Eqs. (24)-(26) (default).
+    #[default]
+    Paper,
+    /// The improved correlation in (alpha, H_mic/P0_Hz); needs the microhardness.
+    Improved,
+}
+
 /// Options of the approximate model.
 #[derive(Debug, Clone, Args)]
 pub struct ApproxArgs {
-    /// Correlation for the macrocontact radius in the approximate model.
+    /// Correlation for the macrocontact radius with the paper's correlations.
     #[arg(long, value_enum, default_value_t = RadiusCorrelationArg::Eq26, help_heading = "Approximate model")]
     pub radius_correlation: RadiusCorrelationArg,
+    /// Correlations for P0' and a_L'.
+    #[arg(long, value_enum, default_value_t = CorrelationArg::Paper, help_heading = "Approximate model")]
+    pub correlation: CorrelationArg,
+}
+
+impl ApproxArgs {
+    /// The approximate model's options; the improved set uses the case's microhardness
+    /// (a Vickers law at lambda = 0, see `Microhardness::representative`).
+    pub fn options(
+        &self,
+        contact: &roughcontact::EquivalentContact,
+        hardness: Option<Microhardness>,
+    ) -> Result<correlations::ApproxOptions, CliError> {
+        let radius_correlation = self.radius_correlation.into();
+        let set = match self.correlation {
+            CorrelationArg::Paper => correlations::CorrelationSet::Paper,
+            CorrelationArg::Improved => {
+                let h = hardness.ok_or_else(|| {
+                    CliError::Input("hardness is missing: the improved correlation needs the microhardness (--hardness or --vickers-c1/--vickers-c2)".into())
+                })?;
+                correlations::CorrelationSet::Improved {
+                    hardness: h.representative(contact.roughness(), contact.slope()),
+                }
+            }
+        };
+        Ok(correlations::ApproxOptions {
+            radius_correlation,
+            correlations: set,
+        })
+    }
 }
 
 /// Arguments of `roughcontact solve`.
@@ -120,6 +160,7 @@ pub struct ApproxReport<'a> {
     gamma: f64,
     uniform_pressure: f64,
     radius_correlation: RadiusCorrelation,
+    correlations: correlations::CorrelationSet,
     body_radius: Option<f64>,
     critical_load: Option<f64>,
     critical_load_eq29: Option<f64>,
@@ -148,7 +189,6 @@ struct BothReport<'a> {
 /// Runs the command.
 pub fn run(args: &SolveArgs) -> Result<(), CliError> {
     let spec = args.case.spec()?;
-    let corr: RadiusCorrelation = args.approx.radius_correlation.into();
     let contact = spec.contact(true)?;
     let load = spec.load()?;
     let hardness = spec.microhardness()?;
@@ -161,8 +201,9 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
         contact: contact.clone(),
     };
     let approx = |warn: bool| -> Result<ApproxSolution, CliError> {
-        let mut s = correlations::approximate(&contact, load, body_radius, corr)?;
-        if warn {
+        let options = args.approx.options(&contact, hardness)?;
+        let mut s = correlations::approximate_with(&contact, load, body_radius, &options)?;
+        if warn && options.correlations == correlations::CorrelationSet::Paper {
             if let Some(h) = hardness {
                 let eh = nondim::modulus_to_hardness(
                     contact.modulus(),
@@ -314,6 +355,7 @@ pub fn approx_report(input: InputEcho, s: &ApproxSolution) -> ApproxReport<'_> {
         gamma: s.gamma,
         uniform_pressure: s.uniform_pressure,
         radius_correlation: s.radius_correlation,
+        correlations: s.correlations,
         body_radius: s.body_radius,
         critical_load: s.critical_load,
         critical_load_eq29: s.critical_load_eq29,
@@ -343,9 +385,10 @@ fn regime_name(r: correlations::Regime) -> &'static str {
 
 /// The readable summary of the approximate model.
 pub fn approx_table(s: &ApproxSolution, load: f64) -> Table {
-    let corr = match s.radius_correlation {
-        RadiusCorrelation::Eq26 => "Eq. 26",
-        RadiusCorrelation::Eq25 => "Eq. 25",
+    let (pcorr, corr) = match (s.correlations, s.radius_correlation) {
+        (correlations::CorrelationSet::Improved { .. }, _) => ("improved", "improved"),
+        (_, RadiusCorrelation::Eq26) => ("Eq. 24", "Eq. 26"),
+        (_, RadiusCorrelation::Eq25) => ("Eq. 24", "Eq. 25"),
     };
     let mut t = Table::new(
         "Rough sphere-flat contact, approximate model (Bahrami et al. 2004, Eqs. 17-32)",
@@ -361,7 +404,7 @@ pub fn approx_table(s: &ApproxSolution, load: f64) -> Table {
         )
         .gap()
         .row(
-            "max pressure P0 (Eq. 24)",
+            format!("max pressure P0 ({pcorr})"),
             format!(
                 "{}   (P0/P0_Hz = {})",
                 output::pressure(s.max_pressure),

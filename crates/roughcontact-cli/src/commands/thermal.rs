@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use roughcontact::case::CaseSpec;
-use roughcontact::correlations::{self, RadiusCorrelation};
+use roughcontact::correlations;
 use roughcontact::thermal::{self, ConductanceLaw, ThermalResistance};
 use serde::Serialize;
 
@@ -78,7 +78,6 @@ fn evaluate(
 ) -> Result<(ThermalResistance, serde_json::Value, Option<Table>), CliError> {
     let k_s = spec.effective_conductivity()?;
     let b = spec.body_radius()?;
-    let corr: RadiusCorrelation = args.approx.radius_correlation.into();
     let load = spec.load()?;
     let contact = spec.contact(true)?;
     let hardness = spec.required_microhardness()?;
@@ -88,8 +87,9 @@ fn evaluate(
     };
     match args.model {
         ThermalModelArg::Approx => {
-            let r = thermal::compact(&contact, load, &hardness, k_s, b, corr)?;
-            let a = correlations::approximate(&contact, load, b, corr)?;
+            let options = args.approx.options(&contact, Some(hardness))?;
+            let r = thermal::compact_with(&contact, load, &hardness, k_s, b, &options)?;
+            let a = correlations::approximate_with(&contact, load, b, &options)?;
             let json = serde_json::to_value(solve::approx_report(input, &a))?;
             Ok((r, json, Some(solve::approx_table(&a, load))))
         }

@@ -35,6 +35,8 @@ use crate::nondim;
 use crate::surface::EquivalentContact;
 use crate::{Metre, Newton, Pascal};
 
+pub mod improved;
+
 /// Validity range of Eqs. (24)-(26) stated by the paper: `0 <= alpha <= 100`.
 pub const ALPHA_RANGE: (f64, f64) = (0.0, 100.0);
 /// Validity range of Eqs. (24)-(26) stated by the paper: `50 <= tau <= 80000`.
@@ -127,6 +129,57 @@ impl RadiusCorrelation {
     }
 }
 
+/// Which correlations give `P0'` and `a_L'`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CorrelationSet {
+    /// The paper's: Eq. (24) and Eq. (26) or (25) (default).
+    #[default]
+    Paper,
+    /// The improved correlation in (alpha, H_mic/P0_Hz) ([`improved`]), for a constant
+    /// microhardness (Pa).
+    Improved {
+        /// The (effective) microhardness, Pa.
+        hardness: Pascal,
+    },
+}
+
+/// Settings of the approximate model.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct ApproxOptions {
+    /// Correlation for a_L with the paper's set.
+    pub radius_correlation: RadiusCorrelation,
+    /// Correlation set.
+    pub correlations: CorrelationSet,
+}
+
+impl ApproxOptions {
+    /// The paper's correlations with the given a_L correlation.
+    pub fn paper(radius_correlation: RadiusCorrelation) -> Self {
+        Self {
+            radius_correlation,
+            correlations: CorrelationSet::Paper,
+        }
+    }
+
+    /// `(P0', a_L')` at `alpha`, `tau` for a contact whose Hertz pressure is `p_hz` (Pa).
+    pub fn ratios(&self, alpha: f64, tau: f64, p_hz: Pascal) -> (f64, f64) {
+        match self.correlations {
+            CorrelationSet::Paper => (
+                max_pressure_ratio(alpha, tau),
+                self.radius_correlation.radius_ratio(alpha, tau),
+            ),
+            CorrelationSet::Improved { hardness } => {
+                let eta = hardness / p_hz;
+                (
+                    improved::max_pressure_ratio(alpha, eta),
+                    improved::macrocontact_radius_ratio(alpha, eta),
+                )
+            }
+        }
+    }
+}
+
 /// `(alpha, tau, hertz)` of a contact under a load.
 fn groups(
     contact: &EquivalentContact,
@@ -143,10 +196,10 @@ fn groups(
 fn correlation_radius(
     contact: &EquivalentContact,
     load: Newton,
-    corr: RadiusCorrelation,
+    options: &ApproxOptions,
 ) -> Result<Metre, ParamError> {
     let (alpha, tau, hz) = groups(contact, load)?;
-    Ok(corr.radius_ratio(alpha, tau) * hz.contact_radius)
+    Ok(options.ratios(alpha, tau, hz.max_pressure).1 * hz.contact_radius)
 }
 
 /// The critical load (N) at which the chosen correlation's macrocontact radius reaches the
@@ -158,8 +211,17 @@ pub fn critical_load(
     body_radius: Metre,
     corr: RadiusCorrelation,
 ) -> Result<Newton, ParamError> {
+    critical_load_with(contact, body_radius, &ApproxOptions::paper(corr))
+}
+
+/// [`critical_load`] for any correlation set.
+pub fn critical_load_with(
+    contact: &EquivalentContact,
+    body_radius: Metre,
+    options: &ApproxOptions,
+) -> Result<Newton, ParamError> {
     let b = check::positive("body_radius", body_radius)?;
-    let f_of = |f: f64| correlation_radius(contact, f, corr).map(|a| a - b);
+    let f_of = |f: f64| correlation_radius(contact, f, options).map(|a| a - b);
     // Bracket in ln F around the Hertz load that gives a_Hz = b_L.
     let f_hertz = 4.0 * contact.modulus() * b.powi(3) / (3.0 * contact.radius());
     let (mut lo, mut hi) = (f_hertz.ln() - 2.0, f_hertz.ln() + 2.0);
@@ -255,8 +317,10 @@ pub struct ApproxSolution {
     pub tau: f64,
     /// The Hertz solution of the same bodies and load.
     pub hertz: HertzContact,
-    /// Correlation used for a_L.
+    /// Correlation used for a_L (with the paper's set).
     pub radius_correlation: RadiusCorrelation,
+    /// Correlation set.
+    pub correlations: CorrelationSet,
     /// Body radius b_L, m, if given.
     pub body_radius: Option<Metre>,
     /// Critical load at which the chosen correlation's a_L reaches b_L, N (the regime switch).
@@ -340,27 +404,42 @@ pub fn approximate(
     body_radius: Option<Metre>,
     corr: RadiusCorrelation,
 ) -> Result<ApproxSolution, ParamError> {
+    approximate_with(contact, load, body_radius, &ApproxOptions::paper(corr))
+}
+
+/// [`approximate`] with any correlation set ([`ApproxOptions`]).
+pub fn approximate_with(
+    contact: &EquivalentContact,
+    load: Newton,
+    body_radius: Option<Metre>,
+    options: &ApproxOptions,
+) -> Result<ApproxSolution, ParamError> {
+    let corr = options.radius_correlation;
     let load = check::positive("load", load)?;
+    if let CorrelationSet::Improved { hardness } = options.correlations {
+        check::positive("hardness", hardness)?;
+    }
     let body_radius = body_radius
         .map(|b| check::positive("body_radius", b))
         .transpose()?;
     let (alpha, tau, hz) = groups(contact, load)?;
-    let mut warnings = range_warnings(alpha, tau);
+    let mut warnings = match options.correlations {
+        CorrelationSet::Paper => range_warnings(alpha, tau),
+        CorrelationSet::Improved { hardness } => {
+            improved::range_warnings(alpha, hardness / hz.max_pressure)
+        }
+    };
     let (sigma, rho, e) = (contact.roughness(), contact.radius(), contact.modulus());
 
-    let half_space = |alpha: f64, tau: f64| {
-        let p0 = max_pressure_ratio(alpha, tau);
-        let a = corr.radius_ratio(alpha, tau);
-        (p0, a, profile_exponent(p0, a))
-    };
-    let (mut p0_ratio, mut a_ratio, mut gamma) = half_space(alpha, tau);
+    let (mut p0_ratio, mut a_ratio) = options.ratios(alpha, tau, hz.max_pressure);
+    let mut gamma = profile_exponent(p0_ratio, a_ratio);
     let mut max_pressure = p0_ratio * hz.max_pressure;
     let mut a_l = a_ratio * hz.contact_radius;
     let mut uniform = 0.0;
     let mut regime = Regime::HalfSpace;
     let (mut f_c, mut f_c29, mut flatness) = (None, None, None);
     if let Some(b) = body_radius {
-        let fc = critical_load(contact, b, corr)?;
+        let fc = critical_load_with(contact, b, options)?;
         f_c = Some(fc);
         f_c29 = Some(critical_load_eq29(e, rho, sigma, b));
         let crit = if sigma > 0.0 {
@@ -382,7 +461,7 @@ pub fn approximate(
             regime = Regime::ElasticCompression;
             let (p0c, gamma_c) = if fc > 0.0 {
                 let (ac, tc, hzc) = groups(contact, fc)?;
-                let p0c_ratio = max_pressure_ratio(ac, tc);
+                let p0c_ratio = options.ratios(ac, tc, hzc.max_pressure).0;
                 let gc = profile_exponent(p0c_ratio, b / hzc.contact_radius);
                 (p0c_ratio * hzc.max_pressure, gc)
             } else {
@@ -411,6 +490,7 @@ pub fn approximate(
         tau,
         hertz: hz,
         radius_correlation: corr,
+        correlations: options.correlations,
         body_radius,
         critical_load: f_c,
         critical_load_eq29: f_c29,

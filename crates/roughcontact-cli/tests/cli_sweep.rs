@@ -1,0 +1,300 @@
+//! `roughcontact sweep` and `roughcontact fit` through the real binary, including a sweep
+//! killed with SIGKILL and resumed.
+
+use std::io::Write;
+use std::process::Stdio;
+use std::time::{Duration, Instant};
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::cargo_bin("roughcontact").expect("binary builds")
+}
+
+fn sorted_rows(text: &str) -> Vec<String> {
+    let mut rows: Vec<String> = text.lines().skip(1).map(str::to_string).collect();
+    rows.sort();
+    rows
+}
+
+#[test]
+fn dimensionless_sweep_rows_and_columns() {
+    let out = bin()
+        .args([
+            "sweep",
+            "--alpha",
+            "0.01,1,100",
+            "--tau",
+            "50:80000:log:2",
+            "--modulus-to-hardness",
+            "30",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    let header = text.lines().next().unwrap();
+    for col in [
+        "alpha",
+        "tau",
+        "modulus_to_hardness",
+        "max_pressure_ratio",
+        "macrocontact_radius_ratio",
+        "gamma",
+        "iterations",
+        "eq24_error",
+        "eq26_error",
+        "improved_max_pressure_error",
+    ] {
+        assert!(header.split(',').any(|c| c == col), "{col}");
+    }
+    let rows = sorted_rows(&text);
+    assert_eq!(rows.len(), 6);
+    // The planned groups are reported exactly.
+    assert!(
+        rows.iter().any(|r| r.starts_with("0,0.01,50,30,")),
+        "{rows:?}"
+    );
+    // JSON lines: one object per case.
+    let out = bin()
+        .args([
+            "sweep",
+            "--alpha",
+            "0.1,1",
+            "--tau",
+            "100",
+            "--modulus-to-hardness",
+            "30",
+            "--format",
+            "jsonl",
+        ])
+        .assert()
+        .success();
+    let lines: Vec<Value> = String::from_utf8_lossy(&out.get_output().stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    assert!(lines
+        .iter()
+        .all(|v| v["max_pressure_ratio"].is_f64() && v["error"].is_null()));
+}
+
+#[test]
+fn load_sweep_over_a_case() {
+    let case = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/table1.toml");
+    let out = bin()
+        .args(["sweep", case.to_str().unwrap(), "--load", "10N:1kN:log:3"])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    let rows = sorted_rows(&text);
+    assert_eq!(rows.len(), 3);
+    assert!(rows[0].contains(",10,") || rows.iter().any(|r| r.split(',').nth(5) == Some("10")));
+}
+
+#[test]
+fn refusals() {
+    let refused = |args: &[&str], needle: &str| {
+        let out = bin().args(args).assert().code(2);
+        let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(e.contains(needle), "{e}");
+    };
+    refused(
+        &["sweep", "--alpha", "1"],
+        "needs --alpha, --tau and --modulus-to-hardness",
+    );
+    refused(
+        &[
+            "sweep",
+            "--alpha",
+            "-1",
+            "--tau",
+            "100",
+            "--modulus-to-hardness",
+            "30",
+        ],
+        "alpha = -1",
+    );
+    refused(
+        &[
+            "sweep",
+            "--alpha",
+            "1:2:log",
+            "--tau",
+            "100",
+            "--modulus-to-hardness",
+            "30",
+        ],
+        "four fields",
+    );
+    refused(&["sweep"], "give a dimensionless grid");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.csv");
+    std::fs::write(&path, "exists\n").unwrap();
+    refused(
+        &[
+            "sweep",
+            "--alpha",
+            "1",
+            "--tau",
+            "100",
+            "--modulus-to-hardness",
+            "30",
+            "-o",
+            path.to_str().unwrap(),
+        ],
+        "pass --resume",
+    );
+    refused(
+        &[
+            "sweep",
+            "--alpha",
+            "1",
+            "--tau",
+            "100",
+            "--modulus-to-hardness",
+            "30",
+            "-o",
+            path.to_str().unwrap(),
+            "--resume",
+        ],
+        "not a row of this tool",
+    );
+    refused(&["fit", "/nonexistent.csv"], "cannot read");
+}
+
+#[test]
+fn killed_sweep_resumes_to_exactly_the_uninterrupted_rows() {
+    // 320 cases on a fine grid (a few seconds on 2 cores), so that a SIGKILL lands mid-run.
+    let grid = [
+        "--alpha",
+        "0.01:100:log:40",
+        "--tau",
+        "50:80000:log:4",
+        "--modulus-to-hardness",
+        "10,100",
+        "--grid-points",
+        "600",
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    let reference = dir.path().join("reference.csv");
+    let resumed = dir.path().join("resumed.csv");
+    bin()
+        .arg("sweep")
+        .args(grid)
+        .args(["-o", reference.to_str().unwrap()])
+        .assert()
+        .success();
+    let expected = sorted_rows(&std::fs::read_to_string(&reference).unwrap());
+    assert_eq!(expected.len(), 320);
+
+    let exe = assert_cmd::cargo::cargo_bin("roughcontact");
+    let mut child = std::process::Command::new(&exe)
+        .arg("sweep")
+        .args(grid)
+        .args(["-o", resumed.to_str().unwrap()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    loop {
+        let rows = std::fs::read_to_string(&resumed)
+            .map(|t| t.lines().count())
+            .unwrap_or(0);
+        if rows > 30 || start.elapsed() > Duration::from_secs(60) {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let still_running = child.try_wait().unwrap().is_none();
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    let partial = std::fs::read_to_string(&resumed).unwrap();
+    let done_before = partial.lines().count() - 1;
+    assert!(
+        still_running && done_before < 320,
+        "the sweep finished before it could be killed ({done_before} rows)"
+    );
+    // A row cut by the kill (simulated: no newline at the end) is dropped on resume.
+    std::fs::OpenOptions::new()
+        .append(true)
+        .open(&resumed)
+        .unwrap()
+        .write_all(b"319,0.5,12")
+        .unwrap();
+
+    bin()
+        .arg("sweep")
+        .args(grid)
+        .args(["-o", resumed.to_str().unwrap(), "--resume"])
+        .assert()
+        .success();
+    let got = sorted_rows(&std::fs::read_to_string(&resumed).unwrap());
+    assert_eq!(got.len(), 320, "rows missing or doubled");
+    assert_eq!(
+        got, expected,
+        "resumed rows differ from the uninterrupted run"
+    );
+    // Resuming a finished sweep changes nothing.
+    bin()
+        .arg("sweep")
+        .args(grid)
+        .args(["-o", resumed.to_str().unwrap(), "--resume"])
+        .assert()
+        .success();
+    assert_eq!(
+        sorted_rows(&std::fs::read_to_string(&resumed).unwrap()),
+        expected
+    );
+}
+
+#[test]
+fn fit_reports_the_papers_forms_and_the_improved_correlation() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("study.csv");
+    bin()
+        .args([
+            "sweep",
+            "--alpha",
+            "0.01:100:log:9",
+            "--tau",
+            "50:80000:log:6",
+            "--modulus-to-hardness",
+            "10,30,100,300",
+            "-o",
+            path.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    let out = bin()
+        .args(["fit", path.to_str().unwrap(), "--format", "json"])
+        .assert()
+        .success();
+    let v: Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    for (eq, names) in [("eq24", ["c", "d"]), ("eq26", ["c0", "e"])] {
+        for n in names {
+            assert!(v[eq]["coefficients"][n].is_f64(), "{eq}.{n}");
+            assert!(v[eq]["uncertainties"][n].as_f64().unwrap() > 0.0);
+        }
+        let (fit, paper) = (
+            v[eq]["rms_relative_error"].as_f64().unwrap(),
+            v[eq]["paper"]["rms_relative_error"].as_f64().unwrap(),
+        );
+        // A least-squares refit of the same form cannot be worse than the paper's constants.
+        assert!(fit <= paper * (1.0 + 1e-9), "{eq}: {fit} vs {paper}");
+        assert!(v[eq]["max_relative_error"].is_f64());
+    }
+    // The improved correlation beats the paper's on this data by several times.
+    let ip = v["improved"]["max_pressure_ratio"]["builtin"]["rms_relative_error"]
+        .as_f64()
+        .unwrap();
+    assert!(ip < 0.02 && ip * 3.0 < v["eq24"]["paper"]["rms_relative_error"].as_f64().unwrap());
+    let out = bin()
+        .args(["fit", path.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(text.contains("Eq. (24)") && text.contains("+-"), "{text}");
+}

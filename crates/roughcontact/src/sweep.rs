@@ -1,0 +1,200 @@
+//! Parametric studies: many cases of the full model, in parallel, with the paper's (and the
+//! improved) correlations beside each result.
+//!
+//! A case is given by the dimensionless groups of the constant-hardness problem (alpha,
+//! tau, E'/H_mic; [`DimensionlessCase`]) or by any [`Problem`]. [`run`] solves them on all
+//! cores (rayon) and hands each result to a callback as soon as it is ready, so a caller can
+//! write rows while the sweep runs and resume it later. No I/O here.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::correlations::{self, improved, RadiusCorrelation};
+use crate::error::{ParamError, SolveError};
+use crate::hardness::Microhardness;
+use crate::nondim;
+use crate::solver::{Problem, Solution, Solver};
+use crate::surface::EquivalentContact;
+
+/// Roughness (m), modulus (Pa) and slope used to realise a dimensionless case. With constant
+/// hardness the results in P0' and a_L' depend only on alpha and H_mic/P0_Hz (see
+/// [`crate::nondim`]); these values only fix the units.
+pub const REFERENCE_ROUGHNESS: f64 = 1e-6;
+/// See [`REFERENCE_ROUGHNESS`].
+pub const REFERENCE_MODULUS: f64 = 100e9;
+/// See [`REFERENCE_ROUGHNESS`].
+pub const REFERENCE_SLOPE: f64 = 0.1;
+
+/// A constant-hardness case by its dimensionless groups.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DimensionlessCase {
+    /// Roughness parameter alpha, Eq. (22), > 0.
+    pub alpha: f64,
+    /// Geometric parameter tau, Eq. (23), > 0.
+    pub tau: f64,
+    /// Microhardness parameter E'/H_mic, > 0.
+    pub modulus_to_hardness: f64,
+}
+
+impl DimensionlessCase {
+    /// The case, checked.
+    pub fn new(alpha: f64, tau: f64, modulus_to_hardness: f64) -> Result<Self, ParamError> {
+        Ok(Self {
+            alpha: crate::check::positive("alpha", alpha)?,
+            tau: crate::check::positive("tau", tau)?,
+            modulus_to_hardness: crate::check::positive(
+                "modulus_to_hardness",
+                modulus_to_hardness,
+            )?,
+        })
+    }
+
+    /// H_mic / P0_Hz = (pi/2) tau H_mic / E'.
+    pub fn hardness_to_hertz_pressure(&self) -> f64 {
+        nondim::hardness_to_hertz_pressure(self.tau, self.modulus_to_hardness)
+    }
+
+    /// A dimensional problem with these groups ([`REFERENCE_ROUGHNESS`] etc.).
+    pub fn problem(&self) -> Result<Problem, ParamError> {
+        let (load, rho) =
+            nondim::dimensional_case(self.alpha, self.tau, REFERENCE_ROUGHNESS, REFERENCE_MODULUS);
+        let contact = EquivalentContact::new(
+            REFERENCE_MODULUS,
+            rho,
+            REFERENCE_ROUGHNESS,
+            Some(REFERENCE_SLOPE),
+        )?;
+        Problem::plastic(
+            contact,
+            load,
+            Microhardness::constant(REFERENCE_MODULUS / self.modulus_to_hardness)?,
+        )
+    }
+}
+
+/// The grid of all combinations (alpha fastest, then tau, then E'/H).
+pub fn grid(
+    alphas: &[f64],
+    taus: &[f64],
+    moduli_to_hardness: &[f64],
+) -> Result<Vec<DimensionlessCase>, ParamError> {
+    let mut out = Vec::with_capacity(alphas.len() * taus.len() * moduli_to_hardness.len());
+    for &eh in moduli_to_hardness {
+        for &tau in taus {
+            for &alpha in alphas {
+                out.push(DimensionlessCase::new(alpha, tau, eh)?);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// One solved case with the correlations beside it. Errors are `value / full - 1`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Record {
+    /// Roughness parameter alpha.
+    pub alpha: f64,
+    /// Geometric parameter tau.
+    pub tau: f64,
+    /// E'/H_mic (constant, or the Vickers law's value at lambda = 0).
+    pub modulus_to_hardness: f64,
+    /// H_mic / P0_Hz.
+    pub hardness_to_hertz_pressure: f64,
+    /// Load, N.
+    pub load: f64,
+    /// P0 / P0_Hz of the full model.
+    pub max_pressure_ratio: f64,
+    /// a_L / a_Hz of the full model.
+    pub macrocontact_radius_ratio: f64,
+    /// Effective profile exponent of the full model, Eq. (19): 1.5 P0' a_L'^2 - 1.
+    pub gamma: f64,
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Eq. (24).
+    pub eq24_max_pressure_ratio: f64,
+    /// Relative error of Eq. (24).
+    pub eq24_error: f64,
+    /// Eq. (26).
+    pub eq26_macrocontact_radius_ratio: f64,
+    /// Relative error of Eq. (26).
+    pub eq26_error: f64,
+    /// Eq. (25) with Eq. (24).
+    pub eq25_macrocontact_radius_ratio: f64,
+    /// Relative error of Eq. (25).
+    pub eq25_error: f64,
+    /// Improved correlation for P0' ([`improved`]).
+    pub improved_max_pressure_ratio: f64,
+    /// Its relative error.
+    pub improved_max_pressure_error: f64,
+    /// Improved correlation for a_L'.
+    pub improved_macrocontact_radius_ratio: f64,
+    /// Its relative error.
+    pub improved_macrocontact_radius_error: f64,
+}
+
+impl Record {
+    /// The record of `solution` (of `problem`).
+    pub fn new(problem: &Problem, solution: &Solution) -> Self {
+        let c = problem.contact();
+        let hardness = match problem.model() {
+            Some(crate::solver::AsperityModel::Plastic(h)) => {
+                h.representative(c.roughness(), c.slope())
+            }
+            None => f64::INFINITY,
+        };
+        let eh = c.modulus() / hardness;
+        let (alpha, tau) = (solution.alpha, solution.tau);
+        let eta = nondim::hardness_to_hertz_pressure(tau, eh);
+        let (p, a) = (
+            solution.max_pressure_ratio,
+            solution.macrocontact_radius_ratio,
+        );
+        let eq24 = correlations::max_pressure_ratio(alpha, tau);
+        let eq26 = RadiusCorrelation::Eq26.radius_ratio(alpha, tau);
+        let eq25 = RadiusCorrelation::Eq25.radius_ratio(alpha, tau);
+        let ip = improved::max_pressure_ratio(alpha, eta);
+        let ia = improved::macrocontact_radius_ratio(alpha, eta);
+        Self {
+            alpha,
+            tau,
+            modulus_to_hardness: eh,
+            hardness_to_hertz_pressure: eta,
+            load: problem.load(),
+            max_pressure_ratio: p,
+            macrocontact_radius_ratio: a,
+            gamma: correlations::profile_exponent(p, a),
+            iterations: solution.convergence.iterations,
+            eq24_max_pressure_ratio: eq24,
+            eq24_error: eq24 / p - 1.0,
+            eq26_macrocontact_radius_ratio: eq26,
+            eq26_error: eq26 / a - 1.0,
+            eq25_macrocontact_radius_ratio: eq25,
+            eq25_error: eq25 / a - 1.0,
+            improved_max_pressure_ratio: ip,
+            improved_max_pressure_error: ip / p - 1.0,
+            improved_macrocontact_radius_ratio: ia,
+            improved_macrocontact_radius_error: ia / a - 1.0,
+        }
+    }
+}
+
+/// Solves `problems[i]` for every `i` with `!skip(i)`, in parallel, calling
+/// `done(i, result)` from the worker thread as each finishes (in completion order).
+pub fn run<F>(solver: &Solver, problems: &[Problem], skip: impl Fn(usize) -> bool + Sync, done: F)
+where
+    F: Fn(usize, Result<Record, SolveError>) + Sync,
+{
+    problems
+        .par_iter()
+        .enumerate()
+        .filter(|(i, _)| !skip(*i))
+        .for_each(|(i, p)| done(i, solver.solve(p).map(|s| Record::new(p, &s))));
+}
+
+/// Solves all `problems` in parallel and returns the results in input order.
+pub fn run_collect(solver: &Solver, problems: &[Problem]) -> Vec<Result<Record, SolveError>> {
+    problems
+        .par_iter()
+        .map(|p| solver.solve(p).map(|s| Record::new(p, &s)))
+        .collect()
+}
