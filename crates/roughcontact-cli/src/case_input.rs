@@ -58,6 +58,12 @@ pub struct CaseArgs {
     #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
     pub out_of_flatness: Option<String>,
 
+    /// Summit radius beta of elastic asperities (Greenwood-Tripp), e.g. 20um.
+    #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
+    pub summit_radius: Option<String>,
+    /// Summit density eta of elastic asperities, e.g. 2000/mm^2 or 2e9 (1/m^2).
+    #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
+    pub summit_density: Option<String>,
     /// Effective (harmonic-mean) thermal conductivity k_s, e.g. 16.6W/mK.
     #[arg(long, allow_hyphen_values = true, help_heading = "Contact")]
     pub conductivity: Option<String>,
@@ -129,6 +135,8 @@ impl CaseArgs {
             ("--roughness2", "body2.roughness", &self.roughness2),
             ("--slope2", "body2.slope", &self.slope2),
             ("--conductivity", "conductivity", &self.conductivity),
+            ("--summit-radius", "summit_radius", &self.summit_radius),
+            ("--summit-density", "summit_density", &self.summit_density),
             ("--conductivity1", "body1.conductivity", &self.conductivity1),
             ("--conductivity2", "body2.conductivity", &self.conductivity2),
         ];
@@ -242,17 +250,28 @@ mod tests {
     }
 }
 
-/// The full model's problem for a case: plastic asperities with the case's microhardness
-/// (required when the surface is rough), or the smooth (Hertz) case.
+/// `--asperity-model`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Default)]
+pub enum AsperityArg {
+    /// Plastic microcontacts (Cooper-Mikic-Yovanovich; the paper's model).
+    #[default]
+    Plastic,
+    /// Elastic Hertzian summits (Greenwood-Williamson; Greenwood and Tripp's model).
+    Elastic,
+}
+
+impl From<AsperityArg> for roughcontact::case::Asperities {
+    fn from(a: AsperityArg) -> Self {
+        match a {
+            AsperityArg::Plastic => Self::Plastic,
+            AsperityArg::Elastic => Self::Elastic,
+        }
+    }
+}
+
+/// The full model's problem for a case with plastic asperities (the default model).
 pub fn plastic_problem(spec: &CaseSpec) -> Result<roughcontact::solver::Problem, CliError> {
-    use roughcontact::solver::Problem;
-    let contact = spec.contact(true)?;
-    let load = spec.load()?;
-    let hardness = spec.microhardness()?;
-    Ok(match hardness {
-        Some(h) => Problem::plastic(contact, load, h)?,
-        None => Problem::smooth(contact, load)?,
-    })
+    Ok(spec.problem(roughcontact::case::Asperities::Plastic)?)
 }
 
 /// Numerical settings of the full model.

@@ -32,6 +32,8 @@ enum Command {
     Hertz(commands::hertz::HertzArgs),
     /// Rough contact: pressure, macrocontact radius, microcontacts (full model).
     Solve(commands::solve::SolveArgs),
+    /// Plastic vs elastic (Greenwood-Tripp) asperities vs Hertz for one case.
+    Compare(commands::compare::CompareArgs),
     /// Thermal joint resistance in a vacuum (micro + macro), one load or a load range.
     Thermal(commands::thermal::ThermalArgs),
     /// Parametric study: the full model over a grid of alpha, tau, E'/H_mic or of loads.
@@ -47,6 +49,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Hertz(args) => commands::hertz::run(&args),
         Command::Solve(args) => commands::solve::run(&args),
         Command::Thermal(args) => commands::thermal::run(&args),
+        Command::Compare(args) => commands::compare::run(&args),
         Command::Validate(args) => commands::validate::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Fit(args) => commands::fit::run(&args),

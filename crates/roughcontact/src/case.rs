@@ -74,6 +74,10 @@ pub struct CaseSpec {
     pub out_of_flatness: Option<f64>,
     /// Effective (harmonic-mean) thermal conductivity k_s, W/(m K).
     pub conductivity: Option<f64>,
+    /// Summit radius beta of elastic asperities, m.
+    pub summit_radius: Option<f64>,
+    /// Summit density eta of elastic asperities, 1/m^2.
+    pub summit_density: Option<f64>,
     /// First body.
     pub body1: BodySpec,
     /// Second body.
@@ -93,6 +97,8 @@ pub const KEYS: &[(&str, Quantity)] = &[
     ("body_radius", Quantity::Length),
     ("out_of_flatness", Quantity::Length),
     ("conductivity", Quantity::Conductivity),
+    ("summit_radius", Quantity::Length),
+    ("summit_density", Quantity::Density),
     ("body1.modulus", Quantity::Pressure),
     ("body1.poisson", Quantity::Dimensionless),
     ("body1.radius", Quantity::Length),
@@ -149,6 +155,8 @@ macro_rules! field {
                 "body_radius" => Some($($amp)+ $spec.body_radius),
                 "out_of_flatness" => Some($($amp)+ $spec.out_of_flatness),
                 "conductivity" => Some($($amp)+ $spec.conductivity),
+                "summit_radius" => Some($($amp)+ $spec.summit_radius),
+                "summit_density" => Some($($amp)+ $spec.summit_density),
                 _ => None,
             },
         }
@@ -637,5 +645,63 @@ impl CaseSpec {
         self.body_radius
             .map(|b| check::positive("body_radius", b))
             .transpose()
+    }
+}
+
+/// Which asperity model a case is solved with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Asperities {
+    /// Plastic microcontacts (the paper's model): needs the microhardness.
+    #[default]
+    Plastic,
+    /// Elastic summits (Greenwood and Tripp): needs summit_radius and summit_density.
+    Elastic,
+}
+
+impl CaseSpec {
+    /// The full model's problem for this case and asperity model. The plastic model needs
+    /// a microhardness and refuses summit parameters; the elastic model needs
+    /// `summit_radius` and `summit_density` and refuses a hardness. A smooth surface
+    /// (roughness 0) needs neither (its answer is Hertz's).
+    pub fn problem(&self, asperities: Asperities) -> Result<crate::solver::Problem, ParamError> {
+        use crate::solver::Problem;
+        let contact = self.contact(true)?;
+        let load = self.load()?;
+        let summits = self.summit_radius.is_some() || self.summit_density.is_some();
+        match asperities {
+            Asperities::Plastic => {
+                if summits {
+                    return Err(ParamError::Conflict(
+                        "summit_radius and summit_density belong to the elastic model \
+                         (--asperity-model elastic); the plastic model uses the microhardness"
+                            .into(),
+                    ));
+                }
+                match self.microhardness()? {
+                    Some(h) => Problem::plastic(contact, load, h),
+                    None => Problem::smooth(contact, load),
+                }
+            }
+            Asperities::Elastic => {
+                if self.microhardness()?.is_some() {
+                    return Err(ParamError::Conflict(
+                        "a microhardness belongs to the plastic model; the elastic model \
+                         (Greenwood-Tripp) uses summit_radius and summit_density"
+                            .into(),
+                    ));
+                }
+                if contact.roughness() == 0.0 && !summits {
+                    return Problem::smooth(contact, load);
+                }
+                let why = "the elastic model needs the summit radius and the summit density";
+                let beta = self
+                    .summit_radius
+                    .ok_or_else(|| ParamError::missing("summit_radius", why))?;
+                let eta = self
+                    .summit_density
+                    .ok_or_else(|| ParamError::missing("summit_density", why))?;
+                Problem::elastic(contact, load, beta, eta)
+            }
+        }
     }
 }

@@ -30,6 +30,18 @@ pub fn hardness_to_hertz_pressure(tau: f64, modulus_to_hardness: f64) -> f64 {
     0.5 * PI * tau / modulus_to_hardness
 }
 
+/// Greenwood and Tripp's (1967) asperity parameter `mu = (8/3) eta sigma sqrt(2 rho beta)`
+/// for summit density `eta` (1/m^2), roughness `sigma`, radius `rho` and summit radius
+/// `beta` (m). Their other group is alpha, Eq. (22).
+pub fn greenwood_tripp_mu(
+    summit_density: f64,
+    roughness: Metre,
+    radius: Metre,
+    summit_radius: Metre,
+) -> f64 {
+    8.0 / 3.0 * summit_density * roughness * (2.0 * radius * summit_radius).sqrt()
+}
+
 /// Inverse of Eqs. (22) and (23): the load `F` (N) and radius `rho` (m) that give `alpha`
 /// and `tau` for roughness `sigma` (m) and modulus `E'` (Pa). From
 /// `a_Hz = sigma tau^2 / alpha` (since `alpha = sigma tau / a_Hz`... `alpha = sigma rho / a^2

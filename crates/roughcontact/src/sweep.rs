@@ -140,7 +140,8 @@ impl Record {
             Some(crate::solver::AsperityModel::Plastic(h)) => {
                 h.representative(c.roughness(), c.slope())
             }
-            None => f64::INFINITY,
+            // Elastic asperities have no hardness: the correlations' E'/H is then undefined.
+            _ => f64::INFINITY,
         };
         let eh = c.modulus() / hardness;
         let (alpha, tau) = (solution.alpha, solution.tau);

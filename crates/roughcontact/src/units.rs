@@ -25,6 +25,8 @@ pub enum Quantity {
     Pressure,
     /// Thermal conductivity, W/(m K): W/mK, W/m/K, W/(m K), W/(m·K).
     Conductivity,
+    /// Number per area, 1/m^2: 1/m^2, 1/mm^2, 1/um^2 (also /mm^2, mm^-2).
+    Density,
     /// A pure number; no unit allowed.
     Dimensionless,
 }
@@ -36,6 +38,7 @@ impl Quantity {
             Quantity::Force => "a force",
             Quantity::Pressure => "a pressure",
             Quantity::Conductivity => "a thermal conductivity",
+            Quantity::Density => "a number per area",
             Quantity::Dimensionless => "a dimensionless number",
         }
     }
@@ -46,6 +49,7 @@ impl Quantity {
             Quantity::Force => "N, mN, kN, MN, lbf",
             Quantity::Pressure => "Pa, kPa, MPa, GPa, psi",
             Quantity::Conductivity => "W/mK",
+            Quantity::Density => "1/m^2, 1/mm^2, 1/um^2",
             Quantity::Dimensionless => "no unit",
         }
     }
@@ -86,6 +90,17 @@ impl Quantity {
                 ("W/(m·K)", 1.0),
                 ("W/m·K", 1.0),
             ],
+            Quantity::Density => &[
+                ("1/m^2", 1.0),
+                ("/m^2", 1.0),
+                ("m^-2", 1.0),
+                ("1/mm^2", 1e6),
+                ("/mm^2", 1e6),
+                ("mm^-2", 1e6),
+                ("1/um^2", 1e12),
+                ("/um^2", 1e12),
+                ("um^-2", 1e12),
+            ],
             Quantity::Dimensionless => &[],
         }
     }
@@ -105,6 +120,23 @@ impl fmt::Display for UnitError {
 }
 
 impl std::error::Error for UnitError {}
+
+/// `value * factor`. For a power-of-ten factor the decimal exponent of the text is shifted
+/// and the text parsed once, so that "1.41um" is the double nearest 1.41e-6 (not
+/// 1.41 * 1e-6, which rounds twice).
+fn scale(text: &str, value: f64, factor: f64) -> f64 {
+    let k = factor.log10().round();
+    if (10f64.powi(k as i32) / factor - 1.0).abs() < 1e-15 {
+        let (mantissa, exponent) = match text.find(['e', 'E']) {
+            Some(i) => (&text[..i], text[i + 1..].parse::<i32>().unwrap_or(0)),
+            None => (text, 0),
+        };
+        if let Ok(v) = format!("{mantissa}e{}", exponent + k as i32).parse::<f64>() {
+            return v;
+        }
+    }
+    value * factor
+}
 
 /// Splits "1.41um" into ("1.41", "um"): the longest prefix that parses as a float.
 fn split_number(text: &str) -> (&str, &str) {
@@ -180,7 +212,7 @@ pub fn parse(text: &str, kind: Quantity) -> Result<f64, UnitError> {
         return Ok(value);
     }
     if let Some((_, factor)) = kind.units().iter().find(|(name, _)| *name == unit) {
-        return Ok(value * factor);
+        return Ok(scale(number, value, *factor));
     }
     // Say what the unit is if it belongs to another kind.
     for other in [
@@ -188,6 +220,7 @@ pub fn parse(text: &str, kind: Quantity) -> Result<f64, UnitError> {
         Quantity::Force,
         Quantity::Pressure,
         Quantity::Conductivity,
+        Quantity::Density,
     ] {
         if other != kind && other.units().iter().any(|(name, _)| *name == unit) {
             return Err(err(format!(
@@ -226,11 +259,29 @@ mod tests {
             ("-3.5", Quantity::Dimensionless, -3.5),
             ("16.6W/mK", Quantity::Conductivity, 16.6),
             ("1in", Quantity::Length, 0.0254),
+            ("2e4/mm^2", Quantity::Density, 2e10),
+            ("0.01 1/um^2", Quantity::Density, 1e10),
         ];
         for (text, kind, want) in cases {
             let got = parse(text, kind).unwrap();
             assert_relative_eq!(got, want, max_relative = 1e-15);
         }
+    }
+
+    #[test]
+    fn decimal_prefixes_are_exact() {
+        assert_eq!(
+            parse("20um", Quantity::Length).unwrap().to_string(),
+            "0.00002"
+        );
+        assert_eq!(
+            parse("1.41um", Quantity::Length).unwrap().to_string(),
+            "0.00000141"
+        );
+        assert_eq!(
+            parse("25mm", Quantity::Length).unwrap().to_string(),
+            "0.025"
+        );
     }
 
     #[test]

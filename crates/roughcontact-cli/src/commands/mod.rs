@@ -1,6 +1,7 @@
 //! One module per subcommand: parse typed options, call the library, hand the result to
 //! an exporter.
 
+pub mod compare;
 pub mod fit;
 pub mod hertz;
 pub mod solve;

@@ -101,6 +101,9 @@ pub struct SolveArgs {
     /// Model to use.
     #[arg(long, value_enum, default_value_t = Model::Full)]
     model: Model,
+    /// Asperity model of the full model.
+    #[arg(long, value_enum, default_value_t = case_input::AsperityArg::Plastic)]
+    asperity_model: case_input::AsperityArg,
     #[command(flatten)]
     approx: ApproxArgs,
     #[command(flatten)]
@@ -120,6 +123,8 @@ pub struct FullReport<'a> {
     asperity_model: &'static str,
     input: InputEcho,
     hardness: Option<Microhardness>,
+    /// Greenwood and Tripp's groups (elastic model).
+    greenwood_tripp: Option<GreenwoodTripp>,
     alpha: f64,
     tau: f64,
     hertz: HertzContact,
@@ -170,6 +175,15 @@ pub struct ApproxReport<'a> {
     profile: &'a correlations::ApproxProfile,
 }
 
+/// Greenwood and Tripp's dimensionless groups.
+#[derive(Serialize, Clone, Copy)]
+pub struct GreenwoodTripp {
+    /// Their alpha (the paper's, Eq. 22).
+    pub alpha: f64,
+    /// mu = (8/3) eta sigma sqrt(2 rho beta).
+    pub mu: f64,
+}
+
 #[derive(Serialize)]
 struct Differences {
     max_pressure: f64,
@@ -214,8 +228,13 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
         }
         Ok(s)
     };
+    if args.asperity_model == case_input::AsperityArg::Elastic && args.model != Model::Full {
+        return Err(CliError::Input(
+            "the approximate model's correlations are for plastic asperities: use --model full with --asperity-model elastic".into(),
+        ));
+    }
     let full = || -> Result<(Problem, Solution), CliError> {
-        let problem = case_input::plastic_problem(&spec)?;
+        let problem = spec.problem(args.asperity_model.into())?;
         let solution = args.solver.solver()?.solve(&problem)?;
         Ok((problem, solution))
     };
@@ -226,10 +245,24 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
                 write_profile_csv(path, &s.profile.columns())?;
             }
             let warnings = full_warnings(&s, body_radius);
+            let gt = gt_groups(&problem);
             match args.format.format {
-                Format::Json => output::print_json(&full_report(input(), hardness, &s, warnings)),
+                Format::Json => {
+                    output::print_json(&full_report_of(input(), hardness, gt, &s, warnings))
+                }
                 Format::Table => {
-                    print!("{}", summary_table(&problem, &s).render());
+                    let mut t = summary_table(&problem, &s);
+                    if let Some(g) = gt {
+                        t.row(
+                            "asperities",
+                            format!(
+                                "elastic (Greenwood-Tripp), alpha = {}, mu = {}",
+                                output::significant(g.alpha, 5),
+                                output::significant(g.mu, 5)
+                            ),
+                        );
+                    }
+                    print!("{}", t.render());
                     emit(&s.notes, &warnings);
                     Ok(())
                 }
@@ -288,6 +321,14 @@ fn emit(notes: &[String], warnings: &[String]) {
     }
 }
 
+/// Greenwood and Tripp's groups of an elastic problem.
+pub fn gt_groups(problem: &Problem) -> Option<GreenwoodTripp> {
+    problem.greenwood_tripp_mu().map(|mu| GreenwoodTripp {
+        alpha: problem.alpha(),
+        mu,
+    })
+}
+
 /// Warnings of the full model: a macrocontact larger than the body.
 pub fn full_warnings(s: &Solution, body_radius: Option<f64>) -> Vec<String> {
     let mut w = Vec::new();
@@ -311,12 +352,28 @@ pub fn full_report<'a>(
     s: &'a Solution,
     warnings: Vec<String>,
 ) -> FullReport<'a> {
+    full_report_of(input, hardness, None, s, warnings)
+}
+
+/// [`full_report`] for either asperity model (`greenwood_tripp` set for the elastic one).
+pub fn full_report_of<'a>(
+    input: InputEcho,
+    hardness: Option<Microhardness>,
+    greenwood_tripp: Option<GreenwoodTripp>,
+    s: &'a Solution,
+    warnings: Vec<String>,
+) -> FullReport<'a> {
     FullReport {
         command: "solve",
         model: "full",
-        asperity_model: "plastic",
+        asperity_model: if greenwood_tripp.is_some() {
+            "elastic"
+        } else {
+            "plastic"
+        },
         input,
         hardness,
+        greenwood_tripp,
         alpha: s.alpha,
         tau: s.tau,
         hertz: s.hertz,

@@ -7,6 +7,7 @@
 //! derivative; the full numerical model ([`crate::solver`]) is written against the
 //! [`MicrocontactLaw`] trait, so the laws are interchangeable.
 
+pub mod elastic;
 pub mod plastic;
 
 use serde::Serialize;

@@ -338,7 +338,8 @@ impl Solver {
         if convergence.continuation {
             notes.push("converged with continuation in roughness".to_string());
         }
-        if problem.contact().slope_source() == crate::surface::SlopeSource::Lambert {
+        let plastic = matches!(problem.model(), Some(AsperityModel::Plastic(_)));
+        if plastic && problem.contact().slope_source() == crate::surface::SlopeSource::Lambert {
             notes.push("slope estimated with Lambert's correlation (Eq. 20)".to_string());
         }
         Solution {
@@ -426,8 +427,7 @@ fn failure(
     tol: &Tolerances,
 ) -> SolveError {
     let at_limit = st.y.iter().any(|&y| y <= scaled.y_min);
-    if scaled.y_min.is_finite() && at_limit {
-        let Law::Plastic(plastic) = law;
+    if let (Law::Plastic(plastic), true) = (law, scaled.y_min.is_finite() && at_limit) {
         return SolveError::HardnessLawExceeded {
             limit: law.as_dyn().pressure_ceiling(),
             area_ratio: crate::micro::plastic::real_area_ratio(plastic.peak_lambda()),

@@ -3,6 +3,7 @@
 use crate::error::ParamError;
 use crate::hardness::Microhardness;
 use crate::hertz::HertzContact;
+use crate::micro::elastic::ElasticLaw;
 use crate::micro::plastic::PlasticLaw;
 use crate::micro::MicrocontactLaw;
 use crate::nondim;
@@ -16,18 +17,27 @@ pub enum AsperityModel {
     /// Plastic microcontacts (Cooper, Mikic and Yovanovich; the paper's model) at the
     /// given microhardness.
     Plastic(Microhardness),
+    /// Elastic Hertzian summits (Greenwood and Williamson; Greenwood and Tripp's model).
+    Elastic {
+        /// Summit radius beta, m.
+        summit_radius: Metre,
+        /// Summit density eta, 1/m^2.
+        summit_density: f64,
+    },
 }
 
 /// A concrete microcontact law for a given roughness.
 #[derive(Debug, Clone)]
 pub(crate) enum Law {
     Plastic(PlasticLaw),
+    Elastic(ElasticLaw),
 }
 
 impl Law {
     pub(crate) fn as_dyn(&self) -> &dyn MicrocontactLaw {
         match self {
             Law::Plastic(l) => l,
+            Law::Elastic(l) => l,
         }
     }
 }
@@ -90,6 +100,42 @@ impl Problem {
         Self::new(contact, load, AsperityModel::Plastic(hardness))
     }
 
+    /// Elastic summits of radius `beta` (m) and density `eta` (1/m^2) (Greenwood and Tripp).
+    pub fn elastic(
+        contact: EquivalentContact,
+        load: Newton,
+        summit_radius: Metre,
+        summit_density: f64,
+    ) -> Result<Self, ParamError> {
+        crate::check::positive("summit_radius", summit_radius)?;
+        crate::check::positive("summit_density", summit_density)?;
+        Self::new(
+            contact,
+            load,
+            AsperityModel::Elastic {
+                summit_radius,
+                summit_density,
+            },
+        )
+    }
+
+    /// Greenwood and Tripp's parameter `mu = (8/3) eta sigma sqrt(2 rho beta)` for the elastic
+    /// model (None for the plastic one).
+    pub fn greenwood_tripp_mu(&self) -> Option<f64> {
+        match self.model {
+            Some(AsperityModel::Elastic {
+                summit_radius,
+                summit_density,
+            }) => Some(crate::nondim::greenwood_tripp_mu(
+                summit_density,
+                self.contact.roughness(),
+                self.contact.radius(),
+                summit_radius,
+            )),
+            _ => None,
+        }
+    }
+
     fn law_for(
         contact: &EquivalentContact,
         roughness: Metre,
@@ -102,6 +148,15 @@ impl Problem {
             AsperityModel::Plastic(h) => {
                 Law::Plastic(PlasticLaw::new(roughness, contact.slope(), h)?)
             }
+            AsperityModel::Elastic {
+                summit_radius,
+                summit_density,
+            } => Law::Elastic(ElasticLaw::new(
+                roughness,
+                summit_radius,
+                summit_density,
+                contact.modulus(),
+            )?),
         }))
     }
 
