@@ -6,6 +6,7 @@
 mod case_input;
 mod commands;
 mod error;
+mod figures;
 mod output;
 mod ranges;
 
@@ -34,6 +35,8 @@ enum Command {
     Solve(commands::solve::SolveArgs),
     /// Plastic vs elastic (Greenwood-Tripp) asperities vs Hertz for one case.
     Compare(commands::compare::CompareArgs),
+    /// Write the paper's figures (SVG, PNG and CSV) computed by this tool.
+    Figures(commands::figures::FiguresArgs),
     /// Thermal joint resistance in a vacuum (micro + macro), one load or a load range.
     Thermal(commands::thermal::ThermalArgs),
     /// Parametric study: the full model over a grid of alpha, tau, E'/H_mic or of loads.
@@ -50,6 +53,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Solve(args) => commands::solve::run(&args),
         Command::Thermal(args) => commands::thermal::run(&args),
         Command::Compare(args) => commands::compare::run(&args),
+        Command::Figures(args) => commands::figures::run(&args),
         Command::Validate(args) => commands::validate::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Fit(args) => commands::fit::run(&args),

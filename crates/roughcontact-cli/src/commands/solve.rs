@@ -111,6 +111,9 @@ pub struct SolveArgs {
     /// Write the radial profiles as CSV (header names each column and its unit).
     #[arg(long, value_name = "FILE.csv")]
     profile: Option<PathBuf>,
+    /// Plot the pressure against Hertz, a_L marked (.svg or .png).
+    #[arg(long, value_name = "FILE.svg|.png")]
+    plot: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
 }
@@ -244,6 +247,12 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
             if let Some(path) = &args.profile {
                 write_profile_csv(path, &s.profile.columns())?;
             }
+            if let Some(path) = &args.plot {
+                crate::figures::chart::render(
+                    &crate::figures::pressure_chart(&s, "Pressure distribution, full model"),
+                    path,
+                )?;
+            }
             let warnings = full_warnings(&s, body_radius);
             let gt = gt_groups(&problem);
             match args.format.format {
@@ -273,6 +282,9 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
             if let Some(path) = &args.profile {
                 write_profile_csv(path, &approx_columns(&s))?;
             }
+            if let Some(path) = &args.plot {
+                crate::figures::chart::render(&crate::figures::approx_chart(&s), path)?;
+            }
             match args.format.format {
                 Format::Json => output::print_json(&approx_report(input(), &s)),
                 Format::Table => {
@@ -287,6 +299,17 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
             let a = approx(true)?;
             if let Some(path) = &args.profile {
                 write_profile_csv(path, &f.profile.columns())?;
+            }
+            if let Some(path) = &args.plot {
+                let mut chart = crate::figures::pressure_chart(
+                    &f,
+                    "Pressure distribution: full and approximate models",
+                );
+                chart.series[0].label = "full model".into();
+                let mut extra = crate::figures::approx_chart(&a).series.remove(0);
+                extra.color = 2;
+                chart.series.push(extra);
+                crate::figures::chart::render(&chart, path)?;
             }
             let diff = Differences {
                 max_pressure: a.max_pressure / f.max_pressure - 1.0,

@@ -1,0 +1,364 @@
+//! A small line/point chart on plotters, written to SVG or PNG by file extension, with its
+//! data beside it as CSV. Fonts come from the embedded DejaVu Sans (no system fonts).
+
+use std::io::Write;
+use std::path::Path;
+use std::sync::OnceLock;
+
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+use crate::error::CliError;
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Solid line.
+    Line,
+    /// Dashed line.
+    Dashed,
+    /// Markers only.
+    Points,
+}
+
+/// One data series.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// x values.
+    pub x: Vec<f64>,
+    /// y values.
+    pub y: Vec<f64>,
+    /// Line, dashed or points.
+    pub kind: Kind,
+    /// Palette index.
+    pub color: usize,
+}
+
+impl Series {
+    /// A series.
+    pub fn new(
+        label: impl Into<String>,
+        x: Vec<f64>,
+        y: Vec<f64>,
+        kind: Kind,
+        color: usize,
+    ) -> Self {
+        Self {
+            label: label.into(),
+            x,
+            y,
+            kind,
+            color,
+        }
+    }
+}
+
+/// A chart: axes, series, optional vertical markers.
+#[derive(Debug, Clone, Default)]
+pub struct Chart {
+    /// Title (figure number and content).
+    pub title: String,
+    /// x quantity with unit, e.g. "r (mm)".
+    pub x_label: String,
+    /// y quantity with unit, e.g. "P (MPa)".
+    pub y_label: String,
+    /// Logarithmic x axis.
+    pub x_log: bool,
+    /// Logarithmic y axis.
+    pub y_log: bool,
+    /// Series.
+    pub series: Vec<Series>,
+    /// Vertical markers `(x, label)`.
+    pub vlines: Vec<(f64, String)>,
+    /// Fixed axis ranges (else from the data).
+    pub x_range: Option<(f64, f64)>,
+    /// Fixed y range.
+    pub y_range: Option<(f64, f64)>,
+    /// Where the legend goes (chosen per figure so that it covers no data).
+    pub legend: Legend,
+}
+
+/// Legend position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Legend {
+    /// Upper right (default).
+    #[default]
+    UpperRight,
+    /// Upper left.
+    UpperLeft,
+    /// Upper middle.
+    UpperMiddle,
+    /// Lower left.
+    LowerLeft,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(0, 90, 181),
+    RGBColor(220, 50, 32),
+    RGBColor(0, 140, 70),
+    RGBColor(230, 140, 0),
+    RGBColor(120, 60, 160),
+    RGBColor(0, 160, 170),
+    RGBColor(140, 90, 40),
+    RGBColor(90, 90, 90),
+];
+
+/// Width and height in pixels (readable at 600 px wide).
+pub const SIZE: (u32, u32) = (900, 620);
+
+fn fonts() {
+    static ONCE: OnceLock<()> = OnceLock::new();
+    ONCE.get_or_init(|| {
+        // Registration fails only for a malformed font, which the embedded one is not.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
+    });
+}
+
+fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.filter(|v| v.is_finite() && (!log || *v > 0.0)) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return (if log { 1.0 } else { 0.0 }, 1.0);
+    }
+    if log {
+        (lo / 1.3, hi * 1.3)
+    } else {
+        let pad = 0.04 * (hi - lo).max(hi.abs() * 1e-3).max(1e-300);
+        (
+            if lo >= 0.0 && lo < 0.1 * hi {
+                0.0
+            } else {
+                lo - pad
+            },
+            hi + pad,
+        )
+    }
+}
+
+fn tick(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e5).contains(&a) {
+        let e = a.log10().floor();
+        let m = v / 10f64.powf(e);
+        if (m.abs() - 1.0).abs() < 1e-9 {
+            return format!("{}1e{}", if v < 0.0 { "-" } else { "" }, e as i32);
+        }
+        return format!("{m:.1}e{}", e as i32);
+    }
+    let s = format!("{v:.4}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+fn draw<DB: DrawingBackend, X, Y>(
+    root: &DrawingArea<DB, Shift>,
+    c: &Chart,
+    x: X,
+    y: Y,
+) -> Result<(), String>
+where
+    X: AsRangedCoord<Value = f64>,
+    Y: AsRangedCoord<Value = f64>,
+    X::CoordDescType: ValueFormatter<f64>,
+    Y::CoordDescType: ValueFormatter<f64>,
+{
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let (title_area, rest) = root.split_vertically(46);
+    title_area
+        .draw(&Text::new(
+            c.title.clone(),
+            (20, 12),
+            ("sans-serif", 22).into_font().color(&BLACK),
+        ))
+        .map_err(|e| e.to_string())?;
+    let mut chart = ChartBuilder::on(&rest)
+        .margin_left(12)
+        .margin_right(24)
+        .margin_top(30)
+        .margin_bottom(8)
+        .x_label_area_size(58)
+        .y_label_area_size(86)
+        .build_cartesian_2d(x, y)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(210, 210, 210))
+        .label_style(("sans-serif", 18))
+        .axis_desc_style(("sans-serif", 20))
+        .x_desc(c.x_label.clone())
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .x_labels(8)
+        .y_labels(8)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    // The y quantity as a horizontal caption above the axis (PNG text cannot be rotated).
+    rest.draw(&Text::new(
+        c.y_label.clone(),
+        (16, 4),
+        ("sans-serif", 20).into_font().color(&BLACK),
+    ))
+    .map_err(|e| e.to_string())?;
+    for s in &c.series {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = s
+            .x
+            .iter()
+            .zip(&s.y)
+            .filter(|(x, y)| {
+                x.is_finite() && y.is_finite() && (!c.x_log || **x > 0.0) && (!c.y_log || **y > 0.0)
+            })
+            .map(|(x, y)| (*x, *y))
+            .collect();
+        let style = ShapeStyle::from(&color).stroke_width(3);
+        let drawn = match s.kind {
+            Kind::Line => chart
+                .draw_series(LineSeries::new(pts, style))
+                .map_err(|e| e.to_string())?,
+            Kind::Dashed => chart
+                .draw_series(DashedLineSeries::new(pts, 10, 7, style))
+                .map_err(|e| e.to_string())?,
+            Kind::Points => chart
+                .draw_series(
+                    pts.into_iter()
+                        .map(|p| Circle::new(p, 5, ShapeStyle::from(&color).filled())),
+                )
+                .map_err(|e| e.to_string())?,
+        };
+        if !s.label.is_empty() {
+            let kind = s.kind;
+            drawn.label(s.label.clone()).legend(
+                move |(x, y)| -> DynElement<'static, DB, (i32, i32)> {
+                    let stroke = ShapeStyle::from(&color).stroke_width(3);
+                    match kind {
+                        Kind::Points => {
+                            Circle::new((x + 12, y), 5, ShapeStyle::from(&color).filled())
+                                .into_dyn()
+                        }
+                        Kind::Dashed => {
+                            DashedPathElement::new(vec![(x, y), (x + 24, y)], 8, 6, stroke)
+                                .into_dyn()
+                        }
+                        Kind::Line => {
+                            PathElement::new(vec![(x, y), (x + 24, y)], stroke).into_dyn()
+                        }
+                    }
+                },
+            );
+        }
+    }
+    for (x, label) in &c.vlines {
+        let (y0, y1) = {
+            let r = chart.y_range();
+            (r.start, r.end)
+        };
+        let drawn = chart
+            .draw_series(DashedLineSeries::new(
+                vec![(*x, y0), (*x, y1)],
+                6,
+                6,
+                ShapeStyle::from(&BLACK).stroke_width(2),
+            ))
+            .map_err(|e| e.to_string())?;
+        if !label.is_empty() {
+            drawn.label(label.clone()).legend(|(x, y)| {
+                DashedPathElement::new(
+                    vec![(x, y), (x + 24, y)],
+                    6,
+                    6,
+                    ShapeStyle::from(&BLACK).stroke_width(2),
+                )
+            });
+        }
+    }
+    let any_label =
+        c.series.iter().any(|s| !s.label.is_empty()) || c.vlines.iter().any(|(_, l)| !l.is_empty());
+    if !any_label {
+        root.present().map_err(|e| e.to_string())?;
+        return Ok(());
+    }
+    chart
+        .configure_series_labels()
+        .position(match c.legend {
+            Legend::UpperRight => SeriesLabelPosition::UpperRight,
+            Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Legend::UpperMiddle => SeriesLabelPosition::UpperMiddle,
+            Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
+        })
+        .label_font(("sans-serif", 18))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    root.present().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+fn draw_any<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart) -> Result<(), String> {
+    let (x0, x1) = c
+        .x_range
+        .unwrap_or_else(|| range(c.series.iter().flat_map(|s| s.x.iter().copied()), c.x_log));
+    let (y0, y1) = c
+        .y_range
+        .unwrap_or_else(|| range(c.series.iter().flat_map(|s| s.y.iter().copied()), c.y_log));
+    match (c.x_log, c.y_log) {
+        (false, false) => draw(root, c, x0..x1, y0..y1),
+        (true, false) => draw(root, c, (x0..x1).log_scale(), y0..y1),
+        (false, true) => draw(root, c, x0..x1, (y0..y1).log_scale()),
+        (true, true) => draw(root, c, (x0..x1).log_scale(), (y0..y1).log_scale()),
+    }
+}
+
+/// Renders `chart` to `path` (.svg or .png).
+pub fn render(chart: &Chart, path: &Path) -> Result<(), CliError> {
+    fonts();
+    let fail = |e: String| CliError::Other(format!("cannot draw {}: {e}", path.display()));
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("svg") => {
+            draw_any(&SVGBackend::new(path, SIZE).into_drawing_area(), chart).map_err(fail)
+        }
+        Some("png") => {
+            draw_any(&BitMapBackend::new(path, SIZE).into_drawing_area(), chart).map_err(fail)
+        }
+        _ => Err(CliError::Input(format!(
+            "{}: the plot file must end in .svg or .png",
+            path.display()
+        ))),
+    }
+}
+
+/// Writes the chart's data as CSV: `series,<x label>,<y label>`, one row per point.
+pub fn write_csv(chart: &Chart, path: &Path) -> Result<(), CliError> {
+    let file = std::fs::File::create(path)
+        .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+    let mut w = std::io::BufWriter::new(file);
+    writeln!(w, "series,{},{}", chart.x_label, chart.y_label)?;
+    for s in &chart.series {
+        for (x, y) in s.x.iter().zip(&s.y) {
+            if x.is_finite() && y.is_finite() {
+                writeln!(w, "\"{}\",{x:e},{y:e}", s.label.replace('"', "'"))?;
+            }
+        }
+    }
+    w.flush()?;
+    Ok(())
+}

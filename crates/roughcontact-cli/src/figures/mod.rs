@@ -1,0 +1,719 @@
+//! The paper's figures (and ours), computed by the tool's own solvers. Each is written as
+//! SVG and PNG with its data as CSV beside it.
+
+pub mod chart;
+
+use std::path::{Path, PathBuf};
+
+use roughcontact::correlations::{self, RadiusCorrelation};
+use roughcontact::solver::{Problem, Solution, Solver};
+use roughcontact::sweep::{self, DimensionlessCase};
+use roughcontact::thermal::{self, ConductanceLaw};
+use roughcontact::{EquivalentContact, Microhardness};
+
+use crate::error::CliError;
+use chart::{Chart, Kind, Legend, Series};
+
+/// A named figure: file stem and how to compute it.
+pub struct Figure {
+    /// File stem, e.g. "fig05-pressure".
+    pub name: &'static str,
+    /// What it shows.
+    pub about: &'static str,
+    build: fn(&Context) -> Result<Chart, CliError>,
+}
+
+/// Shared inputs of the figures.
+pub struct Context {
+    solver: Solver,
+    table1: Solution,
+    data: Option<PathBuf>,
+}
+
+fn table1_contact() -> EquivalentContact {
+    EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).expect("Table 1 is valid")
+}
+
+fn table1_hardness() -> Microhardness {
+    Microhardness::vickers(6.27e9, -0.15).expect("Table 1 is valid")
+}
+
+impl Context {
+    /// Solves the Table 1 case; `data` is the thermal data file for the validation figure.
+    pub fn new(data: Option<PathBuf>) -> Result<Self, CliError> {
+        let solver = Solver::default();
+        let table1 = solver.solve(&Problem::plastic(
+            table1_contact(),
+            50.0,
+            table1_hardness(),
+        )?)?;
+        Ok(Self {
+            solver,
+            table1,
+            data,
+        })
+    }
+}
+
+const MM: f64 = 1e3;
+const UM: f64 = 1e6;
+const MPA: f64 = 1e-6;
+
+fn profile_series(
+    s: &Solution,
+    column: &[f64],
+    scale: f64,
+    label: &str,
+    color: usize,
+    upto: f64,
+) -> Series {
+    let keep: Vec<usize> = (0..s.profile.len())
+        .filter(|&i| s.profile.r[i] <= upto && column[i].is_finite())
+        .collect();
+    Series::new(
+        label,
+        keep.iter().map(|&i| s.profile.r[i] * MM).collect(),
+        keep.iter().map(|&i| column[i] * scale).collect(),
+        Kind::Line,
+        color,
+    )
+}
+
+/// Hertz pressure (MPa) on `[0, upto]` (m), for the chart in mm.
+fn hertz_series(s: &Solution, upto: f64) -> Series {
+    let r: Vec<f64> = (0..=200).map(|i| upto * i as f64 / 200.0).collect();
+    Series::new(
+        "Hertz (Eq. 16)",
+        r.iter().map(|x| x * MM).collect(),
+        r.iter().map(|&x| s.hertz.pressure(x) * MPA).collect(),
+        Kind::Dashed,
+        1,
+    )
+}
+
+/// Fig. 5-style chart of one solution: pressure vs Hertz with a_L marked.
+pub fn pressure_chart(s: &Solution, title: &str) -> Chart {
+    let upto = 1.8 * s.macrocontact_radius;
+    Chart {
+        title: title.into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series: vec![
+            profile_series(s, &s.profile.pressure, MPA, "present model", 0, upto),
+            hertz_series(s, upto),
+        ],
+        vlines: vec![(
+            s.macrocontact_radius * MM,
+            format!("a_L = {:.3} mm", s.macrocontact_radius * MM),
+        )],
+        ..Default::default()
+    }
+}
+
+/// The approximate model's profile (Eq. 17 or 27) against Hertz.
+pub fn approx_chart(s: &correlations::ApproxSolution) -> Chart {
+    let upto = 1.5 * s.macrocontact_radius;
+    let r: Vec<f64> = (0..=300).map(|i| upto * i as f64 / 300.0).collect();
+    Chart {
+        title: "Pressure distribution, approximate model".into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series: vec![
+            Series::new(
+                "approximate model",
+                r.iter().map(|x| x * MM).collect(),
+                r.iter().map(|&x| s.pressure(x) * MPA).collect(),
+                Kind::Line,
+                3,
+            ),
+            Series::new(
+                "Hertz (Eq. 16)",
+                r.iter().map(|x| x * MM).collect(),
+                r.iter().map(|&x| s.hertz.pressure(x) * MPA).collect(),
+                Kind::Dashed,
+                1,
+            ),
+        ],
+        vlines: vec![(
+            s.macrocontact_radius * MM,
+            format!("a_L = {:.3} mm", s.macrocontact_radius * MM),
+        )],
+        ..Default::default()
+    }
+}
+
+fn fig05(c: &Context) -> Result<Chart, CliError> {
+    Ok(pressure_chart(
+        &c.table1,
+        "Fig. 5  Pressure distribution, Table 1 case",
+    ))
+}
+
+/// One profile of the Table 1 solution inside the macrocontact; a_L dashed (named in the
+/// title: a single curve needs no legend).
+fn microcontact_chart(
+    c: &Context,
+    title: &str,
+    y_label: &str,
+    column: &[f64],
+    scale: f64,
+    label: &str,
+) -> Chart {
+    let s = &c.table1;
+    Chart {
+        title: format!(
+            "{title}; dashed: a_L = {:.3} mm",
+            s.macrocontact_radius * MM
+        ),
+        x_label: "r (mm)".into(),
+        y_label: y_label.into(),
+        series: vec![profile_series(
+            s,
+            column,
+            scale,
+            label,
+            0,
+            s.macrocontact_radius,
+        )],
+        vlines: vec![(s.macrocontact_radius * MM, String::new())],
+        x_range: Some((0.0, 1.05 * s.macrocontact_radius * MM)),
+        ..Default::default()
+    }
+}
+
+fn fig06(c: &Context) -> Result<Chart, CliError> {
+    let s = &c.table1;
+    Ok(microcontact_chart(
+        c,
+        "Fig. 6  Mean microcontact radius (Eq. 11)",
+        "a_s (um)",
+        &s.profile.microcontact_radius,
+        UM,
+        "",
+    ))
+}
+
+fn fig07(c: &Context) -> Result<Chart, CliError> {
+    let s = &c.table1;
+    Ok(microcontact_chart(
+        c,
+        "Fig. 7  Density of microcontacts (Eq. 2)",
+        "n_s (1/mm^2)",
+        &s.profile.microcontact_density,
+        1e-6,
+        "",
+    ))
+}
+
+fn fig08(c: &Context) -> Result<Chart, CliError> {
+    let s = &c.table1;
+    Ok(microcontact_chart(
+        c,
+        "Fig. 8  Microhardness (Eq. 10)",
+        "H_mic (GPa)",
+        &s.profile.microhardness,
+        1e-9,
+        "",
+    ))
+}
+
+fn fig09(c: &Context) -> Result<Chart, CliError> {
+    let sigmas = [0.02e-6, 0.2e-6, 1.41e-6, 4e-6, 14.4e-6];
+    let problems = sigmas
+        .iter()
+        .map(|&s| Problem::plastic(table1_contact().with_roughness(s)?, 50.0, table1_hardness()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let upto = 1.0e-3;
+    let mut series = Vec::new();
+    for (k, (p, sigma)) in problems.iter().zip(sigmas).enumerate() {
+        let s = c.solver.solve(p)?;
+        let label = format!("sigma = {} um", crate::output::significant(sigma * UM, 3));
+        series.push(profile_series(
+            &s,
+            &s.profile.pressure,
+            MPA,
+            &label,
+            k,
+            upto,
+        ));
+    }
+    let hz = c.table1.hertz;
+    let r: Vec<f64> = (0..=200).map(|i| upto * i as f64 / 200.0).collect();
+    series.push(Series::new(
+        "Hertz",
+        r.iter().map(|x| x * MM).collect(),
+        r.iter().map(|&x| hz.pressure(x) * MPA).collect(),
+        Kind::Dashed,
+        7,
+    ));
+    Ok(Chart {
+        title: "Fig. 9  Effect of roughness on the pressure (Table 1, sigma varied)".into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series,
+        ..Default::default()
+    })
+}
+
+fn fig10(c: &Context) -> Result<Chart, CliError> {
+    // Full-model profiles P/P0 vs xi = r/a_L at several P0', with the general profile
+    // (Eq. 17, gamma by Eq. 19) dashed.
+    let mut series = Vec::new();
+    for (k, alpha) in [0.05, 0.3, 1.0, 3.0, 20.0].iter().enumerate() {
+        let s = c
+            .solver
+            .solve(&DimensionlessCase::new(*alpha, 1000.0, 30.0)?.problem()?)?;
+        let keep: Vec<usize> = (0..s.profile.len())
+            .filter(|&i| s.profile.r[i] <= 1.3 * s.macrocontact_radius)
+            .collect();
+        series.push(Series::new(
+            format!("P0' = {:.2}", s.max_pressure_ratio),
+            keep.iter()
+                .map(|&i| s.profile.r[i] / s.macrocontact_radius)
+                .collect(),
+            keep.iter()
+                .map(|&i| s.profile.pressure[i] / s.max_pressure)
+                .collect(),
+            Kind::Line,
+            k,
+        ));
+        let gamma =
+            correlations::profile_exponent(s.max_pressure_ratio, s.macrocontact_radius_ratio);
+        let xi: Vec<f64> = (0..=100).map(|i| i as f64 / 100.0).collect();
+        series.push(Series::new(
+            "",
+            xi.clone(),
+            xi.iter()
+                .map(|&x| correlations::general_pressure(x, 1.0, gamma))
+                .collect(),
+            Kind::Dashed,
+            k,
+        ));
+    }
+    Ok(Chart {
+        title: "Fig. 10  Dimensionless pressure (solid: full model; dashed: Eq. 17)".into(),
+        x_label: "xi = r / a_L".into(),
+        y_label: "P / P0".into(),
+        series,
+        x_range: Some((0.0, 1.3)),
+        y_range: Some((0.0, 1.05)),
+        legend: Legend::LowerLeft,
+        ..Default::default()
+    })
+}
+
+fn log_range(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| (a.ln() + (b.ln() - a.ln()) * i as f64 / (n - 1) as f64).exp())
+        .collect()
+}
+
+/// Full model P0' and a_L' over alpha for one (tau, E'/H).
+fn alpha_sweep(
+    c: &Context,
+    alphas: &[f64],
+    tau: f64,
+    eh: f64,
+) -> Result<Vec<sweep::Record>, CliError> {
+    let problems = alphas
+        .iter()
+        .map(|&a| DimensionlessCase::new(a, tau, eh)?.problem())
+        .collect::<Result<Vec<_>, _>>()?;
+    sweep::run_collect(&c.solver, &problems)
+        .into_iter()
+        .map(|r| r.map_err(CliError::from))
+        .collect()
+}
+
+fn fig11(c: &Context) -> Result<Chart, CliError> {
+    let alphas = log_range(0.01, 100.0, 17);
+    let mut series = Vec::new();
+    for (k, eh) in [10.0, 30.0, 100.0, 300.0].iter().enumerate() {
+        let rec = alpha_sweep(c, &alphas, 1000.0, *eh)?;
+        series.push(Series::new(
+            format!("E'/H_mic = {eh}"),
+            alphas.clone(),
+            rec.iter().map(|r| r.max_pressure_ratio).collect(),
+            Kind::Line,
+            k,
+        ));
+    }
+    let fine = log_range(0.01, 100.0, 100);
+    series.push(Series::new(
+        "Eq. 24",
+        fine.clone(),
+        fine.iter()
+            .map(|&a| correlations::max_pressure_ratio(a, 1000.0))
+            .collect(),
+        Kind::Dashed,
+        7,
+    ));
+    Ok(Chart {
+        title: "Fig. 11  Effect of microhardness on P0' (tau = 1000)".into(),
+        x_label: "alpha".into(),
+        y_label: "P0 / P0_Hz".into(),
+        x_log: true,
+        series,
+        legend: Legend::LowerLeft,
+        ..Default::default()
+    })
+}
+
+const TAUS: [f64; 4] = [50.0, 500.0, 5000.0, 80_000.0];
+
+fn fig12(c: &Context) -> Result<Chart, CliError> {
+    let alphas = log_range(0.01, 100.0, 13);
+    let fine = log_range(0.01, 100.0, 100);
+    let mut series = Vec::new();
+    for (k, tau) in TAUS.iter().enumerate() {
+        let rec = alpha_sweep(c, &alphas, *tau, 30.0)?;
+        series.push(Series::new(
+            format!("model, tau = {tau}"),
+            alphas.clone(),
+            rec.iter().map(|r| r.max_pressure_ratio).collect(),
+            Kind::Points,
+            k,
+        ));
+        series.push(Series::new(
+            "",
+            fine.clone(),
+            fine.iter()
+                .map(|&a| correlations::max_pressure_ratio(a, *tau))
+                .collect(),
+            Kind::Line,
+            k,
+        ));
+    }
+    Ok(Chart {
+        title: "Fig. 12  P0' (points: full model, E'/H = 30; lines: Eq. 24)".into(),
+        x_label: "alpha".into(),
+        y_label: "P0 / P0_Hz".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        legend: Legend::LowerLeft,
+        ..Default::default()
+    })
+}
+
+fn fig13(c: &Context) -> Result<Chart, CliError> {
+    let alphas = log_range(0.01, 100.0, 13);
+    let fine = log_range(0.01, 100.0, 100);
+    let mut series = Vec::new();
+    for (k, tau) in TAUS.iter().enumerate() {
+        let rec = alpha_sweep(c, &alphas, *tau, 30.0)?;
+        series.push(Series::new(
+            format!("model, tau = {tau}"),
+            alphas.clone(),
+            rec.iter().map(|r| r.macrocontact_radius_ratio).collect(),
+            Kind::Points,
+            k,
+        ));
+        series.push(Series::new(
+            "",
+            fine.clone(),
+            fine.iter()
+                .map(|&a| RadiusCorrelation::Eq26.radius_ratio(a, *tau))
+                .collect(),
+            Kind::Line,
+            k,
+        ));
+    }
+    Ok(Chart {
+        title: "Fig. 13  a_L' (points: full model, E'/H = 30; lines: Eq. 26)".into(),
+        x_label: "alpha".into(),
+        y_label: "a_L / a_Hz".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        legend: Legend::UpperLeft,
+        ..Default::default()
+    })
+}
+
+fn fig16(_: &Context) -> Result<Chart, CliError> {
+    // rho = 10 m, E' = 112 GPa, sigma = 2 um, b_L = 12 mm (the paper's Fig. 16 case).
+    let contact = EquivalentContact::new(112e9, 10.0, 2e-6, None)?;
+    let b = 0.012;
+    let fc = correlations::critical_load(&contact, b, RadiusCorrelation::Eq26)?;
+    let mut series = Vec::new();
+    for (k, f) in [0.3 * fc, fc, 2.0 * fc, 4.0 * fc].iter().enumerate() {
+        let s = correlations::approximate(&contact, *f, Some(b), RadiusCorrelation::Eq26)?;
+        let r: Vec<f64> = (0..=300).map(|i| 1.1 * b * i as f64 / 300.0).collect();
+        let label = if (*f - fc).abs() < 1e-9 * fc {
+            format!("F = F_c = {:.1} kN", f / 1e3)
+        } else {
+            format!("F = {:.1} kN", f / 1e3)
+        };
+        series.push(Series::new(
+            label,
+            r.iter().map(|x| x * MM).collect(),
+            r.iter().map(|&x| s.pressure(x) * MPA).collect(),
+            Kind::Line,
+            k,
+        ));
+    }
+    Ok(Chart {
+        title: "Fig. 16  Pressure above the critical load (Eq. 27; rho = 10 m, b_L = 12 mm)".into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series,
+        vlines: vec![(b * MM, "b_L".into())],
+        x_range: Some((0.0, 13.2)),
+        y_range: Some((0.0, 230.0)),
+        legend: Legend::UpperMiddle,
+        ..Default::default()
+    })
+}
+
+fn greenwood_tripp(c: &Context) -> Result<Chart, CliError> {
+    let contact = EquivalentContact::new(112e9, 0.01, 1e-6, Some(0.1))?;
+    let (beta, sigma) = (20e-6, 1e-6);
+    let plastic = c.solver.solve(&Problem::plastic(
+        contact.clone(),
+        50.0,
+        Microhardness::constant(3e9)?,
+    )?)?;
+    let elastic = c.solver.solve(&Problem::elastic(
+        contact,
+        50.0,
+        beta,
+        0.04 / (beta * sigma),
+    )?)?;
+    let upto = 1.6 * elastic.macrocontact_radius;
+    Ok(Chart {
+        title: "Plastic vs elastic (Greenwood-Tripp) asperities; rho = 10 mm, sigma = 1 um".into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series: vec![
+            profile_series(
+                &plastic,
+                &plastic.profile.pressure,
+                MPA,
+                "plastic, H_mic = 3 GPa",
+                0,
+                upto,
+            ),
+            profile_series(
+                &elastic,
+                &elastic.profile.pressure,
+                MPA,
+                "elastic, beta = 20 um, eta beta sigma = 0.04",
+                2,
+                upto,
+            ),
+            hertz_series(&plastic, upto),
+        ],
+        ..Default::default()
+    })
+}
+
+fn thermal_validation(c: &Context) -> Result<Chart, CliError> {
+    let path = c.data.clone().ok_or_else(|| {
+        CliError::Input("the thermal validation figure needs the data file (--data)".into())
+    })?;
+    let mut reader = csv::Reader::from_path(&path)
+        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
+    let headers = reader
+        .headers()
+        .map_err(|e| CliError::Input(e.to_string()))?
+        .clone();
+    let col = |name: &str| {
+        headers
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| CliError::Input(format!("{}: no column {name}", path.display())))
+    };
+    let idx: Vec<usize> = [
+        "E_eff_GPa",
+        "sigma_eff_um",
+        "slope_eff",
+        "rho_m",
+        "c1_GPa",
+        "c2",
+        "k_s_W_mK",
+        "b_L_mm",
+        "force_N",
+        "R_exp_K_W",
+    ]
+    .iter()
+    .map(|n| col(n))
+    .collect::<Result<_, _>>()?;
+    let (mut measured, mut compact, mut full, mut measured_full) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for rec in reader.records() {
+        let r = rec.map_err(|e| CliError::Input(e.to_string()))?;
+        let v: Vec<f64> = idx
+            .iter()
+            .map(|&i| {
+                r[i].parse::<f64>()
+                    .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
+            })
+            .collect::<Result<_, _>>()?;
+        let contact = EquivalentContact::new(v[0] * 1e9, v[3], v[1] * 1e-6, Some(v[2]))?;
+        let hardness = Microhardness::vickers(v[4] * 1e9, v[5])?;
+        let b = Some(v[7] * 1e-3);
+        compact.push(
+            thermal::compact(&contact, v[8], &hardness, v[6], b, RadiusCorrelation::Eq26)?
+                .joint_resistance,
+        );
+        measured.push(v[9]);
+        if let Ok(s) = c
+            .solver
+            .solve(&Problem::plastic(contact.clone(), v[8], hardness)?)
+        {
+            full.push(
+                thermal::full(&s, &contact, v[6], b, ConductanceLaw::Correlation)?.joint_resistance,
+            );
+            measured_full.push(v[9]);
+        }
+    }
+    let line = log_range(0.01, 1000.0, 2);
+    Ok(Chart {
+        title: format!(
+            "Thermal joint resistance: model vs {} measurements (vacuum)",
+            measured.len()
+        ),
+        x_label: "measured R_j (K/W)".into(),
+        y_label: "model R_j (K/W)".into(),
+        x_log: true,
+        y_log: true,
+        series: vec![
+            Series::new("compact model (thesis)", measured, compact, Kind::Points, 0),
+            Series::new("full mechanics", measured_full, full, Kind::Points, 1),
+            Series::new(
+                "model = measured",
+                line.clone(),
+                line.clone(),
+                Kind::Line,
+                7,
+            ),
+            Series::new(
+                "+20 % and -20 %",
+                line.clone(),
+                line.iter().map(|x| 1.2 * x).collect(),
+                Kind::Dashed,
+                7,
+            ),
+            Series::new(
+                "",
+                line.clone(),
+                line.iter().map(|x| 0.8 * x).collect(),
+                Kind::Dashed,
+                7,
+            ),
+        ],
+        x_range: Some((0.01, 1000.0)),
+        y_range: Some((0.01, 1000.0)),
+        ..Default::default()
+    })
+}
+
+/// Every figure, in order.
+pub const FIGURES: &[Figure] = &[
+    Figure {
+        name: "fig05-pressure",
+        about: "pressure vs Hertz, a_L marked (Table 1)",
+        build: fig05,
+    },
+    Figure {
+        name: "fig06-microcontact-radius",
+        about: "mean microcontact radius a_s(r)",
+        build: fig06,
+    },
+    Figure {
+        name: "fig07-microcontact-density",
+        about: "microcontact density n_s(r)",
+        build: fig07,
+    },
+    Figure {
+        name: "fig08-microhardness",
+        about: "local microhardness H_mic(r)",
+        build: fig08,
+    },
+    Figure {
+        name: "fig09-roughness",
+        about: "effect of roughness, sigma 0.02-14.4 um",
+        build: fig09,
+    },
+    Figure {
+        name: "fig10-dimensionless-profiles",
+        about: "P/P0 vs r/a_L for several P0' with Eq. 17",
+        build: fig10,
+    },
+    Figure {
+        name: "fig11-hardness-effect",
+        about: "effect of E'/H_mic on P0'",
+        build: fig11,
+    },
+    Figure {
+        name: "fig12-max-pressure",
+        about: "P0' vs alpha for several tau, model and Eq. 24",
+        build: fig12,
+    },
+    Figure {
+        name: "fig13-macrocontact-radius",
+        about: "a_L' vs alpha for several tau, model and Eq. 26",
+        build: fig13,
+    },
+    Figure {
+        name: "fig16-critical-load",
+        about: "pressure above the critical load (Eq. 27)",
+        build: fig16,
+    },
+    Figure {
+        name: "greenwood-tripp",
+        about: "plastic vs elastic (Greenwood-Tripp) asperities",
+        build: greenwood_tripp,
+    },
+    Figure {
+        name: "thermal-validation",
+        about: "predicted vs measured R_j, log-log, +-20 % band",
+        build: thermal_validation,
+    },
+];
+
+/// Writes `name.svg`, `name.png` and `name.csv` of a chart into `dir`.
+pub fn write_all(chart: &Chart, dir: &Path, name: &str) -> Result<Vec<PathBuf>, CliError> {
+    let mut written = Vec::new();
+    for ext in ["svg", "png"] {
+        let path = dir.join(format!("{name}.{ext}"));
+        chart::render(chart, &path)?;
+        written.push(path);
+    }
+    let csv = dir.join(format!("{name}.csv"));
+    chart::write_csv(chart, &csv)?;
+    written.push(csv);
+    Ok(written)
+}
+
+/// Builds and writes the figures whose names start with one of `only` (all if empty).
+pub fn write_figures(
+    dir: &Path,
+    only: &[String],
+    data: Option<PathBuf>,
+) -> Result<Vec<PathBuf>, CliError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::Other(format!("cannot create {}: {e}", dir.display())))?;
+    let unknown: Vec<&String> = only
+        .iter()
+        .filter(|o| !FIGURES.iter().any(|f| f.name.starts_with(o.as_str())))
+        .collect();
+    if !unknown.is_empty() {
+        let names: Vec<&str> = FIGURES.iter().map(|f| f.name).collect();
+        return Err(CliError::Input(format!(
+            "unknown figure {unknown:?}; figures: {}",
+            names.join(", ")
+        )));
+    }
+    let ctx = Context::new(data)?;
+    let mut written = Vec::new();
+    for f in FIGURES
+        .iter()
+        .filter(|f| only.is_empty() || only.iter().any(|o| f.name.starts_with(o.as_str())))
+    {
+        let chart = (f.build)(&ctx)?;
+        written.extend(write_all(&chart, dir, f.name)?);
+    }
+    Ok(written)
+}
