@@ -12,4 +12,14 @@ echo "== cargo clippy (warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
 
 echo "== cargo test --release (library, CLI through the real binary, doc tests)"
-cargo test --workspace --release
+cargo test --workspace --release --exclude roughcontact-py
+cargo build --release -p roughcontact-cli
+
+echo "== Python package: build into a fresh virtual environment, run its tests"
+venv="$(mktemp -d)/venv"
+python3 -m venv "$venv"
+"$venv/bin/pip" install --quiet --upgrade pip
+"$venv/bin/pip" install --quiet pytest maturin
+"$venv/bin/pip" install --quiet ./crates/roughcontact-py
+ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
+"$venv/bin/python" examples/python_table1_fig5.py >/dev/null

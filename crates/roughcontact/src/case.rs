@@ -705,3 +705,58 @@ impl CaseSpec {
         }
     }
 }
+
+impl CaseSpec {
+    /// Options of the approximate model for this case: the paper's correlations with the
+    /// given a_L correlation, or (`improved`) the improved correlation at the case's
+    /// microhardness (a Vickers law's value at lambda = 0, see
+    /// [`Microhardness::representative`]).
+    pub fn approx_options(
+        &self,
+        radius_correlation: crate::correlations::RadiusCorrelation,
+        improved: bool,
+    ) -> Result<crate::correlations::ApproxOptions, ParamError> {
+        use crate::correlations::{ApproxOptions, CorrelationSet};
+        let correlations = if improved {
+            let contact = self.contact(true)?;
+            let h = self.microhardness()?.ok_or_else(|| {
+                ParamError::missing(
+                    "hardness",
+                    "the improved correlation needs the microhardness (hardness or vickers_c1, vickers_c2)",
+                )
+            })?;
+            CorrelationSet::Improved {
+                hardness: h.representative(contact.roughness(), contact.slope()),
+            }
+        } else {
+            CorrelationSet::Paper
+        };
+        Ok(ApproxOptions {
+            radius_correlation,
+            correlations,
+        })
+    }
+
+    /// The approximate model (Eqs. 17-32) for this case, with the body radius if given and
+    /// a warning when the paper's correlations are used at an E'/H_mic outside the range
+    /// where they were checked.
+    pub fn approximate(
+        &self,
+        options: &crate::correlations::ApproxOptions,
+    ) -> Result<crate::correlations::ApproxSolution, ParamError> {
+        let contact = self.contact(true)?;
+        let mut s = crate::correlations::approximate_with(
+            &contact,
+            self.load()?,
+            self.body_radius()?,
+            options,
+        )?;
+        if options.correlations == crate::correlations::CorrelationSet::Paper {
+            if let Some(h) = self.microhardness()? {
+                let eh = contact.modulus() / h.representative(contact.roughness(), contact.slope());
+                s.warnings.extend(crate::correlations::hardness_warning(eh));
+            }
+        }
+        Ok(s)
+    }
+}

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::{Args, ValueEnum};
 use roughcontact::correlations::{self, ApproxSolution, RadiusCorrelation};
 use roughcontact::solver::{Convergence, Problem, Profile, Solution};
-use roughcontact::{nondim, HertzContact, Microhardness};
+use roughcontact::{HertzContact, Microhardness};
 use serde::Serialize;
 
 use crate::case_input::{self, CaseArgs, SolverArgs};
@@ -67,29 +67,15 @@ pub struct ApproxArgs {
 }
 
 impl ApproxArgs {
-    /// The approximate model's options; the improved set uses the case's microhardness
-    /// (a Vickers law at lambda = 0, see `Microhardness::representative`).
+    /// The approximate model's options for a case.
     pub fn options(
         &self,
-        contact: &roughcontact::EquivalentContact,
-        hardness: Option<Microhardness>,
+        spec: &roughcontact::case::CaseSpec,
     ) -> Result<correlations::ApproxOptions, CliError> {
-        let radius_correlation = self.radius_correlation.into();
-        let set = match self.correlation {
-            CorrelationArg::Paper => correlations::CorrelationSet::Paper,
-            CorrelationArg::Improved => {
-                let h = hardness.ok_or_else(|| {
-                    CliError::Input("hardness is missing: the improved correlation needs the microhardness (--hardness or --vickers-c1/--vickers-c2)".into())
-                })?;
-                correlations::CorrelationSet::Improved {
-                    hardness: h.representative(contact.roughness(), contact.slope()),
-                }
-            }
-        };
-        Ok(correlations::ApproxOptions {
-            radius_correlation,
-            correlations: set,
-        })
+        Ok(spec.approx_options(
+            self.radius_correlation.into(),
+            self.correlation == CorrelationArg::Improved,
+        )?)
     }
 }
 
@@ -217,19 +203,8 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
         load,
         contact: contact.clone(),
     };
-    let approx = |warn: bool| -> Result<ApproxSolution, CliError> {
-        let options = args.approx.options(&contact, hardness)?;
-        let mut s = correlations::approximate_with(&contact, load, body_radius, &options)?;
-        if warn && options.correlations == correlations::CorrelationSet::Paper {
-            if let Some(h) = hardness {
-                let eh = nondim::modulus_to_hardness(
-                    contact.modulus(),
-                    h.representative(contact.roughness(), contact.slope()),
-                );
-                s.warnings.extend(correlations::hardness_warning(eh));
-            }
-        }
-        Ok(s)
+    let approx = || -> Result<ApproxSolution, CliError> {
+        Ok(spec.approximate(&args.approx.options(&spec)?)?)
     };
     if args.asperity_model == case_input::AsperityArg::Elastic && args.model != Model::Full {
         return Err(CliError::Input(
@@ -278,7 +253,7 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
             }
         }
         Model::Approx => {
-            let s = approx(true)?;
+            let s = approx()?;
             if let Some(path) = &args.profile {
                 write_profile_csv(path, &approx_columns(&s))?;
             }
@@ -296,7 +271,7 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
         }
         Model::Both => {
             let (problem, f) = full()?;
-            let a = approx(true)?;
+            let a = approx()?;
             if let Some(path) = &args.profile {
                 write_profile_csv(path, &f.profile.columns())?;
             }

@@ -87,7 +87,7 @@ fn evaluate(
     };
     match args.model {
         ThermalModelArg::Approx => {
-            let options = args.approx.options(&contact, Some(hardness))?;
+            let options = args.approx.options(spec)?;
             let r = thermal::compact_with(&contact, load, &hardness, k_s, b, &options)?;
             let a = correlations::approximate_with(&contact, load, b, &options)?;
             let json = serde_json::to_value(solve::approx_report(input, &a))?;
