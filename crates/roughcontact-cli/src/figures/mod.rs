@@ -4,6 +4,7 @@
 pub mod chart;
 
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 use roughcontact::correlations::{self, RadiusCorrelation};
 use roughcontact::solver::{Problem, Solution, Solver};
@@ -28,6 +29,8 @@ pub struct Context {
     solver: Solver,
     table1: Solution,
     data: Option<PathBuf>,
+    /// Full model over alpha at each tau of [`TAUS`] (E'/H = 30), shared by Figs. 12, 13.
+    tau_sweeps: OnceLock<Vec<(f64, Vec<sweep::Record>)>>,
 }
 
 fn table1_contact() -> EquivalentContact {
@@ -51,7 +54,20 @@ impl Context {
             solver,
             table1,
             data,
+            tau_sweeps: OnceLock::new(),
         })
+    }
+
+    fn tau_sweeps(&self) -> Result<&[(f64, Vec<sweep::Record>)], CliError> {
+        if let Some(s) = self.tau_sweeps.get() {
+            return Ok(s);
+        }
+        let alphas = sweep_alphas();
+        let sweeps = TAUS
+            .iter()
+            .map(|&tau| alpha_sweep(self, &alphas, tau, 30.0).map(|r| (tau, r)))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(self.tau_sweeps.get_or_init(|| sweeps))
     }
 }
 
@@ -359,76 +375,73 @@ fn fig11(c: &Context) -> Result<Chart, CliError> {
     })
 }
 
+/// The alphas of the shared tau sweep (the planned values, exactly).
+fn sweep_alphas() -> Vec<f64> {
+    log_range(0.01, 100.0, 13)
+}
+
 const TAUS: [f64; 4] = [50.0, 500.0, 5000.0, 80_000.0];
 
-fn fig12(c: &Context) -> Result<Chart, CliError> {
-    let alphas = log_range(0.01, 100.0, 13);
+/// Full model (points, from the shared tau sweep) against a correlation (lines), for
+/// several tau: the frame of Figs. 12 and 13.
+fn model_vs_correlation(
+    c: &Context,
+    title: &str,
+    y_label: &str,
+    model: fn(&sweep::Record) -> f64,
+    correlation: fn(f64, f64) -> f64,
+    legend: Legend,
+) -> Result<Chart, CliError> {
     let fine = log_range(0.01, 100.0, 100);
     let mut series = Vec::new();
-    for (k, tau) in TAUS.iter().enumerate() {
-        let rec = alpha_sweep(c, &alphas, *tau, 30.0)?;
+    for (k, (tau, records)) in c.tau_sweeps()?.iter().enumerate() {
         series.push(Series::new(
             format!("model, tau = {tau}"),
-            alphas.clone(),
-            rec.iter().map(|r| r.max_pressure_ratio).collect(),
+            sweep_alphas(),
+            records.iter().map(model).collect(),
             Kind::Points,
             k,
         ));
         series.push(Series::new(
             "",
             fine.clone(),
-            fine.iter()
-                .map(|&a| correlations::max_pressure_ratio(a, *tau))
-                .collect(),
+            fine.iter().map(|&a| correlation(a, *tau)).collect(),
             Kind::Line,
             k,
         ));
     }
     Ok(Chart {
-        title: "Fig. 12  P0' (points: full model, E'/H = 30; lines: Eq. 24)".into(),
+        title: title.into(),
         x_label: "alpha".into(),
-        y_label: "P0 / P0_Hz".into(),
+        y_label: y_label.into(),
         x_log: true,
         y_log: true,
         series,
-        legend: Legend::LowerLeft,
+        legend,
         ..Default::default()
     })
 }
 
+fn fig12(c: &Context) -> Result<Chart, CliError> {
+    model_vs_correlation(
+        c,
+        "Fig. 12  P0' (points: full model, E'/H = 30; lines: Eq. 24)",
+        "P0 / P0_Hz",
+        |r| r.max_pressure_ratio,
+        correlations::max_pressure_ratio,
+        Legend::LowerLeft,
+    )
+}
+
 fn fig13(c: &Context) -> Result<Chart, CliError> {
-    let alphas = log_range(0.01, 100.0, 13);
-    let fine = log_range(0.01, 100.0, 100);
-    let mut series = Vec::new();
-    for (k, tau) in TAUS.iter().enumerate() {
-        let rec = alpha_sweep(c, &alphas, *tau, 30.0)?;
-        series.push(Series::new(
-            format!("model, tau = {tau}"),
-            alphas.clone(),
-            rec.iter().map(|r| r.macrocontact_radius_ratio).collect(),
-            Kind::Points,
-            k,
-        ));
-        series.push(Series::new(
-            "",
-            fine.clone(),
-            fine.iter()
-                .map(|&a| RadiusCorrelation::Eq26.radius_ratio(a, *tau))
-                .collect(),
-            Kind::Line,
-            k,
-        ));
-    }
-    Ok(Chart {
-        title: "Fig. 13  a_L' (points: full model, E'/H = 30; lines: Eq. 26)".into(),
-        x_label: "alpha".into(),
-        y_label: "a_L / a_Hz".into(),
-        x_log: true,
-        y_log: true,
-        series,
-        legend: Legend::UpperLeft,
-        ..Default::default()
-    })
+    model_vs_correlation(
+        c,
+        "Fig. 13  a_L' (points: full model, E'/H = 30; lines: Eq. 26)",
+        "a_L / a_Hz",
+        |r| r.macrocontact_radius_ratio,
+        correlations::macrocontact_radius_ratio,
+        Legend::UpperLeft,
+    )
 }
 
 fn fig16(_: &Context) -> Result<Chart, CliError> {
