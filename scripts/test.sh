@@ -11,6 +11,9 @@ cargo fmt --all -- --check
 echo "== cargo clippy (warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
 
+echo "== cargo doc (library documentation, warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p roughcontact
+
 echo "== cargo test --release (library, CLI through the real binary, doc tests)"
 cargo test --workspace --release --exclude roughcontact-py
 cargo build --release -p roughcontact-cli

@@ -4,8 +4,25 @@
 //! the bulk deformation `w_b(r)` of the elastic half-space (Eq. 6) and the approach `u0`,
 //! closed by the load balance (Eq. 14). The paper solves them with a nested fixed-point
 //! loop (Appendix A, Figs. 17-18); here they are solved together by Newton's method with
-//! a line search ([`newton`] module docs), which converges for smooth and very rough
-//! surfaces alike, with continuation in roughness as a fallback.
+//! a line search, which converges for smooth and very rough surfaces alike, with
+//! continuation in roughness as a fallback.
+//!
+//! **Dimensionless form.** Radii in units of `a_Hz` (`x = r / a_Hz`), separations and
+//! displacements in units of the Hertz approach `omega_0 = a_Hz^2 / rho`, pressure in units
+//! of `P0_Hz`. Since `P0_Hz rho / (E' a_Hz) = 2 / pi`, on `n` rings of width `h` with
+//! midpoints `x_i` the equations are
+//!
+//! ```text
+//! R_i = y_i - (2h/pi) sum_j G_ij p(y_j) + u - x_i^2 / 2 = 0      (Eqs. 6, 8, 15)
+//! L   = 3 h sum_j p(y_j) x_j - 1 = 0                            (Eq. 14)
+//! ```
+//!
+//! with `G` the unit-ring influence matrix and `u = u0 / omega_0`. The Jacobian
+//! `I - (2h/pi) G diag(p')` (bordered by the load row) has identity columns wherever the
+//! pressure does not respond to the separation (no contact, or a saturated plastic zone);
+//! they are eliminated, so each factorisation covers the contact only, and later steps
+//! reuse it (chord steps, O(n^2)) while they cut the merit `(|R/s|^2 + L^2)/2`
+//! (`s = sqrt(2) alpha`) tenfold. The residual is reported in units of `sqrt(2) sigma`.
 //!
 //! **Discretisation.** Piecewise-constant pressure on `n` uniform rings on `[0, X]`,
 //! collocation at the ring midpoints, exact ring influence coefficients
