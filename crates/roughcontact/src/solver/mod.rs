@@ -154,7 +154,16 @@ impl Solver {
                     None => {
                         outer *= 1.5;
                         if passes > MAX_PASSES {
-                            return Err(not_converged(iterations, f64::NAN, f64::NAN, &tol));
+                            return Err(SolveError::NotConverged {
+                                iterations,
+                                residual: f64::INFINITY,
+                                tolerance: tol.residual,
+                                load_error: -1.0,
+                                hint: format!(
+                                    "no starting point: a domain of {outer:.3e} a_Hz cannot carry the load \
+                                     even where the microcontact law saturates"
+                                ),
+                            });
                         }
                         continue;
                     }
