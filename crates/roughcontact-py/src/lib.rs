@@ -604,9 +604,10 @@ fn thermal(
                     improved_flag(correlation)?,
                 )
                 .map_err(value_error)?;
-            let r = thermal_model::compact_with(&contact, load, &hardness, k_s, b, &options)
+            let a = spec.approximate(&options).map_err(value_error)?;
+            let r = thermal_model::compact_from(&a, &contact, load, &hardness, k_s)
                 .map_err(value_error)?;
-            let mech = approx_result(py, spec.approximate(&options).map_err(value_error)?, load)?;
+            let mech = approx_result(py, a, load)?;
             thermal_of(py, r, "approx", mech)
         }
         "full" => {

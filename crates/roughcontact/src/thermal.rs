@@ -246,16 +246,28 @@ pub fn compact_with(
     body_radius: Option<Metre>,
     options: &correlations::ApproxOptions,
 ) -> Result<ThermalResistance, ParamError> {
+    let approx = correlations::approximate_with(contact, load, body_radius, options)?;
+    compact_from(&approx, contact, load, hardness, k_s)
+}
+
+/// The compact model on an approximate-model solution already computed for the same
+/// contact and load (its a_L and body radius are used).
+pub fn compact_from(
+    approx: &correlations::ApproxSolution,
+    contact: &EquivalentContact,
+    load: Newton,
+    hardness: &Microhardness,
+    k_s: Conductivity,
+) -> Result<ThermalResistance, ParamError> {
     let k_s = check::positive("conductivity", k_s)?;
     let (sigma, m) = (contact.roughness(), contact.slope());
     check::positive("roughness", sigma)?;
-    let approx = correlations::approximate_with(contact, load, body_radius, options)?;
     let h_star = effective_microhardness(hardness, sigma, m);
     let r_s = micro_resistance_compact(h_star, sigma, m, k_s, load);
     Ok(ThermalResistance::new(
         r_s,
         approx.macrocontact_radius,
-        body_radius,
+        approx.body_radius,
         k_s,
         ThermalModel::Compact,
         None,

@@ -88,8 +88,8 @@ fn evaluate(
     match args.model {
         ThermalModelArg::Approx => {
             let options = args.approx.options(spec)?;
-            let r = thermal::compact_with(&contact, load, &hardness, k_s, b, &options)?;
             let a = correlations::approximate_with(&contact, load, b, &options)?;
+            let r = thermal::compact_from(&a, &contact, load, &hardness, k_s)?;
             let json = serde_json::to_value(solve::approx_report(input, &a))?;
             Ok((r, json, Some(solve::approx_table(&a, load))))
         }
