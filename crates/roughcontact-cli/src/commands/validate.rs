@@ -3,7 +3,7 @@
 //! full-model variant, and against the thesis' own model columns.
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
 use roughcontact::correlations::RadiusCorrelation;
@@ -116,46 +116,40 @@ struct ThesisAgreement {
     joint_resistance: Stats,
 }
 
+/// One data row evaluated: measured and modelled joint resistances, K/W.
 #[derive(Debug, Serialize)]
-struct PointResult {
+pub struct PointResult {
     case_id: String,
     programme: String,
-    measured: f64,
-    compact: f64,
-    full: Option<f64>,
+    /// Measured R_j.
+    pub measured: f64,
+    /// Compact model's R_j.
+    pub compact: f64,
+    /// Full-model variant's R_j, if the full model solved the case.
+    pub full: Option<f64>,
     full_error: Option<String>,
 }
 
-#[derive(Debug, Serialize)]
-struct Report {
-    command: &'static str,
-    data: String,
-    overall: Group,
-    programmes: Vec<Group>,
-    /// Compact model vs the thesis' tabulated model (rounded to about two decimals).
-    thesis_agreement: ThesisAgreement,
-    points: Vec<PointResult>,
+/// Every row of a thermal data file evaluated, with the compact model's relative
+/// differences from the thesis columns (R_s, R_L, R_j; rows where they are 0 left out).
+pub struct ThermalEvaluation {
+    /// One per row, in file order.
+    pub points: Vec<PointResult>,
+    thesis: [Vec<f64>; 3],
 }
 
-/// Runs the command.
-pub fn run(args: &ValidateArgs) -> Result<(), CliError> {
-    match &args.what {
-        ValidateWhat::Thermal(a) => thermal_validation(a),
-    }
-}
-
-fn thermal_validation(args: &ThermalValidateArgs) -> Result<(), CliError> {
-    let mut reader = csv::Reader::from_path(&args.data)
-        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", args.data.display())))?;
-    let solver = Solver::default();
+/// Reads `path` (columns as in data/README.md) and evaluates every row with the compact
+/// model (Eq. 26) and the full-model variant (CMY correlation) on `solver`.
+pub fn evaluate_thermal_data(path: &Path, solver: &Solver) -> Result<ThermalEvaluation, CliError> {
+    let mut reader = csv::Reader::from_path(path)
+        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
     let mut points = Vec::new();
     let (mut thesis_rs, mut thesis_rl, mut thesis_rj) = (Vec::new(), Vec::new(), Vec::new());
     for (line, record) in reader.deserialize::<Row>().enumerate() {
-        let row = record.map_err(|e| {
-            CliError::Input(format!("{}: row {}: {e}", args.data.display(), line + 2))
-        })?;
+        let row = record
+            .map_err(|e| CliError::Input(format!("{}: row {}: {e}", path.display(), line + 2)))?;
         let context = |e: roughcontact::ParamError| {
-            CliError::Input(format!("{}: {}: {e}", args.data.display(), row.case_id))
+            CliError::Input(format!("{}: {}: {e}", path.display(), row.case_id))
         };
         let contact = EquivalentContact::new(
             row.modulus_gpa * 1e9,
@@ -200,6 +194,35 @@ fn thermal_validation(args: &ThermalValidateArgs) -> Result<(), CliError> {
             full_error,
         });
     }
+    Ok(ThermalEvaluation {
+        points,
+        thesis: [thesis_rs, thesis_rl, thesis_rj],
+    })
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    command: &'static str,
+    data: String,
+    overall: Group,
+    programmes: Vec<Group>,
+    /// Compact model vs the thesis' tabulated model (rounded to about two decimals).
+    thesis_agreement: ThesisAgreement,
+    points: Vec<PointResult>,
+}
+
+/// Runs the command.
+pub fn run(args: &ValidateArgs) -> Result<(), CliError> {
+    match &args.what {
+        ValidateWhat::Thermal(a) => thermal_validation(a),
+    }
+}
+
+fn thermal_validation(args: &ThermalValidateArgs) -> Result<(), CliError> {
+    let ThermalEvaluation {
+        points,
+        thesis: [thesis_rs, thesis_rl, thesis_rj],
+    } = evaluate_thermal_data(&args.data, &Solver::default())?;
     if points.is_empty() {
         return Err(CliError::Input(format!(
             "{}: no data rows",

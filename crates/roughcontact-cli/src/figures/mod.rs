@@ -9,7 +9,6 @@ use std::sync::OnceLock;
 use roughcontact::correlations::{self, RadiusCorrelation};
 use roughcontact::solver::{Problem, Solution, Solver};
 use roughcontact::sweep::{self, DimensionlessCase};
-use roughcontact::thermal::{self, ConductanceLaw};
 use roughcontact::{EquivalentContact, Microhardness};
 
 use crate::error::CliError;
@@ -525,62 +524,13 @@ fn thermal_validation(c: &Context) -> Result<Chart, CliError> {
     let path = c.data.clone().ok_or_else(|| {
         CliError::Input("the thermal validation figure needs the data file (--data)".into())
     })?;
-    let mut reader = csv::Reader::from_path(&path)
-        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
-    let headers = reader
-        .headers()
-        .map_err(|e| CliError::Input(e.to_string()))?
-        .clone();
-    let col = |name: &str| {
-        headers
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| CliError::Input(format!("{}: no column {name}", path.display())))
-    };
-    let idx: Vec<usize> = [
-        "E_eff_GPa",
-        "sigma_eff_um",
-        "slope_eff",
-        "rho_m",
-        "c1_GPa",
-        "c2",
-        "k_s_W_mK",
-        "b_L_mm",
-        "force_N",
-        "R_exp_K_W",
-    ]
-    .iter()
-    .map(|n| col(n))
-    .collect::<Result<_, _>>()?;
-    let (mut measured, mut compact, mut full, mut measured_full) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for rec in reader.records() {
-        let r = rec.map_err(|e| CliError::Input(e.to_string()))?;
-        let v: Vec<f64> = idx
-            .iter()
-            .map(|&i| {
-                r[i].parse::<f64>()
-                    .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
-            })
-            .collect::<Result<_, _>>()?;
-        let contact = EquivalentContact::new(v[0] * 1e9, v[3], v[1] * 1e-6, Some(v[2]))?;
-        let hardness = Microhardness::vickers(v[4] * 1e9, v[5])?;
-        let b = Some(v[7] * 1e-3);
-        compact.push(
-            thermal::compact(&contact, v[8], &hardness, v[6], b, RadiusCorrelation::Eq26)?
-                .joint_resistance,
-        );
-        measured.push(v[9]);
-        if let Ok(s) = c
-            .solver
-            .solve(&Problem::plastic(contact.clone(), v[8], hardness)?)
-        {
-            full.push(
-                thermal::full(&s, &contact, v[6], b, ConductanceLaw::Correlation)?.joint_resistance,
-            );
-            measured_full.push(v[9]);
-        }
-    }
+    let points = crate::commands::validate::evaluate_thermal_data(&path, &c.solver)?.points;
+    let measured: Vec<f64> = points.iter().map(|p| p.measured).collect();
+    let compact: Vec<f64> = points.iter().map(|p| p.compact).collect();
+    let (measured_full, full): (Vec<f64>, Vec<f64>) = points
+        .iter()
+        .filter_map(|p| p.full.map(|f| (p.measured, f)))
+        .unzip();
     let line = log_range(0.01, 1000.0, 2);
     Ok(Chart {
         title: format!(
