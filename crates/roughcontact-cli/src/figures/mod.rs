@@ -913,7 +913,7 @@ fn gas_pressure(c: &Context) -> Result<Chart, CliError> {
         x_label: "gas pressure (Pa)".into(),
         y_label: "h_j (W/(m^2 K))".into(),
         x_log: true,
-        y_log: true,
+        y_log: false,
         series,
         legend: Legend::UpperLeft,
         ..Default::default()
