@@ -38,9 +38,14 @@ fn json_has_the_documented_keys() {
     }
     let profile = v["profile"].as_object().unwrap();
     let n = profile["r"].as_array().unwrap().len();
-    assert!(n > 100);
+    // rings to the default accuracy (64 for Table 1, whose edge band is so wide that
+    // the grid is uniform), plus the centre
+    assert!(n > 50, "{n}");
+    assert_eq!(v["convergence"]["grid"], "uniform");
+    assert!(v["convergence"]["error_estimate"].as_f64().unwrap() <= 1e-4);
     for key in [
         "r",
+        "ring_width",
         "pressure",
         "separation",
         "bulk_deformation",
@@ -100,14 +105,15 @@ fn profile_csv_has_named_columns_with_units() {
     let header = lines.next().unwrap();
     assert_eq!(
         header,
-        "r [m],pressure [Pa],separation [m],bulk_deformation [m],microcontact_radius [m],\
-         microcontact_density [1/m^2],microhardness [Pa],real_area_ratio [-]"
+        "r [m],ring_width [m],pressure [Pa],separation [m],bulk_deformation [m],\
+         microcontact_radius [m],microcontact_density [1/m^2],microhardness [Pa],\
+         real_area_ratio [-]"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
-    assert!(rows.len() > 100);
-    assert!(rows.iter().all(|r| r.len() == 8));
+    assert!(rows.len() > 50);
+    assert!(rows.iter().all(|r| r.len() == 9));
     assert!(rows[0][0].abs() < f64::MIN_POSITIVE, "first point is r = 0");
 }
 

@@ -100,6 +100,15 @@ pub enum Diagnostic {
     },
     /// A gas at pressure 0: the vacuum model.
     GasAtZeroPressure,
+    /// The full model's finest grid did not reach the accuracy target.
+    AccuracyNotReached {
+        /// The error estimate reached.
+        estimate: f64,
+        /// The target.
+        target: f64,
+        /// Rings of the finest grid.
+        rings: usize,
+    },
     /// The full model's macrocontact is larger than the body.
     MacrocontactExceedsBody {
         /// a_L, m.
@@ -132,6 +141,7 @@ impl Diagnostic {
             Self::AccommodationEstimated { .. } => "accommodation_estimated",
             Self::GasDataExtrapolated { .. } => "gas_data_extrapolated",
             Self::GasAtZeroPressure => "gas_at_zero_pressure",
+            Self::AccuracyNotReached { .. } => "accuracy_not_reached",
         }
     }
 
@@ -157,6 +167,16 @@ impl Diagnostic {
                 "smooth surface (roughness 0): the Hertz solution (Eq. 16)".into()
             }
             Self::Continuation => "converged with continuation in roughness".into(),
+            Self::AccuracyNotReached {
+                estimate,
+                target,
+                rings,
+            } => Message::text(format!(
+                "the finest grid ({rings} rings) reached an estimated error of {estimate:.1e} \
+                 in P0 and a_L, above the target {target:.0e} ("
+            ))
+            .n(crate::params::Param::Accuracy)
+            .t(")"),
             Self::LambertSlope { slope } => {
                 format!("slope estimated with Lambert's correlation (Eq. 20): m = {slope:.4}")
                     .into()

@@ -428,7 +428,8 @@ impl CaseSpec {
         self.checked(Key::effective(Param::BodyRadius), check::positive)
     }
 
-    /// The full model's numerical settings (`grid_points`, `max_iterations`, `tolerance`).
+    /// The full model's numerical settings (`grid_points`, `accuracy`, `max_iterations`,
+    /// `tolerance`, `edge_pressure`).
     pub fn solver_config(&self) -> Result<SolverConfig, ParamError> {
         let mut config = SolverConfig::default();
         if let Some(n) = self.count(Param::GridPoints) {
@@ -442,6 +443,9 @@ impl CaseSpec {
         }
         if let Some(e) = self.number(Param::EdgePressure) {
             config = config.edge_pressure(e)?;
+        }
+        if let Some(a) = self.number(Param::Accuracy) {
+            config = config.accuracy(a)?;
         }
         Ok(config)
     }

@@ -109,14 +109,20 @@ impl PlasticLaw {
 
     /// Equivalent pressure `P = H_mic(lambda) erfc(lambda) / 2` (Eq. 15) and `dP/dlambda`, Pa.
     pub fn pressure_lambda(&self, lambda: f64) -> (Pascal, Pascal) {
-        let e = erfc(lambda);
         if self.exponent == 0.0 {
+            let e = erfc(lambda);
             let p = 0.5 * self.reference_hardness * e;
             let dp = -0.5 * self.reference_hardness * FRAC_2_SQRT_PI * (-lambda * lambda).exp();
             return (p, dp);
         }
         let x = erfcx(lambda);
-        let p = 0.5 * self.reference_hardness * x.powf(self.exponent) * e;
+        // erfcx^c2 erfc = erfcx^(1 + c2) exp(-lambda^2): one logarithm and one exponential
+        // instead of a power and a second error function (the solver's hot path)
+        let p = if x.is_finite() && x > 0.0 {
+            0.5 * self.reference_hardness * ((1.0 + self.exponent) * x.ln() - lambda * lambda).exp()
+        } else {
+            0.5 * self.reference_hardness * x.powf(self.exponent) * erfc(lambda)
+        };
         // d ln P / d lambda = 2 c2 lambda - 2 (1 + c2) / (sqrt(pi) erfcx)
         let dlog = 2.0 * self.exponent * lambda - (1.0 + self.exponent) * FRAC_2_SQRT_PI / x;
         (p, p * dlog)

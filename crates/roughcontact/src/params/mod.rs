@@ -311,7 +311,10 @@ params! {
         Effective, Model, None, "paper", "Correlations for P0' and a_L' of the approximate model", "";
     /// Rings of the radial grid.
     GridPoints = "grid_points", Kind::Count { min: 16, max: crate::limits::HARD_MAX_GRID_POINTS }, Effective, Numerics, None,
-        "400", "Number of rings of the radial grid (default: automatic, 200 for alpha >= 1e-3)", "";
+        "400", "Number of uniform rings of the radial grid, for reference runs (default: graded rings chosen for the accuracy target)", "";
+    /// Accuracy target of the full model's grid.
+    Accuracy = "accuracy", Q(Quantity::Dimensionless), Effective, Numerics, None,
+        "1e-4", "Relative accuracy of P0 and a_L the graded grid is refined to, in [1e-8, 0.1] (default 1e-4)", "";
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
         "60", "Maximum Newton iterations per pass (default 60)", "";

@@ -2,16 +2,18 @@
 
 use crate::error::ParamError;
 
-/// Numerical settings of the full numerical model. Defaults are chosen so that doubling
-/// the grid changes `P0` and `a_L` by less than 0.1 % (tested for 1e-4 <= alpha <= 100).
+/// Numerical settings of the full numerical model. By default the grid is chosen for the
+/// accuracy target (graded rings, `P0` and `a_L` within 1e-4 relative of the converged
+/// answer); a fixed number of uniform rings (`grid_points`) instead is for reference runs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolverConfig {
-    /// `None`: automatic ([`SolverConfig::grid_points_for`]).
+    /// `None`: graded rings to the accuracy target.
     pub(crate) grid_points: Option<usize>,
     pub(crate) tolerance: f64,
     pub(crate) load_tolerance: f64,
     pub(crate) max_iterations: usize,
     pub(crate) edge_pressure: f64,
+    pub(crate) accuracy: f64,
 }
 
 impl Default for SolverConfig {
@@ -22,18 +24,37 @@ impl Default for SolverConfig {
             load_tolerance: 1e-10,
             max_iterations: 60,
             edge_pressure: 1e-6,
+            accuracy: Self::DEFAULT_ACCURACY,
         }
     }
 }
 
 impl SolverConfig {
-    /// Number of rings of the automatic grid for alpha >= 1e-3.
-    pub const DEFAULT_GRID_POINTS: usize = 200;
-    /// Largest automatic grid.
-    pub const MAX_AUTO_GRID_POINTS: usize = 1200;
+    /// The default accuracy target: relative error of `P0` and `a_L`.
+    pub const DEFAULT_ACCURACY: f64 = 1e-4;
 
-    /// Number of rings on the radial domain, 16 to [`crate::limits::max_grid_points`]
-    /// (4000 unless raised), instead of the automatic choice.
+    /// Relative accuracy of `P0` and `a_L` that the graded grid is refined to, in
+    /// [1e-8, 0.1]. Default 1e-4. Ignored with a fixed `grid_points`.
+    pub fn accuracy(mut self, accuracy: f64) -> Result<Self, ParamError> {
+        if !(1e-8..=0.1).contains(&accuracy) {
+            return Err(ParamError::invalid(
+                crate::params::Param::Accuracy,
+                accuracy,
+                "must be in [1e-8, 0.1]",
+            ));
+        }
+        self.accuracy = accuracy;
+        Ok(self)
+    }
+
+    /// The accuracy target.
+    pub fn accuracy_target(&self) -> f64 {
+        self.accuracy
+    }
+
+    /// Number of uniform rings on the radial domain, 16 to
+    /// [`crate::limits::max_grid_points`] (4000 unless raised), instead of graded rings
+    /// chosen for the accuracy target (reference runs).
     pub fn grid_points(mut self, n: usize) -> Result<Self, ParamError> {
         if !(16..=crate::limits::max_grid_points() as usize).contains(&n) {
             return Err(ParamError::invalid(
@@ -104,22 +125,5 @@ impl SolverConfig {
     /// The fixed number of rings, if one was set.
     pub fn fixed_grid_points(&self) -> Option<usize> {
         self.grid_points
-    }
-
-    /// Rings used for roughness parameter `alpha`: the fixed number if set, else 200 for
-    /// `alpha >= 1e-3` and `200 (1e-3 / alpha)^(1/3)` below (rounded up to a multiple of 8,
-    /// at most 1200). Near the Hertz limit the pressure falls to zero over a band of width
-    /// about `alpha^(2/3) a_Hz` at the edge (the Hertz gap grows as `(r - a)^(3/2)`), which
-    /// the rings must resolve for `a_L` to be grid-independent.
-    pub fn grid_points_for(&self, alpha: f64) -> usize {
-        if let Some(n) = self.grid_points {
-            return n;
-        }
-        if alpha >= 1e-3 {
-            return Self::DEFAULT_GRID_POINTS;
-        }
-        let n = Self::DEFAULT_GRID_POINTS as f64 * (1e-3 / alpha).cbrt();
-        let n = (n / 8.0).ceil() as usize * 8;
-        n.min(Self::MAX_AUTO_GRID_POINTS)
     }
 }

@@ -55,6 +55,7 @@
 //! ```
 
 mod config;
+pub mod grid;
 mod newton;
 mod problem;
 mod solution;
@@ -64,8 +65,9 @@ use std::f64::consts::{PI, SQRT_2};
 use std::sync::{Arc, Mutex};
 
 pub use config::SolverConfig;
+pub use grid::GridShape;
 pub use problem::Problem;
-pub use solution::{Convergence, Profile, Solution};
+pub use solution::{Convergence, GridKind, Profile, Solution};
 
 use crate::correlations;
 use crate::diagnostics::Diagnostic;
@@ -82,7 +84,105 @@ use newton::{balance_approach, Eval, Grid, Outcome, ScaledLaw, State, Tolerances
 #[derive(Debug, Default)]
 pub struct Solver {
     config: SolverConfig,
-    kernels: Arc<Mutex<HashMap<usize, Arc<InfluenceMatrix>>>>,
+    kernels: Arc<Mutex<HashMap<GridShape, Arc<InfluenceMatrix>>>>,
+}
+
+/// Rings of the first graded grid (the one the domain and the grading are placed with).
+pub const START_RINGS: usize = 32;
+/// The finest grid the accuracy target may ask for.
+pub const MAX_ADAPTIVE_RINGS: usize = 4096;
+/// Rings of the profile of a smooth (Hertz) answer without a fixed grid.
+const SMOOTH_GRID_POINTS: usize = 200;
+/// Grid shapes kept in a solver's cache.
+const KERNEL_CACHE: usize = 256;
+
+/// The width (units of `a_Hz`) of the band at the macrocontact's edge over which the
+/// pressure falls, as the graded grid expects it: `alpha^(2/3)` (near the Hertz limit the
+/// gap outside the contact grows as `(r - a)^(3/2)` and the pressure vanishes once it is a
+/// few `sigma`, `alpha` in units of the Hertz approach), at most 1.
+fn edge_band(alpha: f64) -> f64 {
+    alpha.cbrt().powi(2).clamp(1e-9, 1.0)
+}
+
+/// The estimated relative error of the finest of nested grids (each with twice the rings
+/// of the one before) from their `(P0, a_L)`, the larger of the two: Roache's grid
+/// convergence index. With three grids whose changes `d1` (coarse pair) and `d2` (fine
+/// pair) have the same sign and an observed order `p = log2(d1 / d2)` from 1 to 3, it is
+/// `1.25 |d2| / (2^min(p, 2) - 1)` (safety factor 1.25, the order no better than the
+/// discretisation's 2); otherwise (two grids, oscillating or implausible convergence) it
+/// is `3 |d2| / (2^2 - 1) = |d2|`, the two-grid safety factor 3.
+fn error_estimate(history: &[(f64, f64)]) -> f64 {
+    let k = history.len();
+    let one = |q: &dyn Fn(&(f64, f64)) -> f64| -> f64 {
+        let fine = q(&history[k - 1]);
+        let d2 = (fine - q(&history[k - 2])) / fine;
+        if k >= 3 {
+            let d1 = (q(&history[k - 2]) - q(&history[k - 3])) / fine;
+            if d1 * d2 > 0.0 {
+                let p = (d1 / d2).log2();
+                if (1.0..=3.0).contains(&p) {
+                    return 1.25 * d2.abs() / (p.min(2.0).exp2() - 1.0);
+                }
+            }
+        }
+        d2.abs()
+    };
+    one(&|h| h.0).max(one(&|h| h.1))
+}
+
+/// How a solve places its grid.
+#[derive(Debug, Clone, Copy)]
+enum Placement {
+    /// This shape, on a domain that grows or shrinks to fit.
+    Fixed(GridShape),
+    /// `n` rings graded towards the macrocontact's edge with the band `eps` (units of
+    /// `a_Hz`), placed on each pass's solution.
+    Graded { n: usize, eps: f64 },
+}
+
+/// Where a neighbouring case's solve placed its first graded grid, and its state there
+/// (dimensionless): the start of a warm solve.
+#[derive(Debug, Clone)]
+struct Hint {
+    shape: GridShape,
+    outer: f64,
+    x: Vec<f64>,
+    state: State,
+}
+
+/// A solved pass: its grid and state, and the two numbers the accuracy target is on.
+struct Pass {
+    shape: GridShape,
+    outer: f64,
+    kernel: Arc<InfluenceMatrix>,
+    state: State,
+    /// P0 / P0_Hz.
+    p0: f64,
+    /// a_L / a_Hz (the domain's edge if the pressure never falls to 1 % of P0).
+    a_l: f64,
+}
+
+impl Pass {
+    fn new(
+        shape: GridShape,
+        outer: f64,
+        kernel: Arc<InfluenceMatrix>,
+        state: State,
+        grid: &Grid,
+        scaled: &ScaledLaw,
+        ev: &Eval,
+    ) -> Self {
+        let p0 = centre_pressure(grid, scaled, &state, ev);
+        let a_l = crossing(&grid.x, &ev.p, p0 * MACROCONTACT_PRESSURE).unwrap_or(grid.outer());
+        Self {
+            shape,
+            outer,
+            kernel,
+            state,
+            p0,
+            a_l,
+        }
+    }
 }
 
 /// Where the pressure falls to `P0 / 100`: the paper's macrocontact radius.
@@ -91,6 +191,8 @@ const MACROCONTACT_PRESSURE: f64 = 0.01;
 const TAIL_PRESSURE: f64 = 1e-7;
 /// Target position of the tail point in the domain after re-sizing.
 const TAIL_FRACTION: f64 = 0.85;
+/// A graded placement is kept when the tail point lies beyond this fraction of the domain.
+const SETTLED_TAIL: f64 = 0.6;
 /// Re-size when the tail point lies inside this fraction of the domain.
 const SHRINK_BELOW: f64 = 0.7;
 const MAX_PASSES: usize = 12;
@@ -117,104 +219,361 @@ impl Solver {
         &self.config
     }
 
-    /// The unit-ring influence matrix for `n` rings (built on first use, then cached).
-    pub fn kernel(&self, n: usize) -> Arc<InfluenceMatrix> {
+    /// The influence matrix of a grid shape (edges on `[0, 1]`; built on first use, then
+    /// cached; the cache holds at most [`KERNEL_CACHE`] shapes and is cleared when full).
+    pub fn kernel(&self, shape: GridShape) -> Arc<InfluenceMatrix> {
         let mut cache = match self.kernels.lock() {
             Ok(guard) => guard,
             Err(poisoned) => poisoned.into_inner(),
         };
+        if cache.len() >= KERNEL_CACHE && !cache.contains_key(&shape) {
+            cache.clear();
+        }
         cache
-            .entry(n)
-            .or_insert_with(|| Arc::new(InfluenceMatrix::uniform(n)))
+            .entry(shape)
+            .or_insert_with(|| Arc::new(InfluenceMatrix::new(&shape.edges())))
             .clone()
     }
 
-    /// Solves one case: passes over a domain that is resized until it fits the contact
-    /// (`next_domain`); on each, Newton from the previous pass's state (or the initial
-    /// state), with continuation in roughness as the fallback (`solve_on_grid`).
+    /// Solves one case. With a fixed number of rings (`grid_points`): uniform rings on a
+    /// domain resized until it fits the contact ([`Solver::passes`]). Otherwise (the
+    /// default) to the accuracy target: rings graded towards the macrocontact's edge
+    /// ([`grid`]), first [`START_RINGS`] of them while the domain and the grading are
+    /// placed on the solution, then twice as many on the same domain until two successive
+    /// grids agree on `P0` and `a_L` to the target; the finer one is returned, with the
+    /// difference as its error estimate.
     pub fn solve(&self, problem: &Problem) -> Result<Solution, SolveError> {
+        self.solve_hinted(problem, None).map(|(s, _)| s)
+    }
+
+    /// Solves many cases on all cores (rayon), in order: the cases are split into
+    /// contiguous runs, one per task, and within a run each case starts from its
+    /// predecessor's solution (grid placement and state, in the dimensionless variables)
+    /// when it has one, so a sweep or a sample of neighbouring cases skips most of the
+    /// placement passes; a warm start that fails is retried cold, so the answers are those
+    /// of [`Solver::solve`] to the accuracy target. The influence matrices are shared
+    /// (one per grid shape).
+    pub fn solve_many(&self, problems: &[Problem]) -> Vec<Result<Solution, SolveError>> {
+        use rayon::prelude::*;
+        let tasks = (rayon::current_num_threads() * 4).max(1);
+        let run = problems.len().div_ceil(tasks).max(1);
+        problems
+            .par_chunks(run)
+            .flat_map_iter(|chunk| {
+                let mut hint: Option<Hint> = None;
+                chunk
+                    .iter()
+                    .map(|p| {
+                        let warm = hint
+                            .take()
+                            .and_then(|h| self.solve_hinted(p, Some(&h)).ok());
+                        let out = match warm {
+                            Some(ok) => Ok(ok),
+                            None => self.solve_hinted(p, None),
+                        };
+                        match out {
+                            Ok((s, h)) => {
+                                hint = h;
+                                Ok(s)
+                            }
+                            Err(e) => Err(e),
+                        }
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    /// [`Solver::solve`], optionally from a neighbour's [`Hint`]; returns the hint for the
+    /// next case (none for a fixed grid or a smooth surface).
+    fn solve_hinted(
+        &self,
+        problem: &Problem,
+        hint: Option<&Hint>,
+    ) -> Result<(Solution, Option<Hint>), SolveError> {
         let Some(law) = problem.law() else {
-            return Ok(self.smooth_solution(problem));
+            return Ok((self.smooth_solution(problem), None));
         };
-        let n = self.config.grid_points_for(problem.alpha());
-        let kernel = self.kernel(n);
         let tol = Tolerances {
             residual: self.config.tolerance,
             load: self.config.load_tolerance,
             max_iterations: self.config.max_iterations,
         };
         let hz = problem.hertz();
-        let (alpha, tau) = (problem.alpha(), problem.tau());
         let scaled = ScaledLaw::new(law.as_ref(), hz.approach, hz.max_pressure);
-
-        let mut outer = initial_domain(law.as_ref(), alpha, tau, hz.max_pressure);
-        let mut previous: Option<(Vec<f64>, State)> = None;
         let mut stats = PassStats::default();
-        let mut shrunk = false;
         let mut ev = Eval::default();
-        let mut passes = 0;
-        let (final_state, grid) = loop {
-            passes += 1;
+        let outer = initial_domain(
+            law.as_ref(),
+            problem.alpha(),
+            problem.tau(),
+            hz.max_pressure,
+        );
+        if let Some(n) = self.config.fixed_grid_points() {
+            let pass = self.passes(
+                problem,
+                &scaled,
+                Placement::Fixed(GridShape::Uniform(n)),
+                outer,
+                None,
+                &tol,
+                &mut ev,
+                &mut stats,
+            )?;
+            return Ok((
+                self.finish(problem, &scaled, &pass, &ev, &stats, None),
+                None,
+            ));
+        }
+        let eps = edge_band(problem.alpha());
+        let mut coarse = self.passes(
+            problem,
+            &scaled,
+            Placement::Graded {
+                n: START_RINGS,
+                eps,
+            },
+            outer,
+            hint,
+            &tol,
+            &mut ev,
+            &mut stats,
+        )?;
+        let next_hint = {
+            let grid = Grid::new(&coarse.kernel, coarse.outer);
+            Hint {
+                shape: coarse.shape,
+                outer: coarse.outer,
+                x: grid.x.clone(),
+                state: coarse.state.clone(),
+            }
+        };
+        let max_rings = (crate::limits::max_grid_points() as usize).min(MAX_ADAPTIVE_RINGS);
+        // the nested grids' (P0, a_L), coarsest first: half the placed grid (for the
+        // observed order; skipped if it does not converge), the placed grid, then doubled
+        let mut history = Vec::new();
+        let half = coarse.shape.len() / 2;
+        if let Ok(h) = self.refine(problem, &scaled, &coarse, half, &tol, &mut ev, &mut stats) {
+            history.push((h.p0, h.a_l));
+        }
+        history.push((coarse.p0, coarse.a_l));
+        loop {
+            let n = 2 * coarse.shape.len();
+            let fine = self.refine(problem, &scaled, &coarse, n, &tol, &mut ev, &mut stats)?;
+            history.push((fine.p0, fine.a_l));
+            let estimate = error_estimate(&history);
+            if estimate <= self.config.accuracy || 2 * n > max_rings {
+                let reached = estimate <= self.config.accuracy;
+                let mut out = self.finish(problem, &scaled, &fine, &ev, &stats, Some(estimate));
+                if !reached {
+                    out.notes.push(Diagnostic::AccuracyNotReached {
+                        estimate,
+                        target: self.config.accuracy,
+                        rings: n,
+                    });
+                }
+                return Ok((out, Some(next_hint)));
+            }
+            coarse = fine;
+        }
+    }
+
+    /// The solution on `from`'s shape with `n` rings, on the same domain, from `from`'s
+    /// state interpolated; `ev` holds its evaluation.
+    #[allow(clippy::too_many_arguments)]
+    fn refine(
+        &self,
+        problem: &Problem,
+        scaled: &ScaledLaw,
+        from: &Pass,
+        n: usize,
+        tol: &Tolerances,
+        ev: &mut Eval,
+        stats: &mut PassStats,
+    ) -> Result<Pass, SolveError> {
+        let shape = from.shape.with_len(n);
+        let kernel = self.kernel(shape);
+        let grid = Grid::new(&kernel, from.outer);
+        let start = {
+            let old = Grid::new(&from.kernel, from.outer);
+            interpolate(&old.x, &from.state, &grid.x)
+        };
+        let (state, _) = self.solve_on_grid(problem, scaled, &grid, start, tol, ev, stats)?;
+        stats.passes += 1;
+        Ok(Pass::new(
+            shape,
+            from.outer,
+            kernel.clone(),
+            state,
+            &grid,
+            scaled,
+            ev,
+        ))
+    }
+
+    /// Passes over a domain resized until it fits the contact: on each, Newton from the
+    /// previous pass's state (or the initial state), with continuation in roughness as
+    /// the fallback (`solve_on_grid`). A fixed shape: the domain grows while the edge
+    /// pressure is too high and shrinks once when the tail lies deep inside
+    /// ([`next_domain`]). A graded shape is also re-placed on each pass's solution: the
+    /// domain `X = a_L / f` puts the macrocontact's edge exactly at the shape's edge `f`,
+    /// with the tail (`P = 1e-7 P0`) inside `0.85 X`; passes end when the placement no
+    /// longer moves (the edge within a tenth of its band).
+    #[allow(clippy::too_many_arguments)]
+    fn passes(
+        &self,
+        problem: &Problem,
+        scaled: &ScaledLaw,
+        placement: Placement,
+        mut outer: f64,
+        hint: Option<&Hint>,
+        tol: &Tolerances,
+        ev: &mut Eval,
+        stats: &mut PassStats,
+    ) -> Result<Pass, SolveError> {
+        let (alpha, tau) = (problem.alpha(), problem.tau());
+        let mut shape = match placement {
+            Placement::Fixed(shape) => shape,
+            Placement::Graded { .. } if hint.is_some() => {
+                let h = hint.expect("checked");
+                outer = h.outer;
+                h.shape
+            }
+            Placement::Graded { n, eps } => {
+                let a_l = correlations::macrocontact_radius_ratio(alpha, tau).max(1.0);
+                let f = (a_l / outer).min(0.9);
+                let shape = GridShape::graded(n, f, eps / outer);
+                if let Some(f) = shape.edge() {
+                    outer = outer.max(a_l / f);
+                }
+                shape
+            }
+        };
+        let mut previous: Option<Pass> = None;
+        let mut shrunk = false;
+        let mut count = 0;
+        loop {
+            count += 1;
+            stats.passes += 1;
+            let kernel = self.kernel(shape);
             let grid = Grid::new(&kernel, outer);
+            let warm = match (&previous, hint) {
+                (None, Some(h)) => Some(interpolate(&h.x, &h.state, &grid.x)),
+                _ => None,
+            };
             let start = match &previous {
-                None => match initial_state(&grid, &scaled, alpha, tau, SQRT_2 * alpha) {
+                None if warm.is_some() => warm.expect("checked"),
+                None => match initial_state(&grid, scaled, alpha, tau, SQRT_2 * alpha) {
                     Some(st) => st,
                     None => {
                         outer *= 1.5;
-                        if passes > MAX_PASSES {
-                            return Err(no_start(stats.iterations, outer, &tol));
+                        if count > MAX_PASSES {
+                            return Err(no_start(stats.iterations, outer, tol));
                         }
                         continue;
                     }
                 },
-                Some((old_x, old)) => interpolate(old_x, old, &grid.x),
+                Some(old) => {
+                    let old_grid = Grid::new(&old.kernel, old.outer);
+                    interpolate(&old_grid.x, &old.state, &grid.x)
+                }
             };
             let (st, outcome) =
-                self.solve_on_grid(problem, &scaled, &grid, start, &tol, &mut ev, &mut stats)?;
-            let p0 = centre_pressure(&grid, &scaled, &st, &ev);
-            let decision = next_domain(
-                outer,
-                ev.p[n - 1] / p0,
-                crossing(&grid.x, &ev.p, p0 * TAIL_PRESSURE),
-                self.config.edge_pressure,
-                shrunk,
-                passes >= MAX_PASSES,
-            );
-            match decision {
-                Domain::Accept => break (st, grid),
-                Domain::TooSmallAtLimit => {
-                    return Err(not_converged(
-                        stats.iterations,
-                        outcome.residual,
-                        outcome.load_error,
-                        &tol,
-                    ))
+                self.solve_on_grid(problem, scaled, &grid, start, tol, ev, stats)?;
+            let pass = Pass::new(shape, outer, kernel.clone(), st, &grid, scaled, ev);
+            let n = shape.len();
+            let edge = ev.p[n - 1] / pass.p0;
+            let tail = crossing(&grid.x, &ev.p, pass.p0 * TAIL_PRESSURE);
+            let last = count >= MAX_PASSES;
+            match placement {
+                Placement::Fixed(_) => {
+                    match next_domain(outer, edge, tail, self.config.edge_pressure, shrunk, last) {
+                        Domain::Accept => return Ok(pass),
+                        Domain::TooSmallAtLimit => {
+                            return Err(not_converged(
+                                stats.iterations,
+                                outcome.residual,
+                                outcome.load_error,
+                                tol,
+                            ))
+                        }
+                        Domain::Grow(x) => outer = x,
+                        Domain::Shrink(x) => {
+                            outer = x;
+                            shrunk = true;
+                        }
+                    }
                 }
-                Domain::Grow(x) => outer = x,
-                Domain::Shrink(x) => {
-                    outer = x;
-                    shrunk = true;
+                Placement::Graded { n, eps } => {
+                    let too_small = edge > self.config.edge_pressure;
+                    if too_small && last {
+                        return Err(not_converged(
+                            stats.iterations,
+                            outcome.residual,
+                            outcome.load_error,
+                            tol,
+                        ));
+                    }
+                    let wanted = if too_small {
+                        1.5 * outer
+                    } else {
+                        tail.map_or(1.5 * outer, |t| t / TAIL_FRACTION)
+                    };
+                    let a_l = pass.a_l.min(0.95 * wanted);
+                    let next = GridShape::graded(n, a_l / wanted, eps / wanted);
+                    let next_outer = next.edge().map_or(wanted, |f| a_l / f);
+                    // settled: the edge pressure small, the tail (if inside) in the outer
+                    // part, and a graded grid's edge within a tenth of its band of a_L
+                    let settled = !too_small
+                        && tail.is_none_or(|t| t >= SETTLED_TAIL * outer)
+                        && shape
+                            .edge()
+                            .is_none_or(|f| (f * outer - pass.a_l).abs() <= 0.1 * eps);
+                    if settled || (last && !too_small) {
+                        return Ok(pass);
+                    }
+                    shape = next;
+                    outer = next_outer;
                 }
             }
-            previous = Some((grid.x.clone(), st));
-        };
-        Ok(self.build_solution(
+            previous = Some(pass);
+        }
+    }
+
+    /// The solution of the last pass.
+    fn finish(
+        &self,
+        problem: &Problem,
+        scaled: &ScaledLaw,
+        pass: &Pass,
+        ev: &Eval,
+        stats: &PassStats,
+        error_estimate: Option<f64>,
+    ) -> Solution {
+        let grid = Grid::new(&pass.kernel, pass.outer);
+        let hz = problem.hertz();
+        self.build_solution(
             problem,
-            &scaled,
+            scaled,
             &grid,
-            &final_state,
-            &ev,
+            &pass.state,
+            ev,
             Convergence {
                 iterations: stats.iterations,
                 factorizations: stats.factorizations,
                 residual: ev.residual,
                 load_error: ev.load_error,
-                grid_points: n,
+                grid_points: pass.shape.len(),
+                grid: match pass.shape {
+                    GridShape::Uniform(_) => GridKind::Uniform,
+                    GridShape::Graded { .. } => GridKind::Graded,
+                },
+                error_estimate,
                 domain_radius: grid.outer() * hz.contact_radius,
-                passes,
+                passes: stats.passes,
                 continuation: stats.continuation,
             },
-        ))
+        )
     }
 
     /// One pass on a fixed grid: Newton from `start`; if it fails, continuation in
@@ -348,8 +707,9 @@ impl Solver {
         let y0 = (w0 - st.u).max(scaled.y_min);
         let p0 = scaled.eval(y0).0;
         let mut profile = Profile::default();
-        let mut push = |r: f64, p: f64, y: f64, w: f64| {
+        let mut push = |r: f64, width: f64, p: f64, y: f64, w: f64| {
             profile.r.push(r * a);
+            profile.ring_width.push(width * a);
             profile.pressure.push(p * p_hz);
             profile.separation.push(y * omega0);
             profile.bulk_deformation.push(w * omega0);
@@ -368,13 +728,13 @@ impl Solver {
                 profile.real_area_ratio.push(m.real_area_ratio);
             }
         };
-        push(0.0, p0, y0, w0);
+        push(0.0, 0.0, p0, y0, w0);
         for i in 0..n {
-            push(grid.x[i], ev.p[i], st.y[i], ev.w[i]);
+            push(grid.x[i], grid.width[i], ev.p[i], st.y[i], ev.w[i]);
         }
         // Ring areas (dimensional) for the totals.
         let ring_area: Vec<f64> = (0..n)
-            .map(|i| 2.0 * PI * grid.x[i] * grid.h * a * a)
+            .map(|i| 2.0 * PI * grid.x[i] * grid.width[i] * a * a)
             .collect();
         let real_area = (0..n)
             .map(|i| profile.real_area_ratio[i + 1] * ring_area[i])
@@ -412,13 +772,14 @@ impl Solver {
         let n = self
             .config
             .fixed_grid_points()
-            .unwrap_or(SolverConfig::DEFAULT_GRID_POINTS);
+            .unwrap_or(SMOOTH_GRID_POINTS);
         let (a, rho) = (hz.contact_radius, problem.contact().radius());
         let outer = 1.5 * a;
         let h = outer / n as f64;
         let mut profile = Profile::default();
-        let radii = std::iter::once(0.0).chain((0..n).map(|i| (i as f64 + 0.5) * h));
-        for r in radii {
+        let radii = std::iter::once((0.0, 0.0)).chain((0..n).map(|i| ((i as f64 + 0.5) * h, h)));
+        for (r, width) in radii {
+            profile.ring_width.push(width);
             let w = hertz_displacement(hz.max_pressure, a, problem.contact().modulus(), r);
             let inside = r < a;
             profile.r.push(r);
@@ -449,6 +810,8 @@ impl Solver {
                 residual: 0.0,
                 load_error: 0.0,
                 grid_points: n,
+                grid: GridKind::Uniform,
+                error_estimate: None,
                 domain_radius: outer,
                 passes: 0,
                 continuation: false,
@@ -495,6 +858,7 @@ fn no_start(iterations: usize, outer: f64, tol: &Tolerances) -> SolveError {
 /// Totals over the passes of one solve.
 #[derive(Debug, Default)]
 struct PassStats {
+    passes: usize,
     iterations: usize,
     factorizations: usize,
     continuation: bool,
@@ -700,20 +1064,86 @@ fn centre_pressure(grid: &Grid, law: &ScaledLaw, st: &State, ev: &Eval) -> f64 {
     law.eval((w0 - st.u).max(law.y_min)).0
 }
 
-/// The outermost radius where the pressure falls through `level`, by linear interpolation
-/// of ln p between the bracketing nodes (linear in p if the outer one is zero).
+/// The outermost radius where the pressure falls through `level`: between the bracketing
+/// nodes `k` (at or above) and `k + 1` (below), the root of the cubic through `ln p` at
+/// nodes `k - 1 .. k + 2` (fourth-order, so that `a_L` is as accurate as the pressures
+/// themselves on a coarse grid); linear interpolation of `ln p` where those four nodes
+/// are not all in contact or the cubic is not monotone there, and linear in `p` if the
+/// outer node is zero.
 fn crossing(x: &[f64], p: &[f64], level: f64) -> Option<f64> {
     let k = (0..p.len()).rev().find(|&i| p[i] >= level)?;
     if k + 1 >= p.len() {
         return None; // still above the level at the edge
     }
     let (p1, p2) = (p[k], p[k + 1]);
-    let t = if p2 > 0.0 {
-        (level.ln() - p1.ln()) / (p2.ln() - p1.ln())
-    } else {
-        (p1 - level) / p1
+    if p2 <= 0.0 {
+        let t = (p1 - level) / p1;
+        return Some(x[k] + t.clamp(0.0, 1.0) * (x[k + 1] - x[k]));
+    }
+    let target = level.ln();
+    let linear = {
+        let t = (target - p1.ln()) / (p2.ln() - p1.ln());
+        x[k] + t.clamp(0.0, 1.0) * (x[k + 1] - x[k])
     };
-    Some(x[k] + t.clamp(0.0, 1.0) * (x[k + 1] - x[k]))
+    if k == 0 || k + 2 >= p.len() || p[k - 1] <= 0.0 || p[k + 2] <= 0.0 {
+        return Some(linear);
+    }
+    let xs = [x[k - 1], x[k], x[k + 1], x[k + 2]];
+    let ys = [p[k - 1].ln(), p1.ln(), p2.ln(), p[k + 2].ln()];
+    let cubic = |t: f64| -> f64 {
+        (0..4)
+            .map(|i| {
+                let basis: f64 = (0..4)
+                    .filter(|&j| j != i)
+                    .map(|j| (t - xs[j]) / (xs[i] - xs[j]))
+                    .product();
+                ys[i] * basis
+            })
+            .sum()
+    };
+    // the cubic must fall monotonically through the level between the two nodes
+    let (a, b) = (x[k], x[k + 1]);
+    let samples: Vec<f64> = (0..=4)
+        .map(|i| cubic(a + (b - a) * i as f64 / 4.0))
+        .collect();
+    if samples.windows(2).any(|w| w[1] > w[0]) {
+        return Some(linear);
+    }
+    // secant (regula falsi, Illinois) on the bracket, from the linear estimate's bracket
+    let (mut lo, mut hi) = (a, b);
+    let (mut f_lo, mut f_hi) = (cubic(lo) - target, cubic(hi) - target);
+    let mut side = 0;
+    for _ in 0..60 {
+        let mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        let mid = if mid.is_finite() && mid > lo && mid < hi {
+            mid
+        } else {
+            0.5 * (lo + hi)
+        };
+        let f_mid = cubic(mid) - target;
+        if f_mid == 0.0 || hi - lo <= 1e-15 * hi {
+            return Some(mid);
+        }
+        if f_mid > 0.0 {
+            lo = mid;
+            f_lo = f_mid;
+            if side == 1 {
+                f_hi *= 0.5;
+            }
+            side = 1;
+        } else {
+            hi = mid;
+            f_hi = f_mid;
+            if side == -1 {
+                f_lo *= 0.5;
+            }
+            side = -1;
+        }
+        if (hi - lo).abs() <= 1e-14 * hi.abs() {
+            break;
+        }
+    }
+    Some(0.5 * (lo + hi))
 }
 
 #[cfg(test)]

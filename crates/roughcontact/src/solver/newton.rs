@@ -90,33 +90,51 @@ impl<'a> ScaledLaw<'a> {
     }
 }
 
-/// A uniform grid of `n` rings on `[0, outer]` (units of `a_Hz`).
+/// A grid of `n` rings on `[0, outer]` (units of `a_Hz`): the kernel's shape (edges on
+/// `[0, 1]`) scaled by `outer`.
 pub(crate) struct Grid<'k> {
     pub kernel: &'k InfluenceMatrix,
-    pub h: f64,
+    /// Ring midpoints.
     pub x: Vec<f64>,
-    /// `2 h / pi`: the kernel's scale in these units.
+    /// Ring widths.
+    pub width: Vec<f64>,
+    /// `3 x_j width_j`: the load weight of each ring (Eq. 14 on the rings).
+    pub load_weight: Vec<f64>,
+    /// `2 outer / pi`: the kernel's scale in these units.
     pub c: f64,
+    outer: f64,
 }
 
 impl<'k> Grid<'k> {
     pub fn new(kernel: &'k InfluenceMatrix, outer: f64) -> Self {
-        let h = outer / kernel.len() as f64;
+        let x: Vec<f64> = kernel.nodes().iter().map(|&t| t * outer).collect();
+        let width: Vec<f64> = kernel
+            .edges()
+            .windows(2)
+            .map(|w| (w[1] - w[0]) * outer)
+            .collect();
+        let load_weight = x.iter().zip(&width).map(|(x, w)| 3.0 * x * w).collect();
         Self {
             kernel,
-            h,
-            x: kernel.nodes().iter().map(|&t| t * h).collect(),
-            c: 2.0 * h / PI,
+            x,
+            width,
+            load_weight,
+            c: 2.0 * outer / PI,
+            outer,
         }
     }
 
     pub fn outer(&self) -> f64 {
-        self.h * self.x.len() as f64
+        self.outer
     }
 
-    /// Relative load error `3 h sum p_j x_j - 1`.
+    /// Relative load error `3 sum p_j x_j h_j - 1`.
     pub fn load_error(&self, p: &[f64]) -> f64 {
-        3.0 * self.h * p.iter().zip(&self.x).map(|(p, x)| p * x).sum::<f64>() - 1.0
+        p.iter()
+            .zip(&self.load_weight)
+            .map(|(p, w)| p * w)
+            .sum::<f64>()
+            - 1.0
     }
 }
 
@@ -239,7 +257,7 @@ impl Factorization {
         let c = grid.c;
         self.active.clear();
         for j in 0..n {
-            let load_coef = 3.0 * grid.h * grid.x[j] * ev.dp[j];
+            let load_coef = grid.load_weight[j] * ev.dp[j];
             let on = (c * ev.dp[j] * g.get(j, j)).abs() > ACTIVE_THRESHOLD
                 || load_coef.abs() > ACTIVE_THRESHOLD;
             self.is_active[j] = on;
@@ -257,7 +275,7 @@ impl Factorization {
                 let diag = if i == j { 1.0 } else { 0.0 };
                 a[(row, col)] = diag - g.get(i, j) * wj;
             }
-            a[(na, col)] = 3.0 * grid.h * grid.x[j] * ev.dp[j];
+            a[(na, col)] = grid.load_weight[j] * ev.dp[j];
         }
         for row in 0..na {
             a[(row, na)] = 1.0;
@@ -429,11 +447,11 @@ pub(crate) fn newton(
 /// even where the law saturates.
 pub(crate) fn balance_approach(grid: &Grid, law: &ScaledLaw, base: &[f64], s: f64) -> Option<f64> {
     let load = |u: f64| {
-        let p: Vec<f64> = base
-            .iter()
-            .map(|&b| law.eval((b - u).max(law.y_min)).0)
-            .collect();
-        grid.load_error(&p)
+        base.iter()
+            .zip(&grid.load_weight)
+            .map(|(&b, w)| law.eval((b - u).max(law.y_min)).0 * w)
+            .sum::<f64>()
+            - 1.0
     };
     let centre = base.iter().copied().fold(f64::INFINITY, f64::min);
     let mut step = s.max(1e-3);
@@ -521,7 +539,7 @@ mod tests {
     #[test]
     fn load_error_of_a_uniform_pressure_is_exact() {
         // p = 2/3 on [0, 1]: 3 h sum p x = 2 sum x h = 1 on the midpoint rule (exact for x).
-        let k = InfluenceMatrix::uniform(40);
+        let k = InfluenceMatrix::new(&super::super::grid::GridShape::Uniform(40).edges());
         let g = Grid::new(&k, 1.0);
         let p: Vec<f64> = g.x.iter().map(|_| 2.0 / 3.0).collect();
         assert!(g.load_error(&p).abs() < 1e-14);
@@ -533,7 +551,7 @@ mod tests {
         // Solve once, perturb the separations, and solve again: few iterations, same answer.
         let l = law();
         let scaled = ScaledLaw::new(&l, 2e-6, 6e8);
-        let k = InfluenceMatrix::uniform(64);
+        let k = InfluenceMatrix::new(&super::super::grid::GridShape::Uniform(64).edges());
         let grid = Grid::new(&k, 3.0);
         let s = 1.0;
         let tol = Tolerances {

@@ -15,6 +15,9 @@ pub struct Profile {
     /// Radial position, m.
     #[schemars(extend("x-unit" = "m"))]
     pub r: Vec<Metre>,
+    /// Width of the ring each point is the midpoint of, m (0 for the centre point).
+    #[schemars(extend("x-unit" = "m"))]
+    pub ring_width: Vec<Metre>,
     /// Equivalent contact pressure P(r), Pa (Eq. 15).
     #[schemars(extend("x-unit" = "Pa"))]
     pub pressure: Vec<Pascal>,
@@ -53,26 +56,26 @@ impl Profile {
     }
     /// Apparent area that each point stands for, m^2, so that `sum(f_i w_i)` is the
     /// integral of `f` over the plane: 0 for the point at `r = 0`, the ring area
-    /// `2 pi r_i h` for the ring midpoints `r_i` (uniform width `h = 2 r_1`), the same
-    /// midpoint rule as the solver's own totals.
+    /// `2 pi r_i h_i` for the ring midpoints `r_i` of width `h_i`, the same midpoint rule
+    /// as the solver's own totals.
     pub fn area_weights(&self) -> Vec<f64> {
-        let h = if self.r.len() > 1 {
-            2.0 * self.r[1]
-        } else {
-            0.0
-        };
         self.r
             .iter()
-            .enumerate()
-            .map(|(i, &r)| {
-                if i == 0 {
-                    0.0
-                } else {
-                    2.0 * std::f64::consts::PI * r * h
-                }
-            })
+            .zip(&self.ring_width)
+            .map(|(&r, &h)| 2.0 * std::f64::consts::PI * r * h)
             .collect()
     }
+}
+
+crate::choice! {
+    /// The kind of radial grid.
+    pub enum GridKind {
+        /// Rings of equal width.
+        Uniform = "uniform",
+        /// Rings graded towards the edge of the macrocontact.
+        Graded = "graded",
+    }
+    default Graded
 }
 
 /// How a solution was obtained.
@@ -89,6 +92,12 @@ pub struct Convergence {
     pub load_error: f64,
     /// Number of rings of the final grid.
     pub grid_points: usize,
+    /// Uniform rings or rings graded towards the macrocontact's edge (the accuracy target
+    /// grades them when the edge band is narrow; a fixed `grid_points` is uniform).
+    pub grid: GridKind,
+    /// Estimated relative error of `P0` and `a_L` (the larger): their change from the
+    /// grid with half the rings; null for a fixed grid.
+    pub error_estimate: Option<f64>,
     /// Outer radius of the final domain, m.
     #[schemars(extend("x-unit" = "m"))]
     pub domain_radius: Metre,
