@@ -280,6 +280,62 @@ fn _sweep<'py>(
     Ok((d, errors))
 }
 
+/// The full model for many variations of one case: `scalars` are keywords as for
+/// `_solve`; `arrays` maps keywords to float64 arrays (SI) of one length, one case per
+/// element. Solved on all cores without the GIL. Returns the numeric columns of the
+/// library's batch record and the error messages (None where solved).
+#[pyfunction]
+#[pyo3(signature = (arrays, **scalars))]
+fn _solve_batch<'py>(
+    py: Python<'py>,
+    arrays: &Bound<'py, PyDict>,
+    scalars: Option<&Bound<'py, PyDict>>,
+) -> PyResult<(Bound<'py, PyDict>, Vec<Option<String>>)> {
+    let base = case_from(Command::Solve, scalars)?;
+    let mut columns = Vec::new();
+    for (k, v) in arrays.iter() {
+        let name: String = k.extract()?;
+        let key = match Key::parse(&name, FrontEnd::Python) {
+            Some(key) if Command::Solve.takes(key) => key,
+            _ => {
+                return Err(PyTypeError::new_err(format!(
+                    "unexpected keyword argument '{name}'"
+                )))
+            }
+        };
+        if !matches!(key.param.info().kind, Kind::Quantity(_) | Kind::Curvature) {
+            return Err(PyTypeError::new_err(format!(
+                "{name}: only numeric parameters can vary in a batch"
+            )));
+        }
+        let values: PyReadonlyArray1<'py, f64> = v.extract()?;
+        columns.push((key, values.as_slice()?.to_vec()));
+    }
+    let results = py
+        .detach(|| report::solve_batch(&base, &columns, default_solver()))
+        .map_err(|(element, e)| {
+            let message = e.render(FrontEnd::Python);
+            let message = match element {
+                Some(i) => format!("{message} (element {i})"),
+                None => message,
+            };
+            match e {
+                ParamError::Unknown { .. } => PyTypeError::new_err(message),
+                _ => PyValueError::new_err(message),
+            }
+        })?;
+    let errors = results
+        .iter()
+        .map(|r| r.as_ref().err().map(|e| e.render(FrontEnd::Python)))
+        .collect();
+    let records: Vec<Option<report::BatchRecord>> = results.into_iter().map(Result::ok).collect();
+    let d = PyDict::new(py);
+    for (k, v) in report::numeric_columns(&records) {
+        d.set_item(k, PyArray1::from_vec(py, v))?;
+    }
+    Ok((d, errors))
+}
+
 fn elementwise<'py>(
     py: Python<'py>,
     (x, y): (PyReadonlyArray1<'py, f64>, PyReadonlyArray1<'py, f64>),
@@ -425,6 +481,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_compare, m)?)?;
     m.add_function(wrap_pyfunction!(_solve_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(_solve_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_max_pressure_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_macrocontact_radius_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_improved_max_pressure_ratio, m)?)?;

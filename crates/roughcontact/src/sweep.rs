@@ -253,6 +253,9 @@ pub fn run<F>(solver: &Solver, problems: &[Problem], skip: impl Fn(usize) -> boo
 where
     F: Fn(usize, Result<Record, SolveError>) + Sync,
 {
+    // cold solves: a resumed sweep's rows equal an uninterrupted one's byte for byte,
+    // which warm starts (whose path, and so last bits, depend on which neighbour was
+    // solved in this run) would break; `run_collect` warm-starts
     problems
         .par_iter()
         .enumerate()
@@ -260,11 +263,14 @@ where
         .for_each(|(i, p)| done(i, solver.solve(p).map(|s| Record::new(p, &s))));
 }
 
-/// Solves all `problems` in parallel and returns the results in input order.
+/// Solves all `problems` in parallel and returns the results in input order, each run of
+/// neighbouring cases warm-started ([`Solver::solve_many`]).
 pub fn run_collect(solver: &Solver, problems: &[Problem]) -> Vec<Result<Record, SolveError>> {
-    problems
-        .par_iter()
-        .map(|p| solver.solve(p).map(|s| Record::new(p, &s)))
+    solver
+        .solve_many(problems)
+        .into_iter()
+        .zip(problems)
+        .map(|(r, p)| r.map(|s| Record::new(p, &s)))
         .collect()
 }
 

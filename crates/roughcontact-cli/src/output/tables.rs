@@ -153,14 +153,21 @@ pub fn full_table(s: &FullReport) -> Table {
         .row(
             "iterations, residual",
             format!(
-                "{} ({} factorisations), {:.1e}   ({} rings to {})",
+                "{} ({} factorisations), {:.1e}   ({} {} rings to {})",
                 s.convergence.iterations,
                 s.convergence.factorizations,
                 s.convergence.residual,
                 s.convergence.grid_points,
+                s.convergence.grid,
                 length(s.convergence.domain_radius)
             ),
         );
+    if let Some(e) = s.convergence.error_estimate {
+        t.row(
+            "estimated error",
+            format!("{e:.1e} in P0 and a_L (grid convergence index of the last grids)"),
+        );
+    }
     if let Some(g) = s.greenwood_tripp {
         t.row(
             "asperities",

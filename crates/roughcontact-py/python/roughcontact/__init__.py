@@ -38,6 +38,7 @@ __all__ = [
     "compare",
     "gas",
     "sweep",
+    "solve_batch",
     "max_pressure_ratio",
     "macrocontact_radius_ratio",
     "improved_max_pressure_ratio",
@@ -181,6 +182,31 @@ def sweep(alpha, tau, modulus_to_hardness):
     """
     shape, (a, t, e) = _flat(alpha=alpha, tau=tau, modulus_to_hardness=modulus_to_hardness)
     out, errors = _roughcontact._sweep(a, t, e)
+    result = {k: v.reshape(shape) for k, v in out.items()}
+    result["errors"] = errors
+    return result
+
+
+def solve_batch(**case):
+    """The full model for many variations of one case, in one call.
+
+    Keywords are those of ``solve``; a keyword given as an array (numpy array, list or
+    tuple of numbers, SI units) varies, one case per element, and the arrays broadcast
+    against each other; the others (floats or strings with units) are shared. Solved on
+    all cores without the GIL, each case starting from its neighbour's solution. Returns
+    a dict of float64 arrays of the broadcast shape (``max_pressure``,
+    ``macrocontact_radius``, ``max_pressure_ratio``, ``macrocontact_radius_ratio``,
+    ``approach``, ``load``, ``real_contact_area``, ``alpha``, ``tau``, ``grid_points``,
+    ``error_estimate``; NaN where a case failed) and ``errors`` (a list, ``None`` where
+    solved). Invalid input raises ValueError naming the keyword and the element.
+    """
+    arrays = {k: v for k, v in case.items() if isinstance(v, (np.ndarray, list, tuple))}
+    scalars = {k: v for k, v in case.items() if k not in arrays}
+    if arrays:
+        shape, flat = _flat(**arrays)
+    else:
+        shape, flat = (), []
+    out, errors = _roughcontact._solve_batch(dict(zip(arrays, flat)), **scalars)
     result = {k: v.reshape(shape) for k, v in out.items()}
     result["errors"] = errors
     return result

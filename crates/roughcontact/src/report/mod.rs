@@ -818,3 +818,100 @@ pub fn numeric_columns<T: serde::Serialize + schemars::JsonSchema>(
         })
         .collect()
 }
+
+/// One case of a batch of full-model solves ([`solve_batch`]): the scalar results.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
+pub struct BatchRecord {
+    /// P0, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub max_pressure: f64,
+    /// a_L, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub macrocontact_radius: f64,
+    /// P0 / P0_Hz.
+    pub max_pressure_ratio: f64,
+    /// a_L / a_Hz.
+    pub macrocontact_radius_ratio: f64,
+    /// Approach u0, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub approach: f64,
+    /// Load recovered, N.
+    #[schemars(extend("x-unit" = "N"))]
+    pub load: f64,
+    /// Real contact area, m^2.
+    #[schemars(extend("x-unit" = "m^2"))]
+    pub real_contact_area: f64,
+    /// alpha, Eq. (22).
+    pub alpha: f64,
+    /// tau, Eq. (23).
+    pub tau: f64,
+    /// Rings of the final grid.
+    pub grid_points: usize,
+    /// Estimated relative error of P0 and a_L (null for a fixed grid).
+    pub error_estimate: Option<f64>,
+}
+
+impl BatchRecord {
+    /// The record of a solution.
+    pub fn of(s: &crate::solver::Solution) -> Self {
+        Self {
+            max_pressure: s.max_pressure,
+            macrocontact_radius: s.macrocontact_radius,
+            max_pressure_ratio: s.max_pressure_ratio,
+            macrocontact_radius_ratio: s.macrocontact_radius_ratio,
+            approach: s.approach,
+            load: s.load,
+            real_contact_area: s.real_contact_area,
+            alpha: s.alpha,
+            tau: s.tau,
+            grid_points: s.convergence.grid_points,
+            error_estimate: s.convergence.error_estimate,
+        }
+    }
+}
+
+/// The full model for many variations of one case: `base` with, for case `i`, each
+/// `(key, values)` of `arrays` set to `values[i]` (SI; all arrays of one length). Input
+/// errors are refused before anything is solved, with the element they are in (`None`:
+/// the base case or the arrays' lengths); the solves run on all cores
+/// ([`Solver::solve_many`], neighbours warm-starting each other), and each case's solve
+/// error is its own entry.
+#[allow(clippy::type_complexity)]
+pub fn solve_batch(
+    base: &CaseSpec,
+    arrays: &[(crate::params::Key, Vec<f64>)],
+    solver: &Solver,
+) -> Result<Vec<Result<BatchRecord, SolveError>>, (Option<usize>, crate::ParamError)> {
+    let n = arrays.first().map_or(1, |(_, v)| v.len());
+    if let Some((key, v)) = arrays.iter().find(|(_, v)| v.len() != n) {
+        return Err((
+            None,
+            crate::ParamError::conflict(
+                crate::message::Message::text("every array of a batch has the same length: ")
+                    .n(*key)
+                    .t(format!(" has {}, the first {n}", v.len())),
+            ),
+        ));
+    }
+    let solver = base
+        .solver_config()
+        .map(|c| solver.with_config(c))
+        .map_err(|e| (None, e))?;
+    let mut problems = Vec::with_capacity(n);
+    for i in 0..n {
+        let mut case = base.clone();
+        for (key, values) in arrays {
+            case.set(*key, values[i]).map_err(|e| (Some(i), e))?;
+        }
+        problems.push(case.problem().map_err(|e| (Some(i), e))?);
+    }
+    Ok(solver
+        .solve_many(&problems)
+        .into_iter()
+        .map(|r| {
+            let record = BatchRecord::of(&r?);
+            finite::check(&record)?;
+            Ok(record)
+        })
+        .collect())
+}

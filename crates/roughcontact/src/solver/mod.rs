@@ -87,6 +87,11 @@ pub struct Solver {
     kernels: Arc<Mutex<HashMap<GridShape, Arc<InfluenceMatrix>>>>,
 }
 
+/// Cases per run of warm starts in [`Solver::solve_many`] and sweeps: fixed, so that the
+/// answers do not depend on the number of threads.
+pub const WARM_RUN: usize = 16;
+/// Times a refinement may place its grid again on a finer a_L.
+const MAX_RESTARTS: usize = 3;
 /// Rings of the first graded grid (the one the domain and the grading are placed with).
 pub const START_RINGS: usize = 32;
 /// The finest grid the accuracy target may ask for.
@@ -130,6 +135,20 @@ fn error_estimate(history: &[(f64, f64)]) -> f64 {
     one(&|h| h.0).max(one(&|h| h.1))
 }
 
+/// The width of the band over which the separation rises by `4 sqrt(2) alpha` (the
+/// range of `lambda` over which the pressure falls from the law's ceiling to nothing) at
+/// the slope of the separation at `a_l`: from the nodes that bracket it.
+fn steep_band(x: &[f64], y: &[f64], a_l: f64, alpha: f64) -> f64 {
+    let k = x.partition_point(|&t| t < a_l).clamp(1, x.len() - 1);
+    let slope = ((y[k] - y[k - 1]) / (x[k] - x[k - 1])).abs();
+    let band = 4.0 * SQRT_2 * alpha / slope;
+    if band.is_finite() {
+        band.clamp(1e-9, 1.0)
+    } else {
+        1.0
+    }
+}
+
 /// How a solve places its grid.
 #[derive(Debug, Clone, Copy)]
 enum Placement {
@@ -141,9 +160,9 @@ enum Placement {
 }
 
 /// Where a neighbouring case's solve placed its first graded grid, and its state there
-/// (dimensionless): the start of a warm solve.
+/// (dimensionless): the start of a warm solve ([`Solver::solve_warm`]).
 #[derive(Debug, Clone)]
-struct Hint {
+pub struct WarmStart {
     shape: GridShape,
     outer: f64,
     x: Vec<f64>,
@@ -160,6 +179,10 @@ struct Pass {
     p0: f64,
     /// a_L / a_Hz (the domain's edge if the pressure never falls to 1 % of P0).
     a_l: f64,
+    /// The width of the band the pressure falls over at a_L (units of a_Hz).
+    band: f64,
+    /// Whether the ring at a_L is at most a quarter of the band wide.
+    resolved: bool,
 }
 
 impl Pass {
@@ -181,6 +204,8 @@ impl Pass {
             state,
             p0,
             a_l,
+            band: 1.0,
+            resolved: true,
         }
     }
 }
@@ -247,7 +272,7 @@ impl Solver {
     }
 
     /// Solves many cases on all cores (rayon), in order: the cases are split into
-    /// contiguous runs, one per task, and within a run each case starts from its
+    /// contiguous runs of [`WARM_RUN`], and within a run each case starts from its
     /// predecessor's solution (grid placement and state, in the dimensionless variables)
     /// when it has one, so a sweep or a sample of neighbouring cases skips most of the
     /// placement passes; a warm start that fails is retried cold, so the answers are those
@@ -255,42 +280,47 @@ impl Solver {
     /// (one per grid shape).
     pub fn solve_many(&self, problems: &[Problem]) -> Vec<Result<Solution, SolveError>> {
         use rayon::prelude::*;
-        let tasks = (rayon::current_num_threads() * 4).max(1);
-        let run = problems.len().div_ceil(tasks).max(1);
         problems
-            .par_chunks(run)
+            .par_chunks(WARM_RUN)
             .flat_map_iter(|chunk| {
-                let mut hint: Option<Hint> = None;
+                let mut warm = None;
                 chunk
                     .iter()
-                    .map(|p| {
-                        let warm = hint
-                            .take()
-                            .and_then(|h| self.solve_hinted(p, Some(&h)).ok());
-                        let out = match warm {
-                            Some(ok) => Ok(ok),
-                            None => self.solve_hinted(p, None),
-                        };
-                        match out {
-                            Ok((s, h)) => {
-                                hint = h;
-                                Ok(s)
-                            }
-                            Err(e) => Err(e),
-                        }
-                    })
+                    .map(|p| self.solve_warm(p, &mut warm))
                     .collect::<Vec<_>>()
             })
             .collect()
     }
 
-    /// [`Solver::solve`], optionally from a neighbour's [`Hint`]; returns the hint for the
-    /// next case (none for a fixed grid or a smooth surface).
+    /// [`Solver::solve`] starting from `warm`, a neighbouring case's [`WarmStart`] (its
+    /// grid placement and state in the dimensionless variables), which is replaced by this
+    /// case's. A warm start that fails is retried cold, so the answer is that of `solve` to
+    /// the accuracy target; a neighbour that is far off only costs passes.
+    pub fn solve_warm(
+        &self,
+        problem: &Problem,
+        warm: &mut Option<WarmStart>,
+    ) -> Result<Solution, SolveError> {
+        let out = match warm.take() {
+            Some(h) => match self.solve_hinted(problem, Some(&h)) {
+                Ok(ok) => Ok(ok),
+                Err(_) => self.solve_hinted(problem, None),
+            },
+            None => self.solve_hinted(problem, None),
+        };
+        out.map(|(s, h)| {
+            *warm = h;
+            s
+        })
+    }
+
+    /// [`Solver::solve`], optionally from a neighbour's [`WarmStart`]; returns the one for
+    /// the next case (none for a fixed grid or a smooth surface).
     fn solve_hinted(
         &self,
         problem: &Problem,
-        hint: Option<&Hint>,
-    ) -> Result<(Solution, Option<Hint>), SolveError> {
+        hint: Option<&WarmStart>,
+    ) -> Result<(Solution, Option<WarmStart>), SolveError> {
         let Some(law) = problem.law() else {
             return Ok((self.smooth_solution(problem), None));
         };
@@ -341,7 +371,7 @@ impl Solver {
         )?;
         let next_hint = {
             let grid = Grid::new(&coarse.kernel, coarse.outer);
-            Hint {
+            WarmStart {
                 shape: coarse.shape,
                 outer: coarse.outer,
                 x: grid.x.clone(),
@@ -352,18 +382,63 @@ impl Solver {
         // the nested grids' (P0, a_L), coarsest first: half the placed grid (for the
         // observed order; skipped if it does not converge), the placed grid, then doubled
         let mut history = Vec::new();
-        let half = coarse.shape.len() / 2;
-        if let Ok(h) = self.refine(problem, &scaled, &coarse, half, &tol, &mut ev, &mut stats) {
-            history.push((h.p0, h.a_l));
-        }
-        history.push((coarse.p0, coarse.a_l));
+        let mut restarts = 0;
+        self.start_history(
+            problem,
+            &scaled,
+            &coarse,
+            &tol,
+            &mut ev,
+            &mut stats,
+            &mut history,
+        );
         loop {
             let n = 2 * coarse.shape.len();
-            let fine = self.refine(problem, &scaled, &coarse, n, &tol, &mut ev, &mut stats)?;
+            let mut fine = self.refine(problem, &scaled, &coarse, n, &tol, &mut ev, &mut stats)?;
+            // a grid placed on a coarse a_L can miss an edge band far narrower than its
+            // rings: when the finer a_L lies outside the graded rings' tenth of the band
+            // of the shape's edge, place the grid again on it (same rings) and start the
+            // convergence history afresh (at most MAX_RESTARTS times)
+            let misplaced = fine
+                .shape
+                .edge()
+                .is_some_and(|f| (f * fine.outer - fine.a_l).abs() > 0.1 * fine.band);
+            if misplaced && restarts < MAX_RESTARTS && 2 * n <= max_rings {
+                restarts += 1;
+                let grid = Grid::new(&fine.kernel, fine.outer);
+                let warm = WarmStart {
+                    shape: fine.shape,
+                    outer: fine.outer,
+                    x: grid.x.clone(),
+                    state: fine.state.clone(),
+                };
+                fine = self.passes(
+                    problem,
+                    &scaled,
+                    Placement::Graded { n, eps: fine.band },
+                    fine.outer,
+                    Some(&warm),
+                    &tol,
+                    &mut ev,
+                    &mut stats,
+                )?;
+                history.clear();
+                self.start_history(
+                    problem,
+                    &scaled,
+                    &fine,
+                    &tol,
+                    &mut ev,
+                    &mut stats,
+                    &mut history,
+                );
+                coarse = fine;
+                continue;
+            }
             history.push((fine.p0, fine.a_l));
             let estimate = error_estimate(&history);
-            if estimate <= self.config.accuracy || 2 * n > max_rings {
-                let reached = estimate <= self.config.accuracy;
+            let reached = estimate <= self.config.accuracy && fine.resolved && history.len() >= 2;
+            if reached || 2 * n > max_rings {
                 let mut out = self.finish(problem, &scaled, &fine, &ev, &stats, Some(estimate));
                 if !reached {
                     out.notes.push(Diagnostic::AccuracyNotReached {
@@ -376,6 +451,26 @@ impl Solver {
             }
             coarse = fine;
         }
+    }
+
+    /// The start of a convergence history on `placed`'s grid: the grid with half its rings
+    /// (for the observed order; left out if it does not converge), then `placed` itself.
+    #[allow(clippy::too_many_arguments)]
+    fn start_history(
+        &self,
+        problem: &Problem,
+        scaled: &ScaledLaw,
+        placed: &Pass,
+        tol: &Tolerances,
+        ev: &mut Eval,
+        stats: &mut PassStats,
+        history: &mut Vec<(f64, f64)>,
+    ) {
+        let half = placed.shape.len() / 2;
+        if let Ok(h) = self.refine(problem, scaled, placed, half, tol, ev, stats) {
+            history.push((h.p0, h.a_l));
+        }
+        history.push((placed.p0, placed.a_l));
     }
 
     /// The solution on `from`'s shape with `n` rings, on the same domain, from `from`'s
@@ -400,15 +495,15 @@ impl Solver {
         };
         let (state, _) = self.solve_on_grid(problem, scaled, &grid, start, tol, ev, stats)?;
         stats.passes += 1;
-        Ok(Pass::new(
-            shape,
-            from.outer,
-            kernel.clone(),
-            state,
-            &grid,
-            scaled,
-            ev,
-        ))
+        let pass = Pass::new(shape, from.outer, kernel.clone(), state, &grid, scaled, ev);
+        // the ring at a_L must resolve the band the pressure falls over there
+        let k = grid.x.partition_point(|&t| t < pass.a_l).min(n - 1);
+        let resolved = grid.width[k] <= 0.25 * from.band;
+        Ok(Pass {
+            band: from.band,
+            resolved,
+            ..pass
+        })
     }
 
     /// Passes over a domain resized until it fits the contact: on each, Newton from the
@@ -426,7 +521,7 @@ impl Solver {
         scaled: &ScaledLaw,
         placement: Placement,
         mut outer: f64,
-        hint: Option<&Hint>,
+        hint: Option<&WarmStart>,
         tol: &Tolerances,
         ev: &mut Eval,
         stats: &mut PassStats,
@@ -452,6 +547,7 @@ impl Solver {
         let mut previous: Option<Pass> = None;
         let mut shrunk = false;
         let mut count = 0;
+
         loop {
             count += 1;
             stats.passes += 1;
@@ -504,7 +600,12 @@ impl Solver {
                         }
                     }
                 }
-                Placement::Graded { n, eps } => {
+                Placement::Graded { n, eps: band } => {
+                    // the band the pressure falls over where it is 1 % of P0: the a priori
+                    // one, or narrower where the gap opens steeply there (a saturated,
+                    // plastic edge: the separation rises by the law's range, about
+                    // 4 sqrt(2) alpha, over 4 sqrt(2) alpha / slope)
+                    let eps = band.min(steep_band(&grid.x, &pass.state.y, pass.a_l, alpha));
                     let too_small = edge > self.config.edge_pressure;
                     if too_small && last {
                         return Err(not_converged(
@@ -530,7 +631,7 @@ impl Solver {
                             .edge()
                             .is_none_or(|f| (f * outer - pass.a_l).abs() <= 0.1 * eps);
                     if settled || (last && !too_small) {
-                        return Ok(pass);
+                        return Ok(Pass { band: eps, ..pass });
                     }
                     shape = next;
                     outer = next_outer;

@@ -1,0 +1,235 @@
+//! Graded grids and the accuracy target (the full model's default): against uniform
+//! reference grids at the corners of the range, the error estimate against the true
+//! error, the exact ring kernel on unequal rings, batches and warm starts.
+
+use roughcontact::halfspace::InfluenceMatrix;
+use roughcontact::hertz::hertz_displacement;
+use roughcontact::nondim;
+use roughcontact::solver::{GridKind, GridShape, Problem, Solution, Solver, SolverConfig};
+use roughcontact::{EquivalentContact, Microhardness};
+
+const E: f64 = 112.1e9;
+const SIGMA: f64 = 1e-6;
+const SLOPE: f64 = 0.1;
+
+fn case(alpha: f64, tau: f64, eh: f64) -> Problem {
+    let (load, rho) = nondim::dimensional_case(alpha, tau, SIGMA, E);
+    let contact = EquivalentContact::new(E, rho, SIGMA, Some(SLOPE)).unwrap();
+    Problem::plastic(contact, load, Microhardness::constant(E / eh).unwrap()).unwrap()
+}
+
+fn table1() -> Problem {
+    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    Problem::plastic(
+        contact,
+        50.0,
+        Microhardness::vickers(6.27e9, -0.15).unwrap(),
+    )
+    .unwrap()
+}
+
+fn uniform(n: usize) -> Solver {
+    Solver::new(SolverConfig::default().grid_points(n).unwrap())
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+/// The larger relative difference of P0 and a_L.
+fn diff(a: &Solution, b: &Solution) -> f64 {
+    rel(a.max_pressure, b.max_pressure).max(rel(a.macrocontact_radius, b.macrocontact_radius))
+}
+
+#[test]
+fn default_accuracy_at_the_corners_against_uniform_references() {
+    // Reference: 1600 uniform rings (the pre-graded reference), whose own error is bounded
+    // by its change from 800 rings (second order: the change is three times its error, so
+    // this bound is conservative). The default (accuracy 1e-4) must be within 1e-4 of the
+    // converged answer, i.e. of the reference within 1e-4 plus the reference's bound; and
+    // the reported estimate must bound the error the same way.
+    let (fine, coarse) = (uniform(1600), uniform(800));
+    let default = Solver::default();
+    let mut cases = vec![("table1".to_string(), table1())];
+    for alpha in [1e-4, 100.0] {
+        for tau in [5.0, 1e6] {
+            for eh in [3.0, 1000.0] {
+                cases.push((format!("{alpha:e} {tau:e} {eh}"), case(alpha, tau, eh)));
+            }
+        }
+    }
+    cases.push(("1 1e3 30".into(), case(1.0, 1e3, 30.0)));
+    for (name, p) in &cases {
+        let r = fine.solve(p).unwrap();
+        let r_bound = diff(&r, &coarse.solve(p).unwrap());
+        let s = default.solve(p).unwrap();
+        let err = diff(&s, &r);
+        let est = s.convergence.error_estimate.unwrap();
+        println!(
+            "{name}: {} rings, error {err:.1e}, estimate {est:.1e}, reference bound {r_bound:.1e}",
+            s.convergence.grid_points
+        );
+        assert!(
+            err <= 1e-4 + r_bound,
+            "{name}: {err} (reference bound {r_bound})"
+        );
+        assert!(est <= 1e-4, "{name}: {est}");
+        assert!(err <= est + r_bound, "{name}: error {err}, estimate {est}");
+    }
+    // where the uniform reference is itself poor (a saturated centre, tau = 5: bound 9e-4
+    // above) the limit is analytic: the pressure is H over the whole contact and falls to
+    // zero within a band of about 4 sqrt(2) alpha / a_L' = 6e-5 a_Hz, so the load balance
+    // F = pi a^2 H gives a_L' = sqrt(2 / (3 eta)), eta = H / P0_Hz, to the band's 7e-6
+    let p = case(1e-4, 5.0, 1000.0);
+    let s = default.solve(&p).unwrap();
+    let eta = E / 1000.0 / p.hertz().max_pressure;
+    assert!(rel(s.max_pressure_ratio, eta) < 1e-12);
+    let a_sat = (2.0 / (3.0 * eta)).sqrt();
+    let err = rel(s.macrocontact_radius_ratio, a_sat);
+    let est = s.convergence.error_estimate.unwrap();
+    println!(
+        "saturated: a_L' {} vs {a_sat}: {err:.1e}, estimate {est:.1e}",
+        s.macrocontact_radius_ratio
+    );
+    assert!(err <= 1e-4 && err <= est + 1e-5, "{err} {est}");
+}
+
+#[test]
+fn a_tighter_target_is_met_and_the_estimate_bounds_the_error() {
+    // Table 1 and a rough case at 1e-6, against 3200 uniform rings (bounded by its change
+    // from 1600).
+    for p in [table1(), case(10.0, 1e3, 30.0)] {
+        let r = uniform(3200).solve(&p).unwrap();
+        let r_bound = diff(&r, &uniform(1600).solve(&p).unwrap());
+        let s = Solver::new(SolverConfig::default().accuracy(1e-6).unwrap())
+            .solve(&p)
+            .unwrap();
+        let est = s.convergence.error_estimate.unwrap();
+        let err = diff(&s, &r);
+        println!(
+            "1e-6: {} rings, error {err:.1e}, estimate {est:.1e}, ref {r_bound:.1e}",
+            s.convergence.grid_points
+        );
+        assert!(est <= 1e-6);
+        assert!(err <= est + r_bound, "{err} {est} {r_bound}");
+    }
+}
+
+#[test]
+fn a_fixed_grid_keeps_its_meaning() {
+    let s = uniform(200).solve(&table1()).unwrap();
+    assert_eq!(s.convergence.grid_points, 200);
+    assert_eq!(s.convergence.grid, GridKind::Uniform);
+    assert_eq!(s.convergence.error_estimate, None);
+    assert_eq!(s.profile.r.len(), 201);
+    // equal rings: every width the domain over 200
+    let h = s.convergence.domain_radius / 200.0;
+    assert!(s.profile.ring_width[1..].iter().all(|w| rel(*w, h) < 1e-12));
+}
+
+#[test]
+fn near_the_hertz_limit_the_grid_is_graded_and_the_profile_integrates_to_the_load() {
+    let p = case(1e-4, 1e3, 30.0);
+    let s = Solver::default().solve(&p).unwrap();
+    assert_eq!(s.convergence.grid, GridKind::Graded);
+    let w = &s.profile.ring_width;
+    let (lo, hi) = w[1..]
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    assert!(hi / lo > 5.0, "{lo} {hi}");
+    // the narrowest rings are at the macrocontact's edge
+    let k = (1..w.len()).min_by(|&i, &j| w[i].total_cmp(&w[j])).unwrap();
+    assert!((s.profile.r[k] / s.macrocontact_radius - 1.0).abs() < 0.02);
+    // the rings' areas carry the load (the midpoint rule of the solver's own balance)
+    let load: f64 = s
+        .profile
+        .area_weights()
+        .iter()
+        .zip(&s.profile.pressure)
+        .map(|(a, p)| a * p)
+        .sum();
+    assert!(rel(load, p.load()) < 1e-8, "{load}");
+}
+
+#[test]
+fn the_exact_kernel_on_graded_rings_gives_the_hertz_displacement() {
+    // Ring-average Hertz pressure on rings graded towards the contact's edge (f = 0.5 of a
+    // domain of 2 a): the collocated displacement is the Hertz one to the accuracy of the
+    // uniform grid with the same rings or better (uniform 200: 1.4e-4, observed 2.5e-5).
+    let check = |shape: GridShape| {
+        let edges = shape.edges();
+        let (x, n) = (2.0, edges.len() - 1);
+        let g = InfluenceMatrix::new(&edges);
+        let prim = |s: f64| -(1.0 - s.min(1.0).powi(2)).powf(1.5) / 3.0;
+        let p: Vec<f64> = (0..n)
+            .map(|j| {
+                let (s0, s1) = (edges[j] * x, edges[j + 1] * x);
+                (prim(s1) - prim(s0)) / (0.5 * (s1 * s1 - s0 * s0))
+            })
+            .collect();
+        let mut w = vec![0.0; n];
+        g.apply(&p, x, &mut w);
+        let mut worst = 0.0f64;
+        for (i, &t) in g.nodes().iter().enumerate() {
+            worst = worst.max(rel(w[i], hertz_displacement(1.0, 1.0, 1.0, t * x)));
+        }
+        worst.max(rel(
+            g.apply_centre(&p, x),
+            hertz_displacement(1.0, 1.0, 1.0, 0.0),
+        ))
+    };
+    let u = check(GridShape::Uniform(200));
+    let graded = check(GridShape::graded(200, 0.5, 1e-3));
+    println!("Hertz displacement: uniform {u:.1e}, graded {graded:.1e}");
+    assert!(graded < u && graded < 5e-5, "{graded} vs {u}");
+}
+
+#[test]
+fn an_unreachable_target_says_so() {
+    let s = Solver::new(SolverConfig::default().accuracy(1e-8).unwrap())
+        .solve(&case(1e-3, 5.0, 1000.0))
+        .unwrap();
+    let est = s.convergence.error_estimate.unwrap();
+    if est > 1e-8 {
+        assert!(
+            s.notes.iter().any(|d| d.code() == "accuracy_not_reached"),
+            "{:?}",
+            s.notes
+        );
+    }
+    assert!(SolverConfig::default().accuracy(0.0).is_err());
+    assert!(SolverConfig::default().accuracy(f64::NAN).is_err());
+    assert!(SolverConfig::default().accuracy(0.5).is_err());
+}
+
+#[test]
+fn solve_many_answers_each_case_in_order_to_the_target() {
+    // 60 neighbouring loads and one that cannot be carried, in between
+    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    let h = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let mut problems: Vec<Problem> = (0..60)
+        .map(|i| Problem::plastic(contact.clone(), 30.0 + i as f64, h).unwrap())
+        .collect();
+    problems.insert(30, Problem::plastic(contact.clone(), 1e12, h).unwrap());
+    let solver = Solver::default();
+    let many = solver.solve_many(&problems);
+    assert_eq!(many.len(), problems.len());
+    assert!(many[30].is_err());
+    for (i, (r, p)) in many.iter().zip(&problems).enumerate() {
+        if i == 30 {
+            continue;
+        }
+        let warm = r.as_ref().unwrap();
+        let cold = solver.solve(p).unwrap();
+        assert!(rel(warm.load, p.load()) < 1e-8, "{i}");
+        // both within the target of the converged answer
+        assert!(diff(warm, &cold) <= 2e-4, "{i}: {}", diff(warm, &cold));
+    }
+    // deterministic: the same answers again (runs of fixed length, whatever the threads)
+    let again = solver.solve_many(&problems);
+    for (a, b) in many.iter().zip(&again) {
+        if let (Ok(a), Ok(b)) = (a, b) {
+            assert_eq!(a.max_pressure.to_bits(), b.max_pressure.to_bits());
+        }
+    }
+}
