@@ -62,7 +62,7 @@ def test_approx_and_thermal_equal_the_cli():
 def test_arrays_are_float64_of_the_right_length_and_dicts_complete():
     r = rc.solve(**TABLE1)
     n = len(r.profile.r)
-    assert n > 100
+    assert n == r.convergence.grid_points + 1 and n > 50  # rings to the accuracy target, plus r = 0
     for key, arr in r.profile.to_dict().items():
         assert isinstance(arr, np.ndarray) and arr.dtype == np.float64 and arr.shape == (n,), key
     d = r.to_dict()
@@ -286,3 +286,44 @@ def test_flat_joints():
     assert abs(t.micro_resistance * t.contact_conductance * np.pi * 0.0125 ** 2 - 1) < 1e-12
     with pytest.raises(ValueError, match="body_radius"):
         rc.thermal(radius="flat", load="50N", roughness="1.41um", slope=0.107, hardness="3GPa", conductivity=16.6)
+
+
+# --- Batches: one call, many cases (issue: ten times faster) ----------------------------
+
+TABLE1_BASE = dict(radius="25mm", roughness="1.41um", slope=0.107, modulus="112.1GPa",
+                   vickers_c1="6.27GPa", vickers_c2=-0.15)
+
+
+def test_solve_batch_equals_single_solves_to_the_accuracy_target():
+    loads = np.linspace(30.0, 80.0, 40)
+    out = rc.solve_batch(load=loads, **TABLE1_BASE)
+    assert out["max_pressure"].shape == (40,)
+    assert all(e is None for e in out["errors"])
+    for i in (0, 17, 39):
+        s = rc.solve(load=loads[i], **TABLE1_BASE)
+        # each within the default accuracy (1e-4) of the converged answer, so within 2e-4
+        # of each other (the batch warm-starts from neighbours, the single solve is cold)
+        assert abs(out["max_pressure"][i] / s.max_pressure - 1) < 2e-4
+        assert abs(out["macrocontact_radius"][i] / s.macrocontact_radius - 1) < 2e-4
+        assert out["error_estimate"][i] <= 1e-4
+    assert np.allclose(out["load"], loads, rtol=1e-8)
+
+
+def test_solve_batch_broadcasts_and_reports_failures_per_case():
+    out = rc.solve_batch(load=np.array([[40.0], [50.0]]),
+                         roughness=np.array([1.2e-6, 1.41e-6, 1.6e-6]),
+                         **{k: v for k, v in TABLE1_BASE.items() if k != "roughness"})
+    assert out["max_pressure"].shape == (2, 3)
+    assert np.all(np.diff(out["max_pressure"], axis=1) < 0)  # rougher: lower P0
+    bad = rc.solve_batch(load=np.array([50.0, 1e12]), **TABLE1_BASE)
+    assert bad["errors"][0] is None and bad["errors"][1]
+    assert np.isnan(bad["max_pressure"][1]) and np.isfinite(bad["max_pressure"][0])
+
+
+def test_solve_batch_refuses_bad_input_naming_the_element():
+    with pytest.raises(ValueError, match=r"load.*element 1"):
+        rc.solve_batch(load=np.array([50.0, -1.0]), **TABLE1_BASE)
+    with pytest.raises(TypeError, match="model"):
+        rc.solve_batch(model=np.array([1.0]), load=50.0, **TABLE1_BASE)
+    with pytest.raises(TypeError):
+        rc.solve_batch(load=np.array([50.0]), nonsense=1.0, **TABLE1_BASE)

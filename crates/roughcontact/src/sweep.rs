@@ -255,7 +255,7 @@ where
 {
     // cold solves: a resumed sweep's rows equal an uninterrupted one's byte for byte,
     // which warm starts (whose path, and so last bits, depend on which neighbour was
-    // solved in this run) would break; `run_collect` warm-starts
+    // solved in this run) would break
     problems
         .par_iter()
         .enumerate()
@@ -263,14 +263,14 @@ where
         .for_each(|(i, p)| done(i, solver.solve(p).map(|s| Record::new(p, &s))));
 }
 
-/// Solves all `problems` in parallel and returns the results in input order, each run of
-/// neighbouring cases warm-started ([`Solver::solve_many`]).
+/// Solves all `problems` in parallel and returns the results in input order; cold, as
+/// [`run`], so that each record equals the case solved alone (a sweep is data: the same
+/// case gives the same bits whatever else is in it; batches warm-start,
+/// [`Solver::solve_many`]).
 pub fn run_collect(solver: &Solver, problems: &[Problem]) -> Vec<Result<Record, SolveError>> {
-    solver
-        .solve_many(problems)
-        .into_iter()
-        .zip(problems)
-        .map(|(r, p)| r.map(|s| Record::new(p, &s)))
+    problems
+        .par_iter()
+        .map(|p| solver.solve(p).map(|s| Record::new(p, &s)))
         .collect()
 }
 
