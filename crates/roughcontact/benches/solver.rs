@@ -1,9 +1,12 @@
-//! Benchmarks of the full numerical model (issue #3): the Table 1 case at three grid
-//! sizes with a warm influence-matrix cache (one `Solver` reused, as in a sweep), and the
-//! one-off cost of building the influence matrix.
+//! Benchmarks of the full numerical model: the Table 1 case at the default accuracy (graded
+//! rings to 1e-4 on P0 and a_L) and on uniform grids, near the Hertz limit (alpha = 1e-4,
+//! 1e-6), a batch of 10 000 Table 1 variations (`Solver::solve_many`), all with a warm
+//! influence-matrix cache (one `Solver` reused, as in a sweep), and the one-off cost of
+//! building the influence matrix.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use roughcontact::halfspace::InfluenceMatrix;
+use roughcontact::nondim;
 use roughcontact::solver::{Problem, Solver, SolverConfig};
 use roughcontact::{EquivalentContact, Microhardness};
 use std::hint::black_box;
@@ -18,10 +21,10 @@ fn solve(c: &mut Criterion) {
     let vickers = table1(Microhardness::vickers(6.27e9, -0.15).unwrap());
     let constant = table1(Microhardness::constant(3.5e9).unwrap());
     let default = Solver::default();
-    group.bench_function("default_grid_local_hardness", |b| {
+    group.bench_function("default_accuracy_local_hardness", |b| {
         b.iter(|| default.solve(black_box(&vickers)).unwrap())
     });
-    group.bench_function("default_grid_constant_hardness", |b| {
+    group.bench_function("default_accuracy_constant_hardness", |b| {
         b.iter(|| default.solve(black_box(&constant)).unwrap())
     });
     for n in [100, 200, 400, 800] {
@@ -30,6 +33,38 @@ fn solve(c: &mut Criterion) {
             b.iter(|| solver.solve(black_box(&vickers)).unwrap())
         });
     }
+    group.finish();
+    // near the Hertz limit (tau = 1000, E'/H = 30, constant hardness), default accuracy
+    let mut group = c.benchmark_group("hertz_limit");
+    group.sample_size(10);
+    for alpha in [1e-4, 1e-6] {
+        let (load, rho) = nondim::dimensional_case(alpha, 1e3, 1e-6, 112.1e9);
+        let contact = EquivalentContact::new(112.1e9, rho, 1e-6, Some(0.1)).unwrap();
+        let p = Problem::plastic(
+            contact,
+            load,
+            Microhardness::constant(112.1e9 / 30.0).unwrap(),
+        )
+        .unwrap();
+        default.solve(&p).unwrap();
+        group.bench_with_input(
+            BenchmarkId::new("default_accuracy", alpha),
+            &alpha,
+            |b, _| b.iter(|| default.solve(black_box(&p)).unwrap()),
+        );
+    }
+    group.finish();
+    // 10 000 variations of Table 1 (loads 40-60 N) in one call, on all cores
+    let mut group = c.benchmark_group("batch");
+    group.sample_size(10);
+    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    let h = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let problems: Vec<Problem> = (0..10_000)
+        .map(|i| Problem::plastic(contact.clone(), 40.0 + 20.0 * i as f64 / 1e4, h).unwrap())
+        .collect();
+    group.bench_function("table1_variations_10000", |b| {
+        b.iter(|| default.solve_many(black_box(&problems)))
+    });
     group.finish();
 }
 

@@ -83,4 +83,21 @@ fn main() {
         );
     }
     println!("worst error {worst:.2e}; smallest estimate/error {worst_bound:.2}");
+    // uniform grids on three of the cases, for the README's table
+    for (name, p) in cases
+        .iter()
+        .filter(|(n, _)| n == "table1" || n == "a=1e-4 t=1e3 E/H=30" || n == "a=1e2 t=1e3 E/H=30")
+    {
+        let r = reference.solve(p).unwrap();
+        for n in [100, 200, 400] {
+            let (u, t) = time(
+                &Solver::new(SolverConfig::default().grid_points(n).unwrap()),
+                p,
+            );
+            let e = (u.max_pressure / r.max_pressure - 1.0)
+                .abs()
+                .max((u.macrocontact_radius / r.macrocontact_radius - 1.0).abs());
+            println!("{name}, uniform {n}, {e:.1e}, {:.0} us", t * 1e6);
+        }
+    }
 }

@@ -30,6 +30,8 @@ pub struct Figure {
 /// Shared inputs of the figures.
 pub struct Context {
     solver: Solver,
+    /// For profiles: to [`FIGURE_ACCURACY`], enough rings for smooth curves.
+    fine: Solver,
     table1: Solution,
     data: Option<PathBuf>,
     /// Full model over alpha at each tau of [`TAUS`] (E'/H = 30), shared by Figs. 12, 13.
@@ -40,21 +42,32 @@ fn table1_contact() -> EquivalentContact {
     EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).expect("Table 1 is valid")
 }
 
+/// The accuracy target of the figures' full-model solves.
+const FIGURE_ACCURACY: f64 = 1e-6;
+
 fn table1_hardness() -> Microhardness {
     Microhardness::vickers(6.27e9, -0.15).expect("Table 1 is valid")
 }
 
 impl Context {
     /// Solves the Table 1 case; `data` is the thermal data file for the validation figure.
+    /// Profiles are solved to 1e-6 (rather than the default 1e-4) so that they have enough
+    /// rings to draw smooth curves (256 for Table 1); scalars to the default.
     pub fn new(data: Option<PathBuf>) -> Result<Self, CliError> {
         let solver = Solver::default();
-        let table1 = solver.solve(&Problem::plastic(
+        let fine = solver.with_config(
+            roughcontact::solver::SolverConfig::default()
+                .accuracy(FIGURE_ACCURACY)
+                .expect("a valid accuracy"),
+        );
+        let table1 = fine.solve(&Problem::plastic(
             table1_contact(),
             50.0,
             table1_hardness(),
         )?)?;
         Ok(Self {
             solver,
+            fine,
             table1,
             data,
             tau_sweeps: OnceLock::new(),
@@ -285,7 +298,7 @@ fn fig09(c: &Context) -> Result<Chart, CliError> {
     let upto = 1.0e-3;
     let mut series = Vec::new();
     for (k, (p, sigma)) in problems.iter().zip(sigmas).enumerate() {
-        let s = c.solver.solve(p)?;
+        let s = c.fine.solve(p)?;
         let label = format!("sigma = {} um", crate::output::significant(sigma * UM, 3));
         series.push(profile_series(
             &s.profile,
@@ -320,7 +333,7 @@ fn fig10(c: &Context) -> Result<Chart, CliError> {
     let mut series = Vec::new();
     for (k, alpha) in [0.05, 0.3, 1.0, 3.0, 20.0].iter().enumerate() {
         let s = c
-            .solver
+            .fine
             .solve(&DimensionlessCase::new(*alpha, 1000.0, 30.0)?.problem()?)?;
         let keep: Vec<usize> = (0..s.profile.len())
             .filter(|&i| s.profile.r[i] <= 1.3 * s.macrocontact_radius)
@@ -525,12 +538,12 @@ fn fig16(_: &Context) -> Result<Chart, CliError> {
 fn greenwood_tripp(c: &Context) -> Result<Chart, CliError> {
     let contact = EquivalentContact::new(112e9, 0.01, 1e-6, Some(0.1))?;
     let (beta, sigma) = (20e-6, 1e-6);
-    let plastic = c.solver.solve(&Problem::plastic(
+    let plastic = c.fine.solve(&Problem::plastic(
         contact.clone(),
         50.0,
         Microhardness::constant(3e9)?,
     )?)?;
-    let elastic = c.solver.solve(&Problem::elastic(
+    let elastic = c.fine.solve(&Problem::elastic(
         contact,
         50.0,
         beta,
