@@ -380,9 +380,17 @@ fn solution_satisfies_eq6_by_independent_quadrature() {
     // double-exponential rule (piecewise-linear pressure between profile points), then
     // check Eq. (8) at the profile points: Y = w_b - u0 + r^2/(2 rho). The difference is
     // the discretisation error of the rings, O(h^2): required below 2 % of sigma and
-    // 0.5 % of w_b(0).
-    let p = table1();
-    let s = solve(&p);
+    // 0.5 % of w_b(0). On Table 1's grid (uniform) and on a graded one (alpha = 1e-2).
+    for p in [table1(), case(1e-2, 1e3, 30.0, false)] {
+        eq6_check(&p);
+    }
+}
+
+fn eq6_check(p: &Problem) {
+    let s = solve(p);
+    if p.alpha() < 0.1 {
+        assert_eq!(s.convergence.grid, roughcontact::solver::GridKind::Graded);
+    }
     let (r, pr) = (&s.profile.r, &s.profile.pressure);
     let interp = |x: f64| -> f64 {
         if x >= *r.last().unwrap() {
