@@ -43,6 +43,8 @@ enum Command {
     Sweep(commands::sweep::SweepArgs),
     /// A gas's properties at a temperature (and mean free path at a pressure).
     Gas(commands::gas::GasArgs),
+    /// Roughness sigma and slope m of a measured profile (form removed, waviness filtered).
+    Surface(commands::surface::SurfaceArgs),
     /// Refit Eqs. (24), (26) and the improved correlation to a sweep.
     Fit(commands::fit::FitArgs),
     /// Check a model against measurements (validate thermal DATA.csv).
@@ -60,6 +62,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Fit(args) => commands::fit::run(&args),
         Command::Gas(args) => commands::gas::run(&args),
+        Command::Surface(args) => commands::surface::run(&args),
     }
 }
 

@@ -336,6 +336,39 @@ fn _solve_batch<'py>(
     Ok((d, errors))
 }
 
+/// Surface parameters of a measured trace: `text` (CSV) or positions and heights (m).
+#[pyfunction]
+#[pyo3(signature = (text=None, x=None, z=None, **kwargs))]
+fn _surface<'py>(
+    py: Python<'py>,
+    text: Option<String>,
+    x: Option<PyReadonlyArray1<'py, f64>>,
+    z: Option<PyReadonlyArray1<'py, f64>>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let case = case_from(Command::Surface, kwargs)?;
+    let to_py = |e: Result<ParamError, roughcontact::trace::TraceError>| match e {
+        Ok(p) => param_error(p),
+        Err(t) => PyValueError::new_err(t.render(FrontEnd::Python)),
+    };
+    let r = match (text, x, z) {
+        (Some(t), None, None) => py.detach(|| report::surface(&case, &t)).map_err(to_py)?,
+        (None, Some(x), Some(z)) => {
+            let trace =
+                roughcontact::trace::Trace::new(x.as_slice()?.to_vec(), z.as_slice()?.to_vec())
+                    .map_err(|e| PyValueError::new_err(e.to_string()))?;
+            py.detach(|| report::surface_of(&case, &trace))
+                .map_err(to_py)?
+        }
+        _ => {
+            return Err(PyTypeError::new_err(
+                "give a trace file (path) or both x and z (arrays, m)",
+            ))
+        }
+    };
+    to_python(py, &r)
+}
+
 fn elementwise<'py>(
     py: Python<'py>,
     (x, y): (PyReadonlyArray1<'py, f64>, PyReadonlyArray1<'py, f64>),
@@ -482,6 +515,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_solve_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(_solve_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(_surface, m)?)?;
     m.add_function(wrap_pyfunction!(_max_pressure_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_macrocontact_radius_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_improved_max_pressure_ratio, m)?)?;

@@ -327,3 +327,41 @@ def test_solve_batch_refuses_bad_input_naming_the_element():
         rc.solve_batch(model=np.array([1.0]), load=50.0, **TABLE1_BASE)
     with pytest.raises(TypeError):
         rc.solve_batch(load=np.array([50.0]), nonsense=1.0, **TABLE1_BASE)
+
+
+# --- Surfaces from measured traces ----------------------------------------------------
+
+def _sine_trace(n=4001, dx=0.25e-6, amplitude=1e-6, wavelength=50e-6):
+    x = np.arange(n) * dx
+    return x, amplitude * np.sin(2 * np.pi * x / wavelength)
+
+
+def test_surface_from_arrays_and_from_a_file_equal_the_cli(tmp_path):
+    x, z = _sine_trace()
+    r = rc.surface(x=x, z=z)
+    # a sine over 20 periods: Rq = A / sqrt 2, Delta q = A k / sqrt 2 (to the line fit)
+    assert abs(r.roughness / (1e-6 / np.sqrt(2)) - 1) < 2e-3
+    assert abs(r.slope / (1e-6 * 2 * np.pi / 50e-6 / np.sqrt(2)) - 1) < 2e-3
+    path = tmp_path / "t.csv"
+    path.write_text("x [mm],z [um]\n" + "".join(f"{float(a) * 1e3!r},{float(b) * 1e6!r}\n" for a, b in zip(x, z)))
+    f = rc.surface(str(path))
+    assert abs(f.roughness / r.roughness - 1) < 1e-9
+    out = subprocess.run([BIN, "surface", str(path), "--format", "json"], capture_output=True, text=True, check=True)
+    cli = json.loads(out.stdout)
+    assert cli.keys() == f.to_dict().keys()
+    assert abs(cli["slope"] / f.slope - 1) < 1e-12
+    g = rc.surface(str(path), form="polynomial", form_degree=3, cutoff="0.25mm")
+    assert g.form == "polynomial" and g.form_degree == 3 and g.cutoff == 0.25e-3
+
+
+def test_surface_refuses_bad_traces():
+    x, z = _sine_trace(n=100)
+    with pytest.raises(ValueError, match="at least 256"):
+        rc.surface(x=x, z=z)
+    x, z = _sine_trace()
+    with pytest.raises(ValueError, match="three cutoffs"):
+        rc.surface(x=x, z=z, cutoff="1mm")
+    with pytest.raises(ValueError, match="form_degree"):
+        rc.surface(x=x, z=z, form="polynomial", form_degree=0)
+    with pytest.raises(TypeError):
+        rc.surface(x=x)

@@ -100,6 +100,20 @@ pub enum Diagnostic {
     },
     /// A gas at pressure 0: the vacuum model.
     GasAtZeroPressure,
+    /// A trace sampled more coarsely than the slope needs.
+    CoarseSampling {
+        /// Sampling interval, m.
+        interval: f64,
+        /// The largest interval without this warning, m.
+        limit: f64,
+    },
+    /// Heights far from the Gaussian distribution the model assumes.
+    NonGaussianHeights {
+        /// Rsk.
+        skewness: f64,
+        /// Rku.
+        kurtosis: f64,
+    },
     /// The full model's finest grid did not reach the accuracy target.
     AccuracyNotReached {
         /// The error estimate reached.
@@ -142,6 +156,8 @@ impl Diagnostic {
             Self::GasDataExtrapolated { .. } => "gas_data_extrapolated",
             Self::GasAtZeroPressure => "gas_at_zero_pressure",
             Self::AccuracyNotReached { .. } => "accuracy_not_reached",
+            Self::CoarseSampling { .. } => "coarse_sampling",
+            Self::NonGaussianHeights { .. } => "non_gaussian_heights",
         }
     }
 
@@ -167,6 +183,20 @@ impl Diagnostic {
                 "smooth surface (roughness 0): the Hertz solution (Eq. 16)".into()
             }
             Self::Continuation => "converged with continuation in roughness".into(),
+            Self::CoarseSampling { interval, limit } => format!(
+                "sampling interval {:.3} um is coarser than {:.3} um (ISO 3274's largest for \
+                 the 2.5 um short-wavelength cutoff): the RMS slope depends on the sampling \
+                 interval and is underestimated by coarse sampling",
+                interval * 1e6,
+                limit * 1e6
+            )
+            .into(),
+            Self::NonGaussianHeights { skewness, kurtosis } => format!(
+                "heights far from Gaussian (skewness {skewness:.2}, kurtosis {kurtosis:.2}; \
+                 Gaussian: 0 and 3, flagged beyond 0.5 and 3 +- 1): the model assumes \
+                 Gaussian heights"
+            )
+            .into(),
             Self::AccuracyNotReached {
                 estimate,
                 target,

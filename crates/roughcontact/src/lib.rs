@@ -43,6 +43,7 @@ pub mod solver;
 pub mod surface;
 pub mod sweep;
 pub mod thermal;
+pub mod trace;
 pub mod units;
 pub mod validation;
 

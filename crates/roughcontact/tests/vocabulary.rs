@@ -109,14 +109,14 @@ fn diagnostics_render_per_front_end() {
 fn every_key_reads_a_value_of_its_kind() {
     // One good text per kind; each key stores it and reports it back.
     for key in all_keys() {
+        let count;
         let text = match key.param.info().kind {
             Kind::Quantity(_) => "1.5",
             Kind::Curvature => "flat",
-            Kind::Count { min, .. } => {
-                if min > 16 {
-                    unreachable!()
-                }
-                "100"
+            Kind::Count { min, max } => {
+                // a whole number inside the key's range
+                count = ((min + max.min(200)) / 2).to_string();
+                count.as_str()
             }
             Kind::Choice(c) => c.values[c.values.len() - 1].name,
         };

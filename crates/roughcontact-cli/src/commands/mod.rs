@@ -7,6 +7,7 @@ pub mod fit;
 pub mod gas;
 pub mod hertz;
 pub mod solve;
+pub mod surface;
 pub mod sweep;
 pub mod thermal;
 pub mod validate;

@@ -11,6 +11,62 @@ use roughcontact::validation::{ConformingValidation, Errors, Group, ThermalValid
 
 use super::{area, force, length, pressure, significant, Summary, Table};
 
+impl Summary for roughcontact::trace::SurfaceReport {
+    fn diagnostics(&self) -> Vec<&Diagnostics> {
+        vec![&self.diagnostics]
+    }
+    fn summary(&self) -> String {
+        let um = |v: f64| format!("{} um", significant(v * 1e6, 4));
+        let mut t = Table::new(format!(
+            "Surface parameters of a trace ({} points, {} evaluated)",
+            self.points, self.evaluated_points
+        ));
+        t.row(
+            "roughness Rq (sigma)",
+            format!(
+                "{} +- {}",
+                um(self.roughness),
+                um(self.roughness_standard_error)
+            ),
+        )
+        .row(
+            "RMS slope Delta q (m)",
+            format!(
+                "{} +- {}   (Lambert's Eq. 20 at this Rq: {})",
+                significant(self.slope, 4),
+                significant(self.slope_standard_error, 2),
+                significant(self.lambert_slope, 3)
+            ),
+        )
+        .row("Ra", um(self.ra))
+        .row(
+            "skewness, kurtosis",
+            format!(
+                "{}, {}",
+                significant(self.skewness, 3),
+                significant(self.kurtosis, 3)
+            ),
+        )
+        .row("sampling interval", um(self.sampling_interval))
+        .row("correlation length", um(self.correlation_length))
+        .row(
+            "form removed, cutoff",
+            format!(
+                "{}{}, {}",
+                roughcontact::params::Choice::name(self.form),
+                self.form_degree
+                    .map(|d| format!(" of degree {d}"))
+                    .unwrap_or_default(),
+                self.cutoff.map_or("no filter".to_string(), |c| format!(
+                    "{} mm (ISO 16610-21 Gaussian)",
+                    significant(c * 1e3, 4)
+                ))
+            ),
+        );
+        t.render()
+    }
+}
+
 impl Summary for roughcontact::report::GasReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]

@@ -39,6 +39,7 @@ __all__ = [
     "gas",
     "sweep",
     "solve_batch",
+    "surface",
     "max_pressure_ratio",
     "macrocontact_radius_ratio",
     "improved_max_pressure_ratio",
@@ -210,6 +211,32 @@ def solve_batch(**case):
     result = {k: v.reshape(shape) for k, v in out.items()}
     result["errors"] = errors
     return result
+
+
+def surface(path=None, *, x=None, z=None, **options):
+    """Surface parameters of a measured profile: ``roughness`` (Rq, the sigma of a case),
+    ``slope`` (Delta q, its m), ``ra``, ``skewness``, ``kurtosis``, their standard errors,
+    ``sampling_interval``, ... (the keys of ``roughcontact surface --format json``).
+
+    Give a CSV trace file ``path`` (header and columns x, z; units in the header, as
+    ``x [mm]``, or by ``x_unit``/``z_unit``) or arrays ``x`` and ``z`` in metres. Options:
+    ``form`` ("line", "circle", "polynomial" with ``form_degree``) and ``cutoff`` (the
+    ISO 16610-21 Gaussian filter's lambda_c, e.g. "0.8mm"). A trace that cannot be used
+    raises ValueError with the reason.
+    """
+    if path is not None:
+        if x is not None or z is not None:
+            raise TypeError("give a trace file or x and z, not both")
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        data = _roughcontact._surface(text=text, **options)
+    else:
+        if x is None or z is None:
+            raise TypeError("give a trace file (path) or both x and z (arrays, m)")
+        data = _roughcontact._surface(x=_real("x", x).ravel(), z=_real("z", z).ravel(), **options)
+    for message in dict.fromkeys(_warnings(data)):
+        warnings.warn(message, RangeWarning, stacklevel=2)
+    return Result(data)
 
 
 def _vectorised(f, *args, **arrays):

@@ -65,6 +65,8 @@ pub enum Group {
     Numerics,
     /// The gas in the gaps, its state, accommodation and radiation.
     Gas,
+    /// A measured surface trace: form, filter, units.
+    Surface,
 }
 
 impl Group {
@@ -76,6 +78,7 @@ impl Group {
             Group::Model => "Model",
             Group::Numerics => "Solver",
             Group::Gas => "Gas and radiation",
+            Group::Surface => "Trace",
         }
     }
 }
@@ -315,6 +318,21 @@ params! {
     /// Accuracy target of the full model's grid.
     Accuracy = "accuracy", Q(Quantity::Dimensionless), Effective, Numerics, None,
         "1e-4", "Relative accuracy of P0 and a_L the graded grid is refined to, in [1e-8, 0.1] (default 1e-4)", "";
+    /// Form removed from a measured trace.
+    Form = "form", Kind::Choice(&<crate::trace::Form as Choice>::INFO), Effective, Surface, None,
+        "line", "Form removed from the trace before its parameters are computed", "";
+    /// Degree of a polynomial form.
+    FormDegree = "form_degree", Kind::Count { min: 1, max: 10 }, Effective, Surface, None,
+        "2", "Degree of the polynomial form, 1 to 10 (default 2)", "";
+    /// Waviness cutoff of the Gaussian filter.
+    Cutoff = "cutoff", Q(Quantity::Length), Effective, Surface, None,
+        "0.8mm", "Waviness cutoff lambda_c of the ISO 16610-21 Gaussian filter, e.g. 0.8mm (absent: no filter)", "";
+    /// Length of one unit of a trace's x column.
+    XUnit = "x_unit", Q(Quantity::Length), Effective, Surface, None,
+        "1mm", "Length of one unit of the trace's x column, e.g. 1mm (default: the header's unit, else metres)", "";
+    /// Length of one unit of a trace's z column.
+    ZUnit = "z_unit", Q(Quantity::Length), Effective, Surface, None,
+        "1um", "Length of one unit of the trace's z column, e.g. 1um (default: the header's unit, else metres)", "";
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
         "60", "Maximum Newton iterations per pass (default 60)", "";
@@ -537,6 +555,8 @@ crate::choice! {
         Sweep = "sweep",
         /// The properties of a gas at a temperature.
         Gas = "gas",
+        /// Surface parameters from a measured trace.
+        Surface = "surface",
     }
     default Solve
 }
@@ -557,6 +577,7 @@ impl Command {
             Command::Compare => &[Group::Contact, Group::Numerics],
             Command::Sweep => &[Group::Contact, Group::Numerics],
             Command::Gas => &[Group::Gas],
+            Command::Surface => &[Group::Surface],
         }
     }
 

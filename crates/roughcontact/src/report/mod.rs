@@ -915,3 +915,38 @@ pub fn solve_batch(
         })
         .collect())
 }
+
+/// `surface`: the parameters of the measured trace `text` (CSV, `x, z`) with the case's
+/// `form`, `form_degree`, `cutoff`, `x_unit` and `z_unit`. A trace that cannot be used is
+/// the [`crate::trace::TraceError`] in `Err(Err(..))`; a parameter breaking its rule is
+/// `Err(Ok(..))`.
+pub fn surface(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<crate::trace::SurfaceReport, Result<crate::ParamError, crate::trace::TraceError>> {
+    let positive = |p: Param| {
+        case.number(p)
+            .map(|v| crate::check::positive(p, v))
+            .transpose()
+            .map_err(Ok)
+    };
+    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
+    let trace = crate::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
+    surface_of(case, &trace)
+}
+
+/// `surface` on a trace already read (positions and heights in m): the case's `form`,
+/// `form_degree` and `cutoff`.
+pub fn surface_of(
+    case: &CaseSpec,
+    trace: &crate::trace::Trace,
+) -> Result<crate::trace::SurfaceReport, Result<crate::ParamError, crate::trace::TraceError>> {
+    let cutoff = case
+        .number(Param::Cutoff)
+        .map(|v| crate::check::positive(Param::Cutoff, v))
+        .transpose()
+        .map_err(Ok)?;
+    let form: crate::trace::Form = case.choice(Param::Form);
+    let degree = case.count(Param::FormDegree).unwrap_or(2) as usize;
+    crate::trace::analyse(trace, form, degree, cutoff).map_err(Err)
+}

@@ -245,7 +245,7 @@ impl Solver {
     }
 
     /// The influence matrix of a grid shape (edges on `[0, 1]`; built on first use, then
-    /// cached; the cache holds at most [`KERNEL_CACHE`] shapes and is cleared when full).
+    /// cached; the cache holds at most 256 shapes and is cleared when full).
     pub fn kernel(&self, shape: GridShape) -> Arc<InfluenceMatrix> {
         let mut cache = match self.kernels.lock() {
             Ok(guard) => guard,
@@ -261,7 +261,7 @@ impl Solver {
     }
 
     /// Solves one case. With a fixed number of rings (`grid_points`): uniform rings on a
-    /// domain resized until it fits the contact ([`Solver::passes`]). Otherwise (the
+    /// domain resized until it fits the contact. Otherwise (the
     /// default) to the accuracy target: rings graded towards the macrocontact's edge
     /// ([`grid`]), first [`START_RINGS`] of them while the domain and the grading are
     /// placed on the solution, then twice as many on the same domain until two successive

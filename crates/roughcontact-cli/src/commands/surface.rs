@@ -1,0 +1,87 @@
+//! `roughcontact surface TRACE.csv`: the roughness and slope of a measured profile (the
+//! sigma and m a case needs), after form removal and, with a cutoff, the Gaussian filter.
+
+use std::ffi::OsString;
+use std::path::PathBuf;
+
+use clap::{ArgMatches, Args, FromArgMatches};
+use roughcontact::case::{CaseSpec, Input, Origin};
+use roughcontact::params::{Command, FrontEnd};
+use roughcontact::report;
+
+use crate::case_input::{flag, read_text};
+use crate::error::CliError;
+use crate::output::{self, FormatArgs};
+
+/// Largest trace file read, bytes.
+const MAX_TRACE_FILE: u64 = 256 << 20;
+
+/// The flags of `surface`, from the parameter table, as text.
+#[derive(Debug, Clone, Default)]
+pub struct SurfaceFlags(Vec<(roughcontact::params::Key, String)>);
+
+impl FromArgMatches for SurfaceFlags {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut flags = Vec::new();
+        for key in Command::Surface.keys() {
+            if let Some(os) = m.get_one::<OsString>(&key.name()) {
+                let text = os.to_str().map(str::to_string).ok_or_else(|| {
+                    clap::Error::raw(
+                        clap::error::ErrorKind::InvalidUtf8,
+                        format!(
+                            "{}: the value is not valid UTF-8\n",
+                            key.spelled(FrontEnd::Cli)
+                        ),
+                    )
+                })?;
+                flags.push((key, text));
+            }
+        }
+        Ok(Self(flags))
+    }
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(m)?;
+        Ok(())
+    }
+}
+
+impl Args for SurfaceFlags {
+    fn augment_args(mut cmd: clap::Command) -> clap::Command {
+        for key in Command::Surface.keys() {
+            cmd = cmd.arg(flag(key));
+        }
+        cmd
+    }
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+/// Arguments of `roughcontact surface`.
+#[derive(Debug, Args)]
+pub struct SurfaceArgs {
+    /// The trace: CSV with a header and columns x, z (the first two, or those named x
+    /// and z); units in the header (`x [mm]`, `z [um]`) or by --x-unit, --z-unit.
+    #[arg(value_name = "TRACE.csv")]
+    trace: PathBuf,
+    #[command(flatten)]
+    flags: SurfaceFlags,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+/// Runs the command.
+pub fn run(args: &SurfaceArgs) -> Result<(), CliError> {
+    let mut case = CaseSpec::default();
+    for (key, text) in &args.flags.0 {
+        case.set_input(*key, Input::Text(text), Origin::Flag)
+            .map_err(|e| CliError::Param(e, Some(Origin::Flag)))?;
+    }
+    let text = read_text(&args.trace, MAX_TRACE_FILE, "trace")?;
+    let file = args.trace.display().to_string();
+    let r = report::surface(&case, &text).map_err(|e| match e {
+        Ok(p) => CliError::Param(p, Some(Origin::Flag)),
+        Err(t) => CliError::Input(format!("{file}: {}", t.render(FrontEnd::Cli))),
+    })?;
+    output::emit(&r, args.format.format)
+}
