@@ -65,6 +65,18 @@ pub fn data_readers(data: &[u8]) {
             .iter()
             .all(|r| r.h_measured.is_finite() && r.h_measured > 0.0));
     }
+    if let Ok(trace) = crate::trace::Trace::from_csv(&text, None, None) {
+        // every accepted trace gives a report of finite numbers or a refusal, never a panic
+        for (form, cutoff) in [
+            (crate::trace::Form::Line, None),
+            (crate::trace::Form::Circle, None),
+            (crate::trace::Form::Polynomial, Some(trace.spacing() * 20.0)),
+        ] {
+            if let Ok(r) = crate::trace::analyse(&trace, form, 3, cutoff) {
+                crate::report::finite::check(&r).expect("a surface report is finite");
+            }
+        }
+    }
     if let Ok(points) = fit::read_study(&text) {
         assert!(points
             .iter()

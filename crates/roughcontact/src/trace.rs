@@ -287,9 +287,10 @@ pub struct SurfaceReport {
     /// Length evaluated, m.
     #[schemars(extend("x-unit" = "m"))]
     pub evaluation_length: f64,
-    /// Correlation length of the heights (where the autocorrelation falls to 1/e), m.
+    /// Correlation length of the heights (where the autocorrelation falls to 1/e), m; null
+    /// when it does not fall that far within a quarter of the trace (waviness left in).
     #[schemars(extend("x-unit" = "m"))]
-    pub correlation_length: f64,
+    pub correlation_length: Option<f64>,
     /// The form removed.
     pub form: Form,
     /// Degree of the polynomial form (null for a line or a circle).
@@ -551,6 +552,12 @@ pub fn analyse(
         })
         .collect();
     let dq = (slopes.iter().map(|s| s * s).sum::<f64>() / slopes.len() as f64).sqrt();
+    if ![rq, ra, skewness, kurtosis, dq].iter().all(|v| v.is_finite()) {
+        return fail(
+            "the statistics overflow: heights or positions too large for double precision \
+             (check the units)",
+        );
+    }
     let (rq_rel, corr) = rms_error_and_correlation(&z);
     let slope_mean = slopes.iter().sum::<f64>() / slopes.len() as f64;
     let centred: Vec<f64> = slopes.iter().map(|s| s - slope_mean).collect();
@@ -578,7 +585,7 @@ pub fn analyse(
         points: trace.x.len(),
         evaluated_points: n,
         evaluation_length: (n - 1) as f64 * dx,
-        correlation_length: corr * dx,
+        correlation_length: Some(corr * dx).filter(|c| c.is_finite()),
         form,
         form_degree: (form == Form::Polynomial).then_some(degree),
         cutoff,

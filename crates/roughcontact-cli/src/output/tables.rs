@@ -48,7 +48,11 @@ impl Summary for roughcontact::trace::SurfaceReport {
             ),
         )
         .row("sampling interval", um(self.sampling_interval))
-        .row("correlation length", um(self.correlation_length))
+        .row(
+            "correlation length",
+            self.correlation_length
+                .map_or("beyond a quarter of the trace".to_string(), um),
+        )
         .row(
             "form removed, cutoff",
             format!(

@@ -13,7 +13,7 @@
 //! * [`thermal_range`] -> [`ThermalRow`]s (a load or gas-pressure range)
 //! * [`gas`] -> [`GasReport`] (a gas's properties)
 
-mod finite;
+pub(crate) mod finite;
 mod types;
 
 pub use finite::first_non_finite;
