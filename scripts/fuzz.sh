@@ -32,7 +32,8 @@ seed() {
             cp examples/*.toml "$dir/" ;;
         data_readers)
             head -c 4000 data/nonconforming-vacuum-bahrami2004.csv > "$dir/thermal.csv"
-            head -c 4000 data/conforming-vacuum-hegazy1985.csv > "$dir/conforming.csv" ;;
+            head -c 4000 data/conforming-vacuum-hegazy1985.csv > "$dir/conforming.csv"
+            cp crates/roughcontact/tests/fuzz_regressions/data_readers/seed-* "$dir/" ;;
         sweep_resume)
             cp crates/roughcontact/tests/fuzz_regressions/sweep_resume/seed-* "$dir/" 2>/dev/null || true ;;
     esac
