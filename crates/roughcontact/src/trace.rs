@@ -552,7 +552,10 @@ pub fn analyse(
         })
         .collect();
     let dq = (slopes.iter().map(|s| s * s).sum::<f64>() / slopes.len() as f64).sqrt();
-    if ![rq, ra, skewness, kurtosis, dq].iter().all(|v| v.is_finite()) {
+    if ![rq, ra, skewness, kurtosis, dq]
+        .iter()
+        .all(|v| v.is_finite())
+    {
         return fail(
             "the statistics overflow: heights or positions too large for double precision \
              (check the units)",
