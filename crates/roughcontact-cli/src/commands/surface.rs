@@ -14,7 +14,7 @@ use crate::error::CliError;
 use crate::output::{self, FormatArgs};
 
 /// Largest trace file read, bytes.
-const MAX_TRACE_FILE: u64 = 256 << 20;
+const MAX_TRACE_FILE: u64 = 64 << 20;
 
 /// The flags of `surface`, from the parameter table, as text.
 #[derive(Debug, Clone, Default)]
