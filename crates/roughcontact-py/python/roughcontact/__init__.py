@@ -197,8 +197,8 @@ def solve_batch(**case):
     all cores without the GIL, each case starting from its neighbour's solution. Returns
     a dict of float64 arrays of the broadcast shape (``max_pressure``,
     ``macrocontact_radius``, ``max_pressure_ratio``, ``macrocontact_radius_ratio``,
-    ``approach``, ``load``, ``real_contact_area``, ``alpha``, ``tau``, ``grid_points``,
-    ``error_estimate``; NaN where a case failed) and ``errors`` (a list, ``None`` where
+    ``approach``, ``load``, ``real_contact_area``, ``alpha``, ``tau``, ``gamma``,
+    ``grid_points``, ``error_estimate``; NaN where a case failed) and ``errors`` (a list, ``None`` where
     solved). Invalid input raises ValueError naming the keyword and the element.
     """
     arrays = {k: v for k, v in case.items() if isinstance(v, (np.ndarray, list, tuple))}

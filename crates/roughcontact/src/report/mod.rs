@@ -183,19 +183,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
         },
         hardness,
         greenwood_tripp,
-        contact: Macrocontact {
-            alpha: s.alpha,
-            tau: s.tau,
-            hertz: s.hertz,
-            max_pressure: s.max_pressure,
-            macrocontact_radius: s.macrocontact_radius,
-            max_pressure_ratio: s.max_pressure_ratio,
-            macrocontact_radius_ratio: s.macrocontact_radius_ratio,
-            gamma: crate::correlations::profile_exponent(
-                s.max_pressure_ratio,
-                s.macrocontact_radius_ratio,
-            ),
-        },
+        contact: Macrocontact::of(&s),
         approach: s.approach,
         load: s.load,
         real_contact_area: s.real_contact_area,
@@ -819,19 +807,13 @@ pub fn numeric_columns<T: serde::Serialize + schemars::JsonSchema>(
         .collect()
 }
 
-/// One case of a batch of full-model solves ([`solve_batch`]): the scalar results.
+/// One case of a batch of full-model solves ([`solve_batch`]): the scalar results (the
+/// macrocontact's fields as in `solve`, flattened; its `hertz` object is not a column).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct BatchRecord {
-    /// P0, Pa.
-    #[schemars(extend("x-unit" = "Pa"))]
-    pub max_pressure: f64,
-    /// a_L, m.
-    #[schemars(extend("x-unit" = "m"))]
-    pub macrocontact_radius: f64,
-    /// P0 / P0_Hz.
-    pub max_pressure_ratio: f64,
-    /// a_L / a_Hz.
-    pub macrocontact_radius_ratio: f64,
+    /// P0, a_L, their ratios, alpha, tau, gamma.
+    #[serde(flatten)]
+    pub contact: Macrocontact,
     /// Approach u0, m.
     #[schemars(extend("x-unit" = "m"))]
     pub approach: f64,
@@ -841,10 +823,6 @@ pub struct BatchRecord {
     /// Real contact area, m^2.
     #[schemars(extend("x-unit" = "m^2"))]
     pub real_contact_area: f64,
-    /// alpha, Eq. (22).
-    pub alpha: f64,
-    /// tau, Eq. (23).
-    pub tau: f64,
     /// Rings of the final grid.
     pub grid_points: usize,
     /// Estimated relative error of P0 and a_L (null for a fixed grid).
@@ -855,15 +833,10 @@ impl BatchRecord {
     /// The record of a solution.
     pub fn of(s: &crate::solver::Solution) -> Self {
         Self {
-            max_pressure: s.max_pressure,
-            macrocontact_radius: s.macrocontact_radius,
-            max_pressure_ratio: s.max_pressure_ratio,
-            macrocontact_radius_ratio: s.macrocontact_radius_ratio,
+            contact: Macrocontact::of(s),
             approach: s.approach,
             load: s.load,
             real_contact_area: s.real_contact_area,
-            alpha: s.alpha,
-            tau: s.tau,
             grid_points: s.convergence.grid_points,
             error_estimate: s.convergence.error_estimate,
         }

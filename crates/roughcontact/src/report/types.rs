@@ -81,6 +81,25 @@ pub struct Macrocontact {
     pub gamma: f64,
 }
 
+impl Macrocontact {
+    /// The macrocontact of a full-model solution (gamma by Eq. 19 from its P0' and a_L').
+    pub fn of(s: &crate::solver::Solution) -> Self {
+        Self {
+            alpha: s.alpha,
+            tau: s.tau,
+            hertz: s.hertz,
+            max_pressure: s.max_pressure,
+            macrocontact_radius: s.macrocontact_radius,
+            max_pressure_ratio: s.max_pressure_ratio,
+            macrocontact_radius_ratio: s.macrocontact_radius_ratio,
+            gamma: crate::correlations::profile_exponent(
+                s.max_pressure_ratio,
+                s.macrocontact_radius_ratio,
+            ),
+        }
+    }
+}
+
 /// Finite-body quantities of the approximate model (null for the full model).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema, Default)]
 pub struct FiniteBody {
