@@ -7,38 +7,11 @@ use std::f64::consts::PI;
 use roughcontact::correlations;
 use roughcontact::halfspace::InfluenceMatrix;
 use roughcontact::micro::MicrocontactLaw;
-use roughcontact::nondim;
 use roughcontact::solver::{Problem, Solution, Solver, SolverConfig};
 use roughcontact::{EquivalentContact, Microhardness, SolveError};
 
-const E: f64 = 112.1e9;
-const SIGMA: f64 = 1e-6;
-const SLOPE: f64 = 0.1;
-
-/// A case given by its dimensionless groups, constant hardness H = E'/eh or a Vickers law
-/// whose hardness at lambda = 0 is E'/eh (c2 = -0.15).
-fn case(alpha: f64, tau: f64, eh: f64, vickers: bool) -> Problem {
-    let (load, rho) = nondim::dimensional_case(alpha, tau, SIGMA, E);
-    let contact = EquivalentContact::new(E, rho, SIGMA, Some(SLOPE)).unwrap();
-    let hardness = if vickers {
-        let c2 = -0.15;
-        let c1 = E / eh / (4.0 * SIGMA / SLOPE / 1e-6f64).powf(c2);
-        Microhardness::vickers(c1, c2).unwrap()
-    } else {
-        Microhardness::constant(E / eh).unwrap()
-    };
-    Problem::plastic(contact, load, hardness).unwrap()
-}
-
-fn table1() -> Problem {
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    Problem::plastic(
-        contact,
-        50.0,
-        Microhardness::vickers(6.27e9, -0.15).unwrap(),
-    )
-    .unwrap()
-}
+mod common;
+use common::{case, table1, E};
 
 fn solve(p: &Problem) -> Solution {
     Solver::default().solve(p).unwrap()

@@ -4,28 +4,15 @@
 
 use roughcontact::halfspace::InfluenceMatrix;
 use roughcontact::hertz::hertz_displacement;
-use roughcontact::nondim;
 use roughcontact::solver::{GridKind, GridShape, Problem, Solution, Solver, SolverConfig};
 use roughcontact::{EquivalentContact, Microhardness};
 
-const E: f64 = 112.1e9;
-const SIGMA: f64 = 1e-6;
-const SLOPE: f64 = 0.1;
+mod common;
+use common::{table1, E};
 
+/// A dimensionless case with constant hardness H = E'/eh.
 fn case(alpha: f64, tau: f64, eh: f64) -> Problem {
-    let (load, rho) = nondim::dimensional_case(alpha, tau, SIGMA, E);
-    let contact = EquivalentContact::new(E, rho, SIGMA, Some(SLOPE)).unwrap();
-    Problem::plastic(contact, load, Microhardness::constant(E / eh).unwrap()).unwrap()
-}
-
-fn table1() -> Problem {
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    Problem::plastic(
-        contact,
-        50.0,
-        Microhardness::vickers(6.27e9, -0.15).unwrap(),
-    )
-    .unwrap()
+    common::case(alpha, tau, eh, false)
 }
 
 fn uniform(n: usize) -> Solver {

@@ -1,0 +1,39 @@
+//! Cases shared by the full model's test files.
+#![allow(dead_code)]
+
+use roughcontact::nondim;
+use roughcontact::solver::Problem;
+use roughcontact::{EquivalentContact, Microhardness};
+
+/// Effective modulus of the dimensionless cases, Pa.
+pub const E: f64 = 112.1e9;
+/// Roughness of the dimensionless cases, m.
+pub const SIGMA: f64 = 1e-6;
+/// Slope of the dimensionless cases.
+pub const SLOPE: f64 = 0.1;
+
+/// A case given by its dimensionless groups, constant hardness H = E'/eh or a Vickers law
+/// whose hardness at lambda = 0 is E'/eh (c2 = -0.15).
+pub fn case(alpha: f64, tau: f64, eh: f64, vickers: bool) -> Problem {
+    let (load, rho) = nondim::dimensional_case(alpha, tau, SIGMA, E);
+    let contact = EquivalentContact::new(E, rho, SIGMA, Some(SLOPE)).unwrap();
+    let hardness = if vickers {
+        let c2 = -0.15;
+        let c1 = E / eh / (4.0 * SIGMA / SLOPE / 1e-6f64).powf(c2);
+        Microhardness::vickers(c1, c2).unwrap()
+    } else {
+        Microhardness::constant(E / eh).unwrap()
+    };
+    Problem::plastic(contact, load, hardness).unwrap()
+}
+
+/// Table 1 of the paper, local (Vickers) hardness.
+pub fn table1() -> Problem {
+    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    Problem::plastic(
+        contact,
+        50.0,
+        Microhardness::vickers(6.27e9, -0.15).unwrap(),
+    )
+    .unwrap()
+}
