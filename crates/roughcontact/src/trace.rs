@@ -141,7 +141,7 @@ impl Trace {
         }
         if let Some(i) = x.windows(2).position(|w| w[1] <= w[0]) {
             return fail(format!(
-                "point {}: x = {} after {}: x must increase strictly",
+                "point {}: x = {:e} after {:e}: x must increase strictly",
                 i + 2,
                 x[i + 1],
                 x[i]
@@ -204,11 +204,11 @@ impl Trace {
             match (from_header, given) {
                 (Some(h), Some(g)) if (h / g - 1.0).abs() > 1e-12 => Err(TraceError(
                     crate::message::Message::text(format!(
-                        "column {:?} says {h} m per unit but ",
+                        "column {:?} says {h:e} m per unit but ",
                         &headers[i]
                     ))
                     .n(what)
-                    .t(format!(" = {g} m was given")),
+                    .t(format!(" = {g:e} m was given")),
                 )),
                 (Some(h), _) => Ok(h),
                 (None, Some(g)) => Ok(g),
