@@ -130,6 +130,40 @@ pub enum Diagnostic {
         /// b_L, m.
         body_radius: f64,
     },
+    /// Sobol' samples rounded up to a power of two.
+    SamplesRounded {
+        /// Samples asked for.
+        given: u64,
+        /// Samples used.
+        used: u64,
+    },
+    /// An input's distribution truncated to its physical range lost probability.
+    Truncated {
+        /// The input.
+        name: String,
+        /// Probability removed.
+        removed: f64,
+        /// The range, e.g. `(0, inf)`.
+        support: String,
+    },
+    /// Samples of an uncertainty run without an answer.
+    SamplesFailed {
+        /// Rows without an answer.
+        failed: usize,
+        /// Rows evaluated.
+        rows: usize,
+    },
+    /// A warning that samples of an uncertainty run carried.
+    SampleWarnings {
+        /// The warning's code.
+        code: String,
+        /// Samples that carried it.
+        count: usize,
+        /// Samples summarised.
+        samples: usize,
+        /// Its message in the first of them.
+        example: String,
+    },
 }
 
 fn mm(x: f64) -> String {
@@ -158,6 +192,10 @@ impl Diagnostic {
             Self::AccuracyNotReached { .. } => "accuracy_not_reached",
             Self::CoarseSampling { .. } => "coarse_sampling",
             Self::NonGaussianHeights { .. } => "non_gaussian_heights",
+            Self::SamplesRounded { .. } => "samples_rounded",
+            Self::Truncated { .. } => "truncated_distribution",
+            Self::SamplesFailed { .. } => "samples_failed",
+            Self::SampleWarnings { .. } => "sample_warnings",
         }
     }
 
@@ -171,6 +209,8 @@ impl Diagnostic {
             | Self::FlatJointModel
             | Self::AccommodationEstimated { .. }
             | Self::GasAtZeroPressure
+            | Self::SamplesRounded { .. }
+            | Self::Truncated { .. }
             | Self::PlasticityIndex { elastic: false, .. } => Level::Note,
             _ => Level::Warning,
         }
@@ -305,6 +345,35 @@ impl Diagnostic {
             Self::GasAtZeroPressure => Message::text("gas pressure 0: the vacuum model (")
                 .n(Param::GasPressure)
                 .t(")"),
+            Self::SamplesRounded { given, used } => Message::text(format!(
+                "{given} samples rounded up to {used}: Sobol' points are balanced in \
+                 powers of two ("
+            ))
+            .n(Param::Samples)
+            .t(")"),
+            Self::Truncated {
+                ref name,
+                removed,
+                ref support,
+            } => format!(
+                "{name}: its distribution was truncated to the physical range {support}, \
+                 which removed {:.2} % of its probability (the samples follow the \
+                 truncated distribution)",
+                removed * 100.0
+            )
+            .into(),
+            Self::SamplesFailed { failed, rows } => format!(
+                "{failed} of {rows} samples have no answer (see failed, by cause): the \
+                 statistics are over the others, and are biased if the failures \
+                 cluster in one region of the inputs"
+            )
+            .into(),
+            Self::SampleWarnings {
+                ref code,
+                count,
+                samples,
+                ref example,
+            } => format!("{count} of {samples} samples warn {code}, e.g.: {example}").into(),
             Self::MacrocontactExceedsBody {
                 macrocontact_radius,
                 body_radius,

@@ -229,6 +229,17 @@ impl From<ParamError> for SolveError {
 }
 
 impl SolveError {
+    /// A stable identifier of the kind of failure: `invalid_input`, `not_converged`,
+    /// `non_finite`, `hardness_law_exceeded`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Self::Param(_) => "invalid_input",
+            Self::NotConverged { .. } => "not_converged",
+            Self::NonFinite { .. } => "non_finite",
+            Self::HardnessLawExceeded { .. } => "hardness_law_exceeded",
+        }
+    }
+
     /// The error as `front_end` phrases it.
     pub fn render(&self, front_end: FrontEnd) -> String {
         match self {

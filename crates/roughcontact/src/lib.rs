@@ -44,6 +44,7 @@ pub mod surface;
 pub mod sweep;
 pub mod thermal;
 pub mod trace;
+pub mod uncertainty;
 pub mod units;
 pub mod validation;
 

@@ -67,6 +67,8 @@ pub enum Group {
     Gas,
     /// A measured surface trace: form, filter, units.
     Surface,
+    /// Uncertainty propagation: sampling, sensitivity, model error.
+    Uncertainty,
 }
 
 impl Group {
@@ -79,6 +81,7 @@ impl Group {
             Group::Numerics => "Solver",
             Group::Gas => "Gas and radiation",
             Group::Surface => "Trace",
+            Group::Uncertainty => "Uncertainty",
         }
     }
 }
@@ -333,6 +336,26 @@ params! {
     /// Length of one unit of a trace's z column.
     ZUnit = "z_unit", Q(Quantity::Length), Effective, Surface, None,
         "1um", "Length of one unit of the trace's z column, e.g. 1um (default: the header's unit, else metres)", "";
+    /// What an uncertainty run evaluates.
+    Evaluate = "evaluate", Kind::Choice(&<crate::uncertainty::Evaluate as Choice>::INFO),
+        Effective, Uncertainty, None, "thermal", "The command whose results an uncertainty run propagates", "";
+    /// Number of samples of an uncertainty run.
+    Samples = "samples", Kind::Count { min: crate::uncertainty::MIN_SAMPLES, max: crate::uncertainty::MAX_SAMPLES },
+        Effective, Uncertainty, None, "4096",
+        "Samples of the inputs (Sobol': rounded up to a power of two, at most 65536; default 1024)", "";
+    /// How samples are drawn.
+    Sampling = "sampling", Kind::Choice(&<crate::uncertainty::Sampling as Choice>::INFO),
+        Effective, Uncertainty, None, "sobol", "How the inputs are sampled", "";
+    /// Seed of the sampling.
+    Seed = "seed", Kind::Count { min: 0, max: u32::MAX as u64 }, Effective, Uncertainty, None,
+        "0", "Seed of the scrambling (Sobol') or of the random generator: the same seed gives the same samples (default 0)", "";
+    /// Sensitivity indices.
+    Sensitivity = "sensitivity", Kind::Choice(&<crate::uncertainty::Sensitivity as Choice>::INFO),
+        Effective, Uncertainty, None, "sobol", "Sensitivity indices of every output to every varied input", "";
+    /// The model's own error.
+    ModelError = "model_error", Kind::Choice(&<crate::uncertainty::ModelError as Choice>::INFO),
+        Effective, Uncertainty, None, "validation",
+        "Add the thermal model's own scatter against the 205 vacuum measurements to the joint resistance", "";
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
         "60", "Maximum Newton iterations per pass (default 60)", "";
@@ -344,7 +367,102 @@ params! {
         "1e-6", "Pressure at the domain's edge relative to P0, in (0, 1e-3]: the domain grows until it is below (default 1e-6)", "";
 }
 
+/// The physical range of a numeric parameter: the values the rules checked when a case
+/// is resolved can accept (the resolution itself is the judge; a test holds the two
+/// together). Uncertainty distributions are truncated to it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Support {
+    /// Lower end (may be -inf).
+    pub lower: f64,
+    /// Whether the lower end is allowed.
+    pub lower_closed: bool,
+    /// Upper end (may be +inf).
+    pub upper: f64,
+    /// Whether the upper end is allowed.
+    pub upper_closed: bool,
+}
+
+impl Support {
+    /// (0, inf).
+    pub const fn positive() -> Self {
+        Self::between(0.0, false, f64::INFINITY, false)
+    }
+
+    /// [0, inf).
+    pub const fn non_negative() -> Self {
+        Self::between(0.0, true, f64::INFINITY, false)
+    }
+
+    /// An interval.
+    pub const fn between(lower: f64, lower_closed: bool, upper: f64, upper_closed: bool) -> Self {
+        Self {
+            lower,
+            lower_closed,
+            upper,
+            upper_closed,
+        }
+    }
+
+    /// Whether `x` lies in it.
+    pub fn contains(&self, x: f64) -> bool {
+        let above = if self.lower_closed {
+            x >= self.lower
+        } else {
+            x > self.lower
+        };
+        let below = if self.upper_closed {
+            x <= self.upper
+        } else {
+            x < self.upper
+        };
+        above && below
+    }
+}
+
+impl fmt::Display for Support {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let end = |x: f64| {
+            if x.is_infinite() {
+                if x > 0.0 {
+                    "inf".to_string()
+                } else {
+                    "-inf".to_string()
+                }
+            } else {
+                format!("{x}")
+            }
+        };
+        write!(
+            f,
+            "{}{}, {}{}",
+            if self.lower_closed { '[' } else { '(' },
+            end(self.lower),
+            end(self.upper),
+            if self.upper_closed { ']' } else { ')' }
+        )
+    }
+}
+
 impl Param {
+    /// The physical range of a numeric parameter (`None` for counts and choices).
+    pub fn support(self) -> Option<Support> {
+        use Param as P;
+        let s = match self {
+            P::Roughness | P::Slope | P::GasPressure => Support::non_negative(),
+            P::Poisson => Support::between(-1.0, false, 0.5, true),
+            P::VickersC2 => Support::between(-1.0, false, 0.0, true),
+            P::Accommodation | P::Emissivity => Support::between(0.0, false, 1.0, true),
+            P::GasHeatCapacityRatio => Support::between(1.0, false, 5.0 / 3.0, true),
+            P::Accuracy => Support::between(1e-8, true, 0.1, true),
+            P::Tolerance | P::EdgePressure => Support::between(0.0, false, 1e-3, true),
+            p if matches!(p.info().kind, Kind::Quantity(_) | Kind::Curvature) => {
+                Support::positive()
+            }
+            _ => return None,
+        };
+        Some(s)
+    }
+
     /// The parameter named `name` (its effective name, e.g. `modulus`), if any.
     pub fn from_name(name: &str) -> Option<Param> {
         Param::ALL.iter().copied().find(|p| p.info().name == name)
@@ -557,6 +675,8 @@ crate::choice! {
         Gas = "gas",
         /// Surface parameters from a measured trace.
         Surface = "surface",
+        /// Uncertainty propagation and sensitivity of solve or thermal.
+        Uncertainty = "uncertainty",
     }
     default Solve
 }
@@ -578,6 +698,14 @@ impl Command {
             Command::Sweep => &[Group::Contact, Group::Numerics],
             Command::Gas => &[Group::Gas],
             Command::Surface => &[Group::Surface],
+            Command::Uncertainty => &[
+                Group::Contact,
+                Group::Thermal,
+                Group::Gas,
+                Group::Model,
+                Group::Numerics,
+                Group::Uncertainty,
+            ],
         }
     }
 
