@@ -167,6 +167,10 @@ fn each_row<R: Sync, T: Send>(
         .collect()
 }
 
+/// The 205 vacuum measurements of Bahrami's thesis shipped in the library
+/// (data/nonconforming-vacuum-bahrami2004.csv): the model error of uncertainty runs.
+pub const THERMAL_DATA: &str = include_str!("../../../data/nonconforming-vacuum-bahrami2004.csv");
+
 /// RMS and mean of relative errors.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Serialize, JsonSchema)]
 pub struct Stats {

@@ -577,9 +577,7 @@ fn greenwood_tripp(c: &Context) -> Result<Chart, CliError> {
     })
 }
 
-/// The thermal data shipped in the binary (data/nonconforming-vacuum-bahrami2004.csv).
-pub const THERMAL_DATA: &str =
-    include_str!("../../../../data/nonconforming-vacuum-bahrami2004.csv");
+pub use roughcontact::validation::THERMAL_DATA;
 /// Hegazy's conforming data shipped in the binary (data/conforming-vacuum-hegazy1985.csv).
 pub const CONFORMING_DATA: &str = include_str!("../../../../data/conforming-vacuum-hegazy1985.csv");
 

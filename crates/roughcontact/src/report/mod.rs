@@ -12,9 +12,12 @@
 //! * [`compare`] -> [`CompareReport`] (plastic vs elastic asperities vs Hertz)
 //! * [`thermal_range`] -> [`ThermalRow`]s (a load or gas-pressure range)
 //! * [`gas`] -> [`GasReport`] (a gas's properties)
+//! * [`uncertainty()`] -> [`UncertaintyReport`] (statistics and Sobol' indices of `thermal`
+//!   or `solve` over distributions of the inputs; [`UncertaintyRun`] in chunks)
 
 pub(crate) mod finite;
 mod types;
+mod uncertainty;
 
 pub use finite::first_non_finite;
 
@@ -32,6 +35,11 @@ use crate::surface::SlopeSource;
 use crate::thermal::{self, ConductanceLaw, MicroResistance, ThermalResistance};
 
 pub use types::*;
+pub use uncertainty::{
+    can_vary, model_error_stats, scalar_results, uncertainty, vary_key, varying_keys,
+    CorrelationRecord, InputRecord, ModelErrorStats, UncertaintyReport, UncertaintyRun,
+    NOT_RESULTS,
+};
 
 crate::choice! {
     /// Which model answers.

@@ -110,7 +110,8 @@ pub const BOOTSTRAP_RESAMPLES: usize = 100;
 /// `V = var(A and B)`, first order `S_i = mean(B (AB_i - A)) / V` (Saltelli et al. 2010)
 /// and total `S_Ti = mean((A - AB_i)^2) / (2 V)` (Jansen 1999). Confidence: 1.96 times
 /// the standard deviation of the estimates over [`BOOTSTRAP_RESAMPLES`] resamples of the
-/// groups (seeded: the same input gives the same intervals). `None` for a constant output.
+/// groups (seeded: the same input gives the same intervals). `None` for a constant output
+/// (its range below 1e-12 of its magnitude: rounding).
 pub fn sobol_indices(a: &[f64], b: &[f64], ab: &[Vec<f64>], seed: u64) -> Option<Vec<Indices>> {
     let n = a.len();
     if n < 2 {
@@ -122,6 +123,15 @@ pub fn sobol_indices(a: &[f64], b: &[f64], ab: &[Vec<f64>], seed: u64) -> Option
         .chain(ab.iter().flatten())
         .copied()
         .collect();
+    // a constant output (to rounding) has no indices
+    let (lo, hi) = all
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
+    if !(hi - lo > 1e-12 * hi.abs().max(lo.abs())) {
+        return None;
+    }
     let count = all.len() as f64;
     let mean = all.iter().sum::<f64>() / count;
     let sd = (all.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / count).sqrt();
