@@ -256,3 +256,8 @@ case_args!(
     GasCase,
     Command::Gas
 );
+case_args!(
+    /// The case of `uncertainty`.
+    UncertaintyCase,
+    Command::Uncertainty
+);

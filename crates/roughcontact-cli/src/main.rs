@@ -45,6 +45,8 @@ enum Command {
     Gas(commands::gas::GasArgs),
     /// Roughness sigma and slope m of a measured profile (form removed, waviness filtered).
     Surface(commands::surface::SurfaceArgs),
+    /// Error bars: statistics and Sobol' indices of thermal or solve over input distributions.
+    Uncertainty(commands::uncertainty::UncertaintyArgs),
     /// Refit Eqs. (24), (26) and the improved correlation to a sweep.
     Fit(commands::fit::FitArgs),
     /// Check a model against measurements (validate thermal DATA.csv).
@@ -63,6 +65,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Fit(args) => commands::fit::run(&args),
         Command::Gas(args) => commands::gas::run(&args),
         Command::Surface(args) => commands::surface::run(&args),
+        Command::Uncertainty(args) => commands::uncertainty::run(&args),
     }
 }
 

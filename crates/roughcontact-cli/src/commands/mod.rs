@@ -10,4 +10,5 @@ pub mod solve;
 pub mod surface;
 pub mod sweep;
 pub mod thermal;
+pub mod uncertainty;
 pub mod validate;

@@ -22,6 +22,8 @@ pub enum Kind {
     Dashed,
     /// Markers only.
     Points,
+    /// Filled rectangles: points `2k` and `2k + 1` are opposite corners of bar `k`.
+    Bars,
 }
 
 /// One data series.
@@ -81,6 +83,8 @@ pub struct Chart {
     pub y_range: Option<(f64, f64)>,
     /// Where the legend goes (chosen per figure so that it covers no data).
     pub legend: Legend,
+    /// Names of the y axis's whole-number positions (a categorical axis: y = 0, 1, ...).
+    pub y_categories: Vec<String>,
 }
 
 /// Legend position.
@@ -95,6 +99,8 @@ pub enum Legend {
     UpperMiddle,
     /// Lower left.
     LowerLeft,
+    /// Lower right.
+    LowerRight,
 }
 
 const PALETTE: [RGBColor; 8] = [
@@ -203,9 +209,23 @@ where
         .x_desc(c.x_label.clone())
         .y_desc(c.y_label.clone())
         .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| {
+            if c.y_categories.is_empty() {
+                return tick(*v);
+            }
+            let i = v.round();
+            match c.y_categories.get(i as usize) {
+                Some(name) if (v - i).abs() < 1e-6 && i >= 0.0 => name.clone(),
+                _ => String::new(),
+            }
+        })
         .x_labels(8)
-        .y_labels(8)
+        .y_labels(if c.y_categories.is_empty() {
+            8
+        } else {
+            // one label per category: ticks at the whole numbers of the range
+            c.y_categories.len() * 2 + 1
+        })
         .draw()
         .map_err(|e| e.to_string())?;
     for s in &c.series {
@@ -233,6 +253,11 @@ where
                         .map(|p| Circle::new(p, 5, ShapeStyle::from(&color).filled())),
                 )
                 .map_err(|e| e.to_string())?,
+            Kind::Bars => chart
+                .draw_series(pts.chunks_exact(2).map(|c| {
+                    Rectangle::new([c[0], c[1]], ShapeStyle::from(&color.mix(0.8)).filled())
+                }))
+                .map_err(|e| e.to_string())?,
         };
         if !s.label.is_empty() {
             let kind = s.kind;
@@ -251,6 +276,11 @@ where
                         Kind::Line => {
                             PathElement::new(vec![(x, y), (x + 24, y)], stroke).into_dyn()
                         }
+                        Kind::Bars => Rectangle::new(
+                            [(x, y - 6), (x + 24, y + 6)],
+                            ShapeStyle::from(&color.mix(0.8)).filled(),
+                        )
+                        .into_dyn(),
                     }
                 },
             );
@@ -293,6 +323,7 @@ where
             Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
             Legend::UpperMiddle => SeriesLabelPosition::UpperMiddle,
             Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
+            Legend::LowerRight => SeriesLabelPosition::LowerRight,
         })
         .label_font(("sans-serif", 18))
         .background_style(WHITE.mix(0.85))

@@ -439,8 +439,24 @@ impl UncertaintyRun {
         solver: &Solver,
         progress: &(dyn Fn(&Sample) + Sync),
     ) -> Vec<Sample> {
-        let rows = rows.start.min(self.plan.rows())..rows.end.min(self.plan.rows());
-        uncertainty::evaluate(&self.plan, rows, |x| self.model(x, solver), progress)
+        let rows: Vec<usize> =
+            (rows.start.min(self.plan.rows())..rows.end.min(self.plan.rows())).collect();
+        self.evaluate_rows(&rows, solver, progress)
+    }
+
+    /// Evaluates the given rows (rows beyond the plan are skipped), as [`Self::evaluate`].
+    pub fn evaluate_rows(
+        &self,
+        rows: &[usize],
+        solver: &Solver,
+        progress: &(dyn Fn(&Sample) + Sync),
+    ) -> Vec<Sample> {
+        let rows: Vec<usize> = rows
+            .iter()
+            .copied()
+            .filter(|r| *r < self.plan.rows())
+            .collect();
+        uncertainty::evaluate(&self.plan, &rows, |x| self.model(x, solver), progress)
     }
 
     /// The report of every row's `samples`.

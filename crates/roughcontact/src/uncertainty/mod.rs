@@ -22,7 +22,6 @@ pub mod dist;
 pub mod stats;
 
 use std::collections::BTreeMap;
-use std::ops::Range;
 
 use rand_core::{Rng, SeedableRng};
 use rayon::prelude::*;
@@ -452,20 +451,20 @@ pub struct Sample {
     pub warning_messages: Vec<String>,
 }
 
-/// Evaluates `model` at every row of `rows`, on all cores, in row order. `model` gets the
+/// Evaluates `model` at every row of `rows`, on all cores, in the order given. `model` gets the
 /// factors' values (in [`Plan::factors`] order) and returns its answer or why not;
 /// `progress` is called once per row.
 pub fn evaluate<F>(
     plan: &Plan,
-    rows: Range<usize>,
+    rows: &[usize],
     model: F,
     progress: &(dyn Fn(&Sample) + Sync),
 ) -> Vec<Sample>
 where
     F: Fn(&[f64]) -> Result<Evaluation, Failure> + Sync,
 {
-    rows.into_par_iter()
-        .map(|row| {
+    rows.par_iter()
+        .map(|&row| {
             let values = plan.values(row);
             let inputs = plan
                 .factors
@@ -828,7 +827,12 @@ mod tests {
     fn linear_function_mean_and_variance_within_their_errors() {
         for sampling in [Sampling::Sobol, Sampling::Random] {
             let plan = linear_plan(sampling, 7, 4096);
-            let s = evaluate(&plan, 0..plan.rows(), linear, &|_| {});
+            let s = evaluate(
+                &plan,
+                &(0..plan.rows()).collect::<Vec<_>>(),
+                linear,
+                &|_| {},
+            );
             let a = analyse(&plan, &s, &DEFAULT_PERCENTILES).unwrap();
             let y = &a.outputs["y"];
             assert_eq!(y.count, 4096);
@@ -858,7 +862,12 @@ mod tests {
         let within = (0..40)
             .filter(|&seed| {
                 let plan = linear_plan(Sampling::Random, seed, 256);
-                let s = evaluate(&plan, 0..plan.rows(), linear, &|_| {});
+                let s = evaluate(
+                    &plan,
+                    &(0..plan.rows()).collect::<Vec<_>>(),
+                    linear,
+                    &|_| {},
+                );
                 let y = analyse(&plan, &s, &[50.0]).unwrap().outputs["y"].clone();
                 (y.mean - LINEAR_MEAN).abs() < 2.0 * y.mc_error.mean
             })
@@ -869,9 +878,14 @@ mod tests {
     #[test]
     fn rows_are_pure_functions_of_seed_and_row() {
         let plan = linear_plan(Sampling::Sobol, 3, 64);
-        let all = evaluate(&plan, 0..64, linear, &|_| {});
-        let mut chunks = evaluate(&plan, 40..64, linear, &|_| {});
-        chunks.extend(evaluate(&plan, 0..40, linear, &|_| {}));
+        let all = evaluate(&plan, &(0..64).collect::<Vec<_>>(), linear, &|_| {});
+        let mut chunks = evaluate(&plan, &(40..64).collect::<Vec<_>>(), linear, &|_| {});
+        chunks.extend(evaluate(
+            &plan,
+            &(0..40).collect::<Vec<_>>(),
+            linear,
+            &|_| {},
+        ));
         let a = analyse(&plan, &all, &[50.0]).unwrap();
         let b = analyse(&plan, &chunks, &[50.0]).unwrap();
         assert_eq!(a.outputs, b.outputs);
@@ -921,7 +935,7 @@ mod tests {
                 linear(x)
             }
         };
-        let s = evaluate(&plan, 0..plan.rows(), model, &|_| {});
+        let s = evaluate(&plan, &(0..plan.rows()).collect::<Vec<_>>(), model, &|_| {});
         let expected = s.iter().filter(|s| s.inputs["load"] > 55.0).count();
         assert!(expected > 20);
         let a = analyse(&plan, &s, &[50.0]).unwrap();
@@ -1033,7 +1047,12 @@ mod tests {
         ];
         let plan = Plan::new(f, &[], 4096, Sampling::Sobol, 11, Sensitivity::Sobol).unwrap();
         assert_eq!(plan.rows(), 4096 * 5);
-        let s = evaluate(&plan, 0..plan.rows(), ishigami, &|_| {});
+        let s = evaluate(
+            &plan,
+            &(0..plan.rows()).collect::<Vec<_>>(),
+            ishigami,
+            &|_| {},
+        );
         let an = analyse(&plan, &s, &[50.0]).unwrap();
         let ix = an.sensitivity.unwrap()["y"].clone().unwrap();
         for (k, name) in ["x1", "x2", "x3"].iter().enumerate() {

@@ -1,0 +1,513 @@
+//! `roughcontact uncertainty`: a case's inputs from distributions, `thermal` or `solve` at
+//! every sample, statistics of every result, Sobol' indices, a tornado chart and a
+//! histogram. `--samples-output` keeps every evaluated row; `--resume` continues there.
+
+use std::collections::HashSet;
+use std::fs::OpenOptions;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use clap::Args;
+use roughcontact::case::CaseSpec;
+use roughcontact::params::{FrontEnd, Key, Param};
+use roughcontact::report::{self, UncertaintyReport, UncertaintyRun};
+use roughcontact::uncertainty::{self, Evaluate, Sample};
+use roughcontact::Solver;
+
+use crate::case_input::UncertaintyCase;
+use crate::error::{AtCase, CliError};
+use crate::figures::chart::{self, Chart, Kind, Legend, Series};
+use crate::output::{self, FormatArgs, Summary, Table};
+
+/// Arguments of `roughcontact uncertainty`.
+#[derive(Debug, Args)]
+pub struct UncertaintyArgs {
+    #[command(flatten)]
+    case: UncertaintyCase,
+    /// An input and its distribution: KEY=10% (normal, 10 % of the case's value),
+    /// KEY=normal:MEAN:STD, lognormal:MEAN:STD, uniform:LOWER:UPPER,
+    /// triangular:LOWER:MODE:UPPER, or DIST:P% about the case's value; units as in the
+    /// flags (vickers_c1=uniform:5GPa:7GPa). Repeat for more inputs.
+    #[arg(
+        long = "vary",
+        value_name = "KEY=DIST",
+        required = true,
+        help_heading = "Uncertainty"
+    )]
+    vary: Vec<String>,
+    /// Correlation of two varied inputs (of their normal scores): KEY1,KEY2=RHO.
+    #[arg(
+        long = "correlate",
+        value_name = "KEY1,KEY2=RHO",
+        help_heading = "Uncertainty"
+    )]
+    correlate: Vec<String>,
+    /// Percentiles reported, comma-separated.
+    #[arg(
+        long,
+        value_name = "P,P,...",
+        default_value = "5,50,95",
+        help_heading = "Uncertainty"
+    )]
+    percentiles: String,
+    /// Write every evaluated sample as a JSON line (inputs, outputs, failure) here.
+    #[arg(long, value_name = "FILE.jsonl", help_heading = "Uncertainty")]
+    samples_output: Option<PathBuf>,
+    /// Continue an interrupted run in --samples-output: keep its rows, evaluate the rest.
+    #[arg(long, help_heading = "Uncertainty")]
+    resume: bool,
+    /// Replace an existing --samples-output file.
+    #[arg(long, conflicts_with = "resume", help_heading = "Uncertainty")]
+    overwrite: bool,
+    /// The result the charts show (default: joint_resistance for thermal, max_pressure
+    /// for solve).
+    #[arg(long, value_name = "RESULT", help_heading = "Uncertainty")]
+    result: Option<String>,
+    /// Tornado chart of the Sobol' indices of --result (.svg, .png or .csv; needs
+    /// --sensitivity sobol).
+    #[arg(long, value_name = "FILE", help_heading = "Uncertainty")]
+    tornado: Option<PathBuf>,
+    /// Histogram of --result with its percentiles (.svg, .png or .csv).
+    #[arg(long, value_name = "FILE", help_heading = "Uncertainty")]
+    histogram: Option<PathBuf>,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+/// `KEY=DIST` pairs of `--vary`.
+fn vary(args: &UncertaintyArgs, evaluate: Evaluate) -> Result<Vec<(Key, String)>, CliError> {
+    args.vary
+        .iter()
+        .map(|v| {
+            let (k, d) = v.split_once('=').ok_or_else(|| {
+                CliError::Input(format!("--vary {v}: expected KEY=DIST, e.g. roughness=10%"))
+            })?;
+            let key = report::vary_key(k, evaluate, FrontEnd::Cli)
+                .map_err(|e| CliError::Input(format!("--vary: {}", e.render(FrontEnd::Cli))))?;
+            Ok((key, d.to_string()))
+        })
+        .collect()
+}
+
+/// `KEY1,KEY2=RHO` triples of `--correlate`.
+fn correlations(
+    args: &UncertaintyArgs,
+    evaluate: Evaluate,
+) -> Result<Vec<(Key, Key, f64)>, CliError> {
+    args.correlate
+        .iter()
+        .map(|c| {
+            let bad = || {
+                CliError::Input(format!(
+                    "--correlate {c}: expected KEY1,KEY2=RHO, e.g. roughness,slope=0.5"
+                ))
+            };
+            let (pair, rho) = c.split_once('=').ok_or_else(bad)?;
+            let (a, b) = pair.split_once(',').ok_or_else(bad)?;
+            let key = |k: &str| {
+                report::vary_key(k, evaluate, FrontEnd::Cli).map_err(|e| {
+                    CliError::Input(format!("--correlate: {}", e.render(FrontEnd::Cli)))
+                })
+            };
+            let rho: f64 = rho.trim().parse().map_err(|_| bad())?;
+            Ok((key(a)?, key(b)?, rho))
+        })
+        .collect()
+}
+
+fn percentiles(text: &str) -> Result<Vec<f64>, CliError> {
+    let p = text
+        .split(',')
+        .map(|t| {
+            t.trim().parse::<f64>().map_err(|_| {
+                CliError::Input(format!(
+                    "--percentiles: cannot read {t:?}: expected numbers"
+                ))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    uncertainty::check_percentiles(&p).map_err(|e| {
+        CliError::Input(format!(
+            "--{}",
+            e.render(FrontEnd::Cli).trim_start_matches('-')
+        ))
+    })?;
+    Ok(p)
+}
+
+/// Largest --samples-output read by --resume, bytes.
+const MAX_RESUME_FILE: u64 = 4 << 30;
+
+/// The rows already in an interrupted samples file, each checked against the plan (its
+/// inputs are the plan's values at its row, bit for bit); a trailing partial line (a kill
+/// while writing) is cut off. A file that does not match is refused untouched.
+fn resume_state(path: &Path, run: &UncertaintyRun) -> Result<Vec<Sample>, CliError> {
+    let text = crate::case_input::read_text(path, MAX_RESUME_FILE, "the samples file")
+        .map_err(|e| e.within("--resume"))?;
+    let complete = text.rfind('\n').map_or(0, |i| i + 1);
+    let plan = run.plan();
+    let mut seen = HashSet::new();
+    let mut samples = Vec::new();
+    for (n, line) in text[..complete].lines().enumerate() {
+        let fail = |m: String| {
+            CliError::Input(format!("--resume: {} line {}: {m}", path.display(), n + 1))
+        };
+        if line.trim().is_empty() {
+            continue;
+        }
+        let s: Sample = serde_json::from_str(line).map_err(|e| fail(e.to_string()))?;
+        if s.row >= plan.rows() {
+            return Err(fail(format!(
+                "row {}, but this run has {} rows: was it written for another run?",
+                s.row,
+                plan.rows()
+            )));
+        }
+        let want = plan.values(s.row);
+        let same = plan.factors().len() == s.inputs.len()
+            && plan.factors().iter().zip(&want).all(|(f, v)| {
+                s.inputs
+                    .get(&f.name.name())
+                    .is_some_and(|x| x.to_bits() == v.to_bits())
+            });
+        if !same {
+            return Err(fail(format!(
+                "row {} has other inputs than this run plans: was it written for another run \
+                 (other --vary, seed or samples)?",
+                s.row
+            )));
+        }
+        if !seen.insert(s.row) {
+            return Err(fail(format!("row {} twice", s.row)));
+        }
+        samples.push(s);
+    }
+    if complete < text.len() {
+        let file = OpenOptions::new().write(true).open(path)?;
+        file.set_len(complete as u64)?;
+    }
+    Ok(samples)
+}
+
+/// Runs the command.
+pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
+    let case: CaseSpec = args.case.spec()?;
+    let evaluate: Evaluate = case.choice(Param::Evaluate);
+    let percentiles = percentiles(&args.percentiles)?;
+    let vary = vary(args, evaluate)?;
+    let correlations = correlations(args, evaluate)?;
+    let solver = Solver::new(case.solver_config().at(&case)?);
+    let run = UncertaintyRun::new(&case, &vary, &correlations, &solver).at(&case)?;
+    let rows = run.plan().rows();
+
+    let mut done: Vec<Sample> = Vec::new();
+    let sink: Option<Mutex<std::fs::File>> = match &args.samples_output {
+        Some(path) if args.resume && path.exists() => {
+            done = resume_state(path, &run)?;
+            Some(Mutex::new(OpenOptions::new().append(true).open(path)?))
+        }
+        Some(path) => {
+            if path.exists() && !args.overwrite && !args.resume {
+                return Err(CliError::Input(format!(
+                    "{} exists: pass --resume to continue that run or --overwrite to start again",
+                    path.display()
+                )));
+            }
+            Some(Mutex::new(std::fs::File::create(path).map_err(|e| {
+                CliError::Other(format!("cannot write {}: {e}", path.display()))
+            })?))
+        }
+        None if args.resume => {
+            return Err(CliError::Input(
+                "--resume needs --samples-output FILE".into(),
+            ))
+        }
+        None => None,
+    };
+    let have: HashSet<usize> = done.iter().map(|s| s.row).collect();
+    let todo: Vec<usize> = (0..rows).filter(|r| !have.contains(r)).collect();
+    let progress = std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(todo.len() as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} samples, {elapsed} elapsed, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar
+    });
+    let io_error = Mutex::new(None::<CliError>);
+    let fresh = run.evaluate_rows(&todo, &solver, &|s| {
+        if let Some(sink) = &sink {
+            // one write per complete row, flushed: a kill leaves at most one partial row
+            let written = serde_json::to_string(s)
+                .map_err(CliError::from)
+                .and_then(|line| {
+                    let mut f = sink
+                        .lock()
+                        .map_err(|_| CliError::Other("output lock poisoned".into()))?;
+                    f.write_all(format!("{line}\n").as_bytes())
+                        .and_then(|_| f.flush())
+                        .map_err(CliError::from)
+                });
+            if let Err(e) = written {
+                if let Ok(mut slot) = io_error.lock() {
+                    slot.get_or_insert(e);
+                }
+            }
+        }
+        if let Some(bar) = &progress {
+            bar.inc(1);
+        }
+    });
+    if let Some(bar) = &progress {
+        bar.finish_and_clear();
+    }
+    if let Some(e) = io_error.into_inner().unwrap_or(None) {
+        return Err(e);
+    }
+    done.extend(fresh);
+    let report = run.report(&done, &percentiles).at(&case)?;
+    let result = args.result.clone().unwrap_or_else(|| {
+        match evaluate {
+            Evaluate::Thermal => "joint_resistance",
+            Evaluate::Solve => "max_pressure",
+        }
+        .to_string()
+    });
+    if args.tornado.is_some() || args.histogram.is_some() {
+        if !report.outputs.contains_key(&result) {
+            return Err(CliError::Input(format!(
+                "--result {result}: not a result of this run; these are: {}",
+                report
+                    .outputs
+                    .keys()
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+    }
+    if let Some(path) = &args.tornado {
+        let chart = tornado(&report, &result).ok_or_else(|| {
+            CliError::Input(
+                "--tornado needs Sobol' indices: add --sensitivity sobol (and a result that varies)"
+                    .into(),
+            )
+        })?;
+        write_chart(&chart, path)?;
+    }
+    if let Some(path) = &args.histogram {
+        let values: Vec<f64> = done
+            .iter()
+            .filter(|s| run.plan().role(s.row).1 == uncertainty::Role::A)
+            .filter_map(|s| s.outputs.get(&result).copied())
+            .collect();
+        write_chart(&histogram(&report, &result, &values), path)?;
+    }
+    output::emit(
+        &Shown {
+            report: &report,
+            result: &result,
+        },
+        args.format.format,
+    )
+}
+
+fn write_chart(chart: &Chart, path: &Path) -> Result<(), CliError> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("csv") => chart::write_csv(chart, path),
+        _ => chart::render(chart, path),
+    }
+}
+
+/// First-order and total indices of `result` as horizontal bars, largest total on top.
+pub fn tornado(report: &UncertaintyReport, result: &str) -> Option<Chart> {
+    let ix = report.sensitivity.as_ref()?.get(result)?.as_ref()?;
+    let mut rows: Vec<(&String, &uncertainty::IndexRecord)> = ix.iter().collect();
+    rows.sort_by(|a, b| a.1.total.total_cmp(&b.1.total));
+    let (mut first, mut total) = (
+        Series::new("first order", vec![], vec![], Kind::Bars, 0),
+        Series::new("total", vec![], vec![], Kind::Bars, 1),
+    );
+    for (i, (_, r)) in rows.iter().enumerate() {
+        let y = i as f64;
+        total.x.extend([0.0, r.total.max(0.0)]);
+        total.y.extend([y, y + 0.38]);
+        first.x.extend([0.0, r.first_order.max(0.0)]);
+        first.y.extend([y - 0.38, y]);
+    }
+    let top = rows
+        .iter()
+        .map(|r| r.1.total + r.1.total_conf)
+        .fold(0.0f64, f64::max);
+    let mut series = vec![total, first];
+    // the 95 % confidence intervals as whiskers on the bars' centre lines
+    for (i, (_, r)) in rows.iter().enumerate() {
+        let y = i as f64;
+        for (v, c, at) in [
+            (r.total, r.total_conf, y + 0.19),
+            (r.first_order, r.first_order_conf, y - 0.19),
+        ] {
+            series.push(Series::new(
+                if i == 0 && at > y {
+                    "95 % interval"
+                } else {
+                    ""
+                },
+                vec![(v - c).max(0.0), v + c],
+                vec![at, at],
+                Kind::Line,
+                7,
+            ));
+        }
+    }
+    Some(Chart {
+        title: format!("Sobol' indices of {result} ({} samples)", report.samples),
+        x_label: "Sobol' index (share of the variance)".into(),
+        y_label: String::new(),
+        series,
+        x_range: Some((0.0, (top * 1.1).clamp(0.05, 1.1))),
+        y_range: Some((-0.7, rows.len() as f64 - 0.3)),
+        legend: Legend::LowerRight,
+        y_categories: rows.iter().map(|r| r.0.clone()).collect(),
+        ..Default::default()
+    })
+}
+
+/// A histogram of `values` (40 bins) with the reported percentiles marked.
+pub fn histogram(report: &UncertaintyReport, result: &str, values: &[f64]) -> Chart {
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    let (lo, hi) = finite
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+            (l.min(v), h.max(v))
+        });
+    let bins = 40;
+    let width = if hi > lo {
+        (hi - lo) / bins as f64
+    } else {
+        1.0
+    };
+    let mut counts = vec![0usize; bins];
+    for v in &finite {
+        let k = (((v - lo) / width) as usize).min(bins - 1);
+        counts[k] += 1;
+    }
+    let mut bars = Series::new("samples", vec![], vec![], Kind::Bars, 0);
+    for (k, c) in counts.iter().enumerate() {
+        bars.x
+            .extend([lo + k as f64 * width, lo + (k + 1) as f64 * width]);
+        bars.y.extend([0.0, *c as f64]);
+    }
+    let vlines = report
+        .outputs
+        .get(result)
+        .map(|o| {
+            o.percentiles
+                .iter()
+                .map(|(k, v)| (*v, format!("{k} = {}", output::significant(*v, 4))))
+                .collect()
+        })
+        .unwrap_or_default();
+    Chart {
+        title: format!("{result}: {} samples", finite.len()),
+        x_label: result.to_string(),
+        y_label: "samples per bin".into(),
+        series: vec![bars],
+        vlines,
+        ..Default::default()
+    }
+}
+
+/// The report as shown: the statistics of the main results, the indices of `result`.
+struct Shown<'a> {
+    report: &'a UncertaintyReport,
+    result: &'a str,
+}
+
+impl serde::Serialize for Shown<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.report.serialize(s)
+    }
+}
+
+impl Summary for Shown<'_> {
+    fn summary(&self) -> String {
+        let r = self.report;
+        let mut t = Table::new(format!(
+            "Uncertainty of {} ({} {} samples, seed {}, {} evaluations)",
+            r.evaluate, r.samples, r.sampling, r.seed, r.evaluations
+        ));
+        for i in &r.inputs {
+            let d = &i.distribution;
+            let mut text = format!("{:?}", d.shape).to_lowercase();
+            for (name, v) in [
+                ("mean", d.mean),
+                ("std", d.std),
+                ("lower", d.lower),
+                ("mode", d.mode),
+                ("upper", d.upper),
+            ] {
+                if let Some(v) = v {
+                    text.push_str(&format!(" {name} {}", output::significant(v, 5)));
+                }
+            }
+            if i.truncated_mass > 1e-6 {
+                text.push_str(&format!(" (truncated to {})", i.support));
+            }
+            t.row(format!("input {}", i.name), text);
+        }
+        t.gap();
+        let main: Vec<&String> = r
+            .outputs
+            .keys()
+            .filter(|k| !k.contains('.') || k.as_str() == self.result)
+            .collect();
+        for k in main {
+            let o = &r.outputs[k];
+            let p: Vec<String> = o
+                .percentiles
+                .iter()
+                .map(|(n, v)| format!("{n} {}", output::significant(*v, 5)))
+                .collect();
+            t.row(
+                k.clone(),
+                format!(
+                    "{} +- {} ({})",
+                    output::significant(o.mean, 5),
+                    output::significant(o.std, 3),
+                    p.join(", ")
+                ),
+            );
+        }
+        t.gap();
+        t.row("failed samples", r.failed.count.to_string());
+        if let Some(Some(ix)) = r
+            .sensitivity
+            .as_ref()
+            .map(|s| s.get(self.result).cloned().flatten())
+        {
+            t.gap();
+            let mut rows: Vec<_> = ix.iter().collect();
+            rows.sort_by(|a, b| b.1.total.total_cmp(&a.1.total));
+            for (name, i) in rows {
+                t.row(
+                    format!("{} <- {name}", self.result),
+                    format!(
+                        "first order {:.3} +- {:.3}, total {:.3} +- {:.3}",
+                        i.first_order, i.first_order_conf, i.total, i.total_conf
+                    ),
+                );
+            }
+        }
+        let mut text = t.render();
+        text.push_str("(all results: --format json)\n");
+        text
+    }
+
+    fn diagnostics(&self) -> Vec<&roughcontact::diagnostics::Diagnostics> {
+        vec![&self.report.diagnostics]
+    }
+}
