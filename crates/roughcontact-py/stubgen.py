@@ -38,9 +38,18 @@ class Result:
 '''
 
 FUNCTIONS = [("hertz", "HertzReport"), ("solve", "SolveReport"), ("thermal", "ThermalOutcome"),
-             ("compare", "CompareReport"), ("gas", "GasReport")]
+             ("compare", "CompareReport"), ("gas", "GasReport"), ("uncertainty", "UncertaintyReport")]
+
+# Keywords a function takes before the case's (not parameters of the table).
+LEADING = {
+    "uncertainty": "vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., "
+                   "percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., "
+                   "chunks: Optional[list[str]] = ..., ",
+}
 
 TAIL = '''
+def uncertainty_plan(*, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., **case: Any) -> dict[str, Any]: ...
+def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...
 def sweep(alpha: ArrayLike, tau: ArrayLike, modulus_to_hardness: ArrayLike) -> dict[str, Any]: ...
 def solve_batch(**case: Any) -> dict[str, Any]: ...
 def surface(path: Optional[str] = ..., *, x: Optional[ArrayLike] = ..., z: Optional[ArrayLike] = ..., **options: Any) -> Result: ...
@@ -158,7 +167,9 @@ def generate():
     for function, result in FUNCTIONS:
         keywords = ", ".join(f"{p['python']}: Optional[{keyword_type(p['kind'], p['choices'])}] = ..."
                              for p in _roughcontact._params(function))
-        out.append(f"def {function}(*, {keywords}) -> {result}: ...")
+        lead = LEADING.get(function, "")
+        returns = f"Union[{result}, str]" if lead else result
+        out.append(f"def {function}(*, {lead}{keywords}) -> {returns}: ...")
     out.append(TAIL.rstrip())
     return "\n".join(out) + "\n"
 

@@ -19,7 +19,9 @@ use roughcontact::case::{CaseSpec, Input, Origin};
 use roughcontact::correlations::{self, improved, RadiusCorrelation};
 use roughcontact::params::{Command, FrontEnd, Key, Kind};
 use roughcontact::report;
+use roughcontact::report::UncertaintyRun;
 use roughcontact::sweep::{self, DimensionlessCase, Record};
+use roughcontact::uncertainty::{self, Evaluate, Sample};
 use roughcontact::{ParamError, SolveError, Solver};
 
 create_exception!(
@@ -336,6 +338,215 @@ fn _solve_batch<'py>(
     Ok((d, errors))
 }
 
+/// The `(key, distribution)` pairs of a `vary` dict and the `(key, key, rho)` triples of
+/// a `correlation` dict (keys `"a,b"` or tuples `("a", "b")`), Python spellings.
+#[allow(clippy::type_complexity)]
+fn vary_of(
+    case: &CaseSpec,
+    vary: &Bound<'_, PyDict>,
+    correlation: Option<&Bound<'_, PyDict>>,
+) -> PyResult<(Vec<(Key, String)>, Vec<(Key, Key, f64)>)> {
+    let evaluate: Evaluate = case.choice(roughcontact::Param::Evaluate);
+    let key = |name: &str| {
+        report::vary_key(name, evaluate, FrontEnd::Python).map_err(|e| {
+            PyTypeError::new_err(format!("vary: {}", e.render(FrontEnd::Python)))
+        })
+    };
+    let mut out = Vec::new();
+    for (k, v) in vary.iter() {
+        let name: String = k
+            .extract()
+            .map_err(|_| PyTypeError::new_err("vary: keys must be parameter names (str)"))?;
+        let text: String = v.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "vary[{name:?}]: expected a distribution as a string, e.g. \"10%\" or \"normal:0.107:0.015\""
+            ))
+        })?;
+        out.push((key(&name)?, text));
+    }
+    let mut pairs = Vec::new();
+    for (k, v) in correlation.into_iter().flat_map(|c| c.iter()) {
+        let (a, b): (String, String) = match k.extract::<(String, String)>() {
+            Ok(t) => t,
+            Err(_) => {
+                let text: String = k.extract().map_err(|_| {
+                    PyTypeError::new_err("correlation: keys are \"a,b\" or (\"a\", \"b\")")
+                })?;
+                let (a, b) = text.split_once(',').ok_or_else(|| {
+                    PyValueError::new_err(format!(
+                        "correlation: {text:?}: expected two names, \"a,b\""
+                    ))
+                })?;
+                (a.to_string(), b.to_string())
+            }
+        };
+        let rho: f64 = v
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("correlation[{a},{b}]: expected a number")))?;
+        pairs.push((key(&a)?, key(&b)?, rho));
+    }
+    Ok((out, pairs))
+}
+
+/// The samples as columns: rows, each factor's and each output's values (NaN where a row
+/// has none), the failure causes and messages.
+fn sample_columns<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let rows: Vec<f64> = samples.iter().map(|s| s.row as f64).collect();
+    d.set_item("row", PyArray1::from_vec(py, rows))?;
+    for (field, get) in [
+        ("inputs", (|s: &Sample| &s.inputs) as fn(&Sample) -> &std::collections::BTreeMap<String, f64>),
+        ("outputs", |s: &Sample| &s.outputs),
+    ] {
+        let mut names: Vec<&String> = samples.iter().flat_map(|s| get(s).keys()).collect();
+        names.sort();
+        names.dedup();
+        let cols = PyDict::new(py);
+        for n in names {
+            let v: Vec<f64> = samples
+                .iter()
+                .map(|s| get(s).get(n).copied().unwrap_or(f64::NAN))
+                .collect();
+            cols.set_item(n, PyArray1::from_vec(py, v))?;
+        }
+        d.set_item(field, cols)?;
+    }
+    let causes: Vec<Option<String>> = samples
+        .iter()
+        .map(|s| s.failure.as_ref().map(|f| f.cause.clone()))
+        .collect();
+    let messages: Vec<Option<String>> = samples
+        .iter()
+        .map(|s| s.failure.as_ref().map(|f| f.message.clone()))
+        .collect();
+    d.set_item("failure", causes)?;
+    d.set_item("failure_message", messages)?;
+    Ok(d)
+}
+
+/// An uncertainty run (see the Python wrapper): the report with the samples' columns; or,
+/// with `rows = (start, stop)`, those rows' samples as JSON lines (a chunk for another
+/// machine); or, with `chunks`, the report of those chunks (every row once).
+#[pyfunction]
+#[pyo3(signature = (vary, correlation=None, percentiles=None, rows=None, chunks=None, plan_only=false, **kwargs))]
+#[allow(clippy::too_many_arguments)]
+fn _uncertainty<'py>(
+    py: Python<'py>,
+    vary: &Bound<'py, PyDict>,
+    correlation: Option<&Bound<'py, PyDict>>,
+    percentiles: Option<Vec<f64>>,
+    rows: Option<(usize, usize)>,
+    chunks: Option<Vec<String>>,
+    plan_only: bool,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let case = case_from(Command::Uncertainty, kwargs)?;
+    let (vary, pairs) = vary_of(&case, vary, correlation)?;
+    let percentiles = percentiles.unwrap_or_else(|| uncertainty::DEFAULT_PERCENTILES.to_vec());
+    uncertainty::check_percentiles(&percentiles).map_err(param_error)?;
+    let solver = default_solver();
+    let run = py
+        .detach(|| UncertaintyRun::new(&case, &vary, &pairs, solver))
+        .map_err(solve_error)?;
+    if plan_only {
+        let d = PyDict::new(py);
+        d.set_item("rows", run.plan().rows())?;
+        d.set_item("samples", run.plan().samples())?;
+        let names: Vec<String> = run.plan().factors().iter().map(|f| f.name.name()).collect();
+        d.set_item("inputs", names)?;
+        return Ok(d.into_any());
+    }
+    if let Some((start, stop)) = rows {
+        if start > stop || stop > run.plan().rows() {
+            return Err(PyValueError::new_err(format!(
+                "rows = ({start}, {stop}): must satisfy 0 <= start <= stop <= {} (the plan's rows)",
+                run.plan().rows()
+            )));
+        }
+        let samples = py.detach(|| run.evaluate(start..stop, solver, &|_| {}));
+        let mut text = String::new();
+        for s in &samples {
+            text.push_str(
+                &serde_json::to_string(s).map_err(|e| PyRuntimeError::new_err(e.to_string()))?,
+            );
+            text.push('\n');
+        }
+        return Ok(PyString::new(py, &text).into_any());
+    }
+    let samples: Vec<Sample> = match chunks {
+        Some(chunks) => {
+            let mut all = Vec::new();
+            for (i, c) in chunks.iter().enumerate() {
+                for line in c.lines().filter(|l| !l.trim().is_empty()) {
+                    let s: Sample = serde_json::from_str(line).map_err(|e| {
+                        PyValueError::new_err(format!("chunks[{i}]: not a chunk of samples: {e}"))
+                    })?;
+                    let want = run.plan().values(s.row.min(run.plan().rows().saturating_sub(1)));
+                    let same = s.row < run.plan().rows()
+                        && run
+                            .plan()
+                            .factors()
+                            .iter()
+                            .zip(&want)
+                            .all(|(f, v)| s.inputs.get(&f.name.name()).is_some_and(|x| x.to_bits() == v.to_bits()));
+                    if !same {
+                        return Err(PyValueError::new_err(format!(
+                            "chunks[{i}]: row {} was not evaluated for this run (other vary, samples or seed)",
+                            s.row
+                        )));
+                    }
+                    all.push(s);
+                }
+            }
+            all
+        }
+        None => py.detach(|| run.evaluate(0..run.plan().rows(), solver, &|_| {})),
+    };
+    let r = run.report(&samples, &percentiles).map_err(param_error)?;
+    let out = to_python(py, &r)?;
+    if let Ok(d) = out.cast::<PyDict>() {
+        d.set_item("sample_data", sample_columns(py, &samples)?)?;
+    }
+    Ok(out)
+}
+
+/// First-order and total Sobol' indices of outputs `y` laid out as SALib lays a Saltelli
+/// design out without second order (`A`, `AB_1` .. `AB_d`, `B` per base point).
+#[pyfunction]
+#[pyo3(signature = (y, inputs, seed=0))]
+fn _sobol_indices<'py>(
+    py: Python<'py>,
+    y: PyReadonlyArray1<'py, f64>,
+    inputs: usize,
+    seed: u64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let y = y.as_slice()?;
+    let step = inputs + 2;
+    if inputs == 0 || y.len() % step != 0 || y.len() < 2 * step {
+        return Err(PyValueError::new_err(format!(
+            "y: its length {} must be a multiple (at least twice) of inputs + 2 = {step}",
+            y.len()
+        )));
+    }
+    let a: Vec<f64> = y.chunks(step).map(|g| g[0]).collect();
+    let b: Vec<f64> = y.chunks(step).map(|g| g[step - 1]).collect();
+    let ab: Vec<Vec<f64>> = (0..inputs)
+        .map(|i| y.chunks(step).map(|g| g[i + 1]).collect())
+        .collect();
+    let ix = uncertainty::stats::sobol_indices(&a, &b, &ab, seed)
+        .ok_or_else(|| PyValueError::new_err("y: constant outputs have no Sobol' indices"))?;
+    let d = PyDict::new(py);
+    for (name, f) in [
+        ("S1", (|i: &uncertainty::stats::Indices| i.first_order) as fn(&uncertainty::stats::Indices) -> f64),
+        ("S1_conf", |i| i.first_order_conf),
+        ("ST", |i| i.total),
+        ("ST_conf", |i| i.total_conf),
+    ] {
+        d.set_item(name, PyArray1::from_vec(py, ix.iter().map(f).collect()))?;
+    }
+    Ok(d)
+}
+
 /// Surface parameters of a measured trace: `text` (CSV) or positions and heights (m).
 #[pyfunction]
 #[pyo3(signature = (text=None, x=None, z=None, **kwargs))]
@@ -499,6 +710,7 @@ fn _schemas() -> PyResult<String> {
         "ThermalOutcome": schemars::schema_for!(report::ThermalOutcome),
         "CompareReport": schemars::schema_for!(report::CompareReport),
         "GasReport": schemars::schema_for!(report::GasReport),
+        "UncertaintyReport": schemars::schema_for!(report::UncertaintyReport),
     });
     serde_json::to_string(&schemas).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
@@ -516,6 +728,8 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(_solve_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_surface, m)?)?;
+    m.add_function(wrap_pyfunction!(_uncertainty, m)?)?;
+    m.add_function(wrap_pyfunction!(_sobol_indices, m)?)?;
     m.add_function(wrap_pyfunction!(_max_pressure_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_macrocontact_radius_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_improved_max_pressure_ratio, m)?)?;

@@ -120,3 +120,20 @@ def test_no_warning_on_an_ordinary_case():
     with warnings.catch_warnings():
         warnings.simplefilter("error", rc.RangeWarning)
         rc.solve(**TABLE1)
+
+
+def test_misaligned_and_strided_arrays_are_accepted():
+    # arrays unpickled from a network buffer (a Dask worker's) can be misaligned; a
+    # strided view is not contiguous: both are copied, never refused
+    buf = bytearray(8 * 10 + 1)
+    alpha = np.frombuffer(buf, dtype=np.float64, count=10, offset=1)
+    alpha[:] = np.geomspace(0.01, 1, 10)
+    assert not alpha.flags.aligned
+    strided = np.geomspace(0.01, 1, 20)[::2]
+    a = rc.sweep(alpha, 100.0, 50.0)["max_pressure_ratio"]
+    b = rc.sweep(np.array(alpha), 100.0, 50.0)["max_pressure_ratio"]
+    np.testing.assert_array_equal(a, b)
+    assert rc.sweep(strided, 100.0, 50.0)["max_pressure_ratio"].shape == (10,)
+    r = rc.solve_batch(load=np.frombuffer(bytearray(8 * 3 + 1), dtype=np.float64, count=3, offset=1) + 50.0,
+                       **{k: v for k, v in TABLE1.items() if k != "load"})
+    assert np.all(np.isfinite(r["max_pressure"]))

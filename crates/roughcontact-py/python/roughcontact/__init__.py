@@ -40,6 +40,9 @@ __all__ = [
     "sweep",
     "solve_batch",
     "surface",
+    "uncertainty",
+    "uncertainty_plan",
+    "sobol_indices",
     "max_pressure_ratio",
     "macrocontact_radius_ratio",
     "improved_max_pressure_ratio",
@@ -162,12 +165,13 @@ def _real(name, a):
         raise TypeError(f"{name}: expected numbers, got booleans")
     if kind not in "iuf":
         raise TypeError(f"{name}: expected numbers, got {np.asarray(a).dtype} values")
-    return np.asarray(a, dtype=np.float64)
+    # C order and aligned: arrays unpickled from a network buffer (Dask) may be misaligned
+    return np.require(np.asarray(a, dtype=np.float64), requirements=["C", "A"])
 
 
 def _flat(**arrays):
     b = np.broadcast_arrays(*[_real(n, a) for n, a in arrays.items()])
-    return b[0].shape, [np.ascontiguousarray(x).ravel() for x in b]
+    return b[0].shape, [np.require(x, requirements=["C", "A"]).ravel() for x in b]
 
 
 def sweep(alpha, tau, modulus_to_hardness):
@@ -237,6 +241,78 @@ def surface(path=None, *, x=None, z=None, **options):
     for message in dict.fromkeys(_warnings(data)):
         warnings.warn(message, RangeWarning, stacklevel=2)
     return Result(data)
+
+
+def uncertainty(*, vary, correlation=None, percentiles=(5, 50, 95), rows=None, chunks=None, **case):
+    """Error bars: ``thermal`` (default) or ``solve`` (``evaluate="solve"``) over
+    distributions of the inputs, with statistics of every scalar result and, with
+    ``sensitivity="sobol"``, first-order and total Sobol' indices.
+
+    ``vary`` maps parameter names (the keywords of the case) to distributions as strings,
+    numbers in SI or with units: ``"10%"`` (normal about the case's value, 10 % standard
+    deviation), ``"normal:MEAN:STD"``, ``"lognormal:MEAN:STD"``, ``"uniform:LOWER:UPPER"``,
+    ``"triangular:LOWER:MODE:UPPER"`` or ``"DIST:P%"`` about the case's value; each is
+    truncated to the parameter's physical range. ``correlation`` maps pairs of varied
+    names (``"roughness,slope"`` or a tuple) to correlations of their normal scores (not
+    with ``sensitivity``). ``samples`` (Sobol': a power of two, at most 65536), ``seed``,
+    ``sampling`` ("sobol" or "random"), ``model_error`` ("validation": the thermal model's
+    scatter against the 205 vacuum measurements) and the case's keywords as for
+    :func:`thermal`.
+
+    Returns a Result with the keys of ``roughcontact uncertainty --format json``
+    (``outputs[name]`` with ``mean``, ``std``, ``p05``, ``p50``, ``p95``, ``mc_error``;
+    ``failed``; ``sensitivity[name][input]`` with ``first_order``, ``total`` and their
+    ``_conf``) and ``sample_data``: numpy arrays of every evaluated row (``row``,
+    ``inputs[name]``, ``outputs[name]``, NaN where a row failed; ``failure`` causes).
+
+    Past one machine: ``rows=(start, stop)`` evaluates only those rows and returns them as
+    a picklable chunk (a str); ``chunks=[...]`` (every row once, in any order) gives the
+    report without evaluating anything. :func:`uncertainty_plan` tells the number of rows.
+    Every row is a pure function of the seed and its index, so chunks computed anywhere
+    give the same report as one call. Releases the GIL and uses all cores.
+    """
+    if not isinstance(vary, dict):
+        raise TypeError("vary: expected a dict of parameter names to distributions")
+    if correlation is not None and not isinstance(correlation, dict):
+        raise TypeError("correlation: expected a dict of pairs of names to numbers")
+    if rows is not None:
+        if not (isinstance(rows, (tuple, list)) and len(rows) == 2 and all(isinstance(r, int) for r in rows)):
+            raise TypeError("rows: expected (start, stop), two integers")
+        if rows[0] < 0 or rows[1] < 0:
+            raise ValueError(f"rows = {tuple(rows)}: must be >= 0")
+    if chunks is not None and (isinstance(chunks, str) or not all(isinstance(c, str) for c in chunks)):
+        raise TypeError("chunks: expected a list of chunks (the strings uncertainty(rows=...) returns)")
+    data = _roughcontact._uncertainty(
+        vary,
+        correlation,
+        [float(p) for p in percentiles],
+        tuple(rows) if rows is not None else None,
+        list(chunks) if chunks is not None else None,
+        False,
+        **case,
+    )
+    if isinstance(data, str):
+        return data
+    for message in dict.fromkeys(_warnings(data)):
+        warnings.warn(message, RangeWarning, stacklevel=2)
+    return Result(data)
+
+
+def uncertainty_plan(*, vary, correlation=None, **case):
+    """The plan of :func:`uncertainty` with these arguments, without evaluating it: a dict
+    with ``rows`` (model evaluations: ``samples``, times ``inputs + 2`` with sensitivity),
+    ``samples`` (after rounding) and ``inputs`` (the sampled names)."""
+    return _roughcontact._uncertainty(vary, correlation, None, None, None, True, **case)
+
+
+def sobol_indices(y, inputs, seed=0):
+    """First-order (``S1``) and total (``ST``) Sobol' indices, with 95 % bootstrap
+    confidence half-widths (``S1_conf``, ``ST_conf``), of outputs ``y`` of a Saltelli
+    design laid out as SALib's ``sobol`` sampler lays it out without second order (rows
+    ``A``, ``AB_1`` .. ``AB_d``, ``B`` per base point): the estimators
+    :func:`uncertainty` uses (Saltelli et al. 2010 first order, Jansen total), for any
+    model."""
+    return _roughcontact._sobol_indices(_real("y", y).ravel(), int(inputs), int(seed))
 
 
 def _vectorised(f, *args, **arrays):

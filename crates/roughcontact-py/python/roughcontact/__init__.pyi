@@ -186,6 +186,12 @@ class Convergence(Result):
     continuation: bool
     """Whether continuation in roughness was needed."""
 
+class CorrelationRecord(Result):
+    inputs: list[str]
+    """The two inputs."""
+    value: float
+    """The correlation coefficient."""
+
 class DiagnosticRecord(Result):
     code: str
     """Stable identifier, e.g. `outside_fitted_range`."""
@@ -199,6 +205,40 @@ class Differences(Result):
     """Of P0."""
     macrocontact_radius: float
     """Of a_L."""
+
+class Distribution(Result):
+    shape: Literal["normal", "lognormal", "uniform", "triangular"]
+    """Shape."""
+    mean: Optional[float]
+    """Mean (normal, lognormal)."""
+    std: Optional[float]
+    """Standard deviation (normal, lognormal)."""
+    lower: Optional[float]
+    """Lower bound (uniform, triangular)."""
+    mode: Optional[float]
+    """Mode (triangular)."""
+    upper: Optional[float]
+    """Upper bound (uniform, triangular)."""
+
+class Errors(Result):
+    mean: float
+    """Of the mean."""
+    std: float
+    """Of the standard deviation."""
+
+class FailureCause(Result):
+    cause: str
+    """The cause's code."""
+    count: int
+    """Rows that failed so."""
+    example: str
+    """The message of the first of them."""
+
+class Failures(Result):
+    count: int
+    """Failed rows."""
+    causes: list[FailureCause]
+    """By cause: how many and the first message."""
 
 class FlatInput(Result):
     pressure: float
@@ -376,6 +416,16 @@ class HertzReport(Result):
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
 
+class IndexRecord(Result):
+    first_order: float
+    """First-order index."""
+    first_order_conf: float
+    """Its 95 % confidence half-width (bootstrap)."""
+    total: float
+    """Total index."""
+    total_conf: float
+    """Its 95 % confidence half-width (bootstrap)."""
+
 class InputEcho(Result):
     load: float
     """Applied load, N. [N]"""
@@ -389,6 +439,36 @@ class InputEcho(Result):
     """Equivalent mean absolute slope m (Eq. 1 or Lambert's Eq. 20)."""
     slope_source: Literal["given", "lambert", "smooth"]
     """Where the slope came from."""
+
+class InputRecord(Result):
+    name: str
+    """The key (or `model_error`)."""
+    distribution: Distribution
+    """Its distribution, SI (before truncation)."""
+    support: str
+    """The physical range it is truncated to, e.g. `(0, inf)`."""
+    truncated_mass: float
+    """Probability the truncation removed."""
+
+class ModelErrorStats(Result):
+    model: Literal["full", "approx", "both"]
+    """Which thermal model the statistics are of (`full`: the full-model variant; `approx`: the compact model)."""
+    points: int
+    """Points."""
+    bias: float
+    """Mean of ln(measured / model)."""
+    scatter: float
+    """Standard deviation of ln(measured / model)."""
+
+class OutputStats(Result):
+    count: int
+    """Samples with a value."""
+    mean: float
+    """Mean."""
+    std: float
+    """Standard deviation (n - 1)."""
+    mc_error: Errors
+    """Standard error of each estimate (independent-sampling formulas, see [`stats::summary`])."""
 
 class Profile(Result):
     r: FloatArray
@@ -504,6 +584,40 @@ class ThermalReport(Result):
     mechanics: Union[FullReport, ApproxReport, ConformingReport]
     """The mechanics underneath (a `solve` result)."""
 
+class UncertaintyReport(Result):
+    command: str
+    """"uncertainty"."""
+    evaluate: Literal["thermal", "solve"]
+    """The command evaluated."""
+    sampling: Literal["sobol", "random"]
+    """The sampling."""
+    seed: int
+    """The seed."""
+    samples: int
+    """Base samples N (the statistics are over them)."""
+    evaluations: int
+    """Model evaluations (N, or N (d + 2) with sensitivity)."""
+    inputs: list[InputRecord]
+    """The varied inputs (and the model error)."""
+    correlations: list[CorrelationRecord]
+    """Correlations between inputs."""
+    model_error: Optional[ModelErrorStats]
+    """The model error added, if asked for."""
+    outputs: Any
+    """Statistics of every scalar result, by its dotted name."""
+    failed: Failures
+    """Samples without an answer, by cause."""
+    sensitivity: Optional[Any]
+    """Sobol' indices by output then input (null for an output that does not vary)."""
+    complete_groups: Optional[int]
+    """Base points whose Saltelli group answered in full (the indices are over them)."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+
 class VickersCorrelation(Result):
     c1: float
     """Coefficient c1, Pa. [Pa]"""
@@ -517,7 +631,10 @@ def solve(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., rad
 def thermal(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> ThermalOutcome: ...
 def compare(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CompareReport: ...
 def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ...) -> GasReport: ...
+def uncertainty(*, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
 
+def uncertainty_plan(*, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., **case: Any) -> dict[str, Any]: ...
+def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...
 def sweep(alpha: ArrayLike, tau: ArrayLike, modulus_to_hardness: ArrayLike) -> dict[str, Any]: ...
 def solve_batch(**case: Any) -> dict[str, Any]: ...
 def surface(path: Optional[str] = ..., *, x: Optional[ArrayLike] = ..., z: Optional[ArrayLike] = ..., **options: Any) -> Result: ...
