@@ -22,7 +22,9 @@ echo "== Python package: build into a fresh virtual environment, run its tests"
 venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
-"$venv/bin/pip" install --quiet pytest maturin CoolProp  # CoolProp: a test-only reference for the gas properties
+# test-only references: CoolProp (gas properties), SALib (Sobol' indices), dask[distributed]
+# (chunks of uncertainty runs and sweeps on a local cluster)
+"$venv/bin/pip" install --quiet pytest maturin CoolProp SALib "dask[distributed]"
 "$venv/bin/pip" install --quiet ./crates/roughcontact-py
 ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
 "$venv/bin/python" examples/python_table1_fig5.py >/dev/null

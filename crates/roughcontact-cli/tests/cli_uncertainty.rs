@@ -63,7 +63,10 @@ fn table1_json_has_the_statistics_and_indices() {
     }
     for input in ["roughness", "slope", "vickers_c1"] {
         let i = &v["sensitivity"]["joint_resistance"][input];
-        assert!(i["first_order"].is_number() && i["total"].is_number(), "{input}");
+        assert!(
+            i["first_order"].is_number() && i["total"].is_number(),
+            "{input}"
+        );
     }
     assert!(std::fs::read_to_string(&t).unwrap().contains("<svg"));
     let csv = std::fs::read_to_string(&h).unwrap();
@@ -109,7 +112,10 @@ fn bad_requests_exit_2_with_a_message() {
         (&["--vary", "roughnes=10%"], "these can"),
         (&["--vary", "roughness"], "KEY=DIST"),
         (&["--vary", "load=uniform:-2N:-1N"], "cannot be truncated"),
-        (&["--vary", "modulus=normal:100GPa:-1GPa"], "standard deviation"),
+        (
+            &["--vary", "modulus=normal:100GPa:-1GPa"],
+            "standard deviation",
+        ),
         (&["--vary", "roughness=5%"], "varied twice"),
         (&["--samples", "8"], "--samples"),
         (&["--percentiles", "5,150"], "percentiles"),

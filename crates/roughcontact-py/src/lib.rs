@@ -348,9 +348,8 @@ fn vary_of(
 ) -> PyResult<(Vec<(Key, String)>, Vec<(Key, Key, f64)>)> {
     let evaluate: Evaluate = case.choice(roughcontact::Param::Evaluate);
     let key = |name: &str| {
-        report::vary_key(name, evaluate, FrontEnd::Python).map_err(|e| {
-            PyTypeError::new_err(format!("vary: {}", e.render(FrontEnd::Python)))
-        })
+        report::vary_key(name, evaluate, FrontEnd::Python)
+            .map_err(|e| PyTypeError::new_err(format!("vary: {}", e.render(FrontEnd::Python))))
     };
     let mut out = Vec::new();
     for (k, v) in vary.iter() {
@@ -380,9 +379,9 @@ fn vary_of(
                 (a.to_string(), b.to_string())
             }
         };
-        let rho: f64 = v
-            .extract()
-            .map_err(|_| PyTypeError::new_err(format!("correlation[{a},{b}]: expected a number")))?;
+        let rho: f64 = v.extract().map_err(|_| {
+            PyTypeError::new_err(format!("correlation[{a},{b}]: expected a number"))
+        })?;
         pairs.push((key(&a)?, key(&b)?, rho));
     }
     Ok((out, pairs))
@@ -395,7 +394,10 @@ fn sample_columns<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bound<'p
     let rows: Vec<f64> = samples.iter().map(|s| s.row as f64).collect();
     d.set_item("row", PyArray1::from_vec(py, rows))?;
     for (field, get) in [
-        ("inputs", (|s: &Sample| &s.inputs) as fn(&Sample) -> &std::collections::BTreeMap<String, f64>),
+        (
+            "inputs",
+            (|s: &Sample| &s.inputs) as fn(&Sample) -> &std::collections::BTreeMap<String, f64>,
+        ),
         ("outputs", |s: &Sample| &s.outputs),
     ] {
         let mut names: Vec<&String> = samples.iter().flat_map(|s| get(s).keys()).collect();
@@ -481,14 +483,15 @@ fn _uncertainty<'py>(
                     let s: Sample = serde_json::from_str(line).map_err(|e| {
                         PyValueError::new_err(format!("chunks[{i}]: not a chunk of samples: {e}"))
                     })?;
-                    let want = run.plan().values(s.row.min(run.plan().rows().saturating_sub(1)));
+                    let want = run
+                        .plan()
+                        .values(s.row.min(run.plan().rows().saturating_sub(1)));
                     let same = s.row < run.plan().rows()
-                        && run
-                            .plan()
-                            .factors()
-                            .iter()
-                            .zip(&want)
-                            .all(|(f, v)| s.inputs.get(&f.name.name()).is_some_and(|x| x.to_bits() == v.to_bits()));
+                        && run.plan().factors().iter().zip(&want).all(|(f, v)| {
+                            s.inputs
+                                .get(&f.name.name())
+                                .is_some_and(|x| x.to_bits() == v.to_bits())
+                        });
                     if !same {
                         return Err(PyValueError::new_err(format!(
                             "chunks[{i}]: row {} was not evaluated for this run (other vary, samples or seed)",
@@ -537,7 +540,11 @@ fn _sobol_indices<'py>(
         .ok_or_else(|| PyValueError::new_err("y: constant outputs have no Sobol' indices"))?;
     let d = PyDict::new(py);
     for (name, f) in [
-        ("S1", (|i: &uncertainty::stats::Indices| i.first_order) as fn(&uncertainty::stats::Indices) -> f64),
+        (
+            "S1",
+            (|i: &uncertainty::stats::Indices| i.first_order)
+                as fn(&uncertainty::stats::Indices) -> f64,
+        ),
         ("S1_conf", |i| i.first_order_conf),
         ("ST", |i| i.total),
         ("ST_conf", |i| i.total_conf),

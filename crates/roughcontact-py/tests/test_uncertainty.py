@@ -1,6 +1,7 @@
 """rc.uncertainty and rc.sobol_indices against SALib (a test-only reference from PyPI), on
 the Ishigami function and on the Table 1 thermal case; chunks on a Dask local cluster
-equal to one call; bad input raises ValueError/TypeError."""
+equal to one call; bad input raises ValueError/TypeError. SALib and dask[distributed] are
+installed by scripts/test.sh (test-only references; the package needs only numpy)."""
 
 import math
 
@@ -36,8 +37,9 @@ def ishigami_indices(a=7.0, b=0.1):
 
 
 def test_ishigami_indices_equal_salib_and_the_analytic_values():
-    salib_sample = pytest.importorskip("SALib.sample.sobol")
-    salib_analyze = pytest.importorskip("SALib.analyze.sobol")
+    import SALib.analyze.sobol as salib_analyze
+    import SALib.sample.sobol as salib_sample
+
     problem = {"num_vars": 3, "names": ["x1", "x2", "x3"], "bounds": [[-math.pi, math.pi]] * 3}
     x = salib_sample.sample(problem, 2048, calc_second_order=False, seed=1)
     y = ishigami(x)
@@ -56,7 +58,8 @@ def test_ishigami_indices_equal_salib_and_the_analytic_values():
 
 
 def test_table1_indices_equal_salib_on_the_same_outputs():
-    salib_analyze = pytest.importorskip("SALib.analyze.sobol")
+    import SALib.analyze.sobol as salib_analyze
+
     r = rc.uncertainty(vary=VARY, samples=256, sensitivity="sobol", **TABLE1)
     data = r.sample_data
     order = np.argsort(data.row)
@@ -88,7 +91,8 @@ def test_statistics_are_reproducible_and_bracket_the_nominal_answer():
 
 
 def test_chunks_on_a_dask_cluster_equal_one_call():
-    distributed = pytest.importorskip("dask.distributed")
+    import dask.distributed as distributed
+
     kwargs = dict(vary=VARY, samples=128, sensitivity="sobol", seed=2, **TABLE1)
     whole = rc.uncertainty(**kwargs)
     rows = rc.uncertainty_plan(**kwargs)["rows"]

@@ -79,7 +79,7 @@ fn table1_thermal_band_is_reproducible_and_chunks_agree() {
         &solver,
     )
     .unwrap();
-    assert_ne!(other.outputs["joint_resistance"].mean, rj.mean);
+    assert!((other.outputs["joint_resistance"].mean - rj.mean).abs() > 0.0);
 }
 
 #[test]

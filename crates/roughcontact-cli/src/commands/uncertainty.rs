@@ -276,18 +276,17 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
         }
         .to_string()
     });
-    if args.tornado.is_some() || args.histogram.is_some() {
-        if !report.outputs.contains_key(&result) {
-            return Err(CliError::Input(format!(
-                "--result {result}: not a result of this run; these are: {}",
-                report
-                    .outputs
-                    .keys()
-                    .cloned()
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )));
-        }
+    let charted = args.tornado.is_some() || args.histogram.is_some();
+    if charted && !report.outputs.contains_key(&result) {
+        return Err(CliError::Input(format!(
+            "--result {result}: not a result of this run; these are: {}",
+            report
+                .outputs
+                .keys()
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
     }
     if let Some(path) = &args.tornado {
         let chart = tornado(&report, &result).ok_or_else(|| {

@@ -197,7 +197,13 @@ where
         .margin_top(30)
         .margin_bottom(8)
         .x_label_area_size(58)
-        .y_label_area_size(86)
+        // category names need room: about 10 px per character at 18 px
+        .y_label_area_size(
+            c.y_categories
+                .iter()
+                .map(|n| 10 * n.chars().count() as u32 + 24)
+                .fold(86, u32::max),
+        )
         .build_cartesian_2d(x, y)
         .map_err(|e| e.to_string())?;
     chart

@@ -393,8 +393,8 @@ impl UncertaintyRun {
         }
         let spec = self.case.merged_with(&over);
         let value = match self.evaluate {
-            Evaluate::Thermal => super::thermal(&spec, solver).map(|r| serde_json::to_value(r)),
-            Evaluate::Solve => super::solve(&spec, solver).map(|r| serde_json::to_value(r)),
+            Evaluate::Thermal => super::thermal(&spec, solver).map(serde_json::to_value),
+            Evaluate::Solve => super::solve(&spec, solver).map(serde_json::to_value),
         }?;
         value.map_err(|e| {
             ParamError::Unreadable {

@@ -405,7 +405,8 @@ impl Truncated {
         } else {
             distribution.cdf(support.upper)
         };
-        if !(u_upper - u_lower >= MIN_KEPT_MASS) {
+        // NaN (a CDF of a NaN bound) is refused too
+        if (u_upper - u_lower).is_nan() || u_upper - u_lower < MIN_KEPT_MASS {
             return Err(ParamError::invalid(
                 name,
                 distribution.mean_value(),

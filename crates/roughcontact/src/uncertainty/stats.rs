@@ -129,13 +129,14 @@ pub fn sobol_indices(a: &[f64], b: &[f64], ab: &[Vec<f64>], seed: u64) -> Option
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
             (l.min(v), h.max(v))
         });
-    if !(hi - lo > 1e-12 * hi.abs().max(lo.abs())) {
+    let spread = hi - lo;
+    if spread.is_nan() || spread <= 1e-12 * hi.abs().max(lo.abs()) {
         return None;
     }
     let count = all.len() as f64;
     let mean = all.iter().sum::<f64>() / count;
     let sd = (all.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / count).sqrt();
-    if !(sd > 0.0) || !sd.is_finite() {
+    if !sd.is_finite() || sd <= 0.0 {
         return None;
     }
     let st = |v: &[f64]| -> Vec<f64> { v.iter().map(|x| (x - mean) / sd).collect() };
@@ -146,7 +147,7 @@ pub fn sobol_indices(a: &[f64], b: &[f64], ab: &[Vec<f64>], seed: u64) -> Option
         let ya: Vec<f64> = rows.iter().flat_map(|&j| [a[j], b[j]]).collect();
         let mu = ya.iter().sum::<f64>() / ya.len() as f64;
         let var = ya.iter().map(|v| (v - mu).powi(2)).sum::<f64>() / ya.len() as f64;
-        if !(var > f64::EPSILON) {
+        if var.is_nan() || var <= f64::EPSILON {
             return (0.0, 0.0);
         }
         let first = rows.iter().map(|&j| b[j] * (abi[j] - a[j])).sum::<f64>() / m / var;
