@@ -48,7 +48,7 @@ LEADING = {
 }
 
 TAIL = '''
-def uncertainty_plan(*, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., **case: Any) -> dict[str, Any]: ...
+def uncertainty_plan(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., **keywords: Any) -> dict[str, Any]: ...
 def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...
 def sweep(alpha: ArrayLike, tau: ArrayLike, modulus_to_hardness: ArrayLike) -> dict[str, Any]: ...
 def solve_batch(**case: Any) -> dict[str, Any]: ...
@@ -169,7 +169,8 @@ def generate():
                              for p in _roughcontact._params(function))
         lead = LEADING.get(function, "")
         returns = f"Union[{result}, str]" if lead else result
-        out.append(f"def {function}(*, {lead}{keywords}) -> {returns}: ...")
+        positional = "case: Optional[dict[str, Any]] = ..., " if lead else ""
+        out.append(f"def {function}({positional}*, {lead}{keywords}) -> {returns}: ...")
     out.append(TAIL.rstrip())
     return "\n".join(out) + "\n"
 

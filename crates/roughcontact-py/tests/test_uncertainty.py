@@ -78,7 +78,7 @@ def test_table1_indices_equal_salib_on_the_same_outputs():
 
 def test_statistics_are_reproducible_and_bracket_the_nominal_answer():
     r = rc.uncertainty(vary=VARY, samples=512, seed=5, **TABLE1)
-    again = rc.uncertainty(vary=VARY, samples=512, seed=5, **TABLE1)
+    again = rc.uncertainty(TABLE1, vary=VARY, samples=512, seed=5)
     assert r.to_dict()["outputs"] == again.to_dict()["outputs"]
     rj = r.outputs.joint_resistance
     nominal = rc.thermal(**TABLE1).joint_resistance
@@ -121,7 +121,7 @@ def test_chunks_on_a_dask_cluster_equal_one_call():
 
 def test_failed_samples_are_counted_not_dropped():
     case = dict(TABLE1)
-    r = rc.uncertainty(vary={"load": "uniform:50N:200kN"}, samples=64, evaluate="solve", **case)
+    r = rc.uncertainty(vary={"load": "uniform:50N:20kN"}, samples=64, evaluate="solve", **case)
     assert r.failed.count > 0
     assert sum(c["count"] for c in r.failed.causes) == r.failed.count
     assert r.outputs.max_pressure.count == 64 - r.failed.count

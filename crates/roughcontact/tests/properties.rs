@@ -422,3 +422,73 @@ proptest! {
         }
     }
 }
+
+/// Distribution texts of `--vary`: any text either is refused with a typed error naming
+/// the key, or gives a distribution that, truncated to the key's physical range (or
+/// refused as outside it), samples only values inside the range at any unit coordinate.
+mod distributions {
+    use super::*;
+    use roughcontact::params::{Key, Name};
+    use roughcontact::uncertainty::{Distribution, Truncated};
+
+    fn dist_text() -> impl Strategy<Value = String> {
+        let number = prop_oneof![
+            (-1e3f64..1e3).prop_map(|v| format!("{v}")),
+            (-30i32..30).prop_map(|e| format!("1e{e}")),
+            Just("0".to_string()),
+            Just("-0".to_string()),
+            Just("inf".to_string()),
+            Just("nan".to_string()),
+            (0.0f64..200.0).prop_map(|p| format!("{p}%")),
+        ];
+        prop_oneof![
+            (0.0f64..300.0).prop_map(|p| format!("{p}%")),
+            (
+                prop_oneof![
+                    Just("normal"),
+                    Just("lognormal"),
+                    Just("uniform"),
+                    Just("triangular"),
+                    Just("beta")
+                ],
+                proptest::collection::vec(number, 0..4)
+            )
+                .prop_map(|(d, v)| format!("{d}:{}", v.join(":"))),
+            ".{0,24}",
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases(3000)))]
+
+        #[test]
+        fn parsed_distributions_sample_inside_the_physical_range(
+            text in dist_text(),
+            param in prop::sample::select(vec![
+                Param::Load, Param::Roughness, Param::Slope, Param::Poisson, Param::VickersC2,
+                Param::Accommodation, Param::GasHeatCapacityRatio, Param::Temperature,
+            ]),
+            base in prop_oneof![Just(None), (-10.0f64..10.0).prop_map(Some)],
+            u in proptest::collection::vec(0.0f64..1.0, 8),
+        ) {
+            let key = if param == Param::Poisson {
+                Key::body(param, roughcontact::params::Body::One)
+            } else {
+                Key::effective(param)
+            };
+            match Distribution::parse(key, &text, base) {
+                Err(e) => prop_assert_eq!(e.param(), Some(Name::Key(key)), "{}", e),
+                Ok(d) => {
+                    let support = param.support().unwrap();
+                    if let Ok(t) = Truncated::new(Name::Key(key), d, support) {
+                        for &x in u.iter().chain(&[0.0, 1.0 - 1e-16]) {
+                            let v = t.value(x);
+                            prop_assert!(v.is_finite(), "{text}: {v}");
+                            prop_assert!(support.contains(v), "{text}: {v} outside {support}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -109,7 +109,7 @@ fn failed_samples_are_counted_by_cause() {
     let c = case("samples = 64\nevaluate = \"solve\"");
     let r = report::uncertainty(
         &c,
-        &vary(&[("load", "uniform:50N:200kN")]),
+        &vary(&[("load", "uniform:50N:20kN")]),
         &[],
         &[50.0],
         &solver,

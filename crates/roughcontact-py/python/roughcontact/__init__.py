@@ -243,7 +243,8 @@ def surface(path=None, *, x=None, z=None, **options):
     return Result(data)
 
 
-def uncertainty(*, vary, correlation=None, percentiles=(5, 50, 95), rows=None, chunks=None, **case):
+def uncertainty(case=None, *, vary, correlation=None, percentiles=(5, 50, 95), rows=None, chunks=None,
+                **keywords):
     """Error bars: ``thermal`` (default) or ``solve`` (``evaluate="solve"``) over
     distributions of the inputs, with statistics of every scalar result and, with
     ``sensitivity="sobol"``, first-order and total Sobol' indices.
@@ -269,8 +270,12 @@ def uncertainty(*, vary, correlation=None, percentiles=(5, 50, 95), rows=None, c
     a picklable chunk (a str); ``chunks=[...]`` (every row once, in any order) gives the
     report without evaluating anything. :func:`uncertainty_plan` tells the number of rows.
     Every row is a pure function of the seed and its index, so chunks computed anywhere
-    give the same report as one call. Releases the GIL and uses all cores.
+    give the same report as one call. Releases the GIL and uses all cores. ``case`` may
+    be a dict of the case's keywords (the other keywords override it).
     """
+    if case is not None and not isinstance(case, dict):
+        raise TypeError("case: expected a dict of keywords (or give them as keywords)")
+    case = {**(case or {}), **keywords}
     if not isinstance(vary, dict):
         raise TypeError("vary: expected a dict of parameter names to distributions")
     if correlation is not None and not isinstance(correlation, dict):
@@ -298,11 +303,13 @@ def uncertainty(*, vary, correlation=None, percentiles=(5, 50, 95), rows=None, c
     return Result(data)
 
 
-def uncertainty_plan(*, vary, correlation=None, **case):
+def uncertainty_plan(case=None, *, vary, correlation=None, **keywords):
     """The plan of :func:`uncertainty` with these arguments, without evaluating it: a dict
     with ``rows`` (model evaluations: ``samples``, times ``inputs + 2`` with sensitivity),
     ``samples`` (after rounding) and ``inputs`` (the sampled names)."""
-    return _roughcontact._uncertainty(vary, correlation, None, None, None, True, **case)
+    if case is not None and not isinstance(case, dict):
+        raise TypeError("case: expected a dict of keywords (or give them as keywords)")
+    return _roughcontact._uncertainty(vary, correlation, None, None, None, True, **{**(case or {}), **keywords})
 
 
 def sobol_indices(y, inputs, seed=0):

@@ -51,9 +51,17 @@ pub fn normal_cdf(z: f64) -> f64 {
     0.5 * libm::erfc(-z / std::f64::consts::SQRT_2)
 }
 
-/// The standard normal quantile, `u` in (0, 1).
+/// The standard normal quantile, `u` in (0, 1): puruspe's inverse erfc (its own erfc
+/// inside limits it to about 1e-9), polished by one Newton step on libm's erfc (about
+/// 1.5e-16), which squares the error.
 pub fn normal_quantile(u: f64) -> f64 {
-    -std::f64::consts::SQRT_2 * puruspe::inverfc(2.0 * u)
+    let z = -std::f64::consts::SQRT_2 * puruspe::inverfc(2.0 * u);
+    let density = (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt();
+    if density > 0.0 && z.is_finite() {
+        z - (normal_cdf(z) - u) / density
+    } else {
+        z
+    }
 }
 
 impl Distribution {
@@ -366,6 +374,7 @@ impl Truncated {
     pub fn standard_normal() -> Self {
         Self {
             distribution: Distribution::two(Shape::Normal, 0.0, 1.0),
+            support: Support::between(f64::NEG_INFINITY, false, f64::INFINITY, false),
             u_lower: 0.0,
             u_upper: 1.0,
         }
@@ -377,6 +386,8 @@ impl Truncated {
 pub struct Truncated {
     /// The distribution.
     pub distribution: Distribution,
+    /// The support it is truncated to.
+    pub(crate) support: Support,
     /// F at the support's lower end.
     pub(crate) u_lower: f64,
     /// F at the support's upper end.
@@ -419,6 +430,7 @@ impl Truncated {
         }
         Ok(Self {
             distribution,
+            support,
             u_lower,
             u_upper,
         })
@@ -433,8 +445,27 @@ impl Truncated {
     pub fn value(&self, u: f64) -> f64 {
         // keep away from 0 and 1, where the normal quantile is infinite
         let u = u.clamp(1e-12, 1.0 - 1e-12);
-        self.distribution
-            .quantile(self.u_lower + u * (self.u_upper - self.u_lower))
+        let v = self
+            .distribution
+            .quantile(self.u_lower + u * (self.u_upper - self.u_lower));
+        // the quantile of F(end) is the end only to rounding: keep every value inside
+        let s = self.support;
+        let v = v.clamp(s.lower, s.upper);
+        let inward = |x: f64, up: bool| {
+            let d = x.abs() * f64::EPSILON + f64::MIN_POSITIVE;
+            if up {
+                x + d
+            } else {
+                x - d
+            }
+        };
+        if !s.contains(v) && v == s.lower {
+            inward(v, true)
+        } else if !s.contains(v) && v == s.upper {
+            inward(v, false)
+        } else {
+            v
+        }
     }
 }
 
