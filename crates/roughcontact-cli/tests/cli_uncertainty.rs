@@ -136,3 +136,74 @@ fn bad_requests_exit_2_with_a_message() {
     let out = bin().args(&args).assert().code(2);
     assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("--sensitivity"));
 }
+
+#[test]
+fn a_study_file_equals_the_same_study_in_flags() {
+    let file = json(
+        &[
+            "uncertainty",
+            "../../examples/table1-uncertainty.toml",
+            "--samples",
+            "64",
+            "--format",
+            "json",
+        ]
+        .map(String::from),
+    );
+    let flags = json(
+        &[
+            "uncertainty",
+            TABLE1,
+            "--conductivity",
+            "16.6W/mK",
+            "--vary",
+            "roughness=10%",
+            "--vary",
+            "slope=normal:0.107:0.015",
+            "--vary",
+            "vickers_c1=uniform:5GPa:7GPa",
+            "--vary",
+            "conductivity=lognormal:16.6W/mK:7%",
+            "--correlate",
+            "roughness,slope=0.5",
+            "--samples",
+            "64",
+            "--format",
+            "json",
+        ]
+        .map(String::from),
+    );
+    assert_eq!(file["outputs"], flags["outputs"]);
+    assert_eq!(file["correlations"][0]["value"], 0.5);
+    // a flag replaces the file's entry of the same key
+    let replaced = json(
+        &[
+            "uncertainty",
+            "../../examples/table1-uncertainty.toml",
+            "--vary",
+            "roughness=1%",
+            "--samples",
+            "64",
+            "--format",
+            "json",
+        ]
+        .map(String::from),
+    );
+    let sd = |v: &serde_json::Value| {
+        v["inputs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|i| i["name"] == "roughness")
+            .unwrap()["distribution"]["std"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!((sd(&replaced) / 1.41e-8 - 1.0).abs() < 1e-9);
+    assert_eq!(replaced["inputs"].as_array().unwrap().len(), 4);
+    // other commands read the case and ignore the study
+    bin()
+        .args(["thermal", "../../examples/table1-uncertainty.toml"])
+        .assert()
+        .success();
+}

@@ -28,13 +28,9 @@ pub struct UncertaintyArgs {
     /// An input and its distribution: KEY=10% (normal, 10 % of the case's value),
     /// KEY=normal:MEAN:STD, lognormal:MEAN:STD, uniform:LOWER:UPPER,
     /// triangular:LOWER:MODE:UPPER, or DIST:P% about the case's value; units as in the
-    /// flags (vickers_c1=uniform:5GPa:7GPa). Repeat for more inputs.
-    #[arg(
-        long = "vary",
-        value_name = "KEY=DIST",
-        required = true,
-        help_heading = "Uncertainty"
-    )]
+    /// flags (vickers_c1=uniform:5GPa:7GPa). Repeat for more inputs. The case file's
+    /// [vary] table gives more (a flag replaces its entry of the same key).
+    #[arg(long = "vary", value_name = "KEY=DIST", help_heading = "Uncertainty")]
     vary: Vec<String>,
     /// Correlation of two varied inputs (of their normal scores): KEY1,KEY2=RHO.
     #[arg(
@@ -195,8 +191,26 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
     let case: CaseSpec = args.case.spec()?;
     let evaluate: Evaluate = case.choice(Param::Evaluate);
     let percentiles = percentiles(&args.percentiles)?;
-    let vary = vary(args, evaluate)?;
-    let correlations = correlations(args, evaluate)?;
+    // the case file's [vary] and [correlation] tables, then the flags (a flag replaces
+    // the file's entry of the same key or pair)
+    let (mut vary_list, mut correlation_list) = match &args.case.file {
+        Some(path) => {
+            let text =
+                crate::case_input::read_text(path, crate::case_input::MAX_CASE_FILE, "case file")?;
+            let origin = path.display().to_string();
+            report::study_from_toml(&text, &origin, evaluate)
+                .map_err(|e| CliError::Param(e, Some(roughcontact::case::Origin::File(origin))))?
+        }
+        None => (Vec::new(), Vec::new()),
+    };
+    let flags = vary(args, evaluate)?;
+    vary_list.retain(|(f, _)| !flags.iter().any(|(k, _)| k == f));
+    vary_list.extend(flags);
+    for (a, b, r) in correlations(args, evaluate)? {
+        correlation_list.retain(|(x, y, _)| !((*x == a && *y == b) || (*x == b && *y == a)));
+        correlation_list.push((a, b, r));
+    }
+    let (vary, correlations) = (vary_list, correlation_list);
     let solver = Solver::new(case.solver_config().at(&case)?);
     let run = UncertaintyRun::new(&case, &vary, &correlations, &solver).at(&case)?;
     let rows = run.plan().rows();

@@ -264,6 +264,65 @@ pub fn vary_key(name: &str, evaluate: Evaluate, front_end: FrontEnd) -> Result<K
     }
 }
 
+/// The uncertainty study of a case file: its `[vary]` table (keys of the parameter table
+/// in TOML spelling, `"body1.modulus"` quoted, to distributions as strings) and its
+/// `[correlation]` table (`"roughness,slope" = 0.5`). `origin` names the file.
+#[allow(clippy::type_complexity)]
+pub fn study_from_toml(
+    text: &str,
+    origin: &str,
+    evaluate: Evaluate,
+) -> Result<(Vec<(Key, String)>, Vec<(Key, Key, f64)>), ParamError> {
+    let unreadable = |what: &'static str, why: String| ParamError::Unreadable {
+        param: Name::Other(what),
+        text: origin.to_string(),
+        why,
+    };
+    let table: toml::Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| unreadable("case file", e.message().to_string()))?;
+    let mut vary = Vec::new();
+    if let Some(v) = table.get("vary") {
+        let t = v
+            .as_table()
+            .ok_or_else(|| unreadable("vary", "must be a table of KEY = \"DIST\"".into()))?;
+        for (k, d) in t {
+            let key = vary_key(k, evaluate, FrontEnd::Toml)?;
+            let d = d.as_str().ok_or_else(|| {
+                unreadable(
+                    "vary",
+                    format!("{k}: a distribution is a string, e.g. \"10%\""),
+                )
+            })?;
+            vary.push((key, d.to_string()));
+        }
+    }
+    let mut correlations = Vec::new();
+    if let Some(c) = table.get("correlation") {
+        let t = c.as_table().ok_or_else(|| {
+            unreadable(
+                "correlation",
+                "must be a table of \"KEY1,KEY2\" = RHO".into(),
+            )
+        })?;
+        for (pair, rho) in t {
+            let (a, b) = pair.split_once(',').ok_or_else(|| {
+                unreadable("correlation", format!("{pair:?}: expected \"KEY1,KEY2\""))
+            })?;
+            let rho = rho
+                .as_float()
+                .or_else(|| rho.as_integer().map(|i| i as f64))
+                .ok_or_else(|| unreadable("correlation", format!("{pair}: expected a number")))?;
+            correlations.push((
+                vary_key(a, evaluate, FrontEnd::Toml)?,
+                vary_key(b, evaluate, FrontEnd::Toml)?,
+                rho,
+            ));
+        }
+    }
+    Ok((vary, correlations))
+}
+
 impl UncertaintyRun {
     /// Plans a run of `case` (its `evaluate`, `samples`, `sampling`, `seed`,
     /// `sensitivity`, `model_error` settings) varying `vary` (key, distribution text;
@@ -278,6 +337,10 @@ impl UncertaintyRun {
         solver: &Solver,
     ) -> Result<Self, SolveError> {
         let evaluate: Evaluate = case.choice(Param::Evaluate);
+        // the inputs in table order: the order they are given in does not change the
+        // samples (a file's [vary] table and the same flags in another order agree)
+        let mut vary: Vec<&(Key, String)> = vary.iter().collect();
+        vary.sort_by_key(|(k, _)| *k);
         let mut factors = Vec::new();
         for (key, text) in vary {
             if !can_vary(*key, evaluate) {

@@ -459,12 +459,11 @@ impl Truncated {
                 x - d
             }
         };
-        if !s.contains(v) && v == s.lower {
-            inward(v, true)
-        } else if !s.contains(v) && v == s.upper {
-            inward(v, false)
-        } else {
+        // after the clamp, a value outside is an open end itself: step inside
+        if s.contains(v) {
             v
+        } else {
+            inward(v, v <= s.lower)
         }
     }
 }
