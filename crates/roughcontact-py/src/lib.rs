@@ -365,24 +365,19 @@ fn vary_of(
     }
     let mut pairs = Vec::new();
     for (k, v) in correlation.into_iter().flat_map(|c| c.iter()) {
-        let (a, b): (String, String) = match k.extract::<(String, String)>() {
-            Ok(t) => t,
-            Err(_) => {
-                let text: String = k.extract().map_err(|_| {
-                    PyTypeError::new_err("correlation: keys are \"a,b\" or (\"a\", \"b\")")
-                })?;
-                let (a, b) = text.split_once(',').ok_or_else(|| {
-                    PyValueError::new_err(format!(
-                        "correlation: {text:?}: expected two names, \"a,b\""
-                    ))
-                })?;
-                (a.to_string(), b.to_string())
-            }
+        let pair: String = match k.extract::<(String, String)>() {
+            Ok((a, b)) => format!("{a},{b}"),
+            Err(_) => k.extract().map_err(|_| {
+                PyTypeError::new_err("correlation: keys are \"a,b\" or (\"a\", \"b\")")
+            })?,
         };
-        let rho: f64 = v.extract().map_err(|_| {
-            PyTypeError::new_err(format!("correlation[{a},{b}]: expected a number"))
-        })?;
-        pairs.push((key(&a)?, key(&b)?, rho));
+        // a name that is not a parameter is a TypeError, as for vary
+        let (a, b) = report::correlation_keys(&pair, evaluate, FrontEnd::Python)
+            .map_err(|e| PyTypeError::new_err(e.render(FrontEnd::Python)))?;
+        let rho: f64 = v
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("correlation[{pair}]: expected a number")))?;
+        pairs.push((a, b, rho));
     }
     Ok((out, pairs))
 }

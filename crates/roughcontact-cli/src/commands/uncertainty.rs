@@ -100,14 +100,11 @@ fn correlations(
                 ))
             };
             let (pair, rho) = c.split_once('=').ok_or_else(bad)?;
-            let (a, b) = pair.split_once(',').ok_or_else(bad)?;
-            let key = |k: &str| {
-                report::vary_key(k, evaluate, FrontEnd::Cli).map_err(|e| {
-                    CliError::Input(format!("--correlate: {}", e.render(FrontEnd::Cli)))
-                })
-            };
+            let (a, b) = report::correlation_keys(pair, evaluate, FrontEnd::Cli).map_err(|e| {
+                CliError::Input(format!("--correlate: {}", e.render(FrontEnd::Cli)))
+            })?;
             let rho: f64 = rho.trim().parse().map_err(|_| bad())?;
-            Ok((key(a)?, key(b)?, rho))
+            Ok((a, b, rho))
         })
         .collect()
 }

@@ -36,8 +36,8 @@ use crate::thermal::{self, ConductanceLaw, MicroResistance, ThermalResistance};
 
 pub use types::*;
 pub use uncertainty::{
-    can_vary, model_error_stats, scalar_results, study_from_toml, uncertainty, vary_key,
-    varying_keys, CorrelationRecord, InputRecord, ModelErrorStats, UncertaintyReport,
+    can_vary, correlation_keys, model_error_stats, scalar_results, study_from_toml, uncertainty,
+    vary_key, varying_keys, CorrelationRecord, InputRecord, ModelErrorStats, UncertaintyReport,
     UncertaintyRun, NOT_RESULTS,
 };
 

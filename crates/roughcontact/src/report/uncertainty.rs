@@ -264,6 +264,23 @@ pub fn vary_key(name: &str, evaluate: Evaluate, front_end: FrontEnd) -> Result<K
     }
 }
 
+/// The two keys of a correlation written `"KEY1,KEY2"` (as `front_end` spells keys).
+pub fn correlation_keys(
+    pair: &str,
+    evaluate: Evaluate,
+    front_end: FrontEnd,
+) -> Result<(Key, Key), ParamError> {
+    let (a, b) = pair.split_once(',').ok_or_else(|| ParamError::Unreadable {
+        param: Name::Other("correlation"),
+        text: pair.to_string(),
+        why: "expected two names, KEY1,KEY2 (e.g. roughness,slope)".into(),
+    })?;
+    Ok((
+        vary_key(a, evaluate, front_end)?,
+        vary_key(b, evaluate, front_end)?,
+    ))
+}
+
 /// The uncertainty study of a case file: its `[vary]` table (keys of the parameter table
 /// in TOML spelling, `"body1.modulus"` quoted, to distributions as strings) and its
 /// `[correlation]` table (`"roughness,slope" = 0.5`). `origin` names the file.
@@ -306,18 +323,12 @@ pub fn study_from_toml(
             )
         })?;
         for (pair, rho) in t {
-            let (a, b) = pair.split_once(',').ok_or_else(|| {
-                unreadable("correlation", format!("{pair:?}: expected \"KEY1,KEY2\""))
-            })?;
+            let (a, b) = correlation_keys(pair, evaluate, FrontEnd::Toml)?;
             let rho = rho
                 .as_float()
                 .or_else(|| rho.as_integer().map(|i| i as f64))
                 .ok_or_else(|| unreadable("correlation", format!("{pair}: expected a number")))?;
-            correlations.push((
-                vary_key(a, evaluate, FrontEnd::Toml)?,
-                vary_key(b, evaluate, FrontEnd::Toml)?,
-                rho,
-            ));
+            correlations.push((a, b, rho));
         }
     }
     Ok((vary, correlations))
