@@ -19,6 +19,7 @@
 //!   parameter and the rule it broke; solvers return [`error::SolveError`] when they do
 //!   not converge.
 
+pub mod bem;
 pub mod case;
 pub mod check;
 pub mod conforming;

@@ -69,6 +69,8 @@ pub enum Group {
     Surface,
     /// Uncertainty propagation: sampling, sensitivity, model error.
     Uncertainty,
+    /// The deterministic boundary-element simulation: grid, window, surfaces.
+    Deterministic,
 }
 
 impl Group {
@@ -82,6 +84,7 @@ impl Group {
             Group::Gas => "Gas and radiation",
             Group::Surface => "Trace",
             Group::Uncertainty => "Uncertainty",
+            Group::Deterministic => "Deterministic simulation",
         }
     }
 }
@@ -356,6 +359,21 @@ params! {
     ModelError = "model_error", Kind::Choice(&<crate::uncertainty::ModelError as Choice>::INFO),
         Effective, Uncertainty, None, "validation",
         "Add the thermal model's own scatter against the 205 vacuum measurements to the joint resistance", "";
+    /// Pixels per side of the boundary-element grid.
+    Grid = "grid", Kind::Count { min: 16, max: crate::bem::MAX_GRID }, Effective, Deterministic, None,
+        "256", "Pixels per side of the boundary-element grid (default 128)", "";
+    /// Side of the simulated window.
+    Window = "window", Q(Quantity::Length), Effective, Deterministic, None,
+        "2mm", "Side of the square window simulated, e.g. 2mm (default: 5 times the Hertz contact radius)", "";
+    /// Realisations of the surface.
+    Seeds = "seeds", Kind::Count { min: 1, max: 10_000 }, Effective, Deterministic, None,
+        "40", "Surfaces realised (seeds 0, 1, ...), solved in parallel (default 8)", "";
+    /// Hurst exponent of the surface spectrum.
+    Hurst = "hurst", Q(Quantity::Dimensionless), Effective, Deterministic, None,
+        "0.8", "Hurst exponent of the self-affine range of the surface's spectrum, in (0, 1] (default 0.8)", "";
+    /// Roll-off wavelength of the surface spectrum.
+    Rolloff = "rolloff", Q(Quantity::Length), Effective, Deterministic, None,
+        "250um", "Roll-off wavelength of the surface's spectrum, e.g. 250um (default: the window / 8); the short cutoff follows from sigma and m", "";
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
         "60", "Maximum Newton iterations per pass (default 60)", "";
@@ -451,7 +469,7 @@ impl Param {
             P::Roughness | P::Slope | P::GasPressure => Support::non_negative(),
             P::Poisson => Support::between(-1.0, false, 0.5, true),
             P::VickersC2 => Support::between(-1.0, false, 0.0, true),
-            P::Accommodation | P::Emissivity => Support::between(0.0, false, 1.0, true),
+            P::Accommodation | P::Emissivity | P::Hurst => Support::between(0.0, false, 1.0, true),
             P::GasHeatCapacityRatio => Support::between(1.0, false, 5.0 / 3.0, true),
             P::Accuracy => Support::between(1e-8, true, 0.1, true),
             P::Tolerance | P::EdgePressure => Support::between(0.0, false, 1e-3, true),
@@ -677,6 +695,8 @@ crate::choice! {
         Surface = "surface",
         /// Uncertainty propagation and sensitivity of solve or thermal.
         Uncertainty = "uncertainty",
+        /// Deterministic boundary-element simulation of the rough sphere.
+        Deterministic = "deterministic",
     }
     default Solve
 }
@@ -706,6 +726,7 @@ impl Command {
                 Group::Numerics,
                 Group::Uncertainty,
             ],
+            Command::Deterministic => &[Group::Contact, Group::Deterministic],
         }
     }
 
