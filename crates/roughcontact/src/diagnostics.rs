@@ -130,6 +130,15 @@ pub enum Diagnostic {
         /// b_L, m.
         body_radius: f64,
     },
+    /// The grid resolves the surface's shortest wavelength with fewer than four pixels.
+    CoarseGrid {
+        /// The cutoff wavelength, m.
+        cutoff: f64,
+        /// The pixel, m.
+        pixel: f64,
+        /// Pixels per cutoff wavelength.
+        pixels: f64,
+    },
     /// Sobol' samples rounded up to a power of two.
     SamplesRounded {
         /// Samples asked for.
@@ -192,6 +201,7 @@ impl Diagnostic {
             Self::AccuracyNotReached { .. } => "accuracy_not_reached",
             Self::CoarseSampling { .. } => "coarse_sampling",
             Self::NonGaussianHeights { .. } => "non_gaussian_heights",
+            Self::CoarseGrid { .. } => "coarse_grid",
             Self::SamplesRounded { .. } => "samples_rounded",
             Self::Truncated { .. } => "truncated_distribution",
             Self::SamplesFailed { .. } => "samples_failed",
@@ -345,6 +355,18 @@ impl Diagnostic {
             Self::GasAtZeroPressure => Message::text("gas pressure 0: the vacuum model (")
                 .n(Param::GasPressure)
                 .t(")"),
+            Self::CoarseGrid {
+                cutoff,
+                pixel,
+                pixels,
+            } => format!(
+                "the surface's shortest wavelength ({:.3} um) spans {pixels:.1} pixels of \
+                 {:.3} um: fewer than 4, so its contact spots are a pixel or two and the \
+                 pressure and contact area depend on the grid; refine the grid",
+                cutoff * 1e6,
+                pixel * 1e6
+            )
+            .into(),
             Self::SamplesRounded { given, used } => Message::text(format!(
                 "{given} samples rounded up to {used}: Sobol' points are balanced in \
                  powers of two ("

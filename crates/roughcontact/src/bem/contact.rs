@@ -511,3 +511,61 @@ mod tests {
         assert!(e.to_string().contains("hardness"), "{e}");
     }
 }
+
+#[cfg(test)]
+mod rough_tests {
+    use super::*;
+    use crate::bem::fft2::Fft2;
+    use crate::bem::surface::{generate, spectrum_for, SpectrumSpec};
+
+    /// The contact conditions, checked independently of the solver: the displacement of
+    /// the answer by a direct (non-FFT) sum; zero gap where 0 < p < H, no overlap where
+    /// p = 0, no gap where p = H; the load carried.
+    #[test]
+    fn rough_capped_contact_meets_the_contact_conditions() {
+        let (n, d, e, rho, f) = (48usize, 12e-6, 112.1e9, 0.025, 20.0);
+        let spec = SpectrumSpec {
+            roughness: 1.0e-6,
+            slope: 0.05,
+            hurst: 0.8,
+            rolloff: None,
+        };
+        let q = spectrum_for(&spec, n, d).unwrap();
+        let s = generate(&spec, q, n, d, &Fft2::new(n), 7);
+        let c = 0.5 * n as f64;
+        let h: Vec<f64> = (0..n * n)
+            .map(|k| {
+                let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
+                (i * i + j * j) * d * d / (2.0 * rho) - s.heights[k]
+            })
+            .collect();
+        let hardness = 2e9;
+        let hs = HalfSpace::new(n, d, e);
+        let sol = solve(&hs, &h, f, Some(hardness)).unwrap();
+        assert!(sol.plastic_pixels > 0 && sol.plastic_pixels < sol.contact_pixels);
+        assert!((sol.load / f - 1.0).abs() < 1e-9);
+        let scale = 1.0 / (std::f64::consts::PI * e);
+        let tol = 1e-3 * spec.roughness;
+        let mut worst: f64 = 0.0;
+        for i in 0..n * n {
+            let mut u = 0.0;
+            for k in 0..n * n {
+                let (di, dj) = ((i / n) as f64 - (k / n) as f64, (i % n) as f64 - (k % n) as f64);
+                u += sol.pressure[k] * scale * super::super::elastic::pixel_influence(di * d, dj * d, d);
+            }
+            let g = h[i] + u - sol.approach;
+            let p = sol.pressure[i];
+            let violation = if p <= 0.0 {
+                (-g).max(0.0)
+            } else if p >= hardness {
+                g.max(0.0)
+            } else {
+                g.abs()
+            };
+            worst = worst.max(violation);
+        }
+        // within 1e-3 sigma everywhere (the solver's RMS criterion is 1e-5 of the RMS
+        // separation)
+        assert!(worst < tol, "worst violation {worst:.3e} m");
+    }
+}

@@ -5,6 +5,7 @@
 
 pub mod contact;
 pub mod elastic;
+pub mod ensemble;
 pub mod fft2;
 pub mod surface;
 

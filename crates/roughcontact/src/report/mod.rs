@@ -15,6 +15,7 @@
 //! * [`uncertainty()`] -> [`UncertaintyReport`] (statistics and Sobol' indices of `thermal`
 //!   or `solve` over distributions of the inputs; [`UncertaintyRun`] in chunks)
 
+mod deterministic;
 pub(crate) mod finite;
 mod types;
 mod uncertainty;
@@ -34,6 +35,10 @@ use crate::solver::{Problem, Solution, Solver};
 use crate::surface::SlopeSource;
 use crate::thermal::{self, ConductanceLaw, MicroResistance, ThermalResistance};
 
+pub use deterministic::{
+    deterministic, DeterministicProfile, DeterministicReport, Estimate, FullModelValues,
+    RealisedSurface,
+};
 pub use types::*;
 pub use uncertainty::{
     can_vary, correlation_keys, model_error_stats, scalar_results, study_from_toml, uncertainty,

@@ -1,0 +1,152 @@
+//! The rough sphere on an ensemble of realised surfaces: each seed's surface generated,
+//! its contact solved, its pressure averaged over annuli about the sphere's axis; the
+//! seeds in parallel (rayon), one half-space (kernel spectrum and FFT plans) shared.
+
+use rayon::prelude::*;
+
+use crate::error::SolveError;
+
+use super::contact;
+use super::elastic::HalfSpace;
+use super::surface::{self, SpectrumSpec, Wavenumbers};
+
+/// An ensemble to simulate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnsembleSpec {
+    /// Effective modulus E', Pa.
+    pub modulus: f64,
+    /// Radius of curvature rho, m.
+    pub radius: f64,
+    /// Load F, N.
+    pub load: f64,
+    /// Constant hardness, Pa (`None`: elastic).
+    pub hardness: Option<f64>,
+    /// The surface's spectrum.
+    pub spectrum: SpectrumSpec,
+    /// Pixels per side.
+    pub grid: usize,
+    /// Side of the window, m.
+    pub window: f64,
+    /// Seeds 0 .. seeds.
+    pub seeds: usize,
+    /// Radius of the central disk over which the central pressure is averaged, m.
+    pub central_radius: f64,
+}
+
+/// One seed's answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeedResult {
+    /// Realised RMS profile slope.
+    pub slope: f64,
+    /// Realised RMS gradient.
+    pub gradient: f64,
+    /// Mean pressure over the central disk, Pa.
+    pub central_pressure: f64,
+    /// Outermost radius where the annulus-averaged pressure is 1 % of the central one, m.
+    pub macrocontact_radius: f64,
+    /// Real contact area, m^2.
+    pub real_contact_area: f64,
+    /// Pixels at the hardness / pixels in contact.
+    pub plastic_fraction: f64,
+    /// Iterations of the contact solve.
+    pub iterations: usize,
+    /// Annulus-averaged pressure at [`radii`], Pa.
+    pub profile: Vec<f64>,
+}
+
+/// The radii of the annuli (their mid-radii, m): width one pixel, out to the half window.
+pub fn radii(grid: usize, pixel: f64) -> Vec<f64> {
+    (0..grid / 2).map(|k| (k as f64 + 0.5) * pixel).collect()
+}
+
+/// The wavenumbers of the spec's spectrum on its grid.
+pub fn wavenumbers(spec: &EnsembleSpec) -> Result<Wavenumbers, crate::ParamError> {
+    surface::spectrum_for(&spec.spectrum, spec.grid, spec.window / spec.grid as f64)
+}
+
+/// Simulates every seed of `spec` (in parallel), in seed order.
+pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
+    let n = spec.grid;
+    let d = spec.window / n as f64;
+    let q = wavenumbers(spec)?;
+    let half_space = HalfSpace::new(n, d, spec.modulus);
+    let fft = super::fft2::Fft2::new(n);
+    let c = 0.5 * n as f64;
+    let r_of = |k: usize| {
+        let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
+        i.hypot(j) * d
+    };
+    let sphere: Vec<f64> = (0..n * n).map(|k| r_of(k).powi(2) / (2.0 * spec.radius)).collect();
+    let bins = radii(n, d).len();
+    (0..spec.seeds)
+        .into_par_iter()
+        .map(|seed| {
+            let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
+            // separation of the undeformed surfaces: the sphere above the rough plane
+            let h: Vec<f64> = sphere.iter().zip(&s.heights).map(|(a, z)| a - z).collect();
+            let solved = contact::solve(&half_space, &h, spec.load, spec.hardness)?;
+            let (mut sums, mut counts) = (vec![0.0; bins], vec![0usize; bins]);
+            let (mut disk, mut disk_n) = (0.0, 0usize);
+            for (k, p) in solved.pressure.iter().enumerate() {
+                let r = r_of(k);
+                let b = (r / d) as usize;
+                if b < bins {
+                    sums[b] += p;
+                    counts[b] += 1;
+                }
+                if r < spec.central_radius {
+                    disk += p;
+                    disk_n += 1;
+                }
+            }
+            let profile: Vec<f64> = sums
+                .iter()
+                .zip(&counts)
+                .map(|(s, c)| if *c > 0 { s / *c as f64 } else { 0.0 })
+                .collect();
+            let central = disk / disk_n.max(1) as f64;
+            let rs = radii(n, d);
+            let macrocontact_radius = edge(&rs, &profile, 0.01 * central);
+            Ok(SeedResult {
+                slope: s.slope(),
+                gradient: s.gradient,
+                central_pressure: central,
+                macrocontact_radius,
+                real_contact_area: solved.contact_pixels as f64 * d * d,
+                plastic_fraction: solved.plastic_pixels as f64
+                    / solved.contact_pixels.max(1) as f64,
+                iterations: solved.iterations,
+                profile,
+            })
+        })
+        .collect()
+}
+
+/// The outermost radius where `p(r)` falls through `level` (linear between points); the
+/// last radius if it never does.
+pub fn edge(r: &[f64], p: &[f64], level: f64) -> f64 {
+    for k in (1..p.len()).rev() {
+        if p[k - 1] >= level && p[k] < level {
+            let t = (p[k - 1] - level) / (p[k - 1] - p[k]);
+            return r[k - 1] + t * (r[k] - r[k - 1]);
+        }
+        if p[k] >= level {
+            return r[k];
+        }
+    }
+    r.first().copied().unwrap_or(0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edge_finds_the_outermost_crossing() {
+        let r = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let p = [10.0, 8.0, 0.0, 2.0, 0.0];
+        // falls through 1 between r = 3 and 4 (the outermost crossing)
+        assert!((edge(&r, &p, 1.0) - 3.5).abs() < 1e-12);
+        assert!((edge(&r, &[10.0, 5.0, 0.0, 0.0, 0.0], 2.5) - 1.5).abs() < 1e-12);
+    }
+}

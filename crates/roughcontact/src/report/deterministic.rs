@@ -1,0 +1,404 @@
+//! `deterministic`: the rough sphere simulated on realised Gaussian surfaces by the
+//! boundary-element method ([`crate::bem`]), averaged over an ensemble of seeds, beside
+//! the statistical full model for the same case (constant hardness; the realised mean
+//! sigma and slope).
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use crate::bem::ensemble::{self, EnsembleSpec};
+use crate::bem::surface::{SpectrumSpec, CUTOFF_PIXELS};
+use crate::case::CaseSpec;
+use crate::diagnostics::Diagnostics;
+use crate::error::{ParamError, SolveError};
+use crate::hardness::Microhardness;
+use crate::hertz::HertzContact;
+use crate::params::Param;
+use crate::solver::Solver;
+
+/// Pixels per side when none are given.
+pub const DEFAULT_GRID: u64 = 128;
+/// Seeds when none are given.
+pub const DEFAULT_SEEDS: u64 = 8;
+/// Hurst exponent when none is given.
+pub const DEFAULT_HURST: f64 = 0.8;
+/// The window when none is given, in macrocontact radii of the approximate model.
+pub const WINDOW_IN_RADII: f64 = 5.0;
+/// The smallest window, in macrocontact radii of the approximate model: the pressure must
+/// have fallen to nothing well inside it (the half window is 1.25 a_L).
+pub const MIN_WINDOW_IN_RADII: f64 = 2.5;
+/// The central pressure is the mean over the disk of this fraction of the Hertz radius
+/// (for the simulation and the full model alike: one pixel is too noisy).
+pub const CENTRAL_FRACTION: f64 = 0.25;
+
+/// A mean over the seeds with its standard error.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct Estimate {
+    /// Mean over the seeds.
+    pub mean: f64,
+    /// Standard error of the mean (std / sqrt(seeds); null for one seed).
+    pub std_error: Option<f64>,
+}
+
+impl Estimate {
+    fn of(values: impl Iterator<Item = f64>) -> Self {
+        let v: Vec<f64> = values.collect();
+        let n = v.len() as f64;
+        let mean = v.iter().sum::<f64>() / n;
+        let std_error = (v.len() > 1).then(|| {
+            (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt()
+        });
+        Self { mean, std_error }
+    }
+}
+
+/// The realised surfaces.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct RealisedSurface {
+    /// RMS height, m (each realisation scaled to it exactly).
+    #[schemars(extend("x-unit" = "m"))]
+    pub roughness: f64,
+    /// RMS profile slope m (the model's slope), mean over the seeds.
+    pub slope: Estimate,
+    /// RMS gradient, mean over the seeds: sqrt(2) m for an isotropic surface.
+    pub gradient: Estimate,
+    /// Hurst exponent.
+    pub hurst: f64,
+    /// Roll-off wavelength, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub rolloff: f64,
+    /// Short-wavelength cutoff, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub cutoff: f64,
+}
+
+/// The statistical full model for the same case.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct FullModelValues {
+    /// Mean pressure over the central disk (as the simulation's), Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub max_pressure: f64,
+    /// P(0), Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub central_pressure: f64,
+    /// a_L (1 % of P0), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub macrocontact_radius: f64,
+    /// Real contact area, m^2.
+    #[schemars(extend("x-unit" = "m^2"))]
+    pub real_contact_area: f64,
+    /// A_r H / F.
+    pub real_area_hardness_to_load: f64,
+}
+
+/// Radial profiles: the simulation's annulus averages over the seeds, the full model and
+/// Hertz at the same radii.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DeterministicProfile {
+    /// Mid-radius of each annulus (one pixel wide), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub r: Vec<f64>,
+    /// Mean over the seeds of the annulus-averaged pressure, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub pressure: Vec<f64>,
+    /// Its standard error over the seeds, Pa (0 for one seed).
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub std_error: Vec<f64>,
+    /// The full model's P(r), Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub full_model: Vec<f64>,
+    /// Hertz's pressure, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub hertz: Vec<f64>,
+}
+
+/// The result of `deterministic`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct DeterministicReport {
+    /// "deterministic".
+    pub command: &'static str,
+    /// Pixels per side.
+    pub grid: usize,
+    /// Side of the window, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub window: f64,
+    /// Side of a pixel, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub pixel: f64,
+    /// Seeds simulated.
+    pub seeds: usize,
+    /// Load, N.
+    #[schemars(extend("x-unit" = "N"))]
+    pub load: f64,
+    /// Constant hardness, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub hardness: f64,
+    /// The realised surfaces' statistics.
+    pub surface: RealisedSurface,
+    /// Mean pressure over the central disk of radius `central_radius`, Pa.
+    pub max_pressure: Estimate,
+    /// Radius of the central disk, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub central_radius: f64,
+    /// Macrocontact radius a_L (annulus-averaged pressure at 1 % of the central), m.
+    pub macrocontact_radius: Estimate,
+    /// Real contact area, m^2.
+    pub real_contact_area: Estimate,
+    /// A_r H / F: 1 when every contact point is at the hardness.
+    pub real_area_hardness_to_load: Estimate,
+    /// Fraction of the contact pixels at the hardness.
+    pub plastic_fraction: Estimate,
+    /// Most iterations of a seed's contact solve.
+    pub iterations: usize,
+    /// The full model for the same case (the realised mean sigma and slope).
+    pub full_model: FullModelValues,
+    /// The simulation's central pressure over the full model's (same disk).
+    pub max_pressure_ratio: f64,
+    /// The simulation's a_L over the full model's.
+    pub macrocontact_radius_ratio: f64,
+    /// Hertz for the same case.
+    pub hertz: HertzContact,
+    /// The radial profiles.
+    pub profile: DeterministicProfile,
+    /// Notes and warnings.
+    #[serde(flatten)]
+    pub diagnostics: Diagnostics,
+}
+
+/// Simulates the case's rough sphere on realised surfaces and compares it with the full
+/// model (see the module docs and `docs/deterministic.md`).
+pub fn deterministic(case: &CaseSpec, solver: &Solver) -> Result<DeterministicReport, SolveError> {
+    let contact = case.contact(true)?;
+    let load = case.load()?;
+    let hardness = match case.required_microhardness()? {
+        Microhardness::Constant(h) => h,
+        _ => {
+            return Err(ParamError::invalid(
+                Param::VickersC1,
+                case.number(Param::VickersC1).unwrap_or(f64::NAN),
+                "the deterministic simulation takes a constant hardness (give hardness): the \
+                 size-dependent Vickers law is not defined pixel by pixel",
+            )
+            .into())
+        }
+    };
+    if !contact.radius().is_finite() {
+        return Err(ParamError::invalid(
+            Param::Radius,
+            contact.radius(),
+            "must be finite: the deterministic simulation is of a sphere",
+        )
+        .into());
+    }
+    let slope = contact.slope();
+    let hz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
+    // the approximate model's a_L sizes the window
+    let mut approx_case = case.clone();
+    approx_case.set_choice(Param::Model, super::Model::Approx)?;
+    let expected = match super::solve(&approx_case, solver)? {
+        super::SolveReport::Approx(a) => a.contact.macrocontact_radius,
+        _ => hz.contact_radius,
+    };
+    let window = match case.number(Param::Window) {
+        Some(w) => crate::check::positive(Param::Window, w)?,
+        None => WINDOW_IN_RADII * expected,
+    };
+    if window < MIN_WINDOW_IN_RADII * expected {
+        return Err(ParamError::invalid(
+            Param::Window,
+            window,
+            format!(
+                "is smaller than the expected contact: the approximate model's a_L is \
+                 {expected:.4e} m, and the window must be at least {MIN_WINDOW_IN_RADII} a_L \
+                 ({:.4e} m) for the pressure to vanish inside it",
+                MIN_WINDOW_IN_RADII * expected
+            ),
+        )
+        .into());
+    }
+    let grid = case.count(Param::Grid).unwrap_or(DEFAULT_GRID) as usize;
+    if grid % 2 != 0 {
+        return Err(ParamError::invalid(Param::Grid, grid as f64, "must be even").into());
+    }
+    let seeds = case.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
+    let hurst = match case.number(Param::Hurst) {
+        Some(h) => crate::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
+        None => DEFAULT_HURST,
+    };
+    let rolloff = case
+        .number(Param::Rolloff)
+        .map(|r| crate::check::positive(Param::Rolloff, r))
+        .transpose()?;
+    let spec = EnsembleSpec {
+        modulus: contact.modulus(),
+        radius: contact.radius(),
+        load,
+        hardness: Some(hardness),
+        spectrum: SpectrumSpec {
+            roughness: contact.roughness(),
+            slope,
+            hurst,
+            rolloff,
+        },
+        grid,
+        window,
+        seeds,
+        central_radius: CENTRAL_FRACTION * hz.contact_radius,
+    };
+    let pixel = window / grid as f64;
+    let q = ensemble::wavenumbers(&spec)?;
+    let mut diagnostics = Diagnostics::default();
+    let cutoff = 2.0 * std::f64::consts::PI / q.cutoff;
+    if cutoff < CUTOFF_PIXELS * pixel * (1.0 - 1e-9) {
+        diagnostics.push(crate::diagnostics::Diagnostic::CoarseGrid {
+            cutoff,
+            pixel,
+            pixels: cutoff / pixel,
+        });
+    }
+    let results = ensemble::run(&spec)?;
+    let est = |f: &dyn Fn(&ensemble::SeedResult) -> f64| Estimate::of(results.iter().map(f));
+    let slope_est = est(&|s| s.slope);
+    // the full model for the same case: constant hardness, the realised mean slope
+    let mut full_case = case.clone();
+    full_case.set_choice(Param::Model, super::Model::Full)?;
+    full_case.set(Param::Hardness, hardness)?;
+    full_case.remove(Param::VickersC1);
+    full_case.remove(Param::VickersC2);
+    let mut realised = CaseSpec::new();
+    realised.set(Param::Slope, slope_est.mean)?;
+    let full_case = full_case.merged_with(&realised);
+    let full = match super::solve(&full_case, solver)? {
+        super::SolveReport::Full(f) => f,
+        _ => {
+            return Err(ParamError::invalid(
+                Param::Model,
+                f64::NAN,
+                "internal: the full model did not answer",
+            )
+            .into())
+        }
+    };
+    let fp = &full.profile;
+    let interp = |r: f64| -> f64 {
+        match fp.r.iter().position(|x| *x >= r) {
+            Some(0) => fp.pressure[0],
+            Some(k) => {
+                let t = (r - fp.r[k - 1]) / (fp.r[k] - fp.r[k - 1]);
+                fp.pressure[k - 1] + t * (fp.pressure[k] - fp.pressure[k - 1])
+            }
+            None => 0.0,
+        }
+    };
+    // the full model's mean over the central disk: int P 2 pi r dr / (pi r_c^2)
+    let rc = spec.central_radius;
+    let steps = 400;
+    let disk = (0..steps)
+        .map(|i| {
+            let r = (i as f64 + 0.5) * rc / steps as f64;
+            interp(r) * 2.0 * r * (rc / steps as f64)
+        })
+        .sum::<f64>()
+        / (rc * rc);
+    let full_values = FullModelValues {
+        max_pressure: disk,
+        central_pressure: full.contact.max_pressure,
+        macrocontact_radius: full.contact.macrocontact_radius,
+        real_contact_area: full.real_contact_area,
+        real_area_hardness_to_load: full.real_contact_area * hardness / load,
+    };
+    let r = ensemble::radii(grid, pixel);
+    let bins = r.len();
+    let mean_profile: Vec<f64> = (0..bins)
+        .map(|k| results.iter().map(|s| s.profile[k]).sum::<f64>() / seeds as f64)
+        .collect();
+    let se_profile: Vec<f64> = (0..bins)
+        .map(|k| {
+            if seeds < 2 {
+                return 0.0;
+            }
+            let m = mean_profile[k];
+            (results.iter().map(|s| (s.profile[k] - m).powi(2)).sum::<f64>()
+                / (seeds as f64 - 1.0)
+                / seeds as f64)
+                .sqrt()
+        })
+        .collect();
+    let hertz_p: Vec<f64> = r
+        .iter()
+        .map(|x| {
+            let s = 1.0 - (x / hz.contact_radius).powi(2);
+            if s > 0.0 {
+                hz.max_pressure * s.sqrt()
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let max_pressure = est(&|s| s.central_pressure);
+    // a_L of the ensemble-averaged profile (the model's pressure is an average over many
+    // microcontacts: one seed's annuli at the 1 % level catch stray spots), its standard
+    // error by the jackknife over the seeds
+    let a_of = |skip: Option<usize>| -> f64 {
+        let kept: Vec<&ensemble::SeedResult> = results
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| Some(*i) != skip)
+            .map(|(_, s)| s)
+            .collect();
+        let m = kept.len() as f64;
+        let profile: Vec<f64> = (0..bins)
+            .map(|k| kept.iter().map(|s| s.profile[k]).sum::<f64>() / m)
+            .collect();
+        let p0 = kept.iter().map(|s| s.central_pressure).sum::<f64>() / m;
+        ensemble::edge(&r, &profile, 0.01 * p0)
+    };
+    let a_all = a_of(None);
+    let macrocontact_radius = Estimate {
+        mean: a_all,
+        std_error: (seeds > 1).then(|| {
+            let loo: Vec<f64> = (0..seeds).map(|i| a_of(Some(i))).collect();
+            let m = loo.iter().sum::<f64>() / seeds as f64;
+            let n = seeds as f64;
+            ((n - 1.0) / n * loo.iter().map(|x| (x - m).powi(2)).sum::<f64>()).sqrt()
+        }),
+    };
+    let report = DeterministicReport {
+        command: "deterministic",
+        grid,
+        window,
+        pixel,
+        seeds,
+        load,
+        hardness,
+        surface: RealisedSurface {
+            roughness: contact.roughness(),
+            slope: slope_est,
+            gradient: est(&|s| s.gradient),
+            hurst,
+            rolloff: 2.0 * std::f64::consts::PI / q.rolloff,
+            cutoff,
+        },
+        max_pressure_ratio: max_pressure.mean / full_values.max_pressure,
+        macrocontact_radius_ratio: macrocontact_radius.mean / full_values.macrocontact_radius,
+        max_pressure,
+        central_radius: rc,
+        macrocontact_radius,
+        real_contact_area: est(&|s| s.real_contact_area),
+        real_area_hardness_to_load: est(&|s| s.real_contact_area * hardness / load),
+        plastic_fraction: est(&|s| s.plastic_fraction),
+        iterations: results.iter().map(|s| s.iterations).max().unwrap_or(0),
+        full_model: full_values,
+        hertz: hz,
+        profile: DeterministicProfile {
+            full_model: r.iter().map(|x| interp(*x)).collect(),
+            r,
+            pressure: mean_profile,
+            std_error: se_profile,
+            hertz: hertz_p,
+        },
+        diagnostics,
+    };
+    super::finite::check(&report)?;
+    Ok(report)
+}
