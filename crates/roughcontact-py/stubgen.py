@@ -38,7 +38,8 @@ class Result:
 '''
 
 FUNCTIONS = [("hertz", "HertzReport"), ("solve", "SolveReport"), ("thermal", "ThermalOutcome"),
-             ("compare", "CompareReport"), ("gas", "GasReport"), ("uncertainty", "UncertaintyReport")]
+             ("compare", "CompareReport"), ("gas", "GasReport"), ("uncertainty", "UncertaintyReport"),
+             ("deterministic", "DeterministicReport")]
 
 # Keywords a function takes before the case's (not parameters of the table).
 LEADING = {

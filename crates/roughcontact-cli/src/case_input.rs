@@ -261,3 +261,8 @@ case_args!(
     UncertaintyCase,
     Command::Uncertainty
 );
+case_args!(
+    /// The case of `deterministic`.
+    DeterministicCase,
+    Command::Deterministic
+);

@@ -47,6 +47,8 @@ enum Command {
     Surface(commands::surface::SurfaceArgs),
     /// Error bars: statistics and Sobol' indices of thermal or solve over input distributions.
     Uncertainty(commands::uncertainty::UncertaintyArgs),
+    /// The rough sphere on realised surfaces (boundary elements) beside the full model.
+    Deterministic(commands::deterministic::DeterministicArgs),
     /// Refit Eqs. (24), (26) and the improved correlation to a sweep.
     Fit(commands::fit::FitArgs),
     /// Check a model against measurements (validate thermal DATA.csv).
@@ -66,6 +68,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Gas(args) => commands::gas::run(&args),
         Command::Surface(args) => commands::surface::run(&args),
         Command::Uncertainty(args) => commands::uncertainty::run(&args),
+        Command::Deterministic(args) => commands::deterministic::run(&args),
     }
 }
 

@@ -245,6 +245,17 @@ fn _solve_seconds(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResul
     Ok(t.elapsed().as_secs_f64())
 }
 
+/// The rough sphere on realised surfaces (boundary elements) beside the full model: the
+/// `deterministic` command's result.
+#[pyfunction]
+#[pyo3(signature = (**kwargs))]
+fn _deterministic<'py>(
+    py: Python<'py>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    command(py, Command::Deterministic, kwargs, report::deterministic)
+}
+
 /// Full-model sweep over flat arrays of (alpha, tau, E'/H_mic), in parallel without the GIL.
 /// Returns a dict of numpy arrays (one per numeric field of a sweep record; NaN where a case
 /// failed) and the list of error messages.
@@ -713,6 +724,7 @@ fn _schemas() -> PyResult<String> {
         "CompareReport": schemars::schema_for!(report::CompareReport),
         "GasReport": schemars::schema_for!(report::GasReport),
         "UncertaintyReport": schemars::schema_for!(report::UncertaintyReport),
+        "DeterministicReport": schemars::schema_for!(report::DeterministicReport),
     });
     serde_json::to_string(&schemas).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
@@ -731,6 +743,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_solve_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_surface, m)?)?;
     m.add_function(wrap_pyfunction!(_uncertainty, m)?)?;
+    m.add_function(wrap_pyfunction!(_deterministic, m)?)?;
     m.add_function(wrap_pyfunction!(_sobol_indices, m)?)?;
     m.add_function(wrap_pyfunction!(_max_pressure_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_macrocontact_radius_ratio, m)?)?;

@@ -20,11 +20,40 @@ fn main() {
     let r = report::deterministic(&case, &Solver::default()).expect("solved");
     let secs = t.elapsed().as_secs_f64();
     let e = |x: &report::Estimate| format!("{:.4e} +- {:.1e}", x.mean, x.std_error.unwrap_or(0.0));
-    println!("grid {} pixel {:.3} um, {} seeds, {secs:.2} s, max iterations {}", r.grid, r.pixel * 1e6, r.seeds, r.iterations);
-    println!("surface: slope {} gradient {} cutoff {:.1} um rolloff {:.1} um", e(&r.surface.slope), e(&r.surface.gradient), r.surface.cutoff * 1e6, r.surface.rolloff * 1e6);
-    println!("P0 (disk) {} full {:.4e}  ratio {:.4}", e(&r.max_pressure), r.full_model.max_pressure, r.max_pressure_ratio);
-    println!("a_L {} full {:.4e}  ratio {:.4}  a_L/a_Hz {:.4} (full {:.4})", e(&r.macrocontact_radius), r.full_model.macrocontact_radius, r.macrocontact_radius_ratio, r.macrocontact_radius.mean / r.hertz.contact_radius, r.full_model.macrocontact_radius / r.hertz.contact_radius);
-    println!("A_r H/F {} full {:.4}  plastic fraction {}", e(&r.real_area_hardness_to_load), r.full_model.real_area_hardness_to_load, e(&r.plastic_fraction));
+    println!(
+        "grid {} pixel {:.3} um, {} seeds, {secs:.2} s, max iterations {}",
+        r.grid,
+        r.pixel * 1e6,
+        r.seeds,
+        r.iterations
+    );
+    println!(
+        "surface: slope {} gradient {} cutoff {:.1} um rolloff {:.1} um",
+        e(&r.surface.slope),
+        e(&r.surface.gradient),
+        r.surface.cutoff * 1e6,
+        r.surface.rolloff * 1e6
+    );
+    println!(
+        "P0 (disk) {} full {:.4e}  ratio {:.4}",
+        e(&r.max_pressure),
+        r.full_model.max_pressure,
+        r.max_pressure_ratio
+    );
+    println!(
+        "a_L {} full {:.4e}  ratio {:.4}  a_L/a_Hz {:.4} (full {:.4})",
+        e(&r.macrocontact_radius),
+        r.full_model.macrocontact_radius,
+        r.macrocontact_radius_ratio,
+        r.macrocontact_radius.mean / r.hertz.contact_radius,
+        r.full_model.macrocontact_radius / r.hertz.contact_radius
+    );
+    println!(
+        "A_r H/F {} full {:.4}  plastic fraction {}",
+        e(&r.real_area_hardness_to_load),
+        r.full_model.real_area_hardness_to_load,
+        e(&r.plastic_fraction)
+    );
     for w in &r.diagnostics.warnings {
         println!("warning: {w}");
     }

@@ -2,6 +2,7 @@
 //! an exporter.
 
 pub mod compare;
+pub mod deterministic;
 pub mod figures;
 pub mod fit;
 pub mod gas;

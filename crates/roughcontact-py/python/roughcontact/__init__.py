@@ -42,6 +42,7 @@ __all__ = [
     "surface",
     "uncertainty",
     "uncertainty_plan",
+    "deterministic",
     "sobol_indices",
     "max_pressure_ratio",
     "macrocontact_radius_ratio",
@@ -152,6 +153,16 @@ compare = _command(
     _roughcontact._compare,
     "Plastic asperities, elastic (Greenwood-Tripp) asperities and Hertz for one case.",
     "compare",
+)
+
+deterministic = _command(
+    _roughcontact._deterministic,
+    "The rough sphere on realised Gaussian surfaces (boundary elements, pressure capped at a "
+    "constant ``hardness``), averaged over ``seeds``, beside the full model: ``max_pressure``, "
+    "``macrocontact_radius``, ``real_contact_area`` (means and ``std_error``), ``surface`` "
+    "(realised slope and gradient), ``full_model``, ``profile`` arrays. ``grid`` pixels per side "
+    "over ``window``; the spectrum's ``hurst`` and ``rolloff``. Releases the GIL; seeds in parallel.",
+    "deterministic",
 )
 
 

@@ -192,6 +192,66 @@ class CorrelationRecord(Result):
     value: float
     """The correlation coefficient."""
 
+class DeterministicProfile(Result):
+    r: FloatArray
+    """Mid-radius of each annulus (one pixel wide), m. [m]"""
+    pressure: FloatArray
+    """Mean over the seeds of the annulus-averaged pressure, Pa. [Pa]"""
+    std_error: FloatArray
+    """Its standard error over the seeds, Pa (0 for one seed). [Pa]"""
+    full_model: FloatArray
+    """The full model's P(r), Pa. [Pa]"""
+    hertz: FloatArray
+    """Hertz's pressure, Pa. [Pa]"""
+
+class DeterministicReport(Result):
+    command: str
+    """"deterministic"."""
+    grid: int
+    """Pixels per side."""
+    window: float
+    """Side of the window, m. [m]"""
+    pixel: float
+    """Side of a pixel, m. [m]"""
+    seeds: int
+    """Seeds simulated."""
+    load: float
+    """Load, N. [N]"""
+    hardness: float
+    """Constant hardness, Pa. [Pa]"""
+    surface: RealisedSurface
+    """The realised surfaces' statistics."""
+    max_pressure: Estimate
+    """Mean pressure over the central disk of radius `central_radius`, Pa."""
+    central_radius: float
+    """Radius of the central disk, m. [m]"""
+    macrocontact_radius: Estimate
+    """Macrocontact radius a_L (annulus-averaged pressure at 1 % of the central), m."""
+    real_contact_area: Estimate
+    """Real contact area, m^2."""
+    real_area_hardness_to_load: Estimate
+    """A_r H / F: 1 when every contact point is at the hardness."""
+    plastic_fraction: Estimate
+    """Fraction of the contact pixels at the hardness."""
+    iterations: int
+    """Most iterations of a seed's contact solve."""
+    full_model: FullModelValues
+    """The full model for the same case (the realised mean sigma and slope)."""
+    max_pressure_ratio: float
+    """The simulation's central pressure over the full model's (same disk)."""
+    macrocontact_radius_ratio: float
+    """The simulation's a_L over the full model's."""
+    hertz: HertzContact
+    """Hertz for the same case."""
+    profile: DeterministicProfile
+    """The radial profiles."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+
 class DiagnosticRecord(Result):
     code: str
     """Stable identifier, e.g. `outside_fitted_range`."""
@@ -225,6 +285,12 @@ class Errors(Result):
     """Of the mean."""
     std: float
     """Of the standard deviation."""
+
+class Estimate(Result):
+    mean: float
+    """Mean over the seeds."""
+    std_error: Optional[float]
+    """Standard error of the mean (std / sqrt(seeds); null for one seed)."""
 
 class FailureCause(Result):
     cause: str
@@ -265,6 +331,18 @@ class FlatnessCriterion(Result):
     """`delta / sigma` with `delta = b_L^2 / (2 rho)` (Eqs. 31, 32)."""
     flat: bool
     """Whether the surface counts as flat: `b_L^2 / (sigma rho) <= 2.25`, equivalently `delta / sigma <= 1.125`."""
+
+class FullModelValues(Result):
+    max_pressure: float
+    """Mean pressure over the central disk (as the simulation's), Pa. [Pa]"""
+    central_pressure: float
+    """P(0), Pa. [Pa]"""
+    macrocontact_radius: float
+    """a_L (1 % of P0), m. [m]"""
+    real_contact_area: float
+    """Real contact area, m^2. [m^2]"""
+    real_area_hardness_to_load: float
+    """A_r H / F."""
 
 class FullReport(Result):
     command: str
@@ -498,6 +576,20 @@ class Radiation(Result):
     conductance: float
     """Radiation conductance h_r, W/(m^2 K). [W/(m^2 K)]"""
 
+class RealisedSurface(Result):
+    roughness: float
+    """RMS height, m (each realisation scaled to it exactly). [m]"""
+    slope: Estimate
+    """RMS profile slope m (the model's slope), mean over the seeds."""
+    gradient: Estimate
+    """RMS gradient, mean over the seeds: sqrt(2) m for an isotropic surface."""
+    hurst: float
+    """Hurst exponent."""
+    rolloff: float
+    """Roll-off wavelength, m. [m]"""
+    cutoff: float
+    """Short-wavelength cutoff, m. [m]"""
+
 class Resistances(Result):
     micro_resistance: float
     """Microcontacts."""
@@ -632,6 +724,7 @@ def thermal(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., r
 def compare(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CompareReport: ...
 def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ...) -> GasReport: ...
 def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
+def deterministic(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
 
 def uncertainty_plan(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., **keywords: Any) -> dict[str, Any]: ...
 def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...

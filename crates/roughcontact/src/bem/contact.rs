@@ -522,6 +522,7 @@ mod rough_tests {
     /// the answer by a direct (non-FFT) sum; zero gap where 0 < p < H, no overlap where
     /// p = 0, no gap where p = H; the load carried.
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn rough_capped_contact_meets_the_contact_conditions() {
         let (n, d, e, rho, f) = (48usize, 12e-6, 112.1e9, 0.025, 20.0);
         let spec = SpectrumSpec {
@@ -550,8 +551,13 @@ mod rough_tests {
         for i in 0..n * n {
             let mut u = 0.0;
             for k in 0..n * n {
-                let (di, dj) = ((i / n) as f64 - (k / n) as f64, (i % n) as f64 - (k % n) as f64);
-                u += sol.pressure[k] * scale * super::super::elastic::pixel_influence(di * d, dj * d, d);
+                let (di, dj) = (
+                    (i / n) as f64 - (k / n) as f64,
+                    (i % n) as f64 - (k % n) as f64,
+                );
+                u += sol.pressure[k]
+                    * scale
+                    * super::super::elastic::pixel_influence(di * d, dj * d, d);
             }
             let g = h[i] + u - sol.approach;
             let p = sol.pressure[i];

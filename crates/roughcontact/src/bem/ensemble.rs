@@ -76,7 +76,9 @@ pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
         let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
         i.hypot(j) * d
     };
-    let sphere: Vec<f64> = (0..n * n).map(|k| r_of(k).powi(2) / (2.0 * spec.radius)).collect();
+    let sphere: Vec<f64> = (0..n * n)
+        .map(|k| r_of(k).powi(2) / (2.0 * spec.radius))
+        .collect();
     let bins = radii(n, d).len();
     (0..spec.seeds)
         .into_par_iter()

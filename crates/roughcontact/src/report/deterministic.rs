@@ -45,9 +45,8 @@ impl Estimate {
         let v: Vec<f64> = values.collect();
         let n = v.len() as f64;
         let mean = v.iter().sum::<f64>() / n;
-        let std_error = (v.len() > 1).then(|| {
-            (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt()
-        });
+        let std_error = (v.len() > 1)
+            .then(|| (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt());
         Self { mean, std_error }
     }
 }
@@ -318,7 +317,10 @@ pub fn deterministic(case: &CaseSpec, solver: &Solver) -> Result<DeterministicRe
                 return 0.0;
             }
             let m = mean_profile[k];
-            (results.iter().map(|s| (s.profile[k] - m).powi(2)).sum::<f64>()
+            (results
+                .iter()
+                .map(|s| (s.profile[k] - m).powi(2))
+                .sum::<f64>()
                 / (seeds as f64 - 1.0)
                 / seeds as f64)
                 .sqrt()
