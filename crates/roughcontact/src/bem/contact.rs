@@ -1,8 +1,9 @@
 //! Normal contact of a rigid rough indenter on the elastic half-space under a given load:
-//! the constrained conjugate gradient of Polonsky and Keer (1999), with the pressure
-//! capped at a hardness (the elastic-perfectly-plastic surface: a point at the hardness
-//! carries exactly it and may interpenetrate, which is its plastic deformation), as in
-//! Almqvist et al. (2007).
+//! the constrained conjugate gradient of Polonsky and Keer (1999) for the elastic
+//! problem; with the pressure capped at a hardness (the elastic-perfectly-plastic surface:
+//! a point at the hardness carries exactly it and may interpenetrate, which is its
+//! plastic deformation), the bound-constrained quadratic program by spectral projected
+//! gradients (Birgin, Martinez and Raydan 2000). See `docs/deterministic.md`.
 //!
 //! Unknowns: the pressure `p_i >= 0` (`<= H`) of each pixel and the rigid approach `d`.
 //! Conditions: the gap `g_i = h_i + u_i(p) - d` is zero where `0 < p_i < H`, positive where

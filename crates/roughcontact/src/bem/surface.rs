@@ -218,7 +218,7 @@ pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers
     }
 }
 
-/// Realises the surface of `spec` with cutoff `qs` (from [`cutoff_for`]) on `n x n`
+/// Realises the surface of `spec` with wavenumbers `q` (from [`spectrum_for`]) on `n x n`
 /// pixels of side `d` from `seed`.
 pub fn generate(
     spec: &SpectrumSpec,
