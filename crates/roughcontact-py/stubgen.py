@@ -43,6 +43,7 @@ FUNCTIONS = [("hertz", "HertzReport"), ("solve", "SolveReport"), ("thermal", "Th
 
 # Keywords a function takes before the case's (not parameters of the table).
 LEADING = {
+    "deterministic": "height_map: Optional[ArrayLike] = ..., ",
     "uncertainty": "vary: dict[str, str], correlation: Optional[dict[Any, float]] = ..., "
                    "percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., "
                    "chunks: Optional[list[str]] = ..., ",
@@ -169,8 +170,8 @@ def generate():
         keywords = ", ".join(f"{p['python']}: Optional[{keyword_type(p['kind'], p['choices'])}] = ..."
                              for p in _roughcontact._params(function))
         lead = LEADING.get(function, "")
-        returns = f"Union[{result}, str]" if lead else result
-        positional = "case: Optional[dict[str, Any]] = ..., " if lead else ""
+        returns = f"Union[{result}, str]" if function == "uncertainty" else result
+        positional = "case: Optional[dict[str, Any]] = ..., " if function == "uncertainty" else ""
         out.append(f"def {function}({positional}*, {lead}{keywords}) -> {returns}: ...")
     out.append(TAIL.rstrip())
     return "\n".join(out) + "\n"

@@ -71,3 +71,62 @@ fn bad_input_exits_2() {
         .code(2);
     assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("constant hardness"));
 }
+
+#[test]
+fn a_height_map_file_through_surface_and_deterministic() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("map.csv");
+    // 64 x 64 heights (um): two crossed sines, 8 um pixels
+    let mut text = String::from("# a height map in um\n");
+    for i in 0..64 {
+        let row: Vec<String> = (0..64)
+            .map(|j| {
+                let (x, y) = (j as f64 * 8.0, i as f64 * 8.0);
+                format!("{:.6}", (x / 40.0).sin() + (y / 55.0).cos())
+            })
+            .collect();
+        text.push_str(&row.join(","));
+        text.push('\n');
+    }
+    std::fs::write(&path, &text).unwrap();
+    let p = path.to_str().unwrap();
+    let out = bin()
+        .args([
+            "surface", p, "--pixel", "8um", "--z-unit", "1um", "--format", "json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(v["kind"], "height_map");
+    assert_eq!(v["rows"], 64);
+    assert!(v["roughness"].as_f64().unwrap() > 0.5e-6);
+    assert!((v["gradient_to_slope"].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-12);
+    // a map with a missing point: exit 2 naming the place
+    let bad = dir.path().join("bad.csv");
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    // line 5 of the file (after the comment) is the map's row 5: its first value missing
+    let row: Vec<&str> = lines[5].split(',').collect();
+    lines[5] = std::iter::once("nan")
+        .chain(row[1..].iter().copied())
+        .collect::<Vec<_>>()
+        .join(",");
+    std::fs::write(&bad, lines.join("\n")).unwrap();
+    let out = bin()
+        .args(["surface", bad.to_str().unwrap(), "--pixel", "8um"])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(err.contains("row 5, column 1"), "{err}");
+    // deterministic on the map needs --pixel, and refuses a window the map sets
+    let out = bin()
+        .args([
+            "deterministic",
+            "--height-map",
+            bad.to_str().unwrap(),
+            "--load",
+            "1N",
+        ])
+        .assert()
+        .code(2);
+    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("--pixel"));
+}

@@ -246,14 +246,34 @@ fn _solve_seconds(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResul
 }
 
 /// The rough sphere on realised surfaces (boundary elements) beside the full model: the
-/// `deterministic` command's result.
+/// `deterministic` command's result; with `height_map` (a 2-D array of heights, m, on
+/// `pixel`) that surface instead.
 #[pyfunction]
-#[pyo3(signature = (**kwargs))]
+#[pyo3(signature = (height_map=None, **kwargs))]
 fn _deterministic<'py>(
     py: Python<'py>,
+    height_map: Option<numpy::PyReadonlyArray2<'py, f64>>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    command(py, Command::Deterministic, kwargs, report::deterministic)
+    let map = match height_map {
+        None => None,
+        Some(a) => {
+            let case = case_from(Command::Deterministic, kwargs)?;
+            let pixel = case.number(roughcontact::Param::Pixel).ok_or_else(|| {
+                PyValueError::new_err("height_map needs pixel (the map's pixel size)")
+            })?;
+            let view = a.as_array();
+            let (rows, columns) = view.dim();
+            let z = view.iter().copied().collect::<Vec<f64>>();
+            Some(
+                roughcontact::heightmap::HeightMap::new(rows, columns, z, pixel)
+                    .map_err(|e| PyValueError::new_err(e.render(FrontEnd::Python)))?,
+            )
+        }
+    };
+    command(py, Command::Deterministic, kwargs, |c, s| {
+        report::deterministic_with(c, map.as_ref(), s)
+    })
 }
 
 /// Full-model sweep over flat arrays of (alpha, tau, E'/H_mic), in parallel without the GIL.
@@ -575,6 +595,13 @@ fn _surface<'py>(
         Ok(p) => param_error(p),
         Err(t) => PyValueError::new_err(t.render(FrontEnd::Python)),
     };
+    if let (Some(t), None, None) = (&text, &x, &z) {
+        // a pixel size: the file is a height map
+        if case.contains(roughcontact::Param::Pixel) {
+            let r = py.detach(|| report::surface_map(&case, t)).map_err(to_py)?;
+            return to_python(py, &r);
+        }
+    }
     let r = match (text, x, z) {
         (Some(t), None, None) => py.detach(|| report::surface(&case, &t)).map_err(to_py)?,
         (None, Some(x), Some(z)) => {

@@ -38,3 +38,20 @@ def test_bad_input():
         rc.deterministic(vickers_c1="6.27GPa", vickers_c2=-0.15, **c)
     with pytest.raises(TypeError):
         rc.deterministic(**CASE, gird=256)
+
+
+def test_a_height_map_array_and_file():
+    # a 128 x 128 map of crossed sines (m) on 8 um pixels: deterministic() reads it
+    i, j = np.meshgrid(np.arange(128), np.arange(128), indexing="ij")
+    z = 1e-6 * (np.sin(j * 8 / 40.0) + np.cos(i * 8 / 55.0))
+    r = rc.deterministic(height_map=z, pixel="8um", load="0.05N", radius="25mm", modulus="112.1GPa",
+                         hardness="3GPa")
+    assert r.surface.source == "height_map" and r.grid == 128 and r.seeds == 1
+    with pytest.raises(ValueError, match="row 3, column 4"):
+        bad = z.copy()
+        bad[2, 3] = np.nan
+        rc.deterministic(height_map=bad, pixel="8um", load="0.05N", radius="25mm", modulus="112.1GPa",
+                         hardness="3GPa")
+    with pytest.raises(ValueError, match="2-D"):
+        rc.deterministic(height_map=z.ravel(), pixel="8um", load="0.05N", radius="25mm",
+                         modulus="112.1GPa", hardness="3GPa")

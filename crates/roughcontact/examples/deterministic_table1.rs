@@ -31,8 +31,8 @@ fn main() {
         "surface: slope {} gradient {} cutoff {:.1} um rolloff {:.1} um",
         e(&r.surface.slope),
         e(&r.surface.gradient),
-        r.surface.cutoff * 1e6,
-        r.surface.rolloff * 1e6
+        r.surface.cutoff.unwrap_or(f64::NAN) * 1e6,
+        r.surface.rolloff.unwrap_or(f64::NAN) * 1e6
     );
     println!(
         "P0 (disk) {} full {:.4e}  ratio {:.4}",

@@ -139,6 +139,13 @@ pub enum Diagnostic {
         /// Pixels per cutoff wavelength.
         pixels: f64,
     },
+    /// A height map's RMS slopes differ between its two directions.
+    Anisotropic {
+        /// Along the rows.
+        slope_x: f64,
+        /// Along the columns.
+        slope_y: f64,
+    },
     /// Sobol' samples rounded up to a power of two.
     SamplesRounded {
         /// Samples asked for.
@@ -202,6 +209,7 @@ impl Diagnostic {
             Self::CoarseSampling { .. } => "coarse_sampling",
             Self::NonGaussianHeights { .. } => "non_gaussian_heights",
             Self::CoarseGrid { .. } => "coarse_grid",
+            Self::Anisotropic { .. } => "anisotropic",
             Self::SamplesRounded { .. } => "samples_rounded",
             Self::Truncated { .. } => "truncated_distribution",
             Self::SamplesFailed { .. } => "samples_failed",
@@ -365,6 +373,12 @@ impl Diagnostic {
                  pressure and contact area depend on the grid; refine the grid",
                 cutoff * 1e6,
                 pixel * 1e6
+            )
+            .into(),
+            Self::Anisotropic { slope_x, slope_y } => format!(
+                "the map's RMS slopes differ by direction (rows {slope_x:.4}, columns \
+                 {slope_y:.4}): the surface is anisotropic and the profile slope m used \
+                 (their RMS) depends on the direction a profilometer would trace"
             )
             .into(),
             Self::SamplesRounded { given, used } => Message::text(format!(

@@ -33,6 +33,7 @@ pub mod gap;
 pub mod gas;
 pub mod halfspace;
 pub mod hardness;
+pub mod heightmap;
 pub mod hertz;
 pub mod limits;
 pub mod message;

@@ -189,3 +189,45 @@ fn bad_input_is_refused_naming_the_parameter() {
     assert!(err("rolloff = \"1m\"\ngrid = 256\nwindow = \"2mm\"").contains("rolloff"));
     assert!(err("hurst = 1.5").contains("hurst"));
 }
+
+/// A measured map: the generated seed 0 written as a matrix of heights (um) and read back
+/// gives the generated run's answer (the plane removal and the print's 10 digits aside).
+#[test]
+fn a_height_map_gives_the_generated_runs_answer() {
+    let solver = Solver::default();
+    let generated =
+        report::deterministic(&case("grid = 256\nwindow = \"2mm\"\nseeds = 1"), &solver).unwrap();
+    let (n, d) = (256usize, 2e-3 / 256.0);
+    let spec = SpectrumSpec {
+        roughness: 1.41e-6,
+        slope: 0.107,
+        hurst: 0.8,
+        rolloff: None,
+    };
+    let q = spectrum_for(&spec, n, d).unwrap();
+    let s = generate(&spec, q, n, d, &Fft2::new(n), 0);
+    let text: String = s
+        .heights
+        .chunks(n)
+        .map(|row| {
+            row.iter()
+                .map(|z| format!("{:.10e}", z * 1e6))
+                .collect::<Vec<_>>()
+                .join(" ")
+                + "\n"
+        })
+        .collect();
+    let map = roughcontact::heightmap::HeightMap::from_text(&text, d, 1e-6).unwrap();
+    let measured = report::deterministic_with(&case(""), Some(&map), &solver).unwrap();
+    assert_eq!(measured.surface.source, "height_map");
+    assert_eq!((measured.grid, measured.seeds), (256, 1));
+    // the map's own Sq and slope (central differences: a little below the spectral one)
+    assert!((measured.surface.roughness / 1.41e-6 - 1.0).abs() < 0.01);
+    let a = measured.macrocontact_radius.mean / generated.macrocontact_radius.mean - 1.0;
+    assert!(a.abs() < 0.03, "a_L: {a}");
+    // grid and window come from the map
+    let e = report::deterministic_with(&case("grid = 128"), Some(&map), &solver)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("grid") && e.contains("height map"), "{e}");
+}

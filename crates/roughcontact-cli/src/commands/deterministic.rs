@@ -24,6 +24,11 @@ pub struct DeterministicArgs {
     /// Write the radial profiles as CSV.
     #[arg(long, value_name = "FILE.csv")]
     profile: Option<PathBuf>,
+    /// A measured height map instead of generated surfaces: a matrix of heights, one row
+    /// per line, with --pixel (and --z-unit); its Sq and slope replace the case's, its
+    /// central square is the grid and the window.
+    #[arg(long, value_name = "MAP.csv")]
+    height_map: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
 }
@@ -94,7 +99,26 @@ pub fn chart(r: &DeterministicReport) -> Chart {
 /// Runs the command.
 pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
     let case = args.case.spec()?;
-    let r = report::deterministic(&case, &Solver::default()).at(&case)?;
+    let map = match &args.height_map {
+        None => None,
+        Some(path) => {
+            let text = crate::case_input::read_text(path, 256 << 20, "height map")?;
+            let pixel = case.number(roughcontact::Param::Pixel).ok_or_else(|| {
+                CliError::Input("--height-map needs --pixel (the map's pixel size)".into())
+            })?;
+            let unit = case.number(roughcontact::Param::ZUnit).unwrap_or(1.0);
+            Some(
+                roughcontact::heightmap::HeightMap::from_text(&text, pixel, unit).map_err(|e| {
+                    CliError::Input(format!(
+                        "{}: {}",
+                        path.display(),
+                        e.render(roughcontact::FrontEnd::Cli)
+                    ))
+                })?,
+            )
+        }
+    };
+    let r = report::deterministic_with(&case, map.as_ref(), &Solver::default()).at(&case)?;
     if let Some(path) = &args.plot {
         let c = chart(&r);
         match path.extension().and_then(|e| e.to_str()) {
@@ -133,13 +157,19 @@ impl Summary for DeterministicReport {
             estimate(&self.surface.gradient, |x| significant(x, 4)),
         )
         .row(
-            "spectrum",
-            format!(
-                "Hurst {}, roll-off {}, cutoff {}",
+            "surface",
+            match (
                 self.surface.hurst,
-                length(self.surface.rolloff),
-                length(self.surface.cutoff)
-            ),
+                self.surface.rolloff,
+                self.surface.cutoff,
+            ) {
+                (Some(h), Some(r), Some(c)) => format!(
+                    "generated: Hurst {h}, roll-off {}, cutoff {}",
+                    length(r),
+                    length(c)
+                ),
+                _ => "the height map given".to_string(),
+            },
         )
         .gap()
         .row(

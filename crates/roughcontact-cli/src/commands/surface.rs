@@ -61,8 +61,9 @@ impl Args for SurfaceFlags {
 #[derive(Debug, Args)]
 pub struct SurfaceArgs {
     /// The trace: CSV with a header and columns x, z (the first two, or those named x
-    /// and z); units in the header (`x [mm]`, `z [um]`) or by --x-unit, --z-unit.
-    #[arg(value_name = "TRACE.csv")]
+    /// and z); units in the header (`x [mm]`, `z [um]`) or by --x-unit, --z-unit. With
+    /// --pixel, a height map: a matrix of heights, one row per line (units --z-unit).
+    #[arg(value_name = "TRACE.csv|MAP.csv")]
     trace: PathBuf,
     #[command(flatten)]
     flags: SurfaceFlags,
@@ -79,9 +80,15 @@ pub fn run(args: &SurfaceArgs) -> Result<(), CliError> {
     }
     let text = read_text(&args.trace, MAX_TRACE_FILE, "trace")?;
     let file = args.trace.display().to_string();
-    let r = report::surface(&case, &text).map_err(|e| match e {
+    let fail = |e: Result<roughcontact::ParamError, roughcontact::trace::TraceError>| match e {
         Ok(p) => CliError::Param(p, Some(Origin::Flag)),
         Err(t) => CliError::Input(format!("{file}: {}", t.render(FrontEnd::Cli))),
-    })?;
+    };
+    // a pixel size: the file is a height map
+    if case.contains(roughcontact::Param::Pixel) {
+        let r = report::surface_map(&case, &text).map_err(fail)?;
+        return output::emit(&r, args.format.format);
+    }
+    let r = report::surface(&case, &text).map_err(fail)?;
     output::emit(&r, args.format.format)
 }

@@ -71,6 +71,42 @@ impl Summary for roughcontact::trace::SurfaceReport {
     }
 }
 
+impl Summary for roughcontact::heightmap::MapReport {
+    fn summary(&self) -> String {
+        let mut t = Table::new(format!(
+            "Height map: {} x {} pixels of {} (plane removed; ISO 25178)",
+            self.rows,
+            self.columns,
+            length(self.pixel)
+        ));
+        t.row("Sq (roughness sigma)", length(self.roughness))
+            .row("Sa", length(self.ra))
+            .row("profile slope m (the model's)", significant(self.slope, 4))
+            .row("Sdq (RMS gradient)", significant(self.gradient, 4))
+            .row("Sdq / m", significant(self.gradient_to_slope, 4))
+            .row(
+                "slopes along rows / columns",
+                format!(
+                    "{} / {}",
+                    significant(self.slope_x, 4),
+                    significant(self.slope_y, 4)
+                ),
+            )
+            .row(
+                "Ssk, Sku",
+                format!(
+                    "{}, {}",
+                    significant(self.skewness, 3),
+                    significant(self.kurtosis, 3)
+                ),
+            );
+        t.render()
+    }
+    fn diagnostics(&self) -> Vec<&Diagnostics> {
+        vec![&self.diagnostics]
+    }
+}
+
 impl Summary for roughcontact::report::GasReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]

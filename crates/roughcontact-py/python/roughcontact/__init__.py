@@ -155,13 +155,22 @@ compare = _command(
     "compare",
 )
 
+def _deterministic_native(height_map=None, **case):
+    if height_map is not None:
+        height_map = np.require(_real("height_map", height_map), requirements=["C", "A"])
+        if height_map.ndim != 2:
+            raise ValueError(f"height_map: expected a 2-D array of heights, got {height_map.ndim} dimensions")
+    return _roughcontact._deterministic(height_map, **case)
+
+
 deterministic = _command(
-    _roughcontact._deterministic,
+    _deterministic_native,
     "The rough sphere on realised Gaussian surfaces (boundary elements, pressure capped at a "
     "constant ``hardness``), averaged over ``seeds``, beside the full model: ``max_pressure``, "
     "``macrocontact_radius``, ``real_contact_area`` (means and ``std_error``), ``surface`` "
     "(realised slope and gradient), ``full_model``, ``profile`` arrays. ``grid`` pixels per side "
-    "over ``window``; the spectrum's ``hurst`` and ``rolloff``. Releases the GIL; seeds in parallel.",
+    "over ``window``; the spectrum's ``hurst`` and ``rolloff``. With ``height_map`` (a 2-D array "
+    "of heights, m) and ``pixel``, that measured surface instead. Releases the GIL; seeds in parallel.",
     "deterministic",
 )
 

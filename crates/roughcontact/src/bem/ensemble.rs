@@ -64,6 +64,67 @@ pub fn wavenumbers(spec: &EnsembleSpec) -> Result<Wavenumbers, crate::ParamError
     surface::spectrum_for(&spec.spectrum, spec.grid, spec.window / spec.grid as f64)
 }
 
+/// The separation of the sphere alone over the grid (m) and each pixel's radius (m).
+fn sphere(spec: &EnsembleSpec) -> (Vec<f64>, Vec<f64>) {
+    let n = spec.grid;
+    let d = spec.window / n as f64;
+    let c = 0.5 * n as f64;
+    let r: Vec<f64> = (0..n * n)
+        .map(|k| {
+            let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
+            i.hypot(j) * d
+        })
+        .collect();
+    let h = r.iter().map(|x| x * x / (2.0 * spec.radius)).collect();
+    (h, r)
+}
+
+/// One surface (heights, m, `grid x grid`; its slopes given) under the sphere.
+fn solve_surface(
+    spec: &EnsembleSpec,
+    half_space: &HalfSpace,
+    sphere: &(Vec<f64>, Vec<f64>),
+    heights: &[f64],
+    slope: f64,
+    gradient: f64,
+) -> Result<SeedResult, SolveError> {
+    let d = spec.window / spec.grid as f64;
+    let rs = radii(spec.grid, d);
+    let bins = rs.len();
+    // separation of the undeformed surfaces: the sphere above the rough plane
+    let h: Vec<f64> = sphere.0.iter().zip(heights).map(|(a, z)| a - z).collect();
+    let solved = contact::solve(half_space, &h, spec.load, spec.hardness)?;
+    let (mut sums, mut counts) = (vec![0.0; bins], vec![0usize; bins]);
+    let (mut disk, mut disk_n) = (0.0, 0usize);
+    for (p, r) in solved.pressure.iter().zip(&sphere.1) {
+        let b = (r / d) as usize;
+        if b < bins {
+            sums[b] += p;
+            counts[b] += 1;
+        }
+        if *r < spec.central_radius {
+            disk += p;
+            disk_n += 1;
+        }
+    }
+    let profile: Vec<f64> = sums
+        .iter()
+        .zip(&counts)
+        .map(|(s, c)| if *c > 0 { s / *c as f64 } else { 0.0 })
+        .collect();
+    let central = disk / disk_n.max(1) as f64;
+    Ok(SeedResult {
+        slope,
+        gradient,
+        central_pressure: central,
+        macrocontact_radius: edge(&rs, &profile, 0.01 * central),
+        real_contact_area: solved.contact_pixels as f64 * d * d,
+        plastic_fraction: solved.plastic_pixels as f64 / solved.contact_pixels.max(1) as f64,
+        iterations: solved.iterations,
+        profile,
+    })
+}
+
 /// Simulates every seed of `spec` (in parallel), in seed order.
 pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
     let n = spec.grid;
@@ -71,57 +132,26 @@ pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
     let q = wavenumbers(spec)?;
     let half_space = HalfSpace::new(n, d, spec.modulus);
     let fft = super::fft2::Fft2::new(n);
-    let c = 0.5 * n as f64;
-    let r_of = |k: usize| {
-        let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-        i.hypot(j) * d
-    };
-    let sphere: Vec<f64> = (0..n * n)
-        .map(|k| r_of(k).powi(2) / (2.0 * spec.radius))
-        .collect();
-    let bins = radii(n, d).len();
+    let shape = sphere(spec);
     (0..spec.seeds)
         .into_par_iter()
         .map(|seed| {
             let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
-            // separation of the undeformed surfaces: the sphere above the rough plane
-            let h: Vec<f64> = sphere.iter().zip(&s.heights).map(|(a, z)| a - z).collect();
-            let solved = contact::solve(&half_space, &h, spec.load, spec.hardness)?;
-            let (mut sums, mut counts) = (vec![0.0; bins], vec![0usize; bins]);
-            let (mut disk, mut disk_n) = (0.0, 0usize);
-            for (k, p) in solved.pressure.iter().enumerate() {
-                let r = r_of(k);
-                let b = (r / d) as usize;
-                if b < bins {
-                    sums[b] += p;
-                    counts[b] += 1;
-                }
-                if r < spec.central_radius {
-                    disk += p;
-                    disk_n += 1;
-                }
-            }
-            let profile: Vec<f64> = sums
-                .iter()
-                .zip(&counts)
-                .map(|(s, c)| if *c > 0 { s / *c as f64 } else { 0.0 })
-                .collect();
-            let central = disk / disk_n.max(1) as f64;
-            let rs = radii(n, d);
-            let macrocontact_radius = edge(&rs, &profile, 0.01 * central);
-            Ok(SeedResult {
-                slope: s.slope(),
-                gradient: s.gradient,
-                central_pressure: central,
-                macrocontact_radius,
-                real_contact_area: solved.contact_pixels as f64 * d * d,
-                plastic_fraction: solved.plastic_pixels as f64
-                    / solved.contact_pixels.max(1) as f64,
-                iterations: solved.iterations,
-                profile,
-            })
+            solve_surface(spec, &half_space, &shape, &s.heights, s.slope(), s.gradient)
         })
         .collect()
+}
+
+/// Simulates the measured surface `heights` (m, `grid x grid`, levelled) with its RMS
+/// profile slope and gradient (the spec's spectrum is not used).
+pub fn run_measured(
+    spec: &EnsembleSpec,
+    heights: &[f64],
+    slope: f64,
+    gradient: f64,
+) -> Result<SeedResult, SolveError> {
+    let half_space = HalfSpace::new(spec.grid, spec.window / spec.grid as f64, spec.modulus);
+    solve_surface(spec, &half_space, &sphere(spec), heights, slope, gradient)
 }
 
 /// The outermost radius where `p(r)` falls through `level` (linear between points); the

@@ -71,6 +71,8 @@ pub enum Group {
     Uncertainty,
     /// The deterministic boundary-element simulation: grid, window, surfaces.
     Deterministic,
+    /// Units and pixels of measured heights (traces and height maps).
+    Heights,
 }
 
 impl Group {
@@ -85,6 +87,7 @@ impl Group {
             Group::Surface => "Trace",
             Group::Uncertainty => "Uncertainty",
             Group::Deterministic => "Deterministic simulation",
+            Group::Heights => "Measured heights",
         }
     }
 }
@@ -337,8 +340,11 @@ params! {
     XUnit = "x_unit", Q(Quantity::Length), Effective, Surface, None,
         "1mm", "Length of one unit of the trace's x column, e.g. 1mm (default: the header's unit, else metres)", "";
     /// Length of one unit of a trace's z column.
-    ZUnit = "z_unit", Q(Quantity::Length), Effective, Surface, None,
-        "1um", "Length of one unit of the trace's z column, e.g. 1um (default: the header's unit, else metres)", "";
+    ZUnit = "z_unit", Q(Quantity::Length), Effective, Heights, None,
+        "1um", "Length of one unit of the heights (a trace's z column, a height map's values), e.g. 1um (default: the header's unit, else metres)", "";
+    /// Pixel of a height map.
+    Pixel = "pixel", Q(Quantity::Length), Effective, Heights, None,
+        "2um", "Pixel size of a height map (a matrix of heights, one row per line): with it, the file is read as a height map, e.g. 2um", "";
     /// What an uncertainty run evaluates.
     Evaluate = "evaluate", Kind::Choice(&<crate::uncertainty::Evaluate as Choice>::INFO),
         Effective, Uncertainty, None, "thermal", "The command whose results an uncertainty run propagates", "";
@@ -717,7 +723,7 @@ impl Command {
             Command::Compare => &[Group::Contact, Group::Numerics],
             Command::Sweep => &[Group::Contact, Group::Numerics],
             Command::Gas => &[Group::Gas],
-            Command::Surface => &[Group::Surface],
+            Command::Surface => &[Group::Surface, Group::Heights],
             Command::Uncertainty => &[
                 Group::Contact,
                 Group::Thermal,
@@ -726,7 +732,7 @@ impl Command {
                 Group::Numerics,
                 Group::Uncertainty,
             ],
-            Command::Deterministic => &[Group::Contact, Group::Deterministic],
+            Command::Deterministic => &[Group::Contact, Group::Deterministic, Group::Heights],
         }
     }
 

@@ -54,6 +54,8 @@ impl Estimate {
 /// The realised surfaces.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct RealisedSurface {
+    /// "generated" (Gaussian random surfaces, one per seed) or "height_map" (the map given).
+    pub source: &'static str,
     /// RMS height, m (each realisation scaled to it exactly).
     #[schemars(extend("x-unit" = "m"))]
     pub roughness: f64,
@@ -61,14 +63,14 @@ pub struct RealisedSurface {
     pub slope: Estimate,
     /// RMS gradient, mean over the seeds: sqrt(2) m for an isotropic surface.
     pub gradient: Estimate,
-    /// Hurst exponent.
-    pub hurst: f64,
-    /// Roll-off wavelength, m.
+    /// Hurst exponent (generated surfaces).
+    pub hurst: Option<f64>,
+    /// Roll-off wavelength, m (generated surfaces).
     #[schemars(extend("x-unit" = "m"))]
-    pub rolloff: f64,
-    /// Short-wavelength cutoff, m.
+    pub rolloff: Option<f64>,
+    /// Short-wavelength cutoff, m (generated surfaces).
     #[schemars(extend("x-unit" = "m"))]
-    pub cutoff: f64,
+    pub cutoff: Option<f64>,
 }
 
 /// The statistical full model for the same case.
@@ -167,6 +169,66 @@ pub struct DeterministicReport {
 /// Simulates the case's rough sphere on realised surfaces and compares it with the full
 /// model (see the module docs and `docs/deterministic.md`).
 pub fn deterministic(case: &CaseSpec, solver: &Solver) -> Result<DeterministicReport, SolveError> {
+    deterministic_with(case, None, solver)
+}
+
+/// [`deterministic`], or with `map` the measured height map instead of generated
+/// surfaces: its central square (levelled, an even side of at most
+/// [`crate::bem::MAX_GRID`] pixels) is the grid and the window, its Sq and RMS profile
+/// slope replace the case's roughness and slope, one surface (no seeds).
+pub fn deterministic_with(
+    case: &CaseSpec,
+    map: Option<&crate::heightmap::HeightMap>,
+    solver: &Solver,
+) -> Result<DeterministicReport, SolveError> {
+    let measured = match map {
+        None => None,
+        Some(m) => {
+            for p in [
+                Param::Grid,
+                Param::Window,
+                Param::Seeds,
+                Param::Hurst,
+                Param::Rolloff,
+            ] {
+                if case.contains(p) {
+                    return Err(ParamError::conflict(
+                        crate::message::Message::text("")
+                            .n(p)
+                            .t(" is set by the height map (its pixels and size): leave it out"),
+                    )
+                    .into());
+                }
+            }
+            let (heights, side) = m.square(crate::bem::MAX_GRID as usize);
+            let square = crate::heightmap::HeightMap::new(side, side, heights.clone(), m.pixel())
+                .map_err(|e| ParamError::Unreadable {
+                param: crate::params::Name::Other("height map"),
+                text: String::new(),
+                why: e.to_string(),
+            })?;
+            Some((square.parameters(), heights, side, m.pixel()))
+        }
+    };
+    let mut case = case.clone();
+    if let Some((p, _, side, pixel)) = &measured {
+        let mut over = CaseSpec::new();
+        over.set(Param::Roughness, p.roughness)?;
+        over.set(Param::Slope, p.slope)?;
+        over.set_input(
+            crate::params::Key::effective(Param::Grid),
+            crate::case::Input::Integer(*side as i64),
+            crate::case::Origin::Program,
+        )?;
+        over.set(Param::Window, *side as f64 * pixel)?;
+        over.set_input(
+            crate::params::Key::effective(Param::Seeds),
+            crate::case::Input::Integer(1),
+            crate::case::Origin::Program,
+        )?;
+        case = case.merged_with(&over);
+    }
+    let case = &case;
     let contact = case.contact(true)?;
     let load = case.load()?;
     let hardness = match case.required_microhardness()? {
@@ -245,17 +307,28 @@ pub fn deterministic(case: &CaseSpec, solver: &Solver) -> Result<DeterministicRe
         central_radius: CENTRAL_FRACTION * hz.contact_radius,
     };
     let pixel = window / grid as f64;
-    let q = ensemble::wavenumbers(&spec)?;
     let mut diagnostics = Diagnostics::default();
-    let cutoff = 2.0 * std::f64::consts::PI / q.cutoff;
-    if cutoff < CUTOFF_PIXELS * pixel * (1.0 - 1e-9) {
-        diagnostics.push(crate::diagnostics::Diagnostic::CoarseGrid {
-            cutoff,
-            pixel,
-            pixels: cutoff / pixel,
-        });
-    }
-    let results = ensemble::run(&spec)?;
+    let (results, spectrum) = match &measured {
+        Some((p, heights, _, _)) => {
+            diagnostics.extend(p.diagnostics.typed().iter().cloned());
+            (
+                vec![ensemble::run_measured(&spec, heights, p.slope, p.gradient)?],
+                None,
+            )
+        }
+        None => {
+            let q = ensemble::wavenumbers(&spec)?;
+            let cutoff = 2.0 * std::f64::consts::PI / q.cutoff;
+            if cutoff < CUTOFF_PIXELS * pixel * (1.0 - 1e-9) {
+                diagnostics.push(crate::diagnostics::Diagnostic::CoarseGrid {
+                    cutoff,
+                    pixel,
+                    pixels: cutoff / pixel,
+                });
+            }
+            (ensemble::run(&spec)?, Some(q))
+        }
+    };
     let est = |f: &dyn Fn(&ensemble::SeedResult) -> f64| Estimate::of(results.iter().map(f));
     let slope_est = est(&|s| s.slope);
     // the full model for the same case: constant hardness, the realised mean slope
@@ -374,12 +447,17 @@ pub fn deterministic(case: &CaseSpec, solver: &Solver) -> Result<DeterministicRe
         load,
         hardness,
         surface: RealisedSurface {
+            source: if measured.is_some() {
+                "height_map"
+            } else {
+                "generated"
+            },
             roughness: contact.roughness(),
             slope: slope_est,
             gradient: est(&|s| s.gradient),
-            hurst,
-            rolloff: 2.0 * std::f64::consts::PI / q.rolloff,
-            cutoff,
+            hurst: spectrum.map(|_| hurst),
+            rolloff: spectrum.map(|q| 2.0 * std::f64::consts::PI / q.rolloff),
+            cutoff: spectrum.map(|q| 2.0 * std::f64::consts::PI / q.cutoff),
         },
         max_pressure_ratio: max_pressure.mean / full_values.max_pressure,
         macrocontact_radius_ratio: macrocontact_radius.mean / full_values.macrocontact_radius,

@@ -36,8 +36,8 @@ use crate::surface::SlopeSource;
 use crate::thermal::{self, ConductanceLaw, MicroResistance, ThermalResistance};
 
 pub use deterministic::{
-    deterministic, DeterministicProfile, DeterministicReport, Estimate, FullModelValues,
-    RealisedSurface,
+    deterministic, deterministic_with, DeterministicProfile, DeterministicReport, Estimate,
+    FullModelValues, RealisedSurface,
 };
 pub use types::*;
 pub use uncertainty::{
@@ -919,6 +919,40 @@ pub fn surface(
     let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
     let trace = crate::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
     surface_of(case, &trace)
+}
+
+/// `surface` of a height map: the matrix of heights `text` on the case's `pixel`, in units
+/// of its `z_unit` (default metres).
+pub fn surface_map(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<crate::heightmap::MapReport, Result<crate::ParamError, crate::trace::TraceError>> {
+    let pixel = case
+        .number(Param::Pixel)
+        .ok_or_else(|| {
+            Ok(crate::ParamError::missing(
+                Param::Pixel,
+                "a height map needs its pixel size",
+            ))
+        })
+        .and_then(|v| crate::check::positive(Param::Pixel, v).map_err(Ok))?;
+    let z_unit = case
+        .number(Param::ZUnit)
+        .map(|v| crate::check::positive(Param::ZUnit, v))
+        .transpose()
+        .map_err(Ok)?
+        .unwrap_or(1.0);
+    let map = crate::heightmap::HeightMap::from_text(text, pixel, z_unit).map_err(Err)?;
+    let report = map.parameters();
+    finite::check(&report).map_err(|e| match e {
+        SolveError::Param(p) => Ok(p),
+        other => Ok(crate::ParamError::invalid(
+            Param::ZUnit,
+            z_unit,
+            format!("gives a result that is not finite ({other})"),
+        )),
+    })?;
+    Ok(report)
 }
 
 /// `surface` on a trace already read (positions and heights in m): the case's `form`,

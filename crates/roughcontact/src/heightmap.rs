@@ -1,0 +1,362 @@
+//! Measured height maps: a matrix of heights on square pixels (a CSV or whitespace matrix,
+//! one row of the map per line, `#` comment lines skipped, as profilometers and Gwyddion
+//! export them). Their areal parameters (ISO 25178) after removing the least-squares
+//! plane: `Sq` (the model's sigma), `Sa`, `Ssk`, `Sku`, the RMS slopes along the rows and
+//! the columns (central differences) and the RMS gradient `Sdq`. The model's `m` is the
+//! RMS slope of a profile: for an isotropic surface `Sdq = sqrt(2) m`; the map's own
+//! ratio is reported and the profile slope `m = sqrt((m_x^2 + m_y^2) / 2)` is used.
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use crate::diagnostics::{Diagnostic, Diagnostics};
+use crate::message::Message;
+use crate::params::Param;
+use crate::trace::TraceError;
+
+/// Fewest pixels along each side.
+pub const MIN_SIDE: usize = 16;
+/// Most pixels in a map.
+pub const MAX_POINTS: usize = 1 << 24;
+
+/// A height map: `rows x columns` heights (m, row-major) on square pixels of `pixel` (m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeightMap {
+    rows: usize,
+    columns: usize,
+    pixel: f64,
+    heights: Vec<f64>,
+}
+
+fn fail<T>(m: Message) -> Result<T, TraceError> {
+    Err(TraceError(m))
+}
+
+impl HeightMap {
+    /// A map from heights (m, row-major); every height finite, at least
+    /// [`MIN_SIDE`] pixels each way, `pixel` finite and > 0.
+    pub fn new(
+        rows: usize,
+        columns: usize,
+        heights: Vec<f64>,
+        pixel: f64,
+    ) -> Result<Self, TraceError> {
+        if !(pixel.is_finite() && pixel > 0.0) {
+            return fail(
+                Message::text(format!("the pixel {pixel:e} m ("))
+                    .n(Param::Pixel)
+                    .t(") must be finite and > 0"),
+            );
+        }
+        if rows < MIN_SIDE || columns < MIN_SIDE {
+            return fail(Message::text(format!(
+                "a height map needs at least {MIN_SIDE} x {MIN_SIDE} pixels; this one has {rows} x {columns}"
+            )));
+        }
+        if rows.saturating_mul(columns) > MAX_POINTS || heights.len() != rows * columns {
+            return fail(Message::text(format!(
+                "a height map of {rows} x {columns} pixels must hold that many heights (at most {MAX_POINTS})"
+            )));
+        }
+        if let Some(i) = heights.iter().position(|z| !z.is_finite()) {
+            return fail(Message::text(format!(
+                "row {}, column {}: the height is {} (a map with missing points cannot be \
+                 used: fill or crop them first)",
+                i / columns + 1,
+                i % columns + 1,
+                heights[i]
+            )));
+        }
+        Ok(Self {
+            rows,
+            columns,
+            pixel,
+            heights,
+        })
+    }
+
+    /// Reads a matrix of heights (numbers separated by commas, semicolons, tabs or
+    /// spaces; `#` lines are comments) in units of `z_unit` m, on pixels of `pixel` m.
+    pub fn from_text(text: &str, pixel: f64, z_unit: f64) -> Result<Self, TraceError> {
+        let mut heights = Vec::new();
+        let mut columns = None;
+        let mut rows = 0;
+        for (n, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let row: Vec<&str> = line
+                .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+                .filter(|s| !s.is_empty())
+                .collect();
+            match columns {
+                None => columns = Some(row.len()),
+                Some(c) if c != row.len() => {
+                    return fail(Message::text(format!(
+                        "line {}: {} values where the first row has {c}",
+                        n + 1,
+                        row.len()
+                    )))
+                }
+                _ => {}
+            }
+            for (k, v) in row.iter().enumerate() {
+                let z: f64 = v.parse().map_err(|_| {
+                    TraceError(Message::text(format!(
+                        "line {}, value {}: cannot read {v:?} as a number",
+                        n + 1,
+                        k + 1
+                    )))
+                })?;
+                heights.push(z * z_unit);
+                if heights.len() > MAX_POINTS {
+                    return fail(Message::text(format!(
+                        "more than {MAX_POINTS} heights: too large a map"
+                    )));
+                }
+            }
+            rows += 1;
+        }
+        Self::new(rows, columns.unwrap_or(0), heights, pixel)
+    }
+
+    /// Rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Columns.
+    pub fn columns(&self) -> usize {
+        self.columns
+    }
+
+    /// Pixel, m.
+    pub fn pixel(&self) -> f64 {
+        self.pixel
+    }
+
+    /// The heights with the least-squares plane removed (m, row-major).
+    pub fn levelled(&self) -> Vec<f64> {
+        let (r, c) = (self.rows, self.columns);
+        // z = a + b x + c y on centred coordinates: the normal equations decouple
+        let xm = (c as f64 - 1.0) / 2.0;
+        let ym = (r as f64 - 1.0) / 2.0;
+        let (mut s, mut sx, mut sy, mut xx, mut yy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for i in 0..r {
+            for j in 0..c {
+                let z = self.heights[i * c + j];
+                let (x, y) = (j as f64 - xm, i as f64 - ym);
+                s += z;
+                sx += z * x;
+                sy += z * y;
+                xx += x * x;
+                yy += y * y;
+            }
+        }
+        let n = (r * c) as f64;
+        let (a, bx, by) = (s / n, sx / xx, sy / yy);
+        (0..r * c)
+            .map(|k| {
+                let (i, j) = (k / c, k % c);
+                self.heights[k] - a - bx * (j as f64 - xm) - by * (i as f64 - ym)
+            })
+            .collect()
+    }
+
+    /// The central square of the levelled map with an even side: the grid a
+    /// boundary-element simulation runs on (heights, side).
+    pub fn square(&self, max_side: usize) -> (Vec<f64>, usize) {
+        let z = self.levelled();
+        let side = self.rows.min(self.columns).min(max_side) & !1;
+        let (r0, c0) = ((self.rows - side) / 2, (self.columns - side) / 2);
+        let mut out = Vec::with_capacity(side * side);
+        for i in 0..side {
+            out.extend_from_slice(
+                &z[(r0 + i) * self.columns + c0..(r0 + i) * self.columns + c0 + side],
+            );
+        }
+        (out, side)
+    }
+
+    /// The areal parameters.
+    pub fn parameters(&self) -> MapReport {
+        let z = self.levelled();
+        let (r, c, d) = (self.rows, self.columns, self.pixel);
+        let n = z.len() as f64;
+        let sq = (z.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+        let sa = z.iter().map(|v| v.abs()).sum::<f64>() / n;
+        let ssk = z.iter().map(|v| v.powi(3)).sum::<f64>() / n / sq.powi(3);
+        let sku = z.iter().map(|v| v.powi(4)).sum::<f64>() / n / sq.powi(4);
+        // central differences inside the map
+        let (mut gx, mut nx, mut gy, mut ny) = (0.0, 0usize, 0.0, 0usize);
+        for i in 0..r {
+            for j in 1..c - 1 {
+                gx += ((z[i * c + j + 1] - z[i * c + j - 1]) / (2.0 * d)).powi(2);
+                nx += 1;
+            }
+        }
+        for i in 1..r - 1 {
+            for j in 0..c {
+                gy += ((z[(i + 1) * c + j] - z[(i - 1) * c + j]) / (2.0 * d)).powi(2);
+                ny += 1;
+            }
+        }
+        let (mx, my) = ((gx / nx as f64).sqrt(), (gy / ny as f64).sqrt());
+        let gradient = mx.hypot(my);
+        let slope = (0.5 * (mx * mx + my * my)).sqrt();
+        let mut diagnostics = Diagnostics::default();
+        if ssk.abs() > 0.5 || (sku - 3.0).abs() > 1.0 {
+            diagnostics.push(Diagnostic::NonGaussianHeights {
+                skewness: ssk,
+                kurtosis: sku,
+            });
+        }
+        let anisotropy = mx.max(my) / mx.min(my).max(f64::MIN_POSITIVE);
+        if anisotropy > ANISOTROPY_LIMIT {
+            diagnostics.push(Diagnostic::Anisotropic {
+                slope_x: mx,
+                slope_y: my,
+            });
+        }
+        MapReport {
+            command: "surface",
+            kind: "height_map",
+            roughness: sq,
+            slope,
+            gradient,
+            gradient_to_slope: gradient / slope,
+            slope_x: mx,
+            slope_y: my,
+            ra: sa,
+            skewness: ssk,
+            kurtosis: sku,
+            pixel: d,
+            rows: r,
+            columns: c,
+            points: r * c,
+            diagnostics,
+        }
+    }
+}
+
+/// The ratio of the two directions' RMS slopes beyond which a map is flagged anisotropic.
+pub const ANISOTROPY_LIMIT: f64 = 1.25;
+
+/// The areal parameters of a height map (`surface MAP.csv --pixel D`).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct MapReport {
+    /// "surface".
+    pub command: &'static str,
+    /// "height_map".
+    pub kind: &'static str,
+    /// Sq: RMS height after removing the least-squares plane, m (the model's sigma).
+    #[schemars(extend("x-unit" = "m"))]
+    pub roughness: f64,
+    /// The RMS profile slope m = sqrt((m_x^2 + m_y^2)/2) (the model's slope).
+    pub slope: f64,
+    /// Sdq: the RMS gradient (sqrt 2 m for an isotropic surface).
+    pub gradient: f64,
+    /// Sdq / m as measured (sqrt 2 for any map: the reported m is defined from Sdq; the
+    /// two directions' slopes say how isotropic the map is).
+    pub gradient_to_slope: f64,
+    /// RMS slope along the rows (x).
+    pub slope_x: f64,
+    /// RMS slope along the columns (y).
+    pub slope_y: f64,
+    /// Sa: mean absolute height, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub ra: f64,
+    /// Ssk.
+    pub skewness: f64,
+    /// Sku.
+    pub kurtosis: f64,
+    /// Pixel, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub pixel: f64,
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub columns: usize,
+    /// Heights.
+    pub points: usize,
+    /// Notes and warnings.
+    #[serde(flatten)]
+    pub diagnostics: Diagnostics,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bem::fft2::Fft2;
+    use crate::bem::surface::{generate, spectrum_for, SpectrumSpec};
+
+    #[test]
+    fn a_synthetic_map_gives_its_statistics_back() {
+        let spec = SpectrumSpec {
+            roughness: 1e-6,
+            slope: 0.05,
+            hurst: 0.8,
+            rolloff: None,
+        };
+        let (n, d) = (256, 4e-6);
+        let q = spectrum_for(&spec, n, d).unwrap();
+        let s = generate(&spec, q, n, d, &Fft2::new(n), 2);
+        // a tilt and an offset on top: the plane is removed
+        let tilted: Vec<f64> = (0..n * n)
+            .map(|k| s.heights[k] + 1e-6 + 3e-3 * (k % n) as f64 * d - 1e-3 * (k / n) as f64 * d)
+            .collect();
+        let text: String = tilted
+            .chunks(n)
+            .map(|row| {
+                row.iter()
+                    .map(|z| format!("{:.9}", z * 1e6))
+                    .collect::<Vec<_>>()
+                    .join(",")
+                    + "\n"
+            })
+            .collect();
+        let map = HeightMap::from_text(&format!("# heights in um\n{text}"), d, 1e-6).unwrap();
+        let p = map.parameters();
+        assert_eq!((p.rows, p.columns), (n, n));
+        // Sq: the plane removal takes the tilt added and the field's own best-fit plane,
+        // a fraction of a per cent of its variance here: within 1 %
+        assert!((p.roughness / 1e-6 - 1.0).abs() < 1e-2, "{}", p.roughness);
+        // the slope: central differences of a spectrum cut at 4 pixels read about 10 %
+        // low against the spectral slope (sin(q d)/(q d) at q d = pi/2 is 0.64; weighted
+        // over the band)
+        let ratio = p.slope / s.slope();
+        assert!(ratio > 0.75 && ratio < 1.0, "{ratio}");
+        assert!((p.gradient_to_slope - 2f64.sqrt()).abs() < 1e-12);
+        assert!(
+            p.diagnostics.warnings.is_empty(),
+            "{:?}",
+            p.diagnostics.warnings
+        );
+    }
+
+    #[test]
+    fn bad_maps_are_refused_with_the_place() {
+        let row = vec!["1"; 20].join(",");
+        let good = vec![row.clone(); 20].join("\n");
+        assert!(HeightMap::from_text(&good, 1e-6, 1e-6).is_ok());
+        let mut nan = vec![row.clone(); 20];
+        nan[4] = nan[4].replacen('1', "nan", 1);
+        let e = HeightMap::from_text(&nan.join("\n"), 1e-6, 1e-6)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("row 5, column 1") && e.contains("NaN"), "{e}");
+        let mut ragged = vec![row.clone(); 20];
+        ragged[2].push_str(",1");
+        assert!(HeightMap::from_text(&ragged.join("\n"), 1e-6, 1e-6)
+            .unwrap_err()
+            .to_string()
+            .contains("line 3"));
+        assert!(HeightMap::from_text("1,2\n3,4", 1e-6, 1e-6).is_err());
+        let e = HeightMap::from_text(&good, -1.0, 1e-6)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("pixel"), "{e}");
+        assert!(HeightMap::from_text(&good.replace('1', "x"), 1e-6, 1e-6).is_err());
+    }
+}
