@@ -77,6 +77,13 @@ pub fn data_readers(data: &[u8]) {
             }
         }
     }
+    if let Ok(map) = crate::heightmap::HeightMap::from_text(&text, 1e-6, 1e-6) {
+        // an accepted height map has parameters of finite numbers, or is refused as flat
+        if let Ok(p) = map.parameters() {
+            assert!(p.roughness > 0.0);
+            crate::report::finite::check(&p).expect("a height map's parameters are finite");
+        }
+    }
     if let Ok(points) = fit::read_study(&text) {
         assert!(points
             .iter()

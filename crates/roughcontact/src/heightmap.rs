@@ -179,32 +179,56 @@ impl HeightMap {
         (out, side)
     }
 
-    /// The areal parameters.
-    pub fn parameters(&self) -> MapReport {
-        let z = self.levelled();
+    /// The areal parameters; a map whose heights lie on a plane (Sq = 0, no slope) has
+    /// none.
+    pub fn parameters(&self) -> Result<MapReport, TraceError> {
         let (r, c, d) = (self.rows, self.columns, self.pixel);
+        // the moments of heights scaled by the largest (no overflow for any finite map)
+        let raw = self.levelled();
+        let scale = raw.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let magnitude = self.heights.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        // residuals of the plane at the rounding level of the heights: a plane
+        if !(scale > 1e-12 * magnitude && scale.is_finite()) {
+            return fail(Message::text(
+                "the heights lie on a plane (Sq = 0 after removing it): the map has no roughness",
+            ));
+        }
+        let z: Vec<f64> = raw.iter().map(|v| v / scale).collect();
         let n = z.len() as f64;
-        let sq = (z.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
-        let sa = z.iter().map(|v| v.abs()).sum::<f64>() / n;
-        let ssk = z.iter().map(|v| v.powi(3)).sum::<f64>() / n / sq.powi(3);
-        let sku = z.iter().map(|v| v.powi(4)).sum::<f64>() / n / sq.powi(4);
-        // central differences inside the map
+        let q = (z.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+        if q <= 1e-12 {
+            return fail(Message::text(
+                "the heights lie on a plane (Sq = 0 after removing it): the map has no roughness",
+            ));
+        }
+        let sq = q * scale;
+        let sa = z.iter().map(|v| v.abs()).sum::<f64>() / n * scale;
+        let ssk = z.iter().map(|v| v.powi(3)).sum::<f64>() / n / q.powi(3);
+        let sku = z.iter().map(|v| v.powi(4)).sum::<f64>() / n / q.powi(4);
+        // central differences inside the map (scaled heights; the pixel applied after)
         let (mut gx, mut nx, mut gy, mut ny) = (0.0, 0usize, 0.0, 0usize);
         for i in 0..r {
             for j in 1..c - 1 {
-                gx += ((z[i * c + j + 1] - z[i * c + j - 1]) / (2.0 * d)).powi(2);
+                gx += (0.5 * (z[i * c + j + 1] - z[i * c + j - 1])).powi(2);
                 nx += 1;
             }
         }
         for i in 1..r - 1 {
             for j in 0..c {
-                gy += ((z[(i + 1) * c + j] - z[(i - 1) * c + j]) / (2.0 * d)).powi(2);
+                gy += (0.5 * (z[(i + 1) * c + j] - z[(i - 1) * c + j])).powi(2);
                 ny += 1;
             }
         }
-        let (mx, my) = ((gx / nx as f64).sqrt(), (gy / ny as f64).sqrt());
+        let per = scale / d;
+        let (mx, my) = ((gx / nx as f64).sqrt() * per, (gy / ny as f64).sqrt() * per);
         let gradient = mx.hypot(my);
         let slope = (0.5 * (mx * mx + my * my)).sqrt();
+        if !(gradient.is_finite() && gradient > 0.0) {
+            return fail(Message::text(format!(
+                "the map's slopes are not finite numbers (heights up to {scale:e} m on \
+                 pixels of {d:e} m)"
+            )));
+        }
         let mut diagnostics = Diagnostics::default();
         if ssk.abs() > 0.5 || (sku - 3.0).abs() > 1.0 {
             diagnostics.push(Diagnostic::NonGaussianHeights {
@@ -219,7 +243,7 @@ impl HeightMap {
                 slope_y: my,
             });
         }
-        MapReport {
+        Ok(MapReport {
             command: "surface",
             kind: "height_map",
             roughness: sq,
@@ -236,7 +260,7 @@ impl HeightMap {
             columns: c,
             points: r * c,
             diagnostics,
-        }
+        })
     }
 }
 
@@ -317,7 +341,7 @@ mod tests {
             })
             .collect();
         let map = HeightMap::from_text(&format!("# heights in um\n{text}"), d, 1e-6).unwrap();
-        let p = map.parameters();
+        let p = map.parameters().unwrap();
         assert_eq!((p.rows, p.columns), (n, n));
         // Sq: the plane removal takes the tilt added and the field's own best-fit plane,
         // a fraction of a per cent of its variance here: within 1 %
@@ -339,7 +363,8 @@ mod tests {
     fn bad_maps_are_refused_with_the_place() {
         let row = vec!["1"; 20].join(",");
         let good = vec![row.clone(); 20].join("\n");
-        assert!(HeightMap::from_text(&good, 1e-6, 1e-6).is_ok());
+        let flat = HeightMap::from_text(&good, 1e-6, 1e-6).unwrap();
+        assert!(flat.parameters().unwrap_err().to_string().contains("plane"));
         let mut nan = vec![row.clone(); 20];
         nan[4] = nan[4].replacen('1', "nan", 1);
         let e = HeightMap::from_text(&nan.join("\n"), 1e-6, 1e-6)

@@ -207,7 +207,12 @@ pub fn deterministic_with(
                 text: String::new(),
                 why: e.to_string(),
             })?;
-            Some((square.parameters(), heights, side, m.pixel()))
+            let parameters = square.parameters().map_err(|e| ParamError::Unreadable {
+                param: crate::params::Name::Other("height map"),
+                text: String::new(),
+                why: e.to_string(),
+            })?;
+            Some((parameters, heights, side, m.pixel()))
         }
     };
     let mut case = case.clone();

@@ -943,7 +943,7 @@ pub fn surface_map(
         .map_err(Ok)?
         .unwrap_or(1.0);
     let map = crate::heightmap::HeightMap::from_text(text, pixel, z_unit).map_err(Err)?;
-    let report = map.parameters();
+    let report = map.parameters().map_err(Err)?;
     finite::check(&report).map_err(|e| match e {
         SolveError::Param(p) => Ok(p),
         other => Ok(crate::ParamError::invalid(
