@@ -25,15 +25,10 @@ fn one_solve(n: usize) -> impl FnMut() -> contact::Contact {
     let q = spectrum_for(&spec, n, d).unwrap();
     let hs = HalfSpace::new(n, d, 112.1e9);
     let fft = Fft2::new(n);
-    let c = 0.5 * n as f64;
+    let sphere = roughcontact::bem::sphere_separation(n, d, 0.025);
     move || {
         let s = generate(&spec, q, n, d, &fft, 1);
-        let h: Vec<f64> = (0..n * n)
-            .map(|k| {
-                let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-                (i * i + j * j) * d * d / (2.0 * 0.025) - s.heights[k]
-            })
-            .collect();
+        let h: Vec<f64> = sphere.iter().zip(&s.heights).map(|(a, z)| a - z).collect();
         contact::solve(&hs, &h, 50.0, Some(3e9)).unwrap()
     }
 }

@@ -38,12 +38,10 @@ fn elastic_rough_contact_equals_a_dense_projected_gauss_seidel() {
     };
     let q = spectrum_for(&spec, n, d).unwrap();
     let s = generate(&spec, q, n, d, &Fft2::new(n), 3);
-    let c = 0.5 * n as f64;
-    let h: Vec<f64> = (0..n * n)
-        .map(|k| {
-            let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-            (i * i + j * j) * d * d / (2.0 * rho) - s.heights[k]
-        })
+    let h: Vec<f64> = roughcontact::bem::sphere_separation(n, d, rho)
+        .iter()
+        .zip(&s.heights)
+        .map(|(a, z)| a - z)
         .collect();
     let fft = contact::solve(&HalfSpace::new(n, d, e), &h, f, None).unwrap();
     // the dense matrix

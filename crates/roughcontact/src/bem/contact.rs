@@ -109,10 +109,7 @@ fn polonsky_keer(
     let mut change = f64::INFINITY;
     let mut approach = 0.0;
     let mut active = vec![false; cells];
-    let h_rms = {
-        let m = h.iter().sum::<f64>() / cells as f64;
-        (h.iter().map(|v| (v - m).powi(2)).sum::<f64>() / cells as f64).sqrt()
-    };
+    let h_rms = rms(h);
     for iteration in 1..=MAX_ITERATIONS {
         half_space.displacement(&p, &mut u, &mut scratch);
         for i in 0..cells {
@@ -222,6 +219,12 @@ fn polonsky_keer(
     })
 }
 
+/// The RMS of `h` about its mean: the scale of the contact conditions' residuals.
+fn rms(h: &[f64]) -> f64 {
+    let m = h.iter().sum::<f64>() / h.len() as f64;
+    (h.iter().map(|v| (v - m).powi(2)).sum::<f64>() / h.len() as f64).sqrt()
+}
+
 /// Scales the pressures so that they sum to `total`, none above `cap`: all of them by
 /// `total / sum` first (points at the cap come off it when the sum is too large), then,
 /// if the cap clipped some, the uncapped ones up until the sum is `total` (a few passes:
@@ -313,11 +316,7 @@ fn capped(
     let area = half_space.pixel().powi(2);
     let total = load / area;
     let mut scratch = half_space.scratch();
-    let h_rms = {
-        let m = h.iter().sum::<f64>() / cells as f64;
-        (h.iter().map(|v| (v - m).powi(2)).sum::<f64>() / cells as f64).sqrt()
-    };
-    // scale of the step: pressure per gap, E'/dx (a pixel's stiffness)
+    let h_rms = rms(h);
     let mut p = vec![0.0; cells];
     project(&start, total, cap, &mut p);
     let mut ku = vec![0.0; cells];
@@ -446,13 +445,7 @@ mod tests {
         let n = 128;
         let d = 4.0 * hz.contact_radius / n as f64;
         let hs = HalfSpace::new(n, d, e);
-        let c = 0.5 * n as f64;
-        let h: Vec<f64> = (0..n * n)
-            .map(|k| {
-                let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-                (i * i + j * j) * d * d / (2.0 * rho)
-            })
-            .collect();
+        let h = crate::bem::sphere_separation(n, d, rho);
         let s = solve(&hs, &h, f, None).unwrap();
         assert!((s.load / f - 1.0).abs() < 1e-12);
         // the contact area: pi a^2 within the pixels along its edge (2 pi a d)
@@ -493,13 +486,7 @@ mod tests {
         let n = 64;
         let d = 6.0 * hz.contact_radius / n as f64;
         let hs = HalfSpace::new(n, d, e);
-        let c = 0.5 * n as f64;
-        let h: Vec<f64> = (0..n * n)
-            .map(|k| {
-                let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-                (i * i + j * j) * d * d / (2.0 * rho)
-            })
-            .collect();
+        let h = crate::bem::sphere_separation(n, d, rho);
         let cap = 0.5 * hz.max_pressure;
         let s = solve(&hs, &h, f, Some(cap)).unwrap();
         assert!((s.load / f - 1.0).abs() < 1e-12);
@@ -534,12 +521,10 @@ mod rough_tests {
         };
         let q = spectrum_for(&spec, n, d).unwrap();
         let s = generate(&spec, q, n, d, &Fft2::new(n), 7);
-        let c = 0.5 * n as f64;
-        let h: Vec<f64> = (0..n * n)
-            .map(|k| {
-                let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-                (i * i + j * j) * d * d / (2.0 * rho) - s.heights[k]
-            })
+        let h: Vec<f64> = crate::bem::sphere_separation(n, d, rho)
+            .iter()
+            .zip(&s.heights)
+            .map(|(a, z)| a - z)
             .collect();
         let hardness = 2e9;
         let hs = HalfSpace::new(n, d, e);

@@ -66,17 +66,11 @@ pub fn wavenumbers(spec: &EnsembleSpec) -> Result<Wavenumbers, crate::ParamError
 
 /// The separation of the sphere alone over the grid (m) and each pixel's radius (m).
 fn sphere(spec: &EnsembleSpec) -> (Vec<f64>, Vec<f64>) {
-    let n = spec.grid;
-    let d = spec.window / n as f64;
-    let c = 0.5 * n as f64;
-    let r: Vec<f64> = (0..n * n)
-        .map(|k| {
-            let (i, j) = ((k / n) as f64 + 0.5 - c, (k % n) as f64 + 0.5 - c);
-            i.hypot(j) * d
-        })
-        .collect();
-    let h = r.iter().map(|x| x * x / (2.0 * spec.radius)).collect();
-    (h, r)
+    let d = spec.window / spec.grid as f64;
+    (
+        super::sphere_separation(spec.grid, d, spec.radius),
+        super::pixel_radii(spec.grid, d),
+    )
 }
 
 /// One surface (heights, m, `grid x grid`; its slopes given) under the sphere.
