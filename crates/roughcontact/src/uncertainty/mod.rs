@@ -86,6 +86,10 @@ pub const MAX_SAMPLES: u64 = 1 << 22;
 pub const MAX_SOBOL_SAMPLES: u64 = 1 << 16;
 /// Samples when none are asked for.
 pub const DEFAULT_SAMPLES: u64 = 1024;
+/// Most model evaluations of one plan (samples, times inputs + 2 with sensitivity): the
+/// statistics need every evaluated row with its results (a few kB each), so this bounds
+/// the memory to a few GB.
+pub const MAX_EVALUATIONS: u64 = 1 << 20;
 /// Percentiles reported when none are asked for.
 pub const DEFAULT_PERCENTILES: [f64; 3] = [5.0, 50.0, 95.0];
 /// Name of the model-error factor.
@@ -211,6 +215,22 @@ impl Plan {
         };
         let sensitivity = sensitivity == Sensitivity::Sobol;
         let d = factors.len();
+        let evaluations = if sensitivity {
+            samples.saturating_mul(d as u64 + 2)
+        } else {
+            samples
+        };
+        if evaluations > MAX_EVALUATIONS {
+            return Err(ParamError::invalid(
+                samples_name,
+                samples as f64,
+                format!(
+                    "gives {evaluations} model evaluations ({d} inputs), more than the \
+                     {MAX_EVALUATIONS} whose results one run can keep in memory for its \
+                     statistics: give fewer samples (or fewer inputs with sensitivity)"
+                ),
+            ));
+        }
         if sampling == Sampling::Sobol && 2 * d > sobol_burley::NUM_DIMENSIONS as usize {
             return Err(ParamError::invalid(
                 Name::Other("vary"),
@@ -918,6 +938,17 @@ mod tests {
                 .to_string();
             assert!(e.starts_with("samples"), "{e}");
         }
+        // the memory bound: 65536 Sobol' samples of 30 inputs with sensitivity
+        let many: Vec<Factor> = (0..30)
+            .map(|_| factor(Param::Load, Distribution::normal("x", 50.0, 5.0).unwrap()))
+            .collect();
+        let e = Plan::new(many, &[], 65536, Sampling::Sobol, 0, Sensitivity::Sobol)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("model evaluations") && e.contains("fewer samples"),
+            "{e}"
+        );
         let e = Plan::new(vec![], &[], 64, Sampling::Sobol, 0, Sensitivity::None).unwrap_err();
         assert!(e.to_string().contains("at least one input"), "{e}");
     }
