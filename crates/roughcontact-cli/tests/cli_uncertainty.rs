@@ -119,7 +119,7 @@ fn bad_requests_exit_2_with_a_message() {
         (&["--vary", "roughness=5%"], "varied twice"),
         (&["--samples", "8"], "--samples"),
         (&["--percentiles", "5,150"], "percentiles"),
-        (&["--correlate", "roughness,slope=2"], "(-1, 1)"),
+        (&["--input-correlation", "roughness,slope=2"], "(-1, 1)"),
         (&["--vary", "grid_points=10%"], "these can"),
     ];
     for (extra, want) in cases {
@@ -164,7 +164,7 @@ fn a_study_file_equals_the_same_study_in_flags() {
             "vickers_c1=uniform:5GPa:7GPa",
             "--vary",
             "conductivity=lognormal:16.6W/mK:7%",
-            "--correlate",
+            "--input-correlation",
             "roughness,slope=0.5",
             "--samples",
             "64",
@@ -206,4 +206,27 @@ fn a_study_file_equals_the_same_study_in_flags() {
         .args(["thermal", "../../examples/table1-uncertainty.toml"])
         .assert()
         .success();
+}
+
+#[test]
+fn the_models_correlation_choice_is_not_the_inputs_correlation() {
+    // --correlation is the approximate model's choice (a parameter of the table); the
+    // study's correlations are --input-correlation / [input_correlation]
+    let v = json(
+        &[
+            "uncertainty",
+            "../../examples/table1-uncertainty.toml",
+            "--model",
+            "approx",
+            "--correlation",
+            "improved",
+            "--samples",
+            "16",
+            "--format",
+            "json",
+        ]
+        .map(String::from),
+    );
+    assert_eq!(v["correlations"][0]["value"], 0.5);
+    assert_eq!(v["failed"]["count"], 0);
 }

@@ -370,12 +370,12 @@ fn _solve_batch<'py>(
 }
 
 /// The `(key, distribution)` pairs of a `vary` dict and the `(key, key, rho)` triples of
-/// a `correlation` dict (keys `"a,b"` or tuples `("a", "b")`), Python spellings.
+/// an `input_correlation` dict (keys `"a,b"` or tuples `("a", "b")`), Python spellings.
 #[allow(clippy::type_complexity)]
 fn vary_of(
     case: &CaseSpec,
     vary: &Bound<'_, PyDict>,
-    correlation: Option<&Bound<'_, PyDict>>,
+    input_correlation: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<(Vec<(Key, String)>, Vec<(Key, Key, f64)>)> {
     let evaluate: Evaluate = case.choice(roughcontact::Param::Evaluate);
     let key = |name: &str| {
@@ -395,19 +395,19 @@ fn vary_of(
         out.push((key(&name)?, text));
     }
     let mut pairs = Vec::new();
-    for (k, v) in correlation.into_iter().flat_map(|c| c.iter()) {
+    for (k, v) in input_correlation.into_iter().flat_map(|c| c.iter()) {
         let pair: String = match k.extract::<(String, String)>() {
             Ok((a, b)) => format!("{a},{b}"),
             Err(_) => k.extract().map_err(|_| {
-                PyTypeError::new_err("correlation: keys are \"a,b\" or (\"a\", \"b\")")
+                PyTypeError::new_err("input_correlation: keys are \"a,b\" or (\"a\", \"b\")")
             })?,
         };
         // a name that is not a parameter is a TypeError, as for vary
         let (a, b) = report::correlation_keys(&pair, evaluate, FrontEnd::Python)
             .map_err(|e| PyTypeError::new_err(e.render(FrontEnd::Python)))?;
-        let rho: f64 = v
-            .extract()
-            .map_err(|_| PyTypeError::new_err(format!("correlation[{pair}]: expected a number")))?;
+        let rho: f64 = v.extract().map_err(|_| {
+            PyTypeError::new_err(format!("input_correlation[{pair}]: expected a number"))
+        })?;
         pairs.push((a, b, rho));
     }
     Ok((out, pairs))
@@ -456,12 +456,12 @@ fn sample_columns<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bound<'p
 /// with `rows = (start, stop)`, those rows' samples as JSON lines (a chunk for another
 /// machine); or, with `chunks`, the report of those chunks (every row once).
 #[pyfunction]
-#[pyo3(signature = (vary, correlation=None, percentiles=None, rows=None, chunks=None, plan_only=false, **kwargs))]
+#[pyo3(signature = (vary, input_correlation=None, percentiles=None, rows=None, chunks=None, plan_only=false, **kwargs))]
 #[allow(clippy::too_many_arguments)]
 fn _uncertainty<'py>(
     py: Python<'py>,
     vary: &Bound<'py, PyDict>,
-    correlation: Option<&Bound<'py, PyDict>>,
+    input_correlation: Option<&Bound<'py, PyDict>>,
     percentiles: Option<Vec<f64>>,
     rows: Option<(usize, usize)>,
     chunks: Option<Vec<String>>,
@@ -469,7 +469,7 @@ fn _uncertainty<'py>(
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let case = case_from(Command::Uncertainty, kwargs)?;
-    let (vary, pairs) = vary_of(&case, vary, correlation)?;
+    let (vary, pairs) = vary_of(&case, vary, input_correlation)?;
     let percentiles = percentiles.unwrap_or_else(|| uncertainty::DEFAULT_PERCENTILES.to_vec());
     uncertainty::check_percentiles(&percentiles).map_err(param_error)?;
     let solver = default_solver();

@@ -146,7 +146,7 @@ def test_bad_input():
     with pytest.raises(ValueError, match="rows"):
         rc.uncertainty(vary={"roughness": "10%"}, samples=16, rows=(0, 10**6), **TABLE1)
     with pytest.raises(ValueError, match="independent"):
-        rc.uncertainty(vary={"roughness": "10%", "slope": "10%"}, correlation={"roughness,slope": 0.5},
+        rc.uncertainty(vary={"roughness": "10%", "slope": "10%"}, input_correlation={"roughness,slope": 0.5},
                        sensitivity="sobol", **TABLE1)
     with pytest.raises(TypeError):
         rc.uncertainty(vary=["roughness"], **TABLE1)
@@ -155,3 +155,10 @@ def test_bad_input():
         rc.uncertainty(vary={"roughness": "10%"}, samples=16, seed=1, chunks=[chunk], **TABLE1)
     with pytest.raises(ValueError, match="missing"):
         rc.uncertainty(vary={"roughness": "10%"}, samples=16, chunks=[chunk[: chunk.index("\n") + 1]], **TABLE1)
+
+
+def test_the_models_correlation_keyword_is_free():
+    # correlation= is the approximate model's choice; input correlations are input_correlation=
+    r = rc.uncertainty(vary={"roughness": "10%", "slope": "10%"}, input_correlation={("roughness", "slope"): 0.5},
+                       samples=16, model="approx", correlation="improved", **TABLE1)
+    assert r.correlations[0]["value"] == 0.5

@@ -60,8 +60,8 @@ impl HeightMap {
         }
         if let Some(i) = heights.iter().position(|z| !z.is_finite()) {
             return fail(Message::text(format!(
-                "row {}, column {}: the height is {} (a map with missing points cannot be \
-                 used: fill or crop them first)",
+                "row {}, column {}: the height is {} m, not a finite number (a missing point, \
+                 which must be filled or cropped first, or a z unit too large for the values)",
                 i / columns + 1,
                 i % columns + 1,
                 heights[i]
@@ -222,7 +222,9 @@ impl HeightMap {
         let per = scale / d;
         let (mx, my) = ((gx / nx as f64).sqrt() * per, (gy / ny as f64).sqrt() * per);
         let gradient = mx.hypot(my);
-        let slope = (0.5 * (mx * mx + my * my)).sqrt();
+        // m = sqrt((m_x^2 + m_y^2) / 2) = Sdq / sqrt 2, without squaring (no overflow or
+        // underflow at the ends of the f64 range)
+        let slope = gradient / std::f64::consts::SQRT_2;
         if !(gradient.is_finite() && gradient > 0.0) {
             return fail(Message::text(format!(
                 "the map's slopes are not finite numbers (heights up to {scale:e} m on \
@@ -249,7 +251,7 @@ impl HeightMap {
             roughness: sq,
             slope,
             gradient,
-            gradient_to_slope: gradient / slope,
+            gradient_to_slope: std::f64::consts::SQRT_2,
             slope_x: mx,
             slope_y: my,
             ra: sa,
@@ -281,8 +283,9 @@ pub struct MapReport {
     pub slope: f64,
     /// Sdq: the RMS gradient (sqrt 2 m for an isotropic surface).
     pub gradient: f64,
-    /// Sdq / m as measured (sqrt 2 for any map: the reported m is defined from Sdq; the
-    /// two directions' slopes say how isotropic the map is).
+    /// Sdq / m: sqrt 2, the factor between the areal gradient and the profile slope (m is
+    /// defined from Sdq as the isotropic surface's; the two directions' slopes say how
+    /// isotropic the map is).
     pub gradient_to_slope: f64,
     /// RMS slope along the rows (x).
     pub slope_x: f64,

@@ -34,11 +34,11 @@ pub struct UncertaintyArgs {
     vary: Vec<String>,
     /// Correlation of two varied inputs (of their normal scores): KEY1,KEY2=RHO.
     #[arg(
-        long = "correlate",
+        long = "input-correlation",
         value_name = "KEY1,KEY2=RHO",
         help_heading = "Uncertainty"
     )]
-    correlate: Vec<String>,
+    input_correlation: Vec<String>,
     /// Percentiles reported, comma-separated.
     #[arg(
         long,
@@ -79,30 +79,29 @@ fn vary(args: &UncertaintyArgs, evaluate: Evaluate) -> Result<Vec<(Key, String)>
             let (k, d) = v.split_once('=').ok_or_else(|| {
                 CliError::Input(format!("--vary {v}: expected KEY=DIST, e.g. roughness=10%"))
             })?;
-            let key = report::vary_key(k, evaluate, FrontEnd::Cli)
-                .map_err(|e| CliError::Input(format!("--vary: {}", e.render(FrontEnd::Cli))))?;
+            // the library's message names --vary itself
+            let key = report::vary_key(k, evaluate, FrontEnd::Cli).map_err(CliError::from)?;
             Ok((key, d.to_string()))
         })
         .collect()
 }
 
-/// `KEY1,KEY2=RHO` triples of `--correlate`.
+/// `KEY1,KEY2=RHO` triples of `--input-correlation`.
 fn correlations(
     args: &UncertaintyArgs,
     evaluate: Evaluate,
 ) -> Result<Vec<(Key, Key, f64)>, CliError> {
-    args.correlate
+    args.input_correlation
         .iter()
         .map(|c| {
             let bad = || {
                 CliError::Input(format!(
-                    "--correlate {c}: expected KEY1,KEY2=RHO, e.g. roughness,slope=0.5"
+                    "--input-correlation {c}: expected KEY1,KEY2=RHO, e.g. roughness,slope=0.5"
                 ))
             };
             let (pair, rho) = c.split_once('=').ok_or_else(bad)?;
-            let (a, b) = report::correlation_keys(pair, evaluate, FrontEnd::Cli).map_err(|e| {
-                CliError::Input(format!("--correlate: {}", e.render(FrontEnd::Cli)))
-            })?;
+            let (a, b) =
+                report::correlation_keys(pair, evaluate, FrontEnd::Cli).map_err(CliError::from)?;
             let rho: f64 = rho.trim().parse().map_err(|_| bad())?;
             Ok((a, b, rho))
         })
@@ -120,12 +119,7 @@ fn percentiles(text: &str) -> Result<Vec<f64>, CliError> {
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    uncertainty::check_percentiles(&p).map_err(|e| {
-        CliError::Input(format!(
-            "--{}",
-            e.render(FrontEnd::Cli).trim_start_matches('-')
-        ))
-    })?;
+    uncertainty::check_percentiles(&p).map_err(CliError::from)?;
     Ok(p)
 }
 
@@ -188,7 +182,7 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
     let case: CaseSpec = args.case.spec()?;
     let evaluate: Evaluate = case.choice(Param::Evaluate);
     let percentiles = percentiles(&args.percentiles)?;
-    // the case file's [vary] and [correlation] tables, then the flags (a flag replaces
+    // the case file's [vary] and [input_correlation] tables, then the flags (a flag replaces
     // the file's entry of the same key or pair)
     let (mut vary_list, mut correlation_list) = match &args.case.file {
         Some(path) => {
@@ -209,7 +203,19 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
     }
     let (vary, correlations) = (vary_list, correlation_list);
     let solver = Solver::new(case.solver_config().at(&case)?);
-    let run = UncertaintyRun::new(&case, &vary, &correlations, &solver).at(&case)?;
+    // an error about a varied key is about its distribution (a flag or the [vary] table),
+    // not the case's value of the key
+    let varied = |p: &roughcontact::ParamError| {
+        p.param()
+            .and_then(|n| n.key())
+            .is_some_and(|k| vary.iter().any(|(v, _)| *v == k))
+    };
+    let run = match UncertaintyRun::new(&case, &vary, &correlations, &solver) {
+        Err(roughcontact::SolveError::Param(p)) if varied(&p) => {
+            return Err(CliError::Param(p, None).within("the distribution of a varied input"))
+        }
+        other => other.at(&case)?,
+    };
     let rows = run.plan().rows();
 
     let mut done: Vec<Sample> = Vec::new();

@@ -263,7 +263,7 @@ def surface(path=None, *, x=None, z=None, **options):
     return Result(data)
 
 
-def uncertainty(case=None, *, vary, correlation=None, percentiles=(5, 50, 95), rows=None, chunks=None,
+def uncertainty(case=None, *, vary, input_correlation=None, percentiles=(5, 50, 95), rows=None, chunks=None,
                 **keywords):
     """Error bars: ``thermal`` (default) or ``solve`` (``evaluate="solve"``) over
     distributions of the inputs, with statistics of every scalar result and, with
@@ -273,7 +273,7 @@ def uncertainty(case=None, *, vary, correlation=None, percentiles=(5, 50, 95), r
     numbers in SI or with units: ``"10%"`` (normal about the case's value, 10 % standard
     deviation), ``"normal:MEAN:STD"``, ``"lognormal:MEAN:STD"``, ``"uniform:LOWER:UPPER"``,
     ``"triangular:LOWER:MODE:UPPER"`` or ``"DIST:P%"`` about the case's value; each is
-    truncated to the parameter's physical range. ``correlation`` maps pairs of varied
+    truncated to the parameter's physical range. ``input_correlation`` maps pairs of varied
     names (``"roughness,slope"`` or a tuple) to correlations of their normal scores (not
     with ``sensitivity``). ``samples`` (Sobol': a power of two, at most 65536), ``seed``,
     ``sampling`` ("sobol" or "random"), ``model_error`` ("validation": the thermal model's
@@ -298,8 +298,8 @@ def uncertainty(case=None, *, vary, correlation=None, percentiles=(5, 50, 95), r
     case = {**(case or {}), **keywords}
     if not isinstance(vary, dict):
         raise TypeError("vary: expected a dict of parameter names to distributions")
-    if correlation is not None and not isinstance(correlation, dict):
-        raise TypeError("correlation: expected a dict of pairs of names to numbers")
+    if input_correlation is not None and not isinstance(input_correlation, dict):
+        raise TypeError("input_correlation: expected a dict of pairs of names to numbers")
     if rows is not None:
         if not (isinstance(rows, (tuple, list)) and len(rows) == 2 and all(isinstance(r, int) for r in rows)):
             raise TypeError("rows: expected (start, stop), two integers")
@@ -309,7 +309,7 @@ def uncertainty(case=None, *, vary, correlation=None, percentiles=(5, 50, 95), r
         raise TypeError("chunks: expected a list of chunks (the strings uncertainty(rows=...) returns)")
     data = _roughcontact._uncertainty(
         vary,
-        correlation,
+        input_correlation,
         [float(p) for p in percentiles],
         tuple(rows) if rows is not None else None,
         list(chunks) if chunks is not None else None,
@@ -323,13 +323,13 @@ def uncertainty(case=None, *, vary, correlation=None, percentiles=(5, 50, 95), r
     return Result(data)
 
 
-def uncertainty_plan(case=None, *, vary, correlation=None, **keywords):
+def uncertainty_plan(case=None, *, vary, input_correlation=None, **keywords):
     """The plan of :func:`uncertainty` with these arguments, without evaluating it: a dict
     with ``rows`` (model evaluations: ``samples``, times ``inputs + 2`` with sensitivity),
     ``samples`` (after rounding) and ``inputs`` (the sampled names)."""
     if case is not None and not isinstance(case, dict):
         raise TypeError("case: expected a dict of keywords (or give them as keywords)")
-    return _roughcontact._uncertainty(vary, correlation, None, None, None, True, **{**(case or {}), **keywords})
+    return _roughcontact._uncertainty(vary, input_correlation, None, None, None, True, **{**(case or {}), **keywords})
 
 
 def sobol_indices(y, inputs, seed=0):

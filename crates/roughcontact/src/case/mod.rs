@@ -95,9 +95,9 @@ pub struct CaseSpec {
 /// Keys that may appear in a case file without being parameters (descriptive text).
 pub const DESCRIPTIVE_KEYS: [&str; 3] = ["title", "description", "source"];
 
-/// Tables of a case file that describe an uncertainty study (`[vary]`, `[correlation]`):
+/// Tables of a case file that describe an uncertainty study (`[vary]`, `[input_correlation]`):
 /// read by `uncertainty` ([`crate::report::study_from_toml`]), left alone by the case.
-pub const STUDY_TABLES: [&str; 2] = ["vary", "correlation"];
+pub const STUDY_TABLES: [&str; 2] = ["vary", "input_correlation"];
 
 /// What a value of `kind` is, for messages ("a length (a number, or a string with a unit)").
 pub fn expected(kind: Kind) -> String {

@@ -271,7 +271,7 @@ pub fn correlation_keys(
     front_end: FrontEnd,
 ) -> Result<(Key, Key), ParamError> {
     let (a, b) = pair.split_once(',').ok_or_else(|| ParamError::Unreadable {
-        param: Name::Other("correlation"),
+        param: Name::Other("input_correlation"),
         text: pair.to_string(),
         why: "expected two names, KEY1,KEY2 (e.g. roughness,slope)".into(),
     })?;
@@ -283,7 +283,7 @@ pub fn correlation_keys(
 
 /// The uncertainty study of a case file: its `[vary]` table (keys of the parameter table
 /// in TOML spelling, `"body1.modulus"` quoted, to distributions as strings) and its
-/// `[correlation]` table (`"roughness,slope" = 0.5`). `origin` names the file.
+/// `[input_correlation]` table (`"roughness,slope" = 0.5`). `origin` names the file.
 #[allow(clippy::type_complexity)]
 pub fn study_from_toml(
     text: &str,
@@ -315,10 +315,10 @@ pub fn study_from_toml(
         }
     }
     let mut correlations = Vec::new();
-    if let Some(c) = table.get("correlation") {
+    if let Some(c) = table.get("input_correlation") {
         let t = c.as_table().ok_or_else(|| {
             unreadable(
-                "correlation",
+                "input_correlation",
                 "must be a table of \"KEY1,KEY2\" = RHO".into(),
             )
         })?;
@@ -327,7 +327,9 @@ pub fn study_from_toml(
             let rho = rho
                 .as_float()
                 .or_else(|| rho.as_integer().map(|i| i as f64))
-                .ok_or_else(|| unreadable("correlation", format!("{pair}: expected a number")))?;
+                .ok_or_else(|| {
+                    unreadable("input_correlation", format!("{pair}: expected a number"))
+                })?;
             correlations.push((a, b, rho));
         }
     }

@@ -391,13 +391,13 @@ fn cholesky(
         let pair = |k: usize| factors.get(k).map(|f| f.name);
         let (Some(a), Some(b)) = (pair(i), pair(j)) else {
             return Err(ParamError::missing(
-                Name::Other("correlation"),
+                Name::Other("input_correlation"),
                 "a correlation names inputs that are not varied",
             ));
         };
         if i == j || !(rho.is_finite() && rho > -1.0 && rho < 1.0) {
             return Err(ParamError::invalid(
-                Name::Other("correlation"),
+                Name::Other("input_correlation"),
                 rho,
                 format!(
                     "the correlation of {a} and {b} must be between two different inputs and \
