@@ -9,6 +9,7 @@ mod error;
 mod figures;
 mod output;
 mod ranges;
+mod serve;
 
 use std::process::ExitCode;
 
@@ -53,6 +54,8 @@ enum Command {
     Fit(commands::fit::FitArgs),
     /// Check a model against measurements (validate thermal DATA.csv).
     Validate(commands::validate::ValidateArgs),
+    /// A calculator in the browser and a JSON API on 127.0.0.1 (default port 8787).
+    Serve(serve::ServeArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -69,6 +72,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Surface(args) => commands::surface::run(&args),
         Command::Uncertainty(args) => commands::uncertainty::run(&args),
         Command::Deterministic(args) => commands::deterministic::run(&args),
+        Command::Serve(args) => serve::run(&args),
     }
 }
 

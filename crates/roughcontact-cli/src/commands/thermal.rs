@@ -9,6 +9,7 @@ use roughcontact::{Key, Param, Solver};
 
 use crate::case_input::ThermalCase;
 use crate::error::{AtCase, CliError};
+use crate::figures;
 use crate::output::csv::{self, Floats, RowWriter};
 use crate::output::{self, FormatArgs};
 use crate::ranges;
@@ -24,6 +25,10 @@ pub struct ThermalArgs {
     /// Replace an existing --output file.
     #[arg(long)]
     overwrite: bool,
+    /// With a range: plot R_j and the network's elements against it, log-log (.svg or
+    /// .png).
+    #[arg(long, value_name = "FILE.svg|.png")]
+    plot: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
 }
@@ -43,6 +48,11 @@ pub fn run(args: &ThermalArgs) -> Result<(), CliError> {
         .collect();
     let (key, text) = match ranged.as_slice() {
         [] => {
+            if args.plot.is_some() {
+                return Err(CliError::Input(
+                    "--plot: plots a range (--load 10N:10kN:log:30 or --gas-pressure ...)".into(),
+                ));
+            }
             let case = args.case.spec()?;
             let r = report::thermal(&case, &solver).at(&case)?;
             return output::emit(&r, args.format.format);
@@ -79,6 +89,13 @@ pub fn run(args: &ThermalArgs) -> Result<(), CliError> {
         w.row(row)?;
     }
     let bytes = w.finish()?;
+    if let Some(path) = &args.plot {
+        let over_pressure = key.param == Param::GasPressure;
+        let chart = figures::resistance_chart(&rows, over_pressure, None).ok_or_else(|| {
+            CliError::Solve("--plot: no value of the range has a joint resistance".into())
+        })?;
+        figures::chart::render(&chart, path)?;
+    }
     match &args.output {
         Some(path) => csv::write_atomically(path, &bytes)?,
         None => output::write_stdout(&String::from_utf8_lossy(&bytes))?,

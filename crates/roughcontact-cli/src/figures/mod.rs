@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use roughcontact::correlations::{self, RadiusCorrelation};
-use roughcontact::report::{self, ApproxReport, Mechanics, Model, SolveReport, ThermalOutcome};
+use roughcontact::report::{
+    self, ApproxReport, Mechanics, Model, SolveReport, ThermalOutcome, ThermalRow,
+};
 use roughcontact::solver::{Problem, Profile, Solution, Solver};
 use roughcontact::sweep::{self, DimensionlessCase};
 use roughcontact::thermal::MicroResistance;
@@ -171,6 +173,55 @@ pub fn approx_chart(s: &ApproxReport) -> Chart {
         )],
         ..Default::default()
     }
+}
+
+/// The chart of a thermal range (`thermal --load A:B --plot`, and the web page): R_j and
+/// every network element against the load (or the gas pressure, `over_pressure`), log-log,
+/// the case's own value marked; none when no row has an answer.
+pub fn resistance_chart(rows: &[ThermalRow], over_pressure: bool, mark: Option<f64>) -> Option<Chart> {
+    let x_of = |r: &ThermalRow| if over_pressure { r.gas_pressure } else { Some(r.load) };
+    type Get = fn(&ThermalRow) -> Option<f64>;
+    let elements: [(&str, Get, Kind); 6] = [
+        ("joint R_j", |r| r.joint_resistance, Kind::Line),
+        ("microcontacts R_s", |r| r.micro_resistance, Kind::Dashed),
+        ("macrocontact R_L", |r| r.macro_resistance, Kind::Dashed),
+        ("microgap R_g,mic", |r| r.microgap_resistance, Kind::Dashed),
+        ("macrogap R_G", |r| r.macrogap_resistance, Kind::Dashed),
+        ("radiation R_r", |r| r.radiation_resistance, Kind::Dashed),
+    ];
+    let mut series = Vec::new();
+    for (color, (label, get, kind)) in elements.into_iter().enumerate() {
+        let (x, y): (Vec<f64>, Vec<f64>) = rows
+            .iter()
+            .filter_map(|r| Some((x_of(r)?, get(r)?)))
+            .filter(|(x, y)| *x > 0.0 && *y > 0.0 && x.is_finite() && y.is_finite())
+            .unzip();
+        if !x.is_empty() {
+            series.push(Series::new(label, x, y, kind, color));
+        }
+    }
+    if series.is_empty() || series[0].label != "joint R_j" {
+        return None;
+    }
+    let (x_label, what) = if over_pressure {
+        ("gas pressure p_g (Pa)", "gas pressure")
+    } else {
+        ("load F (N)", "load")
+    };
+    Some(Chart {
+        title: format!("Thermal joint resistance against {what}"),
+        x_label: x_label.into(),
+        y_label: "R (K/W)".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        vlines: mark
+            .map(|m| (m, format!("{} = {}", if over_pressure { "p_g" } else { "F" }, crate::output::significant(m, 4))))
+            .into_iter()
+            .collect(),
+        legend: Legend::UpperRight,
+        ..Default::default()
+    })
 }
 
 /// The chart of `solve --plot`: the model's pressure against Hertz (both models together

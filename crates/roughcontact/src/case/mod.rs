@@ -92,6 +92,10 @@ pub struct CaseSpec {
     entries: BTreeMap<Key, Entry>,
 }
 
+/// The name of a JSON case that is not an object of case keys, in its error
+/// ([`CaseSpec::from_json`]).
+pub const BODY: &str = "body";
+
 /// Keys that may appear in a case file without being parameters (descriptive text).
 pub const DESCRIPTIVE_KEYS: [&str; 3] = ["title", "description", "source"];
 
@@ -256,8 +260,25 @@ impl CaseSpec {
                     text: origin.to_string(),
                     why: e.message().to_string(),
                 })?;
+        Self::from_table(&table, Origin::File(origin.to_string()))
+    }
+
+    /// Reads a case given as a JSON object with the TOML keys (the web API's request body:
+    /// `{"radius": "25mm", "load": 50, "body1": {"modulus": "207GPa"}}`), by the same rules
+    /// as [`CaseSpec::from_toml`]; `origin` names the source in messages. JSON `null` and
+    /// numbers beyond the range of `i64`/`f64` are unreadable.
+    pub fn from_json(text: &str, origin: &str) -> Result<CaseSpec, ParamError> {
+        let table: toml::Table =
+            serde_json::from_str(text).map_err(|e: serde_json::Error| ParamError::Unreadable {
+                param: Name::Other(BODY),
+                text: origin.to_string(),
+                why: format!("not a JSON object of case keys ({e})"),
+            })?;
+        Self::from_table(&table, Origin::Request)
+    }
+
+    fn from_table(table: &toml::Table, origin: Origin) -> Result<CaseSpec, ParamError> {
         let mut spec = CaseSpec::default();
-        let origin = Origin::File(origin.to_string());
         let mut put = |name: String, value: &toml::Value| -> Result<(), ParamError> {
             let key =
                 Key::parse(&name, FrontEnd::Toml).ok_or_else(|| unknown(&name, FrontEnd::Toml))?;
@@ -269,7 +290,7 @@ impl CaseSpec {
             };
             spec.set_input(key, input, origin.clone())
         };
-        for (name, value) in &table {
+        for (name, value) in table {
             match (name.as_str(), value) {
                 ("body1" | "body2", toml::Value::Table(body)) => {
                     for (k, v) in body {

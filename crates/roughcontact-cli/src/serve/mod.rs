@@ -1,0 +1,116 @@
+//! `roughcontact serve`: a local web calculator on the same engine, and its JSON API.
+//!
+//! * `GET /`: one page, its form generated from the parameter table ([`page`]);
+//! * `POST /api/hertz`, `/api/solve`, `/api/thermal`: the case as a JSON object with the
+//!   TOML keys, answered with exactly the CLI's `--format json` object ([`api`]);
+//! * `POST /api/view`: what the page shows (the CLI's summary, the figures as SVG, the
+//!   downloads);
+//! * `GET /api/openapi.json`: the OpenAPI document, generated from the same types
+//!   ([`openapi`]).
+//!
+//! Safety: loopback unless `--allow-remote`; request bodies of at most
+//! [`api::MAX_BODY`] bytes; compute limits per request (grid rings); solves on a pool of
+//! as many workers as cores, each with a timeout; no request touches the file system.
+
+pub mod api;
+pub mod openapi;
+pub mod page;
+
+use std::net::{IpAddr, Ipv4Addr, SocketAddr};
+use std::sync::Arc;
+use std::time::Duration;
+
+use clap::Args;
+
+use crate::error::CliError;
+use crate::output;
+
+/// The default port of `serve`.
+pub const DEFAULT_PORT: u16 = 8787;
+
+/// Arguments of `roughcontact serve`.
+#[derive(Debug, Args)]
+pub struct ServeArgs {
+    /// Address to listen on. Anything but a loopback address needs --allow-remote.
+    #[arg(long, default_value_t = IpAddr::V4(Ipv4Addr::LOCALHOST))]
+    bind: IpAddr,
+    /// Port to listen on (0: any free port; the URL printed says which).
+    #[arg(long, default_value_t = DEFAULT_PORT)]
+    port: u16,
+    /// Allow binding to a non-loopback address: anyone who can reach it can make the
+    /// server compute (there is no authentication).
+    #[arg(long)]
+    allow_remote: bool,
+    /// Seconds a request may compute before it is answered with 503.
+    #[arg(long, default_value_t = 10.0, value_name = "SECONDS")]
+    timeout: f64,
+    /// Most uniform rings a request may ask for (grid_points).
+    #[arg(long, default_value_t = 1600, value_name = "N")]
+    max_grid_points: u64,
+    /// Solves computed at once (default: the number of cores).
+    #[arg(long, value_name = "N")]
+    workers: Option<usize>,
+}
+
+/// Runs the command: serves until interrupted (Ctrl-C).
+pub fn run(args: &ServeArgs) -> Result<(), CliError> {
+    if !(args.timeout.is_finite() && (0.01..=3600.0).contains(&args.timeout)) {
+        return Err(CliError::Input(format!(
+            "--timeout {}: must be from 0.01 to 3600 seconds",
+            args.timeout
+        )));
+    }
+    if !(16..=roughcontact::limits::max_grid_points()).contains(&args.max_grid_points) {
+        return Err(CliError::Input(format!(
+            "--max-grid-points {}: must be from 16 to {} (the library's limit)",
+            args.max_grid_points,
+            roughcontact::limits::max_grid_points()
+        )));
+    }
+    if args.workers == Some(0) {
+        return Err(CliError::Input("--workers 0: must be at least 1".into()));
+    }
+    if !args.bind.is_loopback() && !args.allow_remote {
+        return Err(CliError::Input(format!(
+            "--bind {}: not a loopback address; pass --allow-remote to serve other machines \
+             (there is no authentication)",
+            args.bind
+        )));
+    }
+    let workers = args.workers.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let state = Arc::new(api::State::new(
+        workers,
+        Duration::from_secs_f64(args.timeout),
+        args.max_grid_points,
+    ));
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .max_blocking_threads(workers.max(1) + 2)
+        .enable_all()
+        .build()
+        .map_err(|e| CliError::Other(format!("cannot start the server: {e}")))?;
+    runtime.block_on(async move {
+        let addr = SocketAddr::new(args.bind, args.port);
+        let listener = tokio::net::TcpListener::bind(addr)
+            .await
+            .map_err(|e| CliError::Other(format!("cannot listen on {addr}: {e}")))?;
+        let local = listener
+            .local_addr()
+            .map_err(|e| CliError::Other(format!("cannot listen on {addr}: {e}")))?;
+        if !args.bind.is_loopback() {
+            output::stderr_line(&format!(
+                "warning: serving on {local}, reachable from other machines, without \
+                 authentication"
+            ));
+        }
+        output::write_stdout(&format!("roughcontact serving on http://{local}/\n"))?;
+        axum::serve(listener, api::router(state))
+            .with_graceful_shutdown(async {
+                let _ = tokio::signal::ctrl_c().await;
+            })
+            .await
+            .map_err(|e| CliError::Other(format!("server stopped: {e}")))
+    })
+}
