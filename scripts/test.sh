@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it (.ci/run calls this script and nothing else).
-# Needs only cargo (with rustfmt and clippy) and python3 on the PATH; everything
-# else it installs itself.
+# Needs only cargo (with rustfmt and clippy), python3 and node/npm on the PATH (and root
+# for apt-get when Chromium is missing); everything else it installs itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +17,16 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p roughcontact
 echo "== cargo test --release (library, CLI through the real binary, doc tests)"
 cargo test --workspace --release --exclude roughcontact-py
 cargo build --release -p roughcontact-cli
+
+echo "== roughcontact serve in headless Chromium (Debian's chromium, playwright-core from npm)"
+if [ ! -x /usr/bin/chromium ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq chromium >/dev/null
+fi
+(cd crates/roughcontact-cli/tests/browser && npm ci --no-audit --no-fund --silent)
+node crates/roughcontact-cli/tests/browser/e2e.mjs "$PWD/target/release/roughcontact" \
+  "$PWD/target/serve-screenshot.png"
 
 echo "== Python package: build into a fresh virtual environment, run its tests"
 venv="$(mktemp -d)/venv"

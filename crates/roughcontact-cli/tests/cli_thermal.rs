@@ -86,6 +86,36 @@ fn load_sweep_writes_csv() {
 }
 
 #[test]
+fn a_range_plots_its_resistances_and_one_case_does_not() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("rj.svg");
+    let case = [
+        "thermal".to_string(),
+        repo("examples/table1-thermal.toml"),
+        "--load".into(),
+        "10N:1kN:log:5".into(),
+        "--plot".into(),
+        plot.to_string_lossy().into_owned(),
+    ];
+    bin().args(&case).assert().success();
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    for label in [
+        "joint R_j",
+        "microcontacts R_s",
+        "macrocontact R_L",
+        "load F (N)",
+    ] {
+        assert!(svg.contains(label), "the plot lacks {label}");
+    }
+    // one load has no range to plot
+    let out = bin()
+        .args([&case[0], &case[1], "--plot", &case[5]])
+        .assert()
+        .code(2);
+    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("--plot"));
+}
+
+#[test]
 fn sweep_points_without_an_answer_are_marked_and_exit_3() {
     let out = bin()
         .args([

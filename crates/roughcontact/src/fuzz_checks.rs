@@ -37,6 +37,12 @@ pub fn case_toml(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
+    // the web API's JSON reader on the same text: a refusal or a case that writes and
+    // reads back
+    if let Ok(case) = CaseSpec::from_json(text, "fuzz") {
+        let again = CaseSpec::from_toml(&case.to_toml(), "again").expect("a written case reads");
+        assert_eq!(again.to_toml(), case.to_toml());
+    }
     let Ok(case) = CaseSpec::from_toml(text, "fuzz") else {
         return;
     };

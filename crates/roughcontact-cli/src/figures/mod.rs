@@ -178,8 +178,18 @@ pub fn approx_chart(s: &ApproxReport) -> Chart {
 /// The chart of a thermal range (`thermal --load A:B --plot`, and the web page): R_j and
 /// every network element against the load (or the gas pressure, `over_pressure`), log-log,
 /// the case's own value marked; none when no row has an answer.
-pub fn resistance_chart(rows: &[ThermalRow], over_pressure: bool, mark: Option<f64>) -> Option<Chart> {
-    let x_of = |r: &ThermalRow| if over_pressure { r.gas_pressure } else { Some(r.load) };
+pub fn resistance_chart(
+    rows: &[ThermalRow],
+    over_pressure: bool,
+    mark: Option<f64>,
+) -> Option<Chart> {
+    let x_of = |r: &ThermalRow| {
+        if over_pressure {
+            r.gas_pressure
+        } else {
+            Some(r.load)
+        }
+    };
     type Get = fn(&ThermalRow) -> Option<f64>;
     let elements: [(&str, Get, Kind); 6] = [
         ("joint R_j", |r| r.joint_resistance, Kind::Line),
@@ -216,7 +226,17 @@ pub fn resistance_chart(rows: &[ThermalRow], over_pressure: bool, mark: Option<f
         y_log: true,
         series,
         vlines: mark
-            .map(|m| (m, format!("{} = {}", if over_pressure { "p_g" } else { "F" }, crate::output::significant(m, 4))))
+            .map(|m| {
+                let (symbol, unit) = if over_pressure {
+                    ("p_g", "Pa")
+                } else {
+                    ("F", "N")
+                };
+                (
+                    m,
+                    format!("{symbol} = {} {unit}", crate::output::significant(m, 4)),
+                )
+            })
             .into_iter()
             .collect(),
         legend: Legend::UpperRight,

@@ -52,7 +52,13 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/api/solve", post(solve))
         .route("/api/thermal", post(thermal))
         .route("/api/view", post(view))
-        .fallback(|| async { ApiError::new(StatusCode::NOT_FOUND, ErrorKind::NotFound, "no such page or endpoint") })
+        .fallback(|| async {
+            ApiError::new(
+                StatusCode::NOT_FOUND,
+                ErrorKind::NotFound,
+                "no such page or endpoint",
+            )
+        })
         .layer(DefaultBodyLimit::max(MAX_BODY))
         .with_state(state)
 }
@@ -232,11 +238,18 @@ pub fn case_of(body: Result<Bytes, BytesRejection>, state: &State) -> Result<Cas
         ApiError::new(status, ErrorKind::Body, message)
     })?;
     let text = std::str::from_utf8(&bytes).map_err(|_| {
-        ApiError::new(StatusCode::BAD_REQUEST, ErrorKind::Body, "the request body is not UTF-8")
+        ApiError::new(
+            StatusCode::BAD_REQUEST,
+            ErrorKind::Body,
+            "the request body is not UTF-8",
+        )
     })?;
     let case = CaseSpec::from_json(text, "request body").map_err(|e| ApiError::param(&e))?;
     let grid = Key::effective(Param::GridPoints);
-    if let Some(n) = case.count(Param::GridPoints).filter(|&n| n > state.max_grid_points) {
+    if let Some(n) = case
+        .count(Param::GridPoints)
+        .filter(|&n| n > state.max_grid_points)
+    {
         return Err(ApiError::param(&ParamError::invalid(
             grid,
             n as f64,
@@ -271,7 +284,13 @@ where
     let permit = tokio::time::timeout_at(deadline.into(), state.pool.clone().acquire_owned())
         .await
         .map_err(|_| late())?
-        .map_err(|_| ApiError::new(StatusCode::SERVICE_UNAVAILABLE, ErrorKind::Timeout, "shutting down"))?;
+        .map_err(|_| {
+            ApiError::new(
+                StatusCode::SERVICE_UNAVAILABLE,
+                ErrorKind::Timeout,
+                "shutting down",
+            )
+        })?;
     let task = tokio::task::spawn_blocking(move || {
         let _permit = permit;
         std::panic::catch_unwind(AssertUnwindSafe(work))

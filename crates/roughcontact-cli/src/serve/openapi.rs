@@ -198,10 +198,8 @@ mod tests {
                     for (k, x) in m {
                         if k == "$ref" {
                             if let Some(r) = x.as_str() {
-                                let found = r
-                                    .strip_prefix('#')
-                                    .and_then(|p| doc.pointer(p))
-                                    .is_some();
+                                let found =
+                                    r.strip_prefix('#').and_then(|p| doc.pointer(p)).is_some();
                                 if !found {
                                     out.push(r.to_string());
                                 }
@@ -225,15 +223,17 @@ mod tests {
         let doc = document();
         assert_eq!(dangling_refs(&doc), Vec::<String>::new());
         for (path, _) in ENDPOINTS {
-            assert!(doc["paths"][path]["post"]["responses"]["200"].is_object(), "{path}");
+            assert!(
+                doc["paths"][path]["post"]["responses"]["200"].is_object(),
+                "{path}"
+            );
         }
         // the request body of thermal holds every key thermal takes, by its TOML key
         let case = &doc["components"]["schemas"]["Case_thermal"]["properties"];
         for key in Command::Thermal.keys() {
             let found = match key.body {
                 None => case[key.spelled(FrontEnd::Toml)].is_object(),
-                Some(b) => case[format!("body{}", b.number())]["properties"]
-                    [key.param.info().name]
+                Some(b) => case[format!("body{}", b.number())]["properties"][key.param.info().name]
                     .is_object(),
             };
             assert!(found, "{}", key.name());

@@ -108,13 +108,7 @@ pub fn view(case: &CaseSpec) -> Result<View, ApiError> {
         match report::thermal(case, &solver) {
             Ok(t) => {
                 let chart = resistance_against_load(case, &solver);
-                (
-                    t.summary(),
-                    rendered(&t),
-                    to_value(&t)?,
-                    None,
-                    svg(chart)?,
-                )
+                (t.summary(), rendered(&t), to_value(&t)?, None, svg(chart)?)
             }
             Err(e) => (
                 solved.summary(),
@@ -190,7 +184,11 @@ fn field(key: Key, label: &str) -> String {
     let input = match info.kind {
         Kind::Choice(choice) => {
             let mut s = format!("<select name=\"{name}\" id=\"f-{name}\" title=\"{help}\">");
-            let _ = write!(s, "<option value=\"\">default ({})</option>", escape(choice.default));
+            let _ = write!(
+                s,
+                "<option value=\"\">default ({})</option>",
+                escape(choice.default)
+            );
             for v in choice.values {
                 let _ = write!(
                     s,
@@ -237,9 +235,9 @@ pub fn form() -> String {
         } else {
             ""
         };
-        let _ = write!(
+        let _ = writeln!(
             out,
-            "<details{open}><summary>{}</summary><div class=\"grid\">{fields}</div></details>\n",
+            "<details{open}><summary>{}</summary><div class=\"grid\">{fields}</div></details>",
             escape(g.heading())
         );
         if i == 0 {
@@ -249,10 +247,10 @@ pub fn form() -> String {
                 .filter(|k| k.body.is_some())
                 .map(|k| field(*k, &k.spelled(FrontEnd::Toml)))
                 .collect();
-            let _ = write!(
+            let _ = writeln!(
                 out,
                 "<details><summary>Per body (1 and 2; instead of the effective values)</summary>\
-                 <div class=\"grid\">{per_body}</div></details>\n"
+                 <div class=\"grid\">{per_body}</div></details>"
             );
         }
     }
@@ -286,5 +284,66 @@ fn example_json() -> String {
             (k, serde_json::Value::String(text))
         })
         .collect();
-    serde_json::Value::Object(keys).to_string().replace("</", "<\\/")
+    serde_json::Value::Object(keys)
+        .to_string()
+        .replace("</", "<\\/")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::output::Table;
+
+    #[test]
+    fn sections_read_back_what_a_table_renders() {
+        let mut t = Table::new("Title line");
+        t.row("max pressure P0", "314.32 MPa   (P0/P0_Hz = 0.54246)")
+            .gap()
+            .row("alpha, tau (Eqs. 22, 23)", "0.85556, 123.16");
+        let mut u = Table::new("\nSecond");
+        u.row("x", "1 m");
+        let text = format!("{}{}", t.render(), u.render());
+        assert_eq!(
+            sections(&text),
+            vec![
+                Section {
+                    title: "Title line".into(),
+                    rows: vec![
+                        (
+                            "max pressure P0".into(),
+                            "314.32 MPa   (P0/P0_Hz = 0.54246)".into()
+                        ),
+                        ("alpha, tau (Eqs. 22, 23)".into(), "0.85556, 123.16".into()),
+                    ],
+                },
+                Section {
+                    title: "Second".into(),
+                    rows: vec![("x".into(), "1 m".into())],
+                },
+            ]
+        );
+    }
+
+    #[test]
+    fn the_form_has_every_key_once_and_escapes_its_texts() {
+        let page = html();
+        for key in FORM_COMMAND.keys() {
+            let name = key.spelled(FrontEnd::Toml);
+            assert_eq!(
+                page.matches(&format!(" name=\"{name}\"")).count(),
+                1,
+                "{name}"
+            );
+            assert_eq!(
+                page.matches(&format!("data-for=\"{name}\"")).count(),
+                1,
+                "{name}"
+            );
+        }
+        assert!(!page.contains("{{"), "a placeholder was left");
+        assert_eq!(
+            escape("<a href=\"x\">'&"),
+            "&lt;a href=&quot;x&quot;&gt;&#39;&amp;"
+        );
+    }
 }

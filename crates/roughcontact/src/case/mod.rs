@@ -588,4 +588,46 @@ mod tests {
         assert!(CaseSpec::from_toml("[body1]\nbogus = 1", "t").is_err());
         assert!(CaseSpec::from_toml("x = [", "t").is_err());
     }
+
+    #[test]
+    fn json_cases_read_as_their_toml() {
+        let toml = "load = \"50N\"\nradius = 0.025\ngrid_points = 64\nmodel = \"approx\"\n\
+                    [body1]\nmodulus = \"207GPa\"\n";
+        let nested = r#"{"load": "50N", "radius": 0.025, "grid_points": 64, "model": "approx",
+                         "body1": {"modulus": "207GPa"}, "title": "x"}"#;
+        let flat = r#"{"load": "50N", "radius": 0.025, "grid_points": 64, "model": "approx",
+                       "body1.modulus": "207GPa"}"#;
+        let reference = CaseSpec::from_toml(toml, "t").unwrap();
+        for text in [nested, flat] {
+            let case = CaseSpec::from_json(text, "request").unwrap();
+            assert_eq!(case.to_toml(), reference.to_toml(), "{text}");
+            assert_eq!(
+                case.origin(Key::effective(P::Load).into()),
+                Some(&Origin::Request)
+            );
+        }
+        // not an object, null, an unknown key, a wrong kind: each refused by name
+        for (text, name) in [
+            ("[1]", BODY),
+            ("{\"load\": null}", BODY),
+            ("{\"load\": 1e999}", BODY),
+            ("", BODY),
+        ] {
+            match CaseSpec::from_json(text, "request") {
+                Err(ParamError::Unreadable { param, .. }) => assert_eq!(param.name(), name),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+        assert!(matches!(
+            CaseSpec::from_json("{\"lod\": 1}", "r"),
+            Err(ParamError::Unknown { .. })
+        ));
+        assert_eq!(
+            CaseSpec::from_json("{\"radius\": [1]}", "r")
+                .unwrap_err()
+                .param()
+                .map(|n| n.name()),
+            Some("radius".to_string())
+        );
+    }
 }

@@ -1,0 +1,334 @@
+//! `roughcontact serve` through a real server on a loopback port: every endpoint, the
+//! Table 1 case byte for byte equal to the CLI's JSON, each kind of bad input as a 400
+//! naming its parameter, oversize bodies as 413, a load the model cannot carry as 422, a
+//! timeout as 503, and the server still answering afterwards.
+
+mod common;
+use common::{bin, table1};
+
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Stdio};
+
+use serde_json::{json, Value};
+
+/// A server on a free loopback port, killed when dropped.
+struct Server {
+    child: Child,
+    url: String,
+    agent: ureq::Agent,
+}
+
+impl Server {
+    fn start(extra: &[&str]) -> Self {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_roughcontact"))
+            .args(["serve", "--port", "0"])
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("server starts");
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().expect("stdout"))
+            .read_line(&mut line)
+            .expect("the server prints its URL");
+        let url = line
+            .split_whitespace()
+            .find(|w| w.starts_with("http://127.0.0.1:"))
+            .unwrap_or_else(|| panic!("no URL in {line:?}"))
+            .trim_end_matches('/')
+            .to_string();
+        let agent = ureq::Agent::config_builder()
+            .http_status_as_error(false)
+            .build()
+            .into();
+        Self { child, url, agent }
+    }
+
+    /// `(status, content type, body)` of a POST of `body`.
+    fn post(&self, path: &str, body: &[u8]) -> (u16, String, String) {
+        let mut r = self
+            .agent
+            .post(format!("{}{path}", self.url))
+            .header("content-type", "application/json")
+            .send(body)
+            .expect("the server answers");
+        let ct = r
+            .headers()
+            .get("content-type")
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string();
+        (
+            r.status().as_u16(),
+            ct,
+            r.body_mut().read_to_string().expect("body"),
+        )
+    }
+
+    fn post_json(&self, path: &str, body: &Value) -> (u16, Value) {
+        let (status, ct, text) = self.post(path, body.to_string().as_bytes());
+        assert_eq!(ct, "application/json", "{path}: {text}");
+        (status, serde_json::from_str(&text).expect("JSON"))
+    }
+
+    fn get(&self, path: &str) -> (u16, String) {
+        let mut r = self
+            .agent
+            .get(format!("{}{path}", self.url))
+            .call()
+            .expect("the server answers");
+        (
+            r.status().as_u16(),
+            r.body_mut().read_to_string().expect("body"),
+        )
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// The Table 1 case as the API takes it (the TOML keys, values as in the case file).
+fn table1_case() -> Value {
+    let text = std::fs::read_to_string(table1()).unwrap();
+    let table: toml::Table = text.parse().unwrap();
+    serde_json::to_value(table).unwrap()
+}
+
+fn cli_json(args: &[&str]) -> String {
+    let out = bin()
+        .args(args)
+        .args(["--format", "json"])
+        .assert()
+        .success();
+    String::from_utf8(out.get_output().stdout.clone()).unwrap()
+}
+
+#[test]
+fn every_endpoint_answers_table1_exactly_as_the_cli() {
+    let s = Server::start(&[]);
+    let case = table1_case();
+    let (status, ct, solve) = s.post("/api/solve", case.to_string().as_bytes());
+    assert_eq!((status, ct.as_str()), (200, "application/json"));
+    assert_eq!(solve, cli_json(&["solve", &table1()]), "solve");
+    let (status, _, hertz) = s.post("/api/hertz", case.to_string().as_bytes());
+    assert_eq!(status, 200);
+    assert_eq!(hertz, cli_json(&["hertz", &table1()]), "hertz");
+    let mut thermal_case = case.clone();
+    thermal_case["conductivity"] = json!("16.6W/mK");
+    thermal_case["body_radius"] = json!("12.5mm");
+    let (status, _, thermal) = s.post("/api/thermal", thermal_case.to_string().as_bytes());
+    assert_eq!(status, 200);
+    let cli = cli_json(&[
+        "thermal",
+        &table1(),
+        "--conductivity",
+        "16.6W/mK",
+        "--body-radius",
+        "12.5mm",
+    ]);
+    assert_eq!(thermal, cli, "thermal");
+    // per-body values nested or flat, numbers as numbers: the same case
+    let nested = json!({"load": 50, "radius": 0.025, "roughness": "1.41um", "slope": 0.107,
+        "vickers_c1": "6.27GPa", "vickers_c2": -0.15,
+        "body1": {"modulus": "112.1GPa", "poisson": 0}, "body2": {"modulus": "1e30", "poisson": 0}});
+    let flat = json!({"load": 50, "radius": 0.025, "roughness": "1.41um", "slope": 0.107,
+        "vickers_c1": "6.27GPa", "vickers_c2": -0.15,
+        "body1.modulus": "112.1GPa", "body1.poisson": 0, "body2.modulus": "1e30", "body2.poisson": 0});
+    let (a, va) = s.post_json("/api/solve", &nested);
+    let (b, vb) = s.post_json("/api/solve", &flat);
+    assert_eq!((a, b), (200, 200), "{va}");
+    assert_eq!(va, vb);
+    // the page's view: the CLI's summary rows, both figures, the downloads
+    let (status, view) = s.post_json("/api/view", &thermal_case);
+    assert_eq!(status, 200);
+    let rows: Vec<&Value> = view["summary"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|sec| sec["rows"].as_array().unwrap())
+        .collect();
+    let p0 = rows
+        .iter()
+        .find(|r| r[0] == "max pressure P0")
+        .expect("P0 row");
+    assert!(p0[1].as_str().unwrap().starts_with("314.32 MPa"), "{p0}");
+    assert!(view["pressure_svg"].as_str().unwrap().starts_with("<svg"));
+    assert!(view["resistance_svg"].as_str().unwrap().starts_with("<svg"));
+    assert_eq!(
+        view["result"],
+        serde_json::from_str::<Value>(&cli).unwrap(),
+        "the view's result is the CLI's JSON"
+    );
+    assert!(view["profile_csv"].as_str().unwrap().starts_with("r [m],"));
+    // the view without thermal inputs: mechanics, and why there is no resistance
+    let (status, view) = s.post_json("/api/view", &case);
+    assert_eq!(status, 200);
+    assert_eq!(view["thermal_error"]["parameter"], "conductivity");
+    assert!(view["resistance_svg"].is_null());
+    // the page and the document
+    let (status, page) = s.get("/");
+    assert_eq!(status, 200);
+    for key in roughcontact::params::Command::Thermal.keys() {
+        let name = key.spelled(roughcontact::params::FrontEnd::Toml);
+        assert!(
+            page.contains(&format!("name=\"{name}\"")),
+            "the form lacks {name}"
+        );
+    }
+    let (status, doc) = s.get("/api/openapi.json");
+    assert_eq!(status, 200);
+    let doc: Value = serde_json::from_str(&doc).unwrap();
+    assert_eq!(doc["openapi"], "3.1.0");
+    for path in ["/api/hertz", "/api/solve", "/api/thermal", "/api/view"] {
+        assert!(doc["paths"][path]["post"].is_object(), "{path}");
+    }
+    let (status, _) = s.get("/api/nothing");
+    assert_eq!(status, 404);
+}
+
+/// Posts `case` to solve and expects a 400 naming `parameter`, its message containing
+/// `needle`.
+fn refused(s: &Server, case: &Value, parameter: Option<&str>, needle: &str) {
+    let (status, body) = s.post_json("/api/solve", case);
+    assert_eq!(status, 400, "{case}: {body}");
+    let e = &body["error"];
+    assert_eq!(e["parameter"].as_str(), parameter, "{case}: {body}");
+    let message = e["message"].as_str().unwrap();
+    assert!(message.contains(needle), "{message:?} lacks {needle:?}");
+    assert!(!message.contains("panicked") && !message.contains("RUST_BACKTRACE"));
+}
+
+#[test]
+fn each_kind_of_bad_input_is_a_400_naming_the_parameter() {
+    let s = Server::start(&[]);
+    let with = |key: &str, value: Value| {
+        let mut c = table1_case();
+        c[key] = value;
+        c
+    };
+    refused(
+        &s,
+        &with("radius", json!("-25mm")),
+        Some("radius"),
+        "must be finite and > 0",
+    );
+    refused(
+        &s,
+        &with("radius", json!("25 parsecs")),
+        Some("radius"),
+        "unknown unit",
+    );
+    refused(&s, &with("radius", json!([1, 2])), Some("radius"), "array");
+    refused(&s, &with("radius", json!(true)), Some("radius"), "boolean");
+    refused(&s, &with("slope", json!(-1.0)), Some("slope"), "must be");
+    refused(
+        &s,
+        &with("lod", json!("50N")),
+        Some("lod"),
+        "did you mean load",
+    );
+    refused(&s, &with("model", json!("best")), Some("model"), "full");
+    refused(
+        &s,
+        &with("grid_points", json!(5000)),
+        Some("grid_points"),
+        "at most 1600",
+    );
+    refused(
+        &s,
+        &with("grid_points", json!(3.5)),
+        Some("grid_points"),
+        "integer",
+    );
+    let mut c = table1_case();
+    c.as_object_mut().unwrap().remove("load");
+    refused(&s, &c, Some("load"), "missing");
+    let conflict = with("body1", json!({"modulus": "200GPa"}));
+    let (status, body) = s.post_json("/api/solve", &conflict);
+    assert_eq!(status, 400);
+    let names: Vec<&str> = body["error"]["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert!(
+        names.contains(&"modulus") && names.contains(&"body1.modulus"),
+        "{body}"
+    );
+    // bodies that are no case at all
+    for bad in [
+        &b"[1, 2]"[..],
+        b"{\"radius\": nul",
+        b"",
+        b"\xff\xfe",
+        b"{\"load\": null}",
+    ] {
+        let (status, _, text) = s.post("/api/solve", bad);
+        let body: Value = serde_json::from_str(&text).expect("a JSON error");
+        assert_eq!(status, 400, "{bad:?}: {text}");
+        assert_eq!(body["error"]["kind"], "body", "{bad:?}: {text}");
+        assert!(body["error"]["parameter"].is_null());
+    }
+}
+
+#[test]
+fn oversize_bodies_are_413_and_the_unanswerable_422() {
+    let s = Server::start(&[]);
+    let huge = format!("{{\"title\": \"{}\"}}", "x".repeat(100_000));
+    let (status, _, text) = s.post("/api/solve", huge.as_bytes());
+    assert_eq!(status, 413, "{text}");
+    let body: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(body["error"]["kind"], "body");
+    assert!(body["error"]["message"].as_str().unwrap().contains("65536"));
+    // Table 1 at 50 kN: beyond the peak of the Vickers law (the CLI exits with 3)
+    let mut c = table1_case();
+    c["load"] = json!("50kN");
+    let (status, body) = s.post_json("/api/solve", &c);
+    assert_eq!(status, 422, "{body}");
+    assert_eq!(body["error"]["kind"], "convergence");
+    assert_eq!(body["error"]["code"], "hardness_law_exceeded");
+}
+
+#[test]
+fn a_computation_past_the_timeout_is_a_503_and_the_server_goes_on() {
+    // one worker, 50 ms: 1600 uniform rings take several hundred ms (a dense LU of
+    // 1600^2), far beyond
+    let s = Server::start(&["--timeout", "0.05", "--workers", "1"]);
+    let mut slow = table1_case();
+    slow["grid_points"] = json!(1600);
+    let (status, body) = s.post_json("/api/solve", &slow);
+    assert_eq!(status, 503, "{body}");
+    assert_eq!(body["error"]["kind"], "timeout");
+    // the worker is freed when the slow solve ends; then the server answers again
+    let mut ok = false;
+    for _ in 0..100 {
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        let (status, _) = s.post_json("/api/hertz", &table1_case());
+        if status == 200 {
+            ok = true;
+            break;
+        }
+        assert_eq!(status, 503);
+    }
+    assert!(ok, "the server never recovered");
+}
+
+#[test]
+fn binding_beyond_loopback_needs_a_flag() {
+    let out = bin()
+        .args(["serve", "--bind", "0.0.0.0", "--port", "0"])
+        .assert()
+        .code(2);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(e.contains("--allow-remote"), "{e}");
+    bin().args(["serve", "--timeout", "0"]).assert().code(2);
+    bin()
+        .args(["serve", "--max-grid-points", "5"])
+        .assert()
+        .code(2);
+}
