@@ -6,7 +6,6 @@
 //! its Vickers coefficients).
 
 use std::ffi::OsString;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use clap::builder::OsStringValueParser;
@@ -45,6 +44,7 @@ fn value_name(kind: Kind) -> &'static str {
         Kind::Curvature => "LENGTH|flat",
         Kind::Count { .. } => "N",
         Kind::Choice(_) => "CHOICE",
+        Kind::File => "FILE",
     }
 }
 
@@ -155,7 +155,9 @@ impl CaseInput {
                 .set_input(*key, Input::Text(text), Origin::Flag)
                 .map_err(|e| CliError::Param(e, Some(Origin::Flag)))?;
         }
-        Ok(base.merged_with(&flags))
+        let mut case = base.merged_with(&flags);
+        measure_surfaces(&mut case)?;
+        Ok(case)
     }
 
     /// The case: the file (if any) with the flags on top.
@@ -171,24 +173,47 @@ pub fn read_case_file(path: &Path) -> Result<CaseSpec, CliError> {
         .map_err(|e| CliError::Param(e, Some(Origin::File(path.display().to_string()))))
 }
 
+/// Measures the bodies' `surface` files of `case` (a path in a case file is relative to
+/// the file's directory). A file that cannot be read is an I/O error (exit code 1).
+pub fn measure_surfaces(case: &mut CaseSpec) -> Result<(), CliError> {
+    let mut io_error = None;
+    let result = case.measure_surfaces(&mut |path, origin| {
+        let mut full = PathBuf::from(path);
+        if let Origin::File(file) = origin {
+            if full.is_relative() {
+                if let Some(dir) = Path::new(file).parent() {
+                    full = dir.join(path);
+                }
+            }
+        }
+        read_limited(&full, roughcontact::limits::MAX_TRACE_FILE).map_err(|e| {
+            io_error = Some(CliError::Other(format!(
+                "cannot read the surface {}: {e}",
+                full.display()
+            )));
+            e
+        })
+    });
+    match (result, io_error) {
+        (Ok(()), _) => Ok(()),
+        (Err(_), Some(io)) => Err(io),
+        (Err(e), None) => {
+            let origin = e.param().and_then(|n| case.origin(n)).cloned();
+            Err(CliError::Param(e, origin))
+        }
+    }
+}
+
+/// Reads a regular text file of at most `limit` bytes, or says why it cannot.
+pub fn read_limited(path: &Path, limit: u64) -> Result<String, String> {
+    roughcontact::limits::read_bounded(path, limit).map_err(|e| e.to_string())
+}
+
 /// Reads a text file of at most `limit` bytes; `what` names it in messages.
 pub fn read_text(path: &Path, limit: u64, what: &str) -> Result<String, CliError> {
     // A file that cannot be read is an I/O error (exit code 1), not invalid input.
-    let fail = |e: String| CliError::Other(format!("cannot read {what} {}: {e}", path.display()));
-    // A FIFO or a device would block or never end: only regular files are read.
-    let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
-    if !meta.is_file() {
-        return Err(fail("not a regular file".into()));
-    }
-    let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
-    let mut text = String::new();
-    file.take(limit + 1)
-        .read_to_string(&mut text)
-        .map_err(|e| fail(e.to_string()))?;
-    if text.len() as u64 > limit {
-        return Err(fail(format!("larger than {limit} bytes")));
-    }
-    Ok(text)
+    read_limited(path, limit)
+        .map_err(|e| CliError::Other(format!("cannot read {what} {}: {e}", path.display())))
 }
 
 /// Defines a clap argument group of the case for one command.

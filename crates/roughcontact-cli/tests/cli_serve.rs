@@ -172,7 +172,13 @@ fn every_endpoint_answers_table1_exactly_as_the_cli() {
     // the page and the document
     let (status, page) = s.get("/");
     assert_eq!(status, 200);
+    // every key but files and the options of reading them (the server reads no files)
     for key in roughcontact::params::Command::Thermal.keys() {
+        use roughcontact::params::{Group, Kind};
+        let info = key.param.info();
+        if info.kind == Kind::File || matches!(info.group, Group::Surface | Group::Heights) {
+            continue;
+        }
         let name = key.spelled(roughcontact::params::FrontEnd::Toml);
         assert!(
             page.contains(&format!("name=\"{name}\"")),
@@ -244,6 +250,10 @@ fn each_kind_of_bad_input_is_a_400_naming_the_parameter() {
         Some("grid_points"),
         "integer",
     );
+    // a measured surface is a file: refused, the server reads none
+    let mut c = table1_case();
+    c["body1"] = json!({"surface": "/etc/passwd"});
+    refused(&s, &c, Some("body1.surface"), "reads no files");
     let mut c = table1_case();
     c.as_object_mut().unwrap().remove("load");
     refused(&s, &c, Some("load"), "missing");

@@ -112,3 +112,116 @@ fn bad_traces_and_options_exit_with_code_2() {
         "{e}"
     );
 }
+
+#[test]
+fn measured_surfaces_feed_any_command_and_say_where_they_came_from() {
+    let dir = tempfile::tempdir().unwrap();
+    let t1 = dir.path().join("t1.csv");
+    std::fs::write(&t1, sine_csv(4001, "x [mm],z [um]")).unwrap();
+    let t2 = dir.path().join("t2.csv");
+    std::fs::write(&t2, sine_csv(2001, "x [mm],z [um]")).unwrap();
+    let surface = |p: &std::path::Path| -> serde_json::Value {
+        let out = bin()
+            .args(["surface", p.to_str().unwrap(), "--format", "json"])
+            .assert()
+            .success();
+        serde_json::from_slice(&out.get_output().stdout).unwrap()
+    };
+    let (s1, s2) = (surface(&t1), surface(&t2));
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+    // a case file naming the traces relative to itself
+    let case = dir.path().join("case.toml");
+    std::fs::write(
+        &case,
+        "load = \"50N\"\nradius = \"25mm\"\nmodulus = \"112.1GPa\"\nvickers_c1 = \"6.27GPa\"\n\
+         vickers_c2 = -0.15\nconductivity = 16.6\nbody_radius = \"12.5mm\"\n\
+         [body1]\nsurface = \"t1.csv\"\n[body2]\nsurface = \"t2.csv\"\n",
+    )
+    .unwrap();
+    for command in ["hertz", "solve", "thermal"] {
+        let out = bin()
+            .args([command, case.to_str().unwrap(), "--format", "json"])
+            .assert()
+            .success();
+        let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+        let input = if command == "thermal" {
+            &v["mechanics"]["input"]
+        } else {
+            &v["input"]
+        };
+        // Eq. 1 of the two traces' values, each as `surface` gives it
+        let sigma = f(&s1, "roughness").hypot(f(&s2, "roughness"));
+        let m = f(&s1, "slope").hypot(f(&s2, "slope"));
+        assert!(
+            (f(input, "roughness") / sigma - 1.0).abs() < 1e-12,
+            "{command}"
+        );
+        if command != "hertz" {
+            assert!((f(input, "slope") / m - 1.0).abs() < 1e-12, "{command}");
+        }
+        let surfaces = input["surfaces"].as_array().expect("the origins");
+        assert_eq!(surfaces.len(), 2);
+        assert_eq!(surfaces[0]["file"], "t1.csv");
+        assert_eq!(surfaces[1]["body"], 2);
+        assert_eq!(surfaces[0]["trace"]["points"], 4001);
+    }
+    // the same by flags, with the table naming the files
+    let out = bin()
+        .args([
+            "solve",
+            "--load",
+            "50N",
+            "--radius",
+            "25mm",
+            "--modulus",
+            "112.1GPa",
+            "--hardness",
+            "3GPa",
+            "--surface1",
+            t1.to_str().unwrap(),
+            "--surface2",
+            t2.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    let table = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(
+        table.contains("body 1 measured (trace)") && table.contains("t2.csv"),
+        "{table}"
+    );
+    // a surface beside a roughness: a conflict (2); a missing file: an I/O error (1)
+    let out = bin()
+        .args(["solve", case.to_str().unwrap(), "--roughness1", "1um"])
+        .assert()
+        .code(2);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        e.contains("--surface1") && e.contains("--roughness1"),
+        "{e}"
+    );
+    let out = bin()
+        .args([
+            "solve",
+            case.to_str().unwrap(),
+            "--surface2",
+            "/no/such/trace.csv",
+        ])
+        .assert()
+        .code(1);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(e.contains("/no/such/trace.csv"), "{e}");
+    // a bad trace: the key and the line
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "x [mm],z [um]\n0,1\n1,nan\n").unwrap();
+    let out = bin()
+        .args([
+            "solve",
+            case.to_str().unwrap(),
+            "--surface2",
+            bad.to_str().unwrap(),
+        ])
+        .assert()
+        .code(2);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(e.contains("--surface2") && !e.contains("panicked"), "{e}");
+}

@@ -64,6 +64,14 @@ fn input_of<'a>(key: Key, v: &'a Bound<'_, PyAny>, text: &'a mut String) -> PyRe
         *text = s.to_cow()?.into_owned();
         return Ok(Input::Text(text));
     }
+    // a file's path may be any os.PathLike (pathlib.Path)
+    if key.param.info().kind == Kind::File && v.hasattr("__fspath__")? {
+        let path = v.call_method0("__fspath__")?;
+        if let Ok(s) = path.cast::<PyString>() {
+            *text = s.to_cow()?.into_owned();
+            return Ok(Input::Text(text));
+        }
+    }
     if v.is_instance_of::<PyInt>() {
         return Ok(match v.extract::<i64>() {
             Ok(i) => Input::Integer(i),
@@ -118,7 +126,21 @@ fn case_from(command: Command, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<C
         spec.set_input(key, input, Origin::Keyword)
             .map_err(param_error)?;
     }
-    Ok(spec)
+    // measured surfaces (surface1="trace.csv"): a file that cannot be read is an OSError
+    let mut io_error = None;
+    let measured = spec.measure_surfaces(&mut |path, _| {
+        let limit = roughcontact::limits::MAX_TRACE_FILE;
+        roughcontact::limits::read_bounded(std::path::Path::new(path), limit).map_err(|e| {
+            let why = e.to_string();
+            io_error = Some(PyErr::from(e));
+            why
+        })
+    });
+    match (measured, io_error) {
+        (Ok(()), _) => Ok(spec),
+        (Err(_), Some(e)) => Err(e),
+        (Err(e), None) => Err(param_error(e)),
+    }
 }
 
 fn default_solver() -> &'static Solver {
@@ -724,6 +746,7 @@ fn _params<'py>(py: Python<'py>, command: &str) -> PyResult<Vec<Bound<'py, PyDic
                 Kind::Quantity(q) => (format!("quantity: {}", q.name()), Vec::new()),
                 Kind::Curvature => ("curvature".to_string(), Vec::new()),
                 Kind::Count { min, max } => (format!("count: {min} to {max}"), Vec::new()),
+                Kind::File => ("file".to_string(), Vec::new()),
                 Kind::Choice(c) => (
                     "choice".to_string(),
                     c.values.iter().map(|v| v.name.to_string()).collect(),

@@ -243,6 +243,8 @@ def test_every_key_is_a_flag_a_toml_key_and_a_keyword_with_the_same_message(tmp_
     seen = 0
     for command in ["hertz", "solve", "thermal", "compare"]:
         for p in _roughcontact._params(command):
+            if p["kind"] == "file":
+                continue  # any text is a path: a missing file is an I/O error (tested apart)
             key_py, flag, toml_key = p["python"], p["cli"], p["toml"]
             py, cli_message, toml_message = messages_from_all_front_ends(
                 command, key_py, flag, toml_key, "zzz", tmp_path)
@@ -352,6 +354,32 @@ def test_surface_from_arrays_and_from_a_file_equal_the_cli(tmp_path):
     assert abs(cli["slope"] / f.slope - 1) < 1e-12
     g = rc.surface(str(path), form="polynomial", form_degree=3, cutoff="0.25mm")
     assert g.form == "polynomial" and g.form_degree == 3 and g.cutoff == 0.25e-3
+
+
+def test_measured_surfaces_feed_solve_and_thermal_as_on_the_command_line(tmp_path):
+    x, z = _sine_trace()
+    path = tmp_path / "t.csv"
+    path.write_text("x [mm],z [um]\n" + "".join(f"{float(a) * 1e3!r},{float(b) * 1e6!r}\n" for a, b in zip(x, z)))
+    one = rc.surface(str(path))
+    case = dict(load="50N", radius="25mm", modulus="112.1GPa", vickers_c1="6.27GPa", vickers_c2=-0.15)
+    # str or pathlib.Path; Eq. 1 of the two bodies' values
+    r = rc.solve(surface1=path, surface2=str(path), **case)
+    assert abs(r.input["roughness"] / (np.sqrt(2) * one.roughness) - 1) < 1e-12
+    assert abs(r.input["slope"] / (np.sqrt(2) * one.slope) - 1) < 1e-12
+    assert [s["file"] for s in r.input["surfaces"]] == [str(path), str(path)]
+    out = subprocess.run(
+        [BIN, "solve", "--surface1", str(path), "--surface2", str(path), "--load", "50N", "--radius", "25mm",
+         "--modulus", "112.1GPa", "--vickers-c1", "6.27GPa", "--vickers-c2", "-0.15", "--format", "json"],
+        capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout)["max_pressure"] == r.max_pressure
+    t = rc.thermal(surface1=path, roughness2=0, slope2=0, conductivity=16.6, body_radius="12.5mm", **case)
+    assert abs(t.mechanics.input["roughness"] / one.roughness - 1) < 1e-12
+    with pytest.raises(ValueError, match="surface1"):
+        rc.solve(surface1=path, roughness1="1um", surface2=path, **case)
+    with pytest.raises(FileNotFoundError):
+        rc.solve(surface1=tmp_path / "none.csv", surface2=path, **case)
+    with pytest.raises(ValueError, match="expected a file's path"):
+        rc.solve(surface1=3, surface2=path, **case)
 
 
 def test_surface_refuses_bad_traces():

@@ -5,7 +5,9 @@
 //! | rings of the full model's grid | 4000 | `ROUGHCONTACT_MAX_GRID_POINTS` (up to 20000) | memory grows as N^2 (4000 rings: about 0.5 GB, 10 s) |
 //! | cases of one sweep | 1 000 000 | `ROUGHCONTACT_MAX_SWEEP_CASES` | the plan is held in memory (about 0.3 kB a case) |
 //!
-//! Input files have their own limits in the front ends (the README lists them).
+//! Input files have their own limits in the front ends (the README lists them); the
+//! library reads no files, but holds the one bounded reader the front ends share
+//! ([`read_bounded`]) and the limits they share.
 
 use std::sync::OnceLock;
 
@@ -52,4 +54,27 @@ pub fn grid_points_rule() -> String {
          {GRID_POINTS_VAR} raises it, up to {HARD_MAX_GRID_POINTS})",
         max_grid_points()
     )
+}
+
+/// Largest trace or height-map file a front end reads (`surface`, `body1.surface`), bytes.
+pub const MAX_TRACE_FILE: u64 = 64 << 20;
+
+/// Reads a regular text file of at most `limit` bytes (a FIFO or a device would block or
+/// never end: only regular files are read). For the front ends.
+pub fn read_bounded(path: &std::path::Path, limit: u64) -> std::io::Result<String> {
+    use std::io::{Error, ErrorKind, Read as _};
+    if !std::fs::metadata(path)?.is_file() {
+        return Err(Error::new(ErrorKind::InvalidInput, "not a regular file"));
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(limit + 1)
+        .read_to_string(&mut text)?;
+    if text.len() as u64 > limit {
+        return Err(Error::new(
+            ErrorKind::InvalidData,
+            format!("larger than {limit} bytes"),
+        ));
+    }
+    Ok(text)
 }

@@ -119,6 +119,7 @@ fn every_key_reads_a_value_of_its_kind() {
                 count.as_str()
             }
             Kind::Choice(c) => c.values[c.values.len() - 1].name,
+            Kind::File => "surfaces/trace 1.csv",
         };
         let mut case = CaseSpec::new();
         case.set_input(key, Input::Text(text), Origin::Program)
@@ -135,8 +136,8 @@ fn every_key_reads_a_value_of_its_kind() {
         };
         let read = CaseSpec::from_toml(&toml, "t").unwrap();
         assert_eq!(
-            read.entry(key).map(|e| e.value),
-            case.entry(key).map(|e| e.value),
+            read.entry(key).map(|e| e.value.clone()),
+            case.entry(key).map(|e| e.value.clone()),
             "{key}"
         );
     }

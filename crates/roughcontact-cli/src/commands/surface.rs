@@ -12,9 +12,7 @@ use roughcontact::report;
 use crate::case_input::{flag, read_text};
 use crate::error::CliError;
 use crate::output::{self, FormatArgs};
-
-/// Largest trace file read, bytes.
-const MAX_TRACE_FILE: u64 = 64 << 20;
+use roughcontact::limits::MAX_TRACE_FILE;
 
 /// The flags of `surface`, from the parameter table, as text.
 #[derive(Debug, Clone, Default)]

@@ -11,6 +11,40 @@ use roughcontact::validation::{ConformingValidation, Errors, Group, ThermalValid
 
 use super::{area, force, length, pressure, significant, Summary, Table};
 
+/// One row per body whose roughness and slope were measured from a file.
+fn measured_rows(t: &mut Table, surfaces: &[roughcontact::case::MeasuredSurface]) {
+    for m in surfaces {
+        let what = if m.height_map.is_some() {
+            "height map"
+        } else {
+            "trace"
+        };
+        t.row(
+            format!("body {} measured ({what})", m.body),
+            format!(
+                "{}: sigma {}, m {}",
+                m.file,
+                length(m.roughness),
+                significant(m.slope, 4)
+            ),
+        );
+    }
+}
+
+/// The diagnostics of the measured surfaces' traces and maps (coarse sampling, heights
+/// far from Gaussian, anisotropy), shown with the result's own.
+fn measured_diagnostics(surfaces: &[roughcontact::case::MeasuredSurface]) -> Vec<&Diagnostics> {
+    surfaces
+        .iter()
+        .flat_map(|m| {
+            m.trace
+                .iter()
+                .map(|t| &t.diagnostics)
+                .chain(m.height_map.iter().map(|h| &h.diagnostics))
+        })
+        .collect()
+}
+
 impl Summary for roughcontact::trace::SurfaceReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
@@ -162,6 +196,7 @@ impl Summary for HertzReport {
         if self.alpha.is_some() {
             t.row("roughness sigma", length(c.roughness()));
         }
+        measured_rows(&mut t, &self.input.surfaces);
         t.gap()
             .row("contact radius a_Hz", length(self.hertz.contact_radius))
             .row("max pressure P0_Hz", pressure(self.hertz.max_pressure))
@@ -173,7 +208,9 @@ impl Summary for HertzReport {
         t.render()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
-        vec![&self.diagnostics]
+        let mut own = vec![&self.diagnostics];
+        own.extend(measured_diagnostics(&self.input.surfaces));
+        own
     }
 }
 
@@ -205,16 +242,17 @@ pub fn full_table(s: &FullReport) -> Table {
         .row("effective modulus E'", pressure(c.modulus()))
         .row("equivalent radius rho", length(c.radius()))
         .row("roughness sigma", length(c.roughness()))
-        .row("slope m", significant(c.slope(), 4))
-        .row(
-            "alpha, tau (Eqs. 22, 23)",
-            format!(
-                "{}, {}",
-                significant(s.contact.alpha, 5),
-                significant(s.contact.tau, 5)
-            ),
-        )
-        .gap();
+        .row("slope m", significant(c.slope(), 4));
+    measured_rows(&mut t, &s.input.surfaces);
+    t.row(
+        "alpha, tau (Eqs. 22, 23)",
+        format!(
+            "{}, {}",
+            significant(s.contact.alpha, 5),
+            significant(s.contact.tau, 5)
+        ),
+    )
+    .gap();
     macrocontact_rows(
         &mut t,
         &s.contact,
@@ -295,16 +333,17 @@ pub fn approx_table(s: &ApproxReport) -> Table {
     let mut t = Table::new(
         "Rough sphere-flat contact, approximate model (Bahrami et al. 2004, Eqs. 17-32)",
     );
-    t.row("load F", force(s.load))
-        .row(
-            "alpha, tau (Eqs. 22, 23)",
-            format!(
-                "{}, {}",
-                significant(s.contact.alpha, 5),
-                significant(s.contact.tau, 5)
-            ),
-        )
-        .gap();
+    t.row("load F", force(s.load));
+    measured_rows(&mut t, &s.input.surfaces);
+    t.row(
+        "alpha, tau (Eqs. 22, 23)",
+        format!(
+            "{}, {}",
+            significant(s.contact.alpha, 5),
+            significant(s.contact.tau, 5)
+        ),
+    )
+    .gap();
     macrocontact_rows(
         &mut t,
         &s.contact,
@@ -411,12 +450,17 @@ impl Summary for SolveReport {
         }
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
-        match self {
-            SolveReport::Full(f) => vec![&f.diagnostics],
-            SolveReport::Approx(a) => vec![&a.diagnostics],
-            SolveReport::Both(b) => vec![&b.full.diagnostics, &b.approx.diagnostics],
-            SolveReport::Conforming(c) => vec![&c.diagnostics],
-        }
+        let (mut own, surfaces) = match self {
+            SolveReport::Full(f) => (vec![&f.diagnostics], &f.input.surfaces),
+            SolveReport::Approx(a) => (vec![&a.diagnostics], &a.input.surfaces),
+            SolveReport::Both(b) => (
+                vec![&b.full.diagnostics, &b.approx.diagnostics],
+                &b.full.input.surfaces,
+            ),
+            SolveReport::Conforming(c) => (vec![&c.diagnostics], &c.input.surfaces),
+        };
+        own.extend(measured_diagnostics(surfaces));
+        own
     }
 }
 
@@ -555,8 +599,9 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
         );
     }
     t.row("roughness sigma", length(i.surface.roughness))
-        .row("slope m", significant(i.surface.slope, 4))
-        .gap()
+        .row("slope m", significant(i.surface.slope, 4));
+    measured_rows(&mut t, &i.surfaces);
+    t.gap()
         .row(
             "microhardness H_mic",
             format!(
@@ -633,12 +678,23 @@ impl Summary for ThermalOutcome {
         }
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
-        match self {
+        let first = match self {
+            ThermalOutcome::One(r) => r,
+            ThermalOutcome::Both(b) => &b.full,
+        };
+        let surfaces = match &first.mechanics {
+            Mechanics::Full(f) => &f.input.surfaces,
+            Mechanics::Approx(a) => &a.input.surfaces,
+            Mechanics::Conforming(c) => &c.input.surfaces,
+        };
+        let mut own = match self {
             ThermalOutcome::One(r) => vec![thermal_diagnostics(r)],
             ThermalOutcome::Both(b) => {
                 vec![thermal_diagnostics(&b.full), thermal_diagnostics(&b.approx)]
             }
-        }
+        };
+        own.extend(measured_diagnostics(surfaces));
+        own
     }
 }
 

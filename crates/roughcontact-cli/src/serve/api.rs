@@ -245,6 +245,18 @@ pub fn case_of(body: Result<Bytes, BytesRejection>, state: &State) -> Result<Cas
         )
     })?;
     let case = CaseSpec::from_json(text, "request body").map_err(|e| ApiError::param(&e))?;
+    if let Some((key, _)) = case
+        .entries()
+        .find(|(k, _)| k.param.info().kind == roughcontact::params::Kind::File)
+    {
+        return Err(ApiError::param(&ParamError::Unreadable {
+            param: Name::Key(*key),
+            text: case.text(*key).unwrap_or_default().to_string(),
+            why: "this server reads no files: give the roughness and slope (measure the \
+                  surface with `roughcontact surface`)"
+                .into(),
+        }));
+    }
     let grid = Key::effective(Param::GridPoints);
     if let Some(n) = case
         .count(Param::GridPoints)

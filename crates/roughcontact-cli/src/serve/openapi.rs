@@ -34,6 +34,10 @@ fn key_schema(key: Key) -> Value {
             "oneOf": [{"type": "string"}, {"type": "number"}],
             "examples": [info.example],
         }),
+        Kind::File => json!({
+            "description": format!("{help} (refused by this server: it reads no files)"),
+            "type": "string",
+        }),
         Kind::Quantity(_) => json!({
             "description": format!("{help} (a number with a unit as text, or SI as a number)"),
             "oneOf": [{"type": "string"}, {"type": "number"}],
@@ -47,7 +51,11 @@ fn key_schema(key: Key) -> Value {
 pub fn case_schema(command: Command) -> Value {
     let mut top = Map::new();
     let mut bodies = [Map::new(), Map::new()];
-    for key in command.keys() {
+    for key in command
+        .keys()
+        .into_iter()
+        .filter(|k| super::page::served(*k))
+    {
         match key.body {
             None => {
                 top.insert(key.spelled(FrontEnd::Toml), key_schema(key));
@@ -230,7 +238,11 @@ mod tests {
         }
         // the request body of thermal holds every key thermal takes, by its TOML key
         let case = &doc["components"]["schemas"]["Case_thermal"]["properties"];
-        for key in Command::Thermal.keys() {
+        for key in Command::Thermal
+            .keys()
+            .into_iter()
+            .filter(|k| super::super::page::served(*k))
+        {
             let found = match key.body {
                 None => case[key.spelled(FrontEnd::Toml)].is_object(),
                 Some(b) => case[format!("body{}", b.number())]["properties"][key.param.info().name]

@@ -213,9 +213,20 @@ fn field(key: Key, label: &str) -> String {
     )
 }
 
+/// Whether the server takes `key`: not a file (requests never touch the file system), nor
+/// the options of reading one.
+pub fn served(key: Key) -> bool {
+    let info = key.param.info();
+    info.kind != Kind::File && !matches!(info.group, Group::Surface | Group::Heights)
+}
+
 /// The form: the effective keys of [`FORM_COMMAND`] by group, then the per-body keys.
 pub fn form() -> String {
-    let keys = FORM_COMMAND.keys();
+    let keys: Vec<Key> = FORM_COMMAND
+        .keys()
+        .into_iter()
+        .filter(|k| served(*k))
+        .collect();
     let mut groups: Vec<Group> = Vec::new();
     for k in &keys {
         let g = k.param.info().group;
@@ -328,6 +339,11 @@ mod tests {
     fn the_form_has_every_key_once_and_escapes_its_texts() {
         let page = html();
         for key in FORM_COMMAND.keys() {
+            if !served(key) {
+                let name = key.spelled(FrontEnd::Toml);
+                assert!(!page.contains(&format!(" name=\"{name}\"")), "{name}");
+                continue;
+            }
             let name = key.spelled(FrontEnd::Toml);
             assert_eq!(
                 page.matches(&format!(" name=\"{name}\"")).count(),

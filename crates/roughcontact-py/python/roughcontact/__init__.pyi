@@ -323,6 +323,8 @@ class FlatInput(Result):
     """Mean absolute slope m (Eq. 1 or Lambert's Eq. 20)."""
     slope_source: Literal["given", "lambert", "smooth"]
     """Where the slope came from."""
+    surfaces: list[MeasuredSurface]
+    """The bodies' surfaces measured from files (absent when none was given)."""
 
 class FlatnessCriterion(Result):
     body_radius_squared_over_sigma_rho: float
@@ -517,6 +519,8 @@ class InputEcho(Result):
     """Equivalent mean absolute slope m (Eq. 1 or Lambert's Eq. 20)."""
     slope_source: Literal["given", "lambert", "smooth"]
     """Where the slope came from."""
+    surfaces: list[MeasuredSurface]
+    """The bodies' surfaces measured from files (`body1.surface`, `body2.surface`): where their roughness and slope came from (absent when none was given)."""
 
 class InputRecord(Result):
     name: str
@@ -527,6 +531,58 @@ class InputRecord(Result):
     """The physical range it is truncated to, e.g. `(0, inf)`."""
     truncated_mass: float
     """Probability the truncation removed."""
+
+class MapReport(Result):
+    command: str
+    """"surface"."""
+    kind: str
+    """"height_map"."""
+    roughness: float
+    """Sq: RMS height after removing the least-squares plane, m (the model's sigma). [m]"""
+    slope: float
+    """The RMS profile slope m = sqrt((m_x^2 + m_y^2)/2) (the model's slope)."""
+    gradient: float
+    """Sdq: the RMS gradient (sqrt 2 m for an isotropic surface)."""
+    gradient_to_slope: float
+    """Sdq / m: sqrt 2, the factor between the areal gradient and the profile slope (m is defined from Sdq as the isotropic surface's; the two directions' slopes say how isotropic the map is)."""
+    slope_x: float
+    """RMS slope along the rows (x)."""
+    slope_y: float
+    """RMS slope along the columns (y)."""
+    ra: float
+    """Sa: mean absolute height, m. [m]"""
+    skewness: float
+    """Ssk."""
+    kurtosis: float
+    """Sku."""
+    pixel: float
+    """Pixel, m. [m]"""
+    rows: int
+    """Rows."""
+    columns: int
+    """Columns."""
+    points: int
+    """Heights."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+
+class MeasuredSurface(Result):
+    body: int
+    """The body (1 or 2)."""
+    file: str
+    """The file, as given."""
+    roughness: float
+    """The body's RMS roughness from the file (its `roughness`), m. [m]"""
+    slope: float
+    """The body's RMS profile slope from the file (its `slope`). [-]"""
+    trace: Optional[SurfaceReport]
+    """The trace's statistics (`surface TRACE.csv`), for a trace."""
+    height_map: Optional[MapReport]
+    """The height map's statistics (`surface MAP.csv --pixel`), for a height map."""
 
 class ModelErrorStats(Result):
     model: Literal["full", "approx", "both"]
@@ -603,6 +659,48 @@ class Resistances(Result):
     """Macrogap (gas outside the macrocontact)."""
     radiation_resistance: Optional[float]
     """Radiation."""
+
+class SurfaceReport(Result):
+    command: str
+    """"surface"."""
+    roughness: float
+    """RMS roughness Rq (sigma of Eq. 1), m. [m]"""
+    roughness_standard_error: float
+    """Standard error of Rq from the trace's length and autocorrelation, m. [m]"""
+    slope: float
+    """RMS profile slope Delta q (m of Eq. 1). [-]"""
+    slope_standard_error: float
+    """Standard error of Delta q. [-]"""
+    ra: float
+    """Arithmetic mean roughness Ra, m. [m]"""
+    skewness: float
+    """Skewness Rsk (0 for Gaussian heights). [-]"""
+    kurtosis: float
+    """Kurtosis Rku (3 for Gaussian heights). [-]"""
+    sampling_interval: float
+    """Sampling interval, m. [m]"""
+    points: int
+    """Points of the trace."""
+    evaluated_points: int
+    """Points evaluated (after the filter's ends are trimmed)."""
+    evaluation_length: float
+    """Length evaluated, m. [m]"""
+    correlation_length: Optional[float]
+    """Correlation length of the heights (where the autocorrelation falls to 1/e), m; null when it does not fall that far within a quarter of the trace (waviness left in). [m]"""
+    form: Literal["line", "circle", "polynomial"]
+    """The form removed."""
+    form_degree: Optional[int]
+    """Degree of the polynomial form (null for a line or a circle)."""
+    cutoff: Optional[float]
+    """Waviness cutoff lambda_c of the Gaussian filter, m (null: not filtered). [m]"""
+    lambert_slope: float
+    """Lambert's correlation (Eq. 20) at this Rq, for comparison only. [-]"""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
 
 class ThermalBoth(Result):
     command: str
@@ -720,13 +818,13 @@ class VickersCorrelation(Result):
 
 SolveReport = Union[FullReport, ApproxReport, BothReport, ConformingReport]
 ThermalOutcome = Union[ThermalReport, ThermalBoth]
-def hertz(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ...) -> HertzReport: ...
-def solve(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> SolveReport: ...
-def thermal(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> ThermalOutcome: ...
-def compare(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CompareReport: ...
+def hertz(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ...) -> HertzReport: ...
+def solve(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> SolveReport: ...
+def thermal(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> ThermalOutcome: ...
+def compare(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CompareReport: ...
 def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ...) -> GasReport: ...
-def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
-def deterministic(*, height_map: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
+def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
+def deterministic(*, height_map: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
 
 def uncertainty_plan(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., **keywords: Any) -> dict[str, Any]: ...
 def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...

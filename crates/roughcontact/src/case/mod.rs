@@ -27,7 +27,10 @@
 //! [`CaseSpec::microhardness`], [`CaseSpec::problem`], [`CaseSpec::approx_options`],
 //! [`CaseSpec::solver_config`].
 
+mod measured;
 mod resolve;
+
+pub use measured::{MeasuredSurface, ReadResult};
 
 pub use resolve::{FlatSurface, Geometry, NominalPressure};
 
@@ -49,12 +52,14 @@ pub enum Origin {
     Keyword,
     /// A request to the web API.
     Request,
+    /// Measured: from the file of a body's `surface` key (its path as given).
+    Measured(String),
     /// Set by a program through the library.
     Program,
 }
 
 /// A stored value.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Value {
     /// A number, SI (a flat radius is `INFINITY`).
     Number(f64),
@@ -62,6 +67,8 @@ pub enum Value {
     Count(u64),
     /// The name of a choice's value.
     Choice(&'static str),
+    /// A file's path, as given.
+    Text(String),
 }
 
 /// A value with its origin.
@@ -90,6 +97,7 @@ pub enum Input<'a> {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct CaseSpec {
     entries: BTreeMap<Key, Entry>,
+    measured: Vec<MeasuredSurface>,
 }
 
 /// The name of a JSON case that is not an object of case keys, in its error
@@ -110,6 +118,7 @@ pub fn expected(kind: Kind) -> String {
         Kind::Curvature => "a length (a number, a string with a unit, or \"flat\")".into(),
         Kind::Count { .. } => "a whole number".into(),
         Kind::Choice(info) => format!("one of {}", info.names()),
+        Kind::File => "a file's path (text)".into(),
     }
 }
 
@@ -193,8 +202,21 @@ impl CaseSpec {
         match self.entries.get(&key.into())?.value {
             Value::Number(v) => Some(v),
             Value::Count(n) => Some(n as f64),
-            Value::Choice(_) => None,
+            Value::Choice(_) | Value::Text(_) => None,
         }
+    }
+
+    /// The text of `key` (a file's path), if set.
+    pub fn text(&self, key: impl Into<Key>) -> Option<&str> {
+        match &self.entries.get(&key.into())?.value {
+            Value::Text(t) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// The surfaces measured from files so far ([`CaseSpec::measure_surfaces`]).
+    pub fn measured(&self) -> &[MeasuredSurface] {
+        &self.measured
     }
 
     /// The number of the effective key of `param`.
@@ -217,7 +239,7 @@ impl CaseSpec {
 
     /// The choice of `param` (its default when not set).
     pub fn choice<C: Choice>(&self, param: Param) -> C {
-        match self.entries.get(&Key::effective(param)).map(|e| e.value) {
+        match self.entries.get(&Key::effective(param)).map(|e| &e.value) {
             // The name was checked against the choice when it was stored.
             Some(Value::Choice(name)) => name.parse().unwrap_or_default(),
             _ => C::default(),
@@ -246,6 +268,7 @@ impl CaseSpec {
         for (key, entry) in &overrides.entries {
             out.entries.insert(*key, entry.clone());
         }
+        out.measured.extend(overrides.measured.iter().cloned());
         out
     }
 
@@ -310,12 +333,18 @@ impl CaseSpec {
     pub fn to_toml(&self) -> String {
         let mut top = String::new();
         let mut bodies = [String::new(), String::new()];
-        for (key, entry) in &self.entries {
-            let value = match entry.value {
+        // values measured from a file are written as the file's key, not as numbers
+        for (key, entry) in self
+            .entries
+            .iter()
+            .filter(|(_, e)| !matches!(e.origin, Origin::Measured(_)))
+        {
+            let value = match &entry.value {
                 Value::Number(v) if v.is_infinite() => "\"flat\"".to_string(),
                 Value::Number(v) => format!("{v:e}"),
                 Value::Count(n) => n.to_string(),
                 Value::Choice(c) => format!("\"{c}\""),
+                Value::Text(t) => toml::Value::String(t.clone()).to_string(),
             };
             let name = key.param.info().name;
             match key.body {
@@ -447,6 +476,19 @@ fn parse_input(key: Key, input: Input<'_>) -> Result<Value, ParamError> {
                     text: t.to_string(),
                     why: format!("expected {}", expected(kind)),
                 }),
+            Input::Number(v) => Err(wrong_type(&v.to_string())),
+            Input::Integer(i) => Err(wrong_type(&i.to_string())),
+            Input::Other(t) => Err(wrong_type(t)),
+        },
+        Kind::File => match input {
+            Input::Text(t) if !t.trim().is_empty() && !t.contains('\0') => {
+                Ok(Value::Text(t.trim().to_string()))
+            }
+            Input::Text(t) => Err(ParamError::Unreadable {
+                param: name,
+                text: t.to_string(),
+                why: "expected a file's path (not empty, no NUL)".into(),
+            }),
             Input::Number(v) => Err(wrong_type(&v.to_string())),
             Input::Integer(i) => Err(wrong_type(&i.to_string())),
             Input::Other(t) => Err(wrong_type(t)),

@@ -331,6 +331,19 @@ impl CaseSpec {
         let radius = self.effective_radius()?;
         self.check_family(Family::Roughness)?;
         self.check_family(Family::Slope)?;
+        // a surface file gives a body's roughness and slope once it is measured (the front
+        // ends measure before they resolve; a program calls measure_surfaces)
+        for body in [B1, B2] {
+            let key = Key::body(Param::Surface, body);
+            if self.contains(key) && !self.contains(Key::body(Param::Roughness, body)) {
+                return Err(ParamError::missing(
+                    Key::body(Param::Roughness, body),
+                    crate::message::Message::default()
+                        .n(key)
+                        .t(" names a file that has not been measured (CaseSpec::measure_surfaces)"),
+                ));
+            }
+        }
         let s1 = self.checked(Key::body(Param::Roughness, B1), check::non_negative)?;
         let s2 = self.checked(Key::body(Param::Roughness, B2), check::non_negative)?;
         let m1 = self.checked(Key::body(Param::Slope, B1), check::non_negative)?;

@@ -39,6 +39,9 @@ pub enum Kind {
     },
     /// One of the values of a choice.
     Choice(&'static ChoiceInfo),
+    /// The path of a file a front end reads (a measured surface); the web API refuses it
+    /// (its requests never touch the file system).
+    File,
 }
 
 /// Whether a parameter is given for the equivalent contact, per body, or both ways.
@@ -226,6 +229,10 @@ params! {
     /// Poisson's ratio per body.
     Poisson = "poisson", Q(Quantity::Dimensionless), PerBody, Contact, alt(Family::Modulus, 0, 1),
         "0.3", "", "Poisson's ratio of body #, in (-1, 0.5]";
+    /// A measured surface of a body: its trace or height map.
+    Surface = "surface", Kind::File, PerBody, Contact, None,
+        "trace1.csv", "",
+        "Measured profile of body # (a CSV trace x, z; a height map with pixel): its sigma and m replace roughness# and slope#, analysed as the surface command does (form, cutoff, units)";
     /// Constant microhardness.
     Hardness = "hardness", Q(Quantity::Pressure), Effective, Contact, alt(Family::Hardness, 0, 0),
         "3GPa", "Constant microhardness H_mic of the softer body, e.g. 3GPa", "";
@@ -711,28 +718,53 @@ impl Command {
     /// The groups of parameters this command takes.
     pub fn groups(self) -> &'static [Group] {
         match self {
-            Command::Hertz => &[Group::Contact],
-            Command::Solve => &[Group::Contact, Group::Model, Group::Numerics],
+            Command::Hertz => &[Group::Contact, Group::Surface, Group::Heights],
+            Command::Solve => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Model,
+                Group::Numerics,
+            ],
             Command::Thermal => &[
                 Group::Contact,
+                Group::Surface,
+                Group::Heights,
                 Group::Thermal,
                 Group::Gas,
                 Group::Model,
                 Group::Numerics,
             ],
-            Command::Compare => &[Group::Contact, Group::Numerics],
-            Command::Sweep => &[Group::Contact, Group::Numerics],
+            Command::Compare => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Numerics,
+            ],
+            Command::Sweep => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Numerics,
+            ],
             Command::Gas => &[Group::Gas],
             Command::Surface => &[Group::Surface, Group::Heights],
             Command::Uncertainty => &[
                 Group::Contact,
+                Group::Surface,
+                Group::Heights,
                 Group::Thermal,
                 Group::Gas,
                 Group::Model,
                 Group::Numerics,
                 Group::Uncertainty,
             ],
-            Command::Deterministic => &[Group::Contact, Group::Deterministic, Group::Heights],
+            Command::Deterministic => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Deterministic,
+                Group::Heights,
+            ],
         }
     }
 

@@ -84,7 +84,11 @@ fn hertz_unchecked(case: &CaseSpec) -> Result<HertzReport, SolveError> {
     }
     Ok(HertzReport {
         command: "hertz",
-        input: InputEcho { load, contact },
+        input: InputEcho {
+            load,
+            contact,
+            surfaces: case.measured().to_vec(),
+        },
         alpha,
         tau,
         hertz: hz,
@@ -193,6 +197,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
         input: InputEcho {
             load: problem.load(),
             contact,
+            surfaces: case.measured().to_vec(),
         },
         hardness,
         greenwood_tripp,
@@ -265,7 +270,11 @@ fn approx_report(case: &CaseSpec, a: ApproxSolution) -> Result<ApproxReport, Sol
         command: "solve",
         model: Model::Approx,
         asperity_model: AsperityModel::Plastic,
-        input: InputEcho { load, contact },
+        input: InputEcho {
+            load,
+            contact,
+            surfaces: case.measured().to_vec(),
+        },
         hardness,
         contact: Macrocontact {
             alpha: a.alpha,
@@ -624,6 +633,7 @@ fn conforming_parts(case: &CaseSpec) -> Result<(ConformingReport, Conforming), S
         command: "solve",
         geometry: "flat",
         input: FlatInput {
+            surfaces: case.measured().to_vec(),
             pressure: np.pressure,
             load: np.load,
             body_radius: np.body_radius,

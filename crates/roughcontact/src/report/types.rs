@@ -27,6 +27,10 @@ pub struct InputEcho {
     /// The equivalent contact.
     #[serde(flatten)]
     pub contact: EquivalentContact,
+    /// The bodies' surfaces measured from files (`body1.surface`, `body2.surface`): where
+    /// their roughness and slope came from (absent when none was given).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub surfaces: Vec<crate::case::MeasuredSurface>,
 }
 
 /// `hertz`: the smooth contact and the dimensionless groups.
@@ -268,6 +272,9 @@ pub struct FlatInput {
     /// The sum surface.
     #[serde(flatten)]
     pub surface: FlatSurface,
+    /// The bodies' surfaces measured from files (absent when none was given).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub surfaces: Vec<crate::case::MeasuredSurface>,
 }
 
 /// `solve` for a flat-flat (conforming) joint: the CMY microcontacts at the nominal

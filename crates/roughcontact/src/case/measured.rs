@@ -1,0 +1,291 @@
+//! Surfaces measured from files: a body's `surface` key names a trace (or, with `pixel`, a
+//! height map); its sigma and m become the body's `roughness` and `slope`, analysed as the
+//! `surface` command does, and the result echoes where they came from.
+//!
+//! The library reads no files: a front end hands [`CaseSpec::measure_surfaces`] a reader.
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use super::{CaseSpec, Entry, Origin, Value};
+use crate::error::ParamError;
+use crate::heightmap::MapReport;
+use crate::message::Message;
+use crate::params::{Body, FrontEnd, Key, Name, Param};
+use crate::trace::SurfaceReport;
+
+/// A body's surface measured from a file.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct MeasuredSurface {
+    /// The body (1 or 2).
+    pub body: u8,
+    /// The file, as given.
+    pub file: String,
+    /// The body's RMS roughness from the file (its `roughness`), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub roughness: f64,
+    /// The body's RMS profile slope from the file (its `slope`).
+    #[schemars(extend("x-unit" = "-"))]
+    pub slope: f64,
+    /// The trace's statistics (`surface TRACE.csv`), for a trace.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trace: Option<SurfaceReport>,
+    /// The height map's statistics (`surface MAP.csv --pixel`), for a height map.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height_map: Option<Box<MapReport>>,
+}
+
+/// What a front end's reader gives for a path: the text, or why it cannot.
+pub type ReadResult = Result<String, String>;
+
+impl CaseSpec {
+    /// Measures every body's `surface` file: reads it with `read(path, origin)` (the origin
+    /// of the key, so that a front end can resolve a path relative to its case file),
+    /// analyses it with the case's trace options (`form`, `form_degree`, `cutoff`,
+    /// `x_unit`, `z_unit`; a height map when `pixel` is given) and sets the body's
+    /// `roughness` and `slope` (origin [`Origin::Measured`]). A body's surface beside its
+    /// own or the effective roughness or slope is a conflict.
+    pub fn measure_surfaces(
+        &mut self,
+        read: &mut dyn FnMut(&str, &Origin) -> ReadResult,
+    ) -> Result<(), ParamError> {
+        for body in Body::BOTH {
+            let key = Key::body(Param::Surface, body);
+            let Some(Entry {
+                value: Value::Text(path),
+                origin,
+            }) = self.entries.get(&key).cloned()
+            else {
+                continue;
+            };
+            if self
+                .measured
+                .iter()
+                .any(|m| m.body == body.number() && m.file == path)
+            {
+                continue;
+            }
+            let given: Vec<Name> = [Param::Roughness, Param::Slope]
+                .into_iter()
+                .flat_map(|p| [Key::effective(p), Key::body(p, body)])
+                .filter(|k| self.contains(*k))
+                .map(Name::Key)
+                .collect();
+            if !given.is_empty() {
+                let mut why = Message::default().n(key).t(format!(
+                    " gives the roughness and slope of body {} but ",
+                    body.number()
+                ));
+                for (i, n) in given.iter().enumerate() {
+                    if i > 0 {
+                        why = why.t(", ");
+                    }
+                    why = why.n(*n);
+                }
+                why = why.t(" is given too: give one");
+                let mut params = vec![Name::Key(key)];
+                params.extend(given);
+                return Err(ParamError::Conflict { params, why });
+            }
+            let text = read(&path, &origin).map_err(|why| ParamError::Unreadable {
+                param: Name::Key(key),
+                text: path.clone(),
+                why,
+            })?;
+            let unreadable = |why: String| ParamError::Unreadable {
+                param: Name::Key(key),
+                text: path.clone(),
+                why,
+            };
+            let located = |e: Result<ParamError, crate::trace::TraceError>| match e {
+                Ok(p) => p,
+                Err(t) => unreadable(t.render(FrontEnd::Toml)),
+            };
+            let measured = if self.contains(Param::Pixel) {
+                let m = crate::report::surface_map(self, &text).map_err(located)?;
+                MeasuredSurface {
+                    body: body.number(),
+                    file: path.clone(),
+                    roughness: m.roughness,
+                    slope: m.slope,
+                    trace: None,
+                    height_map: Some(Box::new(m)),
+                }
+            } else {
+                let t = crate::report::surface(self, &text).map_err(located)?;
+                MeasuredSurface {
+                    body: body.number(),
+                    file: path.clone(),
+                    roughness: t.roughness,
+                    slope: t.slope,
+                    trace: Some(t),
+                    height_map: None,
+                }
+            };
+            for (param, v) in [
+                (Param::Roughness, measured.roughness),
+                (Param::Slope, measured.slope),
+            ] {
+                self.entries.insert(
+                    Key::body(param, body),
+                    Entry {
+                        value: Value::Number(v),
+                        origin: Origin::Measured(path.clone()),
+                    },
+                );
+            }
+            self.measured.push(measured);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Input;
+
+    /// A sine of amplitude `a` (um) and wavelength `l` (um) over whole periods, 2000 points:
+    /// Rq = a / sqrt 2, RMS slope = a (2 pi / l) / sqrt 2.
+    fn sine(a: f64, l: f64) -> String {
+        let n = 2000;
+        let dx = 10.0 * l / n as f64;
+        let mut s = String::from("x [um],z [um]\n");
+        for i in 0..n {
+            let x = i as f64 * dx;
+            s.push_str(&format!(
+                "{x},{}\n",
+                a * (2.0 * std::f64::consts::PI * x / l).sin()
+            ));
+        }
+        s
+    }
+
+    fn case_with(files: &[(Body, &str)]) -> CaseSpec {
+        let mut c = CaseSpec::default();
+        for (b, f) in files {
+            c.set_input(Key::body(Param::Surface, *b), Input::Text(f), Origin::Flag)
+                .unwrap();
+        }
+        c
+    }
+
+    #[test]
+    fn traces_give_each_body_its_roughness_and_slope_combined_by_eq1() {
+        let texts = [sine(1.0, 100.0), sine(2.0, 50.0)];
+        let mut c = case_with(&[(Body::One, "a.csv"), (Body::Two, "b.csv")]);
+        let mut asked = Vec::new();
+        c.measure_surfaces(&mut |p, _| {
+            asked.push(p.to_string());
+            Ok(texts[usize::from(p == "b.csv")].clone())
+        })
+        .unwrap();
+        assert_eq!(asked, ["a.csv", "b.csv"]);
+        let pi2 = 2.0 * std::f64::consts::PI;
+        for (b, a, l) in [(Body::One, 1.0, 100.0), (Body::Two, 2.0, 50.0)] {
+            let sigma = c.body_number(Param::Roughness, b).unwrap();
+            let m = c.body_number(Param::Slope, b).unwrap();
+            // exactly what `surface` gives for the file
+            let text = &texts[usize::from(b == Body::Two)];
+            let direct = crate::report::surface(&CaseSpec::default(), text).unwrap();
+            assert_eq!((sigma, m), (direct.roughness, direct.slope));
+            // and the sine's own values: the least-squares line of the form removal takes
+            // a part of ten periods of a sine (the variance of x sin x over them, 0.3 %),
+            // finite differences 4e-5 of the slope: within 1 %
+            assert!(
+                (sigma / (a * 1e-6 / 2f64.sqrt()) - 1.0).abs() < 1e-2,
+                "{sigma}"
+            );
+            assert!((m / (a * pi2 / l / 2f64.sqrt()) - 1.0).abs() < 1e-2, "{m}");
+            assert_eq!(
+                c.entry(Key::body(Param::Roughness, b)).unwrap().origin,
+                Origin::Measured(if b == Body::One { "a.csv" } else { "b.csv" }.into())
+            );
+        }
+        // the equivalent contact combines them by Eq. 1
+        let contact = c.merged_with(&{
+            let mut e = CaseSpec::default();
+            e.set(Param::Radius, 0.025).unwrap();
+            e.set(Param::Modulus, 1e11).unwrap();
+            e
+        });
+        let eq = contact.contact(true).unwrap();
+        let (s1, s2) = (c.measured()[0].roughness, c.measured()[1].roughness);
+        assert!((eq.roughness() / s1.hypot(s2) - 1.0).abs() < 1e-12);
+        // measuring again reads nothing; the written case keeps the files, not the numbers
+        c.measure_surfaces(&mut |_, _| panic!("read twice"))
+            .unwrap();
+        let toml = c.to_toml();
+        assert!(
+            toml.contains("surface = \"a.csv\"") && !toml.contains("roughness"),
+            "{toml}"
+        );
+    }
+
+    #[test]
+    fn conflicts_unreadable_files_and_bad_traces_name_the_key() {
+        let mut c = case_with(&[(Body::One, "a.csv")]);
+        c.set(Param::Roughness, 1e-6).unwrap();
+        match c.measure_surfaces(&mut |_, _| Ok(sine(1.0, 100.0))) {
+            Err(ParamError::Conflict { params, why }) => {
+                assert_eq!(params[0], Name::Key(Key::body(Param::Surface, Body::One)));
+                assert!(why.render(FrontEnd::Cli).contains("--surface1"), "{why}");
+                assert!(why.render(FrontEnd::Cli).contains("--roughness"), "{why}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let mut c = case_with(&[(Body::Two, "gone.csv")]);
+        let e = c
+            .measure_surfaces(&mut |_, _| Err("No such file".into()))
+            .unwrap_err();
+        assert_eq!(
+            e.param(),
+            Some(Name::Key(Key::body(Param::Surface, Body::Two)))
+        );
+        assert!(e.render(FrontEnd::Toml).contains("No such file"));
+        let e = c
+            .measure_surfaces(&mut |_, _| Ok("x,z\n1,2\n".into()))
+            .unwrap_err();
+        assert!(
+            e.render(FrontEnd::Python)
+                .starts_with("surface2: cannot read \"gone.csv\""),
+            "{e}"
+        );
+        // an empty path is not a file
+        assert!(CaseSpec::default()
+            .set_input(
+                Key::body(Param::Surface, Body::One),
+                Input::Text(" "),
+                Origin::Flag
+            )
+            .is_err());
+    }
+
+    #[test]
+    fn a_height_map_with_its_pixel_gives_the_profile_slope() {
+        // z = a sin(kx) sin(ky): Sq = a/2, gradient^2 = (a k)^2/2, profile slope = that
+        // / sqrt 2 (isotropic factor)
+        let n = 128;
+        let (a, l) = (1e-6, 32.0);
+        let k = 2.0 * std::f64::consts::PI / l;
+        let mut text = String::new();
+        for i in 0..n {
+            let row: Vec<String> = (0..n)
+                .map(|j| format!("{:e}", a * (k * i as f64).sin() * (k * j as f64).sin()))
+                .collect();
+            text.push_str(&row.join(","));
+            text.push('\n');
+        }
+        let mut c = case_with(&[(Body::One, "map.csv")]);
+        c.set(Param::Pixel, 1e-6).unwrap();
+        c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
+        let m = &c.measured()[0];
+        assert!(m.height_map.is_some() && m.trace.is_none());
+        assert!(
+            (m.roughness / (a / 2.0) - 1.0).abs() < 1e-3,
+            "{}",
+            m.roughness
+        );
+        assert_eq!(c.body_number(Param::Slope, Body::One), Some(m.slope));
+    }
+}
