@@ -45,6 +45,7 @@ fn value_name(kind: Kind) -> &'static str {
         Kind::Count { .. } => "N",
         Kind::Choice(_) => "CHOICE",
         Kind::File => "FILE",
+        Kind::Material => "MATERIAL",
     }
 }
 
@@ -156,7 +157,7 @@ impl CaseInput {
                 .map_err(|e| CliError::Param(e, Some(Origin::Flag)))?;
         }
         let mut case = base.merged_with(&flags);
-        measure_surfaces(&mut case)?;
+        complete(&mut case)?;
         Ok(case)
     }
 
@@ -173,11 +174,12 @@ pub fn read_case_file(path: &Path) -> Result<CaseSpec, CliError> {
         .map_err(|e| CliError::Param(e, Some(Origin::File(path.display().to_string()))))
 }
 
-/// Measures the bodies' `surface` files of `case` (a path in a case file is relative to
-/// the file's directory). A file that cannot be read is an I/O error (exit code 1).
-pub fn measure_surfaces(case: &mut CaseSpec) -> Result<(), CliError> {
+/// Completes `case` before it is resolved: the bodies' materials from the library, then
+/// their `surface` files measured (a path in a case file is relative to the file's
+/// directory). A file that cannot be read is an I/O error (exit code 1).
+pub fn complete(case: &mut CaseSpec) -> Result<(), CliError> {
     let mut io_error = None;
-    let result = case.measure_surfaces(&mut |path, origin| {
+    let result = case.complete(&mut |path, origin| {
         let mut full = PathBuf::from(path);
         if let Origin::File(file) = origin {
             if full.is_relative() {

@@ -44,6 +44,8 @@ enum Command {
     Sweep(commands::sweep::SweepArgs),
     /// A gas's properties at a temperature (and mean free path at a pressure).
     Gas(commands::gas::GasArgs),
+    /// The materials library: names for --material1/--material2 and their values' sources.
+    Materials(commands::materials::MaterialsArgs),
     /// Roughness sigma and slope m of a measured profile (form removed, waviness filtered).
     Surface(commands::surface::SurfaceArgs),
     /// Error bars: statistics and Sobol' indices of thermal or solve over input distributions.
@@ -70,6 +72,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Fit(args) => commands::fit::run(&args),
         Command::Gas(args) => commands::gas::run(&args),
         Command::Surface(args) => commands::surface::run(&args),
+        Command::Materials(args) => commands::materials::run(&args),
         Command::Uncertainty(args) => commands::uncertainty::run(&args),
         Command::Deterministic(args) => commands::deterministic::run(&args),
         Command::Serve(args) => serve::run(&args),

@@ -232,3 +232,91 @@ fn validate_thermal_reports_per_programme_and_overall() {
         "line 4, column k_s_W_mK",
     );
 }
+
+#[test]
+fn materials_by_name_say_which_values_came_from_the_library() {
+    // the example: two SS 304 bodies by name, the rest given
+    let args = [
+        "thermal",
+        "--material1",
+        "ss304",
+        "--material2",
+        "SS304",
+        "--radius1",
+        "25mm",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.107",
+        "--load",
+        "50N",
+        "--body-radius",
+        "12.5mm",
+    ];
+    let out = bin().args(args).assert().success();
+    let table = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(table.contains("body 1 from the library"), "{table}");
+    assert!(
+        table.contains("the alloy default: its specimens' c1 vary"),
+        "{table}"
+    );
+    let v = json(&args);
+    let m = &v["mechanics"]["input"]["materials"];
+    assert_eq!(m[0]["material"], "ss304");
+    assert_eq!(m[1]["material"], "ss304");
+    // E' of two such bodies is the source's (Hegazy's SS 304 pairs, 113.74 GPa)
+    let e = v["mechanics"]["input"]["modulus"].as_f64().unwrap();
+    assert!((e / 113.74e9 - 1.0).abs() < 1e-12, "{e}");
+    // the same as the values given by hand
+    let by_hand = json(&[
+        "thermal",
+        "--modulus",
+        "113.74GPa",
+        "--vickers-c1",
+        "6.3GPa",
+        "--vickers-c2",
+        "-0.26",
+        "--conductivity",
+        &format!("{}", v["conductivity"].as_f64().unwrap()),
+        "--radius",
+        "25mm",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.107",
+        "--load",
+        "50N",
+        "--body-radius",
+        "12.5mm",
+    ]);
+    let (a, b) = (
+        v["joint_resistance"].as_f64().unwrap(),
+        by_hand["joint_resistance"].as_f64().unwrap(),
+    );
+    assert!((a / b - 1.0).abs() < 1e-9, "{a} {b}");
+    // an explicit value wins over the library's
+    let v = json(&[&args[..], &["--vickers-c1", "5GPa", "--vickers-c2", "-0.2"]].concat());
+    assert_eq!(v["mechanics"]["hardness"]["vickers"]["c1"], 5e9);
+    // the library, and an unknown name with its close matches (exit 2)
+    let out = bin()
+        .args(["materials", "--format", "json"])
+        .assert()
+        .success();
+    let lib: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert!(lib["materials"].as_array().unwrap().len() >= 20);
+    let out = bin()
+        .args(["solve", "--material1", "inconel", "--radius", "1mm"])
+        .assert()
+        .code(2);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        e.contains("--material1") && e.contains("not a material of the library"),
+        "{e}"
+    );
+    let out = bin()
+        .args(["solve", "--material1", "ss30", "--radius", "1mm"])
+        .assert()
+        .code(2);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(e.contains("did you mean ss303"), "{e}");
+}

@@ -126,9 +126,10 @@ fn case_from(command: Command, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<C
         spec.set_input(key, input, Origin::Keyword)
             .map_err(param_error)?;
     }
-    // measured surfaces (surface1="trace.csv"): a file that cannot be read is an OSError
+    // materials from the library, measured surfaces (surface1="trace.csv"): a file that
+    // cannot be read is an OSError
     let mut io_error = None;
-    let measured = spec.measure_surfaces(&mut |path, _| {
+    let measured = spec.complete(&mut |path, _| {
         let limit = roughcontact::limits::MAX_TRACE_FILE;
         roughcontact::limits::read_bounded(std::path::Path::new(path), limit).map_err(|e| {
             let why = e.to_string();
@@ -747,6 +748,13 @@ fn _params<'py>(py: Python<'py>, command: &str) -> PyResult<Vec<Bound<'py, PyDic
                 Kind::Curvature => ("curvature".to_string(), Vec::new()),
                 Kind::Count { min, max } => (format!("count: {min} to {max}"), Vec::new()),
                 Kind::File => ("file".to_string(), Vec::new()),
+                Kind::Material => (
+                    "material".to_string(),
+                    roughcontact::materials::library()
+                        .iter()
+                        .map(|m| m.name.clone())
+                        .collect(),
+                ),
                 Kind::Choice(c) => (
                     "choice".to_string(),
                     c.values.iter().map(|v| v.name.to_string()).collect(),
@@ -762,6 +770,12 @@ fn _params<'py>(py: Python<'py>, command: &str) -> PyResult<Vec<Bound<'py, PyDic
             Ok(d)
         })
         .collect()
+}
+
+/// The materials library: the `materials` command's result.
+#[pyfunction]
+fn _materials(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    to_python(py, &roughcontact::materials::report())
 }
 
 /// The JSON schemas of the result types, by name (for the stubs).
@@ -785,6 +799,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ConvergenceError", m.py().get_type::<ConvergenceError>())?;
     m.add_function(wrap_pyfunction!(_hertz, m)?)?;
     m.add_function(wrap_pyfunction!(_gas, m)?)?;
+    m.add_function(wrap_pyfunction!(_materials, m)?)?;
     m.add_function(wrap_pyfunction!(_solve, m)?)?;
     m.add_function(wrap_pyfunction!(_thermal, m)?)?;
     m.add_function(wrap_pyfunction!(_compare, m)?)?;

@@ -393,3 +393,19 @@ def test_surface_refuses_bad_traces():
         rc.surface(x=x, z=z, form="polynomial", form_degree=0)
     with pytest.raises(TypeError):
         rc.surface(x=x)
+
+
+def test_materials_by_name_as_on_the_command_line():
+    lib = rc.materials()
+    names = [m["name"] for m in lib.materials]
+    assert "ss304" in names and "ni200" in names and "Ti-6Al-4V" in lib.not_yet
+    case = dict(radius1="25mm", roughness="1.41um", slope=0.107, load="50N", body_radius="12.5mm")
+    t = rc.thermal(material1="ss304", material2="ni200", temperature="390K", **case)
+    used = t.mechanics.input["materials"]
+    assert [u["material"] for u in used] == ["ss304", "ni200"]
+    out = subprocess.run([BIN, "thermal", "--material1", "ss304", "--material2", "ni200", "--temperature", "390K",
+                          "--radius1", "25mm", "--roughness", "1.41um", "--slope", "0.107", "--load", "50N",
+                          "--body-radius", "12.5mm", "--format", "json"], capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout)["joint_resistance"] == t.joint_resistance
+    with pytest.raises(ValueError, match="did you mean ss304"):
+        rc.solve(material1="ss3o4", radius="1mm")

@@ -36,6 +36,7 @@ pub mod hardness;
 pub mod heightmap;
 pub mod hertz;
 pub mod limits;
+pub mod materials;
 pub mod message;
 pub mod micro;
 pub mod nondim;

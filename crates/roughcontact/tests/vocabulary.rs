@@ -120,6 +120,7 @@ fn every_key_reads_a_value_of_its_kind() {
             }
             Kind::Choice(c) => c.values[c.values.len() - 1].name,
             Kind::File => "surfaces/trace 1.csv",
+            Kind::Material => "SS304",
         };
         let mut case = CaseSpec::new();
         case.set_input(key, Input::Text(text), Origin::Program)

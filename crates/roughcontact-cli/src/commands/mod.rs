@@ -7,6 +7,7 @@ pub mod figures;
 pub mod fit;
 pub mod gas;
 pub mod hertz;
+pub mod materials;
 pub mod solve;
 pub mod surface;
 pub mod sweep;

@@ -31,6 +31,56 @@ fn measured_rows(t: &mut Table, surfaces: &[roughcontact::case::MeasuredSurface]
     }
 }
 
+/// One row per body whose values came from the materials library: the entry, the keys it
+/// gave and their sources, the alloy's spread of c1 when the entry is the alloy default.
+fn library_rows(t: &mut Table, materials: &[roughcontact::case::LibraryValues]) {
+    for m in materials {
+        let mut sources: Vec<&str> = Vec::new();
+        for v in &m.values {
+            if !sources.contains(&v.source.as_str()) {
+                sources.push(&v.source);
+            }
+        }
+        let keys: Vec<String> = m
+            .values
+            .iter()
+            .map(|v| {
+                let name = v.key.rsplit('.').next().unwrap_or(&v.key).to_string();
+                match (name.as_str(), m.conductivity_temperature) {
+                    ("conductivity", Some(temp)) => format!(
+                        "conductivity {} W/(m K) at {} K",
+                        significant(v.value, 4),
+                        significant(temp, 5)
+                    ),
+                    _ => name,
+                }
+            })
+            .collect();
+        let mut text = format!(
+            "{}: {} [{}]",
+            m.material,
+            keys.join(", "),
+            sources.join("; ")
+        );
+        let (lo, hi) = (m.alloy_c1_range[0], m.alloy_c1_range[1]);
+        if m.alloy_default && hi > lo {
+            text.push_str(&format!(
+                "; the alloy default: its specimens' c1 vary from {} to {}",
+                pressure(lo),
+                pressure(hi)
+            ));
+        }
+        if let Some([a, b]) = m.conductivity_outside {
+            text.push_str(&format!(
+                "; the temperature is outside the conductivity data ({} to {} K): the end value",
+                significant(a, 5),
+                significant(b, 5)
+            ));
+        }
+        t.row(format!("body {} from the library", m.body), text);
+    }
+}
+
 /// The diagnostics of the measured surfaces' traces and maps (coarse sampling, heights
 /// far from Gaussian, anisotropy), shown with the result's own.
 fn measured_diagnostics(surfaces: &[roughcontact::case::MeasuredSurface]) -> Vec<&Diagnostics> {
@@ -197,6 +247,7 @@ impl Summary for HertzReport {
             t.row("roughness sigma", length(c.roughness()));
         }
         measured_rows(&mut t, &self.input.surfaces);
+        library_rows(&mut t, &self.input.materials);
         t.gap()
             .row("contact radius a_Hz", length(self.hertz.contact_radius))
             .row("max pressure P0_Hz", pressure(self.hertz.max_pressure))
@@ -244,6 +295,7 @@ pub fn full_table(s: &FullReport) -> Table {
         .row("roughness sigma", length(c.roughness()))
         .row("slope m", significant(c.slope(), 4));
     measured_rows(&mut t, &s.input.surfaces);
+    library_rows(&mut t, &s.input.materials);
     t.row(
         "alpha, tau (Eqs. 22, 23)",
         format!(
@@ -335,6 +387,7 @@ pub fn approx_table(s: &ApproxReport) -> Table {
     );
     t.row("load F", force(s.load));
     measured_rows(&mut t, &s.input.surfaces);
+    library_rows(&mut t, &s.input.materials);
     t.row(
         "alpha, tau (Eqs. 22, 23)",
         format!(
@@ -601,6 +654,7 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
     t.row("roughness sigma", length(i.surface.roughness))
         .row("slope m", significant(i.surface.slope, 4));
     measured_rows(&mut t, &i.surfaces);
+    library_rows(&mut t, &i.materials);
     t.gap()
         .row(
             "microhardness H_mic",
@@ -894,6 +948,52 @@ impl Summary for roughcontact::validation::GasValidation {
             );
         }
         out
+    }
+    fn diagnostics(&self) -> Vec<&Diagnostics> {
+        Vec::new()
+    }
+}
+
+impl Summary for roughcontact::materials::MaterialsReport {
+    fn summary(&self) -> String {
+        use roughcontact::materials::Conductivity;
+        let mut t = Table::new(
+            "Materials library (--material1, --material2): E from E' with nu; k, c1, c2 as measured",
+        );
+        for m in &self.materials {
+            let e = &m.entry;
+            let k = match &e.conductivity {
+                Conductivity::Constant(k) => format!("k {} W/(m K)", significant(*k, 4)),
+                Conductivity::Table(rows) => format!(
+                    "k {}-{} W/(m K) over {}-{} K",
+                    significant(rows.iter().map(|r| r[1]).fold(f64::INFINITY, f64::min), 4),
+                    significant(
+                        rows.iter().map(|r| r[1]).fold(f64::NEG_INFINITY, f64::max),
+                        4
+                    ),
+                    significant(rows[0][0], 5),
+                    significant(rows[rows.len() - 1][0], 5)
+                ),
+            };
+            t.row(
+                if m.alloy_default {
+                    e.name.clone()
+                } else {
+                    format!("  {}", e.name)
+                },
+                format!(
+                    "E {}, nu {}, {k}, c1 {}, c2 {}   [{}]",
+                    pressure(m.modulus),
+                    significant(e.poisson, 3),
+                    pressure(e.vickers_c1),
+                    significant(e.vickers_c2, 3),
+                    e.sources.vickers
+                ),
+            );
+        }
+        t.gap()
+            .row("not yet (no sourced values)", self.not_yet.join(", "));
+        t.render()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()

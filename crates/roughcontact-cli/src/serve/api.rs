@@ -244,7 +244,7 @@ pub fn case_of(body: Result<Bytes, BytesRejection>, state: &State) -> Result<Cas
             "the request body is not UTF-8",
         )
     })?;
-    let case = CaseSpec::from_json(text, "request body").map_err(|e| ApiError::param(&e))?;
+    let mut case = CaseSpec::from_json(text, "request body").map_err(|e| ApiError::param(&e))?;
     if let Some((key, _)) = case
         .entries()
         .find(|(k, _)| k.param.info().kind == roughcontact::params::Kind::File)
@@ -257,6 +257,7 @@ pub fn case_of(body: Result<Bytes, BytesRejection>, state: &State) -> Result<Cas
                 .into(),
         }));
     }
+    case.apply_materials().map_err(|e| ApiError::param(&e))?;
     let grid = Key::effective(Param::GridPoints);
     if let Some(n) = case
         .count(Param::GridPoints)

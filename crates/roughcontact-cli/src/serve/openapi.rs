@@ -34,6 +34,11 @@ fn key_schema(key: Key) -> Value {
             "oneOf": [{"type": "string"}, {"type": "number"}],
             "examples": [info.example],
         }),
+        Kind::Material => json!({
+            "description": help,
+            "type": "string",
+            "enum": roughcontact::materials::library().iter().map(|m| m.name.as_str()).collect::<Vec<_>>(),
+        }),
         Kind::File => json!({
             "description": format!("{help} (refused by this server: it reads no files)"),
             "type": "string",

@@ -200,6 +200,20 @@ fn field(key: Key, label: &str) -> String {
             s.push_str("</select>");
             s
         }
+        Kind::Material => {
+            let mut s = format!("<select name=\"{name}\" id=\"f-{name}\" title=\"{help}\">");
+            s.push_str("<option value=\"\">none</option>");
+            for m in roughcontact::materials::library() {
+                let _ = write!(
+                    s,
+                    "<option value=\"{0}\" title=\"{1}\">{0}</option>",
+                    escape(&m.name),
+                    escape(&m.title)
+                );
+            }
+            s.push_str("</select>");
+            s
+        }
         _ => format!(
             "<input name=\"{name}\" id=\"f-{name}\" placeholder=\"{}\" title=\"{help}\" \
              autocomplete=\"off\" spellcheck=\"false\">",

@@ -39,6 +39,7 @@ __all__ = [
     "gas",
     "sweep",
     "solve_batch",
+    "materials",
     "surface",
     "uncertainty",
     "uncertainty_plan",
@@ -235,6 +236,17 @@ def solve_batch(**case):
     result = {k: v.reshape(shape) for k, v in out.items()}
     result["errors"] = errors
     return result
+
+
+def materials():
+    """The materials library (the names of ``material1=``/``material2=``): a ``Result``
+    with ``materials``, a list of entries (``name``, ``alloy``, ``title``, ``aliases``,
+    ``tests``, ``pair_modulus``, ``modulus``, ``poisson``, ``conductivity`` (a number or
+    ``[[T, k], ...]``), ``vickers_c1``, ``vickers_c2``, ``sources`` (the citation key of
+    each value), ``alloy_default``), and ``not_yet``, the alloys without sourced values.
+    The keys of ``roughcontact materials --format json``.
+    """
+    return Result(_roughcontact._materials())
 
 
 def surface(path=None, *, x=None, z=None, **options):

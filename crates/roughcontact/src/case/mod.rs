@@ -27,9 +27,11 @@
 //! [`CaseSpec::microhardness`], [`CaseSpec::problem`], [`CaseSpec::approx_options`],
 //! [`CaseSpec::solver_config`].
 
+mod library;
 mod measured;
 mod resolve;
 
+pub use library::LibraryValues;
 pub use measured::{MeasuredSurface, ReadResult};
 
 pub use resolve::{FlatSurface, Geometry, NominalPressure};
@@ -54,6 +56,8 @@ pub enum Origin {
     Request,
     /// Measured: from the file of a body's `surface` key (its path as given).
     Measured(String),
+    /// From the materials library: the entry of a body's `material` key.
+    Library(String),
     /// Set by a program through the library.
     Program,
 }
@@ -98,6 +102,7 @@ pub enum Input<'a> {
 pub struct CaseSpec {
     entries: BTreeMap<Key, Entry>,
     measured: Vec<MeasuredSurface>,
+    materials: Vec<LibraryValues>,
 }
 
 /// The name of a JSON case that is not an object of case keys, in its error
@@ -119,6 +124,7 @@ pub fn expected(kind: Kind) -> String {
         Kind::Count { .. } => "a whole number".into(),
         Kind::Choice(info) => format!("one of {}", info.names()),
         Kind::File => "a file's path (text)".into(),
+        Kind::Material => "the name of a material of the library".into(),
     }
 }
 
@@ -214,6 +220,11 @@ impl CaseSpec {
         }
     }
 
+    /// The values taken from the materials library ([`CaseSpec::apply_materials`]).
+    pub fn library_values(&self) -> &[LibraryValues] {
+        &self.materials
+    }
+
     /// The surfaces measured from files so far ([`CaseSpec::measure_surfaces`]).
     pub fn measured(&self) -> &[MeasuredSurface] {
         &self.measured
@@ -269,6 +280,7 @@ impl CaseSpec {
             out.entries.insert(*key, entry.clone());
         }
         out.measured.extend(overrides.measured.iter().cloned());
+        out.materials.extend(overrides.materials.iter().cloned());
         out
     }
 
@@ -337,7 +349,7 @@ impl CaseSpec {
         for (key, entry) in self
             .entries
             .iter()
-            .filter(|(_, e)| !matches!(e.origin, Origin::Measured(_)))
+            .filter(|(_, e)| !matches!(e.origin, Origin::Measured(_) | Origin::Library(_)))
         {
             let value = match &entry.value {
                 Value::Number(v) if v.is_infinite() => "\"flat\"".to_string(),
@@ -385,7 +397,7 @@ pub fn unknown(name: &str, front_end: FrontEnd) -> ParamError {
 }
 
 /// Levenshtein distance on chars (short names only).
-fn edit_distance(a: &str, b: &str) -> usize {
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().take(64).collect();
     let b: Vec<char> = b.chars().take(64).collect();
     let mut prev: Vec<usize> = (0..=b.len()).collect();
@@ -475,6 +487,25 @@ fn parse_input(key: Key, input: Input<'_>) -> Result<Value, ParamError> {
                     param: name,
                     text: t.to_string(),
                     why: format!("expected {}", expected(kind)),
+                }),
+            Input::Number(v) => Err(wrong_type(&v.to_string())),
+            Input::Integer(i) => Err(wrong_type(&i.to_string())),
+            Input::Other(t) => Err(wrong_type(t)),
+        },
+        Kind::Material => match input {
+            Input::Text(t) => crate::materials::find(t)
+                .map(|m| Value::Text(m.name.clone()))
+                .map_err(|close| ParamError::Unreadable {
+                    param: name,
+                    text: t.to_string(),
+                    why: if close.is_empty() {
+                        "not a material of the library (the materials command lists them)".into()
+                    } else {
+                        format!(
+                            "not a material of the library; did you mean {}?",
+                            close.join(", ")
+                        )
+                    },
                 }),
             Input::Number(v) => Err(wrong_type(&v.to_string())),
             Input::Integer(i) => Err(wrong_type(&i.to_string())),

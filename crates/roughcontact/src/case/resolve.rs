@@ -327,13 +327,23 @@ impl CaseSpec {
     /// The equivalent contact (Eqs. 1, 4, 5, 20). With `require_roughness`, a case without
     /// any roughness is refused; otherwise it is smooth.
     pub fn contact(&self, require_roughness: bool) -> Result<EquivalentContact, ParamError> {
-        let modulus = self.effective_modulus()?;
-        let radius = self.effective_radius()?;
-        self.check_family(Family::Roughness)?;
-        self.check_family(Family::Slope)?;
         // a surface file gives a body's roughness and slope once it is measured (the front
         // ends measure before they resolve; a program calls measure_surfaces)
         for body in [B1, B2] {
+            let key = Key::body(Param::Material, body);
+            if self.contains(key)
+                && !self
+                    .library_values()
+                    .iter()
+                    .any(|v| v.body == body.number())
+            {
+                return Err(ParamError::missing(
+                    Key::body(Param::Modulus, body),
+                    crate::message::Message::default()
+                        .n(key)
+                        .t(" names a material whose values have not been applied (CaseSpec::apply_materials)"),
+                ));
+            }
             let key = Key::body(Param::Surface, body);
             if self.contains(key) && !self.contains(Key::body(Param::Roughness, body)) {
                 return Err(ParamError::missing(
@@ -344,6 +354,10 @@ impl CaseSpec {
                 ));
             }
         }
+        let modulus = self.effective_modulus()?;
+        let radius = self.effective_radius()?;
+        self.check_family(Family::Roughness)?;
+        self.check_family(Family::Slope)?;
         let s1 = self.checked(Key::body(Param::Roughness, B1), check::non_negative)?;
         let s2 = self.checked(Key::body(Param::Roughness, B2), check::non_negative)?;
         let m1 = self.checked(Key::body(Param::Slope, B1), check::non_negative)?;

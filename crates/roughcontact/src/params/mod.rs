@@ -42,6 +42,8 @@ pub enum Kind {
     /// The path of a file a front end reads (a measured surface); the web API refuses it
     /// (its requests never touch the file system).
     File,
+    /// The name of an entry of the materials library ([`crate::materials`]).
+    Material,
 }
 
 /// Whether a parameter is given for the equivalent contact, per body, or both ways.
@@ -229,6 +231,10 @@ params! {
     /// Poisson's ratio per body.
     Poisson = "poisson", Q(Quantity::Dimensionless), PerBody, Contact, alt(Family::Modulus, 0, 1),
         "0.3", "", "Poisson's ratio of body #, in (-1, 0.5]";
+    /// A body's material from the library.
+    Material = "material", Kind::Material, PerBody, Contact, None,
+        "ss304", "",
+        "Material of body # from the library (ss304, ni200, ...; the materials command lists them): its modulus, Poisson's ratio, conductivity and Vickers coefficients where not given";
     /// A measured surface of a body: its trace or height map.
     Surface = "surface", Kind::File, PerBody, Contact, None,
         "trace1.csv", "",
@@ -266,7 +272,7 @@ params! {
         "1atm", "Gas pressure, e.g. 1atm, 100torr, 10kPa, 1mbar (0: a vacuum)", "";
     /// Mean temperature of the joint.
     Temperature = "temperature", Q(Quantity::Temperature), Effective, Gas, None,
-        "300K", "Mean temperature of the joint (gas properties, accommodation, radiation), e.g. 400K or 25degC", "";
+        "300K", "Mean temperature of the joint (gas properties, accommodation, radiation, the library's conductivities), e.g. 400K or 25degC", "";
     /// Thermal accommodation coefficient.
     Accommodation = "accommodation", Q(Quantity::Dimensionless), Both, Gas, alt(Family::Accommodation, 0, 1),
         "0.8", "Thermal accommodation coefficient of the gas on both surfaces, in (0, 1] (absent: estimated, see accommodation_model)",

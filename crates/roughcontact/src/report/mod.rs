@@ -88,6 +88,7 @@ fn hertz_unchecked(case: &CaseSpec) -> Result<HertzReport, SolveError> {
             load,
             contact,
             surfaces: case.measured().to_vec(),
+            materials: case.library_values().to_vec(),
         },
         alpha,
         tau,
@@ -198,6 +199,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
             load: problem.load(),
             contact,
             surfaces: case.measured().to_vec(),
+            materials: case.library_values().to_vec(),
         },
         hardness,
         greenwood_tripp,
@@ -274,6 +276,7 @@ fn approx_report(case: &CaseSpec, a: ApproxSolution) -> Result<ApproxReport, Sol
             load,
             contact,
             surfaces: case.measured().to_vec(),
+            materials: case.library_values().to_vec(),
         },
         hardness,
         contact: Macrocontact {
@@ -634,6 +637,7 @@ fn conforming_parts(case: &CaseSpec) -> Result<(ConformingReport, Conforming), S
         geometry: "flat",
         input: FlatInput {
             surfaces: case.measured().to_vec(),
+            materials: case.library_values().to_vec(),
             pressure: np.pressure,
             load: np.load,
             body_radius: np.body_radius,

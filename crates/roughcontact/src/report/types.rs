@@ -31,6 +31,10 @@ pub struct InputEcho {
     /// their roughness and slope came from (absent when none was given).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub surfaces: Vec<crate::case::MeasuredSurface>,
+    /// The values taken from the materials library for the bodies' `material` keys, with
+    /// their sources (absent when no material was named).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub materials: Vec<crate::case::LibraryValues>,
 }
 
 /// `hertz`: the smooth contact and the dimensionless groups.
@@ -275,6 +279,10 @@ pub struct FlatInput {
     /// The bodies' surfaces measured from files (absent when none was given).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub surfaces: Vec<crate::case::MeasuredSurface>,
+    /// The values taken from the materials library for the bodies' `material` keys, with
+    /// their sources (absent when no material was named).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub materials: Vec<crate::case::LibraryValues>,
 }
 
 /// `solve` for a flat-flat (conforming) joint: the CMY microcontacts at the nominal

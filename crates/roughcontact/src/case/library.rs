@@ -1,0 +1,165 @@
+//! A body's `material`: the library's values for the keys the case does not give.
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use super::{CaseSpec, Entry, Origin, ReadResult, Value};
+use crate::error::ParamError;
+use crate::materials::{self, Material};
+use crate::params::{Body, FrontEnd, Key, Param};
+
+/// One value taken from the library.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LibraryValue {
+    /// The key it was given for (TOML spelling: `body1.modulus`, `vickers_c1`).
+    pub key: String,
+    /// The value, SI.
+    pub value: f64,
+    /// The citation key of its source (docs/references.md).
+    pub source: String,
+}
+
+/// The values a body's material gave the case.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LibraryValues {
+    /// The body (1 or 2).
+    pub body: u8,
+    /// The library entry.
+    pub material: String,
+    /// What the entry is.
+    pub title: String,
+    /// Whether the entry is its alloy's default (its specimens' values vary: see
+    /// `alloy_c1_range`) rather than a measured specimen.
+    pub alloy_default: bool,
+    /// The values taken (keys the case gave itself are not).
+    pub values: Vec<LibraryValue>,
+    /// The temperature the conductivity was evaluated at, K (null: the source gives one
+    /// value without its temperature).
+    #[schemars(extend("x-unit" = "K"))]
+    pub conductivity_temperature: Option<f64>,
+    /// The conductivity table's range when the temperature was outside it (its end value
+    /// was used), K.
+    pub conductivity_outside: Option<[f64; 2]>,
+    /// The range of the Vickers coefficient c1 over the alloy's entries, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub alloy_c1_range: [f64; 2],
+}
+
+impl CaseSpec {
+    /// The library's values of each body's `material` for the keys the case does not
+    /// give: per body `modulus` and `poisson` (unless the effective `modulus` is given),
+    /// `conductivity` (unless the effective one is given; evaluated at the case's
+    /// `temperature`), and the softer body's Vickers coefficients (the lower hardness at a
+    /// 10 um diagonal; unless a `hardness` or `vickers_c1`/`vickers_c2` is given). Values
+    /// taken have origin [`Origin::Library`]; [`CaseSpec::library_values`] lists them.
+    pub fn apply_materials(&mut self) -> Result<(), ParamError> {
+        let mut chosen: Vec<(Body, &'static Material)> = Vec::new();
+        for body in Body::BOTH {
+            let key = Key::body(Param::Material, body);
+            let Some(name) = self.text(key) else { continue };
+            if self.materials.iter().any(|v| v.body == body.number()) {
+                continue; // applied already
+            }
+            let m = materials::find(name).map_err(|_| ParamError::Unreadable {
+                param: key.into(),
+                text: name.to_string(),
+                why: "not a material of the library".into(),
+            })?;
+            chosen.push((body, m));
+        }
+        let given = |case: &CaseSpec, key: Key| {
+            case.entries
+                .get(&key)
+                .is_some_and(|e| !matches!(e.origin, Origin::Library(_)))
+        };
+        let temperature = self.number(Param::Temperature);
+        let mut records = Vec::new();
+        for &(body, m) in &chosen {
+            let mut values = Vec::new();
+            let mut put = |case: &mut CaseSpec, key: Key, value: f64, source: &str| {
+                case.entries.insert(
+                    key,
+                    Entry {
+                        value: Value::Number(value),
+                        origin: Origin::Library(m.name.clone()),
+                    },
+                );
+                values.push(LibraryValue {
+                    key: key.spelled(FrontEnd::Toml),
+                    value,
+                    source: source.to_string(),
+                });
+            };
+            if !given(self, Key::effective(Param::Modulus)) {
+                for (param, value, source) in [
+                    (Param::Modulus, m.modulus(), &m.sources.pair_modulus),
+                    (Param::Poisson, m.poisson, &m.sources.poisson),
+                ] {
+                    let key = Key::body(param, body);
+                    if !given(self, key) {
+                        put(self, key, value, source);
+                    }
+                }
+            }
+            let mut conductivity = None;
+            let key = Key::body(Param::Conductivity, body);
+            if !given(self, Key::effective(Param::Conductivity)) && !given(self, key) {
+                let k = m.conductivity_at(temperature);
+                put(self, key, k.value, &m.sources.conductivity);
+                conductivity = Some(k);
+            }
+            let (lo, hi) = materials::c1_range(&m.alloy);
+            records.push(LibraryValues {
+                body: body.number(),
+                material: m.name.clone(),
+                title: m.title.clone(),
+                alloy_default: m.is_default(),
+                values,
+                conductivity_temperature: conductivity.and_then(|k| k.temperature),
+                conductivity_outside: conductivity.and_then(|k| k.outside).map(|(a, b)| [a, b]),
+                alloy_c1_range: [lo, hi],
+            });
+        }
+        let hardness_given = [Param::Hardness, Param::VickersC1, Param::VickersC2]
+            .into_iter()
+            .any(|p| given(self, Key::effective(p)));
+        let softer = chosen.iter().enumerate().min_by(|a, b| {
+            a.1 .1
+                .hardness_at_10um()
+                .total_cmp(&b.1 .1.hardness_at_10um())
+        });
+        if let (false, Some((i, &(_, m)))) = (hardness_given, softer) {
+            for (param, value) in [
+                (Param::VickersC1, m.vickers_c1),
+                (Param::VickersC2, m.vickers_c2),
+            ] {
+                let key = Key::effective(param);
+                self.entries.insert(
+                    key,
+                    Entry {
+                        value: Value::Number(value),
+                        origin: Origin::Library(m.name.clone()),
+                    },
+                );
+                records[i].values.push(LibraryValue {
+                    key: key.spelled(FrontEnd::Toml),
+                    value,
+                    source: m.sources.vickers.clone(),
+                });
+            }
+        }
+        self.materials.extend(records);
+        Ok(())
+    }
+
+    /// Everything a front end does to a case before it is resolved: the library's values
+    /// of the bodies' materials ([`CaseSpec::apply_materials`]), then the measured
+    /// surfaces read with `read` ([`CaseSpec::measure_surfaces`]).
+    pub fn complete(
+        &mut self,
+        read: &mut dyn FnMut(&str, &Origin) -> ReadResult,
+    ) -> Result<(), ParamError> {
+        self.apply_materials()?;
+        self.measure_surfaces(read)
+    }
+}
