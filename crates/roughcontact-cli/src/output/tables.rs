@@ -11,6 +11,24 @@ use roughcontact::validation::{ConformingValidation, Errors, Group, ThermalValid
 
 use super::{area, force, length, pressure, significant, Summary, Table};
 
+/// Where inputs came from: measured surfaces and library values, one row per body each.
+fn origin_rows(
+    t: &mut Table,
+    surfaces: &[roughcontact::case::MeasuredSurface],
+    materials: &[roughcontact::case::LibraryValues],
+) {
+    measured_rows(t, surfaces);
+    library_rows(t, materials);
+}
+
+/// The row of the dimensionless groups.
+fn alpha_tau_row(t: &mut Table, alpha: f64, tau: f64) -> &mut Table {
+    t.row(
+        "alpha, tau (Eqs. 22, 23)",
+        format!("{}, {}", significant(alpha, 5), significant(tau, 5)),
+    )
+}
+
 /// One row per body whose roughness and slope were measured from a file.
 fn measured_rows(t: &mut Table, surfaces: &[roughcontact::case::MeasuredSurface]) {
     for m in surfaces {
@@ -246,8 +264,7 @@ impl Summary for HertzReport {
         if self.alpha.is_some() {
             t.row("roughness sigma", length(c.roughness()));
         }
-        measured_rows(&mut t, &self.input.surfaces);
-        library_rows(&mut t, &self.input.materials);
+        origin_rows(&mut t, &self.input.surfaces, &self.input.materials);
         t.gap()
             .row("contact radius a_Hz", length(self.hertz.contact_radius))
             .row("max pressure P0_Hz", pressure(self.hertz.max_pressure))
@@ -294,17 +311,8 @@ pub fn full_table(s: &FullReport) -> Table {
         .row("equivalent radius rho", length(c.radius()))
         .row("roughness sigma", length(c.roughness()))
         .row("slope m", significant(c.slope(), 4));
-    measured_rows(&mut t, &s.input.surfaces);
-    library_rows(&mut t, &s.input.materials);
-    t.row(
-        "alpha, tau (Eqs. 22, 23)",
-        format!(
-            "{}, {}",
-            significant(s.contact.alpha, 5),
-            significant(s.contact.tau, 5)
-        ),
-    )
-    .gap();
+    origin_rows(&mut t, &s.input.surfaces, &s.input.materials);
+    alpha_tau_row(&mut t, s.contact.alpha, s.contact.tau).gap();
     macrocontact_rows(
         &mut t,
         &s.contact,
@@ -386,17 +394,8 @@ pub fn approx_table(s: &ApproxReport) -> Table {
         "Rough sphere-flat contact, approximate model (Bahrami et al. 2004, Eqs. 17-32)",
     );
     t.row("load F", force(s.load));
-    measured_rows(&mut t, &s.input.surfaces);
-    library_rows(&mut t, &s.input.materials);
-    t.row(
-        "alpha, tau (Eqs. 22, 23)",
-        format!(
-            "{}, {}",
-            significant(s.contact.alpha, 5),
-            significant(s.contact.tau, 5)
-        ),
-    )
-    .gap();
+    origin_rows(&mut t, &s.input.surfaces, &s.input.materials);
+    alpha_tau_row(&mut t, s.contact.alpha, s.contact.tau).gap();
     macrocontact_rows(
         &mut t,
         &s.contact,
@@ -653,8 +652,7 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
     }
     t.row("roughness sigma", length(i.surface.roughness))
         .row("slope m", significant(i.surface.slope, 4));
-    measured_rows(&mut t, &i.surfaces);
-    library_rows(&mut t, &i.materials);
+    origin_rows(&mut t, &i.surfaces, &i.materials);
     t.gap()
         .row(
             "microhardness H_mic",
