@@ -43,9 +43,13 @@ pub fn case_toml(data: &[u8]) {
         let again = CaseSpec::from_toml(&case.to_toml(), "again").expect("a written case reads");
         assert_eq!(again.to_toml(), case.to_toml());
     }
-    let Ok(case) = CaseSpec::from_toml(text, "fuzz") else {
+    let Ok(mut case) = CaseSpec::from_toml(text, "fuzz") else {
         return;
     };
+    // the bodies' materials (no files: a surface key stays unmeasured and is refused)
+    if case.apply_materials().is_err() {
+        return;
+    }
     if let Ok(r) = report::hertz(&case) {
         assert!(first_non_finite(&r).is_none());
     }

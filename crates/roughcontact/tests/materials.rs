@@ -252,3 +252,30 @@ fn given_values_win_and_the_softer_body_gives_the_hardness() {
         .unwrap_err();
     assert!(e.to_string().contains("did you mean ss304"), "{e}");
 }
+
+#[test]
+fn a_new_temperature_refreshes_the_library_conductivity_only() {
+    let mut c = CaseSpec::default();
+    c.set_input(
+        Key::body(Param::Material, Body::One),
+        Input::Text("ni200"),
+        Origin::Flag,
+    )
+    .unwrap();
+    c.set_input(
+        Key::body(Param::Material, Body::Two),
+        Input::Text("ss304"),
+        Origin::Flag,
+    )
+    .unwrap();
+    c.set(Key::body(Param::Conductivity, Body::Two), 20.0)
+        .unwrap();
+    c.set(Param::Temperature, 383.15).unwrap();
+    c.apply_materials().unwrap();
+    assert_eq!(c.body_number(Param::Conductivity, Body::One), Some(75.9));
+    c.set(Param::Temperature, 393.15).unwrap();
+    c.refresh_library_conductivities();
+    assert_eq!(c.body_number(Param::Conductivity, Body::One), Some(75.3));
+    assert_eq!(c.body_number(Param::Conductivity, Body::Two), Some(20.0));
+    assert_eq!(c.library_values()[0].conductivity_temperature, Some(393.15));
+}

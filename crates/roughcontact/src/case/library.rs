@@ -152,6 +152,43 @@ impl CaseSpec {
         Ok(())
     }
 
+    /// The library's conductivities evaluated again at the case's `temperature` (after a
+    /// change of the temperature, e.g. a sample of an uncertainty run); values the case
+    /// gives itself are kept.
+    pub fn refresh_library_conductivities(&mut self) {
+        let temperature = self.number(Param::Temperature);
+        for record in &mut self.materials {
+            let Ok(m) = materials::find(&record.material) else {
+                continue;
+            };
+            let Some(body) = Body::BOTH.into_iter().find(|b| b.number() == record.body) else {
+                continue;
+            };
+            let key = Key::body(Param::Conductivity, body);
+            let from_library = self
+                .entries
+                .get(&key)
+                .is_some_and(|e| matches!(&e.origin, Origin::Library(n) if *n == m.name));
+            if !from_library {
+                continue;
+            }
+            let k = m.conductivity_at(temperature);
+            self.entries.insert(
+                key,
+                Entry {
+                    value: Value::Number(k.value),
+                    origin: Origin::Library(m.name.clone()),
+                },
+            );
+            let name = key.spelled(FrontEnd::Toml);
+            for v in record.values.iter_mut().filter(|v| v.key == name) {
+                v.value = k.value;
+            }
+            record.conductivity_temperature = k.temperature;
+            record.conductivity_outside = k.outside.map(|(a, b)| [a, b]);
+        }
+    }
+
     /// Everything a front end does to a case before it is resolved: the library's values
     /// of the bodies' materials ([`CaseSpec::apply_materials`]), then the measured
     /// surfaces read with `read` ([`CaseSpec::measure_surfaces`]).

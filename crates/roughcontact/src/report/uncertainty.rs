@@ -467,7 +467,9 @@ impl UncertaintyRun {
                 over.set(k, *v)?;
             }
         }
-        let spec = self.case.merged_with(&over);
+        let mut spec = self.case.merged_with(&over);
+        // a sampled temperature changes the library's k(T)
+        spec.refresh_library_conductivities();
         let value = match self.evaluate {
             Evaluate::Thermal => super::thermal(&spec, solver).map(serde_json::to_value),
             Evaluate::Solve => super::solve(&spec, solver).map(serde_json::to_value),
