@@ -147,11 +147,15 @@ pub struct ConductivityValue {
 /// which a test rules out).
 pub fn library() -> &'static [Material] {
     static LIB: OnceLock<Vec<Material>> = OnceLock::new();
-    LIB.get_or_init(|| {
-        toml::from_str::<File>(LIBRARY)
-            .map(|f| f.entry)
-            .unwrap_or_default()
-    })
+    LIB.get_or_init(|| parse(LIBRARY).unwrap_or_default())
+}
+
+/// Reads a materials file (the format of [`LIBRARY`]): a missing, unknown or mistyped
+/// property is an error naming it and its line.
+pub fn parse(text: &str) -> Result<Vec<Material>, String> {
+    toml::from_str::<File>(text)
+        .map(|f| f.entry)
+        .map_err(|e| e.to_string().trim().to_string())
 }
 
 /// The entry named `name` (case-insensitive; an alias names its alloy's default), or the

@@ -279,3 +279,16 @@ fn a_new_temperature_refreshes_the_library_conductivity_only() {
     assert_eq!(c.body_number(Param::Conductivity, Body::Two), Some(20.0));
     assert_eq!(c.library_values()[0].conductivity_temperature, Some(393.15));
 }
+
+#[test]
+fn a_property_of_the_wrong_kind_in_a_materials_file_is_a_clear_error() {
+    let good = materials::LIBRARY;
+    assert!(materials::parse(good).is_ok());
+    let e = materials::parse(&good.replacen("poisson = 0.3", "poisson = \"0.3\"", 1)).unwrap_err();
+    assert!(e.contains("poisson") && e.contains("line"), "{e}");
+    let e = materials::parse(&good.replacen("vickers_c2 = -0.26", "", 1)).unwrap_err();
+    assert!(e.contains("vickers_c2"), "{e}");
+    let e = materials::parse(&good.replacen("poisson = 0.3", "poisson = 0.3\nhardness = 1", 1))
+        .unwrap_err();
+    assert!(e.contains("hardness"), "{e}");
+}
