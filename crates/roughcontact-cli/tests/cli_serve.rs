@@ -341,4 +341,14 @@ fn binding_beyond_loopback_needs_a_flag() {
         .args(["serve", "--max-grid-points", "5"])
         .assert()
         .code(2);
+    // a worker count beyond any machine is refused, not a panic of the pool
+    let out = bin()
+        .args(["serve", "--port", "0", "--workers", "18446744073709551615"])
+        .assert()
+        .code(2);
+    let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        e.contains("--workers") && !e.contains("internal error"),
+        "{e}"
+    );
 }

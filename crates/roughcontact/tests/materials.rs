@@ -274,7 +274,7 @@ fn a_new_temperature_refreshes_the_library_conductivity_only() {
     c.apply_materials().unwrap();
     assert_eq!(c.body_number(Param::Conductivity, Body::One), Some(75.9));
     c.set(Param::Temperature, 393.15).unwrap();
-    c.refresh_library_conductivities();
+    c.refresh_library_conductivities().unwrap();
     assert_eq!(c.body_number(Param::Conductivity, Body::One), Some(75.3));
     assert_eq!(c.body_number(Param::Conductivity, Body::Two), Some(20.0));
     assert_eq!(c.library_values()[0].conductivity_temperature, Some(393.15));
@@ -291,4 +291,24 @@ fn a_property_of_the_wrong_kind_in_a_materials_file_is_a_clear_error() {
     let e = materials::parse(&good.replacen("poisson = 0.3", "poisson = 0.3\nhardness = 1", 1))
         .unwrap_err();
     assert!(e.contains("hardness"), "{e}");
+}
+
+#[test]
+fn a_temperature_that_breaks_its_rule_is_refused_by_name() {
+    for t in [f64::NAN, -5.0, 0.0, f64::INFINITY] {
+        let mut c = CaseSpec::default();
+        c.set_input(
+            Key::body(Param::Material, Body::One),
+            Input::Text("ni200"),
+            Origin::Flag,
+        )
+        .unwrap();
+        c.set(Param::Temperature, t).unwrap();
+        let e = c.apply_materials().unwrap_err();
+        assert_eq!(
+            e.param().map(|n| n.name()),
+            Some("temperature".to_string()),
+            "{t}"
+        );
+    }
 }

@@ -12,13 +12,9 @@ use roughcontact::validation::{ConformingValidation, Errors, Group, ThermalValid
 use super::{area, force, length, pressure, significant, Summary, Table};
 
 /// Where inputs came from: measured surfaces and library values, one row per body each.
-fn origin_rows(
-    t: &mut Table,
-    surfaces: &[roughcontact::case::MeasuredSurface],
-    materials: &[roughcontact::case::LibraryValues],
-) {
-    measured_rows(t, surfaces);
-    library_rows(t, materials);
+fn origin_rows(t: &mut Table, origins: &roughcontact::report::InputOrigins) {
+    measured_rows(t, &origins.surfaces);
+    library_rows(t, &origins.materials);
 }
 
 /// The row of the dimensionless groups.
@@ -64,8 +60,9 @@ fn library_rows(t: &mut Table, materials: &[roughcontact::case::LibraryValues]) 
             .iter()
             .map(|v| {
                 let name = v.key.rsplit('.').next().unwrap_or(&v.key).to_string();
+                let conductivity = roughcontact::Param::Conductivity.info().name;
                 match (name.as_str(), m.conductivity_temperature) {
-                    ("conductivity", Some(temp)) => format!(
+                    (n, Some(temp)) if n == conductivity => format!(
                         "conductivity {} W/(m K) at {} K",
                         significant(v.value, 4),
                         significant(temp, 5)
@@ -264,7 +261,7 @@ impl Summary for HertzReport {
         if self.alpha.is_some() {
             t.row("roughness sigma", length(c.roughness()));
         }
-        origin_rows(&mut t, &self.input.surfaces, &self.input.materials);
+        origin_rows(&mut t, &self.input.origins);
         t.gap()
             .row("contact radius a_Hz", length(self.hertz.contact_radius))
             .row("max pressure P0_Hz", pressure(self.hertz.max_pressure))
@@ -277,7 +274,7 @@ impl Summary for HertzReport {
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         let mut own = vec![&self.diagnostics];
-        own.extend(measured_diagnostics(&self.input.surfaces));
+        own.extend(measured_diagnostics(&self.input.origins.surfaces));
         own
     }
 }
@@ -311,7 +308,7 @@ pub fn full_table(s: &FullReport) -> Table {
         .row("equivalent radius rho", length(c.radius()))
         .row("roughness sigma", length(c.roughness()))
         .row("slope m", significant(c.slope(), 4));
-    origin_rows(&mut t, &s.input.surfaces, &s.input.materials);
+    origin_rows(&mut t, &s.input.origins);
     alpha_tau_row(&mut t, s.contact.alpha, s.contact.tau).gap();
     macrocontact_rows(
         &mut t,
@@ -394,7 +391,7 @@ pub fn approx_table(s: &ApproxReport) -> Table {
         "Rough sphere-flat contact, approximate model (Bahrami et al. 2004, Eqs. 17-32)",
     );
     t.row("load F", force(s.load));
-    origin_rows(&mut t, &s.input.surfaces, &s.input.materials);
+    origin_rows(&mut t, &s.input.origins);
     alpha_tau_row(&mut t, s.contact.alpha, s.contact.tau).gap();
     macrocontact_rows(
         &mut t,
@@ -503,13 +500,13 @@ impl Summary for SolveReport {
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         let (mut own, surfaces) = match self {
-            SolveReport::Full(f) => (vec![&f.diagnostics], &f.input.surfaces),
-            SolveReport::Approx(a) => (vec![&a.diagnostics], &a.input.surfaces),
+            SolveReport::Full(f) => (vec![&f.diagnostics], &f.input.origins.surfaces),
+            SolveReport::Approx(a) => (vec![&a.diagnostics], &a.input.origins.surfaces),
             SolveReport::Both(b) => (
                 vec![&b.full.diagnostics, &b.approx.diagnostics],
-                &b.full.input.surfaces,
+                &b.full.input.origins.surfaces,
             ),
-            SolveReport::Conforming(c) => (vec![&c.diagnostics], &c.input.surfaces),
+            SolveReport::Conforming(c) => (vec![&c.diagnostics], &c.input.origins.surfaces),
         };
         own.extend(measured_diagnostics(surfaces));
         own
@@ -652,7 +649,7 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
     }
     t.row("roughness sigma", length(i.surface.roughness))
         .row("slope m", significant(i.surface.slope, 4));
-    origin_rows(&mut t, &i.surfaces, &i.materials);
+    origin_rows(&mut t, &i.origins);
     t.gap()
         .row(
             "microhardness H_mic",
@@ -735,9 +732,9 @@ impl Summary for ThermalOutcome {
             ThermalOutcome::Both(b) => &b.full,
         };
         let surfaces = match &first.mechanics {
-            Mechanics::Full(f) => &f.input.surfaces,
-            Mechanics::Approx(a) => &a.input.surfaces,
-            Mechanics::Conforming(c) => &c.input.surfaces,
+            Mechanics::Full(f) => &f.input.origins.surfaces,
+            Mechanics::Approx(a) => &a.input.origins.surfaces,
+            Mechanics::Conforming(c) => &c.input.origins.surfaces,
         };
         let mut own = match self {
             ThermalOutcome::One(r) => vec![thermal_diagnostics(r)],

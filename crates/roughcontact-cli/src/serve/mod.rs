@@ -28,6 +28,9 @@ use crate::output;
 /// The default port of `serve`.
 pub const DEFAULT_PORT: u16 = 8787;
 
+/// Most solves a server computes at once (each is a blocking thread).
+pub const MAX_WORKERS: usize = 1024;
+
 /// Arguments of `roughcontact serve`.
 #[derive(Debug, Args)]
 pub struct ServeArgs {
@@ -67,8 +70,10 @@ pub fn run(args: &ServeArgs) -> Result<(), CliError> {
             roughcontact::limits::max_grid_points()
         )));
     }
-    if args.workers == Some(0) {
-        return Err(CliError::Input("--workers 0: must be at least 1".into()));
+    if let Some(n) = args.workers.filter(|n| !(1..=MAX_WORKERS).contains(n)) {
+        return Err(CliError::Input(format!(
+            "--workers {n}: must be from 1 to {MAX_WORKERS}"
+        )));
     }
     if !args.bind.is_loopback() && !args.allow_remote {
         return Err(CliError::Input(format!(

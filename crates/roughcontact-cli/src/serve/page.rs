@@ -181,39 +181,32 @@ fn field(key: Key, label: &str) -> String {
     let info = key.param.info();
     let name = escape(&key.spelled(FrontEnd::Toml));
     let help = escape(&key.help());
-    let input = match info.kind {
-        Kind::Choice(choice) => {
-            let mut s = format!("<select name=\"{name}\" id=\"f-{name}\" title=\"{help}\">");
+    let select = |empty: String, options: Vec<(&str, &str)>| {
+        let mut s = format!("<select name=\"{name}\" id=\"f-{name}\" title=\"{help}\">");
+        let _ = write!(s, "<option value=\"\">{}</option>", escape(&empty));
+        for (value, title) in options {
             let _ = write!(
                 s,
-                "<option value=\"\">default ({})</option>",
-                escape(choice.default)
+                "<option value=\"{0}\" title=\"{1}\">{0}</option>",
+                escape(value),
+                escape(title)
             );
-            for v in choice.values {
-                let _ = write!(
-                    s,
-                    "<option value=\"{0}\" title=\"{1}\">{0}</option>",
-                    escape(v.name),
-                    escape(v.help)
-                );
-            }
-            s.push_str("</select>");
-            s
         }
-        Kind::Material => {
-            let mut s = format!("<select name=\"{name}\" id=\"f-{name}\" title=\"{help}\">");
-            s.push_str("<option value=\"\">none</option>");
-            for m in roughcontact::materials::library() {
-                let _ = write!(
-                    s,
-                    "<option value=\"{0}\" title=\"{1}\">{0}</option>",
-                    escape(&m.name),
-                    escape(&m.title)
-                );
-            }
-            s.push_str("</select>");
-            s
-        }
+        s.push_str("</select>");
+        s
+    };
+    let input = match info.kind {
+        Kind::Choice(choice) => select(
+            format!("default ({})", choice.default),
+            choice.values.iter().map(|v| (v.name, v.help)).collect(),
+        ),
+        Kind::Material => select(
+            "none".into(),
+            roughcontact::materials::library()
+                .iter()
+                .map(|m| (m.name.as_str(), m.title.as_str()))
+                .collect(),
+        ),
         _ => format!(
             "<input name=\"{name}\" id=\"f-{name}\" placeholder=\"{}\" title=\"{help}\" \
              autocomplete=\"off\" spellcheck=\"false\">",

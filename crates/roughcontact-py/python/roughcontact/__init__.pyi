@@ -324,7 +324,7 @@ class FlatInput(Result):
     slope_source: Literal["given", "lambert", "smooth"]
     """Where the slope came from."""
     surfaces: list[MeasuredSurface]
-    """The bodies' surfaces measured from files (absent when none was given)."""
+    """The bodies' surfaces measured from files (`body1.surface`, `body2.surface`): where their roughness and slope came from (absent when none was given)."""
     materials: list[LibraryValues]
     """The values taken from the materials library for the bodies' `material` keys, with their sources (absent when no material was named)."""
 

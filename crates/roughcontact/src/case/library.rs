@@ -72,18 +72,12 @@ impl CaseSpec {
                 .get(&key)
                 .is_some_and(|e| !matches!(e.origin, Origin::Library(_)))
         };
-        let temperature = self.number(Param::Temperature);
+        let temperature = self.library_temperature()?;
         let mut records = Vec::new();
         for &(body, m) in &chosen {
             let mut values = Vec::new();
             let mut put = |case: &mut CaseSpec, key: Key, value: f64, source: &str| {
-                case.entries.insert(
-                    key,
-                    Entry {
-                        value: Value::Number(value),
-                        origin: Origin::Library(m.name.clone()),
-                    },
-                );
+                case.set_from_library(key, value, m);
                 values.push(LibraryValue {
                     key: key.spelled(FrontEnd::Toml),
                     value,
@@ -134,13 +128,7 @@ impl CaseSpec {
                 (Param::VickersC2, m.vickers_c2),
             ] {
                 let key = Key::effective(param);
-                self.entries.insert(
-                    key,
-                    Entry {
-                        value: Value::Number(value),
-                        origin: Origin::Library(m.name.clone()),
-                    },
-                );
+                self.set_from_library(key, value, m);
                 records[i].values.push(LibraryValue {
                     key: key.spelled(FrontEnd::Toml),
                     value,
@@ -155,8 +143,8 @@ impl CaseSpec {
     /// The library's conductivities evaluated again at the case's `temperature` (after a
     /// change of the temperature, e.g. a sample of an uncertainty run); values the case
     /// gives itself are kept.
-    pub fn refresh_library_conductivities(&mut self) {
-        let temperature = self.number(Param::Temperature);
+    pub fn refresh_library_conductivities(&mut self) -> Result<(), ParamError> {
+        let temperature = self.library_temperature()?;
         for record in &mut self.materials {
             let Ok(m) = materials::find(&record.material) else {
                 continue;
@@ -173,13 +161,7 @@ impl CaseSpec {
                 continue;
             }
             let k = m.conductivity_at(temperature);
-            self.entries.insert(
-                key,
-                Entry {
-                    value: Value::Number(k.value),
-                    origin: Origin::Library(m.name.clone()),
-                },
-            );
+            self.entries.insert(key, library_entry(k.value, m));
             let name = key.spelled(FrontEnd::Toml);
             for v in record.values.iter_mut().filter(|v| v.key == name) {
                 v.value = k.value;
@@ -187,6 +169,20 @@ impl CaseSpec {
             record.conductivity_temperature = k.temperature;
             record.conductivity_outside = k.outside.map(|(a, b)| [a, b]);
         }
+        Ok(())
+    }
+
+    /// The case's `temperature`, if given, by its rule (the library's k(T) is evaluated
+    /// at it).
+    fn library_temperature(&self) -> Result<Option<f64>, ParamError> {
+        self.number(Param::Temperature)
+            .map(|t| crate::check::positive(Param::Temperature, t))
+            .transpose()
+    }
+
+    /// Sets `key` to `value` from library entry `m` (origin [`Origin::Library`]).
+    fn set_from_library(&mut self, key: Key, value: f64, m: &Material) {
+        self.entries.insert(key, library_entry(value, m));
     }
 
     /// Everything a front end does to a case before it is resolved: the library's values
@@ -198,5 +194,13 @@ impl CaseSpec {
     ) -> Result<(), ParamError> {
         self.apply_materials()?;
         self.measure_surfaces(read)
+    }
+}
+
+/// The entry of `value` taken from library entry `m`.
+fn library_entry(value: f64, m: &Material) -> Entry {
+    Entry {
+        value: Value::Number(value),
+        origin: Origin::Library(m.name.clone()),
     }
 }

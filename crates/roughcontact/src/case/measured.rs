@@ -87,16 +87,12 @@ impl CaseSpec {
                 params.extend(given);
                 return Err(ParamError::Conflict { params, why });
             }
-            let text = read(&path, &origin).map_err(|why| ParamError::Unreadable {
-                param: Name::Key(key),
-                text: path.clone(),
-                why,
-            })?;
             let unreadable = |why: String| ParamError::Unreadable {
                 param: Name::Key(key),
                 text: path.clone(),
                 why,
             };
+            let text = read(&path, &origin).map_err(unreadable)?;
             let located = |e: Result<ParamError, crate::trace::TraceError>| match e {
                 Ok(p) => p,
                 Err(t) => unreadable(t.render(FrontEnd::Toml)),

@@ -112,9 +112,16 @@ pub const BODY: &str = "body";
 /// Keys that may appear in a case file without being parameters (descriptive text).
 pub const DESCRIPTIVE_KEYS: [&str; 3] = ["title", "description", "source"];
 
+/// The name of an uncertainty study's distributions (`[vary]`, `--vary`, `vary=`).
+pub const VARY: &str = "vary";
+
+/// The name of an uncertainty study's input correlations (`[input_correlation]`,
+/// `--input-correlation`, `input_correlation=`).
+pub const INPUT_CORRELATION: &str = "input_correlation";
+
 /// Tables of a case file that describe an uncertainty study (`[vary]`, `[input_correlation]`):
 /// read by `uncertainty` ([`crate::report::study_from_toml`]), left alone by the case.
-pub const STUDY_TABLES: [&str; 2] = ["vary", "input_correlation"];
+pub const STUDY_TABLES: [&str; 2] = [VARY, INPUT_CORRELATION];
 
 /// What a value of `kind` is, for messages ("a length (a number, or a string with a unit)").
 pub fn expected(kind: Kind) -> String {
@@ -345,7 +352,8 @@ impl CaseSpec {
     pub fn to_toml(&self) -> String {
         let mut top = String::new();
         let mut bodies = [String::new(), String::new()];
-        // values measured from a file are written as the file's key, not as numbers
+        // values measured from a file or taken from the library are written as the key
+        // they came from (`surface`, `material`), not as numbers
         for (key, entry) in self
             .entries
             .iter()

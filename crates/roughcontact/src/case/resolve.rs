@@ -327,8 +327,9 @@ impl CaseSpec {
     /// The equivalent contact (Eqs. 1, 4, 5, 20). With `require_roughness`, a case without
     /// any roughness is refused; otherwise it is smooth.
     pub fn contact(&self, require_roughness: bool) -> Result<EquivalentContact, ParamError> {
-        // a surface file gives a body's roughness and slope once it is measured (the front
-        // ends measure before they resolve; a program calls measure_surfaces)
+        // a material gives a body's values once applied, a surface file its roughness and
+        // slope once measured (the front ends complete a case before they resolve it; a
+        // program calls CaseSpec::complete)
         for body in [B1, B2] {
             let key = Key::body(Param::Material, body);
             if self.contains(key)

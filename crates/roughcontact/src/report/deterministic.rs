@@ -200,18 +200,15 @@ pub fn deterministic_with(
                     .into());
                 }
             }
+            let unusable = |e: crate::trace::TraceError| ParamError::Unreadable {
+                param: crate::params::Name::Other("height map"),
+                text: String::new(),
+                why: e.to_string(),
+            };
             let (heights, side) = m.square(crate::bem::MAX_GRID as usize);
             let square = crate::heightmap::HeightMap::new(side, side, heights.clone(), m.pixel())
-                .map_err(|e| ParamError::Unreadable {
-                param: crate::params::Name::Other("height map"),
-                text: String::new(),
-                why: e.to_string(),
-            })?;
-            let parameters = square.parameters().map_err(|e| ParamError::Unreadable {
-                param: crate::params::Name::Other("height map"),
-                text: String::new(),
-                why: e.to_string(),
-            })?;
+                .map_err(unusable)?;
+            let parameters = square.parameters().map_err(unusable)?;
             Some((parameters, heights, side, m.pixel()))
         }
     };

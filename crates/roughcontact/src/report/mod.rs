@@ -87,8 +87,7 @@ fn hertz_unchecked(case: &CaseSpec) -> Result<HertzReport, SolveError> {
         input: InputEcho {
             load,
             contact,
-            surfaces: case.measured().to_vec(),
-            materials: case.library_values().to_vec(),
+            origins: InputOrigins::of(case),
         },
         alpha,
         tau,
@@ -198,8 +197,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
         input: InputEcho {
             load: problem.load(),
             contact,
-            surfaces: case.measured().to_vec(),
-            materials: case.library_values().to_vec(),
+            origins: InputOrigins::of(case),
         },
         hardness,
         greenwood_tripp,
@@ -275,8 +273,7 @@ fn approx_report(case: &CaseSpec, a: ApproxSolution) -> Result<ApproxReport, Sol
         input: InputEcho {
             load,
             contact,
-            surfaces: case.measured().to_vec(),
-            materials: case.library_values().to_vec(),
+            origins: InputOrigins::of(case),
         },
         hardness,
         contact: Macrocontact {
@@ -636,8 +633,7 @@ fn conforming_parts(case: &CaseSpec) -> Result<(ConformingReport, Conforming), S
         command: "solve",
         geometry: "flat",
         input: FlatInput {
-            surfaces: case.measured().to_vec(),
-            materials: case.library_values().to_vec(),
+            origins: InputOrigins::of(case),
             pressure: np.pressure,
             load: np.load,
             body_radius: np.body_radius,

@@ -27,6 +27,15 @@ pub struct InputEcho {
     /// The equivalent contact.
     #[serde(flatten)]
     pub contact: EquivalentContact,
+    /// Where inputs came from besides the case's own values.
+    #[serde(flatten)]
+    pub origins: InputOrigins,
+}
+
+/// The inputs a case took from files and from the materials library, echoed in every
+/// result.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct InputOrigins {
     /// The bodies' surfaces measured from files (`body1.surface`, `body2.surface`): where
     /// their roughness and slope came from (absent when none was given).
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -35,6 +44,16 @@ pub struct InputEcho {
     /// their sources (absent when no material was named).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub materials: Vec<crate::case::LibraryValues>,
+}
+
+impl InputOrigins {
+    /// Those of `case`.
+    pub fn of(case: &crate::case::CaseSpec) -> Self {
+        Self {
+            surfaces: case.measured().to_vec(),
+            materials: case.library_values().to_vec(),
+        }
+    }
 }
 
 /// `hertz`: the smooth contact and the dimensionless groups.
@@ -276,13 +295,9 @@ pub struct FlatInput {
     /// The sum surface.
     #[serde(flatten)]
     pub surface: FlatSurface,
-    /// The bodies' surfaces measured from files (absent when none was given).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub surfaces: Vec<crate::case::MeasuredSurface>,
-    /// The values taken from the materials library for the bodies' `material` keys, with
-    /// their sources (absent when no material was named).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub materials: Vec<crate::case::LibraryValues>,
+    /// Where inputs came from besides the case's own values.
+    #[serde(flatten)]
+    pub origins: InputOrigins,
 }
 
 /// `solve` for a flat-flat (conforming) joint: the CMY microcontacts at the nominal

@@ -254,7 +254,7 @@ pub fn vary_key(name: &str, evaluate: Evaluate, front_end: FrontEnd) -> Result<K
     match key {
         Some(k) if can_vary(k, evaluate) => Ok(k),
         _ => Err(ParamError::Unreadable {
-            param: Name::Other("vary"),
+            param: Name::Other(crate::case::VARY),
             text: name.to_string(),
             why: format!(
                 "not a parameter that can vary in {evaluate}; these can: {}",
@@ -271,7 +271,7 @@ pub fn correlation_keys(
     front_end: FrontEnd,
 ) -> Result<(Key, Key), ParamError> {
     let (a, b) = pair.split_once(',').ok_or_else(|| ParamError::Unreadable {
-        param: Name::Other("input_correlation"),
+        param: Name::Other(crate::case::INPUT_CORRELATION),
         text: pair.to_string(),
         why: "expected two names, KEY1,KEY2 (e.g. roughness,slope)".into(),
     })?;
@@ -299,15 +299,18 @@ pub fn study_from_toml(
         .parse()
         .map_err(|e: toml::de::Error| unreadable("case file", e.message().to_string()))?;
     let mut vary = Vec::new();
-    if let Some(v) = table.get("vary") {
-        let t = v
-            .as_table()
-            .ok_or_else(|| unreadable("vary", "must be a table of KEY = \"DIST\"".into()))?;
+    if let Some(v) = table.get(crate::case::VARY) {
+        let t = v.as_table().ok_or_else(|| {
+            unreadable(
+                crate::case::VARY,
+                "must be a table of KEY = \"DIST\"".into(),
+            )
+        })?;
         for (k, d) in t {
             let key = vary_key(k, evaluate, FrontEnd::Toml)?;
             let d = d.as_str().ok_or_else(|| {
                 unreadable(
-                    "vary",
+                    crate::case::VARY,
                     format!("{k}: a distribution is a string, e.g. \"10%\""),
                 )
             })?;
@@ -315,10 +318,10 @@ pub fn study_from_toml(
         }
     }
     let mut correlations = Vec::new();
-    if let Some(c) = table.get("input_correlation") {
+    if let Some(c) = table.get(crate::case::INPUT_CORRELATION) {
         let t = c.as_table().ok_or_else(|| {
             unreadable(
-                "input_correlation",
+                crate::case::INPUT_CORRELATION,
                 "must be a table of \"KEY1,KEY2\" = RHO".into(),
             )
         })?;
@@ -328,7 +331,10 @@ pub fn study_from_toml(
                 .as_float()
                 .or_else(|| rho.as_integer().map(|i| i as f64))
                 .ok_or_else(|| {
-                    unreadable("input_correlation", format!("{pair}: expected a number"))
+                    unreadable(
+                        crate::case::INPUT_CORRELATION,
+                        format!("{pair}: expected a number"),
+                    )
                 })?;
             correlations.push((a, b, rho));
         }
@@ -469,7 +475,7 @@ impl UncertaintyRun {
         }
         let mut spec = self.case.merged_with(&over);
         // a sampled temperature changes the library's k(T)
-        spec.refresh_library_conductivities();
+        spec.refresh_library_conductivities()?;
         let value = match self.evaluate {
             Evaluate::Thermal => super::thermal(&spec, solver).map(serde_json::to_value),
             Evaluate::Solve => super::solve(&spec, solver).map(serde_json::to_value),

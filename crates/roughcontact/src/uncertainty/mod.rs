@@ -171,7 +171,7 @@ impl Plan {
         let samples_name = Name::Key(Key::effective(crate::params::Param::Samples));
         if factors.is_empty() {
             return Err(ParamError::missing(
-                Name::Other("vary"),
+                Name::Other(crate::case::VARY),
                 "an uncertainty run needs at least one input to vary (e.g. roughness=10%)",
             ));
         }
@@ -233,7 +233,7 @@ impl Plan {
         }
         if sampling == Sampling::Sobol && 2 * d > sobol_burley::NUM_DIMENSIONS as usize {
             return Err(ParamError::invalid(
-                Name::Other("vary"),
+                Name::Other(crate::case::VARY),
                 d as f64,
                 format!(
                     "Sobol' sampling takes at most {} varied inputs",
@@ -391,13 +391,13 @@ fn cholesky(
         let pair = |k: usize| factors.get(k).map(|f| f.name);
         let (Some(a), Some(b)) = (pair(i), pair(j)) else {
             return Err(ParamError::missing(
-                Name::Other("input_correlation"),
+                Name::Other(crate::case::INPUT_CORRELATION),
                 "a correlation names inputs that are not varied",
             ));
         };
         if i == j || !(rho.is_finite() && rho > -1.0 && rho < 1.0) {
             return Err(ParamError::invalid(
-                Name::Other("input_correlation"),
+                Name::Other(crate::case::INPUT_CORRELATION),
                 rho,
                 format!(
                     "the correlation of {a} and {b} must be between two different inputs and \
