@@ -319,3 +319,45 @@ fn solve_many_reuses_the_neighbours_factorisations() {
         assert!(w.convergence.residual <= 1e-9);
     }
 }
+
+#[test]
+fn intermediate_tolerances_move_p0_and_a_l_by_far_less_than_the_target() {
+    // Grids that only place the domain or enter the error estimate are solved to the
+    // solver's intermediate tolerances: the residual 1 x the accuracy target (units of
+    // lambda) over max(1, sqrt(2) alpha), and the load error 1e-4 x the target (1e-4 and
+    // 1e-8 at the default). Their P0 and a_L must then differ from the fully converged
+    // (1e-9, 1e-10) ones by at most 1e-2 of the target, so that the estimate they enter is
+    // unchanged at that level: checked on the grids the default meets (32 to 128 rings,
+    // uniform here) at the corners of the range, Table 1 and near the Hertz limit.
+    let target = SolverConfig::DEFAULT_ACCURACY;
+    let mut cases = vec![table1(), case(1e-4, 1e3, 30.0), case(1e-6, 1e3, 30.0)];
+    for alpha in [1e-4, 100.0] {
+        for tau in [5.0, 1e6] {
+            for eh in [3.0, 1000.0] {
+                cases.push(case(alpha, tau, eh));
+            }
+        }
+    }
+    let mut worst = 0.0f64;
+    for n in [32, 64, 128] {
+        let tight = uniform(n);
+        for p in &cases {
+            let residual = target / (std::f64::consts::SQRT_2 * p.alpha()).max(1.0);
+            let loose = Solver::new(
+                SolverConfig::default()
+                    .grid_points(n)
+                    .unwrap()
+                    .tolerance(residual)
+                    .unwrap()
+                    .load_tolerance(1e-4 * target)
+                    .unwrap(),
+            );
+            let (Ok(a), Ok(b)) = (tight.solve(p), loose.solve(p)) else {
+                continue; // a domain these rings cannot fit is no intermediate grid
+            };
+            worst = worst.max(diff(&a, &b));
+        }
+    }
+    println!("largest change {worst:.1e}");
+    assert!(worst <= 1e-2 * target, "{worst:.1e}");
+}

@@ -164,6 +164,50 @@ fn error_estimate(history: &[(f64, f64)]) -> f64 {
     one(&|h| h.0).max(one(&|h| h.1))
 }
 
+/// The smallest three-grid estimate ([`error_estimate`]) a pair of grids whose two-grid
+/// estimate is `two_grid` can give with a third, coarser grid: at the observed order 2,
+/// `1.25 |d2| / 3`. A third grid is solved only where it could meet the target.
+fn three_grid_bound(two_grid: f64) -> f64 {
+    1.25 * two_grid / 3.0
+}
+
+/// The intermediate tolerances, for grids whose answer only places the domain or enters
+/// the error estimate (`s = sqrt(2) alpha`, the law's scale in units of the Hertz
+/// approach): residual [`INTERMEDIATE_RESIDUAL`] times the accuracy target over
+/// `max(1, s)`, and load error [`INTERMEDIATE_LOAD`] times the target, never tighter than
+/// `tol`.
+fn intermediate(tol: &Tolerances, accuracy: f64, s: f64) -> Tolerances {
+    Tolerances {
+        residual: tol
+            .residual
+            .max(INTERMEDIATE_RESIDUAL * accuracy / s.max(1.0)),
+        load: tol.load.max(INTERMEDIATE_LOAD * accuracy),
+        ..*tol
+    }
+}
+
+/// The intermediate residual per unit of accuracy target (1e-4 at the default 1e-4, in
+/// units of `lambda`, divided by `s` where `s > 1`). A residual `r` (units of `lambda`) is
+/// an error of `r s` in the separations (units of the Hertz approach), which moves `P0`
+/// and `a_L` by about `r` relative where the law is steep (near the Hertz limit, where
+/// `P` changes by itself over `s`) and by about `r s` where it is gentle (rough surfaces,
+/// where the geometry changes over the Hertz approach): hence the division. Measured at
+/// the corners of the range on 32 to 128 rings: `P0` and `a_L` moved by up to 2.3e-4 at
+/// `r = 1e-4` undivided (alpha = 100, tau = 5), and by at most 1.5e-8 (a 1e-2 of the
+/// target is allowed) with the division (test
+/// `intermediate_tolerances_move_p0_and_a_l_by_far_less_than_the_target`).
+const INTERMEDIATE_RESIDUAL: f64 = 1.0;
+/// The intermediate load error per unit of accuracy target (1e-8 at the default, the
+/// load balance the results promise): it scales the pressure, so `P0` by as much.
+const INTERMEDIATE_LOAD: f64 = 1e-4;
+
+/// Whether the ring of `grid` at `a_l` is at most a quarter of `band` wide: the grid
+/// resolves the band the pressure falls over there.
+fn resolves(grid: &Grid, a_l: f64, band: f64) -> bool {
+    let k = grid.x.partition_point(|&t| t < a_l).min(grid.x.len() - 1);
+    grid.width[k] <= 0.25 * band
+}
+
 /// The width of the band over which the separation rises by `4 sqrt(2) alpha` (the
 /// range of `lambda` over which the pressure falls from the law's ceiling to nothing) at
 /// the slope of the separation at `a_l`: from the nodes that bracket it.
@@ -212,6 +256,8 @@ struct Pass {
     band: f64,
     /// Whether the ring at a_L is at most a quarter of the band wide.
     resolved: bool,
+    /// Whether it was solved to the intermediate tolerances only ([`intermediate`]).
+    intermediate: bool,
 }
 
 impl Pass {
@@ -235,6 +281,7 @@ impl Pass {
             a_l,
             band: 1.0,
             resolved: true,
+            intermediate: false,
         }
     }
 }
@@ -417,6 +464,9 @@ impl Solver {
             return Ok((self.finish(problem, &scaled, &pass, &ev, stats, None), None));
         }
         let eps = edge_band(problem.alpha());
+        // grids that only place the domain or enter the error estimate are solved to the
+        // intermediate tolerances; the one returned to the configured ones
+        let loose = intermediate(&tol, self.config.accuracy, SQRT_2 * problem.alpha());
         let mut coarse = self.passes(
             problem,
             &scaled,
@@ -426,7 +476,7 @@ impl Solver {
             },
             outer,
             hint,
-            &tol,
+            &loose,
             &mut ev,
             stats,
         )?;
@@ -440,22 +490,26 @@ impl Solver {
             }
         };
         let max_rings = (crate::limits::max_grid_points() as usize).min(MAX_ADAPTIVE_RINGS);
-        // the nested grids' (P0, a_L), coarsest first: half the placed grid (for the
-        // observed order; skipped if it does not converge), the placed grid, then doubled
-        let mut history = Vec::new();
+        // the nested grids' (P0, a_L), coarsest first: the placed grid, then doubled (and,
+        // where three grids could meet the target at the first refinement, the placed
+        // grid with half its rings in front, for the observed order)
+        let mut history = vec![(coarse.p0, coarse.a_l)];
         let mut restarts = 0;
-        self.start_history(
-            problem,
-            &scaled,
-            &coarse,
-            &tol,
-            &mut ev,
-            stats,
-            &mut history,
-        );
+        // the grid before `coarse` on the same domain, for the extrapolated start
+        let mut older: Option<Pass> = None;
         loop {
             let n = 2 * coarse.shape.len();
-            let mut fine = self.refine(problem, &scaled, &coarse, n, &tol, &mut ev, stats)?;
+            let tols = (&tol, &loose);
+            let mut fine = self.refine(
+                problem,
+                &scaled,
+                &coarse,
+                older.as_ref(),
+                n,
+                tols,
+                &mut ev,
+                stats,
+            )?;
             // a grid placed on a coarse a_L can miss an edge band far narrower than its
             // rings: when the finer a_L lies outside the graded rings' tenth of the band
             // of the shape's edge, place the grid again on it (same rings) and start the
@@ -479,19 +533,55 @@ impl Solver {
                     Placement::Graded { n, eps: fine.band },
                     fine.outer,
                     Some(&warm),
-                    &tol,
+                    &loose,
                     &mut ev,
                     stats,
                 )?;
                 history.clear();
-                self.start_history(problem, &scaled, &fine, &tol, &mut ev, stats, &mut history);
+                history.push((fine.p0, fine.a_l));
                 coarse = fine;
+                older = None;
                 continue;
             }
             history.push((fine.p0, fine.a_l));
-            let estimate = error_estimate(&history);
-            let reached = estimate <= self.config.accuracy && fine.resolved && history.len() >= 2;
+            if history.len() == 2
+                && fine.resolved
+                && three_grid_bound(error_estimate(&history)) <= self.config.accuracy
+            {
+                // `coarse` is the placed grid; its own evaluation buffer keeps `ev` the
+                // fine grid's
+                let half = coarse.shape.len() / 2;
+                let mut ev_half = Eval::default();
+                let tols = (&loose, &loose);
+                let halved = self.refine(
+                    problem,
+                    &scaled,
+                    &coarse,
+                    None,
+                    half,
+                    tols,
+                    &mut ev_half,
+                    stats,
+                );
+                if let Ok(h) = halved {
+                    history.insert(0, (h.p0, h.a_l));
+                }
+            }
+            let mut estimate = error_estimate(&history);
+            let mut reached =
+                estimate <= self.config.accuracy && fine.resolved && history.len() >= 2;
+            if reached && fine.intermediate {
+                // solved to the intermediate tolerances on a prediction that it could not
+                // be returned: to the configured ones now
+                fine = self.polish(problem, &scaled, fine, &tol, &mut ev, stats)?;
+                *history.last_mut().expect("pushed") = (fine.p0, fine.a_l);
+                estimate = error_estimate(&history);
+                reached = estimate <= self.config.accuracy && fine.resolved;
+            }
             if reached || 2 * n > max_rings {
+                if fine.intermediate {
+                    fine = self.polish(problem, &scaled, fine, &tol, &mut ev, stats)?;
+                }
                 let mut out = self.finish(problem, &scaled, &fine, &ev, stats, Some(estimate));
                 if !reached {
                     out.notes.push(Diagnostic::AccuracyNotReached {
@@ -502,40 +592,24 @@ impl Solver {
                 }
                 return Ok((out, Some(next_hint)));
             }
-            coarse = fine;
+            older = Some(std::mem::replace(&mut coarse, fine));
         }
-    }
-
-    /// The start of a convergence history on `placed`'s grid: the grid with half its rings
-    /// (for the observed order; left out if it does not converge), then `placed` itself.
-    #[allow(clippy::too_many_arguments)]
-    fn start_history(
-        &self,
-        problem: &Problem,
-        scaled: &ScaledLaw,
-        placed: &Pass,
-        tol: &Tolerances,
-        ev: &mut Eval,
-        stats: &mut PassStats,
-        history: &mut Vec<(f64, f64)>,
-    ) {
-        let half = placed.shape.len() / 2;
-        if let Ok(h) = self.refine(problem, scaled, placed, half, tol, ev, stats) {
-            history.push((h.p0, h.a_l));
-        }
-        history.push((placed.p0, placed.a_l));
     }
 
     /// The solution on `from`'s shape with `n` rings, on the same domain, from `from`'s
-    /// state interpolated; `ev` holds its evaluation.
+    /// state interpolated (and extrapolated with `older`'s, the nested grid before `from`:
+    /// [`extrapolate`]); `ev` holds its evaluation. Solved to `tols.0`, or to the
+    /// intermediate `tols.1` when the grid cannot be returned: its ring at `from`'s a_L
+    /// does not resolve the band there (a wrong prediction costs a [`Solver::polish`]).
     #[allow(clippy::too_many_arguments)]
     fn refine(
         &self,
         problem: &Problem,
         scaled: &ScaledLaw,
         from: &Pass,
+        older: Option<&Pass>,
         n: usize,
-        tol: &Tolerances,
+        tols: (&Tolerances, &Tolerances),
         ev: &mut Eval,
         stats: &mut PassStats,
     ) -> Result<Pass, SolveError> {
@@ -543,20 +617,53 @@ impl Solver {
         let kernel = self.kernel(shape);
         let grid = Grid::new(&kernel, from.outer);
         let old = Grid::new(&from.kernel, from.outer);
-        let start = interpolate(&old.x, &from.state, &grid.x);
+        let mut start = interpolate(&old.x, &from.state, &grid.x);
+        if let Some(o) = older {
+            let older_grid = Grid::new(&o.kernel, o.outer);
+            extrapolate(&mut start, &interpolate(&older_grid.x, &o.state, &grid.x));
+        }
+        let intermediate = !resolves(&grid, from.a_l, from.band);
+        let tol = if intermediate { tols.1 } else { tols.0 };
         // a refinement of a nested shape solves its Newton steps on the two grids
         let coarse = (n == 2 * from.shape.len() && n >= TWO_GRID_RINGS).then_some(&old);
         let (state, _) =
             self.solve_on_grid(problem, scaled, &grid, coarse, start, tol, ev, stats)?;
         stats.passes += 1;
         let pass = Pass::new(shape, from.outer, kernel.clone(), state, &grid, scaled, ev);
-        // the ring at a_L must resolve the band the pressure falls over there
-        let k = grid.x.partition_point(|&t| t < pass.a_l).min(n - 1);
-        let resolved = grid.width[k] <= 0.25 * from.band;
         Ok(Pass {
             band: from.band,
-            resolved,
+            resolved: resolves(&grid, pass.a_l, from.band),
+            intermediate: intermediate && tol.residual > tols.0.residual,
             ..pass
+        })
+    }
+
+    /// `pass`, solved to the intermediate tolerances, solved on to `tol` from its state.
+    fn polish(
+        &self,
+        problem: &Problem,
+        scaled: &ScaledLaw,
+        pass: Pass,
+        tol: &Tolerances,
+        ev: &mut Eval,
+        stats: &mut PassStats,
+    ) -> Result<Pass, SolveError> {
+        let grid = Grid::new(&pass.kernel, pass.outer);
+        let (state, _) =
+            self.solve_on_grid(problem, scaled, &grid, None, pass.state, tol, ev, stats)?;
+        let polished = Pass::new(
+            pass.shape,
+            pass.outer,
+            pass.kernel.clone(),
+            state,
+            &grid,
+            scaled,
+            ev,
+        );
+        Ok(Pass {
+            band: pass.band,
+            resolved: resolves(&grid, polished.a_l, pass.band),
+            ..polished
         })
     }
 
@@ -882,6 +989,16 @@ impl Solver {
         let w0 = y0 + st.u;
         let p0 = scaled.eval(y0).0;
         let mut profile = Profile::default();
+        for v in [
+            &mut profile.r,
+            &mut profile.ring_width,
+            &mut profile.pressure,
+            &mut profile.separation,
+            &mut profile.bulk_deformation,
+            &mut profile.real_area_ratio,
+        ] {
+            v.reserve_exact(n + 1);
+        }
         let mut push = |r: f64, width: f64, p: f64, y: f64, w: f64| {
             profile.r.push(r * a);
             profile.ring_width.push(width * a);
@@ -890,11 +1007,12 @@ impl Solver {
             profile.bulk_deformation.push(w * omega0);
             if let Some(law) = law {
                 let m = law.microcontacts(y * omega0);
-                let column =
-                    |c: &mut Option<Vec<f64>>, v: f64| c.get_or_insert_with(Vec::new).push(v);
+                let column = |c: &mut Option<Vec<f64>>, v: f64| {
+                    c.get_or_insert_with(|| Vec::with_capacity(n + 1)).push(v)
+                };
                 profile
                     .microcontact_radius
-                    .get_or_insert_with(Vec::new)
+                    .get_or_insert_with(|| Vec::with_capacity(n + 1))
                     .push(m.mean_radius);
                 column(&mut profile.microcontact_density, m.density);
                 if let Some(h) = m.microhardness {
@@ -1153,7 +1271,8 @@ fn initial_state(grid: &Grid, law: &ScaledLaw, alpha: f64, tau: f64, s: f64) -> 
             lo = hi;
             hi *= 2.0;
         }
-        for _ in 0..50 {
+        // to 1e-6 of the width: a start, which Newton refines
+        while hi - lo > 1e-6 * hi {
             let mid = 0.5 * (lo + hi);
             if grid.load_error(&profile(mid)) < 0.0 {
                 lo = mid;
@@ -1234,6 +1353,23 @@ fn interpolate(old_x: &[f64], old: &State, new_x: &[f64]) -> State {
         .collect();
     State { y, u: old.u }
 }
+
+/// The start on the next nested grid `y_h + (y_h - y_2h) / 4`, from the states of the
+/// last two grids interpolated on it (`start` holds `y_h`): the change of the discrete
+/// solution from one grid to the next falls by `2^-p` at the discretisation's order
+/// `p = 2` (Richardson). The fine grid's truncation error is what a start interpolated
+/// from the coarse grid misses; near the Hertz limit the steep law turns it into a large
+/// residual (alpha = 1e-4, 128 rings: 20 in units of lambda from `y_h`, 10 from the
+/// extrapolation) and a poor chord Jacobian (6 chord steps, 4 from the extrapolation).
+fn extrapolate(start: &mut State, older: &State) {
+    for (y, o) in start.y.iter_mut().zip(&older.y) {
+        *y += RICHARDSON * (*y - o);
+    }
+    start.u += RICHARDSON * (start.u - older.u);
+}
+
+/// `2^-p` for the discretisation's order `p = 2`.
+const RICHARDSON: f64 = 0.25;
 
 /// Central pressure `p(w(0) - u)`.
 fn centre_pressure(grid: &Grid, law: &ScaledLaw, st: &State) -> f64 {

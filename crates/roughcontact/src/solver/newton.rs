@@ -52,8 +52,9 @@ impl<'a> ScaledLaw<'a> {
     }
 
     /// The separation `y >= y_min` at which the pressure is `target`, by safeguarded Newton
-    /// iteration in `lambda = y / s`; `y_min` (or the saturated end) when `target` is at or
-    /// above the law's ceiling.
+    /// iteration on `ln P` in `lambda = y / s` (nearly linear in the law's tail, where
+    /// Newton on `P` creeps); `y_min` (or the saturated end) when `target` is at or above
+    /// the law's ceiling.
     pub fn separation_for(&self, target: f64, s: f64) -> f64 {
         let lo_limit = if self.y_min.is_finite() {
             self.y_min / s
@@ -67,16 +68,16 @@ impl<'a> ScaledLaw<'a> {
         let mut l = 0.0f64.clamp(lo, hi);
         for _ in 0..100 {
             let (p, dp) = self.eval(l * s);
-            let f = p - target;
-            if f > 0.0 {
+            if p > target {
                 lo = l;
             } else {
                 hi = l;
             }
-            if f.abs() <= 1e-12 * target || hi - lo < 1e-12 {
+            let f = (p / target).ln();
+            if f.abs() <= 1e-12 || hi - lo < 1e-12 {
                 break;
             }
-            let newton = l - f / (dp * s);
+            let newton = l - f * p / (dp * s);
             l = if newton.is_finite() && newton > lo && newton < hi {
                 newton
             } else {
