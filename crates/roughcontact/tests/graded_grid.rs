@@ -361,3 +361,38 @@ fn intermediate_tolerances_move_p0_and_a_l_by_far_less_than_the_target() {
     println!("largest change {worst:.1e}");
     assert!(worst <= 1e-2 * target, "{worst:.1e}");
 }
+
+#[test]
+fn every_answer_meets_the_configured_tolerances() {
+    // Grids are solved to the intermediate tolerances where they only place the domain or
+    // enter the estimate, including a refinement predicted not to resolve the edge band;
+    // one that turns out to be final is solved on to the configured tolerances (it
+    // happens at alpha = 10^(-11/3), tau 1e2..1e5 with E'/H_mic = tau / 33). Over the
+    // range, every answer's load error is within the default 1e-10 and its residual within
+    // 1e-8: the default 1e-9 or Newton's rounding floor, which reaches 5.4e-9 at the
+    // saturated corner alpha = 1e-4, tau = 5, E'/H = 1000 (before the intermediate
+    // tolerances too); an intermediate grid (1e-4 at alpha < 0.7, 7e-7 at alpha = 100)
+    // returned would fail.
+    let s = Solver::default();
+    let mut checked = 0;
+    for k in -12..=6 {
+        let alpha = 10f64.powf(k as f64 / 3.0);
+        for tau in [5.0, 100.0, 1e3, 1e4, 1e5, 1e6] {
+            for eh in [3.0, 10.0, 100.0, 1000.0] {
+                for vickers in [false, true] {
+                    let p = common::case(alpha, tau, eh, vickers);
+                    let Ok(sol) = s.solve(&p) else {
+                        continue; // a Vickers law that cannot carry the load: an error
+                    };
+                    let c = &sol.convergence;
+                    assert!(
+                        c.residual <= 1e-8 && c.load_error.abs() <= 1e-10,
+                        "alpha {alpha:e} tau {tau:e} eh {eh} vickers {vickers}: {c:?}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 700, "{checked}");
+}
