@@ -620,7 +620,8 @@ impl Solver {
         let mut start = interpolate(&old.x, &from.state, &grid.x);
         if let Some(o) = older {
             let older_grid = Grid::new(&o.kernel, o.outer);
-            extrapolate(&mut start, &interpolate(&older_grid.x, &o.state, &grid.x));
+            let older_start = interpolate(&older_grid.x, &o.state, &grid.x);
+            extrapolate(&mut start, &older_start, scaled.y_min);
         }
         let intermediate = !resolves(&grid, from.a_l, from.band);
         let tol = if intermediate { tols.1 } else { tols.0 };
@@ -1361,9 +1362,10 @@ fn interpolate(old_x: &[f64], old: &State, new_x: &[f64]) -> State {
 /// from the coarse grid misses; near the Hertz limit the steep law turns it into a large
 /// residual (alpha = 1e-4, 128 rings: 20 in units of lambda from `y_h`, 10 from the
 /// extrapolation) and a poor chord Jacobian (6 chord steps, 4 from the extrapolation).
-fn extrapolate(start: &mut State, older: &State) {
+/// Separations stay above the law's lower limit `y_min`, as Newton's iterates do.
+fn extrapolate(start: &mut State, older: &State, y_min: f64) {
     for (y, o) in start.y.iter_mut().zip(&older.y) {
-        *y += RICHARDSON * (*y - o);
+        *y = (*y + RICHARDSON * (*y - o)).max(y_min);
     }
     start.u += RICHARDSON * (start.u - older.u);
 }
@@ -1505,6 +1507,24 @@ mod tests {
             next_domain(10.0, 1e-12, Some(8.0), 1e-6, false, false),
             Domain::Accept
         );
+    }
+
+    #[test]
+    fn extrapolation_predicts_a_second_order_sequence_and_keeps_the_lower_limit() {
+        // y_h = y* + C h^2: from y_2h = 1 + 4 and y_h = 1 + 1 the next grid's 1 + 1/4
+        let older = State {
+            y: vec![5.0, 0.0],
+            u: 9.0,
+        };
+        let mut start = State {
+            y: vec![2.0, -1.0],
+            u: 3.0,
+        };
+        extrapolate(&mut start, &older, -1.1);
+        assert_relative_eq!(start.y[0], 1.25, max_relative = 1e-15);
+        assert_relative_eq!(start.u, 1.5, max_relative = 1e-15);
+        // -1 - 1/4 would cross the law's lower limit -1.1
+        assert_relative_eq!(start.y[1], -1.1, max_relative = 1e-15);
     }
 
     #[test]
