@@ -1,0 +1,67 @@
+//! Solves one benchmark case N times with one `Solver` (after one warm-up solve), for
+//! instruction counts that do not depend on the machine's load:
+//! `cargo run --release --example repeat_solve -- CASE N`, CASE one of `table1` (local
+//! hardness), `hertz-1e-4`, `hertz-1e-6` (tau 1e3, E'/H 30, constant hardness, as in the
+//! `solver` benchmark) or `study` (the paper's 9 x 6 study, E'/H 30, one case after the
+//! other). `scripts/instructions.sh` runs it under callgrind.
+use roughcontact::nondim;
+use roughcontact::solver::{Problem, Solver};
+use roughcontact::sweep;
+use roughcontact::{EquivalentContact, Microhardness};
+use std::hint::black_box;
+
+fn log_range(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| (a.ln() + (b.ln() - a.ln()) * i as f64 / (n - 1) as f64).exp())
+        .collect()
+}
+
+fn hertz(alpha: f64) -> Problem {
+    let (load, rho) = nondim::dimensional_case(alpha, 1e3, 1e-6, 112.1e9);
+    let contact = EquivalentContact::new(112.1e9, rho, 1e-6, Some(0.1)).unwrap();
+    let hardness = Microhardness::constant(112.1e9 / 30.0).unwrap();
+    Problem::plastic(contact, load, hardness).unwrap()
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let usage = "usage: repeat_solve table1|hertz-1e-4|hertz-1e-6|study N";
+    let (Some(name), Some(n)) = (
+        args.get(1),
+        args.get(2).and_then(|n| n.parse::<usize>().ok()),
+    ) else {
+        eprintln!("{usage}");
+        std::process::exit(2);
+    };
+    let problems = match name.as_str() {
+        "table1" => {
+            let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+            let hardness = Microhardness::vickers(6.27e9, -0.15).unwrap();
+            vec![Problem::plastic(contact, 50.0, hardness).unwrap()]
+        }
+        "hertz-1e-4" => vec![hertz(1e-4)],
+        "hertz-1e-6" => vec![hertz(1e-6)],
+        "study" => sweep::grid(
+            &log_range(0.01, 100.0, 9),
+            &log_range(50.0, 80_000.0, 6),
+            &[30.0],
+        )
+        .unwrap()
+        .iter()
+        .map(|c| c.problem().unwrap())
+        .collect(),
+        _ => {
+            eprintln!("{usage}");
+            std::process::exit(2);
+        }
+    };
+    let solver = Solver::default();
+    for p in &problems {
+        solver.solve(p).unwrap();
+    }
+    for _ in 0..n {
+        for p in &problems {
+            black_box(solver.solve(black_box(p)).unwrap());
+        }
+    }
+}
