@@ -396,3 +396,17 @@ fn every_answer_meets_the_configured_tolerances() {
     }
     assert!(checked > 700, "{checked}");
 }
+
+#[test]
+fn a_loose_residual_tolerance_keeps_the_configured_load_balance() {
+    // With the residual tolerance at its loosest (1e-3, looser than the intermediate one)
+    // the intermediate tolerances differ from the configured ones in the load balance
+    // only; a grid solved to them and returned must still be solved on to the configured
+    // 1e-10. The case is one where a refinement predicted not to be final is final.
+    let s = Solver::new(SolverConfig::default().tolerance(1e-3).unwrap());
+    for (tau, eh) in [(1e2, 3.0), (1e3, 10.0), (1e4, 100.0)] {
+        let p = common::case(10f64.powf(-11.0 / 3.0), tau, eh, false);
+        let c = s.solve(&p).unwrap().convergence;
+        assert!(c.load_error.abs() <= 1e-10, "tau {tau:e}: {c:?}");
+    }
+}

@@ -634,7 +634,7 @@ impl Solver {
         Ok(Pass {
             band: from.band,
             resolved: resolves(&grid, pass.a_l, from.band),
-            intermediate: intermediate && tol.residual > tols.0.residual,
+            intermediate: intermediate && tol != tols.0,
             ..pass
         })
     }

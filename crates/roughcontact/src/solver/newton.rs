@@ -209,7 +209,7 @@ pub(crate) struct Outcome {
 }
 
 /// Tolerances of a Newton run.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Tolerances {
     pub residual: f64,
     pub load: f64,
