@@ -284,6 +284,15 @@ impl Pass {
             intermediate: false,
         }
     }
+
+    /// This pass with the edge band `band`, and whether its grid resolves it at a_L.
+    fn banded(self, grid: &Grid, band: f64) -> Self {
+        Self {
+            band,
+            resolved: resolves(grid, self.a_l, band),
+            ..self
+        }
+    }
 }
 
 /// An edge band narrower than this fraction of a_L starts from a tight domain.
@@ -568,8 +577,8 @@ impl Solver {
                 }
             }
             let mut estimate = error_estimate(&history);
-            let mut reached =
-                estimate <= self.config.accuracy && fine.resolved && history.len() >= 2;
+            // (the history holds the placed grid and this one at least)
+            let mut reached = estimate <= self.config.accuracy && fine.resolved;
             if reached && fine.intermediate {
                 // solved to the intermediate tolerances on a prediction that it could not
                 // be returned: to the configured ones now
@@ -632,10 +641,8 @@ impl Solver {
         stats.passes += 1;
         let pass = Pass::new(shape, from.outer, kernel.clone(), state, &grid, scaled, ev);
         Ok(Pass {
-            band: from.band,
-            resolved: resolves(&grid, pass.a_l, from.band),
             intermediate: intermediate && tol != tols.0,
-            ..pass
+            ..pass.banded(&grid, from.band)
         })
     }
 
@@ -661,11 +668,7 @@ impl Solver {
             scaled,
             ev,
         );
-        Ok(Pass {
-            band: pass.band,
-            resolved: resolves(&grid, polished.a_l, pass.band),
-            ..polished
-        })
+        Ok(polished.banded(&grid, pass.band))
     }
 
     /// Passes over a domain resized until it fits the contact: on each, Newton from the
