@@ -5,6 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:-20}
+if ! [[ "$n" =~ ^[1-9][0-9]{0,5}$ ]]; then
+    echo "instructions.sh: N must be a whole number from 1 to 999999, got '$n'" >&2
+    exit 2
+fi
 cargo build --release -q -p roughcontact --example repeat_solve
 bin=${CARGO_TARGET_DIR:-target}/release/examples/repeat_solve
 count() {
