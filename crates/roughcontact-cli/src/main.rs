@@ -85,6 +85,15 @@ fn main() -> ExitCode {
         output::stderr_line(&format!("internal error (please report): {info}"));
     }));
     let cli = Cli::parse();
+    // a closed stdout (`>&-`) loses every write without an error: say so before any work
+    // (and before a file opened later could take its descriptor)
+    if !output::file::stdout_is_open() {
+        output::stderr_line(
+            "error: stdout is closed, so the output would be lost: redirect it to a file \
+             (or to /dev/null to discard it)",
+        );
+        return ExitCode::from(EXIT_OTHER);
+    }
     match std::panic::catch_unwind(|| run(cli)) {
         Ok(Ok(())) => ExitCode::SUCCESS,
         // stdout went away (a closed pipe): nothing to say

@@ -82,12 +82,13 @@ fn an_interrupted_run_resumes_to_the_same_answer() {
     args.extend(["--samples-output".to_string(), p.clone()]);
     let whole = json(&args);
     let text = std::fs::read_to_string(&path).unwrap();
-    assert_eq!(text.lines().count(), 128);
-    // keep 50 complete rows and half of the next, as a kill would
+    // the run's header, then one line per row
+    assert_eq!(text.lines().count(), 1 + 128);
+    // keep the header, 50 complete rows and half of the next, as a kill would
     let lines: Vec<&str> = text.lines().collect();
-    let mut cut = lines[..50].join("\n");
+    let mut cut = lines[..51].join("\n");
     cut.push('\n');
-    cut.push_str(&lines[50][..lines[50].len() / 2]);
+    cut.push_str(&lines[51][..lines[51].len() / 2]);
     std::fs::write(&path, &cut).unwrap();
     // without --resume or --overwrite an existing file is refused
     bin().args(&args).assert().code(2);
@@ -95,7 +96,10 @@ fn an_interrupted_run_resumes_to_the_same_answer() {
     resumed_args.push("--resume".into());
     let resumed = json(&resumed_args);
     assert_eq!(resumed, whole);
-    assert_eq!(std::fs::read_to_string(&path).unwrap().lines().count(), 128);
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap().lines().count(),
+        1 + 128
+    );
     // a file of another run (another seed) is refused untouched
     let before = std::fs::read_to_string(&path).unwrap();
     let mut other = resumed_args.clone();

@@ -515,7 +515,9 @@ fn _uncertainty<'py>(
             )));
         }
         let samples = py.detach(|| run.evaluate(start..stop, solver, &|_| {}));
-        let mut text = String::new();
+        // a chunk starts with the run's header, so that merging checks the whole case
+        let mut text = run.header();
+        text.push('\n');
         for s in &samples {
             text.push_str(
                 &serde_json::to_string(s).map_err(|e| PyRuntimeError::new_err(e.to_string()))?,
@@ -527,25 +529,27 @@ fn _uncertainty<'py>(
     let samples: Vec<Sample> = match chunks {
         Some(chunks) => {
             let mut all = Vec::new();
+            let mut seen = std::collections::HashSet::new();
             for (i, c) in chunks.iter().enumerate() {
-                for line in c.lines().filter(|l| !l.trim().is_empty()) {
-                    let s: Sample = serde_json::from_str(line).map_err(|e| {
-                        PyValueError::new_err(format!("chunks[{i}]: not a chunk of samples: {e}"))
-                    })?;
-                    let want = run
-                        .plan()
-                        .values(s.row.min(run.plan().rows().saturating_sub(1)));
-                    let same = s.row < run.plan().rows()
-                        && run.plan().factors().iter().zip(&want).all(|(f, v)| {
-                            s.inputs
-                                .get(&f.name.name())
-                                .is_some_and(|x| x.to_bits() == v.to_bits())
-                        });
-                    if !same {
-                        return Err(PyValueError::new_err(format!(
-                            "chunks[{i}]: row {} was not evaluated for this run (other vary, samples or seed)",
-                            s.row
-                        )));
+                let bad = |m: String| {
+                    PyValueError::new_err(format!("chunks[{i}]: not a chunk of this run: {m}"))
+                };
+                let (samples, complete) = run
+                    .read_samples(c)
+                    .map_err(|e| bad(e.render(FrontEnd::Python)))?;
+                if complete < c.len() {
+                    return Err(bad(
+                        "it ends in a cut row (an interrupted computation)".into()
+                    ));
+                }
+                if complete == 0 {
+                    return Err(bad(
+                        "it is empty (a chunk starts with the run's header)".into()
+                    ));
+                }
+                for s in samples {
+                    if !seen.insert(s.row) {
+                        return Err(bad(format!("row {} is in an earlier chunk too", s.row)));
                     }
                     all.push(s);
                 }

@@ -151,8 +151,18 @@ def test_bad_input():
     with pytest.raises(TypeError):
         rc.uncertainty(vary=["roughness"], **TABLE1)
     chunk = rc.uncertainty(vary={"roughness": "10%"}, samples=16, rows=(0, 16), **TABLE1)
-    with pytest.raises(ValueError, match="was not evaluated for this run"):
+    with pytest.raises(ValueError, match="not a chunk of this run.*seed = 0, this run has seed = 1"):
         rc.uncertainty(vary={"roughness": "10%"}, samples=16, seed=1, chunks=[chunk], **TABLE1)
+    # the whole case is checked, not only the varied inputs: another load, another command
+    other = dict(TABLE1, load="100N")
+    with pytest.raises(ValueError, match="load = 50 N, this run has load = 100 N"):
+        rc.uncertainty(vary={"roughness": "10%"}, samples=16, chunks=[chunk], **other)
+    with pytest.raises(ValueError, match="evaluate = thermal, this run has evaluate = solve"):
+        rc.uncertainty(vary={"roughness": "10%"}, samples=16, chunks=[chunk], evaluate="solve", **TABLE1)
+    with pytest.raises(ValueError, match="earlier chunk"):
+        rc.uncertainty(vary={"roughness": "10%"}, samples=16, chunks=[chunk, chunk], **TABLE1)
+    with pytest.raises(ValueError, match="cut row"):
+        rc.uncertainty(vary={"roughness": "10%"}, samples=16, chunks=[chunk[:-20]], **TABLE1)
     with pytest.raises(ValueError, match="missing"):
         rc.uncertainty(vary={"roughness": "10%"}, samples=16, chunks=[chunk[: chunk.index("\n") + 1]], **TABLE1)
 

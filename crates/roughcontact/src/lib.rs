@@ -42,6 +42,7 @@ pub mod micro;
 pub mod nondim;
 pub mod params;
 pub mod report;
+pub mod resume;
 pub mod solver;
 pub mod surface;
 pub mod sweep;

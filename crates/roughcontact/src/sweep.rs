@@ -317,22 +317,7 @@ pub struct Resumable {
     pub complete: usize,
 }
 
-/// Why an output cannot be resumed: the line (1-based) and what is wrong.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ResumeError {
-    /// Line of the file.
-    pub line: usize,
-    /// What is wrong.
-    pub message: String,
-}
-
-impl std::fmt::Display for ResumeError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "line {}: {}", self.line, self.message)
-    }
-}
-
-impl std::error::Error for ResumeError {}
+pub use crate::resume::ResumeError;
 
 /// Checks the text of an interrupted sweep output against the sweep planned now, without
 /// changing anything: every complete row must be a row of this tool (`csv_header` is the
@@ -349,17 +334,24 @@ pub fn scan_output(
     unsolved: impl Fn(usize) -> SweepRow,
 ) -> Result<Resumable, ResumeError> {
     use serde_json::Value;
-    let complete = text.rfind('\n').map_or(0, |i| i + 1);
+    // a trailing fragment must be a row cut off by a kill: a CSV row begins with its case
+    // number, a JSON line with its `case` field (the first of the row), and a file cut
+    // in its first line with the header
+    let complete = crate::resume::complete_lines(text, |f| match format {
+        RowFormat::Csv if !text.contains('\n') => crate::resume::begins_as(f, csv_header),
+        RowFormat::Csv => {
+            let first = f.split(',').next().unwrap_or("");
+            !first.is_empty() && first.bytes().all(|b| b.is_ascii_digit())
+        }
+        RowFormat::Jsonl => crate::resume::begins_as(f, "{\"case\":"),
+    })?;
     let columns: Vec<&str> = csv_header
         .split(',')
         .map(|h| h.split(" [").next().unwrap_or(h))
         .collect();
     let mut done = std::collections::HashSet::new();
     for (n, line) in text[..complete].lines().enumerate() {
-        let fail = |message: String| ResumeError {
-            line: n + 1,
-            message,
-        };
+        let fail = |message: String| ResumeError::at(n + 1, message);
         if line.is_empty() {
             continue;
         }

@@ -31,7 +31,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     let case = args.case.spec()?;
     let r = report::compare(&case, &Solver::default()).at(&case)?;
     if let Some(path) = &args.profile {
-        csv::write_atomically(path, &csv::columnar(&r.profiles(PROFILE_POINTS))?)?;
+        output::file::write_whole(path, &csv::columnar(&r.profiles(PROFILE_POINTS))?)?;
     }
     output::emit(&r, args.format.format)
 }

@@ -127,7 +127,7 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
         }
     }
     if let Some(path) = &args.profile {
-        csv::write_atomically(path, &csv::columnar(&r.profile)?)?;
+        output::file::write_whole(path, &csv::columnar(&r.profile)?)?;
     }
     output::emit(&r, args.format.format)
 }

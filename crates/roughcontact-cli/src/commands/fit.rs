@@ -8,9 +8,9 @@ use roughcontact::fit::{self, FitReport, FormFit, StudyPoint};
 use serde::Serialize;
 
 use crate::case_input::read_text;
-use crate::commands::sweep::MAX_RESUME_FILE;
 use crate::error::CliError;
 use crate::output::{self, FormatArgs, Summary};
+use roughcontact::resume::MAX_RESUME_FILE;
 
 /// Arguments of `roughcontact fit`.
 #[derive(Debug, Args)]

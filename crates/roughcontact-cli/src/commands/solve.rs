@@ -32,7 +32,7 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
     let r = report::solve(&case, &Solver::default()).at(&case)?;
     if let Some(path) = &args.profile {
         let bytes = profile_csv(&r).ok_or_else(|| flat_has_no_profile("--profile"))??;
-        csv::write_atomically(path, &bytes)?;
+        output::file::write_whole(path, &bytes)?;
     }
     if let Some(path) = &args.plot {
         let chart = figures::solve_chart(&r).ok_or_else(|| flat_has_no_profile("--plot"))?;

@@ -15,6 +15,7 @@ use roughcontact::{Key, Param, Solver};
 use crate::case_input::SweepCase;
 use crate::error::{AtCase, CliError};
 use crate::output::csv::{Floats, RowWriter};
+use crate::output::file::{self, StreamMode};
 use crate::ranges;
 
 /// Output format of a sweep.
@@ -68,9 +69,6 @@ fn line(row: &SweepRow, format: SweepFormat) -> Result<String, CliError> {
     }
 }
 
-/// Largest existing output read by `--resume`, bytes.
-pub const MAX_RESUME_FILE: u64 = 4 << 30;
-
 /// Reads an interrupted output and checks every complete row against the plan
 /// ([`sweep::scan_output`]); a file that does not match is refused untouched. Then drops a
 /// trailing partial row (the process was killed while writing it) and returns the cases
@@ -81,8 +79,12 @@ fn resume_state(
     problems: &[Problem],
     planned: &[sweep::DimensionlessCase],
 ) -> Result<HashSet<usize>, CliError> {
-    let text = crate::case_input::read_text(path, MAX_RESUME_FILE, "the sweep output")
-        .map_err(|e| e.within("--resume"))?;
+    let text = crate::case_input::read_text(
+        path,
+        roughcontact::resume::MAX_RESUME_FILE,
+        "the sweep output",
+    )
+    .map_err(|e| e.within("--resume"))?;
     let header = RowWriter::<Vec<u8>>::header_line::<SweepRow>();
     let format = match format {
         SweepFormat::Csv => sweep::RowFormat::Csv,
@@ -91,7 +93,13 @@ fn resume_state(
     let scan = sweep::scan_output(&text, format, &header, problems.len(), |i| {
         SweepRow::unsolved(i, &problems[i]).planned(planned.get(i))
     })
-    .map_err(|e| CliError::Input(format!("--resume: {}: {e}", path.display())))?;
+    .map_err(|e| {
+        CliError::Input(format!(
+            "--resume: {}: {}",
+            path.display(),
+            e.render(roughcontact::FrontEnd::Cli)
+        ))
+    })?;
     if scan.complete < text.len() {
         let file = OpenOptions::new().write(true).open(path)?;
         file.set_len(scan.complete as u64)?;
@@ -177,29 +185,43 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     };
     let mut to_stdout = false;
     let (sink, done): (Box<dyn Write + Send>, HashSet<usize>) = match &args.output {
-        Some(path) if args.resume && path.exists() => {
+        Some(path) if args.resume && file::is_regular(path) => {
             let done = resume_state(path, args.format, &problems, &planned)?;
-            let mut file = OpenOptions::new().append(true).open(path)?;
-            if std::fs::metadata(path)?.len() == 0 {
+            let mut stream = file::open_stream(path, StreamMode::Append, "")?;
+            if std::fs::metadata(path)
+                .map_err(|e| file::write_error(path, &e))?
+                .len()
+                == 0
+            {
                 if let Some(h) = &header {
-                    file.write_all(h.as_bytes())?;
+                    stream
+                        .file
+                        .write_all(h.as_bytes())
+                        .map_err(|e| file::write_error(path, &e))?;
                 }
             }
-            (Box::new(file), done)
+            (Box::new(stream.file), done)
         }
         Some(path) => {
-            if path.exists() && !args.overwrite && !args.resume {
-                return Err(CliError::Input(format!(
-                    "{} exists: pass --resume to continue that sweep or --overwrite to start again",
-                    path.display()
-                )));
-            }
-            let mut file = std::fs::File::create(path)
-                .map_err(|e| CliError::Other(format!("cannot write {}: {e}", path.display())))?;
+            let mode = if args.resume {
+                StreamMode::Append
+            } else {
+                StreamMode::Create {
+                    overwrite: args.overwrite,
+                }
+            };
+            let mut stream = file::open_stream(
+                path,
+                mode,
+                "pass --resume to continue that sweep or --overwrite to start again",
+            )?;
             if let Some(h) = &header {
-                file.write_all(h.as_bytes())?;
+                stream
+                    .file
+                    .write_all(h.as_bytes())
+                    .map_err(|e| file::write_error(path, &e))?;
             }
-            (Box::new(file), HashSet::new())
+            (Box::new(stream.file), HashSet::new())
         }
         None => {
             if args.resume {
@@ -227,10 +249,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     });
     let sink = Mutex::new(sink);
     let failures = Mutex::new((0usize, None::<CliError>));
-    let write_error: fn(std::io::Error) -> CliError = if to_stdout {
-        crate::output::stdout_error
-    } else {
-        CliError::from
+    let write_error = |e: std::io::Error| match &args.output {
+        Some(path) if !to_stdout => file::write_error(path, &e),
+        _ => crate::output::stdout_error(e),
     };
     let format = args.format;
     sweep::run(
@@ -253,7 +274,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
                     .map_err(|_| CliError::Other("output lock poisoned".into()))?;
                 s.write_all(l.as_bytes())
                     .and_then(|_| s.flush())
-                    .map_err(write_error)
+                    .map_err(&write_error)
             });
             if let Err(e) = written {
                 if let Ok(mut f) = failures.lock() {

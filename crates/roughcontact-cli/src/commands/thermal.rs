@@ -10,7 +10,7 @@ use roughcontact::{Key, Param, Solver};
 use crate::case_input::ThermalCase;
 use crate::error::{AtCase, CliError};
 use crate::figures;
-use crate::output::csv::{self, Floats, RowWriter};
+use crate::output::csv::{Floats, RowWriter};
 use crate::output::{self, FormatArgs};
 use crate::ranges;
 
@@ -68,7 +68,7 @@ pub fn run(args: &ThermalArgs) -> Result<(), CliError> {
     if let Some(path) = args
         .output
         .as_ref()
-        .filter(|p| p.exists() && !args.overwrite)
+        .filter(|p| output::file::is_regular(p) && !args.overwrite)
     {
         return Err(CliError::Input(format!(
             "{} exists: pass --overwrite to replace it",
@@ -97,7 +97,7 @@ pub fn run(args: &ThermalArgs) -> Result<(), CliError> {
         figures::chart::render(&chart, path)?;
     }
     match &args.output {
-        Some(path) => csv::write_atomically(path, &bytes)?,
+        Some(path) => output::file::write_whole(path, &bytes)?,
         None => output::write_stdout(&String::from_utf8_lossy(&bytes))?,
     }
     if failed > 0 {

@@ -18,6 +18,7 @@ use roughcontact::Solver;
 use crate::case_input::UncertaintyCase;
 use crate::error::{AtCase, CliError};
 use crate::figures::chart::{self, Chart, Kind, Legend, Series};
+use crate::output::file::{self, StreamMode};
 use crate::output::{self, FormatArgs, Summary, Table};
 
 /// Arguments of `roughcontact uncertainty`.
@@ -123,56 +124,31 @@ fn percentiles(text: &str) -> Result<Vec<f64>, CliError> {
     Ok(p)
 }
 
-/// Largest --samples-output read by --resume, bytes.
-const MAX_RESUME_FILE: u64 = 4 << 30;
-
-/// The rows already in an interrupted samples file, each checked against the plan (its
-/// inputs are the plan's values at its row, bit for bit); a trailing partial line (a kill
-/// while writing) is cut off. A file that does not match is refused untouched.
+/// The rows already in an interrupted samples file, checked against this run by the
+/// library ([`UncertaintyRun::read_samples`]: the header names the whole case and plan, each
+/// row its inputs); a trailing row cut off by a kill is dropped. A file that does not
+/// match is refused untouched.
 fn resume_state(path: &Path, run: &UncertaintyRun) -> Result<Vec<Sample>, CliError> {
-    let text = crate::case_input::read_text(path, MAX_RESUME_FILE, "the samples file")
-        .map_err(|e| e.within("--resume"))?;
-    let complete = text.rfind('\n').map_or(0, |i| i + 1);
-    let plan = run.plan();
-    let mut seen = HashSet::new();
-    let mut samples = Vec::new();
-    for (n, line) in text[..complete].lines().enumerate() {
-        let fail = |m: String| {
-            CliError::Input(format!("--resume: {} line {}: {m}", path.display(), n + 1))
-        };
-        if line.trim().is_empty() {
-            continue;
-        }
-        let s: Sample = serde_json::from_str(line).map_err(|e| fail(e.to_string()))?;
-        if s.row >= plan.rows() {
-            return Err(fail(format!(
-                "row {}, but this run has {} rows: was it written for another run?",
-                s.row,
-                plan.rows()
-            )));
-        }
-        let want = plan.values(s.row);
-        let same = plan.factors().len() == s.inputs.len()
-            && plan.factors().iter().zip(&want).all(|(f, v)| {
-                s.inputs
-                    .get(&f.name.name())
-                    .is_some_and(|x| x.to_bits() == v.to_bits())
-            });
-        if !same {
-            return Err(fail(format!(
-                "row {} has other inputs than this run plans: was it written for another run \
-                 (other --vary, seed or samples)?",
-                s.row
-            )));
-        }
-        if !seen.insert(s.row) {
-            return Err(fail(format!("row {} twice", s.row)));
-        }
-        samples.push(s);
-    }
+    let text = crate::case_input::read_text(
+        path,
+        roughcontact::resume::MAX_RESUME_FILE,
+        "the samples file",
+    )
+    .map_err(|e| e.within("--resume"))?;
+    let (samples, complete) = run.read_samples(&text).map_err(|e| {
+        CliError::Input(format!(
+            "--resume: {}: {}",
+            path.display(),
+            e.render(FrontEnd::Cli)
+        ))
+    })?;
     if complete < text.len() {
-        let file = OpenOptions::new().write(true).open(path)?;
-        file.set_len(complete as u64)?;
+        let file = OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(|e| file::write_error(path, &e))?;
+        file.set_len(complete as u64)
+            .map_err(|e| file::write_error(path, &e))?;
     }
     Ok(samples)
 }
@@ -220,20 +196,37 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
 
     let mut done: Vec<Sample> = Vec::new();
     let sink: Option<Mutex<std::fs::File>> = match &args.samples_output {
-        Some(path) if args.resume && path.exists() => {
-            done = resume_state(path, &run)?;
-            Some(Mutex::new(OpenOptions::new().append(true).open(path)?))
-        }
         Some(path) => {
-            if path.exists() && !args.overwrite && !args.resume {
-                return Err(CliError::Input(format!(
-                    "{} exists: pass --resume to continue that run or --overwrite to start again",
-                    path.display()
-                )));
+            let mode = if args.resume && file::is_regular(path) {
+                done = resume_state(path, &run)?;
+                StreamMode::Append
+            } else if args.resume {
+                // nothing to resume (no file yet) or a device: open_stream decides
+                StreamMode::Append
+            } else {
+                StreamMode::Create {
+                    overwrite: args.overwrite,
+                }
+            };
+            let mut stream = file::open_stream(
+                path,
+                mode,
+                "pass --resume to continue that run or --overwrite to start again",
+            )?;
+            // a new (or emptied) file starts with the run's header
+            let empty = stream.regular
+                && std::fs::metadata(path)
+                    .map_err(|e| file::write_error(path, &e))?
+                    .len()
+                    == 0;
+            if empty || !stream.regular {
+                stream
+                    .file
+                    .write_all(format!("{}\n", run.header()).as_bytes())
+                    .and_then(|_| stream.file.flush())
+                    .map_err(|e| file::write_error(path, &e))?;
             }
-            Some(Mutex::new(std::fs::File::create(path).map_err(|e| {
-                CliError::Other(format!("cannot write {}: {e}", path.display()))
-            })?))
+            Some(Mutex::new(stream.file))
         }
         None if args.resume => {
             return Err(CliError::Input(
@@ -266,7 +259,10 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
                         .map_err(|_| CliError::Other("output lock poisoned".into()))?;
                     f.write_all(format!("{line}\n").as_bytes())
                         .and_then(|_| f.flush())
-                        .map_err(CliError::from)
+                        .map_err(|e| match &args.samples_output {
+                            Some(path) => file::write_error(path, &e),
+                            None => CliError::from(e),
+                        })
                 });
             if let Err(e) = written {
                 if let Ok(mut slot) = io_error.lock() {

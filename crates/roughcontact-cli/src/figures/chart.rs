@@ -399,7 +399,7 @@ pub fn render(chart: &Chart, path: &Path) -> Result<(), CliError> {
             )))
         }
     };
-    crate::output::csv::write_atomically(path, &bytes)
+    crate::output::file::write_whole(path, &bytes)
 }
 
 /// Writes the chart's data as CSV: `series,<x label>,<y label>`, one row per point (the
@@ -429,7 +429,7 @@ pub fn write_csv(chart: &Chart, path: &Path) -> Result<(), CliError> {
         rows.into_inner()
             .map_err(|e| CliError::Other(e.to_string()))?,
     );
-    crate::output::csv::write_atomically(path, &bytes)
+    crate::output::file::write_whole(path, &bytes)
 }
 
 #[cfg(test)]

@@ -4,7 +4,6 @@
 //! unit), a row is the value serialised by serde, flattened by the schema's columns.
 
 use std::io::Write;
-use std::path::Path;
 
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -172,31 +171,6 @@ pub fn columnar<T: Serialize + JsonSchema>(value: &T) -> Result<Vec<u8>, CliErro
         .map_err(csv_error)?;
     }
     w.into_inner().map_err(|e| CliError::Other(e.to_string()))
-}
-
-/// Writes `bytes` to `path` whole or not at all: a temporary file in the same directory,
-/// then a rename over the target.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let fail = |e: std::io::Error| CliError::Other(format!("cannot write {}: {e}", path.display()));
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "output".into());
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(fail)
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 //! readable summary ([`Summary`], in [`tables`]); row streams go through [`csv`].
 
 pub mod csv;
+pub mod file;
 pub mod tables;
 
 use std::fmt::Write as _;

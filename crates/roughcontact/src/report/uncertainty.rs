@@ -15,6 +15,7 @@ use crate::diagnostics::Diagnostics;
 use crate::error::{ParamError, SolveError};
 use crate::gas::Gas;
 use crate::params::{Command, FrontEnd, Group, Key, Kind, Name, Param};
+use crate::resume::{Mismatch, ResumeError};
 use crate::solver::Solver;
 use crate::uncertainty::{
     self, Distribution, Evaluate, Evaluation, Factor, Failure, Failures, IndexRecord, ModelError,
@@ -543,6 +544,159 @@ impl UncertaintyRun {
         uncertainty::evaluate(&self.plan, &rows, |x| self.model(x, solver), progress)
     }
 
+    /// The first line of a samples file or chunk (JSON, without the newline): the format's
+    /// name and version ([`SAMPLES_FORMAT`], [`SAMPLES_VERSION`]) and the whole run its
+    /// rows belong to: the command evaluated, the plan (seed, samples, sampling,
+    /// sensitivity, rows), the varied inputs' distributions, their correlations, the model
+    /// error, and every input of the case as the run uses it (varied or not, values from
+    /// the materials library and from measured surfaces included), SI.
+    pub fn header(&self) -> String {
+        let value = self.header_value();
+        serde_json::to_string(&value).unwrap_or_default()
+    }
+
+    fn header_value(&self) -> serde_json::Value {
+        use serde_json::{json, Map, Value};
+        let mut case = Map::new();
+        // the plan's settings are recorded as the plan has them (a default seed and a
+        // seed of 0 are the same run)
+        let planned = [
+            Param::Evaluate,
+            Param::Seed,
+            Param::Samples,
+            Param::Sampling,
+            Param::Sensitivity,
+            Param::ModelError,
+        ];
+        for (key, entry) in self
+            .case
+            .entries()
+            .filter(|(k, _)| !planned.contains(&k.param))
+        {
+            let v = match &entry.value {
+                crate::case::Value::Number(x) if x.is_infinite() => json!("flat"),
+                crate::case::Value::Number(x) => json!(x),
+                crate::case::Value::Count(n) => json!(n),
+                crate::case::Value::Choice(c) => json!(c),
+                crate::case::Value::Text(t) => json!(t),
+            };
+            case.insert(key.name(), v);
+        }
+        let inputs: Vec<Value> = self
+            .plan
+            .factors()
+            .iter()
+            .map(|f| {
+                json!({
+                    "name": f.name.name(),
+                    "distribution": f.distribution.distribution,
+                    "support": f.support.to_string(),
+                })
+            })
+            .collect();
+        json!({
+            SAMPLES_FORMAT: SAMPLES_VERSION,
+            "evaluate": self.evaluate,
+            "seed": self.plan.seed(),
+            "samples": self.plan.samples(),
+            "sampling": self.plan.sampling(),
+            "sensitivity": self.plan.sensitivity(),
+            "rows": self.plan.rows(),
+            "vary": inputs,
+            "input_correlation": self.correlations,
+            "model_error": self.model_error,
+            "case": case,
+        })
+    }
+
+    /// Reads a samples text (a file to resume, or a chunk computed elsewhere), changing
+    /// nothing: its first line must be this run's [`UncertaintyRun::header`] (the first
+    /// difference is named: an input, varied or not, the seed, the plan); every row must
+    /// be a row of the plan with the plan's inputs at it, bit for bit, and no row may come
+    /// twice. A row cut off by a kill at the end is left out
+    /// ([`crate::resume::complete_lines`]); anything else there is an error. Returns the
+    /// samples and the length of the complete part (an empty text has neither).
+    pub fn read_samples(&self, text: &str) -> Result<(Vec<Sample>, usize), ResumeError> {
+        use serde_json::Value;
+        let header = self.header();
+        let complete = crate::resume::complete_lines(text, |f| {
+            if text.contains('\n') {
+                crate::resume::begins_as(f, "{\"row\":")
+            } else {
+                // cut in its first line: the header being written
+                header.starts_with(f)
+            }
+        })?;
+        let mut lines = text[..complete].lines().enumerate();
+        let Some((_, first)) = lines.next() else {
+            return Ok((Vec::new(), 0));
+        };
+        let theirs: Value = match serde_json::from_str::<Value>(first) {
+            Ok(v @ Value::Object(_)) if v.get(SAMPLES_FORMAT).is_some() => v,
+            _ => {
+                return Err(ResumeError::at(
+                    1,
+                    "not a samples file of this tool: its first line is not the header an \
+                     uncertainty run writes (files written before version 0.2 have none: \
+                     start again with --overwrite)",
+                ))
+            }
+        };
+        if theirs.get(SAMPLES_FORMAT) != Some(&Value::from(SAMPLES_VERSION)) {
+            return Err(ResumeError::at(
+                1,
+                format!(
+                    "written in samples format {}, this tool writes {SAMPLES_VERSION}",
+                    theirs.get(SAMPLES_FORMAT).unwrap_or(&Value::Null)
+                ),
+            ));
+        }
+        if let Some(m) = header_mismatch(&theirs, &self.header_value()) {
+            return Err(ResumeError {
+                line: 1,
+                message: "a file of another run is never mixed into this one: give this \
+                          run another file, or the inputs it was written with"
+                    .into(),
+                mismatch: Some(m),
+            });
+        }
+        let plan = &self.plan;
+        let mut seen = std::collections::HashSet::new();
+        let mut samples = Vec::new();
+        for (n, line) in lines {
+            let fail = |m: String| ResumeError::at(n + 1, m);
+            if line.trim().is_empty() {
+                continue;
+            }
+            let s: Sample = serde_json::from_str(line).map_err(|e| fail(e.to_string()))?;
+            if s.row >= plan.rows() {
+                return Err(fail(format!(
+                    "row {}, but this run has {} rows",
+                    s.row,
+                    plan.rows()
+                )));
+            }
+            let want = plan.values(s.row);
+            let same = plan.factors().len() == s.inputs.len()
+                && plan.factors().iter().zip(&want).all(|(f, v)| {
+                    s.inputs
+                        .get(&f.name.name())
+                        .is_some_and(|x| x.to_bits() == v.to_bits())
+                });
+            if !same {
+                return Err(fail(format!(
+                    "row {} has other inputs than this run plans at it",
+                    s.row
+                )));
+            }
+            if !seen.insert(s.row) {
+                return Err(fail(format!("row {} twice", s.row)));
+            }
+            samples.push(s);
+        }
+        Ok((samples, complete))
+    }
+
     /// The report of every row's `samples`.
     pub fn report(
         &self,
@@ -592,4 +746,88 @@ pub fn uncertainty(
     let run = UncertaintyRun::new(case, vary, correlations, solver)?;
     let samples = run.evaluate(0..run.plan().rows(), solver, &|_| {});
     Ok(run.report(&samples, percentiles)?)
+}
+
+/// The name of a samples file's format: the key of its header line.
+pub const SAMPLES_FORMAT: &str = "roughcontact_samples";
+/// The version of the samples format (1: a header line, then one row per line).
+pub const SAMPLES_VERSION: u64 = 1;
+
+/// The first difference between a file's header and this run's: the evaluated command,
+/// the plan's settings, then every case key (a key in one and not the other differs),
+/// then the distributions, correlations and model error.
+fn header_mismatch(theirs: &serde_json::Value, ours: &serde_json::Value) -> Option<Mismatch> {
+    use serde_json::Value;
+    let shown = |name: Name, v: Option<&Value>| -> String {
+        match v {
+            None | Some(Value::Null) => "not given".into(),
+            Some(Value::Number(n)) => {
+                let x = n.as_f64().unwrap_or(f64::NAN);
+                let n = if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+                    format!("{x}")
+                } else {
+                    format!("{x:e}")
+                };
+                let unit = name
+                    .key()
+                    .and_then(|k| match k.param.info().kind {
+                        Kind::Quantity(q) => q.units().first().map(|u| u.0),
+                        Kind::Curvature => Some("m"),
+                        _ => None,
+                    })
+                    .filter(|u| !u.is_empty());
+                match unit {
+                    Some(u) => format!("{n} {u}"),
+                    None => n.to_string(),
+                }
+            }
+            Some(Value::String(s)) => s.clone(),
+            Some(other) => other.to_string(),
+        }
+    };
+    let setting = |field: &str, name: Name| -> Option<Mismatch> {
+        let (a, b) = (theirs.get(field), ours.get(field));
+        (a != b).then(|| Mismatch {
+            name,
+            file: shown(name, a),
+            run: shown(name, b),
+        })
+    };
+    let key = |p: Param| Name::Key(Key::effective(p));
+    if let Some(m) = setting("evaluate", key(Param::Evaluate)) {
+        return Some(m);
+    }
+    let empty = serde_json::Map::new();
+    let (a, b) = (
+        theirs
+            .get("case")
+            .and_then(Value::as_object)
+            .unwrap_or(&empty),
+        ours.get("case")
+            .and_then(Value::as_object)
+            .unwrap_or(&empty),
+    );
+    let names: std::collections::BTreeSet<&String> = a.keys().chain(b.keys()).collect();
+    for k in names {
+        if a.get(k) != b.get(k) {
+            let name = Key::parse(k, FrontEnd::Toml).map_or(Name::Other("case"), Name::Key);
+            return Some(Mismatch {
+                name,
+                file: shown(name, a.get(k)),
+                run: shown(name, b.get(k)),
+            });
+        }
+    }
+    [
+        ("seed", key(Param::Seed)),
+        ("samples", key(Param::Samples)),
+        ("sampling", key(Param::Sampling)),
+        ("sensitivity", key(Param::Sensitivity)),
+        ("rows", Name::Other("rows")),
+        ("vary", Name::Other("vary")),
+        ("input_correlation", Name::Other("input_correlation")),
+        ("model_error", key(Param::ModelError)),
+    ]
+    .into_iter()
+    .find_map(|(field, name)| setting(field, name))
 }
