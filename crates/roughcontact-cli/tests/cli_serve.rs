@@ -271,13 +271,7 @@ fn each_kind_of_bad_input_is_a_400_naming_the_parameter() {
         "{body}"
     );
     // bodies that are no case at all
-    for bad in [
-        &b"[1, 2]"[..],
-        b"{\"radius\": nul",
-        b"",
-        b"\xff\xfe",
-        b"{\"load\": null}",
-    ] {
+    for bad in [&b"[1, 2]"[..], b"{\"radius\": nul", b"", b"\xff\xfe"] {
         let (status, _, text) = s.post("/api/solve", bad);
         let body: Value = serde_json::from_str(&text).expect("a JSON error");
         assert_eq!(status, 400, "{bad:?}: {text}");
@@ -309,6 +303,8 @@ fn a_computation_past_the_timeout_is_a_503_and_the_server_goes_on() {
     // one worker, 50 ms: 1600 uniform rings take several hundred ms (a dense LU of
     // 1600^2), far beyond
     let s = Server::start(&["--timeout", "0.05", "--workers", "1"]);
+    // (the solve runs on the heavy lane; the cancellation stops it at its next
+    // iteration, see a_timed_out_request_frees_its_worker)
     let mut slow = table1_case();
     slow["grid_points"] = json!(1600);
     let (status, body) = s.post_json("/api/solve", &slow);
@@ -351,4 +347,194 @@ fn binding_beyond_loopback_needs_a_flag() {
         e.contains("--workers") && !e.contains("internal error"),
         "{e}"
     );
+}
+
+/// Sends `raw` on a new connection and returns what the server answers (until it closes
+/// the connection or `wait` passes).
+fn raw(s: &Server, raw: &[u8], wait: std::time::Duration) -> String {
+    use std::io::{Read, Write};
+    let addr = s.url.trim_start_matches("http://");
+    let mut c = std::net::TcpStream::connect(addr).unwrap();
+    c.set_read_timeout(Some(wait)).unwrap();
+    c.write_all(raw).unwrap();
+    let mut out = Vec::new();
+    let _ = c.read_to_end(&mut out);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+fn post_raw(s: &Server, host: &str, extra: &str, body: &str) -> String {
+    let request = format!(
+        "POST /api/hertz HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n{extra}\
+         Content-Length: {}\r\n\r\n{body}",
+        body.len()
+    );
+    raw(s, request.as_bytes(), std::time::Duration::from_secs(10))
+}
+
+#[test]
+fn only_the_servers_own_names_and_origins_are_answered() {
+    let s = Server::start(&[]);
+    let port = s.url.rsplit(':').next().unwrap().to_string();
+    let body = table1_case().to_string();
+    let json = "Content-Type: application/json\r\n";
+    for host in ["127.0.0.1", "localhost", "LOCALHOST", "[::1]"] {
+        let out = post_raw(&s, &format!("{host}:{port}"), json, &body);
+        assert!(out.starts_with("HTTP/1.1 200"), "{host}: {out}");
+    }
+    // DNS rebinding: a page of evil.example resolving its name to 127.0.0.1
+    let out = post_raw(&s, &format!("evil.example:{port}"), json, &body);
+    assert!(out.starts_with("HTTP/1.1 403"), "{out}");
+    assert!(out.contains("\"kind\": \"forbidden\""), "{out}");
+    let out = raw(
+        &s,
+        b"GET / HTTP/1.1\r\nHost: evil.example\r\nConnection: close\r\n\r\n",
+        std::time::Duration::from_secs(10),
+    );
+    assert!(out.starts_with("HTTP/1.1 403"), "{out}");
+    // a POST from another origin; the server's own origin and none (scripts) are fine
+    let host = format!("127.0.0.1:{port}");
+    let out = post_raw(
+        &s,
+        &host,
+        &format!("{json}Origin: https://evil.example\r\n"),
+        &body,
+    );
+    assert!(out.starts_with("HTTP/1.1 403"), "{out}");
+    let out = post_raw(&s, &host, &format!("{json}Origin: null\r\n"), &body);
+    assert!(out.starts_with("HTTP/1.1 403"), "{out}");
+    let out = post_raw(
+        &s,
+        &host,
+        &format!("{json}Origin: http://{host}\r\n"),
+        &body,
+    );
+    assert!(out.starts_with("HTTP/1.1 200"), "{out}");
+    // bodies a page can send cross-origin without a preflight are refused
+    for ct in [
+        "text/plain",
+        "application/x-www-form-urlencoded",
+        "multipart/form-data",
+    ] {
+        let out = post_raw(&s, &host, &format!("Content-Type: {ct}\r\n"), &body);
+        assert!(out.starts_with("HTTP/1.1 415"), "{ct}: {out}");
+    }
+    let out = post_raw(&s, &host, "", &body);
+    assert!(out.starts_with("HTTP/1.1 415"), "{out}");
+    let out = post_raw(
+        &s,
+        &host,
+        "Content-Type: application/json; charset=utf-8\r\n",
+        &body,
+    );
+    assert!(out.starts_with("HTTP/1.1 200"), "{out}");
+    // --allow-host adds a name
+    let s = Server::start(&["--allow-host", "calc.lab"]);
+    let port = s.url.rsplit(':').next().unwrap().to_string();
+    let out = post_raw(&s, &format!("calc.lab:{port}"), json, &body);
+    assert!(out.starts_with("HTTP/1.1 200"), "{out}");
+}
+
+#[test]
+fn malformed_values_name_their_key_and_every_error_is_json() {
+    let s = Server::start(&[]);
+    let base = table1_case().to_string();
+    let with = |key: &str, value: &str| -> String {
+        let inner = base.trim_start_matches('{').trim_end_matches('}');
+        format!(
+            "{{\"{key}\": {value}, {}}}",
+            inner.replacen(&format!("\"{key}\":"), "\"_was\":", 1)
+        )
+    };
+    let _ = with;
+    for (key, value) in [
+        ("load", "[50]"),
+        ("load", "null"),
+        ("slope", "{\"x\": 1}"),
+        ("load", "1e309"),
+        ("grid_points", "9223372036854775808"),
+        ("grid_points", "18446744073709551615"),
+        ("radius", "-1e309"),
+    ] {
+        let mut case: serde_json::Map<String, Value> = serde_json::from_str(&base).unwrap();
+        case.remove(key);
+        let mut text = serde_json::to_string(&case).unwrap();
+        text.pop();
+        text.push_str(&format!(", \"{key}\": {value}}}"));
+        let (status, ct, answer) = s.post("/api/solve", text.as_bytes());
+        assert_eq!(ct, "application/json");
+        assert_eq!(status, 400, "{key} = {value}: {answer}");
+        let body: Value = serde_json::from_str(&answer).unwrap();
+        assert_eq!(body["error"]["parameter"], key, "{key} = {value}: {answer}");
+    }
+    // a method the path does not take: 405 with the JSON error
+    let (status, text) = s.get("/api/solve");
+    assert_eq!(status, 405, "{text}");
+    let body: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(body["error"]["kind"], "method");
+}
+
+#[test]
+fn slow_and_idle_connections_are_closed() {
+    let s = Server::start(&[]);
+    let port = s.url.rsplit(':').next().unwrap().to_string();
+    // headers that never end: closed after the header timeout (5 s), not held for minutes
+    let t = std::time::Instant::now();
+    let partial = format!("POST /api/hertz HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nX-Slow: ");
+    let _ = raw(&s, partial.as_bytes(), std::time::Duration::from_secs(30));
+    let held = t.elapsed();
+    assert!(
+        held < std::time::Duration::from_secs(15),
+        "a partial request was held {held:?}"
+    );
+    // a body that never arrives: 408 after the body timeout (10 s)
+    let t = std::time::Instant::now();
+    let partial = format!(
+        "POST /api/hertz HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n\
+         Content-Length: 100\r\n\r\n{{\"load\""
+    );
+    let out = raw(&s, partial.as_bytes(), std::time::Duration::from_secs(30));
+    assert!(out.starts_with("HTTP/1.1 408"), "{out}");
+    assert!(t.elapsed() < std::time::Duration::from_secs(20));
+    // an idle kept-alive connection: closed after the header timeout
+    let t = std::time::Instant::now();
+    let _ = raw(&s, b"", std::time::Duration::from_secs(30));
+    assert!(t.elapsed() < std::time::Duration::from_secs(15));
+    // the server still answers
+    let (status, _) = s.post_json("/api/hertz", &table1_case());
+    assert_eq!(status, 200);
+}
+
+#[test]
+fn a_timed_out_request_frees_its_worker() {
+    // one heavy worker; the page's view of a case near the Hertz limit with a
+    // hardness-limited law (alpha = 1e-9, E'/H_mic = 1000) on 1600 uniform rings takes
+    // seconds (eleven solves of 13 factorisations each), far beyond the 0.5 s timeout
+    let s = Server::start(&["--timeout", "0.5", "--workers", "1"]);
+    let slow = json!({
+        "load": 1.3333e18, "radius": 1e5, "modulus": 1e11, "roughness": 1e-6,
+        "slope": 0.1, "hardness": 1e8, "conductivity": 20, "grid_points": 1600
+    });
+    let t = std::time::Instant::now();
+    let (status, body) = s.post_json("/api/view", &slow);
+    assert_eq!(
+        status,
+        503,
+        "{}",
+        &body.to_string()[..200.min(body.to_string().len())]
+    );
+    assert!(t.elapsed() < std::time::Duration::from_secs(3));
+    // cancelled at its next iteration (a 1600-ring factorisation is the longest step,
+    // a few hundred ms): the heavy lane's worker takes the next expensive request, which
+    // would otherwise wait for the view's seconds and time out
+    std::thread::sleep(std::time::Duration::from_millis(600));
+    let mut quick = table1_case();
+    quick["grid_points"] = json!(401);
+    let (status, body) = s.post_json("/api/solve", &quick);
+    assert_eq!(status, 200, "{body}");
+    // a request beyond the server's work limit: 400 naming work_limit
+    let mut greedy = table1_case();
+    greedy["work_limit"] = json!(1e14);
+    let (status, body) = s.post_json("/api/solve", &greedy);
+    assert_eq!(status, 400, "{body}");
+    assert_eq!(body["error"]["parameter"], "work_limit");
 }

@@ -29,6 +29,14 @@ pub enum Diagnostic {
     SmoothSurface,
     /// The full model needed continuation in roughness to converge.
     Continuation,
+    /// So close to the Hertz limit that the answer is Hertz's pressure, with the
+    /// microcontacts of the law at it (the solver's grids could not resolve the case).
+    HertzLimit {
+        /// The case's alpha.
+        alpha: f64,
+        /// The bound on the relative deviation of P0 and a_L from the rough solution.
+        bound: f64,
+    },
     /// The slope was estimated with Lambert's correlation, Eq. (20).
     LambertSlope {
         /// The estimated slope.
@@ -192,6 +200,7 @@ impl Diagnostic {
         match self {
             Self::SmoothSurface => "smooth_surface",
             Self::Continuation => "continuation",
+            Self::HertzLimit { .. } => "hertz_limit",
             Self::LambertSlope { .. } => "lambert_slope",
             Self::NoRoughness => "no_roughness",
             Self::OutsideFittedRange { .. } => "outside_fitted_range",
@@ -222,6 +231,7 @@ impl Diagnostic {
         match self {
             Self::SmoothSurface
             | Self::Continuation
+            | Self::HertzLimit { .. }
             | Self::LambertSlope { .. }
             | Self::NoRoughness
             | Self::FlatJointModel
@@ -241,6 +251,12 @@ impl Diagnostic {
                 "smooth surface (roughness 0): the Hertz solution (Eq. 16)".into()
             }
             Self::Continuation => "converged with continuation in roughness".into(),
+            Self::HertzLimit { alpha, bound } => format!(
+                "the Hertz limit: at alpha = {alpha:.2e} the rough solution's P0 and a_L are \
+                 Hertz's (a_L at its 1 % point) to within {bound:.1e}, far inside the accuracy \
+                 target; the pressure is Hertz's and the microcontacts are the law's at it"
+            )
+            .into(),
             Self::CoarseSampling { interval, limit } => format!(
                 "sampling interval {:.3} um is coarser than {:.3} um (ISO 3274's largest for \
                  the 2.5 um short-wavelength cutoff): the RMS slope depends on the sampling \

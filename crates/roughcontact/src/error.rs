@@ -220,6 +220,19 @@ pub enum SolveError {
         /// Real-to-apparent area ratio at the maximum.
         area_ratio: f64,
     },
+    /// The solve spent its work limit without an answer ([`crate::budget`]).
+    WorkLimit {
+        /// The limit, multiply-adds.
+        limit: u64,
+        /// Newton iterations performed.
+        iterations: usize,
+        /// The case's alpha (roughness over the Hertz approach).
+        alpha: f64,
+        /// What the user can try.
+        hint: Message,
+    },
+    /// The computation was cancelled (a server's timeout) before it had an answer.
+    Cancelled,
 }
 
 impl From<ParamError> for SolveError {
@@ -230,13 +243,15 @@ impl From<ParamError> for SolveError {
 
 impl SolveError {
     /// A stable identifier of the kind of failure: `invalid_input`, `not_converged`,
-    /// `non_finite`, `hardness_law_exceeded`.
+    /// `non_finite`, `hardness_law_exceeded`, `work_limit`, `cancelled`.
     pub fn code(&self) -> &'static str {
         match self {
             Self::Param(_) => "invalid_input",
             Self::NotConverged { .. } => "not_converged",
             Self::NonFinite { .. } => "non_finite",
             Self::HardnessLawExceeded { .. } => "hardness_law_exceeded",
+            Self::WorkLimit { .. } => "work_limit",
+            Self::Cancelled => "cancelled",
         }
     }
 
@@ -266,6 +281,18 @@ impl SolveError {
                  microhardness ({}) or a smaller load",
                 Name::from(crate::params::Param::Hardness).spelled(front_end)
             ),
+            Self::WorkLimit {
+                limit,
+                iterations,
+                alpha,
+                hint,
+            } => format!(
+                "the solver spent its work limit of {limit:.1e} multiply-adds ({}) after \
+                 {iterations} iterations without an answer, at alpha = {alpha:.3e}; {}",
+                Name::from(crate::params::Param::WorkLimit).spelled(front_end),
+                hint.render(front_end)
+            ),
+            Self::Cancelled => "the computation was cancelled before it had an answer".into(),
         }
     }
 }

@@ -20,6 +20,7 @@
 //!   not converge.
 
 pub mod bem;
+pub mod budget;
 pub mod case;
 pub mod check;
 pub mod conforming;

@@ -332,16 +332,26 @@ pub fn full_table(s: &FullReport) -> Table {
         t.row("real contact area", area(s.real_contact_area))
             .row("microcontacts", significant(count, 4));
     }
-    t.gap()
-        .row(
-            "load recovered",
+    t.gap().row(
+        "load recovered",
+        format!(
+            "{}   (relative error {:.1e})",
+            force(s.load),
+            s.convergence.load_error
+        ),
+    );
+    let hertz_limit = s.convergence.grid == roughcontact::solver::GridKind::HertzLimit;
+    if hertz_limit {
+        t.row(
+            "solved",
             format!(
-                "{}   (relative error {:.1e})",
-                force(s.load),
-                s.convergence.load_error
+                "as the Hertz limit (no iterations; profile on {} graded rings to {})",
+                s.convergence.grid_points,
+                length(s.convergence.domain_radius)
             ),
-        )
-        .row(
+        );
+    } else {
+        t.row(
             "iterations, residual",
             format!(
                 "{} ({} factorisations), {:.1e}   ({} {} rings to {})",
@@ -353,10 +363,15 @@ pub fn full_table(s: &FullReport) -> Table {
                 length(s.convergence.domain_radius)
             ),
         );
+    }
     if let Some(e) = s.convergence.error_estimate {
         t.row(
             "estimated error",
-            format!("{e:.1e} in P0 and a_L (grid convergence index of the last grids)"),
+            if hertz_limit {
+                format!("{e:.1e} in P0 and a_L (bound of the Hertz limit)")
+            } else {
+                format!("{e:.1e} in P0 and a_L (grid convergence index of the last grids)")
+            },
         );
     }
     if let Some(g) = s.greenwood_tripp {

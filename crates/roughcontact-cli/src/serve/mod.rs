@@ -8,9 +8,14 @@
 //! * `GET /api/openapi.json`: the OpenAPI document, generated from the same types
 //!   ([`openapi`]).
 //!
-//! Safety: loopback unless `--allow-remote`; request bodies of at most
-//! [`api::MAX_BODY`] bytes; compute limits per request (grid rings); solves on a pool of
-//! as many workers as cores, each with a timeout; no request touches the file system.
+//! Safety: loopback unless `--allow-remote`; requests addressed to the server's own names
+//! only (`Host`, and `Origin` on a POST: no DNS rebinding, no cross-site requests) and
+//! declared `application/json`; headers within [`HEADER_TIMEOUT`] (also the idle time of a
+//! kept-alive connection), bodies of at most [`api::MAX_BODY`] bytes within
+//! [`api::BODY_TIMEOUT`], at most [`MAX_CONNECTIONS`] connections; compute limits per
+//! request (grid rings, work); solves on two lanes (ordinary and expensive requests,
+//! [`api::Lane`]) with a timeout that cancels the computation and frees its worker; no
+//! request touches the file system.
 
 pub mod api;
 pub mod openapi;
@@ -30,6 +35,13 @@ pub const DEFAULT_PORT: u16 = 8787;
 
 /// Most solves a server computes at once (each is a blocking thread).
 pub const MAX_WORKERS: usize = 1024;
+
+/// Seconds a client has to send a request's headers, and the longest a kept-alive
+/// connection may stay idle.
+pub const HEADER_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Connections held at once; more are closed as they are accepted.
+pub const MAX_CONNECTIONS: usize = 512;
 
 /// Arguments of `roughcontact serve`.
 #[derive(Debug, Args)]
@@ -53,6 +65,14 @@ pub struct ServeArgs {
     /// Solves computed at once (default: the number of cores).
     #[arg(long, value_name = "N")]
     workers: Option<usize>,
+    /// Most work one request may spend, multiply-adds (all its solves together; a Table 1
+    /// solve spends 1.3e5).
+    #[arg(long, default_value_t = 1e10, value_name = "N")]
+    max_work: f64,
+    /// Another host name requests may be addressed to (the Host header), besides
+    /// localhost, 127.0.0.1, ::1 and the bound address. Repeat for more.
+    #[arg(long, value_name = "NAME")]
+    allow_host: Vec<String>,
 }
 
 /// Runs the command: serves until interrupted (Ctrl-C).
@@ -82,17 +102,28 @@ pub fn run(args: &ServeArgs) -> Result<(), CliError> {
             args.bind
         )));
     }
+    if !(args.max_work.is_finite() && (1e6..=1e15).contains(&args.max_work)) {
+        return Err(CliError::Input(format!(
+            "--max-work {}: must be from 1e6 to 1e15 multiply-adds",
+            args.max_work
+        )));
+    }
     let workers = args.workers.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
     });
+    let mut hosts: Vec<String> = ["localhost", "127.0.0.1", "::1"].map(String::from).to_vec();
+    hosts.push(args.bind.to_string());
+    hosts.extend(args.allow_host.iter().map(|h| h.trim().to_string()));
     let state = Arc::new(api::State::new(
         workers,
         Duration::from_secs_f64(args.timeout),
         args.max_grid_points,
+        args.max_work as u64,
+        hosts,
     ));
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
-        .max_blocking_threads(workers.max(1) + 2)
+        .max_blocking_threads(workers.max(1) + workers.div_ceil(2) + 2)
         .enable_all()
         .build()
         .map_err(|e| CliError::Other(format!("cannot start the server: {e}")))?;
@@ -111,11 +142,47 @@ pub fn run(args: &ServeArgs) -> Result<(), CliError> {
             ));
         }
         output::write_stdout(&format!("roughcontact serving on http://{local}/\n"))?;
-        axum::serve(listener, api::router(state))
-            .with_graceful_shutdown(async {
-                let _ = tokio::signal::ctrl_c().await;
-            })
-            .await
-            .map_err(|e| CliError::Other(format!("server stopped: {e}")))
+        serve(listener, api::router(state)).await;
+        Ok(())
     })
+}
+
+/// Accepts connections until Ctrl-C: each served by hyper with the header timeout (also
+/// the keep-alive idle timeout), at most [`MAX_CONNECTIONS`] at once (the rest are closed
+/// as they are accepted: a flood of idle connections cannot hold the server's memory).
+async fn serve(listener: tokio::net::TcpListener, router: axum::Router) {
+    use hyper_util::rt::{TokioIo, TokioTimer};
+    use tower::ServiceExt as _;
+    let connections = Arc::new(tokio::sync::Semaphore::new(MAX_CONNECTIONS));
+    let shutdown = tokio::signal::ctrl_c();
+    tokio::pin!(shutdown);
+    loop {
+        let accepted = tokio::select! {
+            a = listener.accept() => a,
+            _ = &mut shutdown => return,
+        };
+        let Ok((stream, _)) = accepted else {
+            // out of descriptors, or a connection reset before it was accepted
+            tokio::time::sleep(Duration::from_millis(10)).await;
+            continue;
+        };
+        let Ok(permit) = connections.clone().try_acquire_owned() else {
+            drop(stream);
+            continue;
+        };
+        let service = router
+            .clone()
+            .map_request(|r: hyper::Request<hyper::body::Incoming>| r.map(axum::body::Body::new));
+        tokio::spawn(async move {
+            let _permit = permit;
+            let _ = hyper::server::conn::http1::Builder::new()
+                .timer(TokioTimer::new())
+                .header_read_timeout(HEADER_TIMEOUT)
+                .serve_connection(
+                    TokioIo::new(stream),
+                    hyper_util::service::TowerToHyperService::new(service),
+                )
+                .await;
+        });
+    }
 }

@@ -191,10 +191,13 @@ fn operation(id: &str, summary: &str, case: &str, ok: Value, error: &Value) -> V
             "schema": {"$ref": format!("#/components/schemas/{case}")}}}},
         "responses": {
             "200": response("The result", ok),
-            "400": response("A parameter was rejected, or the body is not a JSON object", error.clone()),
+            "400": response("A parameter was rejected (named in the error), or the body is not a JSON object", error.clone()),
+            "403": response("The request names a host the server does not answer to, or comes from a page of another origin", error.clone()),
+            "408": response("The body did not arrive in time", error.clone()),
             "413": response("The body is too large", error.clone()),
-            "422": response("The model gave no trustworthy answer (not converged, load beyond the hardness law)", error.clone()),
-            "503": response("No answer within the server's timeout", error.clone()),
+            "415": response("The body is not declared Content-Type: application/json", error.clone()),
+            "422": response("The model gave no trustworthy answer (not converged, load beyond the hardness law, work limit spent)", error.clone()),
+            "503": response("No answer within the server's timeout (the computation is cancelled), or too many expensive requests waiting", error.clone()),
         },
     }})
 }

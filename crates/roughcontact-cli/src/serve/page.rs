@@ -96,18 +96,17 @@ fn svg(chart: Option<figures::chart::Chart>) -> Result<Option<String>, ApiError>
 }
 
 /// What the page shows of `case`.
-pub fn view(case: &CaseSpec) -> Result<View, ApiError> {
-    let solver = Solver::default();
-    let solved = report::solve(case, &solver).map_err(|e| ApiError::solve(&e))?;
+pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
+    let solved = report::solve(case, solver).map_err(|e| ApiError::solve(&e))?;
     let profile_csv = crate::commands::solve::profile_csv(&solved)
         .map(|r| r.map(|b| String::from_utf8_lossy(&b).into_owned()))
         .transpose()
         .map_err(|e| ApiError::internal(&e.to_string()))?;
     let pressure_svg = svg(figures::solve_chart(&solved))?;
     let (summary, diagnostics, result, thermal_error, resistance_svg) =
-        match report::thermal(case, &solver) {
+        match report::thermal(case, solver) {
             Ok(t) => {
-                let chart = resistance_against_load(case, &solver);
+                let chart = resistance_against_load(case, solver);
                 (t.summary(), rendered(&t), to_value(&t)?, None, svg(chart)?)
             }
             Err(e) => (

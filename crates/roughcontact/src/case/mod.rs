@@ -307,15 +307,41 @@ impl CaseSpec {
 
     /// Reads a case given as a JSON object with the TOML keys (the web API's request body:
     /// `{"radius": "25mm", "load": 50, "body1": {"modulus": "207GPa"}}`), by the same rules
-    /// as [`CaseSpec::from_toml`]; `origin` names the source in messages. JSON `null` and
-    /// numbers beyond the range of `i64`/`f64` are unreadable.
+    /// as [`CaseSpec::from_toml`]; `origin` names the source in messages. Each value is
+    /// read on its own, so a value that is not one (`null`, `1e309`, an array, an object)
+    /// is refused naming its key; only a body that is not a JSON object at all is refused
+    /// as a whole.
     pub fn from_json(text: &str, origin: &str) -> Result<CaseSpec, ParamError> {
-        let table: toml::Table =
+        use serde_json::value::RawValue;
+        type Raw = std::collections::BTreeMap<String, Box<RawValue>>;
+        let top: Raw =
             serde_json::from_str(text).map_err(|e: serde_json::Error| ParamError::Unreadable {
                 param: Name::Other(BODY),
                 text: origin.to_string(),
                 why: format!("not a JSON object of case keys ({e})"),
             })?;
+        let mut table = toml::Table::new();
+        for (name, raw) in top {
+            if name == "body1" || name == "body2" {
+                let body: Raw = serde_json::from_str(raw.get()).map_err(|_| {
+                    ParamError::Unreadable {
+                        param: Name::Other(BODY),
+                        text: raw.get().chars().take(40).collect(),
+                        why: format!(
+                            "{name} must be an object of the body's keys, e.g. {{\"modulus\": \"207GPa\"}}"
+                        ),
+                    }
+                })?;
+                let mut inner = toml::Table::new();
+                for (k, v) in body {
+                    inner.insert(k.clone(), json_value(&format!("{name}.{k}"), &v)?);
+                }
+                table.insert(name, toml::Value::Table(inner));
+            } else {
+                let value = json_value(&name, &raw)?;
+                table.insert(name, value);
+            }
+        }
         Self::from_table(&table, Origin::Request)
     }
 
@@ -382,6 +408,53 @@ impl CaseSpec {
             }
         }
         top
+    }
+}
+
+/// One value of a JSON case as a TOML value, or the error naming its key: `null`, a number
+/// outside the range of a double (`1e309`) and a whole number beyond `i64` are read here
+/// (the last as a double, whose range check names the key).
+fn json_value(name: &str, raw: &serde_json::value::RawValue) -> Result<toml::Value, ParamError> {
+    use serde_json::Value as J;
+    let text: String = raw.get().chars().take(40).collect();
+    let key = || Key::parse(name, FrontEnd::Toml).ok_or_else(|| unknown(name, FrontEnd::Toml));
+    let unreadable = |why: &str| -> Result<toml::Value, ParamError> {
+        Err(ParamError::Unreadable {
+            param: Name::Key(key()?),
+            text: text.clone(),
+            why: why.to_string(),
+        })
+    };
+    let value: J = match serde_json::from_str(raw.get()) {
+        Ok(v) => v,
+        Err(_) => {
+            return unreadable("not a value JSON can hold (a number beyond the range of a double?)")
+        }
+    };
+    fn convert(v: &J) -> Option<toml::Value> {
+        Some(match v {
+            J::Null => return None,
+            J::Bool(b) => toml::Value::Boolean(*b),
+            J::Number(n) => match (n.as_i64(), n.as_f64()) {
+                (Some(i), _) => toml::Value::Integer(i),
+                (None, Some(f)) if f.is_finite() => toml::Value::Float(f),
+                _ => return None,
+            },
+            J::String(s) => toml::Value::String(s.clone()),
+            J::Array(a) => toml::Value::Array(a.iter().map(convert).collect::<Option<_>>()?),
+            J::Object(m) => toml::Value::Table(
+                m.iter()
+                    .map(|(k, v)| Some((k.clone(), convert(v)?)))
+                    .collect::<Option<_>>()?,
+            ),
+        })
+    }
+    match convert(&value) {
+        Some(v) => Ok(v),
+        None if value.is_null() => {
+            unreadable("null is not a value: give one, or leave the key out")
+        }
+        None => unreadable("not a value of a case key"),
     }
 }
 

@@ -475,6 +475,9 @@ impl CaseSpec {
         if let Some(a) = self.number(Param::Accuracy) {
             config = config.accuracy(a)?;
         }
+        if let Some(w) = self.number(Param::WorkLimit) {
+            config = config.work_limit(w)?;
+        }
         Ok(config)
     }
 

@@ -396,6 +396,9 @@ params! {
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
         "60", "Maximum Newton iterations per pass (default 60)", "";
+    /// Work limit of one solve.
+    WorkLimit = "work_limit", Q(Quantity::Dimensionless), Effective, Numerics, None,
+        "2e10", "Most work one solve of the full model may spend, in multiply-adds, in [1e6, 1e15] (default 2e10, about 30 s of one core; with grid_points, 30 factorisations of its grid if more): a solve that needs more stops with an error instead of running without bound", "";
     /// Residual tolerance.
     Tolerance = "tolerance", Q(Quantity::Dimensionless), Effective, Numerics, None,
         "1e-9", "Residual tolerance in units of sqrt(2) sigma, in (0, 1e-3] (default 1e-9)", "";
@@ -491,6 +494,7 @@ impl Param {
             P::Accommodation | P::Emissivity | P::Hurst => Support::between(0.0, false, 1.0, true),
             P::GasHeatCapacityRatio => Support::between(1.0, false, 5.0 / 3.0, true),
             P::Accuracy => Support::between(1e-8, true, 0.1, true),
+            P::WorkLimit => Support::between(1e6, true, 1e15, true),
             P::Tolerance | P::EdgePressure => Support::between(0.0, false, 1e-3, true),
             p if matches!(p.info().kind, Kind::Quantity(_) | Kind::Curvature) => {
                 Support::positive()

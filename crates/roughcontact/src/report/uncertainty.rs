@@ -637,8 +637,8 @@ impl UncertaintyRun {
                 return Err(ResumeError::at(
                     1,
                     "not a samples file of this tool: its first line is not the header an \
-                     uncertainty run writes (files written before version 0.2 have none: \
-                     start again with --overwrite)",
+                     uncertainty run writes (files of earlier releases have none: start \
+                     that run again)",
                 ))
             }
         };

@@ -14,6 +14,10 @@ pub struct SolverConfig {
     pub(crate) max_iterations: usize,
     pub(crate) edge_pressure: f64,
     pub(crate) accuracy: f64,
+    pub(crate) work_limit: Option<u64>,
+    /// Whether cases near the Hertz limit are answered by it (off only in the tests that
+    /// measure the limit's deviation with the solver).
+    pub(crate) hertz_limit: bool,
 }
 
 impl Default for SolverConfig {
@@ -25,6 +29,8 @@ impl Default for SolverConfig {
             max_iterations: 60,
             edge_pressure: 1e-6,
             accuracy: Self::DEFAULT_ACCURACY,
+            work_limit: None,
+            hertz_limit: true,
         }
     }
 }
@@ -120,6 +126,28 @@ impl SolverConfig {
         }
         self.edge_pressure = ratio;
         Ok(self)
+    }
+
+    /// Most work one solve may spend, multiply-adds ([`crate::budget`]), in [1e6, 1e15].
+    /// Default [`crate::budget::default_work_limit`] (2e10; with a fixed grid at least 30
+    /// factorisations of it). A solve that needs more ends with
+    /// [`crate::SolveError::WorkLimit`].
+    pub fn work_limit(mut self, limit: f64) -> Result<Self, ParamError> {
+        if !(1e6..=1e15).contains(&limit) {
+            return Err(ParamError::invalid(
+                crate::params::Param::WorkLimit,
+                limit,
+                "must be in [1e6, 1e15]",
+            ));
+        }
+        self.work_limit = Some(limit as u64);
+        Ok(self)
+    }
+
+    /// The work limit of one solve, multiply-adds.
+    pub fn work_limit_value(&self) -> u64 {
+        self.work_limit
+            .unwrap_or_else(|| crate::budget::default_work_limit(self.grid_points))
     }
 
     /// The fixed number of rings, if one was set.

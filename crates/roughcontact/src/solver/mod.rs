@@ -98,6 +98,8 @@ use newton::{balance_approach, Eval, Grid, Outcome, ScaledLaw, State, Tolerances
 pub struct Solver {
     config: SolverConfig,
     kernels: Arc<Mutex<HashMap<GridShape, Arc<InfluenceMatrix>>>>,
+    /// Checked with the work limit: a cancelled solve ends within one Newton iteration.
+    cancel: Option<crate::budget::Cancel>,
 }
 
 /// Cases per run of warm starts in [`Solver::solve_many`] and sweeps: fixed, so that the
@@ -116,6 +118,37 @@ const SMOOTH_GRID_POINTS: usize = 200;
 const TWO_GRID_RINGS: usize = 128;
 /// Grid shapes kept in a solver's cache.
 const KERNEL_CACHE: usize = 256;
+
+/// Largest relative deviation of the rough solution's P0 and a_L from Hertz's (a_L at
+/// its 1 % point) near the Hertz limit, in units of alpha. Measured with the solver at
+/// accuracy 1e-7 for alpha 1e-7 to 1e-5, tau 10 to 1e4 and H_mic / P0_Hz from 1.01 to
+/// 1570 (plastic law): P0 at most 7.5 alpha (1.6 alpha for H_mic >= 1.5 P0_Hz), a_L at
+/// most 20.6 alpha; the Vickers and elastic laws stay inside it too, and the real area
+/// and the microcontact count inside twice it (the count 46 alpha at H_mic = 1.06 P0_Hz;
+/// test `the_hertz_limit_is_within_its_bound`). The deviation is linear in alpha: the
+/// microcontacts add a compliant layer of a few sigma to the Hertz problem.
+pub const HERTZ_DEVIATION: f64 = 25.0;
+/// The Hertz limit is answered where its bound is at most the accuracy target over this
+/// (default accuracy 1e-4: alpha <= 4e-8, where the solver's iterations begin to grow as
+/// the edge band, alpha^(2/3), narrows below the grids' reach).
+const HERTZ_MARGIN: f64 = 100.0;
+/// ... and where the law can carry this multiple of P0_Hz (a hardness-limited contact,
+/// whose pressure the law caps, is not Hertz's at any alpha).
+const HERTZ_CEILING: f64 = 1.05;
+/// Rings, domain (units of a_Hz) and edge band of the Hertz limit's profile.
+const HERTZ_LIMIT_RINGS: usize = 256;
+const HERTZ_LIMIT_OUTER: f64 = 1.25;
+const HERTZ_LIMIT_BAND: f64 = 1e-3;
+/// Pressure (units of P0_Hz) of the law's tail that the separation outside the contact
+/// starts from.
+const HERTZ_LIMIT_TAIL: f64 = 1e-20;
+
+/// Whether a case is answered by the Hertz limit: its deviation bound
+/// ([`HERTZ_DEVIATION`] alpha) at most `accuracy / 100` and a law that can carry
+/// `1.05 P0_Hz` (`ceiling` in units of P0_Hz).
+fn hertz_limit_applies(alpha: f64, ceiling: f64, accuracy: f64) -> bool {
+    HERTZ_DEVIATION * alpha <= accuracy / HERTZ_MARGIN && ceiling >= HERTZ_CEILING
+}
 
 /// The width (units of `a_Hz`) of the band at the macrocontact's edge over which the
 /// pressure falls, as the graded grid expects it: `alpha^(2/3)` (near the Hertz limit the
@@ -322,15 +355,34 @@ impl Solver {
         Self {
             config,
             kernels: Arc::default(),
+            cancel: None,
         }
     }
 
-    /// A solver with other settings that shares this one's influence-matrix cache.
+    /// A solver with other settings that shares this one's influence-matrix cache (and
+    /// cancellation token).
     pub fn with_config(&self, config: SolverConfig) -> Self {
         Self {
             config,
             kernels: Arc::clone(&self.kernels),
+            cancel: self.cancel.clone(),
         }
+    }
+
+    /// This solver (its settings and cache) with a cancellation token: its solves end
+    /// with [`SolveError::Cancelled`] within one Newton iteration of `cancel` being
+    /// cancelled ([`crate::budget`]).
+    pub fn with_cancel(&self, cancel: crate::budget::Cancel) -> Self {
+        Self {
+            config: self.config.clone(),
+            kernels: Arc::clone(&self.kernels),
+            cancel: Some(cancel),
+        }
+    }
+
+    /// The cancellation token, if it has one.
+    pub fn cancel_token(&self) -> Option<&crate::budget::Cancel> {
+        self.cancel.as_ref()
     }
 
     /// The settings.
@@ -450,6 +502,8 @@ impl Solver {
         let Some(law) = problem.law() else {
             return Ok((self.smooth_solution(problem), None));
         };
+        let _meter =
+            crate::budget::Meter::install(self.config.work_limit_value(), self.cancel.as_ref());
         let tol = Tolerances {
             residual: self.config.tolerance,
             load: self.config.load_tolerance,
@@ -457,6 +511,12 @@ impl Solver {
         };
         let hz = problem.hertz();
         let scaled = ScaledLaw::new(law.as_ref(), hz.approach, hz.max_pressure);
+        if self.config.fixed_grid_points().is_none()
+            && self.config.hertz_limit
+            && hertz_limit_applies(problem.alpha(), scaled.ceiling, self.config.accuracy)
+        {
+            return Ok((self.hertz_limit(problem, &scaled), None));
+        }
         let mut ev = Eval::default();
         let outer = initial_domain(&scaled, problem.alpha(), problem.tau());
         if let Some(n) = self.config.fixed_grid_points() {
@@ -848,6 +908,7 @@ impl Solver {
                 domain_radius: grid.outer() * hz.contact_radius,
                 passes: stats.passes,
                 continuation: stats.continuation,
+                work: crate::budget::spent(),
             },
         )
     }
@@ -882,7 +943,12 @@ impl Solver {
         if outcome.converged {
             return Ok((st, outcome));
         }
-        match self.continuation(problem, grid, tol, ev) {
+        self.check_budget(problem, stats.iterations)?;
+        let continued = self.continuation(problem, grid, tol, ev);
+        if let Err(fail) = &continued {
+            self.check_budget(problem, stats.iterations + fail)?;
+        }
+        match continued {
             Ok((st_c, it, fa)) => {
                 stats.iterations += it;
                 stats.factorizations += fa;
@@ -905,6 +971,28 @@ impl Solver {
                 &outcome,
                 tol,
             )),
+        }
+    }
+
+    /// The error of a solve stopped by its work limit or its cancellation token
+    /// ([`crate::budget`]), if it was.
+    fn check_budget(&self, problem: &Problem, iterations: usize) -> Result<(), SolveError> {
+        match crate::budget::stopped() {
+            None => Ok(()),
+            Some(crate::budget::Stop::Cancelled) => Err(SolveError::Cancelled),
+            Some(crate::budget::Stop::Exhausted { limit, .. }) => Err(SolveError::WorkLimit {
+                limit,
+                iterations,
+                alpha: problem.alpha(),
+                hint: Message::text(
+                    "the case is outside the range the solver answers in bounded time \
+                     (near the Hertz limit with a hardness-limited law, or a grid too \
+                     coarse for it); raise ",
+                )
+                .n(Param::WorkLimit)
+                .t(" to let it run longer, or loosen ")
+                .n(Param::Accuracy),
+            }),
         }
     }
 
@@ -942,6 +1030,9 @@ impl Solver {
                     break;
                 }
             }
+            if crate::budget::stopped().is_some() {
+                return Err(iterations);
+            }
             factor *= 10.0;
         }
         let Some((mut st, mut factor)) = start else {
@@ -964,6 +1055,9 @@ impl Solver {
             let out = newton::newton(grid, None, &scaled, s, &mut trial, tol, ev, None);
             iterations += out.iterations;
             factorizations += out.factorizations;
+            if crate::budget::stopped().is_some() {
+                return Err(iterations);
+            }
             if out.converged {
                 st = trial;
                 factor = next;
@@ -1063,6 +1157,90 @@ impl Solver {
         }
     }
 
+    /// The Hertz limit ([`hertz_limit_applies`]): Hertz's pressure on graded rings, the
+    /// separations where the law gives it (inside the contact; outside, the Hertz gap
+    /// above the law's tail), the microcontacts of the law there; P0, a_L (Hertz's 1 %
+    /// point), the approach and the load are Hertz's exactly.
+    fn hertz_limit(&self, problem: &Problem, scaled: &ScaledLaw) -> Solution {
+        let hz = *problem.hertz();
+        let alpha = problem.alpha();
+        let s = SQRT_2 * alpha;
+        let shape = GridShape::graded(
+            HERTZ_LIMIT_RINGS,
+            1.0 / HERTZ_LIMIT_OUTER,
+            HERTZ_LIMIT_BAND / HERTZ_LIMIT_OUTER,
+        );
+        let kernel = self.kernel(shape);
+        let grid = Grid::new(&kernel, HERTZ_LIMIT_OUTER);
+        let (a, omega0) = (hz.contact_radius, hz.approach);
+        let modulus = problem.contact().modulus();
+        let tail = scaled.separation_for(HERTZ_LIMIT_TAIL, s);
+        let y: Vec<f64> = grid
+            .x
+            .iter()
+            .map(|&x| {
+                if x < 1.0 {
+                    scaled
+                        .separation_for((1.0 - x * x).sqrt(), s)
+                        .max(scaled.y_min)
+                } else {
+                    // the Hertz gap outside the contact, in units of the approach
+                    let w = hertz_displacement(hz.max_pressure, a, modulus, x * a) / omega0;
+                    tail + (w - 1.0 + 0.5 * x * x).max(0.0)
+                }
+            })
+            .collect();
+        let y0 = scaled.separation_for(1.0, s).max(scaled.y_min);
+        let state = State { y, u: 1.0 - y0 };
+        let mut ev = Eval::default();
+        newton::evaluate(&grid, scaled, s, &state, &mut ev);
+        let bound = HERTZ_DEVIATION * alpha;
+        let mut out = self.build_solution(
+            problem,
+            scaled,
+            &grid,
+            &state,
+            &ev,
+            Convergence {
+                iterations: 0,
+                factorizations: 0,
+                residual: 0.0,
+                load_error: 0.0,
+                grid_points: shape.len(),
+                grid: GridKind::HertzLimit,
+                error_estimate: Some(bound),
+                domain_radius: HERTZ_LIMIT_OUTER * a,
+                passes: 0,
+                continuation: false,
+                work: 0,
+            },
+        );
+        let a_l = (1.0 - MACROCONTACT_PRESSURE * MACROCONTACT_PRESSURE).sqrt();
+        out.max_pressure = hz.max_pressure;
+        out.max_pressure_ratio = 1.0;
+        out.macrocontact_radius = a_l * a;
+        out.macrocontact_radius_ratio = a_l;
+        out.approach = (1.0 - y0) * omega0;
+        out.load = problem.load();
+        // the totals by quadrature over the Hertz pressure (r = a sin t removes the square
+        // root at the edge), not the rings' sums: the law at P0_Hz cos t
+        if let Some(law) = problem.law() {
+            let at = |t: f64| {
+                let y = scaled.separation_for(t.cos(), s).max(scaled.y_min) * omega0;
+                let m = law.microcontacts(y);
+                let area = 2.0 * PI * a * a * t.sin() * t.cos();
+                (m.real_area_ratio * area, m.density * area)
+            };
+            let integral = |f: &dyn Fn(f64) -> f64| {
+                quadrature::double_exponential::integrate(f, 0.0, 0.5 * PI, 1e-12).integral
+            };
+            out.real_contact_area = integral(&|t| at(t).0);
+            out.microcontact_count = Some(integral(&|t| at(t).1));
+        }
+        out.notes.push(Diagnostic::HertzLimit { alpha, bound });
+        out
+    }
+
     /// `sigma = 0`: the Hertz solution on the solver's grid (domain 1.5 a_Hz).
     fn smooth_solution(&self, problem: &Problem) -> Solution {
         let hz = *problem.hertz();
@@ -1112,6 +1290,7 @@ impl Solver {
                 domain_radius: outer,
                 passes: 0,
                 continuation: false,
+                work: 0,
             },
             notes: vec![Diagnostic::SmoothSurface],
             profile,
@@ -1589,5 +1768,81 @@ mod tests {
             classify_failure(Some(&vickers), &scaled, &free, 10, &outcome, &tol),
             SolveError::NotConverged { .. }
         ));
+    }
+
+    /// The Hertz limit's answer against the solver's (the limit switched off, accuracy
+    /// 1e-7) near the limit, for the plastic law (constant hardness from just above P0_Hz
+    /// to far above it; the Vickers law of Table 1) and the elastic law: P0 and a_L
+    /// within the bound `HERTZ_DEVIATION alpha`, the real area and the microcontact count
+    /// too (they follow the pressure); and the rule that picks it.
+    #[test]
+    fn the_hertz_limit_is_within_its_bound() {
+        use crate::{EquivalentContact, Microhardness};
+        let e = 112.1e9;
+        let sigma = 1e-6;
+        let mut cases = Vec::new();
+        for alpha in [1e-6, 1e-7] {
+            for (tau, hardness_ratio) in [(100.0, 1.06), (100.0, 1.57), (1e4, 157.0)] {
+                let (load, rho) = crate::nondim::dimensional_case(alpha, tau, sigma, e);
+                let c = EquivalentContact::new(e, rho, sigma, Some(0.1)).unwrap();
+                let p0 = crate::HertzContact::new(e, rho, load).unwrap().max_pressure;
+                let h = Microhardness::constant(hardness_ratio * p0).unwrap();
+                cases.push(Problem::plastic(c, load, h).unwrap());
+            }
+            // the Vickers law of Table 1 and the elastic law, at this alpha and tau = 200
+            let (load, rho) = crate::nondim::dimensional_case(alpha, 200.0, sigma, e);
+            let c = EquivalentContact::new(e, rho, sigma, Some(0.107)).unwrap();
+            let vickers = Microhardness::vickers(6.27e9, -0.15).unwrap();
+            let p = Problem::plastic(c.clone(), load, vickers).unwrap();
+            if p.law().unwrap().pressure_ceiling() > 1.1 * p.hertz().max_pressure {
+                cases.push(p);
+            }
+            cases.push(Problem::elastic(c, load, 20e-6, 1e10).unwrap());
+        }
+        let mut config = SolverConfig::default().accuracy(1e-7).unwrap();
+        config.hertz_limit = false;
+        let solver = Solver::new(config);
+        let limit = Solver::default();
+        let mut worst: f64 = 0.0;
+        for p in &cases {
+            let s = solver.solve(p).unwrap();
+            let h = limit.hertz_limit(
+                p,
+                &ScaledLaw::new(
+                    p.law().unwrap().as_ref(),
+                    p.hertz().approach,
+                    p.hertz().max_pressure,
+                ),
+            );
+            let bound = HERTZ_DEVIATION * p.alpha();
+            let dev = |a: f64, b: f64| (a / b - 1.0).abs();
+            let d = [
+                dev(s.max_pressure, h.max_pressure),
+                dev(s.macrocontact_radius, h.macrocontact_radius),
+                dev(s.real_contact_area, h.real_contact_area),
+                dev(s.microcontact_count.unwrap(), h.microcontact_count.unwrap()),
+            ];
+            // P0 and a_L within the bound; the microcontact totals within twice it (the
+            // count near saturation, H_mic = 1.06 P0_Hz: 46 alpha)
+            for (k, (name, d)) in ["P0", "a_L", "A_r", "count"].iter().zip(d).enumerate() {
+                let bound = if k < 2 { bound } else { 2.0 * bound };
+                assert!(
+                    d <= bound,
+                    "{name}: {d:.2e} > {bound:.2e} at alpha {:.1e} tau {:.1e}",
+                    p.alpha(),
+                    p.tau()
+                );
+                worst = worst.max(d / p.alpha());
+            }
+            assert_eq!(h.convergence.grid, GridKind::HertzLimit);
+            assert_eq!(h.load.to_bits(), p.load().to_bits());
+        }
+        eprintln!("largest deviation from the Hertz limit: {worst:.1} alpha");
+        // the rule: far below the threshold and able to carry P0_Hz; not hardness-limited
+        assert!(hertz_limit_applies(1e-9, 2.0, 1e-4));
+        assert!(hertz_limit_applies(4e-8, f64::INFINITY, 1e-4));
+        assert!(!hertz_limit_applies(5e-8, f64::INFINITY, 1e-4));
+        assert!(!hertz_limit_applies(1e-12, 1.0, 1e-4));
+        assert!(!hertz_limit_applies(1e-9, 2.0, 1e-8));
     }
 }

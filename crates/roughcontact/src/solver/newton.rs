@@ -167,6 +167,8 @@ pub(crate) struct Eval {
 
 pub(crate) fn evaluate(grid: &Grid, law: &ScaledLaw, s: f64, state: &State, ev: &mut Eval) {
     let n = grid.x.len();
+    // the kernel's product dominates (crate::budget); a stop is acted on by the loops
+    let _ = crate::budget::spend((n * n) as u64);
     ev.p.resize(n, 0.0);
     ev.dp.resize(n, 0.0);
     ev.w.resize(n, 0.0);
@@ -313,6 +315,7 @@ impl Factorization {
         }
         let na = self.active.len();
         let m = na + 1;
+        let _ = crate::budget::spend((m * m * m / 3) as u64);
         // the transpose of the reduced Jacobian is factorised (`solve` solves with its
         // transpose): its columns are the Jacobian's rows, so they are filled from the
         // rows of the row-major kernel, contiguously
@@ -761,7 +764,10 @@ fn newton_loop(
         if converged(ev, tol) {
             return outcome(iterations, factorizations, ev, true);
         }
-        if iterations >= tol.max_iterations || !ev.merit.is_finite() {
+        if iterations >= tol.max_iterations
+            || !ev.merit.is_finite()
+            || crate::budget::stopped().is_some()
+        {
             return outcome(iterations, factorizations, ev, false);
         }
         if !have_factors {

@@ -74,6 +74,8 @@ crate::choice! {
         Uniform = "uniform",
         /// Rings graded towards the edge of the macrocontact.
         Graded = "graded",
+        /// The Hertz limit on graded rings: no equations solved (error_estimate bounds its deviation).
+        HertzLimit = "hertz_limit",
     }
     default Graded
 }
@@ -86,9 +88,10 @@ pub struct Convergence {
     /// LU factorisations of the Jacobian among them (the others are chord steps, O(n^2)).
     pub factorizations: usize,
     /// Final max-norm residual of the discrete separation equations, in units of
-    /// `sqrt(2) sigma` (0 for the smooth Hertz answer).
+    /// `sqrt(2) sigma` (0 for the smooth Hertz answer and the Hertz limit, which solve
+    /// none).
     pub residual: f64,
-    /// Final relative load error `F_integrated / F - 1`.
+    /// Final relative load error `F_integrated / F - 1` (0 for the Hertz answers).
     pub load_error: f64,
     /// Number of rings of the final grid.
     pub grid_points: usize,
@@ -105,6 +108,8 @@ pub struct Convergence {
     pub passes: usize,
     /// Whether continuation in roughness was needed.
     pub continuation: bool,
+    /// Work spent, multiply-adds (the unit of the `work_limit`).
+    pub work: u64,
 }
 
 /// Result of the full numerical model for one case.
