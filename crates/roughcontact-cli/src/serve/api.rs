@@ -29,9 +29,9 @@ pub const MAX_BODY: usize = 64 * 1024;
 pub const BODY_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// Work a request may spend on the light lane before it is moved to the heavy one
-/// (multiply-adds: 5e7, tens of milliseconds; a Table 1 solve spends 1.3e5, the page's
-/// view of it, with the resistance chart's nine loads, about 2e6).
-pub const LIGHT_WORK: u64 = 50_000_000;
+/// (multiply-adds: 1e7, about ten milliseconds; a Table 1 solve spends 1.3e5, the page's
+/// view of it, with the resistance chart's nine loads, 1.8e6).
+pub const LIGHT_WORK: u64 = 10_000_000;
 
 /// Heavy requests that may wait for the heavy lane; beyond them a heavy request is
 /// answered 503 at once (a flood of expensive requests is refused, not queued).

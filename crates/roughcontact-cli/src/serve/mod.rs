@@ -40,8 +40,14 @@ pub const MAX_WORKERS: usize = 1024;
 /// connection may stay idle.
 pub const HEADER_TIMEOUT: Duration = Duration::from_secs(5);
 
-/// Connections held at once; more are closed as they are accepted.
-pub const MAX_CONNECTIONS: usize = 512;
+/// The header (and idle) timeout of a connection accepted while more than half of
+/// [`MAX_CONNECTIONS`] are open: under a flood of slow or idle connections each new one
+/// lives a second unless it sends its request.
+pub const BUSY_HEADER_TIMEOUT: Duration = Duration::from_secs(1);
+
+/// Connections held at once; more are closed as they are accepted. (The server raises its
+/// open-file limit to hold them, where the hard limit allows.)
+pub const MAX_CONNECTIONS: usize = 1024;
 
 /// Arguments of `roughcontact serve`.
 #[derive(Debug, Args)]
@@ -66,8 +72,8 @@ pub struct ServeArgs {
     #[arg(long, value_name = "N")]
     workers: Option<usize>,
     /// Most work one request may spend, multiply-adds (all its solves together; a Table 1
-    /// solve spends 1.3e5).
-    #[arg(long, default_value_t = 1e10, value_name = "N")]
+    /// solve spends 1.3e5, the page's view of Table 1 on 1600 uniform rings 1.6e10).
+    #[arg(long, default_value_t = 5e10, value_name = "N")]
     max_work: f64,
     /// Another host name requests may be addressed to (the Host header), besides
     /// localhost, 127.0.0.1, ::1 and the bound address. Repeat for more.
@@ -148,11 +154,14 @@ pub fn run(args: &ServeArgs) -> Result<(), CliError> {
 }
 
 /// Accepts connections until Ctrl-C: each served by hyper with the header timeout (also
-/// the keep-alive idle timeout), at most [`MAX_CONNECTIONS`] at once (the rest are closed
-/// as they are accepted: a flood of idle connections cannot hold the server's memory).
+/// the keep-alive idle timeout; [`BUSY_HEADER_TIMEOUT`] when more than half the
+/// connections are taken), at most [`MAX_CONNECTIONS`] at once (the rest are closed as
+/// they are accepted: a flood of idle connections cannot hold the server's memory).
 async fn serve(listener: tokio::net::TcpListener, router: axum::Router) {
     use hyper_util::rt::{TokioIo, TokioTimer};
     use tower::ServiceExt as _;
+    // descriptors for every connection, the listener and the files of the process
+    let _ = rlimit::increase_nofile_limit(MAX_CONNECTIONS as u64 + 64);
     let connections = Arc::new(tokio::sync::Semaphore::new(MAX_CONNECTIONS));
     let shutdown = tokio::signal::ctrl_c();
     tokio::pin!(shutdown);
@@ -170,6 +179,12 @@ async fn serve(listener: tokio::net::TcpListener, router: axum::Router) {
             drop(stream);
             continue;
         };
+        let busy = connections.available_permits() < MAX_CONNECTIONS / 2;
+        let header_timeout = if busy {
+            BUSY_HEADER_TIMEOUT
+        } else {
+            HEADER_TIMEOUT
+        };
         let service = router
             .clone()
             .map_request(|r: hyper::Request<hyper::body::Incoming>| r.map(axum::body::Body::new));
@@ -177,7 +192,7 @@ async fn serve(listener: tokio::net::TcpListener, router: axum::Router) {
             let _permit = permit;
             let _ = hyper::server::conn::http1::Builder::new()
                 .timer(TokioTimer::new())
-                .header_read_timeout(HEADER_TIMEOUT)
+                .header_read_timeout(header_timeout)
                 .serve_connection(
                     TokioIo::new(stream),
                     hyper_util::service::TowerToHyperService::new(service),
