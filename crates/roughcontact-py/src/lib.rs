@@ -82,8 +82,27 @@ fn input_of<'a>(key: Key, v: &'a Bound<'_, PyAny>, text: &'a mut String) -> PyRe
     if v.is_instance_of::<PyFloat>() {
         return Ok(Input::Number(v.extract::<f64>()?));
     }
-    // numpy scalars and other objects with __float__ (not complex numbers).
-    if matches!(key.param.info().kind, Kind::Quantity(_) | Kind::Curvature) && !v.hasattr("imag")? {
+    // numpy scalars (float32, int64, ...) and any other numbers.Real: integers by their
+    // __index__, reals by float(); complex numbers (numbers.Complex only) and numpy bools
+    // are refused
+    let numbers = v.py().import("numbers")?;
+    let np_bool = v
+        .py()
+        .import("numpy")
+        .and_then(|np| np.getattr("bool_"))
+        .ok();
+    let is_np_bool = match &np_bool {
+        Some(t) => v.is_instance(t)?,
+        None => false,
+    };
+    if !is_np_bool && v.is_instance(&numbers.getattr("Integral")?)? {
+        let i = v.call_method0("__index__")?;
+        return Ok(match i.extract::<i64>() {
+            Ok(i) => Input::Integer(i),
+            Err(_) => Input::Number(i.extract::<f64>().unwrap_or(f64::INFINITY)),
+        });
+    }
+    if !is_np_bool && v.is_instance(&numbers.getattr("Real")?)? {
         if let Ok(f) = v.extract::<f64>() {
             return Ok(Input::Number(f));
         }
@@ -148,6 +167,9 @@ fn default_solver() -> &'static Solver {
     static SOLVER: OnceLock<Solver> = OnceLock::new();
     SOLVER.get_or_init(Solver::default)
 }
+
+/// Numeric columns, each row's error (none where solved) and the warnings of the whole.
+type Columns<'py> = (Bound<'py, PyDict>, Vec<Option<String>>, Vec<String>);
 
 /// A serialised value as Python objects: objects as dicts, arrays of numbers (null, which
 /// is how JSON writes NaN, as NaN)
@@ -301,14 +323,14 @@ fn _deterministic<'py>(
 
 /// Full-model sweep over flat arrays of (alpha, tau, E'/H_mic), in parallel without the GIL.
 /// Returns a dict of numpy arrays (one per numeric field of a sweep record; NaN where a case
-/// failed) and the list of error messages.
+/// failed), the list of error messages and the warnings of the whole.
 #[pyfunction]
 fn _sweep<'py>(
     py: Python<'py>,
     alpha: PyReadonlyArray1<'py, f64>,
     tau: PyReadonlyArray1<'py, f64>,
     modulus_to_hardness: PyReadonlyArray1<'py, f64>,
-) -> PyResult<(Bound<'py, PyDict>, Vec<Option<String>>)> {
+) -> PyResult<Columns<'py>> {
     let (a, t, e) = (
         alpha.as_slice()?,
         tau.as_slice()?,
@@ -324,16 +346,26 @@ fn _sweep<'py>(
         .collect::<Result<Vec<_>, _>>()
         .map_err(param_error)?;
     let results = py.detach(|| sweep::run_collect(default_solver(), &problems));
-    let errors = results
+    let errors: Vec<Option<String>> = results
         .iter()
         .map(|r| r.as_ref().err().map(|e| e.render(FrontEnd::Python)))
         .collect();
+    let failed = errors.iter().filter(|e| e.is_some()).count();
+    let warnings = if failed > 0 {
+        let d = roughcontact::diagnostics::Diagnostic::CasesFailed {
+            failed,
+            cases: errors.len(),
+        };
+        vec![d.message().render(FrontEnd::Python)]
+    } else {
+        Vec::new()
+    };
     let records: Vec<Option<Record>> = results.into_iter().map(Result::ok).collect();
     let d = PyDict::new(py);
     for (k, v) in report::numeric_columns(&records) {
         d.set_item(k, PyArray1::from_vec(py, v))?;
     }
-    Ok((d, errors))
+    Ok((d, errors, warnings))
 }
 
 /// The full model for many variations of one case: `scalars` are keywords as for
@@ -346,7 +378,7 @@ fn _solve_batch<'py>(
     py: Python<'py>,
     arrays: &Bound<'py, PyDict>,
     scalars: Option<&Bound<'py, PyDict>>,
-) -> PyResult<(Bound<'py, PyDict>, Vec<Option<String>>)> {
+) -> PyResult<Columns<'py>> {
     let base = case_from(Command::Solve, scalars)?;
     let mut columns = Vec::new();
     for (k, v) in arrays.iter() {
@@ -380,16 +412,26 @@ fn _solve_batch<'py>(
                 _ => PyValueError::new_err(message),
             }
         })?;
-    let errors = results
+    let errors: Vec<Option<String>> = results
         .iter()
         .map(|r| r.as_ref().err().map(|e| e.render(FrontEnd::Python)))
         .collect();
+    let failed = errors.iter().filter(|e| e.is_some()).count();
+    let warnings = if failed > 0 {
+        let d = roughcontact::diagnostics::Diagnostic::CasesFailed {
+            failed,
+            cases: errors.len(),
+        };
+        vec![d.message().render(FrontEnd::Python)]
+    } else {
+        Vec::new()
+    };
     let records: Vec<Option<report::BatchRecord>> = results.into_iter().map(Result::ok).collect();
     let d = PyDict::new(py);
     for (k, v) in report::numeric_columns(&records) {
         d.set_item(k, PyArray1::from_vec(py, v))?;
     }
-    Ok((d, errors))
+    Ok((d, errors, warnings))
 }
 
 /// The `(key, distribution)` pairs of a `vary` dict and the `(key, key, rho)` triples of

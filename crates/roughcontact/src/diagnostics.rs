@@ -147,6 +147,23 @@ pub enum Diagnostic {
         /// Pixels per cutoff wavelength.
         pixels: f64,
     },
+    /// The realisations' central pressure rests on too few contact spots to be the
+    /// average over many microcontacts that the model's P0 is.
+    FewCentralSpots {
+        /// Contact spots in the central disk, all seeds together.
+        spots: f64,
+        /// Radius of the central disk, m.
+        central_radius: f64,
+        /// The spectrum's roll-off wavelength, m (none for a measured map).
+        rolloff: Option<f64>,
+    },
+    /// The contact covers too few pixels for the grid to resolve it.
+    UnresolvedContact {
+        /// Pixels in contact, mean over the seeds.
+        pixels: f64,
+        /// The pixel, m.
+        pixel: f64,
+    },
     /// A height map's RMS slopes differ between its two directions.
     Anisotropic {
         /// Along the rows.
@@ -176,6 +193,13 @@ pub enum Diagnostic {
         failed: usize,
         /// Rows evaluated.
         rows: usize,
+    },
+    /// Cases of a batch without an answer (their rows NaN, their reasons in `errors`).
+    CasesFailed {
+        /// Cases without an answer.
+        failed: usize,
+        /// Cases of the batch.
+        cases: usize,
     },
     /// A warning that samples of an uncertainty run carried.
     SampleWarnings {
@@ -218,10 +242,13 @@ impl Diagnostic {
             Self::CoarseSampling { .. } => "coarse_sampling",
             Self::NonGaussianHeights { .. } => "non_gaussian_heights",
             Self::CoarseGrid { .. } => "coarse_grid",
+            Self::FewCentralSpots { .. } => "few_central_spots",
+            Self::UnresolvedContact { .. } => "unresolved_contact",
             Self::Anisotropic { .. } => "anisotropic",
             Self::SamplesRounded { .. } => "samples_rounded",
             Self::Truncated { .. } => "truncated_distribution",
             Self::SamplesFailed { .. } => "samples_failed",
+            Self::CasesFailed { .. } => "cases_failed",
             Self::SampleWarnings { .. } => "sample_warnings",
         }
     }
@@ -379,6 +406,31 @@ impl Diagnostic {
             Self::GasAtZeroPressure => Message::text("gas pressure 0: the vacuum model (")
                 .n(Param::GasPressure)
                 .t(")"),
+            Self::FewCentralSpots {
+                spots,
+                central_radius,
+                rolloff,
+            } => format!(
+                "the realised central pressure rests on {spots:.0} contact spots in the \
+                 central disk (r < {:.3} um, all seeds), fewer than 10: not the average over many \
+                 microcontacts the model's P0 is{}; P0 and a_L of the realisations are not \
+                 comparable with the model here (more seeds average it, a shorter roll-off \
+                 gives more spots)",
+                central_radius * 1e6,
+                rolloff.map_or(String::new(), |r| format!(
+                    " (the surface's longest wavelength, {:.3} um, is comparable with the \
+                     contact)",
+                    r * 1e6
+                ))
+            )
+            .into(),
+            Self::UnresolvedContact { pixels, pixel } => format!(
+                "the contact covers {pixels:.0} pixels of {:.3} um: fewer than 100, so the \
+                 grid cannot resolve it and the realisations' P0, a_L and A_r H/F are set by \
+                 the pixels; refine the grid (a smaller window or more pixels)",
+                pixel * 1e6
+            )
+            .into(),
             Self::CoarseGrid {
                 cutoff,
                 pixel,
@@ -418,6 +470,11 @@ impl Diagnostic {
                 "{failed} of {rows} samples have no answer (see failed, by cause): the \
                  statistics are over the others, and are biased if the failures \
                  cluster in one region of the inputs"
+            )
+            .into(),
+            Self::CasesFailed { failed, cases } => format!(
+                "{failed} of {cases} cases of the batch have no answer: their rows are NaN and \
+                 their reasons are in errors"
             )
             .into(),
             Self::SampleWarnings {

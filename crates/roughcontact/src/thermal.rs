@@ -573,11 +573,17 @@ pub fn full(
     let hardness = p.microhardness.as_deref().ok_or_else(|| {
         ParamError::missing(
             Param::Hardness,
-            "the full model's thermal resistance integrates the plastic conductance over              the microhardness profile: give a microhardness (plastic asperities)",
+            "the full model's thermal resistance integrates the plastic conductance over \
+             the microhardness profile: give a microhardness (plastic asperities)",
         )
     })?;
     let weights = p.area_weights();
+    // rings of no area (the centre point) add nothing, even where the exact law's
+    // conductance is infinite: it grows without bound as A_r/A_a -> 1 (exp(lambda^2 / 2),
+    // beyond f64 for lambda < -26.6), and a ring of merged microcontacts has no constriction
+    // resistance, so the integral is infinite and R_s = 0 (A_r/A_a -> 1 is warned of)
     let conductance: f64 = (0..p.len())
+        .filter(|&i| weights[i] > 0.0)
         .map(|i| {
             let lambda = p.separation[i] / (std::f64::consts::SQRT_2 * sigma);
             let h = law.conductance(k_s, sigma, m, p.pressure[i], hardness[i], lambda);

@@ -307,17 +307,24 @@ pub struct SurfaceReport {
 }
 
 /// Least squares: the coefficients `c` minimising `|A c - b|` for the `n x k` matrix `A`
-/// given by rows (normal equations, Gaussian elimination with partial pivoting: `k` is at
-/// most 11 and the columns are well scaled by the callers).
-fn least_squares(rows: &[Vec<f64>], b: &[f64]) -> Result<Vec<f64>, TraceError> {
-    let k = rows[0].len();
+/// whose row `i` (and `b_i`) `row(i, &mut buffer)` writes and returns, accumulated into the
+/// normal equations as they come (no matrix is held: a trace of millions of points costs
+/// `n k^2`); Gaussian elimination with partial pivoting (`k` is at most 11 and the columns
+/// are well scaled by the callers).
+fn least_squares(
+    n: usize,
+    k: usize,
+    mut row: impl FnMut(usize, &mut [f64]) -> f64,
+) -> Result<Vec<f64>, TraceError> {
     let mut m = vec![vec![0.0; k + 1]; k];
-    for (row, &bi) in rows.iter().zip(b) {
+    let mut r = vec![0.0; k];
+    for idx in 0..n {
+        let bi = row(idx, &mut r);
         for i in 0..k {
             for j in 0..k {
-                m[i][j] += row[i] * row[j];
+                m[i][j] += r[i] * r[j];
             }
-            m[i][k] += row[i] * bi;
+            m[i][k] += r[i] * bi;
         }
     }
     for col in 0..k {
@@ -357,11 +364,12 @@ pub fn remove_form(trace: &Trace, form: Form, degree: usize) -> Result<Vec<f64>,
                         .t(" must be from 1 to 10"),
                 ));
             }
-            let rows: Vec<Vec<f64>> = t
-                .iter()
-                .map(|&ti| (0..=d).map(|p| ti.powi(p as i32)).collect())
-                .collect();
-            let c = least_squares(&rows, z)?;
+            let c = least_squares(t.len(), d + 1, |i, row| {
+                for (p, r) in row.iter_mut().enumerate() {
+                    *r = t[i].powi(p as i32);
+                }
+                z[i]
+            })?;
             Ok(t.iter()
                 .zip(z)
                 .map(|(&ti, &zi)| {
@@ -377,9 +385,11 @@ pub fn remove_form(trace: &Trace, form: Form, degree: usize) -> Result<Vec<f64>,
             // algebraic (Kasa) fit in scaled units: u^2 + w^2 + D u + E w + F = 0, with
             // u = t and w = z / half (both of order 1 over the trace)
             let w: Vec<f64> = z.iter().map(|v| v / half).collect();
-            let rows: Vec<Vec<f64>> = t.iter().zip(&w).map(|(&u, &v)| vec![u, v, 1.0]).collect();
-            let rhs: Vec<f64> = t.iter().zip(&w).map(|(&u, &v)| -(u * u + v * v)).collect();
-            let c = least_squares(&rows, &rhs)?;
+            let c = least_squares(t.len(), 3, |i, row| {
+                let (u, v) = (t[i], w[i]);
+                row.copy_from_slice(&[u, v, 1.0]);
+                -(u * u + v * v)
+            })?;
             let (mut uc, mut wc) = (-c[0] / 2.0, -c[1] / 2.0);
             let r2 = uc * uc + wc * wc - c[2];
             if r2.is_nan() || r2 <= 0.0 {
@@ -389,14 +399,12 @@ pub fn remove_form(trace: &Trace, form: Form, degree: usize) -> Result<Vec<f64>,
             // the algebraic one, which is biased when the arc is short)
             let mut radius = r2.sqrt();
             for _ in 0..20 {
-                let mut jac = Vec::with_capacity(t.len());
-                let mut res = Vec::with_capacity(t.len());
-                for (&u, &v) in t.iter().zip(&w) {
+                let step = least_squares(t.len(), 3, |i, row| {
+                    let (u, v) = (t[i], w[i]);
                     let d = ((u - uc).powi(2) + (v - wc).powi(2)).sqrt();
-                    jac.push(vec![(u - uc) / d, (v - wc) / d, 1.0]);
-                    res.push(d - radius);
-                }
-                let step = least_squares(&jac, &res)?;
+                    row.copy_from_slice(&[(u - uc) / d, (v - wc) / d, 1.0]);
+                    d - radius
+                })?;
                 uc += step[0];
                 wc += step[1];
                 radius += step[2];
@@ -426,7 +434,11 @@ pub fn remove_form(trace: &Trace, form: Form, degree: usize) -> Result<Vec<f64>,
 }
 
 /// The ISO 16610-21 Gaussian filter's mean line subtracted from `z` (spacing `dx`,
-/// cutoff `cutoff`), with `cutoff` trimmed at each end: the roughness profile.
+/// cutoff `cutoff`), with `cutoff` trimmed at each end: the roughness profile. The mean
+/// line is the convolution with the filter's weights (out to one cutoff, normalised):
+/// summed directly for a short filter, by FFT for a long one (a cutoff of thousands of
+/// samples on a trace of millions: `O(n log n)` instead of `O(n k)`; the two agree to
+/// rounding, tested).
 pub fn gaussian_roughness(z: &[f64], dx: f64, cutoff: f64) -> Vec<f64> {
     let alpha = (std::f64::consts::LN_2 / std::f64::consts::PI).sqrt();
     // the filter's reach, one cutoff, in samples (a ratio within rounding of a whole
@@ -439,17 +451,61 @@ pub fn gaussian_roughness(z: &[f64], dx: f64, cutoff: f64) -> Vec<f64> {
         })
         .collect();
     let total: f64 = weights.iter().sum();
-    (k..z.len() - k)
-        .map(|i| {
-            let mean: f64 = weights
-                .iter()
-                .enumerate()
-                .map(|(j, w)| w * z[i + j - k])
-                .sum::<f64>()
-                / total;
-            z[i] - mean
-        })
-        .collect()
+    if weights.len() <= DIRECT_FILTER_TAPS {
+        return (k..z.len() - k)
+            .map(|i| {
+                let mean: f64 = weights
+                    .iter()
+                    .enumerate()
+                    .map(|(j, w)| w * z[i + j - k])
+                    .sum::<f64>()
+                    / total;
+                z[i] - mean
+            })
+            .collect();
+    }
+    // the weights are symmetric, so the correlation is the convolution: its sample i + k
+    // is the mean line at i
+    let c = convolve(z, &weights);
+    (k..z.len() - k).map(|i| z[i] - c[i + k] / total).collect()
+}
+
+/// Filters of at most this many taps are summed directly (`O(n k)` is then cheaper than
+/// the FFT's constant).
+const DIRECT_FILTER_TAPS: usize = 257;
+
+/// The linear convolution of `a` and `b` (length `a.len() + b.len() - 1`) by real FFTs of
+/// the zero-padded sequences.
+fn convolve(a: &[f64], b: &[f64]) -> Vec<f64> {
+    use realfft::RealFftPlanner;
+    let len = a.len() + b.len() - 1;
+    let size = len.next_power_of_two();
+    let mut planner = RealFftPlanner::<f64>::new();
+    let forward = planner.plan_fft_forward(size);
+    let inverse = planner.plan_fft_inverse(size);
+    let spectrum = |x: &[f64]| {
+        let mut input = vec![0.0; size];
+        input[..x.len()].copy_from_slice(x);
+        let mut out = forward.make_output_vec();
+        // the lengths are the plan's: this cannot fail
+        let _ = forward.process(&mut input, &mut out);
+        out
+    };
+    let (fa, fb) = (spectrum(a), spectrum(b));
+    let mut product: Vec<_> = fa.iter().zip(&fb).map(|(x, y)| x * y).collect();
+    // a real signal's spectrum has real ends; rounding can leave them a hair off
+    if let Some(first) = product.first_mut() {
+        first.im = 0.0;
+    }
+    if let Some(last) = product.last_mut() {
+        last.im = 0.0;
+    }
+    let mut out = inverse.make_output_vec();
+    let _ = inverse.process(&mut product, &mut out);
+    out.truncate(len);
+    let scale = 1.0 / size as f64;
+    out.iter_mut().for_each(|v| *v *= scale);
+    out
 }
 
 /// The relative standard error of the RMS of a zero-mean series from its autocorrelation
@@ -461,13 +517,31 @@ fn rms_error_and_correlation(v: &[f64]) -> (f64, f64) {
     let mut sum = 1.0;
     let mut length = f64::NAN;
     let mut previous = 1.0;
+    // the first lags directly (a rough profile's autocorrelation crosses zero within a
+    // few); a correlated one (a random walk crosses at n/4) takes every lag from one FFT
+    let mut all: Option<Vec<f64>> = None;
     for lag in 1..n / 4 {
-        let c: f64 = v[..n - lag]
-            .iter()
-            .zip(&v[lag..])
-            .map(|(a, b)| a * b)
-            .sum::<f64>()
-            / n as f64;
+        let c = match &all {
+            Some(r) => r[lag],
+            None if lag <= DIRECT_LAGS => {
+                v[..n - lag]
+                    .iter()
+                    .zip(&v[lag..])
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>()
+                    / n as f64
+            }
+            None => {
+                let reversed: Vec<f64> = v.iter().rev().copied().collect();
+                let r: Vec<f64> = convolve(v, &reversed)[n - 1..]
+                    .iter()
+                    .map(|x| x / n as f64)
+                    .collect();
+                let c = r[lag];
+                all = Some(r);
+                c
+            }
+        };
         let rho = c / c0;
         if length.is_nan() && rho < (-1.0f64).exp() {
             let target = (-1.0f64).exp();
@@ -481,6 +555,9 @@ fn rms_error_and_correlation(v: &[f64]) -> (f64, f64) {
     }
     ((sum / (2.0 * n as f64)).sqrt(), length)
 }
+
+/// Lags of the autocorrelation summed directly before the rest come from one FFT.
+const DIRECT_LAGS: usize = 64;
 
 /// The parameters of `trace` after removing `form` (polynomial `degree`) and, with a
 /// cutoff, the Gaussian filter's waviness.
@@ -595,4 +672,83 @@ pub fn analyse(
         lambert_slope: crate::surface::lambert_slope(rq),
         diagnostics,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A reproducible random walk (the correlated profile that made the direct sums
+    /// quadratic) of `n` points.
+    fn walk(n: usize) -> Vec<f64> {
+        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut z = 0.0;
+        (0..n)
+            .map(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                z += (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                z
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_fft_paths_equal_the_direct_sums() {
+        let z = walk(5000);
+        // a long filter (k = 400 samples) by FFT against its direct sum
+        let (dx, cutoff) = (1.0, 400.0);
+        let fft = gaussian_roughness(&z, dx, cutoff);
+        let alpha = (std::f64::consts::LN_2 / std::f64::consts::PI).sqrt();
+        let k = 400usize;
+        let w: Vec<f64> = (0..=2 * k)
+            .map(|j| {
+                (-std::f64::consts::PI * ((j as f64 - k as f64) / (alpha * cutoff)).powi(2)).exp()
+            })
+            .collect();
+        let total: f64 = w.iter().sum();
+        let scale = z.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        for (i, f) in (k..z.len() - k).zip(&fft) {
+            let mean: f64 = w
+                .iter()
+                .enumerate()
+                .map(|(j, wj)| wj * z[i + j - k])
+                .sum::<f64>()
+                / total;
+            // rounding of sums of 801 terms of the profile's size, and of the FFT's
+            assert!((z[i] - mean - f).abs() < 1e-11 * scale, "{i}");
+        }
+        // the autocorrelation past the direct lags by FFT: the same error and length as
+        // the direct sums over every lag
+        let m = z.iter().sum::<f64>() / z.len() as f64;
+        let v: Vec<f64> = z.iter().map(|x| x - m).collect();
+        let (rel, length) = rms_error_and_correlation(&v);
+        let n = v.len();
+        let c0: f64 = v.iter().map(|a| a * a).sum::<f64>() / n as f64;
+        let (mut sum, mut len, mut prev) = (1.0, f64::NAN, 1.0);
+        for lag in 1..n / 4 {
+            let rho = v[..n - lag]
+                .iter()
+                .zip(&v[lag..])
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
+                / n as f64
+                / c0;
+            if len.is_nan() && rho < (-1.0f64).exp() {
+                len = (lag - 1) as f64 + (prev - (-1.0f64).exp()) / (prev - rho);
+            }
+            if rho <= 0.0 {
+                break;
+            }
+            sum += 2.0 * rho * rho;
+            prev = rho;
+        }
+        assert!(
+            length > DIRECT_LAGS as f64,
+            "{length}: the FFT path is exercised"
+        );
+        assert!((rel / (sum / (2.0 * n as f64)).sqrt() - 1.0).abs() < 1e-9);
+        assert!((length / len - 1.0).abs() < 1e-9);
+    }
 }

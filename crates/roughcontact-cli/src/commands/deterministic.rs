@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+use std::io::IsTerminal as _;
+
 use clap::Args;
 use roughcontact::report::{self, DeterministicReport, Estimate};
 use roughcontact::Solver;
@@ -118,7 +120,34 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
             )
         }
     };
-    let r = report::deterministic_with(&case, map.as_ref(), &Solver::default()).at(&case)?;
+    // a bar over the seeds that ticks (elapsed time) while a large grid's seed solves
+    let seeds = if map.is_some() {
+        1
+    } else {
+        case.count(roughcontact::Param::Seeds)
+            .unwrap_or(report::DEFAULT_SEEDS)
+    };
+    let progress = std::io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(seeds);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} {bar:40} {pos}/{len} seeds, {elapsed} elapsed, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        bar
+    });
+    let tick = || {
+        if let Some(bar) = &progress {
+            bar.inc(1);
+        }
+    };
+    let r = report::deterministic_observed(&case, map.as_ref(), &Solver::default(), &tick);
+    if let Some(bar) = &progress {
+        bar.finish_and_clear();
+    }
+    let r = r.at(&case)?;
     if let Some(path) = &args.plot {
         let c = chart(&r);
         match path.extension().and_then(|e| e.to_str()) {

@@ -75,15 +75,19 @@ pub fn print_json<T: Serialize>(value: &T) -> Result<(), CliError> {
     write_stdout(&text)
 }
 
-/// Prints notes and warnings on stderr (`note: ...`, `warning: ...`).
+/// Prints notes and warnings on stderr (`note: ...`, `warning: ...`), each line once.
 pub fn print_diagnostics(diagnostics: &[&Diagnostics]) {
+    let mut printed = std::collections::HashSet::new();
     for d in diagnostics {
         for (level, message) in d.rendered(FrontEnd::Cli) {
             let tag = match level {
                 Level::Note => "note",
                 Level::Warning => "warning",
             };
-            stderr_line(&format!("{tag}: {message}"));
+            let line = format!("{tag}: {message}");
+            if printed.insert(line.clone()) {
+                stderr_line(&line);
+            }
         }
     }
 }

@@ -828,7 +828,8 @@ impl Summary for CompareReport {
         t.render()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
-        Vec::new()
+        // both models' notes and warnings (one that both give is printed once)
+        vec![&self.plastic.diagnostics, &self.elastic.diagnostics]
     }
 }
 

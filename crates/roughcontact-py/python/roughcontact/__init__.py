@@ -21,6 +21,8 @@ raises :class:`ConvergenceError` (a ``RuntimeError``). A result outside a model'
 
 from __future__ import annotations
 
+import numbers
+import sys
 import warnings
 
 import numpy as np
@@ -101,6 +103,16 @@ def _doc(summary, command):
         values = f" ({', '.join(repr(c) for c in p['choices'])})" if p["choices"] else ""
         lines.append(f"* ``{p['python']}``: {p['help']}{values}")
     return "\n".join(lines)
+
+
+def _is_integer(x):
+    """An integer (Python's or numpy's), not a bool."""
+    return isinstance(x, numbers.Integral) and not isinstance(x, (bool, np.bool_))
+
+
+def _is_real(x):
+    """A real number (Python's or numpy's), not a bool."""
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
 
 
 class RangeWarning(UserWarning):
@@ -207,7 +219,9 @@ def sweep(alpha, tau, modulus_to_hardness):
     NaN in the arrays where not).
     """
     shape, (a, t, e) = _flat(alpha=alpha, tau=tau, modulus_to_hardness=modulus_to_hardness)
-    out, errors = _roughcontact._sweep(a, t, e)
+    out, errors, failed = _roughcontact._sweep(a, t, e)
+    for message in failed:
+        warnings.warn(message, RuntimeWarning, stacklevel=2)
     result = {k: v.reshape(shape) for k, v in out.items()}
     result["errors"] = errors
     return result
@@ -223,8 +237,10 @@ def solve_batch(**case):
     a dict of float64 arrays of the broadcast shape (``max_pressure``,
     ``macrocontact_radius``, ``max_pressure_ratio``, ``macrocontact_radius_ratio``,
     ``approach``, ``load``, ``real_contact_area``, ``alpha``, ``tau``, ``gamma``,
-    ``grid_points``, ``error_estimate``; NaN where a case failed) and ``errors`` (a list, ``None`` where
-    solved). Invalid input raises ValueError naming the keyword and the element.
+    ``grid_points``, ``error_estimate``; NaN where a case failed, and ``error_estimate``
+    NaN throughout on a fixed ``grid_points`` grid, where it is not estimated) and
+    ``errors`` (a list, ``None`` where solved); a RuntimeWarning says how many failed.
+    Invalid input raises ValueError naming the keyword and the element.
     """
     arrays = {k: v for k, v in case.items() if isinstance(v, (np.ndarray, list, tuple))}
     scalars = {k: v for k, v in case.items() if k not in arrays}
@@ -232,7 +248,9 @@ def solve_batch(**case):
         shape, flat = _flat(**arrays)
     else:
         shape, flat = (), []
-    out, errors = _roughcontact._solve_batch(dict(zip(arrays, flat)), **scalars)
+    out, errors, failed = _roughcontact._solve_batch(dict(zip(arrays, flat)), **scalars)
+    for message in failed:
+        warnings.warn(message, RuntimeWarning, stacklevel=2)
     result = {k: v.reshape(shape) for k, v in out.items()}
     result["errors"] = errors
     return result
@@ -313,10 +331,17 @@ def uncertainty(case=None, *, vary, input_correlation=None, percentiles=(5, 50, 
     if input_correlation is not None and not isinstance(input_correlation, dict):
         raise TypeError("input_correlation: expected a dict of pairs of names to numbers")
     if rows is not None:
-        if not (isinstance(rows, (tuple, list)) and len(rows) == 2 and all(isinstance(r, int) for r in rows)):
+        if not (isinstance(rows, (tuple, list)) and len(rows) == 2 and all(_is_integer(r) for r in rows)):
             raise TypeError("rows: expected (start, stop), two integers")
         if rows[0] < 0 or rows[1] < 0:
             raise ValueError(f"rows = {tuple(rows)}: must be >= 0")
+        # beyond any plan (the native side says how many rows the plan has)
+        rows = tuple(min(int(r), sys.maxsize) for r in rows)
+    if isinstance(percentiles, (str, bytes)) or not hasattr(percentiles, "__iter__"):
+        raise TypeError(f"percentiles: expected a sequence of numbers, e.g. (5, 50, 95), got {percentiles!r}")
+    percentiles = list(percentiles)
+    if not all(_is_real(p) for p in percentiles):
+        raise TypeError(f"percentiles: expected numbers, got {percentiles!r}")
     if chunks is not None and (isinstance(chunks, str) or not all(isinstance(c, str) for c in chunks)):
         raise TypeError("chunks: expected a list of chunks (the strings uncertainty(rows=...) returns)")
     data = _roughcontact._uncertainty(

@@ -111,6 +111,10 @@ fn polonsky_keer(
     let mut active = vec![false; cells];
     let h_rms = rms(h);
     for iteration in 1..=MAX_ITERATIONS {
+        // a cancelled run (a server's timeout, crate::budget) ends here
+        if crate::budget::spend(0).is_err() {
+            return Err(SolveError::Cancelled);
+        }
         half_space.displacement(&p, &mut u, &mut scratch);
         for i in 0..cells {
             g[i] = h[i] + u[i];
@@ -335,6 +339,10 @@ fn capped(
     let mut residual = f64::INFINITY;
     let mut approach = 0.0;
     for iteration in 1..=MAX_ITERATIONS {
+        // a cancelled run (a server's timeout, crate::budget) ends here
+        if crate::budget::spend(0).is_err() {
+            return Err(SolveError::Cancelled);
+        }
         // the contact conditions: free points at the approach, zero ones above, capped below
         let (mut sum, mut count) = (0.0, 0usize);
         for i in 0..cells {

@@ -11,7 +11,7 @@ use super::elastic::HalfSpace;
 use super::surface::{self, SpectrumSpec, Wavenumbers};
 
 /// An ensemble to simulate.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct EnsembleSpec {
     /// Effective modulus E', Pa.
     pub modulus: f64,
@@ -31,6 +31,8 @@ pub struct EnsembleSpec {
     pub seeds: usize,
     /// Radius of the central disk over which the central pressure is averaged, m.
     pub central_radius: f64,
+    /// Checked each iteration of each seed's contact solve ([`crate::budget`]).
+    pub cancel: Option<crate::budget::Cancel>,
 }
 
 /// One seed's answer.
@@ -52,6 +54,11 @@ pub struct SeedResult {
     pub iterations: usize,
     /// Annulus-averaged pressure at [`radii`], Pa.
     pub profile: Vec<f64>,
+    /// Contact spots (4-connected clusters of pixels in contact) with a pixel in the
+    /// central disk: what the central pressure averages over.
+    pub central_spots: usize,
+    /// Pixels in contact.
+    pub contact_pixels: usize,
 }
 
 /// The radii of the annuli (their mid-radii, m): width one pixel, out to the half window.
@@ -107,6 +114,9 @@ fn solve_surface(
         .map(|(s, c)| if *c > 0 { s / *c as f64 } else { 0.0 })
         .collect();
     let central = disk / disk_n.max(1) as f64;
+    let central_spots = spots_in(&solved.pressure, spec.grid, |i| {
+        sphere.1[i] < spec.central_radius
+    });
     Ok(SeedResult {
         slope,
         gradient,
@@ -116,11 +126,63 @@ fn solve_surface(
         plastic_fraction: solved.plastic_pixels as f64 / solved.contact_pixels.max(1) as f64,
         iterations: solved.iterations,
         profile,
+        central_spots,
+        contact_pixels: solved.contact_pixels,
     })
+}
+
+/// The contact spots (4-connected clusters of pixels with pressure) of an `n x n` field
+/// that have a pixel where `inside` holds.
+pub fn spots_in(pressure: &[f64], n: usize, inside: impl Fn(usize) -> bool) -> usize {
+    let mut seen = vec![false; pressure.len()];
+    let mut stack = Vec::new();
+    let mut spots = 0;
+    for start in 0..pressure.len() {
+        if seen[start] || pressure[start] <= 0.0 {
+            continue;
+        }
+        let mut touches = false;
+        seen[start] = true;
+        stack.push(start);
+        while let Some(i) = stack.pop() {
+            touches |= inside(i);
+            let (row, col) = (i / n, i % n);
+            let mut visit = |j: usize| {
+                if !seen[j] && pressure[j] > 0.0 {
+                    seen[j] = true;
+                    stack.push(j);
+                }
+            };
+            if row > 0 {
+                visit(i - n);
+            }
+            if row + 1 < n {
+                visit(i + n);
+            }
+            if col > 0 {
+                visit(i - 1);
+            }
+            if col + 1 < n {
+                visit(i + 1);
+            }
+        }
+        if touches {
+            spots += 1;
+        }
+    }
+    spots
 }
 
 /// Simulates every seed of `spec` (in parallel), in seed order.
 pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
+    run_with(spec, &|| {})
+}
+
+/// [`run`], calling `seed_done` as each seed's solve ends (a progress bar).
+pub fn run_with(
+    spec: &EnsembleSpec,
+    seed_done: &(dyn Fn() + Sync),
+) -> Result<Vec<SeedResult>, SolveError> {
     let n = spec.grid;
     let d = spec.window / n as f64;
     let q = wavenumbers(spec)?;
@@ -130,8 +192,11 @@ pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
     (0..spec.seeds)
         .into_par_iter()
         .map(|seed| {
+            let _meter = crate::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
             let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
-            solve_surface(spec, &half_space, &shape, &s.heights, s.slope(), s.gradient)
+            let out = solve_surface(spec, &half_space, &shape, &s.heights, s.slope(), s.gradient);
+            seed_done();
+            out
         })
         .collect()
 }
@@ -145,6 +210,7 @@ pub fn run_measured(
     gradient: f64,
 ) -> Result<SeedResult, SolveError> {
     let half_space = HalfSpace::new(spec.grid, spec.window / spec.grid as f64, spec.modulus);
+    let _meter = crate::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
     solve_surface(spec, &half_space, &sphere(spec), heights, slope, gradient)
 }
 
@@ -161,6 +227,26 @@ pub fn edge(r: &[f64], p: &[f64], level: f64) -> f64 {
         }
     }
     r.first().copied().unwrap_or(0.0)
+}
+
+#[cfg(test)]
+mod spot_tests {
+    use super::spots_in;
+
+    #[test]
+    fn spots_are_4_connected_clusters_touching_the_region() {
+        // 4 x 4: a 2-pixel spot at the top left, a diagonal pair (two spots), one pixel
+        let p = [
+            1.0, 1.0, 0.0, 0.0, //
+            0.0, 0.0, 1.0, 0.0, //
+            0.0, 0.0, 0.0, 1.0, //
+            1.0, 0.0, 0.0, 0.0,
+        ];
+        assert_eq!(spots_in(&p, 4, |_| true), 4);
+        assert_eq!(spots_in(&p, 4, |i| i == 1), 1);
+        assert_eq!(spots_in(&p, 4, |i| i == 5), 0);
+        assert_eq!(spots_in(&[0.0; 16], 4, |_| true), 0);
+    }
 }
 
 #[cfg(test)]

@@ -760,12 +760,15 @@ mod tests {
                 Some(&Origin::Request)
             );
         }
-        // not an object, null, an unknown key, a wrong kind: each refused by name
+        // not an object (the body), null, a number beyond a double, an object for a value
+        // (the key), an unknown key, a wrong kind: each refused by name
         for (text, name) in [
             ("[1]", BODY),
-            ("{\"load\": null}", BODY),
-            ("{\"load\": 1e999}", BODY),
             ("", BODY),
+            ("{\"load\": null}", "load"),
+            ("{\"load\": 1e999}", "load"),
+            ("{\"body1\": {\"modulus\": -1e999}}", "body1.modulus"),
+            ("{\"body1\": 3}", BODY),
         ] {
             match CaseSpec::from_json(text, "request") {
                 Err(ParamError::Unreadable { param, .. }) => assert_eq!(param.name(), name),

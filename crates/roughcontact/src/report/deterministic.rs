@@ -149,6 +149,11 @@ pub struct DeterministicReport {
     pub real_area_hardness_to_load: Estimate,
     /// Fraction of the contact pixels at the hardness.
     pub plastic_fraction: Estimate,
+    /// Contact spots (4-connected clusters of contact pixels) reaching into the central
+    /// disk: what the realised P0 averages over, per seed.
+    pub central_spots: Estimate,
+    /// Pixels in contact, per seed.
+    pub contact_pixels: Estimate,
     /// Most iterations of a seed's contact solve.
     pub iterations: usize,
     /// The full model for the same case (the realised mean sigma and slope).
@@ -172,6 +177,14 @@ pub fn deterministic(case: &CaseSpec, solver: &Solver) -> Result<DeterministicRe
     deterministic_with(case, None, solver)
 }
 
+/// Fewer contact spots than this under the central disk (over all the seeds together) are
+/// warned of: the relative scatter of a mean over `N` spots is about `1/sqrt(N)`, 30 % at
+/// 10. (Table 1 on 7.8 um pixels has about 4 a seed: its 40 seeds average 160.)
+const MIN_CENTRAL_SPOTS: f64 = 10.0;
+/// Fewer pixels in contact than this are warned of: the contact area is then counted in
+/// pixels a few at a time (a spot is at least one).
+const MIN_CONTACT_PIXELS: f64 = 100.0;
+
 /// [`deterministic`], or with `map` the measured height map instead of generated
 /// surfaces: its central square (levelled, an even side of at most
 /// [`crate::bem::MAX_GRID`] pixels) is the grid and the window, its Sq and RMS profile
@@ -180,6 +193,17 @@ pub fn deterministic_with(
     case: &CaseSpec,
     map: Option<&crate::heightmap::HeightMap>,
     solver: &Solver,
+) -> Result<DeterministicReport, SolveError> {
+    deterministic_observed(case, map, solver, &|| {})
+}
+
+/// [`deterministic_with`], calling `seed_done` as each seed's contact solve ends (for a
+/// progress bar: the number of seeds is the case's `seeds`, 1 with a map).
+pub fn deterministic_observed(
+    case: &CaseSpec,
+    map: Option<&crate::heightmap::HeightMap>,
+    solver: &Solver,
+    seed_done: &(dyn Fn() + Sync),
 ) -> Result<DeterministicReport, SolveError> {
     let measured = match map {
         None => None,
@@ -307,16 +331,16 @@ pub fn deterministic_with(
         window,
         seeds,
         central_radius: CENTRAL_FRACTION * hz.contact_radius,
+        cancel: solver.cancel_token().cloned(),
     };
     let pixel = window / grid as f64;
     let mut diagnostics = Diagnostics::default();
     let (results, spectrum) = match &measured {
         Some((p, heights, _, _)) => {
             diagnostics.extend(p.diagnostics.typed().iter().cloned());
-            (
-                vec![ensemble::run_measured(&spec, heights, p.slope, p.gradient)?],
-                None,
-            )
+            let one = ensemble::run_measured(&spec, heights, p.slope, p.gradient)?;
+            seed_done();
+            (vec![one], None)
         }
         None => {
             let q = ensemble::wavenumbers(&spec)?;
@@ -328,10 +352,25 @@ pub fn deterministic_with(
                     pixels: cutoff / pixel,
                 });
             }
-            (ensemble::run(&spec)?, Some(q))
+            (ensemble::run_with(&spec, seed_done)?, Some(q))
         }
     };
     let est = |f: &dyn Fn(&ensemble::SeedResult) -> f64| Estimate::of(results.iter().map(f));
+    // a realisation that cannot resolve the contact says so: too few spots under the
+    // central disk, over all the seeds, for P0 to be an average over microcontacts, or too
+    // few pixels in contact
+    let spots = est(&|s| s.central_spots as f64).mean;
+    if spots * (results.len() as f64) < MIN_CENTRAL_SPOTS {
+        diagnostics.push(crate::diagnostics::Diagnostic::FewCentralSpots {
+            spots: spots * results.len() as f64,
+            central_radius: spec.central_radius,
+            rolloff: spectrum.map(|q| 2.0 * std::f64::consts::PI / q.rolloff),
+        });
+    }
+    let pixels = est(&|s| s.contact_pixels as f64).mean;
+    if pixels < MIN_CONTACT_PIXELS {
+        diagnostics.push(crate::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
+    }
     let slope_est = est(&|s| s.slope);
     // the full model for the same case: constant hardness, the realised mean slope
     let mut full_case = case.clone();
@@ -469,6 +508,8 @@ pub fn deterministic_with(
         real_contact_area: est(&|s| s.real_contact_area),
         real_area_hardness_to_load: est(&|s| s.real_contact_area * hardness / load),
         plastic_fraction: est(&|s| s.plastic_fraction),
+        central_spots: est(&|s| s.central_spots as f64),
+        contact_pixels: est(&|s| s.contact_pixels as f64),
         iterations: results.iter().map(|s| s.iterations).max().unwrap_or(0),
         full_model: full_values,
         hertz: hz,

@@ -6,19 +6,23 @@
 //! Values that are +infinite by meaning are exempt by name: a radius of curvature of a flat
 //! body (`flat` as input) and the body radius of a half-space are echoed as infinity, and
 //! the macrocontact conductance `1 / R_L` of a joint without constriction (`R_L = 0`: a
-//! flat joint, or a macrocontact that fills the flux tube) is infinite. NaN is never exempt.
+//! flat joint, or a macrocontact that fills the flux tube) is infinite, as is the
+//! microcontact conductance `1 / R_s` where the microcontacts merge (`A_r/A_a -> 1`: the
+//! exact CMY conductance grows without bound, `R_s = 0`; the A_r/A_a warning says so).
+//! NaN is never exempt.
 
 use serde::ser::{self, Serialize};
 
 use crate::error::SolveError;
 
 /// Fields whose value may be +infinity by meaning (a flat surface, an unbounded body).
-const MAY_BE_INFINITE: [&str; 5] = [
+const MAY_BE_INFINITE: [&str; 6] = [
     "radius",
     "radius1",
     "radius2",
     "body_radius",
     "macro_conductance",
+    "micro_conductance",
 ];
 
 /// The first non-finite number in `value`, with its path.

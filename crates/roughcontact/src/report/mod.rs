@@ -36,8 +36,8 @@ use crate::surface::SlopeSource;
 use crate::thermal::{self, ConductanceLaw, MicroResistance, ThermalResistance};
 
 pub use deterministic::{
-    deterministic, deterministic_with, DeterministicProfile, DeterministicReport, Estimate,
-    FullModelValues, RealisedSurface,
+    deterministic, deterministic_observed, deterministic_with, DeterministicProfile,
+    DeterministicReport, Estimate, FullModelValues, RealisedSurface, DEFAULT_SEEDS,
 };
 pub use types::*;
 pub use uncertainty::{
@@ -886,6 +886,17 @@ pub fn solve_batch(
                 crate::message::Message::text("every array of a batch has the same length: ")
                     .n(*key)
                     .t(format!(" has {}, the first {n}", v.len())),
+            ),
+        ));
+    }
+    if base.choice_given(Param::Model) && base.choice::<Model>(Param::Model) != Model::Full {
+        return Err((
+            None,
+            crate::ParamError::invalid(
+                Param::Model,
+                f64::NAN,
+                "a batch is solved by the full model only: leave model out (or give \"full\"); \
+                 the approximate model is a closed form, cheap case by case",
             ),
         ));
     }

@@ -65,7 +65,8 @@ impl<'a> ScaledLaw<'a> {
         if self.eval(lo * s).0 <= target {
             return lo * s;
         }
-        let mut l = 0.0f64.clamp(lo, hi);
+        // (max/min, not clamp: bounds from extreme inputs must not panic)
+        let mut l = 0.0f64.max(lo).min(hi);
         for _ in 0..100 {
             let (p, dp) = self.eval(l * s);
             if p > target {

@@ -23,6 +23,10 @@ pub struct Problem {
     law: Option<Arc<dyn MicrocontactLaw>>,
 }
 
+/// The smallest alpha of a rough surface the full model takes (the Hertz limit answers
+/// every case below 4e-8; this only keeps its scales inside floating point).
+pub const MIN_ALPHA: f64 = 1e-200;
+
 impl Problem {
     /// The case of `contact` under `load` (N, > 0) with microcontact law `law`, built for
     /// the contact's roughness (`None` only for a smooth contact).
@@ -73,6 +77,20 @@ impl Problem {
                     format!("gives {group} = {value} with this load: too extreme to compute"),
                 ));
             }
+        }
+        // a rough surface whose alpha underflows is numerically smooth: the microcontact
+        // law's scales (sigma against the Hertz approach) are lost in floating point
+        let alpha = problem.alpha();
+        if problem.law.is_some() && alpha < MIN_ALPHA {
+            return Err(ParamError::invalid(
+                Param::Roughness,
+                problem.contact.roughness(),
+                format!(
+                    "gives alpha = sigma rho/a_Hz^2 = {alpha:.3e} with this load, below \
+                     {MIN_ALPHA:e}: so smooth against this contact that the answer is \
+                     Hertz's; give roughness 0 for it"
+                ),
+            ));
         }
         Ok(problem)
     }
