@@ -651,15 +651,30 @@ fn _sobol_indices<'py>(
 
 /// Surface parameters of a measured trace: `text` (CSV) or positions and heights (m).
 #[pyfunction]
-#[pyo3(signature = (text=None, x=None, z=None, **kwargs))]
+#[pyo3(signature = (path=None, x=None, z=None, **kwargs))]
 fn _surface<'py>(
     py: Python<'py>,
-    text: Option<String>,
+    path: Option<std::path::PathBuf>,
     x: Option<PyReadonlyArray1<'py, f64>>,
     z: Option<PyReadonlyArray1<'py, f64>>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let case = case_from(Command::Surface, kwargs)?;
+    // the CLI's checks: a regular file (a FIFO or a device is refused, not read) of at
+    // most the trace limit; a missing file is an OSError
+    let text = match &path {
+        Some(p) => Some(
+            roughcontact::limits::read_bounded(p, roughcontact::limits::MAX_TRACE_FILE).map_err(
+                |e| match e.kind() {
+                    std::io::ErrorKind::InvalidInput | std::io::ErrorKind::InvalidData => {
+                        PyValueError::new_err(format!("{}: {e}", p.display()))
+                    }
+                    _ => PyErr::from(e),
+                },
+            )?,
+        ),
+        None => None,
+    };
     let to_py = |e: Result<ParamError, roughcontact::trace::TraceError>| match e {
         Ok(p) => param_error(p),
         Err(t) => PyValueError::new_err(t.render(FrontEnd::Python)),
@@ -674,6 +689,15 @@ fn _surface<'py>(
     let r = match (text, x, z) {
         (Some(t), None, None) => py.detach(|| report::surface(&case, &t)).map_err(to_py)?,
         (None, Some(x), Some(z)) => {
+            // before anything is copied
+            let limit = roughcontact::limits::MAX_TRACE_POINTS;
+            if x.len()? > limit || z.len()? > limit {
+                return Err(PyValueError::new_err(format!(
+                    "x and z: {} and {} points, more than the {limit} a trace may have",
+                    x.len()?,
+                    z.len()?
+                )));
+            }
             let trace =
                 roughcontact::trace::Trace::new(x.as_slice()?.to_vec(), z.as_slice()?.to_vec())
                     .map_err(|e| PyValueError::new_err(e.to_string()))?;

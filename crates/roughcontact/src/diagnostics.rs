@@ -27,6 +27,8 @@ pub enum Level {
 pub enum Diagnostic {
     /// Roughness 0: the answer is Hertz's.
     SmoothSurface,
+    /// Roughness 0 with a slope given: a smooth surface has none, the slope is ignored.
+    SlopeIgnored,
     /// The full model needed continuation in roughness to converge.
     Continuation,
     /// So close to the Hertz limit that the answer is Hertz's pressure, with the
@@ -108,6 +110,28 @@ pub enum Diagnostic {
     },
     /// A gas at pressure 0: the vacuum model.
     GasAtZeroPressure,
+    /// A library material's conductivity taken at the end of its table: the temperature
+    /// is outside it.
+    MaterialConductivityOutside {
+        /// The body (1 or 2).
+        body: u8,
+        /// The library entry.
+        material: String,
+        /// The temperature, K.
+        temperature: f64,
+        /// The table's range, K.
+        range: [f64; 2],
+    },
+    /// A gas pressure given with `gas = vacuum`: ignored.
+    VacuumIgnoresPressure {
+        /// The pressure given, Pa.
+        pressure: f64,
+    },
+    /// A gas pressure beyond the dilute-gas range of the gas properties.
+    DenseGas {
+        /// The pressure, Pa.
+        pressure: f64,
+    },
     /// A trace sampled more coarsely than the slope needs.
     CoarseSampling {
         /// Sampling interval, m.
@@ -223,6 +247,7 @@ impl Diagnostic {
     pub fn code(&self) -> &'static str {
         match self {
             Self::SmoothSurface => "smooth_surface",
+            Self::SlopeIgnored => "slope_ignored",
             Self::Continuation => "continuation",
             Self::HertzLimit { .. } => "hertz_limit",
             Self::LambertSlope { .. } => "lambert_slope",
@@ -238,6 +263,9 @@ impl Diagnostic {
             Self::AccommodationEstimated { .. } => "accommodation_estimated",
             Self::GasDataExtrapolated { .. } => "gas_data_extrapolated",
             Self::GasAtZeroPressure => "gas_at_zero_pressure",
+            Self::VacuumIgnoresPressure { .. } => "vacuum_ignores_pressure",
+            Self::MaterialConductivityOutside { .. } => "material_conductivity_outside",
+            Self::DenseGas { .. } => "dense_gas",
             Self::AccuracyNotReached { .. } => "accuracy_not_reached",
             Self::CoarseSampling { .. } => "coarse_sampling",
             Self::NonGaussianHeights { .. } => "non_gaussian_heights",
@@ -257,6 +285,7 @@ impl Diagnostic {
     pub fn level(&self) -> Level {
         match self {
             Self::SmoothSurface
+            | Self::SlopeIgnored
             | Self::Continuation
             | Self::HertzLimit { .. }
             | Self::LambertSlope { .. }
@@ -277,6 +306,9 @@ impl Diagnostic {
             Self::SmoothSurface => {
                 "smooth surface (roughness 0): the Hertz solution (Eq. 16)".into()
             }
+            Self::SlopeIgnored => Message::text("roughness 0: a smooth surface has no slope, so ")
+                .n(Param::Slope)
+                .t(" is ignored"),
             Self::Continuation => "converged with continuation in roughness".into(),
             Self::HertzLimit { alpha, bound } => format!(
                 "the Hertz limit: at alpha = {alpha:.2e} the rough solution's P0 and a_L are \
@@ -406,6 +438,30 @@ impl Diagnostic {
             Self::GasAtZeroPressure => Message::text("gas pressure 0: the vacuum model (")
                 .n(Param::GasPressure)
                 .t(")"),
+            Self::MaterialConductivityOutside {
+                body,
+                ref material,
+                temperature,
+                range,
+            } => Message::text(format!(
+                "body {body}'s material {material}: its conductivity table covers {} to {} K \
+                 and the joint is at {temperature} K, so the table's end value is used: the \
+                 conductivity there is not measured (give it, or a temperature inside)",
+                range[0], range[1]
+            )),
+            Self::VacuumIgnoresPressure { pressure } => Message::text("")
+                .n(Param::GasPressure)
+                .t(format!(" = {pressure:.4e} Pa is ignored: "))
+                .set(Param::Gas, "vacuum")
+                .t(" has no gas in the gaps"),
+            Self::DenseGas { pressure } => Message::text(format!(
+                "gas pressure {:.3e} Pa is above {} MPa, where the dilute-gas properties the \
+                 model uses hold within a few percent (CoolProp, 300 K: air's conductivity \
+                 +4 % at 3 MPa, +18 % at 10 MPa, more near condensation): the gap \
+                 conductances are outside their range",
+                pressure,
+                crate::gas::DILUTE_GAS_PRESSURE / 1e6
+            )),
             Self::FewCentralSpots {
                 spots,
                 central_radius,

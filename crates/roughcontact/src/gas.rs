@@ -55,6 +55,13 @@ crate::choice! {
     default Vacuum
 }
 
+/// Highest gas pressure (Pa) at which the dilute-gas properties the model uses (the
+/// conductivity independent of pressure) hold within a few percent: CoolProp at 300 K
+/// gives air's conductivity +1.3 % at 1 MPa, +4.2 % at 3 MPa, +18 % at 10 MPa (nitrogen
+/// +21 %, argon +25 %; helium +4 %), and near condensation far more (nitrogen at 200 K:
+/// +3.6 % at 1 MPa, +13 % at 3 MPa). Above it a result carries a warning.
+pub const DILUTE_GAS_PRESSURE: f64 = 1e6;
+
 /// A gas's properties at one temperature (SI).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct GasProperties {

@@ -19,6 +19,18 @@ pub const MIN_SIDE: usize = 16;
 /// Most pixels in a map.
 pub const MAX_POINTS: usize = 1 << 24;
 
+/// Longest number a map's text may hold, characters.
+pub const MAX_NUMBER: usize = 64;
+
+/// Why a map could not be read: its content, or the stream.
+#[derive(Debug)]
+pub enum MapReadError {
+    /// The content is not a height map (the line and value named).
+    Map(TraceError),
+    /// The stream failed.
+    Io(std::io::Error),
+}
+
 /// A height map: `rows x columns` heights (m, row-major) on square pixels of `pixel` (m).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeightMap {
@@ -78,47 +90,119 @@ impl HeightMap {
     /// Reads a matrix of heights (numbers separated by commas, semicolons, tabs or
     /// spaces; `#` lines are comments) in units of `z_unit` m, on pixels of `pixel` m.
     pub fn from_text(text: &str, pixel: f64, z_unit: f64) -> Result<Self, TraceError> {
+        Self::from_reader(text.as_bytes(), pixel, z_unit).map_err(|e| match e {
+            MapReadError::Map(e) => e,
+            MapReadError::Io(e) => TraceError(Message::text(e.to_string())),
+        })
+    }
+
+    /// [`HeightMap::from_text`] from a stream, counted as it is read: a map of more than
+    /// [`MAX_POINTS`] heights (a row longer than that, a number longer than
+    /// [`MAX_NUMBER`] characters) is refused as soon as the count passes, holding no more
+    /// than the heights read so far (a 250 MB line is not held).
+    pub fn from_reader(
+        reader: impl std::io::Read,
+        pixel: f64,
+        z_unit: f64,
+    ) -> Result<Self, MapReadError> {
+        use std::io::Read as _;
         let mut heights = Vec::new();
-        let mut columns = None;
-        let mut rows = 0;
-        for (n, line) in text.lines().enumerate() {
-            let line = line.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
+        let mut columns: Option<usize> = None;
+        let (mut rows, mut line, mut in_row) = (0usize, 1usize, 0usize);
+        let (mut comment, mut at_start) = (false, true);
+        let mut token: Vec<u8> = Vec::with_capacity(MAX_NUMBER);
+        let mut buffer = vec![0u8; 1 << 16];
+        let mut reader = std::io::BufReader::new(reader);
+        let end_token = |token: &mut Vec<u8>,
+                         heights: &mut Vec<f64>,
+                         in_row: &mut usize,
+                         line: usize|
+         -> Result<(), MapReadError> {
+            if token.is_empty() {
+                return Ok(());
             }
-            let row: Vec<&str> = line
-                .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
-                .filter(|s| !s.is_empty())
-                .collect();
-            match columns {
-                None => columns = Some(row.len()),
-                Some(c) if c != row.len() => {
-                    return fail(Message::text(format!(
-                        "line {}: {} values where the first row has {c}",
-                        n + 1,
-                        row.len()
-                    )))
+            let text = String::from_utf8_lossy(token);
+            let z: f64 = text.parse().map_err(|_| {
+                MapReadError::Map(TraceError(Message::text(format!(
+                    "line {line}, value {}: cannot read {text:?} as a number",
+                    *in_row + 1
+                ))))
+            })?;
+            if heights.len() >= MAX_POINTS {
+                return Err(MapReadError::Map(TraceError(Message::text(format!(
+                    "more than {MAX_POINTS} heights (at line {line}): too large a map"
+                )))));
+            }
+            heights.push(z * z_unit);
+            *in_row += 1;
+            token.clear();
+            Ok(())
+        };
+        let end_row = |in_row: &mut usize,
+                       columns: &mut Option<usize>,
+                       rows: &mut usize,
+                       line: usize|
+         -> Result<(), MapReadError> {
+            if *in_row == 0 {
+                return Ok(());
+            }
+            match *columns {
+                None => *columns = Some(*in_row),
+                Some(c) if c != *in_row => {
+                    return Err(MapReadError::Map(TraceError(Message::text(format!(
+                        "line {line}: {} values where the first row has {c}",
+                        *in_row
+                    )))))
                 }
                 _ => {}
             }
-            for (k, v) in row.iter().enumerate() {
-                let z: f64 = v.parse().map_err(|_| {
-                    TraceError(Message::text(format!(
-                        "line {}, value {}: cannot read {v:?} as a number",
-                        n + 1,
-                        k + 1
-                    )))
-                })?;
-                heights.push(z * z_unit);
-                if heights.len() > MAX_POINTS {
-                    return fail(Message::text(format!(
-                        "more than {MAX_POINTS} heights: too large a map"
-                    )));
-                }
+            *rows += 1;
+            *in_row = 0;
+            Ok(())
+        };
+        loop {
+            let got = reader.read(&mut buffer).map_err(MapReadError::Io)?;
+            if got == 0 {
+                break;
             }
-            rows += 1;
+            for &b in &buffer[..got] {
+                if b == b'\n' {
+                    if !comment {
+                        end_token(&mut token, &mut heights, &mut in_row, line)?;
+                        end_row(&mut in_row, &mut columns, &mut rows, line)?;
+                    }
+                    line += 1;
+                    comment = false;
+                    at_start = true;
+                    continue;
+                }
+                if comment {
+                    continue;
+                }
+                let separator = b == b',' || b == b';' || b.is_ascii_whitespace();
+                if at_start && b == b'#' {
+                    comment = true;
+                    continue;
+                }
+                if separator {
+                    end_token(&mut token, &mut heights, &mut in_row, line)?;
+                    continue;
+                }
+                at_start = false;
+                if token.len() >= MAX_NUMBER {
+                    return Err(MapReadError::Map(TraceError(Message::text(format!(
+                        "line {line}, value {}: longer than {MAX_NUMBER} characters: not a number",
+                        in_row + 1
+                    )))));
+                }
+                token.push(b);
+            }
         }
-        Self::new(rows, columns.unwrap_or(0), heights, pixel)
+        if !comment {
+            end_token(&mut token, &mut heights, &mut in_row, line)?;
+            end_row(&mut in_row, &mut columns, &mut rows, line)?;
+        }
+        Self::new(rows, columns.unwrap_or(0), heights, pixel).map_err(MapReadError::Map)
     }
 
     /// Rows.

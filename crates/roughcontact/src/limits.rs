@@ -56,8 +56,32 @@ pub fn grid_points_rule() -> String {
     )
 }
 
+/// Most points of a trace (a profilometer's millions fit; the analysis is O(n log n)).
+pub const MAX_TRACE_POINTS: usize = 1 << 24;
+
 /// Largest trace or height-map file a front end reads (`surface`, `body1.surface`), bytes.
 pub const MAX_TRACE_FILE: u64 = 64 << 20;
+
+/// Largest height-map file `deterministic --height-map` reads, bytes (a map of
+/// [`crate::heightmap::MAX_POINTS`] heights of a dozen characters each).
+pub const MAX_MAP_FILE: u64 = 256 << 20;
+
+/// Opens a regular file of at most `limit` bytes for streaming (a FIFO or a device would
+/// block or never end; a larger file is refused by its size, before it is read).
+pub fn open_bounded(path: &std::path::Path, limit: u64) -> std::io::Result<std::fs::File> {
+    use std::io::{Error, ErrorKind};
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        return Err(Error::new(ErrorKind::InvalidInput, "not a regular file"));
+    }
+    if meta.len() > limit {
+        return Err(Error::new(
+            ErrorKind::InvalidData,
+            format!("{} bytes, larger than {limit} bytes", meta.len()),
+        ));
+    }
+    std::fs::File::open(path)
+}
 
 /// Reads a regular text file of at most `limit` bytes (a FIFO or a device would block or
 /// never end: only regular files are read). For the front ends.

@@ -90,13 +90,16 @@ fn fail<T>(message: impl Into<String>) -> Result<T, TraceError> {
 /// the header names no unit.
 fn header_unit(name: &str) -> Result<Option<f64>, TraceError> {
     let name = name.trim();
-    let unit = if let (Some(a), Some(b)) = (name.find(['[', '(']), name.rfind([']', ')'])) {
-        if b <= a {
-            return fail(format!("column {name:?}: unmatched brackets"));
+    let unit = match (name.find(['[', '(']), name.rfind([']', ')'])) {
+        (Some(a), Some(b)) if b > a => Some(name[a + 1..b].trim().to_string()),
+        // a bracket that opens or closes nothing names a unit that cannot be read: refused
+        // rather than read as metres
+        (Some(_), _) | (_, Some(_)) => {
+            return fail(format!(
+                "column {name:?}: unmatched brackets around its unit (write it as x [mm])"
+            ))
         }
-        Some(name[a + 1..b].trim().to_string())
-    } else {
-        name.split_once('_').map(|(_, u)| u.trim().to_string())
+        (None, None) => name.split_once('_').map(|(_, u)| u.trim().to_string()),
     };
     let Some(unit) = unit else {
         return Ok(None);
@@ -123,6 +126,13 @@ impl Trace {
     pub fn new(x: Vec<f64>, z: Vec<f64>) -> Result<Self, TraceError> {
         if x.len() != z.len() {
             return fail(format!("{} positions but {} heights", x.len(), z.len()));
+        }
+        if x.len() > crate::limits::MAX_TRACE_POINTS {
+            return fail(format!(
+                "{} points: more than the {} a trace may have",
+                x.len(),
+                crate::limits::MAX_TRACE_POINTS
+            ));
         }
         if x.len() < MIN_POINTS {
             return fail(format!(

@@ -138,6 +138,33 @@ fn a_cancelled_solve_stops_within_an_iteration() {
     assert!(t.elapsed() < Duration::from_secs(5), "{:?}", t.elapsed());
 }
 
+#[test]
+fn the_uncertainty_loop_and_the_boundary_elements_stop_when_cancelled() {
+    use Param::*;
+    let token = Cancel::new();
+    token.cancel();
+    let solver = Solver::default().with_cancel(token);
+    let c = case(&[
+        (Load, 50.0),
+        (Radius, 0.025),
+        (Modulus, 112.1e9),
+        (Roughness, 1.41e-6),
+        (Slope, 0.107),
+        (Hardness, 3e9),
+        (Conductivity, 16.6),
+    ]);
+    // the nominal case is checked first (it stops there), or every row is skipped
+    let vary = [(roughcontact::Key::effective(Roughness), "10%".to_string())];
+    let t = Instant::now();
+    let out = report::uncertainty(&c, &vary, &[], &[50.0], &solver);
+    assert!(matches!(out, Err(SolveError::Cancelled)), "{out:?}");
+    let mut c = c;
+    c.set(Slope, 0.05).unwrap();
+    let out = report::deterministic(&c, &solver);
+    assert!(matches!(out, Err(SolveError::Cancelled)), "{out:?}");
+    assert!(t.elapsed() < Duration::from_secs(5), "{:?}", t.elapsed());
+}
+
 /// Per-case bound of the random extreme cases: their work limit is 2e9 (about 3 s at the
 /// solver's slowest measured rate, 0.7e9 a second); 60 s leaves room for a loaded machine
 /// and the thermal model's second solve.

@@ -104,18 +104,27 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
     let map = match &args.height_map {
         None => None,
         Some(path) => {
-            let text = crate::case_input::read_text(path, 256 << 20, "height map")?;
             let pixel = case.number(roughcontact::Param::Pixel).ok_or_else(|| {
                 CliError::Input("--height-map needs --pixel (the map's pixel size)".into())
             })?;
             let unit = case.number(roughcontact::Param::ZUnit).unwrap_or(1.0);
+            // streamed and counted as it is read: a map beyond the limits is refused
+            // before it is held
+            let file = roughcontact::limits::open_bounded(path, roughcontact::limits::MAX_MAP_FILE)
+                .map_err(|e| {
+                    CliError::Other(format!("cannot read height map {}: {e}", path.display()))
+                })?;
+            use roughcontact::heightmap::{HeightMap, MapReadError};
             Some(
-                roughcontact::heightmap::HeightMap::from_text(&text, pixel, unit).map_err(|e| {
-                    CliError::Input(format!(
+                HeightMap::from_reader(file, pixel, unit).map_err(|e| match e {
+                    MapReadError::Map(e) => CliError::Input(format!(
                         "{}: {}",
                         path.display(),
                         e.render(roughcontact::FrontEnd::Cli)
-                    ))
+                    )),
+                    MapReadError::Io(e) => {
+                        CliError::Other(format!("cannot read height map {}: {e}", path.display()))
+                    }
                 })?,
             )
         }

@@ -419,13 +419,20 @@ pub fn histogram(report: &UncertaintyReport, result: &str, values: &[f64]) -> Ch
         .map(|o| {
             o.percentiles
                 .iter()
-                .map(|(k, v)| (*v, format!("{k} = {}", output::significant(*v, 4))))
+                .map(|(k, v)| {
+                    let unit = report.units.get(result).map_or("", String::as_str);
+                    (*v, format!("{k} = {} {unit}", output::significant(*v, 4)))
+                })
                 .collect()
         })
         .unwrap_or_default();
+    let x_label = match report.units.get(result) {
+        Some(u) => format!("{result} [{u}]"),
+        None => result.to_string(),
+    };
     Chart {
         title: format!("{result}: {} samples", finite.len()),
-        x_label: result.to_string(),
+        x_label,
         y_label: "samples per bin".into(),
         series: vec![bars],
         vlines,
@@ -454,6 +461,9 @@ impl Summary for Shown<'_> {
         ));
         for i in &r.inputs {
             let d = &i.distribution;
+            let unit = roughcontact::Key::parse(&i.name, FrontEnd::Toml)
+                .and_then(|k| k.si_unit())
+                .map_or(String::new(), |u| format!(" {u}"));
             let mut text = format!("{:?}", d.shape).to_lowercase();
             for (name, v) in [
                 ("mean", d.mean),
@@ -463,7 +473,7 @@ impl Summary for Shown<'_> {
                 ("upper", d.upper),
             ] {
                 if let Some(v) = v {
-                    text.push_str(&format!(" {name} {}", output::significant(v, 5)));
+                    text.push_str(&format!(" {name} {}{unit}", output::significant(v, 5)));
                 }
             }
             if i.truncated_mass > 1e-6 {
@@ -479,15 +489,16 @@ impl Summary for Shown<'_> {
             .collect();
         for k in main {
             let o = &r.outputs[k];
+            let unit = r.units.get(k).map_or(String::new(), |u| format!(" {u}"));
             let p: Vec<String> = o
                 .percentiles
                 .iter()
-                .map(|(n, v)| format!("{n} {}", output::significant(*v, 5)))
+                .map(|(n, v)| format!("{n} {}{unit}", output::significant(*v, 5)))
                 .collect();
             t.row(
                 k.clone(),
                 format!(
-                    "{} +- {} ({})",
+                    "{}{unit} +- {}{unit} ({})",
                     output::significant(o.mean, 5),
                     output::significant(o.std, 3),
                     p.join(", ")

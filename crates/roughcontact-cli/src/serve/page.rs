@@ -245,7 +245,7 @@ pub fn form() -> String {
         let fields: String = keys
             .iter()
             .filter(|k| k.body.is_none() && k.param.info().group == *g)
-            .map(|k| field(*k, k.param.info().name))
+            .map(|k| field(*k, &k.label()))
             .collect();
         let open = if matches!(g, Group::Contact | Group::Thermal) {
             " open"
@@ -262,7 +262,7 @@ pub fn form() -> String {
             let per_body: String = keys
                 .iter()
                 .filter(|k| k.body.is_some())
-                .map(|k| field(*k, &k.spelled(FrontEnd::Toml)))
+                .map(|k| field(*k, &k.label()))
                 .collect();
             let _ = writeln!(
                 out,

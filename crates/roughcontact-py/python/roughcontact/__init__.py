@@ -22,6 +22,7 @@ raises :class:`ConvergenceError` (a ``RuntimeError``). A result outside a model'
 from __future__ import annotations
 
 import numbers
+import os
 import sys
 import warnings
 
@@ -281,9 +282,9 @@ def surface(path=None, *, x=None, z=None, **options):
     if path is not None:
         if x is not None or z is not None:
             raise TypeError("give a trace file or x and z, not both")
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-        data = _roughcontact._surface(text=text, **options)
+        # read by the engine: a regular file within the size limit (a FIFO or a device is
+        # refused, as by the command line)
+        data = _roughcontact._surface(path=os.fspath(path), **options)
     else:
         if x is None or z is None:
             raise TypeError("give a trace file (path) or both x and z (arrays, m)")

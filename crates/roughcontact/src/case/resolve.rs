@@ -707,6 +707,27 @@ impl CaseSpec {
         let extrapolate =
             self.choice::<gas::DataRange>(Param::GasDataRange) == gas::DataRange::Extrapolate;
         let base = gas.properties(t, extrapolate)?;
+        // data extrapolated far from their range can leave floating point (a conductivity
+        // of inf at 1e-300 K): that is the temperature's fault, named as such
+        if let (Some(b), Some(range)) = (base, gas.range()) {
+            let values = [
+                b.conductivity,
+                b.viscosity,
+                b.heat_capacity_ratio,
+                b.prandtl,
+            ];
+            if !values.iter().all(|v| v.is_finite() && *v > 0.0) {
+                return Err(ParamError::invalid(
+                    Param::Temperature,
+                    t,
+                    format!(
+                        "is too far from the gas data ({} to {} K) to extrapolate them: the \
+                         gas's properties come out non-finite there",
+                        range.0, range.1
+                    ),
+                ));
+            }
+        }
         if let (Some(range), true) = (gas.range(), extrapolate) {
             if !(range.0..=range.1).contains(&t) {
                 diagnostics.push(crate::diagnostics::Diagnostic::GasDataExtrapolated {
@@ -774,6 +795,11 @@ impl CaseSpec {
             .map(|p| check::non_negative(Param::GasPressure, p))
             .transpose()?;
         let named = self.choice_given(Param::Gas) && gas != Gas::Vacuum;
+        if self.choice_given(Param::Gas) && gas == Gas::Vacuum {
+            if let Some(p) = pressure.filter(|p| *p > 0.0) {
+                diagnostics.push(Diagnostic::VacuumIgnoresPressure { pressure: p });
+            }
+        }
         if !self.choice_given(Param::Gas) {
             // keys that only mean something with a gas: the gas was probably forgotten
             let gas_only = [
@@ -810,7 +836,12 @@ impl CaseSpec {
                 diagnostics.push(Diagnostic::GasAtZeroPressure);
                 false
             }
-            (true, Some(_)) => true,
+            (true, Some(p)) => {
+                if p > gas::DILUTE_GAS_PRESSURE {
+                    diagnostics.push(Diagnostic::DenseGas { pressure: p });
+                }
+                true
+            }
         };
         if !gas_present && emissivity.is_none() {
             return Ok(if diagnostics.is_empty() {

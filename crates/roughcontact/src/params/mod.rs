@@ -618,6 +618,43 @@ impl Key {
         }
     }
 
+    /// The SI unit a plain number of this key is read in (`m`, `Pa`, `W/mK`); none for
+    /// dimensionless numbers, counts and choices.
+    pub fn si_unit(&self) -> Option<&'static str> {
+        match self.param.info().kind {
+            Kind::Quantity(q) if q != crate::units::Quantity::Dimensionless => {
+                q.units().first().map(|u| u.0)
+            }
+            Kind::Curvature => Some("m"),
+            _ => None,
+        }
+    }
+
+    /// A short label for a form (the web page): the help text's first clause (before
+    /// its example, default or range), with the SI unit a plain number is read in
+    /// (`Applied load F [N]`, `Vickers microhardness coefficient c1 (Eq. 3) [Pa]`).
+    pub fn label(&self) -> String {
+        let help = self.help();
+        let cut = [
+            ", e.g.",
+            ": ",
+            "; ",
+            " (default",
+            ", in [",
+            " (instead",
+            " (absent",
+        ]
+        .iter()
+        .filter_map(|m| help.find(m))
+        .min()
+        .unwrap_or(help.len());
+        let text = help[..cut].trim().trim_end_matches(['.', ',']);
+        match self.si_unit() {
+            Some(u) => format!("{text} [{u}]"),
+            None => text.to_string(),
+        }
+    }
+
     /// The key's alternative within its family, if it has one.
     pub fn alternative(&self) -> Option<(Family, u8)> {
         self.param.info().alternative.map(|a| {

@@ -277,8 +277,13 @@ pub fn deterministic_observed(
         )
         .into());
     }
-    let slope = contact.slope();
+    let smooth = contact.roughness() == 0.0;
+    // a smooth sphere (the usual flags with roughness 0) has no slope to realise
+    let slope = if smooth { 0.0 } else { contact.slope() };
     let hz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
+    // the sphere's parabolic profile ends well inside its radius: a window of a metre
+    // under a 25 mm sphere (a pixel size in the wrong unit) is refused, not simulated
+    let window_limit = contact.radius();
     // the approximate model's a_L sizes the window
     let mut approx_case = case.clone();
     approx_case.set_choice(Param::Model, super::Model::Approx)?;
@@ -290,6 +295,22 @@ pub fn deterministic_observed(
         Some(w) => crate::check::positive(Param::Window, w)?,
         None => WINDOW_IN_RADII * expected,
     };
+    if window > window_limit {
+        let (param, value) = match &measured {
+            Some((_, _, _, pixel)) => (Param::Pixel, *pixel),
+            None => (Param::Window, window),
+        };
+        return Err(ParamError::invalid(
+            param,
+            value,
+            format!(
+                "gives a window of {window:.4e} m, larger than the sphere's radius \
+                 ({window_limit:.4e} m): the sphere's parabolic profile does not reach that \
+                 far (is the pixel in the right unit?)"
+            ),
+        )
+        .into());
+    }
     if window < MIN_WINDOW_IN_RADII * expected {
         return Err(ParamError::invalid(
             Param::Window,
@@ -335,6 +356,9 @@ pub fn deterministic_observed(
     };
     let pixel = window / grid as f64;
     let mut diagnostics = Diagnostics::default();
+    if smooth && case.number(Param::Slope).is_some_and(|m| m > 0.0) {
+        diagnostics.push(crate::diagnostics::Diagnostic::SlopeIgnored);
+    }
     let (results, spectrum) = match &measured {
         Some((p, heights, _, _)) => {
             diagnostics.extend(p.diagnostics.typed().iter().cloned());
@@ -360,7 +384,7 @@ pub fn deterministic_observed(
     // central disk, over all the seeds, for P0 to be an average over microcontacts, or too
     // few pixels in contact
     let spots = est(&|s| s.central_spots as f64).mean;
-    if spots * (results.len() as f64) < MIN_CENTRAL_SPOTS {
+    if !smooth && spots * (results.len() as f64) < MIN_CENTRAL_SPOTS {
         diagnostics.push(crate::diagnostics::Diagnostic::FewCentralSpots {
             spots: spots * results.len() as f64,
             central_radius: spec.central_radius,

@@ -552,15 +552,26 @@ fn thermal_with(
             mechanics,
         }
     };
-    // the environment's notes and warnings go with the mechanics' own
+    // the environment's notes and warnings go with the mechanics' own, and so does a
+    // library conductivity taken at the end of its table (the temperature outside it)
+    let d = match &mut report.mechanics {
+        Mechanics::Full(m) => &mut m.diagnostics,
+        Mechanics::Approx(m) => &mut m.diagnostics,
+        Mechanics::Conforming(m) => &mut m.diagnostics,
+    };
     if let Some(e) = env {
-        let d = match &mut report.mechanics {
-            Mechanics::Full(m) => &mut m.diagnostics,
-            Mechanics::Approx(m) => &mut m.diagnostics,
-            Mechanics::Conforming(m) => &mut m.diagnostics,
-        };
         for x in &e.diagnostics {
             d.push(x.clone());
+        }
+    }
+    for v in case.library_values() {
+        if let (Some(range), Some(t)) = (v.conductivity_outside, v.conductivity_temperature) {
+            d.push(Diagnostic::MaterialConductivityOutside {
+                body: v.body,
+                material: v.material.clone(),
+                temperature: t,
+                range,
+            });
         }
     }
     Ok(report)

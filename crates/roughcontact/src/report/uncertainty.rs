@@ -202,6 +202,9 @@ pub struct UncertaintyReport {
     pub model_error: Option<ModelErrorStats>,
     /// Statistics of every scalar result, by its dotted name.
     pub outputs: BTreeMap<String, OutputStats>,
+    /// The unit of each output that has one (as the result's schema gives it: `K/W`,
+    /// `Pa`), by the output's name.
+    pub units: BTreeMap<String, String>,
     /// Samples without an answer, by cause.
     pub failed: Failures,
     /// Sobol' indices by output then input (null for an output that does not vary).
@@ -494,6 +497,17 @@ impl UncertaintyRun {
     /// The model at one sample: its scalar results (with the model error applied to the
     /// joint resistance and conductance) and warnings.
     fn model(&self, values: &[f64], solver: &Solver) -> Result<Evaluation, Failure> {
+        // a cancelled run skips the rest of its rows at once
+        if solver
+            .cancel_token()
+            .is_some_and(crate::budget::Cancel::is_cancelled)
+        {
+            let e = SolveError::Cancelled;
+            return Err(Failure {
+                cause: e.code().to_string(),
+                message: e.to_string(),
+            });
+        }
         let value = self.evaluate_at(values, solver).map_err(|e| Failure {
             cause: e.code().to_string(),
             message: e.to_string(),
@@ -725,6 +739,16 @@ impl UncertaintyRun {
             inputs,
             correlations: self.correlations.clone(),
             model_error: self.model_error,
+            units: {
+                let all = match self.evaluate {
+                    Evaluate::Thermal => units_of::<super::ThermalOutcome>(),
+                    Evaluate::Solve => units_of::<super::SolveReport>(),
+                };
+                a.outputs
+                    .keys()
+                    .filter_map(|k| all.get(k).map(|u| (k.clone(), u.clone())))
+                    .collect()
+            },
             outputs: a.outputs,
             failed: a.failed,
             complete_groups: a.sensitivity.is_some().then_some(a.complete_groups),
@@ -745,6 +769,12 @@ pub fn uncertainty(
     uncertainty::check_percentiles(percentiles)?;
     let run = UncertaintyRun::new(case, vary, correlations, solver)?;
     let samples = run.evaluate(0..run.plan().rows(), solver, &|_| {});
+    if solver
+        .cancel_token()
+        .is_some_and(crate::budget::Cancel::is_cancelled)
+    {
+        return Err(SolveError::Cancelled);
+    }
     Ok(run.report(&samples, percentiles)?)
 }
 
@@ -830,4 +860,58 @@ fn header_mismatch(theirs: &serde_json::Value, ours: &serde_json::Value) -> Opti
     ]
     .into_iter()
     .find_map(|(field, name)| setting(field, name))
+}
+
+/// The unit (`x-unit` of the schema) of every field of `T` that has one, by its dotted
+/// path (`joint_resistance`, `mechanics.max_pressure`), through references, flattened
+/// fields and the variants of enums (a path in several variants with one unit keeps it).
+pub fn units_of<T: JsonSchema>() -> BTreeMap<String, String> {
+    use serde_json::Value;
+    let root = serde_json::to_value(schemars::schema_for!(T)).unwrap_or(Value::Null);
+    let defs = root.get("$defs").cloned().unwrap_or(Value::Null);
+    fn walk(
+        node: &Value,
+        prefix: &str,
+        defs: &Value,
+        depth: usize,
+        out: &mut BTreeMap<String, String>,
+    ) {
+        if depth > 24 {
+            return;
+        }
+        if let Some(r) = node.get("$ref").and_then(Value::as_str) {
+            let name = r.rsplit('/').next().unwrap_or(r);
+            if let Some(d) = defs.get(name) {
+                walk(d, prefix, defs, depth + 1, out);
+            }
+        }
+        for key in ["anyOf", "oneOf", "allOf"] {
+            for v in node
+                .get(key)
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+            {
+                walk(v, prefix, defs, depth + 1, out);
+            }
+        }
+        if let Some(props) = node.get("properties").and_then(Value::as_object) {
+            for (name, p) in props {
+                let path = if prefix.is_empty() {
+                    name.clone()
+                } else {
+                    format!("{prefix}.{name}")
+                };
+                if let Some(u) = p.get("x-unit").and_then(Value::as_str) {
+                    if u != "-" {
+                        out.entry(path.clone()).or_insert_with(|| u.to_string());
+                    }
+                }
+                walk(p, &path, defs, depth + 1, out);
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(&root, "", &defs, 0, &mut out);
+    out
 }
