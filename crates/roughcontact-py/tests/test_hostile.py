@@ -137,3 +137,77 @@ def test_misaligned_and_strided_arrays_are_accepted():
     r = rc.solve_batch(load=np.frombuffer(bytearray(8 * 3 + 1), dtype=np.float64, count=3, offset=1) + 50.0,
                        **{k: v for k, v in TABLE1.items() if k != "load"})
     assert np.all(np.isfinite(r["max_pressure"]))
+
+
+# The second campaign (issue "Nothing it writes replaces what it should not, and every
+# request ends"): the findings that reach Python.
+
+def test_numpy_scalars_work_and_bools_do_not():
+    a = rc.solve(**case(load=np.float32(50.0), slope=np.float64(0.107)))
+    b = rc.solve(**case(load=np.int64(50)))
+    c = rc.solve(**TABLE1)
+    assert a.max_pressure == pytest.approx(c.max_pressure, rel=1e-6)  # float32's 50.0 is exact
+    assert b.max_pressure == c.max_pressure
+    refused(TypeError, "load", rc.solve, **case(load=np.bool_(True)))
+    refused(TypeError, "load", rc.solve, **case(load=True))
+    refused(TypeError, "load", rc.solve, **case(load=np.complex128(50)))
+    d = rc.solve(**case(grid_points=np.int64(64)))
+    assert d.convergence.grid_points == 64
+
+
+def test_uncertainty_arguments_are_checked_as_python_types():
+    kw = dict(vary={"roughness": "10%"}, samples=16, conductivity="16.6W/mK", **TABLE1)
+    refused(TypeError, "percentiles", rc.uncertainty, percentiles="59", **kw)
+    refused(TypeError, "percentiles", rc.uncertainty, percentiles=[True], **kw)
+    refused(TypeError, "rows", rc.uncertainty, rows=(True, 3), **kw)
+    refused(ValueError, "rows", rc.uncertainty, rows=(0, 2**64), **kw)
+    r = rc.uncertainty(percentiles=np.array([5.0, 95.0]), rows=(np.int64(0), np.int64(16)), **kw)
+    assert isinstance(r, str)
+
+
+def test_batches_refuse_the_approximate_model_and_warn_of_failures():
+    refused(ValueError, "model", rc.solve_batch, load=np.array([10.0, 50.0]), model="approx",
+            **{k: v for k, v in TABLE1.items() if k != "load"})
+    t1 = {k: v for k, v in TABLE1.items() if k != "load"}
+    with pytest.warns(RuntimeWarning, match="of 3 cases of the batch have no answer"):
+        r = rc.solve_batch(load=np.array([50.0, 50e3, 100e3]), grid_points=16, **t1)
+    assert r["errors"][0] is None and r["errors"][1] is not None
+    assert np.isnan(r["max_pressure"][1]) and np.isfinite(r["max_pressure"][0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rc.solve_batch(load=np.array([10.0, 50.0]), **t1)
+
+
+def test_surface_files_and_arrays_get_the_command_lines_limits(tmp_path):
+    import os
+    refused(ValueError, "not a regular file", rc.surface, "/dev/zero")
+    fifo = tmp_path / "f.csv"
+    os.mkfifo(fifo)
+    refused(ValueError, "not a regular file", rc.surface, str(fifo))
+    big = tmp_path / "big.csv"
+    with open(big, "wb") as f:
+        f.truncate((64 << 20) + 1)  # sparse: no disk, no time
+    refused(ValueError, "larger than", rc.surface, big)
+    refused(FileNotFoundError, "", rc.surface, tmp_path / "missing.csv")
+    n = (1 << 24) + 1  # zeros are mapped lazily: nothing is touched
+    refused(ValueError, "more than", rc.surface, x=np.zeros(n), z=np.zeros(n))
+
+
+def test_chunks_of_another_case_or_command_are_refused():
+    kw = dict(vary={"roughness": "10%"}, samples=16, conductivity="16.6W/mK", **TABLE1)
+    chunk = rc.uncertainty(rows=(0, 16), **kw)
+    refused(ValueError, "load = 50 N, this run has load = 100 N", rc.uncertainty,
+            chunks=[chunk], **{**kw, "load": "100N"})
+    refused(ValueError, "conductivity", rc.uncertainty, chunks=[chunk], **{**kw, "conductivity": 20})
+    refused(ValueError, "evaluate = thermal", rc.uncertainty, chunks=[chunk], evaluate="solve", **kw)
+    assert rc.uncertainty(chunks=[chunk], **kw).samples == 16
+
+
+def test_near_hertz_cases_end_at_once():
+    import time
+    t = time.monotonic()
+    r = rc.solve(load=5.46e12, radius=1.673e-6, modulus=595425, roughness=1.265e-6, slope=1.54e-5,
+                 hardness=3.29e12)
+    assert time.monotonic() - t < 10
+    assert r.convergence.grid == "hertz_limit"
+    assert any(d["code"] == "hertz_limit" for d in r.diagnostics)
