@@ -64,18 +64,22 @@ pub struct State {
     pub max_work: u64,
     /// Host names (without the port) requests may be addressed to.
     hosts: Vec<String>,
+    /// Whether any IP address literal is taken as the `Host` (serving other machines).
+    any_address: bool,
 }
 
 impl State {
     /// `workers` solves at once on the light lane (half as many on the heavy one), each
     /// request answered within `timeout`, spending at most `max_work`; requests must name
-    /// one of `hosts` in their `Host` header (and their `Origin`, if they send one).
+    /// one of `hosts` in their `Host` header (and their `Origin`, if they send one), or a
+    /// loopback address (any address with `any_address`).
     pub fn new(
         workers: usize,
         timeout: Duration,
         max_grid_points: u64,
         max_work: u64,
         hosts: Vec<String>,
+        any_address: bool,
     ) -> Self {
         Self {
             light: Arc::new(Semaphore::new(workers.max(1))),
@@ -86,6 +90,7 @@ impl State {
             max_grid_points,
             max_work,
             hosts,
+            any_address,
         }
     }
 }
@@ -146,7 +151,15 @@ async fn guard(
         .get(header::HOST)
         .and_then(|h| h.to_str().ok())
         .map(host_name);
-    let known = |name: &str| state.hosts.iter().any(|h| h.eq_ignore_ascii_case(name));
+    // a name of the server's, or an address literal: DNS rebinding needs a name that the
+    // attacker's DNS answers, and loopback addresses are the server's own; any address
+    // only when other machines are served (--allow-remote)
+    let known = |name: &str| {
+        state.hosts.iter().any(|h| h.eq_ignore_ascii_case(name))
+            || name
+                .parse::<std::net::IpAddr>()
+                .is_ok_and(|ip| ip.is_loopback() || state.any_address)
+    };
     match host {
         Some(h) if known(h) => {}
         Some(h) => {

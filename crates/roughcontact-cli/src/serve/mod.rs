@@ -76,7 +76,8 @@ pub struct ServeArgs {
     #[arg(long, default_value_t = 5e10, value_name = "N")]
     max_work: f64,
     /// Another host name requests may be addressed to (the Host header), besides
-    /// localhost, 127.0.0.1, ::1 and the bound address. Repeat for more.
+    /// localhost and the loopback addresses (with --allow-remote, any address). Repeat
+    /// for more.
     #[arg(long, value_name = "NAME")]
     allow_host: Vec<String>,
 }
@@ -126,6 +127,7 @@ pub fn run(args: &ServeArgs) -> Result<(), CliError> {
         args.max_grid_points,
         args.max_work as u64,
         hosts,
+        args.allow_remote,
     ));
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)

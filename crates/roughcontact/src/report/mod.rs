@@ -42,8 +42,8 @@ pub use deterministic::{
 pub use types::*;
 pub use uncertainty::{
     can_vary, correlation_keys, model_error_stats, scalar_results, study_from_toml, uncertainty,
-    vary_key, varying_keys, CorrelationRecord, InputRecord, ModelErrorStats, UncertaintyReport,
-    UncertaintyRun, NOT_RESULTS,
+    units_of, vary_key, varying_keys, CorrelationRecord, InputRecord, ModelErrorStats,
+    UncertaintyReport, UncertaintyRun, NOT_RESULTS, SAMPLES_FORMAT, SAMPLES_VERSION,
 };
 
 crate::choice! {
