@@ -9,7 +9,7 @@ Starts a server on a free loopback port, then for --seconds runs at once:
 
 * normal: one client posting the Table 1 thermal case to /api/thermal, one request after
   another; its latencies are what is reported (p50, p90, p99, max);
-* heavy: 40 clients posting 1600-ring fixed-grid views (the most expensive ordinary
+* heavy: 40 clients (--heavy) posting 1600-ring fixed-grid views (the most expensive ordinary
   request the server allows: eleven dense solves) as fast as they are answered;
 * hostile: 8 clients posting near-Hertz hardness-limited cases (alpha = 1e-9; light on
   their face, moved to the heavy lane after their light budget), malformed bodies, bodies
@@ -78,7 +78,7 @@ def normal_client(host, port, seconds):
     print(json.dumps({"latencies": latencies, "statuses": statuses}))
 
 
-async def load(host, port, seconds, counts):
+async def load(host, port, seconds, counts, heavy):
     """The rest of the load, on one event loop: heavy and hostile clients (each retrying
     at once on an answer, after 50 ms on a 503, as a polite client would), slowloris and
     idle connections (reopened as the server closes them)."""
@@ -130,7 +130,7 @@ async def load(host, port, seconds, counts):
                 count(kind, type(e).__name__)
                 await asyncio.sleep(0.2)
 
-    tasks = [client("heavy view (1600 rings)", "/api/view", HEAVY) for _ in range(40)]
+    tasks = [client("heavy view (1600 rings)", "/api/view", HEAVY) for _ in range(heavy)]
     tasks += [client("near-Hertz, hardness-limited", "/api/solve", NEAR_HERTZ) for _ in range(4)]
     tasks += [client("malformed", "/api/solve", b'{"load": [50]}'),
               client("malformed", "/api/solve", b'{"load": 1e309}'),
@@ -145,6 +145,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--binary", default=os.path.join(ROOT, "target/release/roughcontact"))
     ap.add_argument("--seconds", type=float, default=20.0)
+    ap.add_argument("--heavy", type=int, default=40, help="clients posting 1600-ring views")
     ap.add_argument("--normal-client", nargs=2, metavar=("HOST", "PORT"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.normal_client:
@@ -157,7 +158,7 @@ def main():
          "--normal-client", host, str(port)], stdout=subprocess.PIPE, text=True,
         preexec_fn=lambda: time.sleep(1.0))
     counts = {}
-    asyncio.run(load(host, port, args.seconds, counts))
+    asyncio.run(load(host, port, args.seconds, counts, args.heavy))
     out = json.loads(measured.communicate()[0])
     server.kill()
     latencies, statuses = out["latencies"], out["statuses"]
