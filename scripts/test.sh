@@ -12,7 +12,7 @@ echo "== cargo clippy (warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
 
 echo "== cargo doc (library documentation, warnings are errors)"
-RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p roughcontact
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p roughcontact-core -p roughcontact-model -p roughcontact
 
 echo "== cargo test --release (library, CLI through the real binary, doc tests)"
 cargo test --workspace --release --exclude roughcontact-py

@@ -5,6 +5,7 @@
 //! the library's result types converted by serde (pythonize) into dicts, errors are the
 //! library's typed errors phrased for Python.
 
+use roughcontact::correlations::RadiusRatio as _;
 use std::sync::OnceLock;
 use std::time::Instant;
 

@@ -19,46 +19,29 @@
 //!   parameter and the rule it broke; solvers return [`error::SolveError`] when they do
 //!   not converge.
 
-pub mod bem;
-pub mod budget;
+//! ## Layers
+//!
+//! The library is three crates whose dependencies are its layers (docs/architecture.md):
+//! `roughcontact-core` (units, the parameter table and its choices, messages, errors,
+//! diagnostics, limits, the work budget), `roughcontact-model` (physics and numerics) and
+//! this one (case resolution, the reports, the validations). Every module of the two below
+//! is re-exported here at its old path (`roughcontact::solver`, `roughcontact::params`),
+//! so the API is one crate's.
+
+pub use roughcontact_core::{
+    budget, check, choices, diagnostics, error, limits, message, params, resume, units,
+};
+pub use roughcontact_core::{Metre, Newton, Pascal};
+pub use roughcontact_model::{
+    bem, conforming, correlations, datafile, fit, gap, gas, halfspace, hardness, heightmap, hertz,
+    materials, micro, nondim, solver, surface, sweep, thermal, trace, uncertainty,
+};
+
 pub mod case;
-pub mod check;
-pub mod conforming;
-pub mod correlations;
-pub mod diagnostics;
-pub mod error;
-pub mod fit;
 #[doc(hidden)]
 pub mod fuzz_checks;
-pub mod gap;
-pub mod gas;
-pub mod halfspace;
-pub mod hardness;
-pub mod heightmap;
-pub mod hertz;
-pub mod limits;
-pub mod materials;
-pub mod message;
-pub mod micro;
-pub mod nondim;
-pub mod params;
 pub mod report;
-pub mod resume;
-pub mod solver;
-pub mod surface;
-pub mod sweep;
-pub mod thermal;
-pub mod trace;
-pub mod uncertainty;
-pub mod units;
 pub mod validation;
-
-/// Length in metres.
-pub type Metre = f64;
-/// Force in newtons.
-pub type Newton = f64;
-/// Pressure or modulus in pascals.
-pub type Pascal = f64;
 
 pub use case::CaseSpec;
 pub use error::{ParamError, SolveError};

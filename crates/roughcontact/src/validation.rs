@@ -17,32 +17,39 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 use crate::case::CaseSpec;
+pub use crate::datafile::DataError;
+use crate::datafile::{read_rows, FieldError, Fields};
 use crate::error::SolveError;
 use crate::params::Param;
 use crate::report::{self, Model, ThermalOutcome};
 use crate::solver::Solver;
 
-/// A data file that cannot be used: the line (1-based, header = 1), the column if known.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DataError {
-    /// Line of the file (1 is the header).
-    pub line: usize,
-    /// The column, if the problem is one value.
-    pub column: Option<String>,
-    /// What is wrong.
-    pub message: String,
+/// A case input of a data row in the file's unit (`scale` to SI), checked by the
+/// parameter's rules and set on `case`; returns the value as in the file.
+fn input(
+    row: &mut Fields,
+    case: &mut CaseSpec,
+    column: &str,
+    param: Param,
+    scale: f64,
+) -> Result<f64, FieldError> {
+    let value = row.number(column, false, |_| true, "a number")?;
+    case.set(param, value * scale)
+        .map_err(|e| FieldError::new(column, e.to_string()))?;
+    row.note_input(param, column);
+    Ok(value)
 }
 
-impl std::fmt::Display for DataError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match &self.column {
-            Some(c) => write!(f, "line {}, column {c}: {}", self.line, self.message),
-            None => write!(f, "line {}: {}", self.line, self.message),
-        }
-    }
+/// A step of resolving a row's case; a refused parameter names its column.
+fn resolved<T>(row: &Fields, step: Result<T, crate::ParamError>) -> Result<T, FieldError> {
+    step.map_err(|e| {
+        let column = match e.param() {
+            Some(crate::params::Name::Key(k)) => row.column_of(k.param),
+            _ => None,
+        };
+        FieldError::new(column.unwrap_or("inputs"), e.to_string())
+    })
 }
-
-impl std::error::Error for DataError {}
 
 /// One row of a thermal data file (sphere-flat, vacuum): the case it describes and the
 /// values the validation compares with. Every value was checked when the file was read.
@@ -71,20 +78,20 @@ pub struct ThermalDataRow {
 impl ThermalDataRow {
     fn read(row: &mut Fields) -> Result<Self, FieldError> {
         let mut case = CaseSpec::new();
-        row.input(&mut case, "force_N", Param::Load, 1.0)?;
-        row.input(&mut case, "E_eff_GPa", Param::Modulus, 1e9)?;
-        let rho_m = row.input(&mut case, "rho_m", Param::Radius, 1.0)?;
-        row.input(&mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
-        row.input(&mut case, "slope_eff", Param::Slope, 1.0)?;
-        row.input(&mut case, "c1_GPa", Param::VickersC1, 1e9)?;
-        row.input(&mut case, "c2", Param::VickersC2, 1.0)?;
-        row.input(&mut case, "k_s_W_mK", Param::Conductivity, 1.0)?;
-        row.input(&mut case, "b_L_mm", Param::BodyRadius, 1e-3)?;
+        input(row, &mut case, "force_N", Param::Load, 1.0)?;
+        input(row, &mut case, "E_eff_GPa", Param::Modulus, 1e9)?;
+        let rho_m = input(row, &mut case, "rho_m", Param::Radius, 1.0)?;
+        input(row, &mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
+        input(row, &mut case, "slope_eff", Param::Slope, 1.0)?;
+        input(row, &mut case, "c1_GPa", Param::VickersC1, 1e9)?;
+        input(row, &mut case, "c2", Param::VickersC2, 1.0)?;
+        input(row, &mut case, "k_s_W_mK", Param::Conductivity, 1.0)?;
+        input(row, &mut case, "b_L_mm", Param::BodyRadius, 1e-3)?;
         // the rules of every parameter, as the thermal command applies them
-        row.resolved(case.problem())?;
-        row.resolved(case.required_microhardness())?;
-        row.resolved(case.effective_conductivity())?;
-        row.resolved(case.body_radius())?;
+        resolved(row, case.problem())?;
+        resolved(row, case.required_microhardness())?;
+        resolved(row, case.effective_conductivity())?;
+        resolved(row, case.body_radius())?;
         // 0 marks a value the thesis does not tabulate
         let tabulated = |row: &mut Fields, column| {
             row.number(column, true, |x| x >= 0.0, ">= 0 (0 = not tabulated)")
@@ -365,24 +372,24 @@ pub struct ConformingDataRow {
 impl ConformingDataRow {
     fn read(row: &mut Fields) -> Result<Self, FieldError> {
         let mut case = CaseSpec::new();
-        let pressure_mpa = row.input(&mut case, "pressure_MPa", Param::Pressure, 1e6)?;
-        row.input(&mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
-        row.input(&mut case, "slope_eff", Param::Slope, 1.0)?;
-        row.input(&mut case, "c1_GPa", Param::VickersC1, 1e9)?;
-        row.input(&mut case, "c2", Param::VickersC2, 1.0)?;
-        row.input(&mut case, "k_s_W_mK", Param::Conductivity, 1.0)?;
+        let pressure_mpa = input(row, &mut case, "pressure_MPa", Param::Pressure, 1e6)?;
+        input(row, &mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
+        input(row, &mut case, "slope_eff", Param::Slope, 1.0)?;
+        input(row, &mut case, "c1_GPa", Param::VickersC1, 1e9)?;
+        input(row, &mut case, "c2", Param::VickersC2, 1.0)?;
+        input(row, &mut case, "k_s_W_mK", Param::Conductivity, 1.0)?;
         // optional: only the plasticity index uses it
         if row.has("E_eff_GPa") {
-            row.input(&mut case, "E_eff_GPa", Param::Modulus, 1e9)?;
+            input(row, &mut case, "E_eff_GPa", Param::Modulus, 1e9)?;
         }
-        row.resolved(case.set(Param::Radius, f64::INFINITY))?;
+        resolved(row, case.set(Param::Radius, f64::INFINITY))?;
         // the rules of every parameter, as the conforming command applies them
-        row.resolved(case.nominal_pressure())?;
-        row.resolved(case.flat_surface())?;
-        row.resolved(case.required_microhardness())?;
-        row.resolved(case.effective_conductivity())?;
+        resolved(row, case.nominal_pressure())?;
+        resolved(row, case.flat_surface())?;
+        resolved(row, case.required_microhardness())?;
+        resolved(row, case.effective_conductivity())?;
         if row.has("E_eff_GPa") {
-            row.resolved(case.effective_modulus())?;
+            resolved(row, case.effective_modulus())?;
         }
         Ok(Self {
             case_id: row.text("case_id")?,
@@ -410,164 +417,6 @@ impl ConformingDataRow {
 /// the checks of [`read_thermal_data`].
 pub fn read_conforming_data(text: &str) -> Result<Vec<ConformingDataRow>, DataError> {
     read_rows(text, "data", |row| ConformingDataRow::read(row).map(Some))
-}
-
-/// A value of a data row that cannot be used: its column and why.
-pub(crate) struct FieldError {
-    column: String,
-    message: String,
-}
-
-impl FieldError {
-    pub(crate) fn new(column: &str, message: String) -> Self {
-        Self {
-            column: column.to_string(),
-            message,
-        }
-    }
-}
-
-/// One row of a data file by column name. Each column is named once, where it is read.
-pub(crate) struct Fields<'a> {
-    headers: &'a csv::StringRecord,
-    record: &'a csv::StringRecord,
-    /// The columns read as case inputs, by parameter (for errors found on resolving).
-    inputs: Vec<(Param, String)>,
-}
-
-impl Fields<'_> {
-    pub(crate) fn get(&self, column: &str) -> Option<&str> {
-        let i = self.headers.iter().position(|h| h.trim() == column)?;
-        self.record.get(i).map(str::trim)
-    }
-
-    fn has(&self, column: &str) -> bool {
-        self.get(column).is_some_and(|v| !v.is_empty())
-    }
-
-    fn text(&self, column: &str) -> Result<String, FieldError> {
-        self.get(column)
-            .map(str::to_string)
-            .ok_or_else(|| FieldError::new(column, "missing column".into()))
-    }
-
-    /// A number obeying `rule` (`what` says it); an empty or missing value is 0 if
-    /// `default_zero`.
-    pub(crate) fn number(
-        &self,
-        column: &str,
-        default_zero: bool,
-        rule: impl Fn(f64) -> bool,
-        what: &str,
-    ) -> Result<f64, FieldError> {
-        let text = match self.get(column) {
-            Some(t) if !t.is_empty() => t,
-            _ if default_zero => return Ok(0.0),
-            Some(_) => return Err(FieldError::new(column, "empty value".into())),
-            None => return Err(FieldError::new(column, "missing column".into())),
-        };
-        let value: f64 = text
-            .parse()
-            .map_err(|_| FieldError::new(column, format!("{text:?} is not a number")))?;
-        if value.is_finite() && rule(value) {
-            Ok(value)
-        } else {
-            Err(FieldError::new(
-                column,
-                format!("must be finite and {what}, got {text}"),
-            ))
-        }
-    }
-
-    /// A measured value: positive and finite.
-    fn measured(&self, column: &str) -> Result<f64, FieldError> {
-        self.number(column, false, |x| x > 0.0, "> 0 (a measured value)")
-    }
-
-    /// A case input in the file's unit (`scale` to SI), checked by the parameter's rules
-    /// and set on `case`; returns the value as in the file.
-    fn input(
-        &mut self,
-        case: &mut CaseSpec,
-        column: &str,
-        param: Param,
-        scale: f64,
-    ) -> Result<f64, FieldError> {
-        let value = self.number(column, false, |_| true, "a number")?;
-        case.set(param, value * scale)
-            .map_err(|e| FieldError::new(column, e.to_string()))?;
-        self.inputs.push((param, column.to_string()));
-        Ok(value)
-    }
-
-    /// A step of resolving the row's case; a refused parameter names its column.
-    fn resolved<T>(&self, step: Result<T, crate::ParamError>) -> Result<T, FieldError> {
-        step.map_err(|e| {
-            let column = match e.param() {
-                Some(crate::params::Name::Key(k)) => self
-                    .inputs
-                    .iter()
-                    .find(|(p, _)| *p == k.param)
-                    .map(|(_, c)| c.as_str()),
-                _ => None,
-            };
-            FieldError::new(column.unwrap_or("inputs"), e.to_string())
-        })
-    }
-
-    fn all(&self) -> BTreeMap<String, String> {
-        self.headers
-            .iter()
-            .zip(self.record.iter())
-            .map(|(h, v)| (h.trim().to_string(), v.trim().to_string()))
-            .collect()
-    }
-}
-
-/// Reads the rows of a CSV text with a header; `read` builds each row by column name
-/// (`None` skips it). A file without `kept` rows (e.g. "data") is refused.
-pub(crate) fn read_rows<T>(
-    text: &str,
-    kept: &str,
-    read: impl Fn(&mut Fields) -> Result<Option<T>, FieldError>,
-) -> Result<Vec<T>, DataError> {
-    let mut reader = csv::Reader::from_reader(text.as_bytes());
-    let headers = reader
-        .headers()
-        .map_err(|e| DataError {
-            line: 1,
-            column: None,
-            message: e.to_string(),
-        })?
-        .clone();
-    let mut rows = Vec::new();
-    for (i, record) in reader.records().enumerate() {
-        let line = i + 2;
-        let record = record.map_err(|e| DataError {
-            line,
-            column: None,
-            message: e.to_string(),
-        })?;
-        let mut fields = Fields {
-            headers: &headers,
-            record: &record,
-            inputs: Vec::new(),
-        };
-        let row = read(&mut fields).map_err(|e| DataError {
-            line,
-            column: Some(e.column),
-            message: e.message,
-        })?;
-        rows.extend(row);
-    }
-    if rows.is_empty() {
-        return Err(DataError {
-            line: 1,
-            column: None,
-            message: format!("the file has no {kept} rows"),
-        });
-    }
-    Ok(rows)
 }
 
 /// Relative errors `model / measured - 1` of a set of points, as fractions.
@@ -753,11 +602,12 @@ impl GasDataRow {
     fn read(row: &mut Fields) -> Result<Self, FieldError> {
         use crate::gas::{AccommodationModel, Gas};
         let mut case = CaseSpec::new();
-        row.input(&mut case, "pressure_MPa", Param::Pressure, 1e6)?;
-        row.input(&mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
-        row.input(&mut case, "slope_eff", Param::Slope, 1.0)?;
-        row.input(&mut case, "temperature_K", Param::Temperature, 1.0)?;
-        row.input(
+        input(row, &mut case, "pressure_MPa", Param::Pressure, 1e6)?;
+        input(row, &mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
+        input(row, &mut case, "slope_eff", Param::Slope, 1.0)?;
+        input(row, &mut case, "temperature_K", Param::Temperature, 1.0)?;
+        input(
+            row,
             &mut case,
             "gas_pressure_torr",
             Param::GasPressure,
@@ -770,9 +620,9 @@ impl GasDataRow {
             .ok_or_else(|| {
                 FieldError::new("material", format!("{material:?}: expected SS304 or Ni200"))
             })?;
-        row.resolved(case.set(Param::VickersC1, *c1))?;
-        row.resolved(case.set(Param::VickersC2, *c2))?;
-        row.resolved(case.set(Param::Radius, f64::INFINITY))?;
+        resolved(row, case.set(Param::VickersC1, *c1))?;
+        resolved(row, case.set(Param::VickersC2, *c2))?;
+        resolved(row, case.set(Param::Radius, f64::INFINITY))?;
         let name = row.text("gas")?;
         let gas = match name.to_ascii_lowercase().as_str() {
             "he" | "helium" => Gas::Helium,
@@ -788,12 +638,15 @@ impl GasDataRow {
                 ))
             }
         };
-        row.resolved(case.set_choice(Param::Gas, gas))?;
-        row.resolved(case.set_choice(Param::AccommodationModel, AccommodationModel::Measured))?;
+        resolved(row, case.set_choice(Param::Gas, gas))?;
+        resolved(
+            row,
+            case.set_choice(Param::AccommodationModel, AccommodationModel::Measured),
+        )?;
         // the rules of every parameter, as the thermal command applies them
-        row.resolved(case.nominal_pressure())?;
-        row.resolved(case.flat_surface())?;
-        row.resolved(case.environment())?;
+        resolved(row, case.nominal_pressure())?;
+        resolved(row, case.flat_surface())?;
+        resolved(row, case.environment())?;
         Ok(Self {
             case_id: row.text("case_id")?,
             gas,

@@ -1,5 +1,6 @@
 //! The approximate model (Eqs. 17-32) against its own definitions and the full model.
 
+use roughcontact::correlations::RadiusRatio as _;
 use std::f64::consts::PI;
 
 use roughcontact::correlations::{

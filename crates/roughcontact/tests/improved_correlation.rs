@@ -2,6 +2,7 @@
 //! H_mic/P0_Hz only, and the improved correlation beats the paper's on points it was not
 //! fitted to.
 
+use roughcontact::correlations::RadiusRatio as _;
 use roughcontact::correlations::{self, improved, RadiusCorrelation};
 use roughcontact::solver::Solver;
 use roughcontact::sweep::{self, DimensionlessCase};

@@ -112,12 +112,7 @@ pub const BODY: &str = "body";
 /// Keys that may appear in a case file without being parameters (descriptive text).
 pub const DESCRIPTIVE_KEYS: [&str; 3] = ["title", "description", "source"];
 
-/// The name of an uncertainty study's distributions (`[vary]`, `--vary`, `vary=`).
-pub const VARY: &str = "vary";
-
-/// The name of an uncertainty study's input correlations (`[input_correlation]`,
-/// `--input-correlation`, `input_correlation=`).
-pub const INPUT_CORRELATION: &str = "input_correlation";
+pub use crate::params::{INPUT_CORRELATION, VARY};
 
 /// Tables of a case file that describe an uncertainty study (`[vary]`, `[input_correlation]`):
 /// read by `uncertainty` ([`crate::report::study_from_toml`]), left alone by the case.
@@ -477,22 +472,7 @@ pub fn unknown(name: &str, front_end: FrontEnd) -> ParamError {
     }
 }
 
-/// Levenshtein distance on chars (short names only).
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().take(64).collect();
-    let b: Vec<char> = b.chars().take(64).collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut cur = vec![i + 1; b.len() + 1];
-        for (j, cb) in b.iter().enumerate() {
-            cur[j + 1] = (prev[j] + usize::from(ca != cb))
-                .min(prev[j + 1] + 1)
-                .min(cur[j] + 1);
-        }
-        prev = cur;
-    }
-    prev[b.len()]
-}
+pub(crate) use crate::params::edit_distance;
 
 /// Reads `input` as a value of `key` (the check [`CaseSpec::set_input`] makes), without
 /// storing it.

@@ -5,6 +5,7 @@ use super::CaseSpec;
 use crate::check;
 use crate::correlations::{self, ApproxOptions, ApproxSolution, Correlation, CorrelationSet};
 use crate::error::ParamError;
+use crate::gas::GasLibrary as _;
 use crate::hardness::Microhardness;
 use crate::message::Message;
 use crate::micro::AsperityModel;

@@ -27,6 +27,7 @@ use crate::conforming::{Conforming, HardnessMethod};
 use crate::correlations::ApproxSolution;
 use crate::diagnostics::{Diagnostic, Diagnostics};
 use crate::error::SolveError;
+use crate::gas::GasLibrary as _;
 use crate::hertz::HertzContact;
 use crate::micro::AsperityModel;
 use crate::nondim;
@@ -46,18 +47,7 @@ pub use uncertainty::{
     UncertaintyReport, UncertaintyRun, NOT_RESULTS, SAMPLES_FORMAT, SAMPLES_VERSION,
 };
 
-crate::choice! {
-    /// Which model answers.
-    pub enum Model {
-        /// The full numerical model (Eqs. 6, 8, 10, 11, 14, 15).
-        Full = "full",
-        /// The approximate model: correlations and general profile (Eqs. 17-32).
-        Approx = "approx",
-        /// Both, side by side, with their relative differences.
-        Both = "both",
-    }
-    default Full
-}
+pub use crate::choices::Model;
 
 /// Smooth (Hertz) contact of the case and its dimensionless groups.
 ///

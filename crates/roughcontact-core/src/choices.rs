@@ -1,0 +1,243 @@
+//! The choices a case can make (`model`, `gas`, `asperity_model`, ...): each an enum made
+//! with [`crate::choice!`] (FromStr, Display, serde, a JSON schema, its values with help),
+//! defined here, at the bottom of the library, so that the parameter table names them
+//! without importing the models; the models re-export them where they are used
+//! (`gas::Gas`, `thermal::ConductanceLaw`) and give the ones that need it their behaviour
+//! through traits of their own (`gas::GasData`, `thermal::Conductance`,
+//! `correlations::RadiusRatio`).
+
+// from gas.rs
+crate::choice! {
+    /// The gas in the joint's gaps.
+    pub enum Gas {
+        /// No gas: the vacuum model.
+        Vacuum = "vacuum",
+        /// Dry air.
+        Air = "air",
+        /// Nitrogen, N2.
+        Nitrogen = "nitrogen",
+        /// Helium.
+        Helium = "helium",
+        /// Argon.
+        Argon = "argon",
+        /// Normal hydrogen, H2.
+        Hydrogen = "hydrogen",
+        /// Carbon dioxide, CO2.
+        CarbonDioxide = "co2",
+        /// A gas given by its properties (gas_conductivity, gas_viscosity, gas_heat_capacity_ratio, gas_prandtl, gas_molar_mass).
+        Custom = "custom",
+    }
+    default Vacuum
+}
+
+// from gas.rs
+crate::choice! {
+    /// What a temperature outside the gas data's range gets.
+    pub enum DataRange {
+        /// Refused with the range.
+        Refuse = "refuse",
+        /// Extrapolated, with a warning.
+        Extrapolate = "extrapolate",
+    }
+    default Refuse
+}
+
+// from gas.rs
+crate::choice! {
+    /// How the thermal accommodation coefficients are estimated when they are not given.
+    pub enum AccommodationModel {
+        /// Song and Yovanovich's (1987) correlation in the gas's and the solid's molar masses and the temperature (needs solid_molar_mass).
+        Correlation = "correlation",
+        /// The middle of Song and Yovanovich's (1989) measured range on bead-blasted SS 304 and Ni 200 (He 0.625, Ar 0.915, N2 and air 0.83).
+        Measured = "measured",
+    }
+    default Correlation
+}
+
+// from gas.rs
+crate::choice! {
+    /// Where an accommodation coefficient came from.
+    pub enum AccommodationSource {
+        /// Given by the user.
+        Given = "given",
+        /// Song and Yovanovich's (1987) correlation.
+        Correlation = "correlation",
+        /// Song and Yovanovich's (1989) measured values.
+        Measured = "measured",
+    }
+    default Given
+}
+
+// from uncertainty/mod.rs
+crate::choice! {
+    /// How the inputs are sampled.
+    pub enum Sampling {
+        /// Owen-scrambled Sobol' points (quasi-Monte Carlo; samples a power of two).
+        Sobol = "sobol",
+        /// Independent pseudo-random points (plain Monte Carlo).
+        Random = "random",
+    }
+    default Sobol
+}
+
+// from uncertainty/mod.rs
+crate::choice! {
+    /// Sensitivity indices.
+    pub enum Sensitivity {
+        /// None: the statistics only.
+        None = "none",
+        /// First-order and total Sobol' indices (Saltelli design, N (d + 2) evaluations).
+        Sobol = "sobol",
+    }
+    default None
+}
+
+// from uncertainty/mod.rs
+crate::choice! {
+    /// Whether the model's own error joins the inputs.
+    pub enum ModelError {
+        /// The model's answer as it is.
+        None = "none",
+        /// The joint resistance times a lognormal factor with the model's bias and scatter against the 205 vacuum measurements (validate thermal).
+        Validation = "validation",
+    }
+    default None
+}
+
+// from uncertainty/mod.rs
+crate::choice! {
+    /// The command an uncertainty run evaluates.
+    pub enum Evaluate {
+        /// The thermal joint resistance (and its mechanics).
+        Thermal = "thermal",
+        /// The contact mechanics only.
+        Solve = "solve",
+    }
+    default Thermal
+}
+
+// from trace.rs
+crate::choice! {
+    /// The form removed from a trace before its parameters are computed.
+    pub enum Form {
+        /// The least-squares straight line.
+        Line = "line",
+        /// The least-squares circle (a curved specimen, e.g. a sphere's profile).
+        Circle = "circle",
+        /// The least-squares polynomial of degree form_degree.
+        Polynomial = "polynomial",
+    }
+    default Line
+}
+
+// from report/mod.rs
+crate::choice! {
+    /// Which model answers.
+    pub enum Model {
+        /// The full numerical model (Eqs. 6, 8, 10, 11, 14, 15).
+        Full = "full",
+        /// The approximate model: correlations and general profile (Eqs. 17-32).
+        Approx = "approx",
+        /// Both, side by side, with their relative differences.
+        Both = "both",
+    }
+    default Full
+}
+
+// from solver/solution.rs
+crate::choice! {
+    /// The kind of radial grid.
+    pub enum GridKind {
+        /// Rings of equal width.
+        Uniform = "uniform",
+        /// Rings graded towards the edge of the macrocontact.
+        Graded = "graded",
+        /// The Hertz limit on graded rings: no equations solved (error_estimate bounds its deviation).
+        HertzLimit = "hertz_limit",
+    }
+    default Graded
+}
+
+// from gap.rs
+crate::choice! {
+    /// The local gap conductance.
+    pub enum GapConductance {
+        /// Integrated over the Gaussian distribution of the gap about the mean-plane separation (Yovanovich, DeVaal and Hegazy 1982).
+        Integral = "integral",
+        /// Lumped at the mean-plane separation: k_g / (Y + M).
+        Lumped = "lumped",
+    }
+    default Integral
+}
+
+// from correlations/mod.rs
+crate::choice! {
+    /// Which correlation gives the macrocontact radius.
+    pub enum RadiusCorrelation {
+        /// Eq. (26): a_L'(alpha, tau) (default; the paper's direct fit, used by the thermal model, Part 2).
+        Eq26 = "eq26",
+        /// Eq. (25): a_L'(P0') with P0' from Eq. (24).
+        Eq25 = "eq25",
+    }
+    default Eq26
+}
+
+// from correlations/mod.rs
+crate::choice! {
+    /// Which correlations the approximate model uses for P0' and a_L'.
+    pub enum Correlation {
+        /// The paper's Eqs. (24)-(26) (default).
+        Paper = "paper",
+        /// The improved correlation in (alpha, H_mic/P0_Hz); needs the microhardness.
+        Improved = "improved",
+    }
+    default Paper
+}
+
+// from conforming.rs
+crate::choice! {
+    /// The microhardness of a conforming joint.
+    pub enum HardnessMethod {
+        /// The Vickers law solved together with the microcontact size (Eqs. 3, 10, 11; default).
+        Implicit = "implicit",
+        /// Song and Yovanovich's explicit approximation.
+        Explicit = "explicit",
+    }
+    default Implicit
+}
+
+// from micro/mod.rs
+crate::choice! {
+    /// How the asperities deform (the full model's microcontact law).
+    pub enum AsperityModel {
+        /// Plastic microcontacts (Cooper-Mikic-Yovanovich; the paper's model).
+        Plastic = "plastic",
+        /// Elastic Hertzian summits (Greenwood-Williamson; Greenwood and Tripp's model).
+        Elastic = "elastic",
+    }
+    default Plastic
+}
+
+// from thermal.rs
+crate::choice! {
+    /// Local microcontact conductance law of the full thermal model.
+    pub enum ConductanceLaw {
+        /// h_s = 1.25 k_s (m/sigma) (P/H_mic)^0.95 (CMY correlation; default).
+        Correlation = "correlation",
+        /// The exact CMY expression in the local separation.
+        Exact = "exact",
+    }
+    default Correlation
+}
+
+// from thermal.rs
+crate::choice! {
+    /// The microcontact resistance of the approximate thermal model.
+    pub enum MicroResistance {
+        /// The thesis' compact form, 0.565 H* (sigma/m) / (k_s F) (default).
+        Compact = "compact",
+        /// The conforming joint's conductance integrated over the approximate model's pressure (Eq. 17 or 27): continuous with the flat limit.
+        Integrated = "integrated",
+    }
+    default Compact
+}

@@ -1,0 +1,74 @@
+//! Microcontact laws: how the local mean-plane separation `Y` sets the equivalent
+//! pressure on the elastic half-space.
+//!
+//! * [`plastic`]: Cooper, Mikic and Yovanovich (1969), the paper's law (Eqs. 2, 9-11, 15).
+//! * [`elastic`]: Greenwood and Williamson (1966) summits, as Greenwood and Tripp (1967).
+//!
+//! A law maps the local separation `Y` (m) to the equivalent pressure `P` (Pa) and its
+//! derivative; the full numerical model ([`crate::solver`]) is written against the
+//! [`MicrocontactLaw`] trait only (it never asks which law it has), so a new law is one
+//! file implementing the trait, one value of [`AsperityModel`] and its case resolution
+//! (`CaseSpec::problem_with`, in `case/resolve.rs`).
+
+pub mod elastic;
+pub mod plastic;
+
+use std::sync::Arc;
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use crate::error::{ParamError, SolveError};
+use crate::{Metre, Pascal};
+
+pub use crate::choices::AsperityModel;
+
+/// The microcontacts of a surface element at one local separation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct MicrocontactState {
+    /// Real over apparent area `A_r / A_a`.
+    pub real_area_ratio: f64,
+    /// Number of microcontacts per unit apparent area, 1/m^2.
+    pub density: f64,
+    /// Mean microcontact radius `a_s`, m; none where it overflows (the microcontacts have
+    /// merged, `A_r/A_a -> 1`: `a_s` grows without bound as `n_s -> 0`).
+    pub mean_radius: Option<Metre>,
+    /// Microhardness at this separation, Pa (plastic laws only).
+    pub microhardness: Option<Pascal>,
+}
+
+/// A microcontact law: equivalent pressure as a function of the local separation, and
+/// what the solver needs besides (continuation, the pressure limit, the failure it means).
+pub trait MicrocontactLaw: Sync + Send + std::fmt::Debug {
+    /// Equivalent pressure `P(Y)` (Pa) and `dP/dY` (Pa/m) at separation `Y` (m).
+    fn pressure(&self, separation: Metre) -> (Pascal, f64);
+
+    /// Smallest separation at which the law is used, m. Below it `dP/dY` would change
+    /// sign (a law with a pressure maximum); `-INFINITY` when the law is monotone.
+    fn min_separation(&self) -> Metre {
+        f64::NEG_INFINITY
+    }
+
+    /// Microcontact statistics at separation `Y` (m).
+    fn microcontacts(&self, separation: Metre) -> MicrocontactState;
+
+    /// A pressure the law cannot exceed or that marks its upper range, Pa (used for the
+    /// initial domain estimate); `INFINITY` when unbounded.
+    fn pressure_ceiling(&self) -> Pascal;
+
+    /// The same law on a surface of roughness `roughness` (m), everything else kept: the
+    /// solver's continuation in roughness.
+    fn at_roughness(&self, roughness: Metre) -> Result<Arc<dyn MicrocontactLaw>, ParamError>;
+
+    /// What it means when the solution is pinned at [`Self::min_separation`] (the law's
+    /// pressure maximum cannot carry the load); `None`: report non-convergence.
+    fn saturation_error(&self) -> Option<SolveError> {
+        None
+    }
+
+    /// A constant microhardness that stands for the law (Pa), for plastic laws: the value
+    /// the correlations' `E'/H_mic` uses. `None` for laws without a hardness.
+    fn representative_hardness(&self) -> Option<Pascal> {
+        None
+    }
+}
