@@ -5,6 +5,7 @@
 
 mod case_input;
 mod commands;
+mod datasets;
 mod error;
 mod figures;
 mod output;

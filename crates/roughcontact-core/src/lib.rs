@@ -34,6 +34,8 @@ pub type Metre = f64;
 pub type Newton = f64;
 /// Pressure or modulus in pascals.
 pub type Pascal = f64;
+/// Thermal conductivity in W/(m K).
+pub type Conductivity = f64;
 
 pub use error::{ParamError, SolveError};
 pub use params::{FrontEnd, Key, Param};

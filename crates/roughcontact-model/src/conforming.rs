@@ -34,18 +34,18 @@
 //! Waterloo group reports them [Bahrami 2005 review; Yovanovich 2005]; Mikic's own paper
 //! was not available to this project (see `docs/conforming.md`).
 
-use crate::thermal::Conductance as _;
+use crate::micro::conductance::Conductance as _;
 use schemars::JsonSchema;
 use serde::Serialize;
 
 use crate::check;
+use crate::choices::ConductanceLaw;
 use crate::error::{ParamError, SolveError};
 use crate::hardness::{Microhardness, VICKERS_REFERENCE_DIAGONAL};
 use crate::message::Message;
 use crate::micro::plastic::{self, PlasticLaw};
 use crate::micro::MicrocontactLaw;
 use crate::params::Param;
-use crate::thermal::ConductanceLaw;
 use crate::{Metre, Pascal};
 
 pub use crate::choices::HardnessMethod;

@@ -11,7 +11,9 @@
 pub use roughcontact_core::{
     budget, check, choices, diagnostics, error, limits, message, params, resume, units,
 };
-pub use roughcontact_core::{FrontEnd, Key, Metre, Newton, Param, ParamError, Pascal, SolveError};
+pub use roughcontact_core::{
+    Conductivity, FrontEnd, Key, Metre, Newton, Param, ParamError, Pascal, SolveError,
+};
 
 pub mod bem;
 pub mod conforming;

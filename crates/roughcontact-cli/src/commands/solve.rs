@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use roughcontact::report::{self, SolveReport};
+use roughcontact::report;
 use roughcontact::Solver;
 
 use crate::case_input::SolveCase;
@@ -31,7 +31,7 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
     let case = args.case.spec()?;
     let r = report::solve(&case, &Solver::default()).at(&case)?;
     if let Some(path) = &args.profile {
-        let bytes = profile_csv(&r).ok_or_else(|| flat_has_no_profile("--profile"))??;
+        let bytes = csv::profile_csv(&r).ok_or_else(|| flat_has_no_profile("--profile"))??;
         output::file::write_whole(path, &bytes)?;
     }
     if let Some(path) = &args.plot {
@@ -39,17 +39,6 @@ pub fn run(args: &SolveArgs) -> Result<(), CliError> {
         figures::chart::render(&chart, path)?;
     }
     output::emit(&r, args.format.format)
-}
-
-/// The radial profiles of a solution as CSV (the full model's for both models); none for a
-/// flat-flat joint.
-pub fn profile_csv(r: &SolveReport) -> Option<Result<Vec<u8>, CliError>> {
-    Some(match r {
-        SolveReport::Full(f) => csv::columnar(&f.profile),
-        SolveReport::Approx(a) => csv::columnar(&a.profile),
-        SolveReport::Both(b) => csv::columnar(&b.full.profile),
-        SolveReport::Conforming(_) => return None,
-    })
 }
 
 fn flat_has_no_profile(flag: &str) -> CliError {

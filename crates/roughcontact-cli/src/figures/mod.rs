@@ -683,7 +683,7 @@ fn agreement_band(lo: f64, hi: f64) -> Vec<Series> {
 
 fn thermal_validation(c: &Context) -> Result<Chart, CliError> {
     let points = match &c.data {
-        Some(path) => crate::commands::validate::thermal_validation(path, &c.solver)?.points,
+        Some(path) => crate::datasets::thermal_validation(path, &c.solver)?.points,
         None => {
             let rows = roughcontact::validation::read_thermal_data(THERMAL_DATA)
                 .map_err(|e| CliError::Other(format!("the shipped data: {e}")))?;

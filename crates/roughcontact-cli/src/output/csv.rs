@@ -5,6 +5,7 @@
 
 use std::io::Write;
 
+use roughcontact::report::SolveReport;
 use schemars::JsonSchema;
 use serde::Serialize;
 use serde_json::Value;
@@ -171,6 +172,17 @@ pub fn columnar<T: Serialize + JsonSchema>(value: &T) -> Result<Vec<u8>, CliErro
         .map_err(csv_error)?;
     }
     w.into_inner().map_err(|e| CliError::Other(e.to_string()))
+}
+
+/// The radial profiles of a solution as CSV (the full model's for both models); none for a
+/// flat-flat joint.
+pub fn profile_csv(r: &SolveReport) -> Option<Result<Vec<u8>, CliError>> {
+    Some(match r {
+        SolveReport::Full(f) => columnar(&f.profile),
+        SolveReport::Approx(a) => columnar(&a.profile),
+        SolveReport::Both(b) => columnar(&b.full.profile),
+        SolveReport::Conforming(_) => return None,
+    })
 }
 
 #[cfg(test)]

@@ -18,6 +18,7 @@
 //! request touches the file system.
 
 pub mod api;
+pub mod http;
 pub mod openapi;
 pub mod page;
 

@@ -7,7 +7,7 @@ use roughcontact::report::{HertzReport, SolveReport, ThermalOutcome};
 use schemars::generate::SchemaSettings;
 use serde_json::{json, Map, Value};
 
-use super::api::{ErrorBody, ENDPOINTS, MAX_BODY};
+use super::http::{ErrorBody, MAX_BODY};
 use super::page::View;
 
 /// The schema of one key's value.
@@ -201,6 +201,13 @@ fn operation(id: &str, summary: &str, case: &str, ok: Value, error: &Value) -> V
         },
     }})
 }
+
+/// The commands the API answers, with their paths (for the OpenAPI document).
+pub const ENDPOINTS: [(&str, Command); 3] = [
+    ("/api/hertz", Command::Hertz),
+    ("/api/solve", Command::Solve),
+    ("/api/thermal", Command::Thermal),
+];
 
 #[cfg(test)]
 mod tests {

@@ -12,7 +12,7 @@ use roughcontact::Solver;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use super::api::{ApiError, ErrorDetail};
+use super::http::{ApiError, ErrorDetail};
 use crate::figures;
 use crate::output::Summary;
 
@@ -98,7 +98,7 @@ fn svg(chart: Option<figures::chart::Chart>) -> Result<Option<String>, ApiError>
 /// What the page shows of `case`.
 pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
     let solved = report::solve(case, solver).map_err(|e| ApiError::solve(&e))?;
-    let profile_csv = crate::commands::solve::profile_csv(&solved)
+    let profile_csv = crate::output::csv::profile_csv(&solved)
         .map(|r| r.map(|b| String::from_utf8_lossy(&b).into_owned()))
         .transpose()
         .map_err(|e| ApiError::internal(&e.to_string()))?;

@@ -10,6 +10,7 @@
 //! file implementing the trait, one value of [`AsperityModel`] and its case resolution
 //! (`CaseSpec::problem_with`, in `case/resolve.rs`).
 
+pub mod conductance;
 pub mod elastic;
 pub mod plastic;
 
