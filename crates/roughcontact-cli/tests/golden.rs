@@ -180,7 +180,7 @@ fn the_figures_csvs_are_golden() {
 }
 
 #[test]
-fn the_openapi_document_is_golden() {
+fn the_openapi_document_and_the_pages_view_are_golden() {
     use std::io::{BufRead, BufReader, Read, Write};
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_roughcontact"))
         .args(["serve", "--port", "0"])
@@ -199,18 +199,32 @@ fn the_openapi_document_is_golden() {
         .trim_start_matches("http://")
         .trim_end_matches('/')
         .to_string();
-    let mut c = std::net::TcpStream::connect(&addr).unwrap();
-    write!(
-        c,
-        "GET /api/openapi.json HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n"
-    )
-    .unwrap();
-    let mut out = String::new();
-    c.read_to_string(&mut out).unwrap();
+    let fetch = |request: String| -> String {
+        let mut c = std::net::TcpStream::connect(&addr).unwrap();
+        c.write_all(request.as_bytes()).unwrap();
+        let mut out = String::new();
+        c.read_to_string(&mut out).unwrap();
+        out.split_once("\r\n\r\n")
+            .map(|x| x.1.to_string())
+            .unwrap_or_default()
+    };
+    let openapi = fetch(
+        "GET /api/openapi.json HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n".into(),
+    );
+    // the page's view of the Table 1 thermal case (its summary is the CLI's tables' data)
+    let case = r#"{"load": "50N", "radius": "25mm", "roughness": "1.41um", "slope": 0.107,
+        "modulus": "112.1GPa", "vickers_c1": "6.27GPa", "vickers_c2": -0.15,
+        "conductivity": "16.6W/mK", "body_radius": "12.5mm"}"#;
+    let view = fetch(format!(
+        "POST /api/view HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\
+         Content-Type: application/json\r\nContent-Length: {}\r\n\r\n{case}",
+        case.len()
+    ));
     let _ = child.kill();
     let _ = child.wait();
-    let body = out.split_once("\r\n\r\n").map(|x| x.1).unwrap_or("");
-    if let Some(d) = check("openapi.json", body) {
-        panic!("{d}");
-    }
+    let failures: Vec<String> = [("openapi.json", openapi), ("view_table1.json", view)]
+        .iter()
+        .filter_map(|(name, body)| check(name, body))
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

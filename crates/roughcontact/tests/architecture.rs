@@ -57,7 +57,10 @@ fn members() -> BTreeMap<String, PathBuf> {
             let dir = root().join(m.as_str().unwrap());
             let text = std::fs::read_to_string(dir.join("Cargo.toml")).unwrap();
             let crate_manifest: toml::Table = text.parse().unwrap();
-            let name = crate_manifest["package"]["name"].as_str().unwrap().to_string();
+            let name = crate_manifest["package"]["name"]
+                .as_str()
+                .unwrap()
+                .to_string();
             (name, dir)
         })
         .collect()
@@ -109,13 +112,17 @@ fn the_module_map_is_the_source_files() {
             })
             .collect();
         assert_eq!(
-            modules, &actual,
+            modules,
+            &actual,
             "docs/architecture.md's ```modules line of {name} against {}",
             dir.display()
         );
     }
     // every library crate is in the module map
     for lib in ["roughcontact-core", "roughcontact-model", "roughcontact"] {
-        assert!(doc.contains_key(lib), "{lib} is missing from the ```modules block");
+        assert!(
+            doc.contains_key(lib),
+            "{lib} is missing from the ```modules block"
+        );
     }
 }

@@ -38,6 +38,11 @@ pub struct FormatArgs {
 pub trait Summary: Serialize {
     /// The readable summary (ends with a newline).
     fn summary(&self) -> String;
+    /// The summary's tables as data (the web page shows them without reading text back);
+    /// none for a result the page does not show.
+    fn tables(&self) -> Vec<Table> {
+        Vec::new()
+    }
     /// The notes and warnings to show on stderr with the summary.
     fn diagnostics(&self) -> Vec<&Diagnostics>;
 }
@@ -182,6 +187,16 @@ impl Table {
     pub fn gap(&mut self) -> &mut Self {
         self.rows.push((String::new(), String::new()));
         self
+    }
+
+    /// The title (as given: a leading newline spaces it from the table before).
+    pub fn title(&self) -> &str {
+        &self.title
+    }
+
+    /// The rows, `(label, value with unit)`; a gap is an empty pair.
+    pub fn rows(&self) -> &[(String, String)] {
+        &self.rows
     }
 
     /// The table as text.

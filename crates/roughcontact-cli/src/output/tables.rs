@@ -506,12 +506,15 @@ fn both_table(b: &BothReport) -> Table {
 
 impl Summary for SolveReport {
     fn summary(&self) -> String {
-        match self {
-            SolveReport::Full(f) => full_table(f).render(),
-            SolveReport::Approx(a) => approx_table(a).render(),
-            SolveReport::Both(b) => both_table(b).render(),
-            SolveReport::Conforming(c) => conforming_table(c).render(),
-        }
+        self.tables().iter().map(Table::render).collect()
+    }
+    fn tables(&self) -> Vec<Table> {
+        vec![match self {
+            SolveReport::Full(f) => full_table(f),
+            SolveReport::Approx(a) => approx_table(a),
+            SolveReport::Both(b) => both_table(b),
+            SolveReport::Conforming(c) => conforming_table(c),
+        }]
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         let (mut own, surfaces) = match self {
@@ -701,13 +704,31 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
     t
 }
 
-fn thermal_summary(r: &ThermalReport) -> String {
+fn thermal_tables(r: &ThermalReport) -> [Table; 2] {
     let mechanics = match &r.mechanics {
         Mechanics::Full(f) => full_table(f),
         Mechanics::Approx(a) => approx_table(a),
         Mechanics::Conforming(c) => conforming_table(c),
     };
-    format!("{}{}", mechanics.render(), resistance_table(r).render())
+    [mechanics, resistance_table(r)]
+}
+
+fn thermal_summary(r: &ThermalReport) -> String {
+    thermal_tables(r).iter().map(Table::render).collect()
+}
+
+/// The table of the two thermal models' differences (`model = both`).
+fn thermal_difference_table(b: &roughcontact::report::ThermalBoth) -> Table {
+    let mut t = Table::new("\nCompact model vs full-model variant (approx / full - 1)");
+    t.row(
+        "joint resistance R_j",
+        format!("{:+.1} %", 100.0 * b.relative_difference.joint_resistance),
+    )
+    .row(
+        "microcontact resistance R_s",
+        format!("{:+.1} %", 100.0 * b.relative_difference.micro_resistance),
+    );
+    t
 }
 
 fn thermal_diagnostics(r: &ThermalReport) -> &Diagnostics {
@@ -722,23 +743,22 @@ impl Summary for ThermalOutcome {
     fn summary(&self) -> String {
         match self {
             ThermalOutcome::One(r) => thermal_summary(r),
-            ThermalOutcome::Both(b) => {
-                let mut t = Table::new("\nCompact model vs full-model variant (approx / full - 1)");
-                t.row(
-                    "joint resistance R_j",
-                    format!("{:+.1} %", 100.0 * b.relative_difference.joint_resistance),
-                )
-                .row(
-                    "microcontact resistance R_s",
-                    format!("{:+.1} %", 100.0 * b.relative_difference.micro_resistance),
-                );
-                format!(
-                    "{}\n{}{}",
-                    thermal_summary(&b.full),
-                    thermal_summary(&b.approx),
-                    t.render()
-                )
-            }
+            ThermalOutcome::Both(b) => format!(
+                "{}\n{}{}",
+                thermal_summary(&b.full),
+                thermal_summary(&b.approx),
+                thermal_difference_table(b).render()
+            ),
+        }
+    }
+    fn tables(&self) -> Vec<Table> {
+        match self {
+            ThermalOutcome::One(r) => thermal_tables(r).into(),
+            ThermalOutcome::Both(b) => thermal_tables(&b.full)
+                .into_iter()
+                .chain(thermal_tables(&b.approx))
+                .chain([thermal_difference_table(b)])
+                .collect(),
         }
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {

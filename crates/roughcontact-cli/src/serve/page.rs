@@ -60,33 +60,21 @@ pub struct View {
     pub profile_csv: Option<String>,
 }
 
-/// The sections of a summary as [`crate::output::Table::render`] lays them out: a title
-/// line, then rows indented by two spaces with the label and the value two spaces apart.
-pub fn sections(summary: &str) -> Vec<Section> {
-    let mut out: Vec<Section> = Vec::new();
-    for line in summary.lines() {
-        if line.trim().is_empty() {
-            continue;
-        }
-        match line.strip_prefix("  ") {
-            Some(row) => {
-                let (label, value) = row.split_once("  ").unwrap_or((row, ""));
-                let row = (label.trim().to_string(), value.trim().to_string());
-                match out.last_mut() {
-                    Some(s) => s.rows.push(row),
-                    None => out.push(Section {
-                        title: String::new(),
-                        rows: vec![row],
-                    }),
-                }
-            }
-            None => out.push(Section {
-                title: line.trim().to_string(),
-                rows: Vec::new(),
-            }),
-        }
-    }
-    out
+/// The sections of a summary from its tables' data (titles trimmed, gaps left out): the
+/// page shows what the CLI's table shows, without reading its text back.
+pub fn sections(tables: &[crate::output::Table]) -> Vec<Section> {
+    tables
+        .iter()
+        .map(|t| Section {
+            title: t.title().trim().to_string(),
+            rows: t
+                .rows()
+                .iter()
+                .filter(|(l, v)| !(l.is_empty() && v.is_empty()))
+                .map(|(l, v)| (l.trim().to_string(), v.trim().to_string()))
+                .collect(),
+        })
+        .collect()
 }
 
 fn svg(chart: Option<figures::chart::Chart>) -> Result<Option<String>, ApiError> {
@@ -107,10 +95,10 @@ pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
         match report::thermal(case, solver) {
             Ok(t) => {
                 let chart = resistance_against_load(case, solver);
-                (t.summary(), rendered(&t), to_value(&t)?, None, svg(chart)?)
+                (t.tables(), rendered(&t), to_value(&t)?, None, svg(chart)?)
             }
             Err(e) => (
-                solved.summary(),
+                solved.tables(),
                 rendered(&solved),
                 to_value(&solved)?,
                 Some(ApiError::solve(&e).body().error.clone()),
@@ -312,16 +300,15 @@ mod tests {
     use crate::output::Table;
 
     #[test]
-    fn sections_read_back_what_a_table_renders() {
+    fn sections_are_the_tables_data() {
         let mut t = Table::new("Title line");
         t.row("max pressure P0", "314.32 MPa   (P0/P0_Hz = 0.54246)")
             .gap()
             .row("alpha, tau (Eqs. 22, 23)", "0.85556, 123.16");
         let mut u = Table::new("\nSecond");
-        u.row("x", "1 m");
-        let text = format!("{}{}", t.render(), u.render());
+        u.row("x", "1 m").row("", "a continued value");
         assert_eq!(
-            sections(&text),
+            sections(&[t, u]),
             vec![
                 Section {
                     title: "Title line".into(),
@@ -335,7 +322,10 @@ mod tests {
                 },
                 Section {
                     title: "Second".into(),
-                    rows: vec![("x".into(), "1 m".into())],
+                    rows: vec![
+                        ("x".into(), "1 m".into()),
+                        ("".into(), "a continued value".into())
+                    ],
                 },
             ]
         );
