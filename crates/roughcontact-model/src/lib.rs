@@ -29,6 +29,7 @@ pub mod hertz;
 pub mod materials;
 pub mod micro;
 pub mod nondim;
+pub mod reference;
 pub mod solver;
 pub mod surface;
 pub mod sweep;

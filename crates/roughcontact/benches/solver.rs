@@ -12,13 +12,13 @@ use roughcontact::{EquivalentContact, Microhardness};
 use std::hint::black_box;
 
 fn table1(hardness: Microhardness) -> Problem {
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    let contact = roughcontact::reference::table1::contact();
     Problem::plastic(contact, 50.0, hardness).unwrap()
 }
 
 fn solve(c: &mut Criterion) {
     let mut group = c.benchmark_group("table1");
-    let vickers = table1(Microhardness::vickers(6.27e9, -0.15).unwrap());
+    let vickers = table1(roughcontact::reference::table1::hardness());
     let constant = table1(Microhardness::constant(3.5e9).unwrap());
     let default = Solver::default();
     group.bench_function("default_accuracy_local_hardness", |b| {
@@ -57,8 +57,8 @@ fn solve(c: &mut Criterion) {
     // 10 000 variations of Table 1 (loads 40-60 N) in one call, on all cores
     let mut group = c.benchmark_group("batch");
     group.sample_size(10);
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    let h = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let contact = roughcontact::reference::table1::contact();
+    let h = roughcontact::reference::table1::hardness();
     let problems: Vec<Problem> = (0..10_000)
         .map(|i| Problem::plastic(contact.clone(), 40.0 + 20.0 * i as f64 / 1e4, h).unwrap())
         .collect();

@@ -1,12 +1,11 @@
 //! Times `Solver::solve_many` on 10 000 variations of the Table 1 case (loads 40-60 N)
 //! against one-by-one solves: `cargo run --release --example batch_time`.
 use roughcontact::solver::{Problem, Solver};
-use roughcontact::{EquivalentContact, Microhardness};
 use std::time::Instant;
 fn main() {
     let n = 10_000;
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    let h = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let contact = roughcontact::reference::table1::contact();
+    let h = roughcontact::reference::table1::hardness();
     let problems: Vec<Problem> = (0..n)
         .map(|i| Problem::plastic(contact.clone(), 40.0 + 20.0 * i as f64 / n as f64, h).unwrap())
         .collect();

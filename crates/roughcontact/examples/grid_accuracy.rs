@@ -5,7 +5,6 @@
 
 use roughcontact::solver::{Problem, Solver, SolverConfig};
 use roughcontact::sweep;
-use roughcontact::{EquivalentContact, Microhardness};
 use std::time::Instant;
 
 fn time(solver: &Solver, p: &Problem) -> (roughcontact::solver::Solution, f64) {
@@ -27,15 +26,10 @@ fn main() {
         .unwrap_or(1e-4);
     let quick = args.iter().any(|a| a == "--quick");
     let mut cases: Vec<(String, Problem)> = Vec::new();
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    let contact = roughcontact::reference::table1::contact();
     cases.push((
         "table1".into(),
-        Problem::plastic(
-            contact,
-            50.0,
-            Microhardness::vickers(6.27e9, -0.15).unwrap(),
-        )
-        .unwrap(),
+        Problem::plastic(contact, 50.0, roughcontact::reference::table1::hardness()).unwrap(),
     ));
     let alphas: &[f64] = if quick {
         &[1e-4, 1.0, 100.0]

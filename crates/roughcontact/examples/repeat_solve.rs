@@ -35,8 +35,8 @@ fn main() {
     };
     let problems = match name.as_str() {
         "table1" => {
-            let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-            let hardness = Microhardness::vickers(6.27e9, -0.15).unwrap();
+            let contact = roughcontact::reference::table1::contact();
+            let hardness = roughcontact::reference::table1::hardness();
             vec![Problem::plastic(contact, 50.0, hardness).unwrap()]
         }
         "hertz-1e-4" => vec![hertz(1e-4)],

@@ -129,7 +129,7 @@ fn flat_surfaces_have_no_critical_load_by_eq29() {
 
 #[test]
 fn warnings_outside_the_range_and_refusals() {
-    let c = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
+    let c = roughcontact::reference::table1::contact();
     let s = approximate(&c, 50.0, None, RadiusCorrelation::Eq26).unwrap();
     assert!(s.diagnostics.is_empty(), "{:?}", s.diagnostics); // Table 1 is inside
                                                               // tau = 5 (small radius, large load): outside 50 <= tau <= 80000

@@ -130,8 +130,8 @@ fn odd_and_even_grids_agree() {
 #[test]
 fn trends_in_roughness_and_load() {
     // P0 falls and a_L grows with sigma (paper, Fig. 9).
-    let base = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    let hardness = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let base = roughcontact::reference::table1::contact();
+    let hardness = roughcontact::reference::table1::hardness();
     let mut last: Option<Solution> = None;
     for sigma in [0.02e-6, 0.1e-6, 0.5e-6, 1.41e-6, 4e-6, 14.4e-6] {
         let c = base.with_roughness(sigma).unwrap();

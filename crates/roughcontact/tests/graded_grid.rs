@@ -5,7 +5,6 @@
 use roughcontact::halfspace::InfluenceMatrix;
 use roughcontact::hertz::hertz_displacement;
 use roughcontact::solver::{GridKind, GridShape, Problem, Solution, Solver, SolverConfig};
-use roughcontact::{EquivalentContact, Microhardness};
 
 mod common;
 use common::{table1, E};
@@ -192,8 +191,8 @@ fn an_unreachable_target_says_so() {
 #[test]
 fn solve_many_answers_each_case_in_order_to_the_target() {
     // 60 neighbouring loads and one that cannot be carried, in between
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    let h = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let contact = roughcontact::reference::table1::contact();
+    let h = roughcontact::reference::table1::hardness();
     let mut problems: Vec<Problem> = (0..60)
         .map(|i| Problem::plastic(contact.clone(), 30.0 + i as f64, h).unwrap())
         .collect();
@@ -295,8 +294,8 @@ fn solve_many_reuses_the_neighbours_factorisations() {
     // 32 neighbouring loads (two runs of 16): after the first case of a run, the Newton
     // steps start from the neighbour's factorisations on the same dimensionless grids, so
     // the run factorises far less than cold solves do, for the same answers (to the target)
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    let h = Microhardness::vickers(6.27e9, -0.15).unwrap();
+    let contact = roughcontact::reference::table1::contact();
+    let h = roughcontact::reference::table1::hardness();
     let problems: Vec<Problem> = (0..32)
         .map(|i| Problem::plastic(contact.clone(), 50.0 + 0.01 * i as f64, h).unwrap())
         .collect();

@@ -41,14 +41,14 @@ pub struct Context {
 }
 
 fn table1_contact() -> EquivalentContact {
-    EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).expect("Table 1 is valid")
+    roughcontact::reference::table1::contact()
 }
 
 /// The accuracy target of the figures' full-model solves.
 const FIGURE_ACCURACY: f64 = 1e-6;
 
 fn table1_hardness() -> Microhardness {
-    Microhardness::vickers(6.27e9, -0.15).expect("Table 1 is valid")
+    roughcontact::reference::table1::hardness()
 }
 
 impl Context {

@@ -277,7 +277,7 @@ mod tests {
         let (s, m) = (1.41e-6, 0.107);
         let laws = [
             PlasticLaw::new(s, m, Microhardness::constant(3e9).unwrap()).unwrap(),
-            PlasticLaw::new(s, m, Microhardness::vickers(6.27e9, -0.15).unwrap()).unwrap(),
+            PlasticLaw::new(s, m, crate::reference::table1::hardness()).unwrap(),
         ];
         for law in &laws {
             for y in [-1e-6, 0.0, 1e-6, 4e-6] {
@@ -290,12 +290,7 @@ mod tests {
 
     #[test]
     fn vickers_law_has_a_pressure_maximum() {
-        let law = PlasticLaw::new(
-            1.41e-6,
-            0.107,
-            Microhardness::vickers(6.27e9, -0.15).unwrap(),
-        )
-        .unwrap();
+        let law = PlasticLaw::new(1.41e-6, 0.107, crate::reference::table1::hardness()).unwrap();
         let lp = law.peak_lambda();
         assert!(lp < 0.0 && lp > -2.0, "{lp}");
         assert!(law.pressure_lambda(lp).1.abs() < 1e-6 * law.pressure_lambda(lp).0);

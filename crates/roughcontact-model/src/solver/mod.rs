@@ -1792,7 +1792,7 @@ mod tests {
             // the Vickers law of Table 1 and the elastic law, at this alpha and tau = 200
             let (load, rho) = crate::nondim::dimensional_case(alpha, 200.0, sigma, e);
             let c = EquivalentContact::new(e, rho, sigma, Some(0.107)).unwrap();
-            let vickers = Microhardness::vickers(6.27e9, -0.15).unwrap();
+            let vickers = crate::reference::table1::hardness();
             let p = Problem::plastic(c.clone(), load, vickers).unwrap();
             if p.law().unwrap().pressure_ceiling() > 1.1 * p.hertz().max_pressure {
                 cases.push(p);

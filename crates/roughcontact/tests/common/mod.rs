@@ -29,11 +29,6 @@ pub fn case(alpha: f64, tau: f64, eh: f64, vickers: bool) -> Problem {
 
 /// Table 1 of the paper, local (Vickers) hardness.
 pub fn table1() -> Problem {
-    let contact = EquivalentContact::new(112.1e9, 0.025, 1.41e-6, Some(0.107)).unwrap();
-    Problem::plastic(
-        contact,
-        50.0,
-        Microhardness::vickers(6.27e9, -0.15).unwrap(),
-    )
-    .unwrap()
+    let contact = roughcontact::reference::table1::contact();
+    Problem::plastic(contact, 50.0, roughcontact::reference::table1::hardness()).unwrap()
 }
