@@ -127,9 +127,11 @@ fn cases() -> Vec<(&'static str, Vec<String>)> {
             let args = args
                 .split_whitespace()
                 .map(|a| match a {
-                    "T1" => repo("examples/table1.toml"),
-                    "T1T" => repo("examples/table1-thermal.toml"),
-                    "U1" => repo("examples/table1-uncertainty.toml"),
+                    // Relative to the repository root (the runs' working directory), so that
+                    // an error naming the file does not carry the checkout's location.
+                    "T1" => "examples/table1.toml".to_string(),
+                    "T1T" => "examples/table1-thermal.toml".to_string(),
+                    "U1" => "examples/table1-uncertainty.toml".to_string(),
                     other => other.to_string(),
                 })
                 .collect();
