@@ -46,6 +46,7 @@ use crate::message::Message;
 use crate::micro::plastic::{self, PlasticLaw};
 use crate::micro::MicrocontactLaw;
 use crate::params::Param;
+use crate::roots;
 use crate::{Metre, Pascal};
 
 pub use crate::choices::HardnessMethod;
@@ -96,27 +97,22 @@ pub fn explicit_pressure_ratio(
 /// `lambda` with `erfc(lambda) = 2 x`, for `0 < x < 1` (Newton with a bisection guard).
 pub fn lambda_for_area_ratio(x: f64) -> f64 {
     let target = 2.0 * x;
-    let (mut lo, mut hi) = (-10.0f64, 27.0f64);
-    let mut l = 0.0;
-    for _ in 0..200 {
-        let f = plastic::erfc(l) - target;
-        if f > 0.0 {
-            lo = l;
-        } else {
-            hi = l;
-        }
-        if hi - lo < 1e-15 * (1.0 + l.abs()) || f == 0.0 {
-            break;
-        }
-        let df = -std::f64::consts::FRAC_2_SQRT_PI * (-l * l).exp();
-        let newton = l - f / df;
-        l = if newton.is_finite() && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-    }
-    l
+    roots::newton_bracketed(
+        |l| {
+            let f = plastic::erfc(l) - target;
+            let df = -std::f64::consts::FRAC_2_SQRT_PI * (-l * l).exp();
+            roots::NewtonStep {
+                residual: f,
+                step: f / df,
+                root_above: f > 0.0,
+            }
+        },
+        (-10.0, 27.0),
+        0.0,
+        0.0,
+        roots::Tol::Mixed(1e-15),
+        200,
+    )
 }
 
 /// The microcontacts of a conforming joint at one nominal pressure.
@@ -241,20 +237,14 @@ impl Conforming {
     /// (bisection to 1e-14 in lambda; `P` falls monotonically there).
     fn implicit_lambda(&self, p: Pascal) -> f64 {
         let peak = self.law.peak_lambda();
-        let mut lo = if peak.is_finite() { peak } else { -12.0 };
-        let mut hi = 30.0;
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if self.law.pressure_lambda(mid).0 > p {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-            if hi - lo < 1e-14 {
-                break;
-            }
-        }
-        0.5 * (lo + hi)
+        let lo = if peak.is_finite() { peak } else { -12.0 };
+        roots::midpoint(roots::bisect(
+            lo,
+            30.0,
+            |mid| self.law.pressure_lambda(mid).0 > p,
+            roots::Tol::Width(1e-14),
+            200,
+        ))
     }
 
     fn too_high(&self, p: Pascal, pressure: Param, h: Option<Pascal>) -> SolveError {

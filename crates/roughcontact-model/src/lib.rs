@@ -30,6 +30,7 @@ pub mod materials;
 pub mod micro;
 pub mod nondim;
 pub mod reference;
+pub mod roots;
 pub mod solver;
 pub mod surface;
 pub mod sweep;

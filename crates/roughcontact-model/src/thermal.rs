@@ -598,26 +598,7 @@ pub fn minimise_in_roughness(
     hi: Metre,
     mut resistance: impl FnMut(Metre) -> Result<f64, ParamError>,
 ) -> Result<Option<(Metre, f64)>, ParamError> {
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut a, mut b) = (lo.ln(), hi.ln());
-    let mut c = b - g * (b - a);
-    let mut d = a + g * (b - a);
-    let (mut fc, mut fd) = (resistance(c.exp())?, resistance(d.exp())?);
-    while (b - a) > 1e-6 {
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = resistance(c.exp())?;
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = resistance(d.exp())?;
-        }
-    }
+    let (a, b) = crate::roots::try_golden_section(lo.ln(), hi.ln(), |x| resistance(x.exp()), 1e-6)?;
     let x = 0.5 * (a + b);
     let (f_lo, f_hi, f_x) = (resistance(lo)?, resistance(hi)?, resistance(x.exp())?);
     Ok((f_x < f_lo && f_x < f_hi).then_some((x.exp(), f_x)))

@@ -34,7 +34,8 @@ pub use roughcontact_core::{
 pub use roughcontact_core::{Metre, Newton, Pascal};
 pub use roughcontact_model::{
     bem, conforming, correlations, datafile, fit, gap, gas, halfspace, hardness, heightmap, hertz,
-    materials, micro, nondim, reference, solver, surface, sweep, thermal, trace, uncertainty,
+    materials, micro, nondim, reference, roots, solver, surface, sweep, thermal, trace,
+    uncertainty,
 };
 
 pub mod case;

@@ -276,19 +276,13 @@ fn project(x: &[f64], total: f64, cap: f64, out: &mut [f64]) {
             (l.min(v), h.max(v))
         });
     // mu = hi_x gives 0; mu = lo_x - cap gives n cap >= total
-    let (mut lo, mut hi) = (lo_x - cap, hi_x);
-    for _ in 0..100 {
-        let mid = 0.5 * (lo + hi);
-        if sum_at(mid) > total {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo <= 1e-15 * (hi.abs() + lo.abs() + cap) {
-            break;
-        }
-    }
-    let mu = 0.5 * (lo + hi);
+    let mu = crate::roots::midpoint(crate::roots::bisect(
+        lo_x - cap,
+        hi_x,
+        |mid| sum_at(mid) > total,
+        crate::roots::Tol::Span(1e-15, cap),
+        100,
+    ));
     for (o, v) in out.iter_mut().zip(x) {
         *o = (v - mu).clamp(0.0, cap);
     }

@@ -117,16 +117,16 @@ pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers
     let window = n as f64 * d;
     let target = (spec.slope / spec.roughness).powi(2);
     let slope_key = Name::Key(crate::params::Key::effective(Param::Slope));
-    let bisect = |mut lo: f64, mut hi: f64, rising: bool, f: &dyn Fn(f64) -> f64| {
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if (f(mid.exp()) < target) == rising {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        (0.5 * (lo + hi)).exp()
+    let bisect = |lo: f64, hi: f64, rising: bool, f: &dyn Fn(f64) -> f64| {
+        let side = |mid: f64| (f(mid.exp()) < target) == rising;
+        crate::roots::midpoint(crate::roots::bisect(
+            lo,
+            hi,
+            side,
+            crate::roots::Tol::Exhaust,
+            60,
+        ))
+        .exp()
     };
     match spec.rolloff {
         Some(rolloff) => {

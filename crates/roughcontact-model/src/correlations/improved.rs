@@ -73,19 +73,13 @@ pub struct RigidPlastic {
 pub fn rigid_plastic_limit(alpha: f64, eta: f64) -> RigidPlastic {
     let target = (SQRT_2 / (3.0 * alpha * eta)).ln();
     // ln ierfc(-z) increases with z; bisection on a generous bracket.
-    let (mut lo, mut hi) = (-30.0f64, 10.0 + (SQRT_2 / (3.0 * alpha * eta)));
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if ierfc(-mid).ln() < target {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo < 1e-13 * (1.0 + mid.abs()) {
-            break;
-        }
-    }
-    let z = 0.5 * (lo + hi);
+    let z = crate::roots::midpoint(crate::roots::bisect(
+        -30.0,
+        10.0 + (SQRT_2 / (3.0 * alpha * eta)),
+        |mid| ierfc(-mid).ln() < target,
+        crate::roots::Tol::Mixed(1e-13),
+        200,
+    ));
     let e = erfc(-z);
     let p = 0.5 * eta * e;
     let t = if (0.0..=2.0).contains(&(0.01 * e)) {

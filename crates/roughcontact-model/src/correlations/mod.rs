@@ -258,18 +258,14 @@ pub fn critical_load_with(
             return Err(out_of_range());
         }
     }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if f_of(mid.exp())? < 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo < 1e-13 {
-            break;
-        }
-    }
-    Ok((0.5 * (lo + hi)).exp())
+    let bracket = crate::roots::try_bisect(
+        lo,
+        hi,
+        |mid| Ok(f_of(mid.exp())? < 0.0),
+        crate::roots::Tol::Width(1e-13),
+        200,
+    )?;
+    Ok(crate::roots::midpoint(bracket).exp())
 }
 
 /// Contact regime of a finite body.

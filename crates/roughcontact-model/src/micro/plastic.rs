@@ -163,18 +163,13 @@ fn peak_separation(c2: f64) -> f64 {
         hi = lo;
         lo *= 2.0;
     }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if g(mid) > 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo < 1e-14 {
-            break;
-        }
-    }
-    0.5 * (lo + hi)
+    crate::roots::midpoint(crate::roots::bisect(
+        lo,
+        hi,
+        |mid| g(mid) > 0.0,
+        crate::roots::Tol::Width(1e-14),
+        200,
+    ))
 }
 
 impl MicrocontactLaw for PlasticLaw {

@@ -143,16 +143,13 @@ impl GridShape {
             let target = k as f64 / n as f64 * total;
             // C is increasing with C' >= 1: bisection on [previous edge, 1], then it is
             // exact to the last bit (C is cheap; 60 halvings)
-            let (mut a, mut b) = (lo, hi_end);
-            for _ in 0..64 {
-                let mid = 0.5 * (a + b);
-                if c(mid) < target {
-                    a = mid;
-                } else {
-                    b = mid;
-                }
-            }
-            lo = 0.5 * (a + b);
+            lo = crate::roots::midpoint(crate::roots::bisect(
+                lo,
+                hi_end,
+                |mid| c(mid) < target,
+                crate::roots::Tol::Exhaust,
+                64,
+            ));
             edges.push(lo);
         }
         edges.push(1.0);

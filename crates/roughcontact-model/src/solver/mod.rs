@@ -1455,14 +1455,13 @@ fn initial_state(grid: &Grid, law: &ScaledLaw, alpha: f64, tau: f64, s: f64) -> 
             hi *= 2.0;
         }
         // to 1e-6 of the width: a start, which Newton refines
-        while hi - lo > 1e-6 * hi {
-            let mid = 0.5 * (lo + hi);
-            if grid.load_error(&profile(mid)) < 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
+        let (_, hi) = crate::roots::bisect(
+            lo,
+            hi,
+            |mid| grid.load_error(&profile(mid)) < 0.0,
+            crate::roots::Tol::Relative(1e-6),
+            200,
+        );
         p = profile(hi);
     }
     let mut w = vec![0.0; p.len()];
@@ -1622,41 +1621,16 @@ fn crossing(x: &[f64], p: &[f64], level: f64) -> Option<f64> {
     if samples.windows(2).any(|w| w[1] > w[0]) {
         return Some(linear);
     }
-    // secant (regula falsi, Illinois) on the bracket, from the linear estimate's bracket
-    let (mut lo, mut hi) = (a, b);
-    let (mut f_lo, mut f_hi) = (cubic(lo) - target, cubic(hi) - target);
-    let mut side = 0;
-    for _ in 0..60 {
-        let mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-        let mid = if mid.is_finite() && mid > lo && mid < hi {
-            mid
-        } else {
-            0.5 * (lo + hi)
-        };
-        let f_mid = cubic(mid) - target;
-        if f_mid == 0.0 || hi - lo <= 1e-15 * hi {
-            return Some(mid);
-        }
-        if f_mid > 0.0 {
-            lo = mid;
-            f_lo = f_mid;
-            if side == 1 {
-                f_hi *= 0.5;
-            }
-            side = 1;
-        } else {
-            hi = mid;
-            f_hi = f_mid;
-            if side == -1 {
-                f_lo *= 0.5;
-            }
-            side = -1;
-        }
-        if (hi - lo).abs() <= 1e-14 * hi.abs() {
-            break;
-        }
-    }
-    Some(0.5 * (lo + hi))
+    // false position (Illinois) on the bracket; the cubic falls, so on its negation
+    let rise = |t: f64| -(cubic(t) - target);
+    Some(crate::roots::illinois(
+        rise,
+        (a, rise(a)),
+        (b, rise(b)),
+        0.0,
+        crate::roots::Tol::Relative(1e-14),
+        60,
+    ))
 }
 
 #[cfg(test)]

@@ -61,30 +61,28 @@ impl<'a> ScaledLaw<'a> {
         } else {
             -40.0
         };
-        let (mut lo, mut hi) = (lo_limit, 40.0);
+        let (lo, hi) = (lo_limit, 40.0);
         if self.eval(lo * s).0 <= target {
             return lo * s;
         }
         // (max/min, not clamp: bounds from extreme inputs must not panic)
-        let mut l = 0.0f64.max(lo).min(hi);
-        for _ in 0..100 {
-            let (p, dp) = self.eval(l * s);
-            if p > target {
-                lo = l;
-            } else {
-                hi = l;
-            }
-            let f = (p / target).ln();
-            if f.abs() <= 1e-12 || hi - lo < 1e-12 {
-                break;
-            }
-            let newton = l - f * p / (dp * s);
-            l = if newton.is_finite() && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-        }
+        let start = 0.0f64.max(lo).min(hi);
+        let l = crate::roots::newton_bracketed(
+            |l| {
+                let (p, dp) = self.eval(l * s);
+                let f = (p / target).ln();
+                crate::roots::NewtonStep {
+                    residual: f,
+                    step: f * p / (dp * s),
+                    root_above: p > target,
+                }
+            },
+            (lo, hi),
+            start,
+            1e-12,
+            crate::roots::Tol::Width(1e-12),
+            100,
+        );
         l * s
     }
 
@@ -868,35 +866,14 @@ pub(crate) fn balance_approach(grid: &Grid, law: &ScaledLaw, base: &[f64], s: f6
             return None;
         }
     }
-    let mut side = 0;
-    for _ in 0..200 {
-        let mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-        let mid = if mid.is_finite() && mid > lo && mid < hi {
-            mid
-        } else {
-            0.5 * (lo + hi)
-        };
-        let f_mid = load(mid);
-        if f_mid.abs() < 1e-6 || (hi - lo) < 1e-14 * (1.0 + hi.abs()) {
-            return Some(mid);
-        }
-        if f_mid < 0.0 {
-            lo = mid;
-            f_lo = f_mid;
-            if side == -1 {
-                f_hi *= 0.5;
-            }
-            side = -1;
-        } else {
-            hi = mid;
-            f_hi = f_mid;
-            if side == 1 {
-                f_lo *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    Some(0.5 * (lo + hi))
+    Some(crate::roots::illinois(
+        load,
+        (lo, f_lo),
+        (hi, f_hi),
+        1e-6,
+        crate::roots::Tol::Mixed(1e-14),
+        200,
+    ))
 }
 
 #[cfg(test)]
