@@ -298,7 +298,7 @@ mod tests {
             Tol::Relative(1e-15),
             100,
         );
-        assert_eq!(x, y);
+        assert_eq!(x.to_bits(), y.to_bits()); // the same iterates, bit for bit
     }
 
     #[test]
