@@ -230,7 +230,7 @@ params! {
         "Young's modulus of body #";
     /// Poisson's ratio per body.
     Poisson = "poisson", Q(Quantity::Dimensionless), PerBody, Contact, alt(Family::Modulus, 0, 1),
-        "0.3", "", "Poisson's ratio of body #, in (-1, 0.5]";
+        "0.3", "", "Poisson's ratio of body #, in {range}";
     /// A body's material from the library.
     Material = "material", Kind::Material, PerBody, Contact, None,
         "ss304", "",
@@ -275,8 +275,8 @@ params! {
         "300K", "Mean temperature of the joint (gas properties, accommodation, radiation, the library's conductivities), e.g. 400K or 25degC", "";
     /// Thermal accommodation coefficient.
     Accommodation = "accommodation", Q(Quantity::Dimensionless), Both, Gas, alt(Family::Accommodation, 0, 1),
-        "0.8", "Thermal accommodation coefficient of the gas on both surfaces, in (0, 1] (absent: estimated, see accommodation_model)",
-        "Thermal accommodation coefficient of the gas on body #, in (0, 1]";
+        "0.8", "Thermal accommodation coefficient of the gas on both surfaces, in {range} (absent: estimated, see accommodation_model)",
+        "Thermal accommodation coefficient of the gas on body #, in {range}";
     /// How accommodation coefficients are estimated.
     AccommodationModel = "accommodation_model",
         Kind::Choice(&<crate::choices::AccommodationModel as Choice>::INFO), Effective, Gas, None,
@@ -287,7 +287,7 @@ params! {
         "Molar mass of body #'s solid";
     /// Emissivity of a surface.
     Emissivity = "emissivity", Q(Quantity::Dimensionless), PerBody, Gas, None,
-        "0.1", "", "Emissivity of body #'s surface, in (0, 1]: radiation across the gap (both or none)";
+        "0.1", "", "Emissivity of body #'s surface, in {range}: radiation across the gap (both or none)";
     /// Gap conductance form.
     GapConductance = "gap_conductance", Kind::Choice(&<crate::choices::GapConductance as Choice>::INFO),
         Effective, Gas, None, "integral", "Local gap conductance: integrated over the Gaussian gap distribution or lumped at the mean separation", "";
@@ -339,13 +339,13 @@ params! {
         "400", "Number of uniform rings of the radial grid, for reference runs (default: graded rings chosen for the accuracy target)", "";
     /// Accuracy target of the full model's grid.
     Accuracy = "accuracy", Q(Quantity::Dimensionless), Effective, Numerics, None,
-        "1e-4", "Relative accuracy of P0 and a_L the graded grid is refined to, in [1e-8, 0.1] (default 1e-4)", "";
+        "1e-4", "Relative accuracy of P0 and a_L the graded grid is refined to, in {range} (default {default})", "";
     /// Form removed from a measured trace.
     Form = "form", Kind::Choice(&<crate::choices::Form as Choice>::INFO), Effective, Surface, None,
         "line", "Form removed from the trace before its parameters are computed", "";
     /// Degree of a polynomial form.
     FormDegree = "form_degree", Kind::Count { min: 1, max: 10 }, Effective, Surface, None,
-        "2", "Degree of the polynomial form, 1 to 10 (default 2)", "";
+        "2", "Degree of the polynomial form, {range} (default {default})", "";
     /// Waviness cutoff of the Gaussian filter.
     Cutoff = "cutoff", Q(Quantity::Length), Effective, Surface, None,
         "0.8mm", "Waviness cutoff lambda_c of the ISO 16610-21 Gaussian filter, e.g. 0.8mm (absent: no filter)", "";
@@ -364,13 +364,13 @@ params! {
     /// Number of samples of an uncertainty run.
     Samples = "samples", Kind::Count { min: crate::limits::MIN_SAMPLES, max: crate::limits::MAX_SAMPLES },
         Effective, Uncertainty, None, "4096",
-        "Samples of the inputs (Sobol': rounded up to a power of two, at most 65536; default 1024)", "";
+        "Samples of the inputs (Sobol': rounded up to a power of two, at most 65536; default {default})", "";
     /// How samples are drawn.
     Sampling = "sampling", Kind::Choice(&<crate::choices::Sampling as Choice>::INFO),
         Effective, Uncertainty, None, "sobol", "How the inputs are sampled", "";
     /// Seed of the sampling.
     Seed = "seed", Kind::Count { min: 0, max: u32::MAX as u64 }, Effective, Uncertainty, None,
-        "0", "Seed of the scrambling (Sobol') or of the random generator: the same seed gives the same samples (default 0)", "";
+        "0", "Seed of the scrambling (Sobol') or of the random generator: the same seed gives the same samples (default {default})", "";
     /// Sensitivity indices.
     Sensitivity = "sensitivity", Kind::Choice(&<crate::choices::Sensitivity as Choice>::INFO),
         Effective, Uncertainty, None, "sobol", "Sensitivity indices of every output to every varied input", "";
@@ -380,31 +380,31 @@ params! {
         "Add the thermal model's own scatter against the 205 vacuum measurements to the joint resistance", "";
     /// Pixels per side of the boundary-element grid.
     Grid = "grid", Kind::Count { min: 16, max: crate::limits::MAX_GRID }, Effective, Deterministic, None,
-        "256", "Pixels per side of the boundary-element grid (default 128)", "";
+        "256", "Pixels per side of the boundary-element grid (default {default})", "";
     /// Side of the simulated window.
     Window = "window", Q(Quantity::Length), Effective, Deterministic, None,
         "2mm", "Side of the square window simulated, e.g. 2mm (default: 5 times the Hertz contact radius)", "";
     /// Realisations of the surface.
     Seeds = "seeds", Kind::Count { min: 1, max: 10_000 }, Effective, Deterministic, None,
-        "40", "Surfaces realised (seeds 0, 1, ...), solved in parallel (default 8)", "";
+        "40", "Surfaces realised (seeds 0, 1, ...), solved in parallel (default {default})", "";
     /// Hurst exponent of the surface spectrum.
     Hurst = "hurst", Q(Quantity::Dimensionless), Effective, Deterministic, None,
-        "0.8", "Hurst exponent of the self-affine range of the surface's spectrum, in (0, 1] (default 0.8)", "";
+        "0.8", "Hurst exponent of the self-affine range of the surface's spectrum, in {range} (default {default})", "";
     /// Roll-off wavelength of the surface spectrum.
     Rolloff = "rolloff", Q(Quantity::Length), Effective, Deterministic, None,
         "250um", "Roll-off wavelength of the surface's spectrum, e.g. 250um (default: the window / 8); the short cutoff follows from sigma and m", "";
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
-        "60", "Maximum Newton iterations per pass (default 60)", "";
+        "60", "Maximum Newton iterations per pass (default {default})", "";
     /// Work limit of one solve.
     WorkLimit = "work_limit", Q(Quantity::Dimensionless), Effective, Numerics, None,
-        "2e10", "Most work one solve of the full model may spend, in multiply-adds, in [1e6, 1e15] (default 2e10, about 30 s of one core; with grid_points, 30 factorisations of its grid if more): a solve that needs more stops with an error instead of running without bound", "";
+        "2e10", "Most work one solve of the full model may spend, in multiply-adds, in {range} (default {default}, about 30 s of one core; with grid_points, 30 factorisations of its grid if more): a solve that needs more stops with an error instead of running without bound", "";
     /// Residual tolerance.
     Tolerance = "tolerance", Q(Quantity::Dimensionless), Effective, Numerics, None,
-        "1e-9", "Residual tolerance in units of sqrt(2) sigma, in (0, 1e-3] (default 1e-9)", "";
+        "1e-9", "Residual tolerance in units of sqrt(2) sigma, in {range} (default {default})", "";
     /// Edge pressure of the solver's domain.
     EdgePressure = "edge_pressure", Q(Quantity::Dimensionless), Effective, Numerics, None,
-        "1e-6", "Pressure at the domain's edge relative to P0, in (0, 1e-3]: the domain grows until it is below (default 1e-6)", "";
+        "1e-6", "Pressure at the domain's edge relative to P0, in {range}: the domain grows until it is below (default {default})", "";
 }
 
 /// The physical range of a numeric parameter: the values the rules checked when a case
@@ -459,19 +459,23 @@ impl Support {
     }
 }
 
+/// A number as a person writes it in a rule or a default: the shorter of its plain and
+/// its exponent form (`1e-8`, `0.1`, `2e10`, `60`, `5/3` as `1.6666666666666667`).
+pub fn short_number(x: f64) -> String {
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.to_string();
+    }
+    let (plain, exp) = (format!("{x}"), format!("{x:e}"));
+    if exp.len() < plain.len() {
+        exp
+    } else {
+        plain
+    }
+}
+
 impl fmt::Display for Support {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let end = |x: f64| {
-            if x.is_infinite() {
-                if x > 0.0 {
-                    "inf".to_string()
-                } else {
-                    "-inf".to_string()
-                }
-            } else {
-                format!("{x}")
-            }
-        };
+        let end = short_number;
         write!(
             f,
             "{}{}, {}{}",
@@ -504,6 +508,71 @@ impl Param {
         Some(s)
     }
 
+    /// The default of a setting whose default is a fixed number, where it has one: the
+    /// value the library falls back to when the key is absent and the one its help text
+    /// states (`{default}` there). Settings whose default depends on the case (the
+    /// deterministic window, the roll-off) have none here and say so in their help.
+    pub const fn default_value(self) -> Option<f64> {
+        use Param as P;
+        Some(match self {
+            P::Accuracy => 1e-4,
+            P::Tolerance => 1e-9,
+            P::EdgePressure => 1e-6,
+            P::MaxIterations => 60.0,
+            P::WorkLimit => crate::budget::DEFAULT_WORK_LIMIT as f64,
+            P::FormDegree => 2.0,
+            P::Samples => 1024.0,
+            P::Seed => 0.0,
+            P::Grid => 128.0,
+            P::Seeds => 8.0,
+            P::Hurst => 0.8,
+            _ => return None,
+        })
+    }
+
+    /// [`Param::default_value`] for a constant: `const DEFAULT_GRID: u64 =
+    /// Param::Grid.table_default() as u64;` (a parameter without a default in the table
+    /// fails to compile there).
+    pub const fn table_default(self) -> f64 {
+        match self.default_value() {
+            Some(v) => v,
+            None => panic!("a setting without a default in the parameter table"),
+        }
+    }
+
+    /// [`Param::default_value`] of a whole-number setting.
+    pub fn default_count(self) -> Option<u64> {
+        match (self.info().kind, self.default_value()) {
+            (Kind::Count { .. }, Some(v)) => Some(v as u64),
+            _ => None,
+        }
+    }
+
+    /// The rule a value of this parameter obeys, as a message's ending: `must be in [1e-8,
+    /// 0.1]` (its [`Param::support`]) or `must be an integer from 1 to 10000` (a count).
+    /// `None` for a parameter without a numeric range (choices, files).
+    pub fn rule(self) -> Option<String> {
+        match self.info().kind {
+            Kind::Count { min, max } => Some(count_rule(min, max)),
+            _ => self.support().map(|s| format!("must be in {s}")),
+        }
+    }
+
+    /// Checks `value` against [`Param::rule`]: in the support (a NaN never is), or a
+    /// whole number in the count's range. The error names the parameter.
+    pub fn check(self, value: f64) -> Result<f64, crate::error::ParamError> {
+        let ok = match self.info().kind {
+            Kind::Count { min, max } => {
+                value.fract() == 0.0 && value >= min as f64 && value <= max as f64
+            }
+            _ => self.support().is_none_or(|s| s.contains(value)),
+        };
+        match (ok, self.rule()) {
+            (false, Some(rule)) => Err(crate::error::ParamError::invalid(self, value, rule)),
+            _ => Ok(value),
+        }
+    }
+
     /// The parameter named `name` (its effective name, e.g. `modulus`), if any.
     pub fn from_name(name: &str) -> Option<Param> {
         Param::ALL.iter().copied().find(|p| p.info().name == name)
@@ -526,6 +595,11 @@ impl Param {
 /// Every key of the table, in table order (effective, then per body).
 pub fn all_keys() -> Vec<Key> {
     Param::ALL.iter().flat_map(|p| p.keys()).collect()
+}
+
+/// The rule of a whole-number parameter.
+pub fn count_rule(min: u64, max: u64) -> String {
+    format!("must be an integer from {min} to {max}")
 }
 
 /// One of the two bodies.
@@ -609,13 +683,27 @@ impl Key {
             .find(|k| k.spelled(front_end) == text)
     }
 
-    /// Help text of this key.
+    /// Help text of this key: the table's text with its range (`{range}`) and default
+    /// (`{default}`) filled in from [`Param::support`] (or the count's range) and
+    /// [`Param::default_value`], so that neither is typed twice.
     pub fn help(&self) -> String {
         let info = self.param.info();
-        match self.body {
+        let text = match self.body {
             None => info.help.to_string(),
             Some(b) => info.body_help.replace('#', &b.number().to_string()),
+        };
+        let range = match info.kind {
+            Kind::Count { min, max } => Some(format!("{min} to {max}")),
+            _ => self.param.support().map(|s| s.to_string()),
+        };
+        let mut text = text;
+        if let Some(r) = range {
+            text = text.replace("{range}", &r);
         }
+        if let Some(d) = self.param.default_value() {
+            text = text.replace("{default}", &short_number(d));
+        }
+        text
     }
 
     /// The SI unit a plain number of this key is read in (`m`, `Pa`, `W/mK`); none for
@@ -853,6 +941,69 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A rule typed once: every default the table holds is stated in its help through
+    /// `{default}` (not typed again), every placeholder is filled, and the help's range is
+    /// the support's.
+    #[test]
+    fn help_texts_take_their_ranges_and_defaults_from_the_table() {
+        for &p in Param::ALL {
+            let info = p.info();
+            let help = Key::effective(p).help();
+            assert!(
+                !help.contains('{'),
+                "{}: unfilled placeholder in {help:?}",
+                info.name
+            );
+            if let Some(d) = p.default_value() {
+                assert!(
+                    info.help.contains("{default}"),
+                    "{}: its default {d} is not stated through {{default}}",
+                    info.name
+                );
+                // the default obeys the parameter's own rule
+                assert!(
+                    p.check(d).is_ok(),
+                    "{}: default {d} breaks its rule",
+                    info.name
+                );
+            }
+            if let Some(s) = p.support() {
+                let shown = format!("in {s}");
+                // (gamma's (1, 5/3] keeps its fraction: the same set, as a person writes it)
+                let typed = info.help.contains(", in (") || info.help.contains(", in [");
+                if typed && p != Param::GasHeatCapacityRatio {
+                    assert!(
+                        help.contains(&shown),
+                        "{}: {help:?} does not show {shown}",
+                        info.name
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_parameters_check_is_its_support_or_its_count() {
+        let acc = Param::Accuracy;
+        assert!(acc.check(1e-8).is_ok() && acc.check(0.1).is_ok());
+        for bad in [0.0, 0.2, f64::NAN, -1e-4] {
+            let e = acc.check(bad).unwrap_err().to_string();
+            assert!(
+                e.starts_with("accuracy = ") && e.ends_with("must be in [1e-8, 0.1]"),
+                "{e}"
+            );
+        }
+        assert!(Param::Tolerance.check(0.0).is_err() && Param::Tolerance.check(1e-3).is_ok());
+        let e = Param::MaxIterations.check(2.5).unwrap_err().to_string();
+        assert!(e.ends_with("must be an integer from 1 to 10000"), "{e}");
+        assert_eq!(Param::Grid.default_count(), Some(128));
+        assert_eq!(short_number(1e-8), "1e-8");
+        assert_eq!(short_number(0.1), "0.1");
+        assert_eq!(short_number(2e10), "2e10");
+        assert_eq!(short_number(60.0), "60");
+        assert_eq!(short_number(f64::NEG_INFINITY), "-inf");
+    }
 
     #[test]
     fn spellings() {

@@ -1,6 +1,7 @@
 //! Numerical settings of the full model, checked by setters.
 
 use crate::error::ParamError;
+use crate::params::Param;
 
 /// Numerical settings of the full numerical model. By default the grid is chosen for the
 /// accuracy target (graded rings, `P0` and `a_L` within 1e-4 relative of the converged
@@ -24,10 +25,10 @@ impl Default for SolverConfig {
     fn default() -> Self {
         Self {
             grid_points: None,
-            tolerance: 1e-9,
+            tolerance: Param::Tolerance.table_default(),
             load_tolerance: 1e-10,
-            max_iterations: 60,
-            edge_pressure: 1e-6,
+            max_iterations: Param::MaxIterations.table_default() as usize,
+            edge_pressure: Param::EdgePressure.table_default(),
             accuracy: Self::DEFAULT_ACCURACY,
             work_limit: None,
             hertz_limit: true,
@@ -37,18 +38,12 @@ impl Default for SolverConfig {
 
 impl SolverConfig {
     /// The default accuracy target: relative error of `P0` and `a_L`.
-    pub const DEFAULT_ACCURACY: f64 = 1e-4;
+    pub const DEFAULT_ACCURACY: f64 = Param::Accuracy.table_default();
 
     /// Relative accuracy of `P0` and `a_L` that the graded grid is refined to, in
-    /// [1e-8, 0.1]. Default 1e-4. Ignored with a fixed `grid_points`.
+    /// the range and default of [`Param::Accuracy`] in the table ([1e-8, 0.1], 1e-4). Ignored with a fixed `grid_points`.
     pub fn accuracy(mut self, accuracy: f64) -> Result<Self, ParamError> {
-        if !(1e-8..=0.1).contains(&accuracy) {
-            return Err(ParamError::invalid(
-                crate::params::Param::Accuracy,
-                accuracy,
-                "must be in [1e-8, 0.1]",
-            ));
-        }
+        Param::Accuracy.check(accuracy)?;
         self.accuracy = accuracy;
         Ok(self)
     }
@@ -64,7 +59,7 @@ impl SolverConfig {
     pub fn grid_points(mut self, n: usize) -> Result<Self, ParamError> {
         if !(16..=crate::limits::max_grid_points() as usize).contains(&n) {
             return Err(ParamError::invalid(
-                crate::params::Param::GridPoints,
+                Param::GridPoints,
                 n as f64,
                 crate::limits::grid_points_rule(),
             ));
@@ -74,15 +69,9 @@ impl SolverConfig {
     }
 
     /// Tolerance on the residual of the discrete separation equations, in units of
-    /// `sqrt(2) sigma` (the scale of `lambda`), in (0, 1e-3]. Default 1e-9.
+    /// `sqrt(2) sigma` (the scale of `lambda`), in the range of [`Param::Tolerance`] ((0, 1e-3]; default 1e-9).
     pub fn tolerance(mut self, tol: f64) -> Result<Self, ParamError> {
-        if !(tol > 0.0 && tol <= 1e-3) {
-            return Err(ParamError::invalid(
-                crate::params::Param::Tolerance,
-                tol,
-                "must be in (0, 1e-3]",
-            ));
-        }
+        Param::Tolerance.check(tol)?;
         self.tolerance = tol;
         Ok(self)
     }
@@ -101,45 +90,29 @@ impl SolverConfig {
         Ok(self)
     }
 
-    /// Maximum Newton iterations per pass, 1 to 10 000. Default 60.
+    /// Maximum Newton iterations per pass, in the range of [`Param::MaxIterations`] (1 to 10 000; default 60).
     pub fn max_iterations(mut self, n: usize) -> Result<Self, ParamError> {
-        if !(1..=10_000).contains(&n) {
-            return Err(ParamError::invalid(
-                crate::params::Param::MaxIterations,
-                n as f64,
-                "must be an integer from 1 to 10000",
-            ));
-        }
+        Param::MaxIterations.check(n as f64)?;
         self.max_iterations = n;
         Ok(self)
     }
 
-    /// Pressure at the outer edge of the domain relative to `P0`, in (0, 1e-3]. The
-    /// domain is enlarged until the edge pressure is below it. Default 1e-6.
+    /// Pressure at the outer edge of the domain relative to `P0`, in the range of
+    /// [`Param::EdgePressure`] ((0, 1e-3]; default 1e-6). The domain is enlarged until the
+    /// edge pressure is below it.
     pub fn edge_pressure(mut self, ratio: f64) -> Result<Self, ParamError> {
-        if !(ratio > 0.0 && ratio <= 1e-3) {
-            return Err(ParamError::invalid(
-                crate::params::Param::EdgePressure,
-                ratio,
-                "must be in (0, 1e-3]",
-            ));
-        }
+        Param::EdgePressure.check(ratio)?;
         self.edge_pressure = ratio;
         Ok(self)
     }
 
-    /// Most work one solve may spend, multiply-adds ([`crate::budget`]), in [1e6, 1e15].
+    /// Most work one solve may spend, multiply-adds ([`crate::budget`]), in the range of
+    /// [`Param::WorkLimit`] ([1e6, 1e15]).
     /// Default [`crate::budget::default_work_limit`] (2e10; with a fixed grid at least 30
     /// factorisations of it). A solve that needs more ends with
     /// [`crate::SolveError::WorkLimit`].
     pub fn work_limit(mut self, limit: f64) -> Result<Self, ParamError> {
-        if !(1e6..=1e15).contains(&limit) {
-            return Err(ParamError::invalid(
-                crate::params::Param::WorkLimit,
-                limit,
-                "must be in [1e6, 1e15]",
-            ));
-        }
+        Param::WorkLimit.check(limit)?;
         self.work_limit = Some(limit as u64);
         Ok(self)
     }

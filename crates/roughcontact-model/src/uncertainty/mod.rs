@@ -46,7 +46,7 @@ pub use crate::limits::{MAX_SAMPLES, MIN_SAMPLES};
 /// Most Sobol' samples (the sequence's length in `sobol_burley`).
 pub const MAX_SOBOL_SAMPLES: u64 = 1 << 16;
 /// Samples when none are asked for.
-pub const DEFAULT_SAMPLES: u64 = 1024;
+pub const DEFAULT_SAMPLES: u64 = crate::params::Param::Samples.table_default() as u64;
 /// Most model evaluations of one plan (samples, times inputs + 2 with sensitivity): the
 /// statistics need every evaluated row with its results (a few kB each), so this bounds
 /// the memory to a few GB.
@@ -136,20 +136,9 @@ impl Plan {
                 "an uncertainty run needs at least one input to vary (e.g. roughness=10%)",
             ));
         }
-        if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&samples) {
-            return Err(ParamError::invalid(
-                samples_name,
-                samples as f64,
-                format!("must be an integer from {MIN_SAMPLES} to {MAX_SAMPLES}"),
-            ));
-        }
-        let seed = u32::try_from(seed).map_err(|_| {
-            ParamError::invalid(
-                Name::Key(Key::effective(crate::params::Param::Seed)),
-                seed as f64,
-                format!("must be an integer from 0 to {}", u32::MAX),
-            )
-        })?;
+        crate::params::Param::Samples.check(samples as f64)?;
+        crate::params::Param::Seed.check(seed as f64)?;
+        let seed = seed as u32; // in range: checked above
         let mut diagnostics = Vec::new();
         let samples = match sampling {
             Sampling::Random => samples,

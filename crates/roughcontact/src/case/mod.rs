@@ -130,10 +130,7 @@ pub fn expected(kind: Kind) -> String {
     }
 }
 
-/// The rule of a whole-number parameter.
-pub fn count_rule(min: u64, max: u64) -> String {
-    format!("must be an integer from {min} to {max}")
-}
+pub use crate::params::count_rule;
 
 impl CaseSpec {
     /// An empty case.

@@ -17,11 +17,11 @@ use crate::params::Param;
 use crate::solver::Solver;
 
 /// Pixels per side when none are given.
-pub const DEFAULT_GRID: u64 = 128;
+pub const DEFAULT_GRID: u64 = Param::Grid.table_default() as u64;
 /// Seeds when none are given.
-pub const DEFAULT_SEEDS: u64 = 8;
+pub const DEFAULT_SEEDS: u64 = Param::Seeds.table_default() as u64;
 /// Hurst exponent when none is given.
-pub const DEFAULT_HURST: f64 = 0.8;
+pub const DEFAULT_HURST: f64 = Param::Hurst.table_default();
 /// The window when none is given, in macrocontact radii of the approximate model.
 pub const WINDOW_IN_RADII: f64 = 5.0;
 /// The smallest window, in macrocontact radii of the approximate model: the pressure must

@@ -989,6 +989,8 @@ pub fn surface_of(
         .transpose()
         .map_err(Ok)?;
     let form: crate::trace::Form = case.choice(Param::Form);
-    let degree = case.count(Param::FormDegree).unwrap_or(2) as usize;
+    let degree = case
+        .count(Param::FormDegree)
+        .unwrap_or(Param::FormDegree.table_default() as u64) as usize;
     crate::trace::analyse(trace, form, degree, cutoff).map_err(Err)
 }
