@@ -42,6 +42,7 @@ pub mod case;
 #[doc(hidden)]
 pub mod fuzz_checks;
 pub mod report;
+pub mod summary;
 pub mod validation;
 
 pub use case::CaseSpec;

@@ -4,12 +4,12 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use roughcontact::fit::{self, FitReport, FormFit, StudyPoint};
+use roughcontact::fit::{self, FitReport, StudyPoint};
 use serde::Serialize;
 
 use crate::case_input::read_text;
 use crate::error::CliError;
-use crate::output::{self, FormatArgs, Summary};
+use crate::output::{self, FormatArgs, Summarise, Summary};
 use roughcontact::resume::MAX_RESUME_FILE;
 
 /// Arguments of `roughcontact fit`.
@@ -58,71 +58,11 @@ pub fn run(args: &FitArgs) -> Result<(), CliError> {
 #[serde(transparent)]
 struct Study<'a>(&'a FitReport, #[serde(skip)] &'a PathBuf);
 
-impl Summary for Study<'_> {
+impl Summarise for Study<'_> {
     fn diagnostics(&self) -> Vec<&roughcontact::diagnostics::Diagnostics> {
         Vec::new()
     }
-    fn summary(&self) -> String {
-        use std::fmt::Write as _;
-        let (r, path) = (self.0, self.1);
-        let mut out = String::new();
-        let pct = |x: f64| format!("{:.2} %", 100.0 * x);
-        let _ = writeln!(
-            out,
-            "Fits to {} solved cases of {}",
-            r.points,
-            path.display()
-        );
-        let _ = writeln!(out, "relative errors (value / full model - 1): RMS, max\n");
-        let pm = |f: &FormFit, name: &str| {
-            format!(
-                "{name} = {} +- {}",
-                output::significant(f.coefficients[name], 5),
-                output::significant(f.uncertainties[name], 2)
-            )
-        };
-        for (title, f, names) in [
-            ("Eq. (24)  P0' = 1/(1 + c alpha tau^d)", &r.eq24, ["c", "d"]),
-            (
-                "Eq. (26)  a_L' = c0 sqrt(alpha + c0^-2 tau^2e) / tau^e",
-                &r.eq26,
-                ["c0", "e"],
-            ),
-        ] {
-            let _ = writeln!(out, "{title}");
-            let _ = writeln!(out, "  refitted: {}, {}", pm(f, names[0]), pm(f, names[1]));
-            let _ = writeln!(
-                out,
-                "            RMS {}, max {}",
-                pct(f.rms_relative_error),
-                pct(f.max_relative_error)
-            );
-            let _ = writeln!(
-                out,
-                "  paper's:  RMS {}, max {}\n",
-                pct(f.paper.rms_relative_error),
-                pct(f.paper.max_relative_error)
-            );
-        }
-        let (ip, ia) = (
-            &r.improved.max_pressure_ratio,
-            &r.improved.macrocontact_radius_ratio,
-        );
-        let _ = writeln!(
-            out,
-            "Improved correlation in (alpha, H_mic/P0_Hz) ({} coefficients each)",
-            ip.coefficients.len()
-        );
-        for (name, f) in [("P0': ", ip), ("a_L':", ia)] {
-            let _ = writeln!(
-                out,
-                "  {name} refitted RMS {}, max {};  builtin RMS {}, max {}",
-                pct(f.rms_relative_error),
-                pct(f.max_relative_error),
-                pct(f.builtin.rms_relative_error),
-                pct(f.builtin.max_relative_error)
-            );
-        }
-        out
+    fn summary(&self) -> Summary {
+        roughcontact::summary::fit(self.0, &self.1.display().to_string())
     }
 }

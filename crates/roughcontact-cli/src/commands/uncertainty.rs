@@ -19,7 +19,7 @@ use crate::case_input::UncertaintyCase;
 use crate::error::{AtCase, CliError};
 use crate::figures::chart::{self, Chart, Kind, Legend, Series};
 use crate::output::file::{self, StreamMode};
-use crate::output::{self, FormatArgs, Summary, Table};
+use crate::output::{self, FormatArgs, Summarise, Summary};
 
 /// Arguments of `roughcontact uncertainty`.
 #[derive(Debug, Args)]
@@ -452,82 +452,9 @@ impl serde::Serialize for Shown<'_> {
     }
 }
 
-impl Summary for Shown<'_> {
-    fn summary(&self) -> String {
-        let r = self.report;
-        let mut t = Table::new(format!(
-            "Uncertainty of {} ({} {} samples, seed {}, {} evaluations)",
-            r.evaluate, r.samples, r.sampling, r.seed, r.evaluations
-        ));
-        for i in &r.inputs {
-            let d = &i.distribution;
-            let unit = roughcontact::Key::parse(&i.name, FrontEnd::Toml)
-                .and_then(|k| k.si_unit())
-                .map_or(String::new(), |u| format!(" {u}"));
-            let mut text = format!("{:?}", d.shape).to_lowercase();
-            for (name, v) in [
-                ("mean", d.mean),
-                ("std", d.std),
-                ("lower", d.lower),
-                ("mode", d.mode),
-                ("upper", d.upper),
-            ] {
-                if let Some(v) = v {
-                    text.push_str(&format!(" {name} {}{unit}", output::significant(v, 5)));
-                }
-            }
-            if i.truncated_mass > 1e-6 {
-                text.push_str(&format!(" (truncated to {})", i.support));
-            }
-            t.row(format!("input {}", i.name), text);
-        }
-        t.gap();
-        let main: Vec<&String> = r
-            .outputs
-            .keys()
-            .filter(|k| !k.contains('.') || k.as_str() == self.result)
-            .collect();
-        for k in main {
-            let o = &r.outputs[k];
-            let unit = r.units.get(k).map_or(String::new(), |u| format!(" {u}"));
-            let p: Vec<String> = o
-                .percentiles
-                .iter()
-                .map(|(n, v)| format!("{n} {}{unit}", output::significant(*v, 5)))
-                .collect();
-            t.row(
-                k.clone(),
-                format!(
-                    "{}{unit} +- {}{unit} ({})",
-                    output::significant(o.mean, 5),
-                    output::significant(o.std, 3),
-                    p.join(", ")
-                ),
-            );
-        }
-        t.gap();
-        t.row("failed samples", r.failed.count.to_string());
-        if let Some(Some(ix)) = r
-            .sensitivity
-            .as_ref()
-            .map(|s| s.get(self.result).cloned().flatten())
-        {
-            t.gap();
-            let mut rows: Vec<_> = ix.iter().collect();
-            rows.sort_by(|a, b| b.1.total.total_cmp(&a.1.total));
-            for (name, i) in rows {
-                t.row(
-                    format!("{} <- {name}", self.result),
-                    format!(
-                        "first order {:.3} +- {:.3}, total {:.3} +- {:.3}",
-                        i.first_order, i.first_order_conf, i.total, i.total_conf
-                    ),
-                );
-            }
-        }
-        let mut text = t.render();
-        text.push_str("(all results: --format json)\n");
-        text
+impl Summarise for Shown<'_> {
+    fn summary(&self) -> Summary {
+        roughcontact::summary::uncertainty(self.report, self.result)
     }
 
     fn diagnostics(&self) -> Vec<&roughcontact::diagnostics::Diagnostics> {

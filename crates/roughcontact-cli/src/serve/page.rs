@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use super::http::{ApiError, ErrorDetail};
 use crate::figures;
-use crate::output::Summary;
+use crate::output::Summarise;
 
 /// The command whose keys the form holds (its groups include those of hertz and solve).
 pub const FORM_COMMAND: Command = Command::Thermal;
@@ -62,9 +62,10 @@ pub struct View {
 
 /// The sections of a summary from its tables' data (titles trimmed, gaps left out): the
 /// page shows what the CLI's table shows, without reading its text back.
-pub fn sections(tables: &[crate::output::Table]) -> Vec<Section> {
-    tables
-        .iter()
+pub fn sections(summary: &crate::output::Summary) -> Vec<Section> {
+    summary
+        .tables()
+        .into_iter()
         .map(|t| Section {
             title: t.title().trim().to_string(),
             rows: t
@@ -95,10 +96,10 @@ pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
         match report::thermal(case, solver) {
             Ok(t) => {
                 let chart = resistance_against_load(case, solver);
-                (t.tables(), rendered(&t), to_value(&t)?, None, svg(chart)?)
+                (t.summary(), rendered(&t), to_value(&t)?, None, svg(chart)?)
             }
             Err(e) => (
-                solved.tables(),
+                solved.summary(),
                 rendered(&solved),
                 to_value(&solved)?,
                 Some(ApiError::solve(&e).body().error.clone()),
@@ -123,7 +124,7 @@ fn to_value<T: Serialize>(value: &T) -> Result<serde_json::Value, ApiError> {
     serde_json::to_value(value).map_err(|e| ApiError::internal(&e.to_string()))
 }
 
-fn rendered<S: Summary>(r: &S) -> (Vec<String>, Vec<String>) {
+fn rendered<S: Summarise>(r: &S) -> (Vec<String>, Vec<String>) {
     let (mut warnings, mut notes) = (Vec::new(), Vec::new());
     for d in r.diagnostics() {
         for (level, message) in d.rendered(FrontEnd::Toml) {
@@ -297,7 +298,7 @@ fn example_json() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::output::Table;
+    use roughcontact::summary::{Summary, Table};
 
     #[test]
     fn sections_are_the_tables_data() {
@@ -308,7 +309,7 @@ mod tests {
         let mut u = Table::new("\nSecond");
         u.row("x", "1 m").row("", "a continued value");
         assert_eq!(
-            sections(&[t, u]),
+            sections(&Summary::of([t.into(), u.into()])),
             vec![
                 Section {
                     title: "Title line".into(),

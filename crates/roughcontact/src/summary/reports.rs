@@ -1,18 +1,20 @@
 //! The readable summaries of the library's results (the `table` format).
 
-use roughcontact::conforming::HardnessMethod;
-use roughcontact::correlations::{CorrelationSet, RadiusCorrelation, Regime};
-use roughcontact::diagnostics::Diagnostics;
-use roughcontact::report::{
+use crate::conforming::HardnessMethod;
+use crate::correlations::{CorrelationSet, RadiusCorrelation, Regime};
+use crate::diagnostics::Diagnostics;
+use crate::report::{
     ApproxReport, BothReport, CompareReport, ConformingReport, FullReport, HertzReport,
     Macrocontact, Mechanics, Model, SolveReport, ThermalOutcome, ThermalReport,
 };
-use roughcontact::validation::{ConformingValidation, Errors, Group, ThermalValidation};
+use crate::validation::{ConformingValidation, Errors, ThermalValidation};
 
-use super::{area, force, length, pressure, significant, Summary, Table};
+use super::{
+    area, force, length, pressure, significant, Columns, Section, Summarise, Summary, Table,
+};
 
 /// Where inputs came from: measured surfaces and library values, one row per body each.
-fn origin_rows(t: &mut Table, origins: &roughcontact::report::InputOrigins) {
+fn origin_rows(t: &mut Table, origins: &crate::report::InputOrigins) {
     measured_rows(t, &origins.surfaces);
     library_rows(t, &origins.materials);
 }
@@ -26,7 +28,7 @@ fn alpha_tau_row(t: &mut Table, alpha: f64, tau: f64) -> &mut Table {
 }
 
 /// One row per body whose roughness and slope were measured from a file.
-fn measured_rows(t: &mut Table, surfaces: &[roughcontact::case::MeasuredSurface]) {
+fn measured_rows(t: &mut Table, surfaces: &[crate::case::MeasuredSurface]) {
     for m in surfaces {
         let what = if m.height_map.is_some() {
             "height map"
@@ -47,7 +49,7 @@ fn measured_rows(t: &mut Table, surfaces: &[roughcontact::case::MeasuredSurface]
 
 /// One row per body whose values came from the materials library: the entry, the keys it
 /// gave and their sources, the alloy's spread of c1 when the entry is the alloy default.
-fn library_rows(t: &mut Table, materials: &[roughcontact::case::LibraryValues]) {
+fn library_rows(t: &mut Table, materials: &[crate::case::LibraryValues]) {
     for m in materials {
         let mut sources: Vec<&str> = Vec::new();
         for v in &m.values {
@@ -60,7 +62,7 @@ fn library_rows(t: &mut Table, materials: &[roughcontact::case::LibraryValues]) 
             .iter()
             .map(|v| {
                 let name = v.key.rsplit('.').next().unwrap_or(&v.key).to_string();
-                let conductivity = roughcontact::Param::Conductivity.info().name;
+                let conductivity = crate::Param::Conductivity.info().name;
                 match (name.as_str(), m.conductivity_temperature) {
                     (n, Some(temp)) if n == conductivity => format!(
                         "conductivity {} W/(m K) at {} K",
@@ -98,7 +100,7 @@ fn library_rows(t: &mut Table, materials: &[roughcontact::case::LibraryValues]) 
 
 /// The diagnostics of the measured surfaces' traces and maps (coarse sampling, heights
 /// far from Gaussian, anisotropy), shown with the result's own.
-fn measured_diagnostics(surfaces: &[roughcontact::case::MeasuredSurface]) -> Vec<&Diagnostics> {
+fn measured_diagnostics(surfaces: &[crate::case::MeasuredSurface]) -> Vec<&Diagnostics> {
     surfaces
         .iter()
         .flat_map(|m| {
@@ -110,11 +112,11 @@ fn measured_diagnostics(surfaces: &[roughcontact::case::MeasuredSurface]) -> Vec
         .collect()
 }
 
-impl Summary for roughcontact::trace::SurfaceReport {
+impl Summarise for crate::trace::SurfaceReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
     }
-    fn summary(&self) -> String {
+    fn summary(&self) -> Summary {
         let um = |v: f64| format!("{} um", significant(v * 1e6, 4));
         let mut t = Table::new(format!(
             "Surface parameters of a trace ({} points, {} evaluated)",
@@ -156,7 +158,7 @@ impl Summary for roughcontact::trace::SurfaceReport {
             "form removed, cutoff",
             format!(
                 "{}{}, {}",
-                roughcontact::params::Choice::name(self.form),
+                crate::params::Choice::name(self.form),
                 self.form_degree
                     .map(|d| format!(" of degree {d}"))
                     .unwrap_or_default(),
@@ -166,12 +168,12 @@ impl Summary for roughcontact::trace::SurfaceReport {
                 ))
             ),
         );
-        t.render()
+        t.into()
     }
 }
 
-impl Summary for roughcontact::heightmap::MapReport {
-    fn summary(&self) -> String {
+impl Summarise for crate::heightmap::MapReport {
+    fn summary(&self) -> Summary {
         let mut t = Table::new(format!(
             "Height map: {} x {} pixels of {} (plane removed; ISO 25178)",
             self.rows,
@@ -199,22 +201,22 @@ impl Summary for roughcontact::heightmap::MapReport {
                     significant(self.kurtosis, 3)
                 ),
             );
-        t.render()
+        t.into()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
     }
 }
 
-impl Summary for roughcontact::report::GasReport {
+impl Summarise for crate::report::GasReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
     }
-    fn summary(&self) -> String {
+    fn summary(&self) -> Summary {
         let p = &self.properties;
         let mut t = Table::new(format!(
             "Gas properties: {} at {} K",
-            roughcontact::params::Choice::name(self.gas),
+            crate::params::Choice::name(self.gas),
             significant(self.temperature, 6)
         ));
         t.row(
@@ -247,12 +249,12 @@ impl Summary for roughcontact::report::GasReport {
         if let Some([lo, hi]) = self.valid_range {
             t.row("data valid", format!("{lo} K to {hi} K"));
         }
-        t.render()
+        t.into()
     }
 }
 
-impl Summary for HertzReport {
-    fn summary(&self) -> String {
+impl Summarise for HertzReport {
+    fn summary(&self) -> Summary {
         let c = &self.input.contact;
         let mut t = Table::new("Hertz sphere-flat contact (Bahrami et al. 2004, Eq. 16)");
         t.row("load F", force(self.input.load))
@@ -270,7 +272,7 @@ impl Summary for HertzReport {
             t.row("alpha (Eq. 22)", significant(a, 5));
         }
         t.row("tau (Eq. 23)", significant(self.tau, 5));
-        t.render()
+        t.into()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         let mut own = vec![&self.diagnostics];
@@ -340,7 +342,7 @@ pub fn full_table(s: &FullReport) -> Table {
             s.convergence.load_error
         ),
     );
-    let hertz_limit = s.convergence.grid == roughcontact::solver::GridKind::HertzLimit;
+    let hertz_limit = s.convergence.grid == crate::solver::GridKind::HertzLimit;
     if hertz_limit {
         t.row(
             "solved",
@@ -504,17 +506,15 @@ fn both_table(b: &BothReport) -> Table {
     t
 }
 
-impl Summary for SolveReport {
-    fn summary(&self) -> String {
-        self.tables().iter().map(Table::render).collect()
-    }
-    fn tables(&self) -> Vec<Table> {
-        vec![match self {
+impl Summarise for SolveReport {
+    fn summary(&self) -> Summary {
+        match self {
             SolveReport::Full(f) => full_table(f),
             SolveReport::Approx(a) => approx_table(a),
             SolveReport::Both(b) => both_table(b),
             SolveReport::Conforming(c) => conforming_table(c),
-        }]
+        }
+        .into()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         let (mut own, surfaces) = match self {
@@ -540,8 +540,8 @@ fn resistance_table(r: &ThermalReport) -> Table {
         _ => "Thermal joint resistance ({}), R_s from the full model's profiles",
     };
     let surroundings = match (&r.gas, &r.radiation) {
-        (Some(g), Some(_)) => format!("{}, radiation", roughcontact::params::Choice::name(g.gas)),
-        (Some(g), None) => roughcontact::params::Choice::name(g.gas).to_string(),
+        (Some(g), Some(_)) => format!("{}, radiation", crate::params::Choice::name(g.gas)),
+        (Some(g), None) => crate::params::Choice::name(g.gas).to_string(),
         (None, Some(_)) => "vacuum, radiation".to_string(),
         (None, None) => "vacuum".to_string(),
     };
@@ -551,7 +551,7 @@ fn resistance_table(r: &ThermalReport) -> Table {
             "gas, pressure, temperature",
             format!(
                 "{}, {}, {} K",
-                roughcontact::params::Choice::name(g.gas),
+                crate::params::Choice::name(g.gas),
                 pressure(g.pressure),
                 significant(g.temperature, 5)
             ),
@@ -570,7 +570,7 @@ fn resistance_table(r: &ThermalReport) -> Table {
                 "{:.3}, {:.3} ({}), {}",
                 g.accommodation[0],
                 g.accommodation[1],
-                roughcontact::params::Choice::name(g.accommodation_source[0]),
+                crate::params::Choice::name(g.accommodation_source[0]),
                 length(g.gas_parameter)
             ),
         );
@@ -713,12 +713,8 @@ fn thermal_tables(r: &ThermalReport) -> [Table; 2] {
     [mechanics, resistance_table(r)]
 }
 
-fn thermal_summary(r: &ThermalReport) -> String {
-    thermal_tables(r).iter().map(Table::render).collect()
-}
-
 /// The table of the two thermal models' differences (`model = both`).
-fn thermal_difference_table(b: &roughcontact::report::ThermalBoth) -> Table {
+fn thermal_difference_table(b: &crate::report::ThermalBoth) -> Table {
     let mut t = Table::new("\nCompact model vs full-model variant (approx / full - 1)");
     t.row(
         "joint resistance R_j",
@@ -739,26 +735,18 @@ fn thermal_diagnostics(r: &ThermalReport) -> &Diagnostics {
     }
 }
 
-impl Summary for ThermalOutcome {
-    fn summary(&self) -> String {
+impl Summarise for ThermalOutcome {
+    fn summary(&self) -> Summary {
         match self {
-            ThermalOutcome::One(r) => thermal_summary(r),
-            ThermalOutcome::Both(b) => format!(
-                "{}\n{}{}",
-                thermal_summary(&b.full),
-                thermal_summary(&b.approx),
-                thermal_difference_table(b).render()
+            ThermalOutcome::One(r) => Summary::of(thermal_tables(r).map(Section::Table)),
+            ThermalOutcome::Both(b) => Summary::of(
+                thermal_tables(&b.full)
+                    .map(Section::Table)
+                    .into_iter()
+                    .chain([Section::Text("\n".into())])
+                    .chain(thermal_tables(&b.approx).map(Section::Table))
+                    .chain([Section::Table(thermal_difference_table(b))]),
             ),
-        }
-    }
-    fn tables(&self) -> Vec<Table> {
-        match self {
-            ThermalOutcome::One(r) => thermal_tables(r).into(),
-            ThermalOutcome::Both(b) => thermal_tables(&b.full)
-                .into_iter()
-                .chain(thermal_tables(&b.approx))
-                .chain([thermal_difference_table(b)])
-                .collect(),
         }
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
@@ -782,8 +770,8 @@ impl Summary for ThermalOutcome {
     }
 }
 
-impl Summary for CompareReport {
-    fn summary(&self) -> String {
+impl Summarise for CompareReport {
+    fn summary(&self) -> Summary {
         let (p, e, hz) = (&self.plastic, &self.elastic, &self.hertz);
         let mut t = Table::new(
             "Plastic (Bahrami et al. 2004) vs elastic (Greenwood-Tripp 1967) asperities vs Hertz",
@@ -845,7 +833,7 @@ impl Summary for CompareReport {
                     area(e.real_contact_area)
                 ),
             );
-        t.render()
+        t.into()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         // both models' notes and warnings (one that both give is printed once)
@@ -853,141 +841,132 @@ impl Summary for CompareReport {
     }
 }
 
-impl Summary for ThermalValidation {
-    fn summary(&self) -> String {
-        use std::fmt::Write as _;
-        let mut out = String::new();
-        let _ = writeln!(
-            out,
-            "Thermal joint resistance vs measurements ({} points, {})",
+impl Summarise for ThermalValidation {
+    fn summary(&self) -> Summary {
+        let mut sections = vec![Section::Text(format!(
+            "Thermal joint resistance vs measurements ({} points, {})\n\
+             relative error = model / measured - 1; compact = thesis model (Eq. 26, compact R_s); full = full mechanics, R_s integrated (CMY correlation)\n\n",
             self.overall.compact.points, self.data
-        );
-        let _ = writeln!(out, "relative error = model / measured - 1; compact = thesis model (Eq. 26, compact R_s); full = full mechanics, R_s integrated (CMY correlation)\n");
-        let _ = writeln!(
-            out,
-            "  {:<22} {:>6} {:>14} {:>14} {:>14} {:>14}",
-            "programme", "points", "compact RMS", "compact mean", "full RMS", "full mean"
-        );
+        ))];
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
-        let mut line = |g: &Group| {
-            let _ = writeln!(
-                out,
-                "  {:<22} {:>6} {:>14} {:>14} {:>14} {:>14}",
-                g.programme,
-                g.compact.points,
+        let mut c = Columns::new(
+            &[
+                "programme",
+                "points",
+                "compact RMS",
+                "compact mean",
+                "full RMS",
+                "full mean",
+            ],
+            &[22, 6, 14, 14, 14, 14],
+        );
+        for g in self.programmes.iter().chain([&self.overall]) {
+            c.row(vec![
+                g.programme.clone(),
+                g.compact.points.to_string(),
                 pct(g.compact.rms_relative_error),
                 pct(g.compact.mean_relative_error),
                 pct(g.full.rms_relative_error),
-                pct(g.full.mean_relative_error)
-            );
-        };
-        self.programmes.iter().for_each(&mut line);
-        line(&self.overall);
+                pct(g.full.mean_relative_error),
+            ]);
+        }
+        sections.push(c.into());
         let failed: Vec<_> = self.points.iter().filter(|p| p.full.is_none()).collect();
         if !failed.is_empty() {
-            let _ = writeln!(
-                out,
-                "\n  full model not solved for {} points:",
-                failed.len()
-            );
+            let mut text = format!("\n  full model not solved for {} points:\n", failed.len());
             for p in failed {
-                let _ = writeln!(
-                    out,
-                    "    {}: {}",
+                text.push_str(&format!(
+                    "    {}: {}\n",
                     p.case_id,
                     p.full_error.as_deref().unwrap_or("")
-                );
+                ));
             }
+            sections.push(Section::Text(text));
         }
         let mut t = Table::new("\nCompact model vs the thesis' own model columns (RMS relative difference; the columns are\nrounded to about two decimals, and every row agrees within that rounding, see the tests)");
         let a = &self.thesis_agreement;
         t.row("R_s", pct(a.micro_resistance.rms_relative_error))
             .row("R_L", pct(a.macro_resistance.rms_relative_error))
             .row("R_j", pct(a.joint_resistance.rms_relative_error));
-        out.push_str(&t.render());
-        out
+        sections.push(t.into());
+        Summary::of(sections)
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
     }
 }
 
-impl Summary for ConformingValidation {
-    fn summary(&self) -> String {
-        use std::fmt::Write as _;
-        let mut out = String::new();
-        let _ = writeln!(
-            out,
-            "Contact conductance of flat-flat joints vs measurements ({} points, {})",
+impl Summarise for ConformingValidation {
+    fn summary(&self) -> Summary {
+        let head = Section::Text(format!(
+            "Contact conductance of flat-flat joints vs measurements ({} points, {})\n\
+             relative error = model / measured - 1; CMY correlation; implicit = Vickers law solved with the microcontact size (Eqs. 3, 10, 11), explicit = Song and Yovanovich\n\n",
             self.overall.points, self.data
-        );
-        let _ = writeln!(out, "relative error = model / measured - 1; CMY correlation; implicit = Vickers law solved with the microcontact size (Eqs. 3, 10, 11), explicit = Song and Yovanovich\n");
-        let _ = writeln!(
-            out,
-            "  {:<14} {:>6} {:>14} {:>14} {:>14} {:>14}",
-            "specimen", "points", "implicit RMS", "implicit mean", "explicit RMS", "explicit mean"
-        );
+        ));
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
+        let mut c = Columns::new(
+            &[
+                "specimen",
+                "points",
+                "implicit RMS",
+                "implicit mean",
+                "explicit RMS",
+                "explicit mean",
+            ],
+            &[14, 6, 14, 14, 14, 14],
+        );
         let mut line = |name: &str, a: &Errors, b: &Errors| {
-            let _ = writeln!(
-                out,
-                "  {:<14} {:>6} {:>14} {:>14} {:>14} {:>14}",
-                name,
-                a.points,
+            c.row(vec![
+                name.to_string(),
+                a.points.to_string(),
                 pct(a.rms),
                 pct(a.mean),
                 pct(b.rms),
-                pct(b.mean)
-            );
+                pct(b.mean),
+            ]);
         };
         for (a, b) in self.specimens.iter().zip(&self.explicit.specimens) {
             line(&a.specimen, &a.errors, &b.errors);
         }
         line("all", &self.overall, &self.explicit.overall);
-        out
+        Summary::of([head, c.into()])
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
     }
 }
 
-impl Summary for roughcontact::validation::GasValidation {
-    fn summary(&self) -> String {
-        use std::fmt::Write as _;
-        let mut out = String::new();
-        let _ = writeln!(
-            out,
-            "Joints in a gas vs measurements ({} points, {})",
+impl Summarise for crate::validation::GasValidation {
+    fn summary(&self) -> Summary {
+        let head = Section::Text(format!(
+            "Joints in a gas vs measurements ({} points, {})\n\
+             model h_j = measured vacuum h_c + h_g(Y) at the conforming model's separation; geometric mean of model / measured; accommodation: Song and Yovanovich's measured values\n\n",
             self.overall.points, self.data
-        );
-        let _ = writeln!(out, "model h_j = measured vacuum h_c + h_g(Y) at the conforming model's separation; geometric mean of model / measured; accommodation: Song and Yovanovich's measured values\n");
-        let _ = writeln!(
-            out,
-            "  {:<30} {:>6} {:>10} {:>10}",
-            "group", "points", "lumped", "integral"
-        );
+        ));
+        let mut c = Columns::new(&["group", "points", "lumped", "integral"], &[30, 6, 10, 10]);
         for g in self
             .gases
             .iter()
             .chain(&self.regimes)
             .chain(std::iter::once(&self.overall))
         {
-            let _ = writeln!(
-                out,
-                "  {:<30} {:>6} {:>10.3} {:>10.3}",
-                g.group, g.points, g.lumped, g.integral
-            );
+            c.row(vec![
+                g.group.clone(),
+                g.points.to_string(),
+                format!("{:.3}", g.lumped),
+                format!("{:.3}", g.integral),
+            ]);
         }
-        out
+        Summary::of([head, c.into()])
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
     }
 }
 
-impl Summary for roughcontact::materials::MaterialsReport {
-    fn summary(&self) -> String {
-        use roughcontact::materials::Conductivity;
+impl Summarise for crate::materials::MaterialsReport {
+    fn summary(&self) -> Summary {
+        use crate::materials::Conductivity;
         let mut t = Table::new(
             "Materials library (--material1, --material2): E from E' with nu; k, c1, c2 as measured",
         );
@@ -1024,9 +1003,241 @@ impl Summary for roughcontact::materials::MaterialsReport {
         }
         t.gap()
             .row("not yet (no sourced values)", self.not_yet.join(", "));
-        t.render()
+        t.into()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
+    }
+}
+
+fn estimate(e: &crate::report::Estimate, f: fn(f64) -> String) -> String {
+    match e.std_error {
+        Some(s) => format!("{} +- {}", f(e.mean), f(s)),
+        None => f(e.mean),
+    }
+}
+
+impl Summarise for crate::report::DeterministicReport {
+    fn summary(&self) -> Summary {
+        let mut t = Table::new(format!(
+            "Rough sphere on realised surfaces: {} seeds, {}^2 pixels of {} (window {})",
+            self.seeds,
+            self.grid,
+            length(self.pixel),
+            length(self.window)
+        ));
+        t.row(
+            "surface slope m (realised)",
+            estimate(&self.surface.slope, |x| significant(x, 4)),
+        )
+        .row(
+            "areal gradient (sqrt 2 m)",
+            estimate(&self.surface.gradient, |x| significant(x, 4)),
+        )
+        .row(
+            "surface",
+            match (
+                self.surface.hurst,
+                self.surface.rolloff,
+                self.surface.cutoff,
+            ) {
+                (Some(h), Some(r), Some(c)) => format!(
+                    "generated: Hurst {h}, roll-off {}, cutoff {}",
+                    length(r),
+                    length(c)
+                ),
+                _ => "the height map given".to_string(),
+            },
+        )
+        .gap()
+        .row(
+            "P0 (mean over r < a_Hz/4)",
+            format!(
+                "{}   full model {}   ratio {}",
+                estimate(&self.max_pressure, pressure),
+                pressure(self.full_model.max_pressure),
+                significant(self.max_pressure_ratio, 4)
+            ),
+        )
+        .row(
+            "a_L (1 % of P0)",
+            format!(
+                "{}   full model {}   ratio {}",
+                estimate(&self.macrocontact_radius, length),
+                length(self.full_model.macrocontact_radius),
+                significant(self.macrocontact_radius_ratio, 4)
+            ),
+        )
+        .row(
+            "a_L / a_Hz",
+            format!(
+                "{}   full model {}",
+                significant(self.macrocontact_radius.mean / self.hertz.contact_radius, 4),
+                significant(
+                    self.full_model.macrocontact_radius / self.hertz.contact_radius,
+                    4
+                )
+            ),
+        )
+        .row(
+            "A_r H / F",
+            format!(
+                "{}   full model {}",
+                estimate(&self.real_area_hardness_to_load, |x| significant(x, 4)),
+                significant(self.full_model.real_area_hardness_to_load, 4)
+            ),
+        )
+        .row(
+            "contact pixels at the hardness",
+            estimate(&self.plastic_fraction, |x| significant(x, 3)),
+        );
+        t.into()
+    }
+
+    fn diagnostics(&self) -> Vec<&crate::diagnostics::Diagnostics> {
+        vec![&self.diagnostics]
+    }
+}
+
+/// The summary of an uncertainty run, with the sensitivity indices of `result` (the
+/// output a person asked for; all of them are in the JSON).
+pub fn uncertainty(r: &crate::report::UncertaintyReport, result: &str) -> Summary {
+    {
+        let mut t = Table::new(format!(
+            "Uncertainty of {} ({} {} samples, seed {}, {} evaluations)",
+            r.evaluate, r.samples, r.sampling, r.seed, r.evaluations
+        ));
+        for i in &r.inputs {
+            let d = &i.distribution;
+            let unit = crate::Key::parse(&i.name, crate::params::FrontEnd::Toml)
+                .and_then(|k| k.si_unit())
+                .map_or(String::new(), |u| format!(" {u}"));
+            let mut text = format!("{:?}", d.shape).to_lowercase();
+            for (name, v) in [
+                ("mean", d.mean),
+                ("std", d.std),
+                ("lower", d.lower),
+                ("mode", d.mode),
+                ("upper", d.upper),
+            ] {
+                if let Some(v) = v {
+                    text.push_str(&format!(" {name} {}{unit}", significant(v, 5)));
+                }
+            }
+            if i.truncated_mass > 1e-6 {
+                text.push_str(&format!(" (truncated to {})", i.support));
+            }
+            t.row(format!("input {}", i.name), text);
+        }
+        t.gap();
+        let main: Vec<&String> = r
+            .outputs
+            .keys()
+            .filter(|k| !k.contains('.') || k.as_str() == result)
+            .collect();
+        for k in main {
+            let o = &r.outputs[k];
+            let unit = r.units.get(k).map_or(String::new(), |u| format!(" {u}"));
+            let p: Vec<String> = o
+                .percentiles
+                .iter()
+                .map(|(n, v)| format!("{n} {}{unit}", significant(*v, 5)))
+                .collect();
+            t.row(
+                k.clone(),
+                format!(
+                    "{}{unit} +- {}{unit} ({})",
+                    significant(o.mean, 5),
+                    significant(o.std, 3),
+                    p.join(", ")
+                ),
+            );
+        }
+        t.gap();
+        t.row("failed samples", r.failed.count.to_string());
+        if let Some(Some(ix)) = r
+            .sensitivity
+            .as_ref()
+            .map(|s| s.get(result).cloned().flatten())
+        {
+            t.gap();
+            let mut rows: Vec<_> = ix.iter().collect();
+            rows.sort_by(|a, b| b.1.total.total_cmp(&a.1.total));
+            for (name, i) in rows {
+                t.row(
+                    format!("{} <- {name}", result),
+                    format!(
+                        "first order {:.3} +- {:.3}, total {:.3} +- {:.3}",
+                        i.first_order, i.first_order_conf, i.total, i.total_conf
+                    ),
+                );
+            }
+        }
+        Summary::of([
+            t.into(),
+            Section::Text("(all results: --format json)\n".into()),
+        ])
+    }
+}
+
+/// The summary of the correlations' refit to `source`'s solved cases.
+pub fn fit(r: &crate::fit::FitReport, source: &str) -> Summary {
+    {
+        use std::fmt::Write as _;
+        let path = source;
+        let mut out = String::new();
+        let pct = |x: f64| format!("{:.2} %", 100.0 * x);
+        let _ = writeln!(out, "Fits to {} solved cases of {}", r.points, path);
+        let _ = writeln!(out, "relative errors (value / full model - 1): RMS, max\n");
+        let pm = |f: &crate::fit::FormFit, name: &str| {
+            format!(
+                "{name} = {} +- {}",
+                significant(f.coefficients[name], 5),
+                significant(f.uncertainties[name], 2)
+            )
+        };
+        for (title, f, names) in [
+            ("Eq. (24)  P0' = 1/(1 + c alpha tau^d)", &r.eq24, ["c", "d"]),
+            (
+                "Eq. (26)  a_L' = c0 sqrt(alpha + c0^-2 tau^2e) / tau^e",
+                &r.eq26,
+                ["c0", "e"],
+            ),
+        ] {
+            let _ = writeln!(out, "{title}");
+            let _ = writeln!(out, "  refitted: {}, {}", pm(f, names[0]), pm(f, names[1]));
+            let _ = writeln!(
+                out,
+                "            RMS {}, max {}",
+                pct(f.rms_relative_error),
+                pct(f.max_relative_error)
+            );
+            let _ = writeln!(
+                out,
+                "  paper's:  RMS {}, max {}\n",
+                pct(f.paper.rms_relative_error),
+                pct(f.paper.max_relative_error)
+            );
+        }
+        let (ip, ia) = (
+            &r.improved.max_pressure_ratio,
+            &r.improved.macrocontact_radius_ratio,
+        );
+        let _ = writeln!(
+            out,
+            "Improved correlation in (alpha, H_mic/P0_Hz) ({} coefficients each)",
+            ip.coefficients.len()
+        );
+        for (name, f) in [("P0': ", ip), ("a_L':", ia)] {
+            let _ = writeln!(
+                out,
+                "  {name} refitted RMS {}, max {};  builtin RMS {}, max {}",
+                pct(f.rms_relative_error),
+                pct(f.max_relative_error),
+                pct(f.builtin.rms_relative_error),
+                pct(f.builtin.max_relative_error)
+            );
+        }
+        Summary::of([Section::Text(out)])
     }
 }
