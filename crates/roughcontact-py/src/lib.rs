@@ -13,7 +13,7 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString};
 use serde::Serialize;
 
 use roughcontact::case::{CaseSpec, Input, Origin};
@@ -21,6 +21,7 @@ use roughcontact::correlations::{self, improved, RadiusCorrelation};
 use roughcontact::params::{Command, FrontEnd, Key, Kind};
 use roughcontact::report;
 use roughcontact::report::UncertaintyRun;
+use roughcontact::summary::{Section, Summarise};
 use roughcontact::sweep::{self, DimensionlessCase, Record};
 use roughcontact::uncertainty::{self, Evaluate, Sample};
 use roughcontact::{ParamError, SolveError, Solver};
@@ -218,9 +219,45 @@ fn to_python<'py, T: Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'p
     value_to_python(py, &v)
 }
 
+/// A result with its summary, as the Python wrapper takes it: `(the result as a dict, the
+/// summary's text, its sections as data)`; a section is `{"title", "rows": [(label,
+/// value)]}` (a table), `{"header", "rows": [[cells]]}` (a column table) or `{"text"}`.
+fn with_summary<'py, R: Serialize + Summarise>(
+    py: Python<'py>,
+    r: &R,
+) -> PyResult<Bound<'py, PyAny>> {
+    let data = to_python(py, r)?;
+    let summary = r.summary();
+    let sections = PyList::empty(py);
+    for s in &summary.sections {
+        let d = PyDict::new(py);
+        match s {
+            Section::Table(t) => {
+                d.set_item("title", t.title().trim())?;
+                let rows: Vec<(&str, &str)> = t
+                    .rows()
+                    .iter()
+                    .filter(|(l, v)| !(l.is_empty() && v.is_empty()))
+                    .map(|(l, v)| (l.trim(), v.trim()))
+                    .collect();
+                d.set_item("rows", rows)?;
+            }
+            Section::Columns(c) => {
+                d.set_item("header", c.header.clone())?;
+                d.set_item("rows", c.rows.clone())?;
+            }
+            Section::Text(t) => d.set_item("text", t.trim())?,
+        }
+        sections.append(d)?;
+    }
+    Ok((data, summary.render(), sections)
+        .into_pyobject(py)?
+        .into_any())
+}
+
 /// Runs a command of the library on the case of `kwargs` (without the GIL) and converts
-/// its result to Python.
-fn command<'py, R: Serialize + Send>(
+/// its result to Python, with its summary ([`with_summary`]).
+fn command<'py, R: Serialize + Send + Summarise>(
     py: Python<'py>,
     command: Command,
     kwargs: Option<&Bound<'py, PyDict>>,
@@ -230,7 +267,7 @@ fn command<'py, R: Serialize + Send>(
     let r = py
         .detach(|| run(&case, default_solver()))
         .map_err(solve_error)?;
-    to_python(py, &r)
+    with_summary(py, &r)
 }
 
 /// Smooth (Hertz) contact, Eq. (16): the `hertz` command's result as a dict.

@@ -409,3 +409,29 @@ def test_materials_by_name_as_on_the_command_line():
     assert json.loads(out.stdout)["joint_resistance"] == t.joint_resistance
     with pytest.raises(ValueError, match="did you mean ss304"):
         rc.solve(material1="ss3o4", radius="1mm")
+
+
+def _golden_stdout(name):
+    """The stdout of a golden CLI output (crates/roughcontact-cli/tests/golden)."""
+    text = (REPO / "crates" / "roughcontact-cli" / "tests" / "golden" / name).read_text()
+    return text.split("--- stdout\n", 1)[1].split("--- stderr\n", 1)[0]
+
+
+@pytest.mark.parametrize("function, golden, case", [
+    (rc.solve, "solve_full_table.txt", {}),
+    (rc.hertz, "hertz_table.txt", {}),
+    (rc.thermal, "thermal_table.txt", {"conductivity": "16.6W/mK", "body_radius": "12.5mm"}),
+])
+def test_repr_is_the_librarys_summary_as_the_cli_prints_it(function, golden, case):
+    """Python's repr renders the same summary the CLI prints (the golden files hold the
+    CLI's text); summary() gives its sections as data, with units in the values."""
+    want = _golden_stdout(golden)
+    r = function(**TABLE1, **case)
+    assert repr(r) + "\n" == want
+    sections = r.summary()
+    assert sections and sections[0]["title"] == want.splitlines()[0]
+    labels = dict(sections[0]["rows"])
+    assert labels["load F"] == "50 N"
+    # a nested part of a result has no summary of its own
+    nested = [r[k] for k in r.keys() if isinstance(r[k], rc.Result)]
+    assert nested and all(n.summary() == [] for n in nested)

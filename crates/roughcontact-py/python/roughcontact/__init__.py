@@ -59,12 +59,22 @@ __version__ = "0.1.0"
 
 class Result:
     """A command's result: the keys of the command line's ``--format json`` object as
-    attributes (nested objects are Results too) and :meth:`to_dict`."""
+    attributes (nested objects are Results too) and :meth:`to_dict`. A command's result
+    also has its summary (the library's, as the command line prints it): ``repr`` shows
+    it, :meth:`summary` gives its sections as data."""
 
-    __slots__ = ("_data",)
+    __slots__ = ("_data", "_summary")
 
-    def __init__(self, data):
+    def __init__(self, data, summary=None):
         object.__setattr__(self, "_data", data)
+        object.__setattr__(self, "_summary", summary)
+
+    def summary(self):
+        """The summary's sections, as the library builds them: a list of dicts, each
+        ``{"title": str, "rows": [(label, value with unit)]}`` (a table), ``{"header":
+        [str], "rows": [[str]]}`` (a table of columns) or ``{"text": str}`` (a note); an
+        empty list for a part of a result (a nested Result)."""
+        return [] if self._summary is None else self._summary[1]
 
     def __getattr__(self, name):
         try:
@@ -94,6 +104,8 @@ class Result:
         return self._data
 
     def __repr__(self):
+        if self._summary is not None:
+            return self._summary[0].rstrip("\n")
         scalars = ", ".join(f"{k}={v!r}" for k, v in self._data.items() if isinstance(v, (int, float, str)))
         return f"Result({scalars})"
 
@@ -133,10 +145,10 @@ def _warnings(data):
 
 def _command(native, summary, command):
     def call(**case):
-        data = native(**case)
+        data, text, sections = native(**case)
         for message in dict.fromkeys(_warnings(data)):
             warnings.warn(message, RangeWarning, stacklevel=2)
-        return Result(data)
+        return Result(data, (text, sections))
 
     call.__name__ = command
     call.__qualname__ = command
