@@ -27,6 +27,7 @@
 //! [`CaseSpec::microhardness`], [`CaseSpec::problem`], [`CaseSpec::approx_options`],
 //! [`CaseSpec::solver_config`].
 
+pub mod deterministic;
 mod library;
 mod measured;
 mod resolve;

@@ -6,30 +6,17 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::bem::ensemble::{self, EnsembleSpec};
-use crate::bem::surface::{SpectrumSpec, CUTOFF_PIXELS};
+use crate::bem::ensemble;
+use crate::bem::surface::CUTOFF_PIXELS;
 use crate::case::CaseSpec;
 use crate::diagnostics::Diagnostics;
 use crate::error::{ParamError, SolveError};
-use crate::hardness::Microhardness;
 use crate::hertz::HertzContact;
 use crate::params::Param;
 use crate::solver::Solver;
 
-/// Pixels per side when none are given.
-pub const DEFAULT_GRID: u64 = Param::Grid.table_default() as u64;
-/// Seeds when none are given.
-pub const DEFAULT_SEEDS: u64 = Param::Seeds.table_default() as u64;
-/// Hurst exponent when none is given.
-pub const DEFAULT_HURST: f64 = Param::Hurst.table_default();
-/// The window when none is given, in macrocontact radii of the approximate model.
-pub const WINDOW_IN_RADII: f64 = 5.0;
-/// The smallest window, in macrocontact radii of the approximate model: the pressure must
-/// have fallen to nothing well inside it (the half window is 1.25 a_L).
-pub const MIN_WINDOW_IN_RADII: f64 = 2.5;
-/// The central pressure is the mean over the disk of this fraction of the Hertz radius
-/// (for the simulation and the full model alike: one pixel is too noisy).
-pub const CENTRAL_FRACTION: f64 = 0.25;
+use crate::case::deterministic::{DeterministicGrid, DeterministicInputs};
+pub use crate::case::deterministic::DEFAULT_SEEDS;
 
 /// A mean over the seeds with its standard error.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
@@ -205,85 +192,17 @@ pub fn deterministic_observed(
     solver: &Solver,
     seed_done: &(dyn Fn() + Sync),
 ) -> Result<DeterministicReport, SolveError> {
-    let measured = match map {
-        None => None,
-        Some(m) => {
-            for p in [
-                Param::Grid,
-                Param::Window,
-                Param::Seeds,
-                Param::Hurst,
-                Param::Rolloff,
-            ] {
-                if case.contains(p) {
-                    return Err(ParamError::conflict(
-                        crate::message::Message::text("")
-                            .n(p)
-                            .t(" is set by the height map (its pixels and size): leave it out"),
-                    )
-                    .into());
-                }
-            }
-            let unusable = |e: crate::trace::TraceError| ParamError::Unreadable {
-                param: crate::params::Name::Other("height map"),
-                text: String::new(),
-                why: e.to_string(),
-            };
-            let (heights, side) = m.square(crate::bem::MAX_GRID as usize);
-            let square = crate::heightmap::HeightMap::new(side, side, heights.clone(), m.pixel())
-                .map_err(unusable)?;
-            let parameters = square.parameters().map_err(unusable)?;
-            Some((parameters, heights, side, m.pixel()))
-        }
-    };
-    let mut case = case.clone();
-    if let Some((p, _, side, pixel)) = &measured {
-        let mut over = CaseSpec::new();
-        over.set(Param::Roughness, p.roughness)?;
-        over.set(Param::Slope, p.slope)?;
-        over.set_input(
-            crate::params::Key::effective(Param::Grid),
-            crate::case::Input::Integer(*side as i64),
-            crate::case::Origin::Program,
-        )?;
-        over.set(Param::Window, *side as f64 * pixel)?;
-        over.set_input(
-            crate::params::Key::effective(Param::Seeds),
-            crate::case::Input::Integer(1),
-            crate::case::Origin::Program,
-        )?;
-        case = case.merged_with(&over);
-    }
+    let DeterministicInputs {
+        case,
+        measured,
+        contact,
+        load,
+        hardness,
+        smooth,
+        slope,
+        hertz: hz,
+    } = case.deterministic_inputs(map)?;
     let case = &case;
-    let contact = case.contact(true)?;
-    let load = case.load()?;
-    let hardness = match case.required_microhardness()? {
-        Microhardness::Constant(h) => h,
-        _ => {
-            return Err(ParamError::invalid(
-                Param::VickersC1,
-                case.number(Param::VickersC1).unwrap_or(f64::NAN),
-                "the deterministic simulation takes a constant hardness (give hardness): the \
-                 size-dependent Vickers law is not defined pixel by pixel",
-            )
-            .into())
-        }
-    };
-    if !contact.radius().is_finite() {
-        return Err(ParamError::invalid(
-            Param::Radius,
-            contact.radius(),
-            "must be finite: the deterministic simulation is of a sphere",
-        )
-        .into());
-    }
-    let smooth = contact.roughness() == 0.0;
-    // a smooth sphere (the usual flags with roughness 0) has no slope to realise
-    let slope = if smooth { 0.0 } else { contact.slope() };
-    let hz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
-    // the sphere's parabolic profile ends well inside its radius: a window of a metre
-    // under a 25 mm sphere (a pixel size in the wrong unit) is refused, not simulated
-    let window_limit = contact.radius();
     // the approximate model's a_L sizes the window
     let mut approx_case = case.clone();
     approx_case.set_choice(Param::Model, super::Model::Approx)?;
@@ -291,70 +210,22 @@ pub fn deterministic_observed(
         super::SolveReport::Approx(a) => a.contact.macrocontact_radius,
         _ => hz.contact_radius,
     };
-    let window = match case.number(Param::Window) {
-        Some(w) => crate::check::positive(Param::Window, w)?,
-        None => WINDOW_IN_RADII * expected,
-    };
-    if window > window_limit {
-        let (param, value) = match &measured {
-            Some((_, _, _, pixel)) => (Param::Pixel, *pixel),
-            None => (Param::Window, window),
-        };
-        return Err(ParamError::invalid(
-            param,
-            value,
-            format!(
-                "gives a window of {window:.4e} m, larger than the sphere's radius \
-                 ({window_limit:.4e} m): the sphere's parabolic profile does not reach that \
-                 far (is the pixel in the right unit?)"
-            ),
-        )
-        .into());
-    }
-    if window < MIN_WINDOW_IN_RADII * expected {
-        return Err(ParamError::invalid(
-            Param::Window,
-            window,
-            format!(
-                "is smaller than the expected contact: the approximate model's a_L is \
-                 {expected:.4e} m, and the window must be at least {MIN_WINDOW_IN_RADII} a_L \
-                 ({:.4e} m) for the pressure to vanish inside it",
-                MIN_WINDOW_IN_RADII * expected
-            ),
-        )
-        .into());
-    }
-    let grid = case.count(Param::Grid).unwrap_or(DEFAULT_GRID) as usize;
-    if grid % 2 != 0 {
-        return Err(ParamError::invalid(Param::Grid, grid as f64, "must be even").into());
-    }
-    let seeds = case.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
-    let hurst = match case.number(Param::Hurst) {
-        Some(h) => crate::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
-        None => DEFAULT_HURST,
-    };
-    let rolloff = case
-        .number(Param::Rolloff)
-        .map(|r| crate::check::positive(Param::Rolloff, r))
-        .transpose()?;
-    let spec = EnsembleSpec {
-        modulus: contact.modulus(),
-        radius: contact.radius(),
-        load,
-        hardness: Some(hardness),
-        spectrum: SpectrumSpec {
-            roughness: contact.roughness(),
-            slope,
-            hurst,
-            rolloff,
-        },
-        grid,
+    let DeterministicGrid {
         window,
+        grid,
         seeds,
-        central_radius: CENTRAL_FRACTION * hz.contact_radius,
-        cancel: solver.cancel_token().cloned(),
-    };
-    let pixel = window / grid as f64;
+        hurst,
+        spec,
+        pixel,
+    } = DeterministicInputs::grid(
+        case,
+        &measured,
+        &contact,
+        (load, hardness, slope),
+        &hz,
+        expected,
+        solver.cancel_token().cloned(),
+    )?;
     let mut diagnostics = Diagnostics::default();
     if smooth && case.number(Param::Slope).is_some_and(|m| m > 0.0) {
         diagnostics.push(crate::diagnostics::Diagnostic::SlopeIgnored);

@@ -1,0 +1,256 @@
+//! The deterministic check's inputs (the `deterministic` command), resolved from a case
+//! and an optional measured height map: the contact, the load, the constant hardness, the
+//! realised surface's square and the boundary-element grid. The report
+//! ([`crate::report::deterministic`]) only runs the models on them.
+
+use crate::bem::ensemble::EnsembleSpec;
+use crate::bem::surface::SpectrumSpec;
+use crate::case::CaseSpec;
+use crate::error::{ParamError, SolveError};
+use crate::hardness::Microhardness;
+use crate::hertz::HertzContact;
+use crate::params::Param;
+use crate::surface::EquivalentContact;
+
+/// Pixels per side when none are given.
+pub const DEFAULT_GRID: u64 = Param::Grid.table_default() as u64;
+/// Seeds when none are given.
+pub const DEFAULT_SEEDS: u64 = Param::Seeds.table_default() as u64;
+/// Hurst exponent when none is given.
+pub const DEFAULT_HURST: f64 = Param::Hurst.table_default();
+/// The window when none is given, in macrocontact radii of the approximate model.
+pub const WINDOW_IN_RADII: f64 = 5.0;
+/// The smallest window, in macrocontact radii of the approximate model: the pressure must
+/// have fallen to nothing well inside it (the half window is 1.25 a_L).
+pub const MIN_WINDOW_IN_RADII: f64 = 2.5;
+/// The central pressure is the mean over the disk of this fraction of the Hertz radius
+/// (for the simulation and the full model alike: one pixel is too noisy).
+pub const CENTRAL_FRACTION: f64 = 0.25;
+
+/// A measured height map's central square: its parameters, heights, side and pixel.
+pub type MeasuredSquare = (crate::heightmap::MapReport, Vec<f64>, usize, f64);
+
+/// The inputs of the deterministic check that do not depend on a model's answer.
+#[derive(Debug, Clone)]
+pub struct DeterministicInputs {
+    /// The case, with a height map's roughness, slope, grid, window and seeds set.
+    pub case: CaseSpec,
+    /// The measured square, with a height map.
+    pub measured: Option<MeasuredSquare>,
+    /// The equivalent contact.
+    pub contact: EquivalentContact,
+    /// The load, N.
+    pub load: f64,
+    /// The constant hardness, Pa.
+    pub hardness: f64,
+    /// Whether the sphere is smooth (roughness 0).
+    pub smooth: bool,
+    /// The slope to realise (0 for a smooth sphere).
+    pub slope: f64,
+    /// The Hertz contact of the case.
+    pub hertz: HertzContact,
+}
+
+/// The boundary-element grid of the check, once the approximate model's a_L is known.
+#[derive(Debug, Clone)]
+pub struct DeterministicGrid {
+    /// Side of the simulated window, m.
+    pub window: f64,
+    /// Pixels per side.
+    pub grid: usize,
+    /// Realisations.
+    pub seeds: usize,
+    /// Hurst exponent.
+    pub hurst: f64,
+    /// What the ensemble solves.
+    pub spec: EnsembleSpec,
+    /// Pixel size, m.
+    pub pixel: f64,
+}
+
+impl CaseSpec {
+    /// The deterministic check's inputs ([`DeterministicInputs`]); with `map`, its central
+    /// square (levelled, an even side of at most [`crate::bem::MAX_GRID`] pixels) is the
+    /// grid and the window, its Sq and RMS profile slope replace the case's roughness and
+    /// slope, one surface (no seeds).
+    pub fn deterministic_inputs(
+        &self,
+        map: Option<&crate::heightmap::HeightMap>,
+    ) -> Result<DeterministicInputs, SolveError> {
+        let measured = match map {
+            None => None,
+            Some(m) => {
+                for p in [
+                    Param::Grid,
+                    Param::Window,
+                    Param::Seeds,
+                    Param::Hurst,
+                    Param::Rolloff,
+                ] {
+                    if self.contains(p) {
+                        return Err(ParamError::conflict(
+                            crate::message::Message::text("")
+                                .n(p)
+                                .t(" is set by the height map (its pixels and size): leave it out"),
+                        )
+                        .into());
+                    }
+                }
+                let unusable = |e: crate::trace::TraceError| ParamError::Unreadable {
+                    param: crate::params::Name::Other("height map"),
+                    text: String::new(),
+                    why: e.to_string(),
+                };
+                let (heights, side) = m.square(crate::bem::MAX_GRID as usize);
+                let square =
+                    crate::heightmap::HeightMap::new(side, side, heights.clone(), m.pixel())
+                        .map_err(unusable)?;
+                let parameters = square.parameters().map_err(unusable)?;
+                Some((parameters, heights, side, m.pixel()))
+            }
+        };
+        let mut case = self.clone();
+        if let Some((p, _, side, pixel)) = &measured {
+            let mut over = CaseSpec::new();
+            over.set(Param::Roughness, p.roughness)?;
+            over.set(Param::Slope, p.slope)?;
+            over.set_input(
+                crate::params::Key::effective(Param::Grid),
+                crate::case::Input::Integer(*side as i64),
+                crate::case::Origin::Program,
+            )?;
+            over.set(Param::Window, *side as f64 * pixel)?;
+            over.set_input(
+                crate::params::Key::effective(Param::Seeds),
+                crate::case::Input::Integer(1),
+                crate::case::Origin::Program,
+            )?;
+            case = case.merged_with(&over);
+        }
+        let contact = case.contact(true)?;
+        let load = case.load()?;
+        let hardness =
+            match case.required_microhardness()? {
+                Microhardness::Constant(h) => h,
+                _ => return Err(ParamError::invalid(
+                    Param::VickersC1,
+                    case.number(Param::VickersC1).unwrap_or(f64::NAN),
+                    "the deterministic simulation takes a constant hardness (give hardness): the \
+                 size-dependent Vickers law is not defined pixel by pixel",
+                )
+                .into()),
+            };
+        if !contact.radius().is_finite() {
+            return Err(ParamError::invalid(
+                Param::Radius,
+                contact.radius(),
+                "must be finite: the deterministic simulation is of a sphere",
+            )
+            .into());
+        }
+        let smooth = contact.roughness() == 0.0;
+        // a smooth sphere (the usual flags with roughness 0) has no slope to realise
+        let slope = if smooth { 0.0 } else { contact.slope() };
+        let hz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
+        Ok(DeterministicInputs {
+            case,
+            measured,
+            contact,
+            load,
+            hardness,
+            smooth,
+            slope,
+            hertz: hz,
+        })
+    }
+}
+
+impl DeterministicInputs {
+    /// The grid, window, seeds and spectrum, given `expected`, the approximate model's
+    /// a_L (which sizes the default window and bounds the smallest).
+    pub fn grid(
+        case: &CaseSpec,
+        measured: &Option<MeasuredSquare>,
+        contact: &EquivalentContact,
+        (load, hardness, slope): (f64, f64, f64),
+        hz: &HertzContact,
+        expected: f64,
+        cancel: Option<crate::budget::Cancel>,
+    ) -> Result<DeterministicGrid, SolveError> {
+        // the sphere's parabolic profile ends well inside its radius: a window of a metre
+        // under a 25 mm sphere (a pixel size in the wrong unit) is refused, not simulated
+        let window_limit = contact.radius();
+        let window = match case.number(Param::Window) {
+            Some(w) => crate::check::positive(Param::Window, w)?,
+            None => WINDOW_IN_RADII * expected,
+        };
+        if window > window_limit {
+            let (param, value) = match &measured {
+                Some((_, _, _, pixel)) => (Param::Pixel, *pixel),
+                None => (Param::Window, window),
+            };
+            return Err(ParamError::invalid(
+                param,
+                value,
+                format!(
+                    "gives a window of {window:.4e} m, larger than the sphere's radius \
+                 ({window_limit:.4e} m): the sphere's parabolic profile does not reach that \
+                 far (is the pixel in the right unit?)"
+                ),
+            )
+            .into());
+        }
+        if window < MIN_WINDOW_IN_RADII * expected {
+            return Err(ParamError::invalid(
+                Param::Window,
+                window,
+                format!(
+                    "is smaller than the expected contact: the approximate model's a_L is \
+                 {expected:.4e} m, and the window must be at least {MIN_WINDOW_IN_RADII} a_L \
+                 ({:.4e} m) for the pressure to vanish inside it",
+                    MIN_WINDOW_IN_RADII * expected
+                ),
+            )
+            .into());
+        }
+        let grid = case.count(Param::Grid).unwrap_or(DEFAULT_GRID) as usize;
+        if grid % 2 != 0 {
+            return Err(ParamError::invalid(Param::Grid, grid as f64, "must be even").into());
+        }
+        let seeds = case.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
+        let hurst = match case.number(Param::Hurst) {
+            Some(h) => crate::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
+            None => DEFAULT_HURST,
+        };
+        let rolloff = case
+            .number(Param::Rolloff)
+            .map(|r| crate::check::positive(Param::Rolloff, r))
+            .transpose()?;
+        let spec = EnsembleSpec {
+            modulus: contact.modulus(),
+            radius: contact.radius(),
+            load,
+            hardness: Some(hardness),
+            spectrum: SpectrumSpec {
+                roughness: contact.roughness(),
+                slope,
+                hurst,
+                rolloff,
+            },
+            grid,
+            window,
+            seeds,
+            central_radius: CENTRAL_FRACTION * hz.contact_radius,
+            cancel,
+        };
+        let pixel = window / grid as f64;
+        Ok(DeterministicGrid {
+            window,
+            grid,
+            seeds,
+            hurst,
+            spec,
+            pixel,
+        })
+    }
+}
