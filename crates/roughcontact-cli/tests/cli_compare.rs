@@ -66,10 +66,19 @@ fn each_model_refuses_the_others_parameters() {
         "--hardness",
         "3GPa",
     ]));
-    refused(&e, "a microhardness belongs to the plastic model");
+    // one message for every pair of laws (case/laws.rs): whose inputs, and what this one uses
+    refused(
+        &e,
+        "the microhardness belongs to the plastic model (--asperity-model plastic); the \
+         elastic model uses --summit-radius and --summit-density",
+    );
     let mut p = vec!["solve"];
     p.extend(args(&["--hardness", "3GPa", "--summit-radius", "20um"]));
-    refused(&p, "belong to the elastic model");
+    refused(
+        &p,
+        "--summit-radius and --summit-density belong to the elastic model (--asperity-model \
+         elastic); the plastic model uses the microhardness",
+    );
     let mut m = vec!["solve"];
     m.extend(args(&[
         "--asperity-model",

@@ -28,6 +28,7 @@
 //! [`CaseSpec::solver_config`].
 
 pub mod deterministic;
+pub mod laws;
 mod library;
 mod measured;
 mod resolve;

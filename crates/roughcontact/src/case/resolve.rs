@@ -499,52 +499,8 @@ impl CaseSpec {
     pub fn problem_with(&self, asperities: AsperityModel) -> Result<Problem, ParamError> {
         let contact = self.contact(true)?;
         let load = self.load()?;
-        let summits = self.number(Param::SummitRadius).is_some()
-            || self.number(Param::SummitDensity).is_some();
-        match asperities {
-            AsperityModel::Plastic => {
-                if summits {
-                    return Err(ParamError::conflict(
-                        Message::default()
-                            .n(Param::SummitRadius)
-                            .t(" and ")
-                            .n(Param::SummitDensity)
-                            .t(" belong to the elastic model (")
-                            .set(Param::AsperityModel, "elastic")
-                            .t("); the plastic model uses the microhardness"),
-                    ));
-                }
-                match self.microhardness()? {
-                    Some(h) => Problem::plastic(contact, load, h),
-                    None => Problem::smooth(contact, load),
-                }
-            }
-            AsperityModel::Elastic => {
-                if self.microhardness()?.is_some() {
-                    return Err(ParamError::conflict(
-                        Message::text(
-                            "a microhardness belongs to the plastic model; the elastic model (",
-                        )
-                        .set(Param::AsperityModel, "elastic")
-                        .t(", Greenwood-Tripp) uses ")
-                        .n(Param::SummitRadius)
-                        .t(" and ")
-                        .n(Param::SummitDensity),
-                    ));
-                }
-                if contact.roughness() == 0.0 && !summits {
-                    return Problem::smooth(contact, load);
-                }
-                let why = "the elastic model needs the summit radius and the summit density";
-                let beta = self
-                    .number(Param::SummitRadius)
-                    .ok_or_else(|| ParamError::missing(Param::SummitRadius, why))?;
-                let eta = self
-                    .number(Param::SummitDensity)
-                    .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
-                Problem::elastic(contact, load, beta, eta)
-            }
-        }
+        self.refuse_other_laws(asperities)?;
+        super::laws::law(asperities).problem(self, contact, load)
     }
 
     /// The nominal pressure of a flat-flat joint: `pressure`, or `load` over the apparent

@@ -15,8 +15,8 @@ use crate::hertz::HertzContact;
 use crate::params::Param;
 use crate::solver::Solver;
 
-use crate::case::deterministic::{DeterministicGrid, DeterministicInputs};
 pub use crate::case::deterministic::DEFAULT_SEEDS;
+use crate::case::deterministic::{DeterministicGrid, DeterministicInputs};
 
 /// A mean over the seeds with its standard error.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]

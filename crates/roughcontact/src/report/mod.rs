@@ -118,9 +118,10 @@ fn finite_resistance(r: &ThermalResistance) -> Result<(), SolveError> {
 /// The full model's report for one case and its solution.
 fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullReport, SolveError> {
     let asperity_model = case.asperity_model();
+    let law = crate::case::laws::law(asperity_model);
     let contact = problem.contact().clone();
     let mut diagnostics: Diagnostics = s.notes.iter().cloned().collect();
-    if asperity_model == AsperityModel::Plastic
+    if law.notes_lambert_slope()
         && contact.roughness() > 0.0
         && contact.slope_source() == SlopeSource::Lambert
     {
@@ -154,23 +155,10 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
             });
         }
     }
-    let greenwood_tripp = match (
-        asperity_model,
-        case.number(Param::SummitRadius),
-        case.number(Param::SummitDensity),
-    ) {
-        (AsperityModel::Elastic, Some(beta), Some(eta)) if contact.roughness() > 0.0 => {
-            Some(GreenwoodTripp {
-                alpha: s.alpha,
-                mu: nondim::greenwood_tripp_mu(eta, contact.roughness(), contact.radius(), beta),
-            })
-        }
-        _ => None,
-    };
-    let hardness = match asperity_model {
-        AsperityModel::Plastic => case.microhardness()?,
-        AsperityModel::Elastic => None,
-    };
+    let greenwood_tripp = law
+        .greenwood_tripp_mu(case, &contact)
+        .map(|mu| GreenwoodTripp { alpha: s.alpha, mu });
+    let hardness = law.reported_hardness(case)?;
     for (q, v) in [
         ("max_pressure", s.max_pressure),
         ("macrocontact_radius", s.macrocontact_radius),
@@ -231,14 +219,17 @@ pub fn solve_approx(case: &CaseSpec) -> Result<ApproxReport, SolveError> {
 }
 
 fn solve_approx_unchecked(case: &CaseSpec) -> Result<ApproxReport, SolveError> {
-    if case.asperity_model() != AsperityModel::Plastic {
+    if !case.law().has_correlations() {
         return Err(SolveError::Param(crate::ParamError::conflict(
             crate::message::Message::text(
                 "the approximate model's correlations are for plastic asperities: use ",
             )
             .set(Param::Model, "full")
             .t(" with ")
-            .set(Param::AsperityModel, "elastic"),
+            .set(
+                Param::AsperityModel,
+                crate::params::Choice::name(case.asperity_model()),
+            ),
         )));
     }
     approx_report(case, case.approximate()?)
@@ -337,12 +328,15 @@ fn thermal_curved(
     solver: &Solver,
     environment: Option<&crate::gas::Environment>,
 ) -> Result<(ThermalResistance, Mechanics), SolveError> {
-    if case.asperity_model() != AsperityModel::Plastic {
+    if !case.law().has_curved_thermal() {
         return Err(SolveError::Param(crate::ParamError::conflict(
             crate::message::Message::text(
                 "the thermal model of a curved contact is built on plastic microcontacts (CMY): ",
             )
-            .set(Param::AsperityModel, "elastic")
+            .set(
+                Param::AsperityModel,
+                crate::params::Choice::name(case.asperity_model()),
+            )
             .t(" is not available for it"),
         )));
     }
@@ -457,25 +451,13 @@ fn thermal_flat(
     let (mechanics, joint) = conforming_parts(case)?;
     let law: ConductanceLaw = case.choice(Param::ConductanceLaw);
     let surface = mechanics.input.surface;
-    let plastic = joint.conductance(&mechanics.state, k_s, law);
-    let elastic = surface.modulus.map(|e| {
-        crate::conforming::mikic_elastic_conductance(
-            k_s,
-            surface.roughness,
-            surface.slope,
-            mechanics.state.pressure,
-            e,
-        )
-    });
-    let h = match case.asperity_model() {
-        AsperityModel::Plastic => plastic,
-        AsperityModel::Elastic => elastic.ok_or_else(|| {
-            crate::ParamError::missing(
-                Param::Modulus,
-                "Mikic's elastic conductance of a flat-flat joint needs the effective modulus",
-            )
-        })?,
+    let conductance_of = |m: AsperityModel| {
+        crate::case::laws::law(m).flat_conductance(&joint, &mechanics.state, &surface, k_s, law)
     };
+    // the result reports both laws' conductances (the elastic one needs E')
+    let plastic = conductance_of(AsperityModel::Plastic)?;
+    let elastic = conductance_of(AsperityModel::Elastic).ok();
+    let h = conductance_of(case.asperity_model())?;
     finite("contact_conductance", h)?;
     // the microgap and radiation over the apparent area, in parallel with the microcontacts
     let h_g = environment.and_then(|e| e.gas.as_ref()).map(|g| {
@@ -663,10 +645,10 @@ pub fn solve_flat(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
 }
 
 fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
-    if case.asperity_model() != AsperityModel::Plastic {
+    if !case.law().has_flat_mechanics() {
         return Err(SolveError::Param(crate::ParamError::conflict(
             crate::message::Message::text("the mechanics of a flat-flat joint are those of plastic microcontacts (CMY); for elastic asperities ")
-                .set(Param::AsperityModel, "elastic")
+                .set(Param::AsperityModel, crate::params::Choice::name(case.asperity_model()))
                 .t(" the thermal command reports Mikic's conductance"),
         )));
     }

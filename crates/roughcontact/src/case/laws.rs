@@ -1,0 +1,275 @@
+//! The microcontact laws of the full model, each registered once: what the case
+//! resolution, the reports and the thermal network need to know of a law is a [`Law`]
+//! value in [`LAWS`]. The law's physics is its module in `micro/` (the
+//! [`crate::micro::MicrocontactLaw`] trait the solver works on); its registration here says
+//! which inputs it takes, how its problem is built from a case, what it can do beyond the
+//! full model (the approximate model's correlations, the curved thermal model, a flat
+//! joint's mechanics and conductance) and what its report echoes. Nothing else in the
+//! library matches on [`AsperityModel`]: adding a law is its module, its value of
+//! `AsperityModel` (`roughcontact-core/src/choices.rs`) and one entry here.
+
+use super::CaseSpec;
+use super::FlatSurface;
+use crate::conforming::{Conforming, ConformingState};
+use crate::error::{ParamError, SolveError};
+use crate::hardness::Microhardness;
+use crate::message::Message;
+use crate::micro::AsperityModel;
+use crate::params::{Choice as _, Param};
+use crate::solver::Problem;
+use crate::surface::EquivalentContact;
+use crate::thermal::ConductanceLaw;
+
+/// What the library knows of one microcontact law.
+pub trait Law: Sync {
+    /// Its value of `asperity_model`.
+    fn model(&self) -> AsperityModel;
+
+    /// Whether the case gives this law's own inputs (then another law refuses the case).
+    fn given(&self, case: &CaseSpec) -> Result<bool, ParamError>;
+
+    /// Its inputs, for messages ("the microhardness", "summit_radius and summit_density").
+    fn inputs(&self) -> Message;
+
+    /// The full model's problem for the case (another law's inputs already refused).
+    fn problem(
+        &self,
+        case: &CaseSpec,
+        contact: EquivalentContact,
+        load: f64,
+    ) -> Result<Problem, ParamError>;
+
+    /// The microhardness its report echoes (`hardness` of the result).
+    fn reported_hardness(&self, _case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
+        Ok(None)
+    }
+
+    /// Greenwood and Tripp's `mu` where the law has it (the elastic summits').
+    fn greenwood_tripp_mu(&self, _case: &CaseSpec, _contact: &EquivalentContact) -> Option<f64> {
+        None
+    }
+
+    /// Whether a slope estimated by Lambert's correlation is noted (it sets the plastic
+    /// law's microhardness and its pressure).
+    fn notes_lambert_slope(&self) -> bool {
+        false
+    }
+
+    /// Whether the approximate model's correlations (Eqs. 24, 26) are for this law.
+    fn has_correlations(&self) -> bool {
+        false
+    }
+
+    /// Whether the thermal model of a curved contact takes this law's microcontacts.
+    fn has_curved_thermal(&self) -> bool {
+        false
+    }
+
+    /// Whether a flat-flat joint's mechanics are this law's.
+    fn has_flat_mechanics(&self) -> bool {
+        false
+    }
+
+    /// A flat-flat joint's contact conductance (W/m^2K) with this law's microcontacts, at
+    /// the joint's state (the plastic mechanics, which the flat joint is solved with).
+    fn flat_conductance(
+        &self,
+        joint: &Conforming,
+        state: &ConformingState,
+        surface: &FlatSurface,
+        k_s: f64,
+        law: ConductanceLaw,
+    ) -> Result<f64, SolveError>;
+}
+
+/// The plastic microcontacts of the paper (Cooper-Mikic-Yovanovich).
+struct Plastic;
+
+impl Law for Plastic {
+    fn model(&self) -> AsperityModel {
+        AsperityModel::Plastic
+    }
+    fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
+        Ok(case.microhardness()?.is_some())
+    }
+    fn inputs(&self) -> Message {
+        Message::text("the microhardness")
+    }
+    fn problem(
+        &self,
+        case: &CaseSpec,
+        contact: EquivalentContact,
+        load: f64,
+    ) -> Result<Problem, ParamError> {
+        match case.microhardness()? {
+            Some(h) => Problem::plastic(contact, load, h),
+            None => Problem::smooth(contact, load),
+        }
+    }
+    fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
+        case.microhardness()
+    }
+    fn notes_lambert_slope(&self) -> bool {
+        true
+    }
+    fn has_correlations(&self) -> bool {
+        true
+    }
+    fn has_curved_thermal(&self) -> bool {
+        true
+    }
+    fn has_flat_mechanics(&self) -> bool {
+        true
+    }
+    fn flat_conductance(
+        &self,
+        joint: &Conforming,
+        state: &ConformingState,
+        _surface: &FlatSurface,
+        k_s: f64,
+        law: ConductanceLaw,
+    ) -> Result<f64, SolveError> {
+        Ok(joint.conductance(state, k_s, law))
+    }
+}
+
+/// Elastic Hertzian summits (Greenwood-Williamson statistics; Greenwood and Tripp).
+struct Elastic;
+
+impl Law for Elastic {
+    fn model(&self) -> AsperityModel {
+        AsperityModel::Elastic
+    }
+    fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
+        Ok(case.number(Param::SummitRadius).is_some()
+            || case.number(Param::SummitDensity).is_some())
+    }
+    fn inputs(&self) -> Message {
+        Message::default()
+            .n(Param::SummitRadius)
+            .t(" and ")
+            .n(Param::SummitDensity)
+    }
+    fn problem(
+        &self,
+        case: &CaseSpec,
+        contact: EquivalentContact,
+        load: f64,
+    ) -> Result<Problem, ParamError> {
+        if contact.roughness() == 0.0 && !self.given(case)? {
+            return Problem::smooth(contact, load);
+        }
+        let why = "the elastic model needs the summit radius and the summit density";
+        let beta = case
+            .number(Param::SummitRadius)
+            .ok_or_else(|| ParamError::missing(Param::SummitRadius, why))?;
+        let eta = case
+            .number(Param::SummitDensity)
+            .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
+        Problem::elastic(contact, load, beta, eta)
+    }
+    fn greenwood_tripp_mu(&self, case: &CaseSpec, contact: &EquivalentContact) -> Option<f64> {
+        match (
+            case.number(Param::SummitRadius),
+            case.number(Param::SummitDensity),
+        ) {
+            (Some(beta), Some(eta)) if contact.roughness() > 0.0 => Some(
+                crate::nondim::greenwood_tripp_mu(eta, contact.roughness(), contact.radius(), beta),
+            ),
+            _ => None,
+        }
+    }
+    fn flat_conductance(
+        &self,
+        _joint: &Conforming,
+        state: &ConformingState,
+        surface: &FlatSurface,
+        k_s: f64,
+        _law: ConductanceLaw,
+    ) -> Result<f64, SolveError> {
+        let e = surface.modulus.ok_or_else(|| {
+            ParamError::missing(
+                Param::Modulus,
+                "Mikic's elastic conductance of a flat-flat joint needs the effective modulus",
+            )
+        })?;
+        Ok(crate::conforming::mikic_elastic_conductance(
+            k_s,
+            surface.roughness,
+            surface.slope,
+            state.pressure,
+            e,
+        ))
+    }
+}
+
+/// Every law, one entry each.
+pub static LAWS: [&dyn Law; 2] = [&Plastic, &Elastic];
+
+/// The registered law of `model`.
+pub fn law(model: AsperityModel) -> &'static dyn Law {
+    LAWS.iter()
+        .copied()
+        .find(|l| l.model() == model)
+        .unwrap_or(LAWS[0])
+}
+
+/// The messages, one after another.
+fn join(parts: impl IntoIterator<Item = Message>) -> Message {
+    Message(parts.into_iter().flat_map(|m| m.0).collect())
+}
+
+/// `asperity_model = "<name>"`, as the front end writes it, for messages.
+pub fn setting(model: AsperityModel) -> Message {
+    Message::default().set(Param::AsperityModel, model.name())
+}
+
+impl CaseSpec {
+    /// The registered law of the case's `asperity_model`.
+    pub fn law(&self) -> &'static dyn Law {
+        law(self.asperity_model())
+    }
+
+    /// Refuses another law's inputs under `model`: `summit_radius and summit_density
+    /// belong to the elastic model (asperity_model = "elastic"); the plastic model uses
+    /// the microhardness`.
+    pub fn refuse_other_laws(&self, model: AsperityModel) -> Result<(), ParamError> {
+        let this = law(model);
+        for other in LAWS.iter().filter(|l| l.model() != model) {
+            if other.given(self)? {
+                let inputs = other.inputs();
+                // "X and Y belong", "the microhardness belongs"
+                let verb = if inputs.to_string().contains(" and ") {
+                    " belong to the "
+                } else {
+                    " belongs to the "
+                };
+                let head = inputs.t(verb).t(other.model().name()).t(" model (");
+                let tail = Message::text("); the ").t(model.name()).t(" model uses ");
+                return Err(ParamError::conflict(join([
+                    head,
+                    setting(other.model()),
+                    tail,
+                    this.inputs(),
+                ])));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_asperity_model_has_exactly_one_law() {
+        let values = <AsperityModel as crate::params::Choice>::INFO.values;
+        for v in values {
+            let m: AsperityModel = v.name.parse().unwrap();
+            assert_eq!(LAWS.iter().filter(|l| l.model() == m).count(), 1, "{m:?}");
+            assert_eq!(law(m).model(), m);
+        }
+        assert_eq!(LAWS.len(), values.len());
+    }
+}
