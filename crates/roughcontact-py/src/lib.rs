@@ -246,11 +246,11 @@ fn with_summary<'py, R: Serialize + Summarise>(
                 d.set_item("header", c.header.clone())?;
                 d.set_item("rows", c.rows.clone())?;
             }
-            Section::Text(t) => d.set_item("text", t.trim())?,
+            Section::Text(t) => d.set_item("text", t.render(FrontEnd::Python).trim())?,
         }
         sections.append(d)?;
     }
-    Ok((data, summary.render(), sections)
+    Ok((data, summary.render(FrontEnd::Python), sections)
         .into_pyobject(py)?
         .into_any())
 }

@@ -89,7 +89,7 @@ pub fn emit<R: Summarise + Serialize>(report: &R, format: Format) -> Result<(), 
     match format {
         Format::Json => print_json(report),
         Format::Table => {
-            write_stdout(&report.summary().render())?;
+            write_stdout(&report.summary().render(FrontEnd::Cli))?;
             print_diagnostics(&report.diagnostics());
             Ok(())
         }

@@ -14,6 +14,8 @@ pub use reports::{fit, uncertainty};
 use std::fmt::Write as _;
 
 use crate::diagnostics::Diagnostics;
+use crate::message::Message;
+use crate::params::FrontEnd;
 
 /// A result that has a readable summary and diagnostics.
 pub trait Summarise {
@@ -37,8 +39,16 @@ pub enum Section {
     Table(Table),
     /// A table of several columns (the validations' programmes and specimens).
     Columns(Columns),
-    /// Lines of text: a heading or notes (ends with a newline).
-    Text(String),
+    /// Lines of text: a heading or notes (ends with a newline); a message, so that a key
+    /// it names is spelled as the front end writes it.
+    Text(Message),
+}
+
+impl Section {
+    /// A text section.
+    pub fn text(text: impl Into<Message>) -> Self {
+        Section::Text(text.into())
+    }
 }
 
 impl Summary {
@@ -49,14 +59,14 @@ impl Summary {
         }
     }
 
-    /// The summary as text (ends with a newline).
-    pub fn render(&self) -> String {
+    /// The summary as text (ends with a newline), keys spelled for `front_end`.
+    pub fn render(&self, front_end: FrontEnd) -> String {
         self.sections
             .iter()
             .map(|s| match s {
                 Section::Table(t) => t.render(),
                 Section::Columns(c) => c.render(),
-                Section::Text(t) => t.clone(),
+                Section::Text(t) => t.render(front_end),
             })
             .collect()
     }
@@ -143,10 +153,10 @@ pub fn area(m2: f64) -> String {
     scaled(m2, &[("m^2", 1.0), ("mm^2", 1e-6), ("um^2", 1e-12)])
 }
 
-/// A two-column table with a title.
+/// A two-column table with a title (or none: a text section before it is its heading).
 #[derive(Debug, Default, Clone, PartialEq)]
 pub struct Table {
-    title: String,
+    title: Option<String>,
     rows: Vec<(String, String)>,
 }
 
@@ -154,9 +164,14 @@ impl Table {
     /// A table titled `title`.
     pub fn new(title: impl Into<String>) -> Self {
         Self {
-            title: title.into(),
+            title: Some(title.into()),
             rows: Vec::new(),
         }
+    }
+
+    /// A table without a title line.
+    pub fn untitled() -> Self {
+        Self::default()
     }
 
     /// Adds a row.
@@ -173,7 +188,7 @@ impl Table {
 
     /// The title (as given: a leading newline spaces it from the table before).
     pub fn title(&self) -> &str {
-        &self.title
+        self.title.as_deref().unwrap_or("")
     }
 
     /// The rows, `(label, value with unit)`; a gap is an empty pair.
@@ -190,7 +205,9 @@ impl Table {
             .max()
             .unwrap_or(0);
         let mut out = String::new();
-        let _ = writeln!(out, "{}", self.title);
+        if let Some(title) = &self.title {
+            let _ = writeln!(out, "{title}");
+        }
         for (label, value) in &self.rows {
             if label.is_empty() && value.is_empty() {
                 out.push('\n');

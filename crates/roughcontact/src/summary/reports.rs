@@ -3,6 +3,8 @@
 use crate::conforming::HardnessMethod;
 use crate::correlations::{CorrelationSet, RadiusCorrelation, Regime};
 use crate::diagnostics::Diagnostics;
+use crate::message::Message;
+use crate::params::{Body, Key, Name, Param};
 use crate::report::{
     ApproxReport, BothReport, CompareReport, ConformingReport, FullReport, HertzReport,
     Macrocontact, Mechanics, Model, SolveReport, ThermalOutcome, ThermalReport,
@@ -743,7 +745,7 @@ impl Summarise for ThermalOutcome {
                 thermal_tables(&b.full)
                     .map(Section::Table)
                     .into_iter()
-                    .chain([Section::Text("\n".into())])
+                    .chain([Section::text("\n")])
                     .chain(thermal_tables(&b.approx).map(Section::Table))
                     .chain([Section::Table(thermal_difference_table(b))]),
             ),
@@ -843,7 +845,7 @@ impl Summarise for CompareReport {
 
 impl Summarise for ThermalValidation {
     fn summary(&self) -> Summary {
-        let mut sections = vec![Section::Text(format!(
+        let mut sections = vec![Section::text(format!(
             "Thermal joint resistance vs measurements ({} points, {})\n\
              relative error = model / measured - 1; compact = thesis model (Eq. 26, compact R_s); full = full mechanics, R_s integrated (CMY correlation)\n\n",
             self.overall.compact.points, self.data
@@ -881,7 +883,7 @@ impl Summarise for ThermalValidation {
                     p.full_error.as_deref().unwrap_or("")
                 ));
             }
-            sections.push(Section::Text(text));
+            sections.push(Section::text(text));
         }
         let mut t = Table::new("\nCompact model vs the thesis' own model columns (RMS relative difference; the columns are\nrounded to about two decimals, and every row agrees within that rounding, see the tests)");
         let a = &self.thesis_agreement;
@@ -898,7 +900,7 @@ impl Summarise for ThermalValidation {
 
 impl Summarise for ConformingValidation {
     fn summary(&self) -> Summary {
-        let head = Section::Text(format!(
+        let head = Section::text(format!(
             "Contact conductance of flat-flat joints vs measurements ({} points, {})\n\
              relative error = model / measured - 1; CMY correlation; implicit = Vickers law solved with the microcontact size (Eqs. 3, 10, 11), explicit = Song and Yovanovich\n\n",
             self.overall.points, self.data
@@ -938,7 +940,7 @@ impl Summarise for ConformingValidation {
 
 impl Summarise for crate::validation::GasValidation {
     fn summary(&self) -> Summary {
-        let head = Section::Text(format!(
+        let head = Section::text(format!(
             "Joints in a gas vs measurements ({} points, {})\n\
              model h_j = measured vacuum h_c + h_g(Y) at the conforming model's separation; geometric mean of model / measured; accommodation: Song and Yovanovich's measured values\n\n",
             self.overall.points, self.data
@@ -967,9 +969,12 @@ impl Summarise for crate::validation::GasValidation {
 impl Summarise for crate::materials::MaterialsReport {
     fn summary(&self) -> Summary {
         use crate::materials::Conductivity;
-        let mut t = Table::new(
-            "Materials library (--material1, --material2): E from E' with nu; k, c1, c2 as measured",
-        );
+        let heading = Message::text("Materials library (")
+            .n(Key::body(Param::Material, Body::One))
+            .t(", ")
+            .n(Key::body(Param::Material, Body::Two))
+            .t("): E from E' with nu; k, c1, c2 as measured\n");
+        let mut t = Table::untitled();
         for m in &self.materials {
             let e = &m.entry;
             let k = match &e.conductivity {
@@ -1003,7 +1008,7 @@ impl Summarise for crate::materials::MaterialsReport {
         }
         t.gap()
             .row("not yet (no sourced values)", self.not_yet.join(", "));
-        t.into()
+        Summary::of([Section::text(heading), t.into()])
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
@@ -1175,7 +1180,11 @@ pub fn uncertainty(r: &crate::report::UncertaintyReport, result: &str) -> Summar
         }
         Summary::of([
             t.into(),
-            Section::Text("(all results: --format json)\n".into()),
+            Section::text(
+                Message::text("(all results: ")
+                    .n(Name::Other("format"))
+                    .t(" json)\n"),
+            ),
         ])
     }
 }
@@ -1238,6 +1247,6 @@ pub fn fit(r: &crate::fit::FitReport, source: &str) -> Summary {
                 pct(f.builtin.max_relative_error)
             );
         }
-        Summary::of([Section::Text(out)])
+        Summary::of([Section::text(out)])
     }
 }
