@@ -1,5 +1,5 @@
 //! A command's summary as data: sections of rows, values with their units, notes. The
-//! library builds it from a result ([`Summarise`], the impls in [`reports`]); the front
+//! library builds it from a result ([`Summarise`], the impls in `summary/reports.rs`); the front
 //! ends render it: the CLI's text ([`Summary::render`]), the web page's sections
 //! ([`Summary::tables`]) and Python's `summary()`. Nothing reads rendered text back.
 //!
