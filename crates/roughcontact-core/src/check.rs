@@ -2,7 +2,16 @@
 //! [`ParamError`] naming the parameter and the rule.
 
 use crate::error::ParamError;
-use crate::params::Name;
+use crate::params::{Name, Param};
+
+/// `value` must obey `param`'s rule in the table ([`Param::rule`]: its support, or a whole
+/// number in its count's range).
+pub fn by_rule(param: Param, value: f64) -> Result<f64, ParamError> {
+    match param.rule() {
+        Some(rule) if !param.admits(value) => Err(ParamError::invalid(param, value, rule)),
+        _ => Ok(value),
+    }
+}
 
 /// `value` must be finite and strictly positive.
 pub fn positive(name: impl Into<Name>, value: f64) -> Result<f64, ParamError> {
@@ -80,6 +89,22 @@ pub fn positive_or_infinite(name: impl Into<Name>, value: f64) -> Result<f64, Pa
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_parameters_rule_is_its_support_or_its_count() {
+        let acc = Param::Accuracy;
+        assert!(by_rule(acc, 1e-8).is_ok() && by_rule(acc, 0.1).is_ok());
+        for bad in [0.0, 0.2, f64::NAN, -1e-4] {
+            let e = by_rule(acc, bad).unwrap_err().to_string();
+            assert!(
+                e.starts_with("accuracy = ") && e.ends_with("must be in [1e-8, 0.1]"),
+                "{e}"
+            );
+        }
+        assert!(by_rule(Param::Tolerance, 0.0).is_err() && by_rule(Param::Tolerance, 1e-3).is_ok());
+        let e = by_rule(Param::MaxIterations, 2.5).unwrap_err().to_string();
+        assert!(e.ends_with("must be an integer from 1 to 10000"), "{e}");
+    }
 
     #[test]
     fn rules() {

@@ -558,18 +558,14 @@ impl Param {
         }
     }
 
-    /// Checks `value` against [`Param::rule`]: in the support (a NaN never is), or a
-    /// whole number in the count's range. The error names the parameter.
-    pub fn check(self, value: f64) -> Result<f64, crate::error::ParamError> {
-        let ok = match self.info().kind {
+    /// Whether `value` obeys [`Param::rule`]: in the support (a NaN never is), or a whole
+    /// number in the count's range. [`crate::check::by_rule`] gives the error.
+    pub fn admits(self, value: f64) -> bool {
+        match self.info().kind {
             Kind::Count { min, max } => {
                 value.fract() == 0.0 && value >= min as f64 && value <= max as f64
             }
             _ => self.support().is_none_or(|s| s.contains(value)),
-        };
-        match (ok, self.rule()) {
-            (false, Some(rule)) => Err(crate::error::ParamError::invalid(self, value, rule)),
-            _ => Ok(value),
         }
     }
 
@@ -962,11 +958,7 @@ mod tests {
                     info.name
                 );
                 // the default obeys the parameter's own rule
-                assert!(
-                    p.check(d).is_ok(),
-                    "{}: default {d} breaks its rule",
-                    info.name
-                );
+                assert!(p.admits(d), "{}: default {d} breaks its rule", info.name);
             }
             if let Some(s) = p.support() {
                 let shown = format!("in {s}");
@@ -984,19 +976,7 @@ mod tests {
     }
 
     #[test]
-    fn a_parameters_check_is_its_support_or_its_count() {
-        let acc = Param::Accuracy;
-        assert!(acc.check(1e-8).is_ok() && acc.check(0.1).is_ok());
-        for bad in [0.0, 0.2, f64::NAN, -1e-4] {
-            let e = acc.check(bad).unwrap_err().to_string();
-            assert!(
-                e.starts_with("accuracy = ") && e.ends_with("must be in [1e-8, 0.1]"),
-                "{e}"
-            );
-        }
-        assert!(Param::Tolerance.check(0.0).is_err() && Param::Tolerance.check(1e-3).is_ok());
-        let e = Param::MaxIterations.check(2.5).unwrap_err().to_string();
-        assert!(e.ends_with("must be an integer from 1 to 10000"), "{e}");
+    fn numbers_are_written_short() {
         assert_eq!(Param::Grid.default_count(), Some(128));
         assert_eq!(short_number(1e-8), "1e-8");
         assert_eq!(short_number(0.1), "0.1");

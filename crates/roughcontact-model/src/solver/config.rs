@@ -43,7 +43,7 @@ impl SolverConfig {
     /// Relative accuracy of `P0` and `a_L` that the graded grid is refined to, in
     /// the range and default of [`Param::Accuracy`] in the table ([1e-8, 0.1], 1e-4). Ignored with a fixed `grid_points`.
     pub fn accuracy(mut self, accuracy: f64) -> Result<Self, ParamError> {
-        Param::Accuracy.check(accuracy)?;
+        crate::check::by_rule(Param::Accuracy, accuracy)?;
         self.accuracy = accuracy;
         Ok(self)
     }
@@ -71,7 +71,7 @@ impl SolverConfig {
     /// Tolerance on the residual of the discrete separation equations, in units of
     /// `sqrt(2) sigma` (the scale of `lambda`), in the range of [`Param::Tolerance`] ((0, 1e-3]; default 1e-9).
     pub fn tolerance(mut self, tol: f64) -> Result<Self, ParamError> {
-        Param::Tolerance.check(tol)?;
+        crate::check::by_rule(Param::Tolerance, tol)?;
         self.tolerance = tol;
         Ok(self)
     }
@@ -92,7 +92,7 @@ impl SolverConfig {
 
     /// Maximum Newton iterations per pass, in the range of [`Param::MaxIterations`] (1 to 10 000; default 60).
     pub fn max_iterations(mut self, n: usize) -> Result<Self, ParamError> {
-        Param::MaxIterations.check(n as f64)?;
+        crate::check::by_rule(Param::MaxIterations, n as f64)?;
         self.max_iterations = n;
         Ok(self)
     }
@@ -101,7 +101,7 @@ impl SolverConfig {
     /// [`Param::EdgePressure`] ((0, 1e-3]; default 1e-6). The domain is enlarged until the
     /// edge pressure is below it.
     pub fn edge_pressure(mut self, ratio: f64) -> Result<Self, ParamError> {
-        Param::EdgePressure.check(ratio)?;
+        crate::check::by_rule(Param::EdgePressure, ratio)?;
         self.edge_pressure = ratio;
         Ok(self)
     }
@@ -112,7 +112,7 @@ impl SolverConfig {
     /// factorisations of it). A solve that needs more ends with
     /// [`crate::SolveError::WorkLimit`].
     pub fn work_limit(mut self, limit: f64) -> Result<Self, ParamError> {
-        Param::WorkLimit.check(limit)?;
+        crate::check::by_rule(Param::WorkLimit, limit)?;
         self.work_limit = Some(limit as u64);
         Ok(self)
     }

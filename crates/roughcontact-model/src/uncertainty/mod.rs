@@ -136,8 +136,8 @@ impl Plan {
                 "an uncertainty run needs at least one input to vary (e.g. roughness=10%)",
             ));
         }
-        crate::params::Param::Samples.check(samples as f64)?;
-        crate::params::Param::Seed.check(seed as f64)?;
+        crate::check::by_rule(crate::params::Param::Samples, samples as f64)?;
+        crate::check::by_rule(crate::params::Param::Seed, seed as f64)?;
         let seed = seed as u32; // in range: checked above
         let mut diagnostics = Vec::new();
         let samples = match sampling {
