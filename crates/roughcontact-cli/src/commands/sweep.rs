@@ -15,7 +15,7 @@ use roughcontact::{Key, Param, Solver};
 use crate::case_input::SweepCase;
 use crate::error::{AtCase, CliError};
 use crate::output::csv::{Floats, RowWriter};
-use crate::output::file::{self, StreamMode};
+use crate::output::file;
 use crate::ranges;
 
 /// Output format of a sweep.
@@ -185,43 +185,20 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     };
     let mut to_stdout = false;
     let (sink, done): (Box<dyn Write + Send>, HashSet<usize>) = match &args.output {
-        Some(path) if args.resume && file::is_regular(path) => {
-            let done = resume_state(path, args.format, &problems, &planned)?;
-            let mut stream = file::open_stream(path, StreamMode::Append, "")?;
-            if std::fs::metadata(path)
-                .map_err(|e| file::write_error(path, &e))?
-                .len()
-                == 0
-            {
-                if let Some(h) = &header {
-                    stream
-                        .file
-                        .write_all(h.as_bytes())
-                        .map_err(|e| file::write_error(path, &e))?;
-                }
-            }
-            (Box::new(stream.file), done)
-        }
         Some(path) => {
-            let mode = if args.resume {
-                StreamMode::Append
+            let done = if args.resume && file::is_regular(path) {
+                resume_state(path, args.format, &problems, &planned)?
             } else {
-                StreamMode::Create {
-                    overwrite: args.overwrite,
-                }
+                HashSet::new()
             };
-            let mut stream = file::open_stream(
+            let stream = file::open_rows(
                 path,
-                mode,
+                args.resume,
+                args.overwrite,
                 "pass --resume to continue that sweep or --overwrite to start again",
+                header.as_deref(),
             )?;
-            if let Some(h) = &header {
-                stream
-                    .file
-                    .write_all(h.as_bytes())
-                    .map_err(|e| file::write_error(path, &e))?;
-            }
-            (Box::new(stream.file), HashSet::new())
+            (Box::new(stream.file), done)
         }
         None => {
             if args.resume {

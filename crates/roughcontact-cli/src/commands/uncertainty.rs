@@ -18,7 +18,7 @@ use roughcontact::Solver;
 use crate::case_input::UncertaintyCase;
 use crate::error::{AtCase, CliError};
 use crate::figures::chart::{self, Chart, Kind, Legend, Series};
-use crate::output::file::{self, StreamMode};
+use crate::output::file;
 use crate::output::{self, FormatArgs, Summarise, Summary};
 
 /// Arguments of `roughcontact uncertainty`.
@@ -197,35 +197,17 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
     let mut done: Vec<Sample> = Vec::new();
     let sink: Option<Mutex<std::fs::File>> = match &args.samples_output {
         Some(path) => {
-            let mode = if args.resume && file::is_regular(path) {
+            if args.resume && file::is_regular(path) {
                 done = resume_state(path, &run)?;
-                StreamMode::Append
-            } else if args.resume {
-                // nothing to resume (no file yet) or a device: open_stream decides
-                StreamMode::Append
-            } else {
-                StreamMode::Create {
-                    overwrite: args.overwrite,
-                }
-            };
-            let mut stream = file::open_stream(
-                path,
-                mode,
-                "pass --resume to continue that run or --overwrite to start again",
-            )?;
-            // a new (or emptied) file starts with the run's header
-            let empty = stream.regular
-                && std::fs::metadata(path)
-                    .map_err(|e| file::write_error(path, &e))?
-                    .len()
-                    == 0;
-            if empty || !stream.regular {
-                stream
-                    .file
-                    .write_all(format!("{}\n", run.header()).as_bytes())
-                    .and_then(|_| stream.file.flush())
-                    .map_err(|e| file::write_error(path, &e))?;
             }
+            // a new (or emptied) file starts with the run's header
+            let stream = file::open_rows(
+                path,
+                args.resume,
+                args.overwrite,
+                "pass --resume to continue that run or --overwrite to start again",
+                Some(&format!("{}\n", run.header())),
+            )?;
             Some(Mutex::new(stream.file))
         }
         None if args.resume => {

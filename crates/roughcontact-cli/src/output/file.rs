@@ -190,6 +190,38 @@ pub fn open_stream(path: &Path, mode: StreamMode, again: &str) -> Result<Stream,
     }
 }
 
+/// Opens the row stream of a run that may be resumed (`sweep --output`, `uncertainty
+/// --samples-output`): with `resume`, appended to (the caller has checked the rows already
+/// there against the run); else created, an existing file refused unless `overwrite`
+/// (`again` says how to go on). `header`, the stream's first line, is written when the
+/// file starts empty and to a device or a FIFO (which start anew each time).
+pub fn open_rows(
+    path: &Path,
+    resume: bool,
+    overwrite: bool,
+    again: &str,
+    header: Option<&str>,
+) -> Result<Stream, CliError> {
+    let mode = if resume {
+        StreamMode::Append
+    } else {
+        StreamMode::Create { overwrite }
+    };
+    let mut stream = open_stream(path, mode, again)?;
+    if let Some(h) = header {
+        let fail = |e: io::Error| write_error(path, &e);
+        let empty = stream.regular && std::fs::metadata(path).map_err(fail)?.len() == 0;
+        if empty || !stream.regular {
+            stream
+                .file
+                .write_all(h.as_bytes())
+                .and_then(|_| stream.file.flush())
+                .map_err(fail)?;
+        }
+    }
+    Ok(stream)
+}
+
 /// Whether `path` (its links followed) names an existing regular file.
 pub fn is_regular(path: &Path) -> bool {
     matches!(resolve(path), Ok(Target::Regular(..)))
