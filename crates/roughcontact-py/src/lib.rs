@@ -233,14 +233,8 @@ fn with_summary<'py, R: Serialize + Summarise>(
         let d = PyDict::new(py);
         match s {
             Section::Table(t) => {
-                d.set_item("title", t.title().trim())?;
-                let rows: Vec<(&str, &str)> = t
-                    .rows()
-                    .iter()
-                    .filter(|(l, v)| !(l.is_empty() && v.is_empty()))
-                    .map(|(l, v)| (l.trim(), v.trim()))
-                    .collect();
-                d.set_item("rows", rows)?;
+                d.set_item("title", t.heading())?;
+                d.set_item("rows", t.shown_rows())?;
             }
             Section::Columns(c) => {
                 d.set_item("header", c.header.clone())?;

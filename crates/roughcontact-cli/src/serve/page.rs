@@ -67,12 +67,11 @@ pub fn sections(summary: &crate::output::Summary) -> Vec<Section> {
         .tables()
         .into_iter()
         .map(|t| Section {
-            title: t.title().trim().to_string(),
+            title: t.heading().to_string(),
             rows: t
-                .rows()
-                .iter()
-                .filter(|(l, v)| !(l.is_empty() && v.is_empty()))
-                .map(|(l, v)| (l.trim().to_string(), v.trim().to_string()))
+                .shown_rows()
+                .into_iter()
+                .map(|(l, v)| (l.to_string(), v.to_string()))
                 .collect(),
         })
         .collect()

@@ -169,14 +169,21 @@ impl DeterministicInputs {
     /// The grid, window, seeds and spectrum, given `expected`, the approximate model's
     /// a_L (which sizes the default window and bounds the smallest).
     pub fn grid(
-        case: &CaseSpec,
-        measured: &Option<MeasuredSquare>,
-        contact: &EquivalentContact,
-        (load, hardness, slope): (f64, f64, f64),
-        hz: &HertzContact,
+        &self,
         expected: f64,
         cancel: Option<crate::budget::Cancel>,
     ) -> Result<DeterministicGrid, SolveError> {
+        let Self {
+            case,
+            measured,
+            contact,
+            load,
+            hardness,
+            slope,
+            hertz: hz,
+            ..
+        } = self;
+        let (load, hardness, slope) = (*load, *hardness, *slope);
         // the sphere's parabolic profile ends well inside its radius: a window of a metre
         // under a 25 mm sphere (a pixel size in the wrong unit) is refused, not simulated
         let window_limit = contact.radius();

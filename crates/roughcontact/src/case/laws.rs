@@ -31,6 +31,11 @@ pub trait Law: Sync {
     /// Its inputs, for messages ("the microhardness", "summit_radius and summit_density").
     fn inputs(&self) -> Message;
 
+    /// Whether [`Law::inputs`] names more than one thing ("belong", not "belongs").
+    fn inputs_plural(&self) -> bool {
+        false
+    }
+
     /// The full model's problem for the case (another law's inputs already refused).
     fn problem(
         &self,
@@ -150,6 +155,9 @@ impl Law for Elastic {
             .t(" and ")
             .n(Param::SummitDensity)
     }
+    fn inputs_plural(&self) -> bool {
+        true
+    }
     fn problem(
         &self,
         case: &CaseSpec,
@@ -237,14 +245,12 @@ impl CaseSpec {
         let this = law(model);
         for other in LAWS.iter().filter(|l| l.model() != model) {
             if other.given(self)? {
-                let inputs = other.inputs();
-                // "X and Y belong", "the microhardness belongs"
-                let verb = if inputs.to_string().contains(" and ") {
+                let verb = if other.inputs_plural() {
                     " belong to the "
                 } else {
                     " belongs to the "
                 };
-                let head = inputs.t(verb).t(other.model().name()).t(" model (");
+                let head = other.inputs().t(verb).t(other.model().name()).t(" model (");
                 let tail = Message::text("); the ").t(model.name()).t(" model uses ");
                 return Err(ParamError::conflict(join([
                     head,

@@ -192,23 +192,13 @@ pub fn deterministic_observed(
     solver: &Solver,
     seed_done: &(dyn Fn() + Sync),
 ) -> Result<DeterministicReport, SolveError> {
-    let DeterministicInputs {
-        case,
-        measured,
-        contact,
-        load,
-        hardness,
-        smooth,
-        slope,
-        hertz: hz,
-    } = case.deterministic_inputs(map)?;
-    let case = &case;
+    let inputs = case.deterministic_inputs(map)?;
     // the approximate model's a_L sizes the window
-    let mut approx_case = case.clone();
+    let mut approx_case = inputs.case.clone();
     approx_case.set_choice(Param::Model, super::Model::Approx)?;
     let expected = match super::solve(&approx_case, solver)? {
         super::SolveReport::Approx(a) => a.contact.macrocontact_radius,
-        _ => hz.contact_radius,
+        _ => inputs.hertz.contact_radius,
     };
     let DeterministicGrid {
         window,
@@ -217,15 +207,18 @@ pub fn deterministic_observed(
         hurst,
         spec,
         pixel,
-    } = DeterministicInputs::grid(
+    } = inputs.grid(expected, solver.cancel_token().cloned())?;
+    let DeterministicInputs {
         case,
-        &measured,
-        &contact,
-        (load, hardness, slope),
-        &hz,
-        expected,
-        solver.cancel_token().cloned(),
-    )?;
+        measured,
+        contact,
+        load,
+        hardness,
+        smooth,
+        hertz: hz,
+        ..
+    } = inputs;
+    let case = &case;
     let mut diagnostics = Diagnostics::default();
     if smooth && case.number(Param::Slope).is_some_and(|m| m > 0.0) {
         diagnostics.push(crate::diagnostics::Diagnostic::SlopeIgnored);

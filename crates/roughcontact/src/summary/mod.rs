@@ -196,6 +196,21 @@ impl Table {
         &self.rows
     }
 
+    /// The title without the spacing around it (for a front end that lays out its own).
+    pub fn heading(&self) -> &str {
+        self.title().trim()
+    }
+
+    /// The rows without gaps and without the text layout's indentation (for a front end
+    /// that lays out its own: the web page, Python's `summary()`).
+    pub fn shown_rows(&self) -> Vec<(&str, &str)> {
+        self.rows
+            .iter()
+            .filter(|(l, v)| !(l.is_empty() && v.is_empty()))
+            .map(|(l, v)| (l.trim(), v.trim()))
+            .collect()
+    }
+
     /// The table as text.
     pub fn render(&self) -> String {
         let width = self
