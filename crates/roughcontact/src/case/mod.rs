@@ -32,11 +32,13 @@ pub mod laws;
 mod library;
 mod measured;
 mod resolve;
+pub mod thermal;
+pub mod uncertainty;
 
 pub use library::LibraryValues;
 pub use measured::{MeasuredSurface, ReadResult};
 
-pub use resolve::{FlatSurface, Geometry, NominalPressure};
+pub use resolve::{FlatSurface, GasInputs, Geometry, NominalPressure};
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;

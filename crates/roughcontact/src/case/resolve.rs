@@ -14,6 +14,21 @@ use crate::solver::{Problem, SolverConfig};
 use crate::surface::{self, EquivalentContact};
 use crate::{Metre, Newton, Pascal};
 
+/// The `gas` command's inputs ([`CaseSpec::gas_inputs`]).
+#[derive(Debug, Clone)]
+pub struct GasInputs {
+    /// The gas.
+    pub gas: crate::gas::Gas,
+    /// T, K.
+    pub temperature: f64,
+    /// Its properties at T.
+    pub properties: crate::gas::GasProperties,
+    /// Notes on them (extrapolated data).
+    pub notes: Vec<crate::diagnostics::Diagnostic>,
+    /// The gas pressure, Pa, if given.
+    pub pressure: Option<Pascal>,
+}
+
 /// The macroscopic shape of the contact.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Geometry {
@@ -642,6 +657,37 @@ impl CaseSpec {
             }
         }
         Ok(s)
+    }
+
+    /// The `gas` command's inputs: a named gas (not the vacuum), its properties at the
+    /// temperature (required) and the gas pressure, if given.
+    pub fn gas_inputs(&self) -> Result<GasInputs, ParamError> {
+        let gas: crate::gas::Gas = self.choice(Param::Gas);
+        if gas == crate::gas::Gas::Vacuum {
+            return Err(ParamError::missing(
+                Param::Gas,
+                "name the gas (a vacuum has no properties)",
+            ));
+        }
+        let t = self.number(Param::Temperature).ok_or_else(|| {
+            ParamError::missing(
+                Param::Temperature,
+                "the properties depend on the temperature",
+            )
+        })?;
+        let temperature = check::positive(Param::Temperature, t)?;
+        let (properties, notes) = self.gas_properties(gas, temperature)?;
+        let pressure = self
+            .number(Param::GasPressure)
+            .map(|p| check::positive(Param::GasPressure, p))
+            .transpose()?;
+        Ok(GasInputs {
+            gas,
+            temperature,
+            properties,
+            notes,
+            pressure,
+        })
     }
 
     /// The properties of the named (or custom) gas `gas` at temperature `t` (K): a named

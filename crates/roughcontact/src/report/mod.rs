@@ -22,8 +22,8 @@ mod uncertainty;
 
 pub use finite::first_non_finite;
 
+use crate::case::thermal::{CurvedThermalInputs, FlatJointInputs, ThermalInputs, ThermalJoint};
 use crate::case::{CaseSpec, Geometry};
-use crate::conforming::{Conforming, HardnessMethod};
 use crate::correlations::ApproxSolution;
 use crate::diagnostics::{Diagnostic, Diagnostics};
 use crate::error::SolveError;
@@ -34,7 +34,7 @@ use crate::nondim;
 use crate::params::Param;
 use crate::solver::{Problem, Solution, Solver};
 use crate::surface::SlopeSource;
-use crate::thermal::{self, ConductanceLaw, MicroResistance, ThermalResistance};
+use crate::thermal::{self, MicroResistance, ThermalResistance};
 
 pub use deterministic::{
     deterministic, deterministic_observed, deterministic_with, DeterministicProfile,
@@ -326,38 +326,14 @@ fn thermal_curved(
     case: &CaseSpec,
     model: Model,
     solver: &Solver,
-    environment: Option<&crate::gas::Environment>,
+    inputs: &ThermalInputs,
+    curved: &CurvedThermalInputs,
 ) -> Result<(ThermalResistance, Mechanics), SolveError> {
-    if !case.law().has_curved_thermal() {
-        return Err(SolveError::Param(crate::ParamError::conflict(
-            crate::message::Message::text(
-                "the thermal model of a curved contact is built on plastic microcontacts (CMY): ",
-            )
-            .set(
-                Param::AsperityModel,
-                crate::params::Choice::name(case.asperity_model()),
-            )
-            .t(" is not available for it"),
-        )));
-    }
-    let k_s = case.effective_conductivity()?;
-    let b = case.body_radius()?;
-    let contact = case.contact(true)?;
-    let load = case.load()?;
-    let hardness = case.required_microhardness()?;
-    let law: ConductanceLaw = case.choice(Param::ConductanceLaw);
-    // the gas and radiation are bounded by the flux tube
-    let gap_body = match (environment, b) {
-        (Some(e), None) if e.gas.is_some() || e.radiation.is_some() => {
-            return Err(crate::ParamError::missing(
-                Param::BodyRadius,
-                "the macrogap and the radiation of a curved contact extend over the flux tube: \
-                 give its radius b_L",
-            )
-            .into())
-        }
-        (_, b) => b.unwrap_or(0.0),
-    };
+    let environment = inputs.environment.as_ref();
+    let k_s = inputs.conductivity;
+    let law = inputs.conductance_law;
+    let contact = &curved.contact;
+    let gap_body = curved.gap_radius;
     let radiation = environment
         .and_then(|e| e.radiation)
         .map(|r| 1.0 / (r.conductance * std::f64::consts::PI * gap_body * gap_body));
@@ -372,28 +348,17 @@ fn thermal_curved(
     Ok(match model {
         Model::Approx => {
             let a = case.approximate()?;
-            let r = match case.choice::<MicroResistance>(Param::MicroResistance) {
+            let r = match curved.micro_resistance {
                 MicroResistance::Compact => {
-                    thermal::compact_from(&a, &contact, load, &hardness, k_s)?
+                    thermal::compact_from(&a, contact, curved.load, &curved.hardness, k_s)?
                 }
                 MicroResistance::Integrated => {
-                    let joint = Conforming::new(
-                        contact.roughness(),
-                        contact.slope(),
-                        hardness,
-                        case.choice(Param::ConformingHardness),
-                    )?;
-                    thermal::integrated(&a, &joint, k_s, law)?
+                    thermal::integrated(&a, &curved.conforming()?, k_s, law)?
                 }
             };
             let gaps = match &gas {
                 Some(g) => {
-                    let joint = Conforming::new(
-                        contact.roughness(),
-                        contact.slope(),
-                        hardness,
-                        case.choice(Param::ConformingHardness),
-                    )?;
+                    let joint = curved.conforming()?;
                     Some(crate::gap::approximate_gaps(
                         &a,
                         |p| joint.at_pressure(p, Param::Load).ok().map(|s| s.separation),
@@ -415,7 +380,7 @@ fn thermal_curved(
         _ => {
             let problem = case.problem()?;
             let s = solver_for(case, solver)?.solve(&problem)?;
-            let r = thermal::full(&s, &contact, k_s, b, law)?;
+            let r = thermal::full(&s, contact, k_s, curved.body_radius, law)?;
             let gaps = gas.map(|g| {
                 crate::gap::full_model_gaps(
                     &s,
@@ -445,14 +410,17 @@ fn thermal_curved(
 fn thermal_flat(
     case: &CaseSpec,
     model: Model,
-    environment: Option<&crate::gas::Environment>,
+    inputs: &ThermalInputs,
+    flat: &FlatJointInputs,
 ) -> Result<ThermalReport, SolveError> {
-    let k_s = case.effective_conductivity()?;
-    let (mechanics, joint) = conforming_parts(case)?;
-    let law: ConductanceLaw = case.choice(Param::ConductanceLaw);
+    let environment = inputs.environment.as_ref();
+    let k_s = inputs.conductivity;
+    let law = inputs.conductance_law;
+    let mechanics = conforming_report(case, flat)?;
+    let joint = &flat.joint;
     let surface = mechanics.input.surface;
     let conductance_of = |m: AsperityModel| {
-        crate::case::laws::law(m).flat_conductance(&joint, &mechanics.state, &surface, k_s, law)
+        crate::case::laws::law(m).flat_conductance(joint, &mechanics.state, &surface, k_s, law)
     };
     // the result reports both laws' conductances (the elastic one needs E')
     let plastic = conductance_of(AsperityModel::Plastic)?;
@@ -504,47 +472,36 @@ fn thermal_with(
     model: Model,
     solver: &Solver,
 ) -> Result<ThermalReport, SolveError> {
-    let environment = case.environment()?;
-    let env = environment.as_ref();
-    let mut report = if case.geometry()? == Geometry::Flat {
-        thermal_flat(case, model, env)?
-    } else {
-        let (resistance, mechanics) = thermal_curved(case, model, solver, env)?;
-        ThermalReport {
-            command: "thermal",
-            model,
-            resistance: Some(resistance),
-            contact_conductance: None,
-            elastic_contact_conductance: None,
-            plastic_contact_conductance: None,
-            gap_conductance: None,
-            radiation_conductance: None,
-            gas: env.and_then(|e| e.gas.clone()),
-            radiation: env.and_then(|e| e.radiation),
-            mechanics,
+    let inputs = case.thermal_inputs()?;
+    let env = inputs.environment.as_ref();
+    let mut report = match &inputs.joint {
+        ThermalJoint::Flat(flat) => thermal_flat(case, model, &inputs, flat)?,
+        ThermalJoint::Curved(curved) => {
+            let (resistance, mechanics) = thermal_curved(case, model, solver, &inputs, curved)?;
+            ThermalReport {
+                command: "thermal",
+                model,
+                resistance: Some(resistance),
+                contact_conductance: None,
+                elastic_contact_conductance: None,
+                plastic_contact_conductance: None,
+                gap_conductance: None,
+                radiation_conductance: None,
+                gas: env.and_then(|e| e.gas.clone()),
+                radiation: env.and_then(|e| e.radiation),
+                mechanics,
+            }
         }
     };
-    // the environment's notes and warnings go with the mechanics' own, and so does a
-    // library conductivity taken at the end of its table (the temperature outside it)
+    // the environment's notes and warnings go with the mechanics' own, and so do the
+    // case's (a library conductivity taken at the end of its table)
     let d = match &mut report.mechanics {
         Mechanics::Full(m) => &mut m.diagnostics,
         Mechanics::Approx(m) => &mut m.diagnostics,
         Mechanics::Conforming(m) => &mut m.diagnostics,
     };
-    if let Some(e) = env {
-        for x in &e.diagnostics {
-            d.push(x.clone());
-        }
-    }
-    for v in case.library_values() {
-        if let (Some(range), Some(t)) = (v.conductivity_outside, v.conductivity_temperature) {
-            d.push(Diagnostic::MaterialConductivityOutside {
-                body: v.body,
-                material: v.material.clone(),
-                temperature: t,
-                range,
-            });
-        }
+    for x in env.iter().flat_map(|e| &e.diagnostics).chain(&inputs.notes) {
+        d.push(x.clone());
     }
     Ok(report)
 }
@@ -584,21 +541,21 @@ fn thermal_unchecked(case: &CaseSpec, solver: &Solver) -> Result<ThermalOutcome,
     })))
 }
 
-/// The conforming model's report and joint for a flat-flat case.
-fn conforming_parts(case: &CaseSpec) -> Result<(ConformingReport, Conforming), SolveError> {
-    let np = case.nominal_pressure()?;
-    let surface = case.flat_surface()?;
-    let hardness = case.required_microhardness()?;
-    let method: HardnessMethod = case.choice(Param::ConformingHardness);
-    let joint = Conforming::new(surface.roughness, surface.slope, hardness, method)?;
-    let state = joint.at_pressure(np.pressure, np.from)?;
+/// The conforming model's report of a flat-flat joint.
+fn conforming_report(
+    case: &CaseSpec,
+    flat: &FlatJointInputs,
+) -> Result<ConformingReport, SolveError> {
+    let np = flat.pressure;
+    let surface = flat.surface;
+    let state = flat.joint.at_pressure(np.pressure, np.from)?;
     let mut diagnostics = Diagnostics::default();
     if surface.slope_source == SlopeSource::Lambert {
         diagnostics.push(Diagnostic::LambertSlope {
             slope: surface.slope,
         });
     }
-    if case.choice_given(Param::Model) && case.choice::<Model>(Param::Model) != Model::Full {
+    if flat.model_chosen {
         diagnostics.push(Diagnostic::FlatJointModel);
     }
     let plasticity = surface
@@ -612,7 +569,7 @@ fn conforming_parts(case: &CaseSpec) -> Result<(ConformingReport, Conforming), S
             });
         }
     }
-    let report = ConformingReport {
+    Ok(ConformingReport {
         command: "solve",
         geometry: "flat",
         input: FlatInput {
@@ -623,16 +580,15 @@ fn conforming_parts(case: &CaseSpec) -> Result<(ConformingReport, Conforming), S
             area: np.area,
             surface,
         },
-        hardness: Some(hardness),
-        hardness_method: method,
+        hardness: Some(flat.hardness),
+        hardness_method: flat.method,
         real_contact_area: np.area.map(|a| a * state.real_area_ratio),
         microcontact_count: np.area.map(|a| a * state.microcontact_density),
         state,
         plasticity_index: plasticity.map(|p| p.0),
         deformation: plasticity.map(|p| p.1),
         diagnostics,
-    };
-    Ok((report, joint))
+    })
 }
 
 /// The conforming model for a flat-flat case.
@@ -652,7 +608,7 @@ fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError>
                 .t(" the thermal command reports Mikic's conductance"),
         )));
     }
-    Ok(conforming_parts(case)?.0)
+    conforming_report(case, &case.flat_joint_inputs()?)
 }
 
 /// A gas's properties at the case's temperature, and its mean free path at the case's gas
@@ -660,26 +616,13 @@ fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError>
 ///
 /// Every number of the result is finite (checked before it is returned).
 pub fn gas(case: &CaseSpec) -> Result<GasReport, SolveError> {
-    let gas: crate::gas::Gas = case.choice(Param::Gas);
-    if gas == crate::gas::Gas::Vacuum {
-        return Err(crate::ParamError::missing(
-            Param::Gas,
-            "name the gas (a vacuum has no properties)",
-        )
-        .into());
-    }
-    let t = case.number(Param::Temperature).ok_or_else(|| {
-        crate::ParamError::missing(
-            Param::Temperature,
-            "the properties depend on the temperature",
-        )
-    })?;
-    let t = crate::check::positive(Param::Temperature, t)?;
-    let (properties, notes) = case.gas_properties(gas, t)?;
-    let pressure = case
-        .number(Param::GasPressure)
-        .map(|p| crate::check::positive(Param::GasPressure, p))
-        .transpose()?;
+    let crate::case::GasInputs {
+        gas,
+        temperature: t,
+        properties,
+        notes,
+        pressure,
+    } = case.gas_inputs()?;
     let mut diagnostics = Diagnostics::default();
     diagnostics.extend(notes);
     let report = GasReport {

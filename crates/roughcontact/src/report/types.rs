@@ -432,8 +432,10 @@ pub enum ThermalOutcome {
     Both(Box<ThermalBoth>),
 }
 
-/// One load of a thermal load range (a CSV row).
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+/// One load of a thermal load range (a CSV row): a chosen projection of
+/// [`ThermalResistance`] (the network's resistances, R_j, a_L, h_j, the gas share), with
+/// the condition it was computed at; a failed row has only its condition and error.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, JsonSchema)]
 pub struct ThermalRow {
     /// Load, N.
     #[schemars(extend("x-unit" = "N"))]
@@ -493,16 +495,8 @@ impl ThermalRow {
         Self {
             load,
             gas_pressure,
-            micro_resistance: None,
-            macro_resistance: None,
-            microgap_resistance: None,
-            macrogap_resistance: None,
-            radiation_resistance: None,
-            joint_resistance: None,
-            macrocontact_radius: None,
-            joint_conductance: None,
-            gas_heat_flow_share: None,
             error: Some(error),
+            ..Self::default()
         }
     }
 }

@@ -1,0 +1,197 @@
+//! The inputs of the thermal command and of a flat-flat joint's mechanics, resolved from a
+//! case: the environment (gas, radiation), the conductivity, the flux tube, the contact or
+//! the joint's surface, the load or the nominal pressure, the microhardness and the
+//! choices. The reports (`crate::report`) only run the models on them.
+//!
+//! The resolvers check in the order the reports used to, so that a case with two faults
+//! names the same one first.
+
+use crate::case::resolve::{FlatSurface, NominalPressure};
+use crate::case::{CaseSpec, Geometry};
+use crate::conforming::{Conforming, HardnessMethod};
+use crate::diagnostics::Diagnostic;
+use crate::error::{ParamError, SolveError};
+use crate::gas::Environment;
+use crate::hardness::Microhardness;
+use crate::params::Param;
+use crate::surface::EquivalentContact;
+use crate::thermal::{ConductanceLaw, Conductivity, MicroResistance};
+use crate::{Metre, Newton};
+
+/// The thermal command's inputs for one case.
+#[derive(Debug, Clone)]
+pub struct ThermalInputs {
+    /// The gas and radiation (`None` in a vacuum without emissivities).
+    pub environment: Option<Environment>,
+    /// The effective conductivity k_s, W/(m K).
+    pub conductivity: Conductivity,
+    /// The conductance law of the microcontacts.
+    pub conductance_law: ConductanceLaw,
+    /// The joint: a curved contact or a flat-flat joint.
+    pub joint: ThermalJoint,
+    /// Notes the case's resolution gives (a library conductivity taken at the end of its
+    /// table), which go with the mechanics' own after the environment's.
+    pub notes: Vec<Diagnostic>,
+}
+
+/// The mechanical side of a thermal case.
+#[derive(Debug, Clone)]
+pub enum ThermalJoint {
+    /// Sphere-flat.
+    Curved(Box<CurvedThermalInputs>),
+    /// Flat-flat.
+    Flat(Box<FlatJointInputs>),
+}
+
+/// A curved contact's thermal inputs beyond the environment and the conductivity.
+#[derive(Debug, Clone)]
+pub struct CurvedThermalInputs {
+    /// The flux tube's radius b_L, m, if given.
+    pub body_radius: Option<Metre>,
+    /// The radius the macrogap and the radiation extend to, m: b_L (required with a gas or
+    /// radiation), 0 in a vacuum without one.
+    pub gap_radius: Metre,
+    /// The equivalent contact (roughness required).
+    pub contact: EquivalentContact,
+    /// F, N.
+    pub load: Newton,
+    /// The microhardness.
+    pub hardness: Microhardness,
+    /// The approximate model's microcontact resistance (compact or integrated).
+    pub micro_resistance: MicroResistance,
+    /// The conforming hardness method (the approximate model's integrated resistance and
+    /// its microgap).
+    pub conforming_hardness: HardnessMethod,
+}
+
+impl CurvedThermalInputs {
+    /// The conforming model of the contact's surface (the approximate model's local
+    /// microcontacts and microgap).
+    pub fn conforming(&self) -> Result<Conforming, ParamError> {
+        Conforming::new(
+            self.contact.roughness(),
+            self.contact.slope(),
+            self.hardness,
+            self.conforming_hardness,
+        )
+    }
+}
+
+/// A flat-flat joint's mechanical inputs.
+#[derive(Debug, Clone)]
+pub struct FlatJointInputs {
+    /// The nominal pressure and the area.
+    pub pressure: NominalPressure,
+    /// The sum surface.
+    pub surface: FlatSurface,
+    /// The microhardness.
+    pub hardness: Microhardness,
+    /// How the conforming model takes the microhardness.
+    pub method: HardnessMethod,
+    /// The conforming model of the joint.
+    pub joint: Conforming,
+    /// Whether a model other than the full one was chosen (a flat joint has one model: a
+    /// note says so).
+    pub model_chosen: bool,
+}
+
+impl CaseSpec {
+    /// The thermal command's inputs ([`ThermalInputs`]).
+    pub fn thermal_inputs(&self) -> Result<ThermalInputs, SolveError> {
+        let environment = self.environment()?;
+        let (conductivity, joint) = if self.geometry()? == Geometry::Flat {
+            let k_s = self.effective_conductivity()?;
+            (k_s, ThermalJoint::Flat(Box::new(self.flat_joint_inputs()?)))
+        } else {
+            self.curved_thermal_inputs(environment.as_ref())?
+        };
+        let notes = self
+            .library_values()
+            .iter()
+            .filter_map(
+                |v| match (v.conductivity_outside, v.conductivity_temperature) {
+                    (Some(range), Some(t)) => Some(Diagnostic::MaterialConductivityOutside {
+                        body: v.body,
+                        material: v.material.clone(),
+                        temperature: t,
+                        range,
+                    }),
+                    _ => None,
+                },
+            )
+            .collect();
+        Ok(ThermalInputs {
+            environment,
+            conductivity,
+            conductance_law: self.choice(Param::ConductanceLaw),
+            joint,
+            notes,
+        })
+    }
+
+    fn curved_thermal_inputs(
+        &self,
+        environment: Option<&Environment>,
+    ) -> Result<(Conductivity, ThermalJoint), SolveError> {
+        if !self.law().has_curved_thermal() {
+            return Err(SolveError::Param(ParamError::conflict(
+                crate::message::Message::text(
+                    "the thermal model of a curved contact is built on plastic microcontacts (CMY): ",
+                )
+                .set(
+                    Param::AsperityModel,
+                    crate::params::Choice::name(self.asperity_model()),
+                )
+                .t(" is not available for it"),
+            )));
+        }
+        let k_s = self.effective_conductivity()?;
+        let body_radius = self.body_radius()?;
+        let contact = self.contact(true)?;
+        let load = self.load()?;
+        let hardness = self.required_microhardness()?;
+        // the gas and radiation are bounded by the flux tube
+        let gap_radius = match (environment, body_radius) {
+            (Some(e), None) if e.gas.is_some() || e.radiation.is_some() => {
+                return Err(ParamError::missing(
+                    Param::BodyRadius,
+                    "the macrogap and the radiation of a curved contact extend over the flux tube: \
+                     give its radius b_L",
+                )
+                .into())
+            }
+            (_, b) => b.unwrap_or(0.0),
+        };
+        Ok((
+            k_s,
+            ThermalJoint::Curved(Box::new(CurvedThermalInputs {
+                body_radius,
+                gap_radius,
+                contact,
+                load,
+                hardness,
+                micro_resistance: self.choice(Param::MicroResistance),
+                conforming_hardness: self.choice(Param::ConformingHardness),
+            })),
+        ))
+    }
+
+    /// A flat-flat joint's mechanical inputs ([`FlatJointInputs`]).
+    pub fn flat_joint_inputs(&self) -> Result<FlatJointInputs, SolveError> {
+        let pressure = self.nominal_pressure()?;
+        let surface = self.flat_surface()?;
+        let hardness = self.required_microhardness()?;
+        let method: HardnessMethod = self.choice(Param::ConformingHardness);
+        let joint = Conforming::new(surface.roughness, surface.slope, hardness, method)?;
+        Ok(FlatJointInputs {
+            pressure,
+            surface,
+            hardness,
+            method,
+            joint,
+            model_chosen: self.choice_given(Param::Model)
+                && self.choice::<crate::choices::Model>(Param::Model)
+                    != crate::choices::Model::Full,
+        })
+    }
+}
