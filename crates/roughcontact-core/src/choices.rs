@@ -1,5 +1,5 @@
 //! The choices a case can make (`model`, `gas`, `asperity_model`, ...): each an enum made
-//! with [`crate::choice!`] (FromStr, Display, serde, a JSON schema, its values with help),
+//! with `choice!` (FromStr, Display, serde, a JSON schema, its values with help),
 //! defined here, at the bottom of the library, so that the parameter table names them
 //! without importing the models; the models re-export them where they are used
 //! (`gas::Gas`, `thermal::ConductanceLaw`) and give the ones that need it their behaviour
@@ -7,7 +7,7 @@
 //! `correlations::RadiusRatio`).
 
 // from gas.rs
-crate::choice! {
+crate::choice::choice! {
     /// The gas in the joint's gaps.
     pub enum Gas {
         /// No gas: the vacuum model.
@@ -31,7 +31,7 @@ crate::choice! {
 }
 
 // from gas.rs
-crate::choice! {
+crate::choice::choice! {
     /// What a temperature outside the gas data's range gets.
     pub enum DataRange {
         /// Refused with the range.
@@ -43,7 +43,7 @@ crate::choice! {
 }
 
 // from gas.rs
-crate::choice! {
+crate::choice::choice! {
     /// How the thermal accommodation coefficients are estimated when they are not given.
     pub enum AccommodationModel {
         /// Song and Yovanovich's (1987) correlation in the gas's and the solid's molar masses and the temperature (needs solid_molar_mass).
@@ -55,7 +55,7 @@ crate::choice! {
 }
 
 // from gas.rs
-crate::choice! {
+crate::choice::choice! {
     /// Where an accommodation coefficient came from.
     pub enum AccommodationSource {
         /// Given by the user.
@@ -69,7 +69,7 @@ crate::choice! {
 }
 
 // from uncertainty/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// How the inputs are sampled.
     pub enum Sampling {
         /// Owen-scrambled Sobol' points (quasi-Monte Carlo; samples a power of two).
@@ -81,7 +81,7 @@ crate::choice! {
 }
 
 // from uncertainty/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// Sensitivity indices.
     pub enum Sensitivity {
         /// None: the statistics only.
@@ -93,7 +93,7 @@ crate::choice! {
 }
 
 // from uncertainty/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// Whether the model's own error joins the inputs.
     pub enum ModelError {
         /// The model's answer as it is.
@@ -105,7 +105,7 @@ crate::choice! {
 }
 
 // from uncertainty/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// The command an uncertainty run evaluates.
     pub enum Evaluate {
         /// The thermal joint resistance (and its mechanics).
@@ -117,7 +117,7 @@ crate::choice! {
 }
 
 // from trace.rs
-crate::choice! {
+crate::choice::choice! {
     /// The form removed from a trace before its parameters are computed.
     pub enum Form {
         /// The least-squares straight line.
@@ -131,7 +131,7 @@ crate::choice! {
 }
 
 // from report/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// Which model answers.
     pub enum Model {
         /// The full numerical model (Eqs. 6, 8, 10, 11, 14, 15).
@@ -145,7 +145,7 @@ crate::choice! {
 }
 
 // from solver/solution.rs
-crate::choice! {
+crate::choice::choice! {
     /// The kind of radial grid.
     pub enum GridKind {
         /// Rings of equal width.
@@ -159,7 +159,7 @@ crate::choice! {
 }
 
 // from gap.rs
-crate::choice! {
+crate::choice::choice! {
     /// The local gap conductance.
     pub enum GapConductance {
         /// Integrated over the Gaussian distribution of the gap about the mean-plane separation (Yovanovich, DeVaal and Hegazy 1982).
@@ -171,7 +171,7 @@ crate::choice! {
 }
 
 // from correlations/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// Which correlation gives the macrocontact radius.
     pub enum RadiusCorrelation {
         /// Eq. (26): a_L'(alpha, tau) (default; the paper's direct fit, used by the thermal model, Part 2).
@@ -183,7 +183,7 @@ crate::choice! {
 }
 
 // from correlations/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// Which correlations the approximate model uses for P0' and a_L'.
     pub enum Correlation {
         /// The paper's Eqs. (24)-(26) (default).
@@ -195,7 +195,7 @@ crate::choice! {
 }
 
 // from conforming.rs
-crate::choice! {
+crate::choice::choice! {
     /// The microhardness of a conforming joint.
     pub enum HardnessMethod {
         /// The Vickers law solved together with the microcontact size (Eqs. 3, 10, 11; default).
@@ -207,7 +207,7 @@ crate::choice! {
 }
 
 // from micro/mod.rs
-crate::choice! {
+crate::choice::choice! {
     /// How the asperities deform (the full model's microcontact law).
     pub enum AsperityModel {
         /// Plastic microcontacts (Cooper-Mikic-Yovanovich; the paper's model).
@@ -219,7 +219,7 @@ crate::choice! {
 }
 
 // from thermal.rs
-crate::choice! {
+crate::choice::choice! {
     /// Local microcontact conductance law of the full thermal model.
     pub enum ConductanceLaw {
         /// h_s = 1.25 k_s (m/sigma) (P/H_mic)^0.95 (CMY correlation; default).
@@ -231,7 +231,7 @@ crate::choice! {
 }
 
 // from thermal.rs
-crate::choice! {
+crate::choice::choice! {
     /// The microcontact resistance of the approximate thermal model.
     pub enum MicroResistance {
         /// The thesis' compact form, 0.565 H* (sigma/m) / (k_s F) (default).

@@ -6,7 +6,7 @@
 //! * [`units`]: SI values from text with units (`"25mm"`, `"112.1GPa"`);
 //! * [`params`]: the parameter table (every key a user can give: its name, kind, range,
 //!   default, group, help) and [`choices`], the enums of its choice keys (`model`, `gas`,
-//!   ...) made with [`choice!`];
+//!   ...) made with `choice!`;
 //! * [`message`], [`error`], [`diagnostics`]: messages that name parameters, spelled by
 //!   each front end; the typed errors; the notes and warnings;
 //! * [`check`], [`limits`], [`budget`], [`resume`]: the shared rules of values, the
@@ -19,6 +19,7 @@
 
 pub mod budget;
 pub mod check;
+pub mod choice;
 pub mod choices;
 pub mod diagnostics;
 pub mod error;

@@ -38,18 +38,18 @@ use crate::micro::conductance::Conductance as _;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::check;
-use crate::choices::ConductanceLaw;
-use crate::error::{ParamError, SolveError};
 use crate::hardness::{Microhardness, VICKERS_REFERENCE_DIAGONAL};
-use crate::message::Message;
 use crate::micro::plastic::{self, PlasticLaw};
 use crate::micro::MicrocontactLaw;
-use crate::params::Param;
 use crate::roots;
-use crate::{Metre, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::choices::ConductanceLaw;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::message::Message;
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Pascal};
 
-pub use crate::choices::HardnessMethod;
+pub use roughcontact_core::choices::HardnessMethod;
 
 /// Mikic's deformation mode of the asperities from the plasticity index.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]

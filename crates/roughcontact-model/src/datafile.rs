@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::params::Param;
+use roughcontact_core::params::Param;
 
 /// A data file that cannot be used: the line (1-based, header = 1), the column if known.
 #[derive(Debug, Clone, PartialEq)]

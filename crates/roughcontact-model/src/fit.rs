@@ -10,7 +10,7 @@ use rmpfit::{MPFitter, MPPar, MPResult};
 use serde::Serialize;
 
 use crate::correlations::improved::{self, ImprovedCorrelation, RigidPlastic};
-use crate::error::ParamError;
+use roughcontact_core::error::ParamError;
 
 /// One point of a study: the groups and the full model's answers.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -126,13 +126,13 @@ fn least_squares_fixed<F: Fn(&[f64], usize) -> f64>(
     fixed: &[usize],
 ) -> Result<FitResult, ParamError> {
     if actual.len() <= start.len() {
-        return Err(ParamError::conflict(crate::message::Message::text(
-            format!(
+        return Err(ParamError::conflict(
+            roughcontact_core::message::Message::text(format!(
                 "the fit needs more than {} points, got {}",
                 start.len(),
                 actual.len()
-            ),
-        )));
+            )),
+        ));
     }
     let pars = lower_bounds
         .iter()
@@ -154,7 +154,7 @@ fn least_squares_fixed<F: Fn(&[f64], usize) -> f64>(
         pars,
     };
     let status = problem.mpfit(&mut x).map_err(|e| {
-        ParamError::conflict(crate::message::Message::text(format!(
+        ParamError::conflict(roughcontact_core::message::Message::text(format!(
             "the least-squares fit failed: {e:?}"
         )))
     })?;
@@ -178,7 +178,7 @@ fn finite_points(points: &[StudyPoint]) -> Result<(), ParamError> {
             ("max_pressure_ratio", p.max_pressure_ratio),
             ("macrocontact_radius_ratio", p.macrocontact_radius_ratio),
         ] {
-            crate::check::positive(name, v)?;
+            roughcontact_core::check::positive(name, v)?;
         }
     }
     Ok(())

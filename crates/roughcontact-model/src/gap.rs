@@ -25,7 +25,7 @@ use std::f64::consts::PI;
 
 use crate::solver::Solution;
 
-pub use crate::choices::GapConductance;
+pub use roughcontact_core::choices::GapConductance;
 
 /// The gas in a gap: its conductivity, gas parameter and the form of `h_g`.
 #[derive(Debug, Clone, Copy, PartialEq)]

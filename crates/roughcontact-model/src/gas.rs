@@ -20,10 +20,10 @@
 //! against CoolProp (`crates/roughcontact-py/tests/test_gas.py`) states the largest
 //! deviation of each property over each range.
 
-use crate::check;
-use crate::error::ParamError;
-use crate::message::Message;
-use crate::params::Param;
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::Param;
 
 /// Molar gas constant, J/(mol K) (CODATA 2018, exact).
 pub const GAS_CONSTANT: f64 = 8.314_462_618;
@@ -32,9 +32,9 @@ pub const STEFAN_BOLTZMANN: f64 = 5.670_374_419e-8;
 /// `h c / k_B`, cm K: a wavenumber in 1/cm times this is a temperature.
 const SECOND_RADIATION_CONSTANT: f64 = 1.438_776_877;
 
-pub use crate::choices::Gas;
+pub use roughcontact_core::choices::Gas;
 
-pub use crate::limits::DILUTE_GAS_PRESSURE;
+pub use roughcontact_core::limits::DILUTE_GAS_PRESSURE;
 
 /// A gas's properties at one temperature (SI).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, schemars::JsonSchema)]
@@ -357,7 +357,7 @@ fn data_of(gas: Gas) -> Option<GasData> {
 }
 
 /// The library's properties of the named gases (a trait, since [`Gas`] itself is a choice
-/// of the vocabulary, `crate::choices`).
+/// of the vocabulary, `roughcontact_core::choices`).
 pub trait GasLibrary {
     /// The temperatures (K) the library's properties of the gas are valid over.
     fn range(self) -> Option<(f64, f64)>;
@@ -383,7 +383,7 @@ impl GasLibrary for Gas {
                 t,
                 Message::text(format!(
                     "is outside the range of the {} data, {lo} K to {hi} K (allow it with ",
-                    crate::params::Choice::name(self)
+                    roughcontact_core::params::Choice::name(self)
                 ))
                 .n(Param::GasDataRange)
                 .t(" = extrapolate)"),
@@ -430,11 +430,11 @@ impl GasLibrary for Gas {
     }
 }
 
-pub use crate::choices::DataRange;
+pub use roughcontact_core::choices::DataRange;
 
-pub use crate::choices::AccommodationModel;
+pub use roughcontact_core::choices::AccommodationModel;
 
-pub use crate::choices::AccommodationSource;
+pub use roughcontact_core::choices::AccommodationSource;
 
 /// The gas in a joint's gaps, resolved for one case.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
@@ -496,7 +496,7 @@ pub struct Environment {
     /// Radiation, if emissivities are given.
     pub radiation: Option<Radiation>,
     /// Notes and warnings about them (estimated accommodation, extrapolated data).
-    pub diagnostics: Vec<crate::diagnostics::Diagnostic>,
+    pub diagnostics: Vec<roughcontact_core::diagnostics::Diagnostic>,
 }
 
 /// Song and Yovanovich's (1987) correlation of the thermal accommodation coefficient of a

@@ -8,10 +8,10 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::check;
-use crate::error::ParamError;
-use crate::params::Param;
-use crate::{Metre, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Pascal};
 
 /// Reference length of the Vickers correlation, `d0 = 1 um` (paper, after Eq. 3).
 pub const VICKERS_REFERENCE_DIAGONAL: Metre = 1e-6;

@@ -9,10 +9,10 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::diagnostics::{Diagnostic, Diagnostics};
-use crate::message::Message;
-use crate::params::Param;
 use crate::trace::TraceError;
+use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
+use roughcontact_core::message::Message;
+use roughcontact_core::params::Param;
 
 /// Fewest pixels along each side.
 pub const MIN_SIDE: usize = 16;

@@ -10,10 +10,10 @@ use std::f64::consts::PI;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::check;
-use crate::error::ParamError;
-use crate::params::Param;
-use crate::{Metre, Newton, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Newton, Pascal};
 
 /// The Hertzian contact of a smooth rigid sphere on an elastic flat.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]

@@ -174,7 +174,7 @@ pub fn find(name: &str) -> Result<&'static Material, Vec<&'static str>> {
         .map(|m| {
             let d = std::iter::once(m.name.as_str())
                 .chain(m.aliases.iter().map(String::as_str))
-                .map(|n| crate::params::edit_distance(&wanted, n))
+                .map(|n| roughcontact_core::params::edit_distance(&wanted, n))
                 .min()
                 .unwrap_or(usize::MAX);
             // a prefix or a part of the name is close too (`ss` -> ss304, ss303, ...)

@@ -6,7 +6,7 @@
 
 use std::f64::consts::PI;
 
-use crate::{Metre, Newton, Pascal};
+use roughcontact_core::{Metre, Newton, Pascal};
 
 /// Roughness parameter, Eq. (22): `alpha = sigma rho / a_Hz^2 = sigma (16 rho E'^2 / 9 F^2)^(1/3)`,
 /// the roughness over the Hertzian approach (Johnson 1985; Greenwood and Tripp 1967).

@@ -7,7 +7,9 @@
 
 /// The paper's Table 1.
 pub mod table1 {
-    use crate::{EquivalentContact, Microhardness, Problem};
+    use crate::hardness::Microhardness;
+    use crate::solver::Problem;
+    use crate::surface::EquivalentContact;
 
     /// Effective modulus E', Pa.
     pub const MODULUS: f64 = 112.1e9;
@@ -42,7 +44,7 @@ pub mod table1 {
     }
 
     /// The problem at another load, N.
-    pub fn problem_at(load: f64) -> Result<Problem, crate::ParamError> {
+    pub fn problem_at(load: f64) -> Result<Problem, roughcontact_core::ParamError> {
         Problem::plastic(contact(), load, hardness())
     }
 }

@@ -7,11 +7,11 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::check;
-use crate::error::ParamError;
-use crate::message::Message;
-use crate::params::{Body as Which, Key, Param};
-use crate::{Metre, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Body as Which, Key, Param};
+use roughcontact_core::{Metre, Pascal};
 
 /// One of the two contacting bodies, as measured.
 #[derive(Debug, Clone, PartialEq)]

@@ -12,11 +12,11 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 use crate::correlations::{self, improved, RadiusCorrelation};
-use crate::error::{ParamError, SolveError};
 use crate::hardness::Microhardness;
 use crate::nondim;
 use crate::solver::{Problem, Solution, Solver};
 use crate::surface::EquivalentContact;
+use roughcontact_core::error::{ParamError, SolveError};
 
 /// Roughness (m), modulus (Pa) and slope used to realise a dimensionless case. With constant
 /// hardness the results in P0' and a_L' depend only on alpha and H_mic/P0_Hz (see
@@ -42,9 +42,9 @@ impl DimensionlessCase {
     /// The case, checked.
     pub fn new(alpha: f64, tau: f64, modulus_to_hardness: f64) -> Result<Self, ParamError> {
         Ok(Self {
-            alpha: crate::check::positive("alpha", alpha)?,
-            tau: crate::check::positive("tau", tau)?,
-            modulus_to_hardness: crate::check::positive(
+            alpha: roughcontact_core::check::positive("alpha", alpha)?,
+            tau: roughcontact_core::check::positive("tau", tau)?,
+            modulus_to_hardness: roughcontact_core::check::positive(
                 "modulus_to_hardness",
                 modulus_to_hardness,
             )?,
@@ -318,7 +318,7 @@ pub struct Resumable {
     pub complete: usize,
 }
 
-pub use crate::resume::ResumeError;
+pub use roughcontact_core::resume::ResumeError;
 
 /// Checks the text of an interrupted sweep output against the sweep planned now, without
 /// changing anything: every complete row must be a row of this tool (`csv_header` is the
@@ -338,13 +338,15 @@ pub fn scan_output(
     // a trailing fragment must be a row cut off by a kill: a CSV row begins with its case
     // number, a JSON line with its `case` field (the first of the row), and a file cut
     // in its first line with the header
-    let complete = crate::resume::complete_lines(text, |f| match format {
-        RowFormat::Csv if !text.contains('\n') => crate::resume::begins_as(f, csv_header),
+    let complete = roughcontact_core::resume::complete_lines(text, |f| match format {
+        RowFormat::Csv if !text.contains('\n') => {
+            roughcontact_core::resume::begins_as(f, csv_header)
+        }
         RowFormat::Csv => {
             let first = f.split(',').next().unwrap_or("");
             !first.is_empty() && first.bytes().all(|b| b.is_ascii_digit())
         }
-        RowFormat::Jsonl => crate::resume::begins_as(f, "{\"case\":"),
+        RowFormat::Jsonl => roughcontact_core::resume::begins_as(f, "{\"case\":"),
     })?;
     let columns: Vec<&str> = csv_header
         .split(',')

@@ -41,16 +41,16 @@ use std::f64::consts::PI;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::check;
 use crate::correlations::{self, RadiusCorrelation};
-use crate::error::ParamError;
 use crate::hardness::{Microhardness, VICKERS_REFERENCE_DIAGONAL};
-use crate::params::{Body, Key, Param};
 use crate::solver::Solution;
 use crate::surface::EquivalentContact;
-use crate::{Metre, Newton, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::{Body, Key, Param};
+use roughcontact_core::{Metre, Newton, Pascal};
 
-pub use crate::Conductivity;
+pub use roughcontact_core::Conductivity;
 
 /// Harmonic-mean conductivity `k_s = 2 k1 k2 / (k1 + k2)`, W/(m K).
 pub fn harmonic_conductivity(
@@ -101,11 +101,11 @@ pub fn micro_resistance_compact(
     0.565 * h_star * (roughness / slope) / (k_s * load)
 }
 
-pub use crate::choices::ConductanceLaw;
+pub use roughcontact_core::choices::ConductanceLaw;
 
 pub use crate::micro::conductance::Conductance;
 
-pub use crate::choices::MicroResistance;
+pub use roughcontact_core::choices::MicroResistance;
 
 /// Closed-form `R_s` (K/W) of the general profile `P0 (1 - (r/a_L)^2)^gamma` with the CMY
 /// correlation and a constant microhardness `H`:
@@ -556,7 +556,7 @@ pub fn integrated(
     joint: &crate::conforming::Conforming,
     k_s: Conductivity,
     law: ConductanceLaw,
-) -> Result<ThermalResistance, crate::error::SolveError> {
+) -> Result<ThermalResistance, roughcontact_core::error::SolveError> {
     let k_s = check::invertible(Param::Conductivity, k_s)?;
     let a = approx.macrocontact_radius;
     let base = approx.max_pressure - approx.uniform_pressure;

@@ -23,8 +23,8 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::diagnostics::{Diagnostic, Diagnostics};
-use crate::params::Param;
+use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
+use roughcontact_core::params::Param;
 
 /// The fewest points a trace may have: a few hundred, so that the statistics and the
 /// seven-point slope mean something.
@@ -40,7 +40,7 @@ pub const SKEWNESS_LIMIT: f64 = 0.5;
 /// Excess kurtosis `|Rku - 3|` beyond which the heights are flagged as far from Gaussian.
 pub const KURTOSIS_LIMIT: f64 = 1.0;
 
-pub use crate::choices::Form;
+pub use roughcontact_core::choices::Form;
 
 /// A profile: heights `z` (m) at positions `x` (m), equally spaced.
 #[derive(Debug, Clone, PartialEq)]
@@ -54,25 +54,27 @@ pub struct Trace {
 /// What is wrong with a trace (a message that may name a parameter, spelled per front
 /// end by [`TraceError::render`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct TraceError(pub crate::message::Message);
+pub struct TraceError(pub roughcontact_core::message::Message);
 
 impl TraceError {
     /// The message for a front end.
-    pub fn render(&self, front_end: crate::params::FrontEnd) -> String {
+    pub fn render(&self, front_end: roughcontact_core::params::FrontEnd) -> String {
         self.0.render(front_end)
     }
 }
 
 impl std::fmt::Display for TraceError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0.render(crate::params::FrontEnd::Toml))
+        f.write_str(&self.0.render(roughcontact_core::params::FrontEnd::Toml))
     }
 }
 
 impl std::error::Error for TraceError {}
 
 fn fail<T>(message: impl Into<String>) -> Result<T, TraceError> {
-    Err(TraceError(crate::message::Message::text(message.into())))
+    Err(TraceError(roughcontact_core::message::Message::text(
+        message.into(),
+    )))
 }
 
 /// The scale (m per unit) of a header's unit, `x [mm]`, `x (um)` or `x_mm`; `None` if
@@ -116,11 +118,11 @@ impl Trace {
         if x.len() != z.len() {
             return fail(format!("{} positions but {} heights", x.len(), z.len()));
         }
-        if x.len() > crate::limits::MAX_TRACE_POINTS {
+        if x.len() > roughcontact_core::limits::MAX_TRACE_POINTS {
             return fail(format!(
                 "{} points: more than the {} a trace may have",
                 x.len(),
-                crate::limits::MAX_TRACE_POINTS
+                roughcontact_core::limits::MAX_TRACE_POINTS
             ));
         }
         if x.len() < MIN_POINTS {
@@ -179,7 +181,11 @@ impl Trace {
             .from_reader(text.as_bytes());
         let headers = reader
             .headers()
-            .map_err(|e| TraceError(crate::message::Message::text(format!("header: {e}"))))?
+            .map_err(|e| {
+                TraceError(roughcontact_core::message::Message::text(format!(
+                    "header: {e}"
+                )))
+            })?
             .clone();
         if headers.len() < 2 {
             return fail("the header names fewer than two columns (x and z)");
@@ -202,7 +208,7 @@ impl Trace {
             let from_header = header_unit(&headers[i])?;
             match (from_header, given) {
                 (Some(h), Some(g)) if (h / g - 1.0).abs() > 1e-12 => Err(TraceError(
-                    crate::message::Message::text(format!(
+                    roughcontact_core::message::Message::text(format!(
                         "column {:?} says {h:e} m per unit but ",
                         &headers[i]
                     ))
@@ -222,7 +228,9 @@ impl Trace {
         for (k, record) in reader.records().enumerate() {
             let line = k + 2;
             let record = record.map_err(|e| {
-                TraceError(crate::message::Message::text(format!("line {line}: {e}")))
+                TraceError(roughcontact_core::message::Message::text(format!(
+                    "line {line}: {e}"
+                )))
             })?;
             let get = |i: usize, name: &str| -> Result<f64, TraceError> {
                 let text = record
@@ -358,7 +366,7 @@ pub fn remove_form(trace: &Trace, form: Form, degree: usize) -> Result<Vec<f64>,
             let d = if form == Form::Line { 1 } else { degree };
             if !(1..=10).contains(&d) {
                 return Err(TraceError(
-                    crate::message::Message::text(format!("{d}: "))
+                    roughcontact_core::message::Message::text(format!("{d}: "))
                         .n(Param::FormDegree)
                         .t(" must be from 1 to 10"),
                 ));
@@ -572,14 +580,14 @@ pub fn analyse(
     if let Some(lc) = cutoff {
         if !(lc.is_finite() && lc > 0.0) {
             return Err(TraceError(
-                crate::message::Message::text("")
+                roughcontact_core::message::Message::text("")
                     .n(Param::Cutoff)
                     .t(format!(" = {lc}: must be finite and > 0")),
             ));
         }
         if length < 3.0 * lc {
             return Err(TraceError(
-                crate::message::Message::text("")
+                roughcontact_core::message::Message::text("")
                     .n(Param::Cutoff)
                     .t(format!(
                         " = {lc:.4e} m against a trace of {length:.4e} m: the trace must be at \
@@ -590,7 +598,7 @@ pub fn analyse(
         }
         if lc < 10.0 * dx {
             return Err(TraceError(
-                crate::message::Message::text("")
+                roughcontact_core::message::Message::text("")
                     .n(Param::Cutoff)
                     .t(format!(
                         " = {lc:.4e} m: at least ten sampling intervals ({:.4e} m) are needed",

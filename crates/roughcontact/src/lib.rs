@@ -43,7 +43,9 @@ pub mod case;
 pub mod fuzz_checks;
 pub mod report;
 pub mod summary;
-pub mod validation;
+
+pub(crate) mod finite;
+pub use report::validation;
 
 pub use case::CaseSpec;
 pub use error::{ParamError, SolveError};

@@ -126,3 +126,90 @@ fn the_module_map_is_the_source_files() {
         );
     }
 }
+
+/// The code lines (comments dropped) of every `.rs` file under `dir`, with its path.
+fn code_lines(dir: &Path) -> Vec<(PathBuf, String)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap().filter_map(|e| e.ok()) {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                for line in text.lines() {
+                    let code = line.split("//").next().unwrap_or("");
+                    if !code.trim().is_empty() {
+                        out.push((p.clone(), code.to_string()));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Inside the top library crate the layers run case resolution -> reports (and the
+/// validations among them) -> summaries: `case/` and `finite.rs` name no report, the
+/// reports name no summary. (Between crates the compiler holds the layers; inside one,
+/// this test does.)
+#[test]
+fn case_resolution_names_no_report_and_reports_no_summary() {
+    let src = root().join("crates/roughcontact/src");
+    let rules: [(&str, &[&str]); 3] = [
+        ("case", &["crate::report", "crate::summary"]),
+        ("finite.rs", &["crate::case", "crate::report", "crate::summary"]),
+        ("report", &["crate::summary"]),
+    ];
+    for (place, forbidden) in rules {
+        let path = src.join(place);
+        let lines = if path.is_dir() {
+            code_lines(&path)
+        } else {
+            std::fs::read_to_string(&path)
+                .unwrap()
+                .lines()
+                .map(|l| (path.clone(), l.split("//").next().unwrap_or("").to_string()))
+                .collect()
+        };
+        for (file, line) in lines {
+            for f in forbidden {
+                assert!(
+                    !line.contains(f),
+                    "{}: `{}` imports up the layers ({f})",
+                    file.display(),
+                    line.trim()
+                );
+            }
+        }
+    }
+}
+
+/// The model crate takes the vocabulary from the core crate by name, never through its
+/// own root's re-exports (which would make its `lib.rs` a room every module imports, and
+/// whose `pub use` lines point up at the modules).
+#[test]
+fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
+    let core = [
+        "budget", "check", "choices", "diagnostics", "error", "limits", "message", "params",
+        "resume", "units", "Metre", "Newton", "Pascal", "Conductivity", "ParamError",
+        "SolveError", "Param", "Key", "FrontEnd",
+    ];
+    for (file, line) in code_lines(&root().join("crates/roughcontact-model/src")) {
+        for name in core {
+            let through_root = format!("crate::{name}");
+            let at = line.find(&through_root);
+            let whole = at.is_some_and(|i| {
+                let rest = &line[i + through_root.len()..];
+                !rest.starts_with(|c: char| c.is_alphanumeric() || c == '_')
+            });
+            assert!(
+                !whole && !line.contains("use crate::{"),
+                "{}: `{}` takes the vocabulary through the crate root",
+                file.display(),
+                line.trim()
+            );
+        }
+    }
+}

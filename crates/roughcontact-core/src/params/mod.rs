@@ -12,14 +12,12 @@
 //! writes it as a [`FrontEnd`] expects.
 //!
 //! Choices (the model, the asperity model, the correlations, the conductance law) are
-//! library enums made with [`choice!`](crate::choice): `FromStr`, `Display`, serde in
+//! library enums made with `choice!`: `FromStr`, `Display`, serde in
 //! snake_case and [`ChoiceInfo`] (values with help texts) from one definition.
-
-mod choice;
 
 use std::fmt;
 
-pub use choice::{Choice, ChoiceInfo, ChoiceValue};
+pub use crate::choice::{Choice, ChoiceInfo, ChoiceValue};
 
 use crate::units::Quantity;
 
@@ -820,7 +818,7 @@ impl fmt::Display for Name {
     }
 }
 
-crate::choice! {
+crate::choice::choice! {
     /// Commands and the parameter groups they take.
     pub enum Command {
         /// Smooth (Hertz) contact.

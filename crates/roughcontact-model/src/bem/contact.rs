@@ -9,7 +9,7 @@
 //! Conditions: the gap `g_i = h_i + u_i(p) - d` is zero where `0 < p_i < H`, positive where
 //! `p_i = 0`, and the pressures carry the load, `sum p_i dx^2 = F`.
 
-use crate::error::{ParamError, SolveError};
+use roughcontact_core::error::{ParamError, SolveError};
 
 use super::elastic::HalfSpace;
 
@@ -75,7 +75,7 @@ fn polonsky_keer(
     let cap = hardness.unwrap_or(f64::INFINITY);
     if load / area > cap * (n * n) as f64 {
         return Err(ParamError::invalid(
-            crate::params::Param::Hardness,
+            roughcontact_core::params::Param::Hardness,
             cap,
             format!(
                 "is below the mean pressure over the whole window ({:.4e} Pa): the window \
@@ -111,8 +111,8 @@ fn polonsky_keer(
     let mut active = vec![false; cells];
     let h_rms = rms(h);
     for iteration in 1..=MAX_ITERATIONS {
-        // a cancelled run (a server's timeout, crate::budget) ends here
-        if crate::budget::spend(0).is_err() {
+        // a cancelled run (a server's timeout, roughcontact_core::budget) ends here
+        if roughcontact_core::budget::spend(0).is_err() {
             return Err(SolveError::Cancelled);
         }
         half_space.displacement(&p, &mut u, &mut scratch);
@@ -215,7 +215,7 @@ fn polonsky_keer(
         residual: change,
         tolerance: TOLERANCE,
         load_error: 0.0,
-        hint: crate::message::Message::text(format!(
+        hint: roughcontact_core::message::Message::text(format!(
             "the boundary-element contact solve (relative pressure change {change:.2e} after \
              {MAX_ITERATIONS} iterations; approach {approach:.3e} m): try a finer grid or a \
              larger window"
@@ -333,8 +333,8 @@ fn capped(
     let mut residual = f64::INFINITY;
     let mut approach = 0.0;
     for iteration in 1..=MAX_ITERATIONS {
-        // a cancelled run (a server's timeout, crate::budget) ends here
-        if crate::budget::spend(0).is_err() {
+        // a cancelled run (a server's timeout, roughcontact_core::budget) ends here
+        if roughcontact_core::budget::spend(0).is_err() {
             return Err(SolveError::Cancelled);
         }
         // the contact conditions: free points at the approach, zero ones above, capped below
@@ -421,7 +421,7 @@ fn capped(
         residual,
         tolerance: GAP_TOLERANCE,
         load_error: 0.0,
-        hint: crate::message::Message::text(format!(
+        hint: roughcontact_core::message::Message::text(format!(
             "the boundary-element contact solve with the pressure capped at the hardness \
              (RMS violation of the contact conditions {residual:.2e} of the RMS separation \
              after {MAX_ITERATIONS} iterations): try a finer grid or a larger window"

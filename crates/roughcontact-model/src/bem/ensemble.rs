@@ -4,7 +4,7 @@
 
 use rayon::prelude::*;
 
-use crate::error::SolveError;
+use roughcontact_core::error::SolveError;
 
 use super::contact;
 use super::elastic::HalfSpace;
@@ -31,8 +31,8 @@ pub struct EnsembleSpec {
     pub seeds: usize,
     /// Radius of the central disk over which the central pressure is averaged, m.
     pub central_radius: f64,
-    /// Checked each iteration of each seed's contact solve ([`crate::budget`]).
-    pub cancel: Option<crate::budget::Cancel>,
+    /// Checked each iteration of each seed's contact solve ([`roughcontact_core::budget`]).
+    pub cancel: Option<roughcontact_core::budget::Cancel>,
 }
 
 /// One seed's answer.
@@ -67,7 +67,7 @@ pub fn radii(grid: usize, pixel: f64) -> Vec<f64> {
 }
 
 /// The wavenumbers of the spec's spectrum on its grid.
-pub fn wavenumbers(spec: &EnsembleSpec) -> Result<Wavenumbers, crate::ParamError> {
+pub fn wavenumbers(spec: &EnsembleSpec) -> Result<Wavenumbers, roughcontact_core::ParamError> {
     surface::spectrum_for(&spec.spectrum, spec.grid, spec.window / spec.grid as f64)
 }
 
@@ -192,7 +192,7 @@ pub fn run_with(
     (0..spec.seeds)
         .into_par_iter()
         .map(|seed| {
-            let _meter = crate::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
+            let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
             let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
             let out = solve_surface(spec, &half_space, &shape, &s.heights, s.slope(), s.gradient);
             seed_done();
@@ -210,7 +210,7 @@ pub fn run_measured(
     gradient: f64,
 ) -> Result<SeedResult, SolveError> {
     let half_space = HalfSpace::new(spec.grid, spec.window / spec.grid as f64, spec.modulus);
-    let _meter = crate::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
+    let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
     solve_surface(spec, &half_space, &sphere(spec), heights, slope, gradient)
 }
 

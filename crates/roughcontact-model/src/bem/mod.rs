@@ -9,7 +9,7 @@ pub mod ensemble;
 pub mod fft2;
 pub mod surface;
 
-pub use crate::limits::MAX_GRID;
+pub use roughcontact_core::limits::MAX_GRID;
 
 /// Distance of each pixel centre (`n x n`, row-major, pixel `d`) from the window's centre,
 /// m: the sphere's axis is there.

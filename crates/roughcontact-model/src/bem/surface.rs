@@ -8,8 +8,8 @@
 use rand_core::{Rng, SeedableRng};
 use rustfft::num_complex::Complex64;
 
-use crate::error::ParamError;
-use crate::params::{Name, Param};
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::{Name, Param};
 
 use super::fft2::Fft2;
 
@@ -116,7 +116,7 @@ pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers
     let two_pi = 2.0 * std::f64::consts::PI;
     let window = n as f64 * d;
     let target = (spec.slope / spec.roughness).powi(2);
-    let slope_key = Name::Key(crate::params::Key::effective(Param::Slope));
+    let slope_key = Name::Key(roughcontact_core::params::Key::effective(Param::Slope));
     let bisect = |lo: f64, hi: f64, rising: bool, f: &dyn Fn(f64) -> f64| {
         let side = |mid: f64| (f(mid.exp()) < target) == rising;
         crate::roots::midpoint(crate::roots::bisect(
@@ -134,7 +134,7 @@ pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers
             let nyquist = std::f64::consts::PI / d;
             if !(rolloff <= window && rolloff > 2.0 * d) {
                 return Err(ParamError::invalid(
-                    Name::Key(crate::params::Key::effective(Param::Rolloff)),
+                    Name::Key(roughcontact_core::params::Key::effective(Param::Rolloff)),
                     rolloff,
                     format!(
                         "must lie between two pixels ({:.3e} m) and the window ({window:.3e} m)",

@@ -26,7 +26,7 @@
 //! study in the README (alpha 1e-3..100 x tau 50..80000 x E'/H_mic 10..300, 2275 cases) and
 //! checked on a held-out grid (`tests/improved_correlation.rs`).
 
-use crate::diagnostics::Diagnostic;
+use roughcontact_core::diagnostics::Diagnostic;
 use std::f64::consts::{PI, SQRT_2};
 
 use crate::micro::plastic::erfc;

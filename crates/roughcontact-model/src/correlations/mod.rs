@@ -29,14 +29,14 @@ use std::f64::consts::PI;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::check;
-use crate::diagnostics::Diagnostic;
-use crate::error::ParamError;
 use crate::hertz::HertzContact;
 use crate::nondim;
-use crate::params::Param;
 use crate::surface::EquivalentContact;
-use crate::{Metre, Newton, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::diagnostics::Diagnostic;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Newton, Pascal};
 
 pub mod improved;
 
@@ -111,12 +111,12 @@ pub fn critical_load_eq29(
     4.0 * modulus / (3.0 * radius) * d.powf(1.5)
 }
 
-pub use crate::choices::RadiusCorrelation;
+pub use roughcontact_core::choices::RadiusCorrelation;
 
-pub use crate::choices::Correlation;
+pub use roughcontact_core::choices::Correlation;
 
 /// `a_L'` of each [`RadiusCorrelation`] (a trait, since the choice itself belongs to the
-/// vocabulary, `crate::choices`).
+/// vocabulary, `roughcontact_core::choices`).
 pub trait RadiusRatio {
     /// `a_L'` for `alpha`, `tau`.
     fn radius_ratio(self, alpha: f64, tau: f64) -> f64;

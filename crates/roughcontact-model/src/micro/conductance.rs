@@ -4,12 +4,12 @@
 
 use std::f64::consts::PI;
 
-use crate::choices::ConductanceLaw;
 use crate::micro::plastic::real_area_ratio;
-use crate::{Conductivity, Metre, Pascal};
+use roughcontact_core::choices::ConductanceLaw;
+use roughcontact_core::{Conductivity, Metre, Pascal};
 
 /// The local microcontact conductance of each [`ConductanceLaw`] (a trait, since the law
-/// itself is a choice of the vocabulary, `crate::choices`).
+/// itself is a choice of the vocabulary, `roughcontact_core::choices`).
 pub trait Conductance {
     /// Local conductance, W/(m^2 K), for pressure `P`, microhardness `H`, and
     /// dimensionless separation `lambda = Y / (sqrt(2) sigma)`.
@@ -60,4 +60,4 @@ impl Conductance for ConductanceLaw {
     }
 }
 
-pub use crate::choices::MicroResistance;
+pub use roughcontact_core::choices::MicroResistance;

@@ -21,11 +21,11 @@ use std::sync::OnceLock;
 
 use std::sync::Arc;
 
-use crate::check;
-use crate::error::ParamError;
 use crate::micro::{MicrocontactLaw, MicrocontactState};
-use crate::params::Param;
-use crate::{Metre, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Pascal};
 
 const H_MIN: f64 = -10.0;
 const H_MAX: f64 = 10.0;

@@ -19,10 +19,10 @@ use std::sync::Arc;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::error::{ParamError, SolveError};
-use crate::{Metre, Pascal};
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::{Metre, Pascal};
 
-pub use crate::choices::AsperityModel;
+pub use roughcontact_core::choices::AsperityModel;
 
 /// The microcontacts of a surface element at one local separation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]

@@ -16,12 +16,12 @@ use std::f64::consts::{FRAC_2_SQRT_PI, PI, SQRT_2};
 
 use std::sync::Arc;
 
-use crate::check;
-use crate::error::{ParamError, SolveError};
 use crate::hardness::Microhardness;
 use crate::micro::{MicrocontactLaw, MicrocontactState};
-use crate::params::Param;
-use crate::{Metre, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Pascal};
 
 /// `erfc(x)`, relative error about 1e-16 (libm).
 pub fn erfc(x: f64) -> f64 {

@@ -1,7 +1,7 @@
 //! Numerical settings of the full model, checked by setters.
 
-use crate::error::ParamError;
-use crate::params::Param;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::Param;
 
 /// Numerical settings of the full numerical model. By default the grid is chosen for the
 /// accuracy target (graded rings, `P0` and `a_L` within 1e-4 relative of the converged
@@ -43,7 +43,7 @@ impl SolverConfig {
     /// Relative accuracy of `P0` and `a_L` that the graded grid is refined to, in
     /// the range and default of [`Param::Accuracy`] in the table ([1e-8, 0.1], 1e-4). Ignored with a fixed `grid_points`.
     pub fn accuracy(mut self, accuracy: f64) -> Result<Self, ParamError> {
-        crate::check::by_rule(Param::Accuracy, accuracy)?;
+        roughcontact_core::check::by_rule(Param::Accuracy, accuracy)?;
         self.accuracy = accuracy;
         Ok(self)
     }
@@ -54,14 +54,14 @@ impl SolverConfig {
     }
 
     /// Number of uniform rings on the radial domain, 16 to
-    /// [`crate::limits::max_grid_points`] (4000 unless raised), instead of graded rings
+    /// [`roughcontact_core::limits::max_grid_points`] (4000 unless raised), instead of graded rings
     /// chosen for the accuracy target (reference runs).
     pub fn grid_points(mut self, n: usize) -> Result<Self, ParamError> {
-        if !(16..=crate::limits::max_grid_points() as usize).contains(&n) {
+        if !(16..=roughcontact_core::limits::max_grid_points() as usize).contains(&n) {
             return Err(ParamError::invalid(
                 Param::GridPoints,
                 n as f64,
-                crate::limits::grid_points_rule(),
+                roughcontact_core::limits::grid_points_rule(),
             ));
         }
         self.grid_points = Some(n);
@@ -71,7 +71,7 @@ impl SolverConfig {
     /// Tolerance on the residual of the discrete separation equations, in units of
     /// `sqrt(2) sigma` (the scale of `lambda`), in the range of [`Param::Tolerance`] ((0, 1e-3]; default 1e-9).
     pub fn tolerance(mut self, tol: f64) -> Result<Self, ParamError> {
-        crate::check::by_rule(Param::Tolerance, tol)?;
+        roughcontact_core::check::by_rule(Param::Tolerance, tol)?;
         self.tolerance = tol;
         Ok(self)
     }
@@ -92,7 +92,7 @@ impl SolverConfig {
 
     /// Maximum Newton iterations per pass, in the range of [`Param::MaxIterations`] (1 to 10 000; default 60).
     pub fn max_iterations(mut self, n: usize) -> Result<Self, ParamError> {
-        crate::check::by_rule(Param::MaxIterations, n as f64)?;
+        roughcontact_core::check::by_rule(Param::MaxIterations, n as f64)?;
         self.max_iterations = n;
         Ok(self)
     }
@@ -101,18 +101,18 @@ impl SolverConfig {
     /// [`Param::EdgePressure`] ((0, 1e-3]; default 1e-6). The domain is enlarged until the
     /// edge pressure is below it.
     pub fn edge_pressure(mut self, ratio: f64) -> Result<Self, ParamError> {
-        crate::check::by_rule(Param::EdgePressure, ratio)?;
+        roughcontact_core::check::by_rule(Param::EdgePressure, ratio)?;
         self.edge_pressure = ratio;
         Ok(self)
     }
 
-    /// Most work one solve may spend, multiply-adds ([`crate::budget`]), in the range of
+    /// Most work one solve may spend, multiply-adds ([`roughcontact_core::budget`]), in the range of
     /// [`Param::WorkLimit`] ([1e6, 1e15]).
-    /// Default [`crate::budget::default_work_limit`] (2e10; with a fixed grid at least 30
+    /// Default [`roughcontact_core::budget::default_work_limit`] (2e10; with a fixed grid at least 30
     /// factorisations of it). A solve that needs more ends with
-    /// [`crate::SolveError::WorkLimit`].
+    /// [`roughcontact_core::SolveError::WorkLimit`].
     pub fn work_limit(mut self, limit: f64) -> Result<Self, ParamError> {
-        crate::check::by_rule(Param::WorkLimit, limit)?;
+        roughcontact_core::check::by_rule(Param::WorkLimit, limit)?;
         self.work_limit = Some(limit as u64);
         Ok(self)
     }
@@ -120,7 +120,7 @@ impl SolverConfig {
     /// The work limit of one solve, multiply-adds.
     pub fn work_limit_value(&self) -> u64 {
         self.work_limit
-            .unwrap_or_else(|| crate::budget::default_work_limit(self.grid_points))
+            .unwrap_or_else(|| roughcontact_core::budget::default_work_limit(self.grid_points))
     }
 
     /// The fixed number of rings, if one was set.

@@ -71,7 +71,9 @@ mod config;
 pub mod grid;
 mod newton;
 mod problem;
+mod smooth;
 mod solution;
+mod start;
 
 use std::collections::HashMap;
 use std::f64::consts::{PI, SQRT_2};
@@ -83,14 +85,13 @@ pub use problem::Problem;
 pub use solution::{Convergence, GridKind, Profile, Solution};
 
 use crate::correlations;
-use crate::diagnostics::Diagnostic;
-use crate::error::SolveError;
 use crate::halfspace::InfluenceMatrix;
-use crate::hertz::hertz_displacement;
-use crate::message::Message;
-use crate::micro::MicrocontactLaw;
-use crate::params::Param;
-use newton::{balance_approach, Eval, Grid, Outcome, ScaledLaw, State, Tolerances};
+use newton::{Eval, Grid, Outcome, ScaledLaw, State, Tolerances};
+use roughcontact_core::diagnostics::Diagnostic;
+use roughcontact_core::error::SolveError;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::Param;
+use start::*;
 
 /// Solves [`Problem`]s with one [`SolverConfig`], caching the influence matrices so that a
 /// sweep pays for each grid size once. Cheap to share across threads (`&Solver` is `Sync`).
@@ -99,7 +100,7 @@ pub struct Solver {
     config: SolverConfig,
     kernels: Arc<Mutex<HashMap<GridShape, Arc<InfluenceMatrix>>>>,
     /// Checked with the work limit: a cancelled solve ends within one Newton iteration.
-    cancel: Option<crate::budget::Cancel>,
+    cancel: Option<roughcontact_core::budget::Cancel>,
 }
 
 /// Cases per run of warm starts in [`Solver::solve_many`] and sweeps: fixed, so that the
@@ -333,16 +334,10 @@ const NARROW_BAND: f64 = 0.05;
 /// The tight domain's tail point: this many edge bands beyond the correlation's a_L.
 const TAIL_BANDS: f64 = 4.0;
 
-/// Where the pressure falls to `P0 / 100`: the paper's macrocontact radius.
-const MACROCONTACT_PRESSURE: f64 = 0.01;
 /// The tail point used to size the domain.
 const TAIL_PRESSURE: f64 = 1e-7;
-/// Target position of the tail point in the domain after re-sizing.
-const TAIL_FRACTION: f64 = 0.85;
 /// A graded placement is kept when the tail point lies beyond this fraction of the domain.
 const SETTLED_TAIL: f64 = 0.6;
-/// Re-size when the tail point lies inside this fraction of the domain.
-const SHRINK_BELOW: f64 = 0.7;
 const MAX_PASSES: usize = 12;
 /// A graded grid is placed when its edge lies within this fraction of the band of a_L.
 const PLACED: f64 = 0.5;
@@ -371,8 +366,8 @@ impl Solver {
 
     /// This solver (its settings and cache) with a cancellation token: its solves end
     /// with [`SolveError::Cancelled`] within one Newton iteration of `cancel` being
-    /// cancelled ([`crate::budget`]).
-    pub fn with_cancel(&self, cancel: crate::budget::Cancel) -> Self {
+    /// cancelled ([`roughcontact_core::budget`]).
+    pub fn with_cancel(&self, cancel: roughcontact_core::budget::Cancel) -> Self {
         Self {
             config: self.config.clone(),
             kernels: Arc::clone(&self.kernels),
@@ -381,7 +376,7 @@ impl Solver {
     }
 
     /// The cancellation token, if it has one.
-    pub fn cancel_token(&self) -> Option<&crate::budget::Cancel> {
+    pub fn cancel_token(&self) -> Option<&roughcontact_core::budget::Cancel> {
         self.cancel.as_ref()
     }
 
@@ -502,8 +497,10 @@ impl Solver {
         let Some(law) = problem.law() else {
             return Ok((self.smooth_solution(problem), None));
         };
-        let _meter =
-            crate::budget::Meter::install(self.config.work_limit_value(), self.cancel.as_ref());
+        let _meter = roughcontact_core::budget::Meter::install(
+            self.config.work_limit_value(),
+            self.cancel.as_ref(),
+        );
         let tol = Tolerances {
             residual: self.config.tolerance,
             load: self.config.load_tolerance,
@@ -558,7 +555,8 @@ impl Solver {
                 state: coarse.state.clone(),
             }
         };
-        let max_rings = (crate::limits::max_grid_points() as usize).min(MAX_ADAPTIVE_RINGS);
+        let max_rings =
+            (roughcontact_core::limits::max_grid_points() as usize).min(MAX_ADAPTIVE_RINGS);
         // the nested grids' (P0, a_L), coarsest first: the placed grid, then doubled (and,
         // where three grids could meet the target at the first refinement, the placed
         // grid with half its rings in front, for the observed order)
@@ -908,7 +906,7 @@ impl Solver {
                 domain_radius: grid.outer() * hz.contact_radius,
                 passes: stats.passes,
                 continuation: stats.continuation,
-                work: crate::budget::spent(),
+                work: roughcontact_core::budget::spent(),
             },
         )
     }
@@ -975,24 +973,26 @@ impl Solver {
     }
 
     /// The error of a solve stopped by its work limit or its cancellation token
-    /// ([`crate::budget`]), if it was.
+    /// ([`roughcontact_core::budget`]), if it was.
     fn check_budget(&self, problem: &Problem, iterations: usize) -> Result<(), SolveError> {
-        match crate::budget::stopped() {
+        match roughcontact_core::budget::stopped() {
             None => Ok(()),
-            Some(crate::budget::Stop::Cancelled) => Err(SolveError::Cancelled),
-            Some(crate::budget::Stop::Exhausted { limit, .. }) => Err(SolveError::WorkLimit {
-                limit,
-                iterations,
-                alpha: problem.alpha(),
-                hint: Message::text(
-                    "the case is outside the range the solver answers in bounded time \
+            Some(roughcontact_core::budget::Stop::Cancelled) => Err(SolveError::Cancelled),
+            Some(roughcontact_core::budget::Stop::Exhausted { limit, .. }) => {
+                Err(SolveError::WorkLimit {
+                    limit,
+                    iterations,
+                    alpha: problem.alpha(),
+                    hint: Message::text(
+                        "the case is outside the range the solver answers in bounded time \
                      (near the Hertz limit with a hardness-limited law, or a grid too \
                      coarse for it); raise ",
-                )
-                .n(Param::WorkLimit)
-                .t(" to let it run longer, or loosen ")
-                .n(Param::Accuracy),
-            }),
+                    )
+                    .n(Param::WorkLimit)
+                    .t(" to let it run longer, or loosen ")
+                    .n(Param::Accuracy),
+                })
+            }
         }
     }
 
@@ -1030,7 +1030,7 @@ impl Solver {
                     break;
                 }
             }
-            if crate::budget::stopped().is_some() {
+            if roughcontact_core::budget::stopped().is_some() {
                 return Err(iterations);
             }
             factor *= 10.0;
@@ -1055,7 +1055,7 @@ impl Solver {
             let out = newton::newton(grid, None, &scaled, s, &mut trial, tol, ev, None);
             iterations += out.iterations;
             factorizations += out.factorizations;
-            if crate::budget::stopped().is_some() {
+            if roughcontact_core::budget::stopped().is_some() {
                 return Err(iterations);
             }
             if out.converged {
@@ -1156,179 +1156,6 @@ impl Solver {
             profile,
         }
     }
-
-    /// The Hertz limit ([`hertz_limit_applies`]): Hertz's pressure on graded rings, the
-    /// separations where the law gives it (inside the contact; outside, the Hertz gap
-    /// above the law's tail), the microcontacts of the law there; P0, a_L (Hertz's 1 %
-    /// point), the approach and the load are Hertz's exactly.
-    fn hertz_limit(&self, problem: &Problem, scaled: &ScaledLaw) -> Solution {
-        let hz = *problem.hertz();
-        let alpha = problem.alpha();
-        let s = SQRT_2 * alpha;
-        let shape = GridShape::graded(
-            HERTZ_LIMIT_RINGS,
-            1.0 / HERTZ_LIMIT_OUTER,
-            HERTZ_LIMIT_BAND / HERTZ_LIMIT_OUTER,
-        );
-        let kernel = self.kernel(shape);
-        let grid = Grid::new(&kernel, HERTZ_LIMIT_OUTER);
-        let (a, omega0) = (hz.contact_radius, hz.approach);
-        let modulus = problem.contact().modulus();
-        let tail = scaled.separation_for(HERTZ_LIMIT_TAIL, s);
-        let y: Vec<f64> = grid
-            .x
-            .iter()
-            .map(|&x| {
-                if x < 1.0 {
-                    scaled
-                        .separation_for((1.0 - x * x).sqrt(), s)
-                        .max(scaled.y_min)
-                } else {
-                    // the Hertz gap outside the contact, in units of the approach
-                    let w = hertz_displacement(hz.max_pressure, a, modulus, x * a) / omega0;
-                    tail + (w - 1.0 + 0.5 * x * x).max(0.0)
-                }
-            })
-            .collect();
-        let y0 = scaled.separation_for(1.0, s).max(scaled.y_min);
-        let state = State { y, u: 1.0 - y0 };
-        let mut ev = Eval::default();
-        newton::evaluate(&grid, scaled, s, &state, &mut ev);
-        let bound = HERTZ_DEVIATION * alpha;
-        let mut out = self.build_solution(
-            problem,
-            scaled,
-            &grid,
-            &state,
-            &ev,
-            Convergence {
-                iterations: 0,
-                factorizations: 0,
-                residual: 0.0,
-                load_error: 0.0,
-                grid_points: shape.len(),
-                grid: GridKind::HertzLimit,
-                error_estimate: Some(bound),
-                domain_radius: HERTZ_LIMIT_OUTER * a,
-                passes: 0,
-                continuation: false,
-                work: 0,
-            },
-        );
-        let a_l = (1.0 - MACROCONTACT_PRESSURE * MACROCONTACT_PRESSURE).sqrt();
-        out.max_pressure = hz.max_pressure;
-        out.max_pressure_ratio = 1.0;
-        out.macrocontact_radius = a_l * a;
-        out.macrocontact_radius_ratio = a_l;
-        out.approach = (1.0 - y0) * omega0;
-        out.load = problem.load();
-        // the totals by quadrature over the Hertz pressure (r = a sin t removes the square
-        // root at the edge), not the rings' sums: the law at P0_Hz cos t
-        if let Some(law) = problem.law() {
-            let at = |t: f64| {
-                let y = scaled.separation_for(t.cos(), s).max(scaled.y_min) * omega0;
-                let m = law.microcontacts(y);
-                let area = 2.0 * PI * a * a * t.sin() * t.cos();
-                (m.real_area_ratio * area, m.density * area)
-            };
-            let integral = |f: &dyn Fn(f64) -> f64| {
-                quadrature::double_exponential::integrate(f, 0.0, 0.5 * PI, 1e-12).integral
-            };
-            out.real_contact_area = integral(&|t| at(t).0);
-            out.microcontact_count = Some(integral(&|t| at(t).1));
-        }
-        out.notes.push(Diagnostic::HertzLimit { alpha, bound });
-        out
-    }
-
-    /// `sigma = 0`: the Hertz solution on the solver's grid (domain 1.5 a_Hz).
-    fn smooth_solution(&self, problem: &Problem) -> Solution {
-        let hz = *problem.hertz();
-        let n = self
-            .config
-            .fixed_grid_points()
-            .unwrap_or(SMOOTH_GRID_POINTS);
-        let (a, rho) = (hz.contact_radius, problem.contact().radius());
-        let outer = 1.5 * a;
-        let h = outer / n as f64;
-        let mut profile = Profile::default();
-        let radii = std::iter::once((0.0, 0.0)).chain((0..n).map(|i| ((i as f64 + 0.5) * h, h)));
-        for (r, width) in radii {
-            profile.ring_width.push(width);
-            let w = hertz_displacement(hz.max_pressure, a, problem.contact().modulus(), r);
-            let inside = r < a;
-            profile.r.push(r);
-            profile.pressure.push(hz.pressure(r));
-            profile.bulk_deformation.push(w);
-            profile.separation.push(if inside {
-                0.0
-            } else {
-                w - hz.approach + r * r / (2.0 * rho)
-            });
-            profile.real_area_ratio.push(if inside { 1.0 } else { 0.0 });
-        }
-        Solution {
-            max_pressure: hz.max_pressure,
-            macrocontact_radius: a,
-            approach: hz.approach,
-            load: problem.load(),
-            real_contact_area: PI * a * a,
-            microcontact_count: None,
-            max_pressure_ratio: 1.0,
-            macrocontact_radius_ratio: 1.0,
-            alpha: 0.0,
-            tau: problem.tau(),
-            hertz: hz,
-            convergence: Convergence {
-                iterations: 0,
-                factorizations: 0,
-                residual: 0.0,
-                load_error: 0.0,
-                grid_points: n,
-                grid: GridKind::Uniform,
-                error_estimate: None,
-                domain_radius: outer,
-                passes: 0,
-                continuation: false,
-                work: 0,
-            },
-            notes: vec![Diagnostic::SmoothSurface],
-            profile,
-        }
-    }
-}
-
-/// The error for a failed solve: a law pinned at its pressure maximum cannot carry the
-/// load (the law says what that means); anything else did not converge.
-fn classify_failure(
-    law: Option<&dyn MicrocontactLaw>,
-    scaled: &ScaledLaw,
-    st: &State,
-    iterations: usize,
-    outcome: &Outcome,
-    tol: &Tolerances,
-) -> SolveError {
-    let at_limit = scaled.y_min.is_finite() && st.y.iter().any(|&y| y <= scaled.y_min);
-    if at_limit {
-        if let Some(e) = law.and_then(|l| l.saturation_error()) {
-            return e;
-        }
-    }
-    not_converged(iterations, outcome.residual, outcome.load_error, tol)
-}
-
-fn no_start(iterations: usize, outer: f64, tol: &Tolerances) -> SolveError {
-    SolveError::NotConverged {
-        iterations,
-        residual: f64::INFINITY,
-        tolerance: tol.residual,
-        load_error: -1.0,
-        hint: format!(
-            "no starting point: a domain of {outer:.3e} a_Hz cannot carry the load even \
-             where the microcontact law saturates"
-        )
-        .into(),
-    }
 }
 
 /// Totals over the passes of one solve.
@@ -1340,297 +1167,6 @@ struct PassStats {
     continuation: bool,
     /// Factorisations carried from case to case in a run of [`Solver::solve_many`].
     factors: Option<newton::FactorCache>,
-}
-
-/// What to do with the domain after a pass.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Domain {
-    /// The domain fits: keep the solution.
-    Accept,
-    /// The pressure at the edge is too high and no pass is left.
-    TooSmallAtLimit,
-    /// Enlarge to this outer radius (units of a_Hz).
-    Grow(f64),
-    /// Shrink to this outer radius (once), so the rings resolve the contact.
-    Shrink(f64),
-}
-
-/// The domain decision for a pass on `[0, outer]` whose edge pressure is `edge` (relative
-/// to P0) and whose tail point (P = 1e-7 P0) is at `tail`: grow by 1.5 while the edge
-/// pressure exceeds `edge_limit`; shrink once to `tail / 0.85` when the tail lies inside
-/// 0.7 of the domain.
-fn next_domain(
-    outer: f64,
-    edge: f64,
-    tail: Option<f64>,
-    edge_limit: f64,
-    shrunk: bool,
-    last_pass: bool,
-) -> Domain {
-    let too_small = edge > edge_limit;
-    let too_large = !shrunk && tail.is_some_and(|t| t < SHRINK_BELOW * outer);
-    if last_pass || !(too_small || too_large) {
-        return if too_small {
-            Domain::TooSmallAtLimit
-        } else {
-            Domain::Accept
-        };
-    }
-    match (too_small, tail) {
-        (true, _) => Domain::Grow(outer * 1.5),
-        (false, Some(t)) => Domain::Shrink(t / TAIL_FRACTION),
-        (false, None) => Domain::Accept,
-    }
-}
-
-fn not_converged(
-    iterations: usize,
-    residual: f64,
-    load_error: f64,
-    tol: &Tolerances,
-) -> SolveError {
-    SolveError::NotConverged {
-        iterations,
-        residual,
-        tolerance: tol.residual,
-        load_error,
-        hint: Message::text("try a finer grid (")
-            .n(Param::GridPoints)
-            .t(") or more iterations (")
-            .n(Param::MaxIterations)
-            .t(")"),
-    }
-}
-
-/// Initial outer radius (units of a_Hz): 1.6 times the larger of the correlation's a_L'
-/// (Eq. 26, at least 1) and 1.1 times the radius that carries the load at the law's
-/// pressure ceiling.
-fn initial_domain(law: &ScaledLaw, alpha: f64, tau: f64) -> f64 {
-    let a_corr = correlations::macrocontact_radius_ratio(alpha, tau).max(1.0);
-    let eta = law.ceiling;
-    let a_sat = (2.0 / (3.0 * eta)).sqrt();
-    1.6 * a_corr.max(1.1 * a_sat)
-}
-
-/// Initial state from the general profile (Eqs. 17, 19, 24, 26), capped at the law's
-/// ceiling and widened to carry the load where the cap cuts it. Two candidates; the
-/// geometric one is taken if its residual is small, else the one with the smaller merit:
-///
-/// * *geometric*: the profile's bulk deformation with the approach that balances the load
-///   (good when the pressure is smooth, alpha >~ 0.1);
-/// * *on the law*: inside the profile each separation is the one at which the law gives
-///   the profile's pressure (so the load is balanced by Eq. 19), outside it is geometric,
-///   and the approach is the mean offset (good near the Hertz limit, where the law is so
-///   steep that a geometric start is far off in units of sigma).
-fn initial_state(grid: &Grid, law: &ScaledLaw, alpha: f64, tau: f64, s: f64) -> Option<State> {
-    let p0 = correlations::max_pressure_ratio(alpha, tau).min(1.0);
-    let a_l = correlations::macrocontact_radius_ratio(alpha, tau).max(1.0);
-    let gamma = correlations::profile_exponent(p0, a_l).max(0.5);
-    let ceiling = law.eval(law.y_min.max(-1e300)).0;
-    let cap = if ceiling.is_finite() && ceiling > 0.0 {
-        0.999 * ceiling
-    } else {
-        f64::INFINITY
-    };
-    let profile = |k: f64| -> Vec<f64> {
-        grid.x
-            .iter()
-            .map(|&x| {
-                let xi = x / (k * a_l);
-                if xi < 1.0 {
-                    (p0 * (1.0 - xi * xi).powf(gamma)).min(cap)
-                } else {
-                    0.0
-                }
-            })
-            .collect()
-    };
-    // Where the ceiling cuts the profile (a saturated, fully plastic centre), widen it
-    // until it carries the load again.
-    let mut p = profile(1.0);
-    if grid.load_error(&p) < -1e-3 {
-        let (mut lo, mut hi) = (1.0, 2.0);
-        while grid.load_error(&profile(hi)) < 0.0 && hi < 1e4 {
-            lo = hi;
-            hi *= 2.0;
-        }
-        // to 1e-6 of the width: a start, which Newton refines
-        let (_, hi) = crate::roots::bisect(
-            lo,
-            hi,
-            |mid| grid.load_error(&profile(mid)) < 0.0,
-            crate::roots::Tol::Relative(1e-6),
-            200,
-        );
-        p = profile(hi);
-    }
-    let mut w = vec![0.0; p.len()];
-    grid.kernel.apply(&p, grid.c, &mut w);
-    let base: Vec<f64> = w
-        .iter()
-        .zip(&grid.x)
-        .map(|(w, x)| w + 0.5 * x * x)
-        .collect();
-    let u = balance_approach(grid, law, &base, s)?;
-    let geometric = State {
-        y: base.iter().map(|b| (b - u).max(law.y_min)).collect(),
-        u,
-    };
-    let mut e_geo = Eval::default();
-    newton::evaluate(grid, law, s, &geometric, &mut e_geo);
-    if e_geo.residual < GOOD_START {
-        return Some(geometric);
-    }
-    // On the law inside the profile, geometric outside; approach = mean offset.
-    let inside: Vec<Option<f64>> = p
-        .iter()
-        .map(|&pi| (pi > 0.0).then(|| law.separation_for(pi, s)))
-        .collect();
-    let (sum, count) = inside
-        .iter()
-        .zip(&base)
-        .filter_map(|(y, b)| y.map(|y| b - y))
-        .fold((0.0, 0usize), |(s, c), d| (s + d, c + 1));
-    if count == 0 {
-        return Some(geometric);
-    }
-    let u_law = sum / count as f64;
-    let on_law = State {
-        y: inside
-            .iter()
-            .zip(&base)
-            .map(|(y, b)| y.unwrap_or((b - u_law).max(law.y_min)))
-            .collect(),
-        u: u_law,
-    };
-    let mut e_law = Eval::default();
-    newton::evaluate(grid, law, s, &on_law, &mut e_law);
-    Some(if e_law.merit < e_geo.merit {
-        on_law
-    } else {
-        geometric
-    })
-}
-
-/// A geometric start with a residual below this (units of sqrt(2) sigma) is taken as is.
-const GOOD_START: f64 = 5.0;
-
-/// The state on a new grid: linear interpolation of y; beyond the old domain the sphere
-/// profile `y_last + (x^2 - x_last^2) / 2` (the bulk deformation varies slowly there).
-fn interpolate(old_x: &[f64], old: &State, new_x: &[f64]) -> State {
-    let last = old_x.len() - 1;
-    let y = new_x
-        .iter()
-        .map(|&x| {
-            if x <= old_x[0] {
-                old.y[0]
-            } else if x >= old_x[last] {
-                old.y[last] + 0.5 * (x * x - old_x[last] * old_x[last])
-            } else {
-                let k = old_x.partition_point(|&t| t <= x);
-                let t = (x - old_x[k - 1]) / (old_x[k] - old_x[k - 1]);
-                old.y[k - 1] + t * (old.y[k] - old.y[k - 1])
-            }
-        })
-        .collect();
-    State { y, u: old.u }
-}
-
-/// The start on the next nested grid `y_h + (y_h - y_2h) / 4`, from the states of the
-/// last two grids interpolated on it (`start` holds `y_h`): the change of the discrete
-/// solution from one grid to the next falls by `2^-p` at the discretisation's order
-/// `p = 2` (Richardson). The fine grid's truncation error is what a start interpolated
-/// from the coarse grid misses; near the Hertz limit the steep law turns it into a large
-/// residual (alpha = 1e-4, 128 rings: 20 in units of lambda from `y_h`, 10 from the
-/// extrapolation) and a poor chord Jacobian (6 chord steps, 4 from the extrapolation).
-/// Separations stay above the law's lower limit `y_min`, as Newton's iterates do.
-fn extrapolate(start: &mut State, older: &State, y_min: f64) {
-    for (y, o) in start.y.iter_mut().zip(&older.y) {
-        *y = (*y + RICHARDSON * (*y - o)).max(y_min);
-    }
-    start.u += RICHARDSON * (start.u - older.u);
-}
-
-/// `2^-p` for the discretisation's order `p = 2`.
-const RICHARDSON: f64 = 0.25;
-
-/// Central pressure `p(w(0) - u)`.
-fn centre_pressure(grid: &Grid, law: &ScaledLaw, st: &State) -> f64 {
-    law.eval(centre_separation(&grid.x, &st.y).max(law.y_min)).0
-}
-
-/// The separation at `r = 0` extrapolated from the first three nodes, quadratic in `x^2`.
-fn centre_separation(x: &[f64], y: &[f64]) -> f64 {
-    if x.len() < 3 {
-        return y[0];
-    }
-    let t = [x[0] * x[0], x[1] * x[1], x[2] * x[2]];
-    (0..3)
-        .map(|i| {
-            let basis: f64 = (0..3)
-                .filter(|&j| j != i)
-                .map(|j| (0.0 - t[j]) / (t[i] - t[j]))
-                .product();
-            y[i] * basis
-        })
-        .sum()
-}
-
-/// The outermost radius where the pressure falls through `level`: between the bracketing
-/// nodes `k` (at or above) and `k + 1` (below), the root of the cubic through `ln p` at
-/// nodes `k - 1 .. k + 2` (fourth-order, so that `a_L` is as accurate as the pressures
-/// themselves on a coarse grid); linear interpolation of `ln p` where those four nodes
-/// are not all in contact or the cubic is not monotone there, and linear in `p` if the
-/// outer node is zero.
-fn crossing(x: &[f64], p: &[f64], level: f64) -> Option<f64> {
-    let k = (0..p.len()).rev().find(|&i| p[i] >= level)?;
-    if k + 1 >= p.len() {
-        return None; // still above the level at the edge
-    }
-    let (p1, p2) = (p[k], p[k + 1]);
-    if p2 <= 0.0 {
-        let t = (p1 - level) / p1;
-        return Some(x[k] + t.clamp(0.0, 1.0) * (x[k + 1] - x[k]));
-    }
-    let target = level.ln();
-    let linear = {
-        let t = (target - p1.ln()) / (p2.ln() - p1.ln());
-        x[k] + t.clamp(0.0, 1.0) * (x[k + 1] - x[k])
-    };
-    if k == 0 || k + 2 >= p.len() || p[k - 1] <= 0.0 || p[k + 2] <= 0.0 {
-        return Some(linear);
-    }
-    let xs = [x[k - 1], x[k], x[k + 1], x[k + 2]];
-    let ys = [p[k - 1].ln(), p1.ln(), p2.ln(), p[k + 2].ln()];
-    let cubic = |t: f64| -> f64 {
-        (0..4)
-            .map(|i| {
-                let basis: f64 = (0..4)
-                    .filter(|&j| j != i)
-                    .map(|j| (t - xs[j]) / (xs[i] - xs[j]))
-                    .product();
-                ys[i] * basis
-            })
-            .sum()
-    };
-    // the cubic must fall monotonically through the level between the two nodes
-    let (a, b) = (x[k], x[k + 1]);
-    let samples: Vec<f64> = (0..=4)
-        .map(|i| cubic(a + (b - a) * i as f64 / 4.0))
-        .collect();
-    if samples.windows(2).any(|w| w[1] > w[0]) {
-        return Some(linear);
-    }
-    // false position (Illinois) on the bracket; the cubic falls, so on its negation
-    let rise = |t: f64| -(cubic(t) - target);
-    Some(crate::roots::illinois(
-        rise,
-        (a, rise(a)),
-        (b, rise(b)),
-        0.0,
-        crate::roots::Tol::Relative(1e-14),
-        60,
-    ))
 }
 
 #[cfg(test)]
@@ -1751,7 +1287,8 @@ mod tests {
     /// too (they follow the pressure); and the rule that picks it.
     #[test]
     fn the_hertz_limit_is_within_its_bound() {
-        use crate::{EquivalentContact, Microhardness};
+        use crate::hardness::Microhardness;
+        use crate::surface::EquivalentContact;
         let e = 112.1e9;
         let sigma = 1e-6;
         let mut cases = Vec::new();

@@ -166,8 +166,8 @@ pub(crate) struct Eval {
 
 pub(crate) fn evaluate(grid: &Grid, law: &ScaledLaw, s: f64, state: &State, ev: &mut Eval) {
     let n = grid.x.len();
-    // the kernel's product dominates (crate::budget); a stop is acted on by the loops
-    let _ = crate::budget::spend((n * n) as u64);
+    // the kernel's product dominates (roughcontact_core::budget); a stop is acted on by the loops
+    let _ = roughcontact_core::budget::spend((n * n) as u64);
     ev.p.resize(n, 0.0);
     ev.dp.resize(n, 0.0);
     ev.w.resize(n, 0.0);
@@ -314,7 +314,7 @@ impl Factorization {
         }
         let na = self.active.len();
         let m = na + 1;
-        let _ = crate::budget::spend((m * m * m / 3) as u64);
+        let _ = roughcontact_core::budget::spend((m * m * m / 3) as u64);
         // the transpose of the reduced Jacobian is factorised (`solve` solves with its
         // transpose): its columns are the Jacobian's rows, so they are filled from the
         // rows of the row-major kernel, contiguously
@@ -765,7 +765,7 @@ fn newton_loop(
         }
         if iterations >= tol.max_iterations
             || !ev.merit.is_finite()
-            || crate::budget::stopped().is_some()
+            || roughcontact_core::budget::stopped().is_some()
         {
             return outcome(iterations, factorizations, ev, false);
         }
@@ -879,8 +879,8 @@ pub(crate) fn balance_approach(grid: &Grid, law: &ScaledLaw, base: &[f64], s: f6
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::hardness::Microhardness;
     use crate::micro::plastic::PlasticLaw;
-    use crate::Microhardness;
     use approx::assert_relative_eq;
 
     fn law() -> PlasticLaw {

@@ -2,16 +2,16 @@
 
 use std::sync::Arc;
 
-use crate::error::ParamError;
 use crate::hardness::Microhardness;
 use crate::hertz::HertzContact;
 use crate::micro::elastic::ElasticLaw;
 use crate::micro::plastic::PlasticLaw;
 use crate::micro::MicrocontactLaw;
 use crate::nondim;
-use crate::params::Param;
 use crate::surface::EquivalentContact;
-use crate::{Metre, Newton};
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Newton};
 
 /// One rough sphere-flat case: what the full numerical model solves.
 #[derive(Debug, Clone)]
@@ -125,8 +125,8 @@ impl Problem {
         summit_radius: Metre,
         summit_density: f64,
     ) -> Result<Self, ParamError> {
-        crate::check::positive(Param::SummitRadius, summit_radius)?;
-        crate::check::positive(Param::SummitDensity, summit_density)?;
+        roughcontact_core::check::positive(Param::SummitRadius, summit_radius)?;
+        roughcontact_core::check::positive(Param::SummitDensity, summit_density)?;
         let law: Option<Arc<dyn MicrocontactLaw>> = if contact.roughness() > 0.0 {
             Some(Arc::new(ElasticLaw::new(
                 contact.roughness(),

@@ -3,9 +3,9 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::diagnostics::Diagnostic;
 use crate::hertz::HertzContact;
-use crate::{Metre, Newton, Pascal};
+use roughcontact_core::diagnostics::Diagnostic;
+use roughcontact_core::{Metre, Newton, Pascal};
 
 /// Radial profiles on the solver's grid: `r = 0` then the ring midpoints. Equal lengths.
 /// Quantities a law does not define (e.g. microhardness of elastic asperities, or any
@@ -67,7 +67,7 @@ impl Profile {
     }
 }
 
-pub use crate::choices::GridKind;
+pub use roughcontact_core::choices::GridKind;
 
 /// How a solution was obtained.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]

@@ -4,9 +4,9 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::error::ParamError;
-use crate::params::{Key, Kind, Name, Support};
-use crate::units::{self, Quantity};
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::{Key, Kind, Name, Support};
+use roughcontact_core::units::{self, Quantity};
 
 /// The shape of a distribution.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
@@ -471,7 +471,7 @@ impl Truncated {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Param;
+    use roughcontact_core::params::Param;
 
     fn key(p: Param) -> Key {
         Key::effective(p)

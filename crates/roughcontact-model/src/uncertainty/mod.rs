@@ -4,7 +4,7 @@
 //!
 //! A [`Plan`] fixes the factors (the varied inputs and, optionally, the model's own
 //! error), their distributions truncated to each parameter's physical range
-//! ([`crate::params::Support`]), an optional correlation between inputs (a Gaussian
+//! ([`roughcontact_core::params::Support`]), an optional correlation between inputs (a Gaussian
 //! copula), the number of samples, the sampling ([`Sampling`]: scrambled Sobol' points or
 //! independent random ones) and the seed. Every row of the plan is a pure function of
 //! `(seed, row)`: rows can be evaluated in any order, in chunks, on other machines, and
@@ -30,23 +30,23 @@ use serde::{Deserialize, Serialize};
 
 pub use dist::{Distribution, Shape, Truncated};
 
-use crate::diagnostics::{Diagnostic, Diagnostics};
-use crate::error::ParamError;
-use crate::params::{Key, Name, Support};
+use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::{Key, Name, Support};
 
-pub use crate::choices::Sampling;
+pub use roughcontact_core::choices::Sampling;
 
-pub use crate::choices::Sensitivity;
+pub use roughcontact_core::choices::Sensitivity;
 
-pub use crate::choices::ModelError;
+pub use roughcontact_core::choices::ModelError;
 
-pub use crate::choices::Evaluate;
+pub use roughcontact_core::choices::Evaluate;
 
-pub use crate::limits::{MAX_SAMPLES, MIN_SAMPLES};
+pub use roughcontact_core::limits::{MAX_SAMPLES, MIN_SAMPLES};
 /// Most Sobol' samples (the sequence's length in `sobol_burley`).
 pub const MAX_SOBOL_SAMPLES: u64 = 1 << 16;
 /// Samples when none are asked for.
-pub const DEFAULT_SAMPLES: u64 = crate::params::Param::Samples.table_default() as u64;
+pub const DEFAULT_SAMPLES: u64 = roughcontact_core::params::Param::Samples.table_default() as u64;
 /// Most model evaluations of one plan (samples, times inputs + 2 with sensitivity): the
 /// statistics need every evaluated row with its results (a few kB each), so this bounds
 /// the memory to a few GB.
@@ -129,15 +129,18 @@ impl Plan {
         seed: u64,
         sensitivity: Sensitivity,
     ) -> Result<Self, ParamError> {
-        let samples_name = Name::Key(Key::effective(crate::params::Param::Samples));
+        let samples_name = Name::Key(Key::effective(roughcontact_core::params::Param::Samples));
         if factors.is_empty() {
             return Err(ParamError::missing(
-                Name::Other(crate::params::VARY),
+                Name::Other(roughcontact_core::params::VARY),
                 "an uncertainty run needs at least one input to vary (e.g. roughness=10%)",
             ));
         }
-        crate::check::by_rule(crate::params::Param::Samples, samples as f64)?;
-        crate::check::by_rule(crate::params::Param::Seed, seed as f64)?;
+        roughcontact_core::check::by_rule(
+            roughcontact_core::params::Param::Samples,
+            samples as f64,
+        )?;
+        roughcontact_core::check::by_rule(roughcontact_core::params::Param::Seed, seed as f64)?;
         let seed = seed as u32; // in range: checked above
         let mut diagnostics = Vec::new();
         let samples = match sampling {
@@ -183,7 +186,7 @@ impl Plan {
         }
         if sampling == Sampling::Sobol && 2 * d > sobol_burley::NUM_DIMENSIONS as usize {
             return Err(ParamError::invalid(
-                Name::Other(crate::params::VARY),
+                Name::Other(roughcontact_core::params::VARY),
                 d as f64,
                 format!(
                     "Sobol' sampling takes at most {} varied inputs",
@@ -341,13 +344,13 @@ fn cholesky(
         let pair = |k: usize| factors.get(k).map(|f| f.name);
         let (Some(a), Some(b)) = (pair(i), pair(j)) else {
             return Err(ParamError::missing(
-                Name::Other(crate::params::INPUT_CORRELATION),
+                Name::Other(roughcontact_core::params::INPUT_CORRELATION),
                 "a correlation names inputs that are not varied",
             ));
         };
         if i == j || !(rho.is_finite() && rho > -1.0 && rho < 1.0) {
             return Err(ParamError::invalid(
-                Name::Other(crate::params::INPUT_CORRELATION),
+                Name::Other(roughcontact_core::params::INPUT_CORRELATION),
                 rho,
                 format!(
                     "the correlation of {a} and {b} must be between two different inputs and \
@@ -750,7 +753,7 @@ pub fn analyse(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Param;
+    use roughcontact_core::params::Param;
 
     fn factor(p: Param, d: Distribution) -> Factor {
         Factor::input(Key::effective(p), d).unwrap()

@@ -3,14 +3,14 @@
 //! realised surface's square and the boundary-element grid. The report
 //! ([`crate::report::deterministic`]) only runs the models on them.
 
-use crate::bem::ensemble::EnsembleSpec;
-use crate::bem::surface::SpectrumSpec;
 use crate::case::CaseSpec;
-use crate::error::{ParamError, SolveError};
-use crate::hardness::Microhardness;
-use crate::hertz::HertzContact;
-use crate::params::Param;
-use crate::surface::EquivalentContact;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::Param;
+use roughcontact_model::bem::ensemble::EnsembleSpec;
+use roughcontact_model::bem::surface::SpectrumSpec;
+use roughcontact_model::hardness::Microhardness;
+use roughcontact_model::hertz::HertzContact;
+use roughcontact_model::surface::EquivalentContact;
 
 /// Pixels per side when none are given.
 pub const DEFAULT_GRID: u64 = Param::Grid.table_default() as u64;
@@ -28,7 +28,12 @@ pub const MIN_WINDOW_IN_RADII: f64 = 2.5;
 pub const CENTRAL_FRACTION: f64 = 0.25;
 
 /// A measured height map's central square: its parameters, heights, side and pixel.
-pub type MeasuredSquare = (crate::heightmap::MapReport, Vec<f64>, usize, f64);
+pub type MeasuredSquare = (
+    roughcontact_model::heightmap::MapReport,
+    Vec<f64>,
+    usize,
+    f64,
+);
 
 /// The inputs of the deterministic check that do not depend on a model's answer.
 #[derive(Debug, Clone)]
@@ -70,12 +75,12 @@ pub struct DeterministicGrid {
 
 impl CaseSpec {
     /// The deterministic check's inputs ([`DeterministicInputs`]); with `map`, its central
-    /// square (levelled, an even side of at most [`crate::bem::MAX_GRID`] pixels) is the
+    /// square (levelled, an even side of at most [`roughcontact_model::bem::MAX_GRID`] pixels) is the
     /// grid and the window, its Sq and RMS profile slope replace the case's roughness and
     /// slope, one surface (no seeds).
     pub fn deterministic_inputs(
         &self,
-        map: Option<&crate::heightmap::HeightMap>,
+        map: Option<&roughcontact_model::heightmap::HeightMap>,
     ) -> Result<DeterministicInputs, SolveError> {
         let measured = match map {
             None => None,
@@ -89,22 +94,26 @@ impl CaseSpec {
                 ] {
                     if self.contains(p) {
                         return Err(ParamError::conflict(
-                            crate::message::Message::text("")
+                            roughcontact_core::message::Message::text("")
                                 .n(p)
                                 .t(" is set by the height map (its pixels and size): leave it out"),
                         )
                         .into());
                     }
                 }
-                let unusable = |e: crate::trace::TraceError| ParamError::Unreadable {
-                    param: crate::params::Name::Other("height map"),
+                let unusable = |e: roughcontact_model::trace::TraceError| ParamError::Unreadable {
+                    param: roughcontact_core::params::Name::Other("height map"),
                     text: String::new(),
                     why: e.to_string(),
                 };
-                let (heights, side) = m.square(crate::bem::MAX_GRID as usize);
-                let square =
-                    crate::heightmap::HeightMap::new(side, side, heights.clone(), m.pixel())
-                        .map_err(unusable)?;
+                let (heights, side) = m.square(roughcontact_model::bem::MAX_GRID as usize);
+                let square = roughcontact_model::heightmap::HeightMap::new(
+                    side,
+                    side,
+                    heights.clone(),
+                    m.pixel(),
+                )
+                .map_err(unusable)?;
                 let parameters = square.parameters().map_err(unusable)?;
                 Some((parameters, heights, side, m.pixel()))
             }
@@ -115,13 +124,13 @@ impl CaseSpec {
             over.set(Param::Roughness, p.roughness)?;
             over.set(Param::Slope, p.slope)?;
             over.set_input(
-                crate::params::Key::effective(Param::Grid),
+                roughcontact_core::params::Key::effective(Param::Grid),
                 crate::case::Input::Integer(*side as i64),
                 crate::case::Origin::Program,
             )?;
             over.set(Param::Window, *side as f64 * pixel)?;
             over.set_input(
-                crate::params::Key::effective(Param::Seeds),
+                roughcontact_core::params::Key::effective(Param::Seeds),
                 crate::case::Input::Integer(1),
                 crate::case::Origin::Program,
             )?;
@@ -171,7 +180,7 @@ impl DeterministicInputs {
     pub fn grid(
         &self,
         expected: f64,
-        cancel: Option<crate::budget::Cancel>,
+        cancel: Option<roughcontact_core::budget::Cancel>,
     ) -> Result<DeterministicGrid, SolveError> {
         let Self {
             case,
@@ -188,7 +197,7 @@ impl DeterministicInputs {
         // under a 25 mm sphere (a pixel size in the wrong unit) is refused, not simulated
         let window_limit = contact.radius();
         let window = match case.number(Param::Window) {
-            Some(w) => crate::check::positive(Param::Window, w)?,
+            Some(w) => roughcontact_core::check::positive(Param::Window, w)?,
             None => WINDOW_IN_RADII * expected,
         };
         if window > window_limit {
@@ -226,12 +235,12 @@ impl DeterministicInputs {
         }
         let seeds = case.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
         let hurst = match case.number(Param::Hurst) {
-            Some(h) => crate::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
+            Some(h) => roughcontact_core::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
             None => DEFAULT_HURST,
         };
         let rolloff = case
             .number(Param::Rolloff)
-            .map(|r| crate::check::positive(Param::Rolloff, r))
+            .map(|r| roughcontact_core::check::positive(Param::Rolloff, r))
             .transpose()?;
         let spec = EnsembleSpec {
             modulus: contact.modulus(),

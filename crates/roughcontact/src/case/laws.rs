@@ -1,7 +1,7 @@
 //! The microcontact laws of the full model, each registered once: what the case
 //! resolution, the reports and the thermal network need to know of a law is a [`Law`]
 //! value in [`LAWS`]. The law's physics is its module in `micro/` (the
-//! [`crate::micro::MicrocontactLaw`] trait the solver works on); its registration here says
+//! [`roughcontact_model::micro::MicrocontactLaw`] trait the solver works on); its registration here says
 //! which inputs it takes, how its problem is built from a case, what it can do beyond the
 //! full model (the approximate model's correlations, the curved thermal model, a flat
 //! joint's mechanics and conductance) and what its report echoes. Nothing else in the
@@ -10,15 +10,15 @@
 
 use super::CaseSpec;
 use super::FlatSurface;
-use crate::conforming::{Conforming, ConformingState};
-use crate::error::{ParamError, SolveError};
-use crate::hardness::Microhardness;
-use crate::message::Message;
-use crate::micro::AsperityModel;
-use crate::params::{Choice as _, Param};
-use crate::solver::Problem;
-use crate::surface::EquivalentContact;
-use crate::thermal::ConductanceLaw;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Choice as _, Param};
+use roughcontact_model::conforming::{Conforming, ConformingState};
+use roughcontact_model::hardness::Microhardness;
+use roughcontact_model::micro::AsperityModel;
+use roughcontact_model::solver::Problem;
+use roughcontact_model::surface::EquivalentContact;
+use roughcontact_model::thermal::ConductanceLaw;
 
 /// What the library knows of one microcontact law.
 pub trait Law: Sync {
@@ -181,9 +181,14 @@ impl Law for Elastic {
             case.number(Param::SummitRadius),
             case.number(Param::SummitDensity),
         ) {
-            (Some(beta), Some(eta)) if contact.roughness() > 0.0 => Some(
-                crate::nondim::greenwood_tripp_mu(eta, contact.roughness(), contact.radius(), beta),
-            ),
+            (Some(beta), Some(eta)) if contact.roughness() > 0.0 => {
+                Some(roughcontact_model::nondim::greenwood_tripp_mu(
+                    eta,
+                    contact.roughness(),
+                    contact.radius(),
+                    beta,
+                ))
+            }
             _ => None,
         }
     }
@@ -201,7 +206,7 @@ impl Law for Elastic {
                 "Mikic's elastic conductance of a flat-flat joint needs the effective modulus",
             )
         })?;
-        Ok(crate::conforming::mikic_elastic_conductance(
+        Ok(roughcontact_model::conforming::mikic_elastic_conductance(
             k_s,
             surface.roughness,
             surface.slope,
@@ -270,7 +275,7 @@ mod tests {
 
     #[test]
     fn every_asperity_model_has_exactly_one_law() {
-        let values = <AsperityModel as crate::params::Choice>::INFO.values;
+        let values = <AsperityModel as roughcontact_core::params::Choice>::INFO.values;
         for v in values {
             let m: AsperityModel = v.name.parse().unwrap();
             assert_eq!(LAWS.iter().filter(|l| l.model() == m).count(), 1, "{m:?}");

@@ -4,9 +4,9 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::{CaseSpec, Entry, Origin, ReadResult, Value};
-use crate::error::ParamError;
-use crate::materials::{self, Material};
-use crate::params::{Body, FrontEnd, Key, Param};
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::{Body, FrontEnd, Key, Param};
+use roughcontact_model::materials::{self, Material};
 
 /// One value taken from the library.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -176,7 +176,7 @@ impl CaseSpec {
     /// at it).
     fn library_temperature(&self) -> Result<Option<f64>, ParamError> {
         self.number(Param::Temperature)
-            .map(|t| crate::check::positive(Param::Temperature, t))
+            .map(|t| roughcontact_core::check::positive(Param::Temperature, t))
             .transpose()
     }
 

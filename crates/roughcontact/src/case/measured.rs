@@ -8,11 +8,11 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::{CaseSpec, Entry, Origin, Value};
-use crate::error::ParamError;
-use crate::heightmap::MapReport;
-use crate::message::Message;
-use crate::params::{Body, FrontEnd, Key, Name, Param};
-use crate::trace::SurfaceReport;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Body, FrontEnd, Key, Name, Param};
+use roughcontact_model::heightmap::MapReport;
+use roughcontact_model::trace::SurfaceReport;
 
 /// A body's surface measured from a file.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -93,12 +93,12 @@ impl CaseSpec {
                 why,
             };
             let text = read(&path, &origin).map_err(unreadable)?;
-            let located = |e: Result<ParamError, crate::trace::TraceError>| match e {
+            let located = |e: Result<ParamError, roughcontact_model::trace::TraceError>| match e {
                 Ok(p) => p,
                 Err(t) => unreadable(t.render(FrontEnd::Toml)),
             };
             let measured = if self.contains(Param::Pixel) {
-                let m = crate::report::surface_map(self, &text).map_err(located)?;
+                let m = surface_map(self, &text).map_err(located)?;
                 MeasuredSurface {
                     body: body.number(),
                     file: path.clone(),
@@ -108,7 +108,7 @@ impl CaseSpec {
                     height_map: Some(Box::new(m)),
                 }
             } else {
-                let t = crate::report::surface(self, &text).map_err(located)?;
+                let t = surface(self, &text).map_err(located)?;
                 MeasuredSurface {
                     body: body.number(),
                     file: path.clone(),
@@ -134,6 +134,87 @@ impl CaseSpec {
         }
         Ok(())
     }
+}
+
+/// `surface`: the parameters of the measured trace `text` (CSV, `x, z`) with the case's
+/// `form`, `form_degree`, `cutoff`, `x_unit` and `z_unit`. A trace that cannot be used is
+/// the [`roughcontact_model::trace::TraceError`] in `Err(Err(..))`; a parameter breaking its rule is
+/// `Err(Ok(..))`.
+pub fn surface(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<
+    roughcontact_model::trace::SurfaceReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::trace::TraceError>,
+> {
+    let positive = |p: Param| {
+        case.number(p)
+            .map(|v| roughcontact_core::check::positive(p, v))
+            .transpose()
+            .map_err(Ok)
+    };
+    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
+    let trace = roughcontact_model::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
+    surface_of(case, &trace)
+}
+
+/// `surface` of a height map: the matrix of heights `text` on the case's `pixel`, in units
+/// of its `z_unit` (default metres).
+pub fn surface_map(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<
+    roughcontact_model::heightmap::MapReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::trace::TraceError>,
+> {
+    let pixel = case
+        .number(Param::Pixel)
+        .ok_or_else(|| {
+            Ok(roughcontact_core::ParamError::missing(
+                Param::Pixel,
+                "a height map needs its pixel size",
+            ))
+        })
+        .and_then(|v| roughcontact_core::check::positive(Param::Pixel, v).map_err(Ok))?;
+    let z_unit = case
+        .number(Param::ZUnit)
+        .map(|v| roughcontact_core::check::positive(Param::ZUnit, v))
+        .transpose()
+        .map_err(Ok)?
+        .unwrap_or(1.0);
+    let map =
+        roughcontact_model::heightmap::HeightMap::from_text(text, pixel, z_unit).map_err(Err)?;
+    let report = map.parameters().map_err(Err)?;
+    crate::finite::check(&report).map_err(|e| match e {
+        roughcontact_core::SolveError::Param(p) => Ok(p),
+        other => Ok(roughcontact_core::ParamError::invalid(
+            Param::ZUnit,
+            z_unit,
+            format!("gives a result that is not finite ({other})"),
+        )),
+    })?;
+    Ok(report)
+}
+
+/// `surface` on a trace already read (positions and heights in m): the case's `form`,
+/// `form_degree` and `cutoff`.
+pub fn surface_of(
+    case: &CaseSpec,
+    trace: &roughcontact_model::trace::Trace,
+) -> Result<
+    roughcontact_model::trace::SurfaceReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::trace::TraceError>,
+> {
+    let cutoff = case
+        .number(Param::Cutoff)
+        .map(|v| roughcontact_core::check::positive(Param::Cutoff, v))
+        .transpose()
+        .map_err(Ok)?;
+    let form: roughcontact_model::trace::Form = case.choice(Param::Form);
+    let degree = case
+        .count(Param::FormDegree)
+        .unwrap_or(Param::FormDegree.table_default() as u64) as usize;
+    roughcontact_model::trace::analyse(trace, form, degree, cutoff).map_err(Err)
 }
 
 #[cfg(test)]
@@ -183,7 +264,7 @@ mod tests {
             let m = c.body_number(Param::Slope, b).unwrap();
             // exactly what `surface` gives for the file
             let text = &texts[usize::from(b == Body::Two)];
-            let direct = crate::report::surface(&CaseSpec::default(), text).unwrap();
+            let direct = surface(&CaseSpec::default(), text).unwrap();
             assert_eq!((sigma, m), (direct.roughness, direct.slope));
             // and the sine's own values: the least-squares line of the form removal takes
             // a part of ten periods of a sine (the variance of x sin x over them, 0.3 %),

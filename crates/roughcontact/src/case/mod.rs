@@ -1,6 +1,6 @@
 //! A contact case as users describe it: values for keys of the parameter table.
 //!
-//! [`CaseSpec`] holds the values a user gave, keyed by [`Key`] (see [`crate::params`]),
+//! [`CaseSpec`] holds the values a user gave, keyed by [`Key`] (see [`roughcontact_core::params`]),
 //! each with where it came from ([`Origin`]). Every front end fills it the same way:
 //! [`CaseSpec::set_input`] reads a front end's native value ([`Input`]: a text with a
 //! unit, a number, an integer) for a key, checking it against the key's kind; the TOML
@@ -36,16 +36,16 @@ pub mod thermal;
 pub mod uncertainty;
 
 pub use library::LibraryValues;
-pub use measured::{MeasuredSurface, ReadResult};
+pub use measured::{surface, surface_map, surface_of, MeasuredSurface, ReadResult};
 
 pub use resolve::{FlatSurface, GasInputs, Geometry, NominalPressure};
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use crate::error::ParamError;
-use crate::params::{Body, Choice, FrontEnd, Key, Kind, Name, Param};
-use crate::units;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::params::{Body, Choice, FrontEnd, Key, Kind, Name, Param};
+use roughcontact_core::units;
 
 /// Where a value came from (so that a front end can say where to fix it).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -116,7 +116,7 @@ pub const BODY: &str = "body";
 /// Keys that may appear in a case file without being parameters (descriptive text).
 pub const DESCRIPTIVE_KEYS: [&str; 3] = ["title", "description", "source"];
 
-pub use crate::params::{INPUT_CORRELATION, VARY};
+pub use roughcontact_core::params::{INPUT_CORRELATION, VARY};
 
 /// Tables of a case file that describe an uncertainty study (`[vary]`, `[input_correlation]`):
 /// read by `uncertainty` ([`crate::report::study_from_toml`]), left alone by the case.
@@ -134,7 +134,7 @@ pub fn expected(kind: Kind) -> String {
     }
 }
 
-pub use crate::params::count_rule;
+pub use roughcontact_core::params::count_rule;
 
 impl CaseSpec {
     /// An empty case.
@@ -456,7 +456,7 @@ fn json_value(name: &str, raw: &serde_json::value::RawValue) -> Result<toml::Val
 
 /// The error for a name that is not a key, with close matches.
 pub fn unknown(name: &str, front_end: FrontEnd) -> ParamError {
-    let scored: Vec<(usize, Key)> = crate::params::all_keys()
+    let scored: Vec<(usize, Key)> = roughcontact_core::params::all_keys()
         .into_iter()
         .map(|k| (edit_distance(name, &k.spelled(front_end)), k))
         .filter(|(d, _)| *d <= 2)
@@ -473,7 +473,7 @@ pub fn unknown(name: &str, front_end: FrontEnd) -> ParamError {
     }
 }
 
-pub(crate) use crate::params::edit_distance;
+pub(crate) use roughcontact_core::params::edit_distance;
 
 /// Reads `input` as a value of `key` (the check [`CaseSpec::set_input`] makes), without
 /// storing it.
@@ -555,7 +555,7 @@ fn parse_input(key: Key, input: Input<'_>) -> Result<Value, ParamError> {
             Input::Other(t) => Err(wrong_type(t)),
         },
         Kind::Material => match input {
-            Input::Text(t) => crate::materials::find(t)
+            Input::Text(t) => roughcontact_model::materials::find(t)
                 .map(|m| Value::Text(m.name.clone()))
                 .map_err(|close| ParamError::Unreadable {
                     param: name,
@@ -600,7 +600,7 @@ fn is_flat(text: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Param as P;
+    use roughcontact_core::params::Param as P;
 
     #[test]
     fn inputs_by_kind() {
@@ -650,8 +650,8 @@ mod tests {
         c.set_input(k(P::Model), Input::Text("approx"), Origin::Flag)
             .unwrap();
         assert_eq!(
-            c.choice::<crate::report::Model>(P::Model),
-            crate::report::Model::Approx
+            c.choice::<roughcontact_core::choices::Model>(P::Model),
+            roughcontact_core::choices::Model::Approx
         );
         let e = c
             .set_input(k(P::Model), Input::Text("magic"), Origin::Flag)

@@ -2,29 +2,31 @@
 //! the module docs. Every error names the key.
 
 use super::CaseSpec;
-use crate::check;
-use crate::correlations::{self, ApproxOptions, ApproxSolution, Correlation, CorrelationSet};
-use crate::error::ParamError;
-use crate::gas::GasLibrary as _;
-use crate::hardness::Microhardness;
-use crate::message::Message;
-use crate::micro::AsperityModel;
-use crate::params::{Body, Family, Key, Name, Param};
-use crate::solver::{Problem, SolverConfig};
-use crate::surface::{self, EquivalentContact};
-use crate::{Metre, Newton, Pascal};
+use roughcontact_core::check;
+use roughcontact_core::error::ParamError;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Body, Family, Key, Name, Param};
+use roughcontact_core::{Metre, Newton, Pascal};
+use roughcontact_model::correlations::{
+    self, ApproxOptions, ApproxSolution, Correlation, CorrelationSet,
+};
+use roughcontact_model::gas::GasLibrary as _;
+use roughcontact_model::hardness::Microhardness;
+use roughcontact_model::micro::AsperityModel;
+use roughcontact_model::solver::{Problem, SolverConfig};
+use roughcontact_model::surface::{self, EquivalentContact};
 
 /// The `gas` command's inputs ([`CaseSpec::gas_inputs`]).
 #[derive(Debug, Clone)]
 pub struct GasInputs {
     /// The gas.
-    pub gas: crate::gas::Gas,
+    pub gas: roughcontact_model::gas::Gas,
     /// T, K.
     pub temperature: f64,
     /// Its properties at T.
-    pub properties: crate::gas::GasProperties,
+    pub properties: roughcontact_model::gas::GasProperties,
     /// Notes on them (extrapolated data).
-    pub notes: Vec<crate::diagnostics::Diagnostic>,
+    pub notes: Vec<roughcontact_core::diagnostics::Diagnostic>,
     /// The gas pressure, Pa, if given.
     pub pressure: Option<Pascal>,
 }
@@ -65,7 +67,7 @@ pub struct FlatSurface {
     /// Mean absolute slope m (Eq. 1 or Lambert's Eq. 20).
     pub slope: f64,
     /// Where the slope came from.
-    pub slope_source: crate::surface::SlopeSource,
+    pub slope_source: roughcontact_model::surface::SlopeSource,
 }
 
 /// `value` in (0, 1] (an emissivity, an accommodation coefficient).
@@ -356,7 +358,7 @@ impl CaseSpec {
             {
                 return Err(ParamError::missing(
                     Key::body(Param::Modulus, body),
-                    crate::message::Message::default()
+                    roughcontact_core::message::Message::default()
                         .n(key)
                         .t(" names a material whose values have not been applied (CaseSpec::apply_materials)"),
                 ));
@@ -365,7 +367,7 @@ impl CaseSpec {
             if self.contains(key) && !self.contains(Key::body(Param::Roughness, body)) {
                 return Err(ParamError::missing(
                     Key::body(Param::Roughness, body),
-                    crate::message::Message::default()
+                    roughcontact_core::message::Message::default()
                         .n(key)
                         .t(" names a file that has not been measured (CaseSpec::measure_surfaces)"),
                 ));
@@ -453,7 +455,7 @@ impl CaseSpec {
         let both = || Message::text("per-body conductivities need both bodies");
         match (self.number(Param::Conductivity), k1, k2) {
             (Some(k), _, _) => check::invertible(Param::Conductivity, k),
-            (None, Some(k1), Some(k2)) => crate::thermal::harmonic_conductivity(k1, k2),
+            (None, Some(k1), Some(k2)) => roughcontact_model::thermal::harmonic_conductivity(k1, k2),
             (None, Some(_), None) => Err(ParamError::missing(k(Param::Conductivity, B2), both())),
             (None, None, Some(_)) => Err(ParamError::missing(k(Param::Conductivity, B1), both())),
             (None, None, None) => Err(ParamError::missing(
@@ -662,8 +664,8 @@ impl CaseSpec {
     /// The `gas` command's inputs: a named gas (not the vacuum), its properties at the
     /// temperature (required) and the gas pressure, if given.
     pub fn gas_inputs(&self) -> Result<GasInputs, ParamError> {
-        let gas: crate::gas::Gas = self.choice(Param::Gas);
-        if gas == crate::gas::Gas::Vacuum {
+        let gas: roughcontact_model::gas::Gas = self.choice(Param::Gas);
+        if gas == roughcontact_model::gas::Gas::Vacuum {
             return Err(ParamError::missing(
                 Param::Gas,
                 "name the gas (a vacuum has no properties)",
@@ -696,16 +698,16 @@ impl CaseSpec {
     /// asked for; else it is an error).
     pub fn gas_properties(
         &self,
-        gas: crate::gas::Gas,
+        gas: roughcontact_model::gas::Gas,
         t: f64,
     ) -> Result<
         (
-            crate::gas::GasProperties,
-            Vec<crate::diagnostics::Diagnostic>,
+            roughcontact_model::gas::GasProperties,
+            Vec<roughcontact_core::diagnostics::Diagnostic>,
         ),
         ParamError,
     > {
-        use crate::gas;
+        use roughcontact_model::gas;
         let mut diagnostics = Vec::new();
         let extrapolate =
             self.choice::<gas::DataRange>(Param::GasDataRange) == gas::DataRange::Extrapolate;
@@ -733,11 +735,13 @@ impl CaseSpec {
         }
         if let (Some(range), true) = (gas.range(), extrapolate) {
             if !(range.0..=range.1).contains(&t) {
-                diagnostics.push(crate::diagnostics::Diagnostic::GasDataExtrapolated {
-                    gas,
-                    temperature: t,
-                    range,
-                });
+                diagnostics.push(
+                    roughcontact_core::diagnostics::Diagnostic::GasDataExtrapolated {
+                        gas,
+                        temperature: t,
+                        range,
+                    },
+                );
             }
         }
         let prop = |param: Param, named: Option<f64>| {
@@ -765,9 +769,11 @@ impl CaseSpec {
 
     /// The joint's surroundings (gas in the gaps, radiation), or `None` for the vacuum
     /// model: no gas (or `gas = vacuum`, or a gas pressure of 0) and no emissivities.
-    pub fn environment(&self) -> Result<Option<crate::gas::Environment>, ParamError> {
-        use crate::diagnostics::Diagnostic;
-        use crate::gas::{self, AccommodationModel, AccommodationSource, Gas, GasState};
+    pub fn environment(&self) -> Result<Option<roughcontact_model::gas::Environment>, ParamError> {
+        use roughcontact_core::diagnostics::Diagnostic;
+        use roughcontact_model::gas::{
+            self, AccommodationModel, AccommodationSource, Gas, GasState,
+        };
         let gas: Gas = self.choice(Param::Gas);
         let mut diagnostics = Vec::new();
         // emissivities: both or none, each in (0, 1]
@@ -896,7 +902,7 @@ impl CaseSpec {
                             Param::Accommodation,
                             Message::text(format!(
                                 "Song and Yovanovich measured no accommodation coefficients for {}: give them, or use ",
-                                crate::params::Choice::name(gas)
+                                roughcontact_core::params::Choice::name(gas)
                             ))
                             .set(Param::AccommodationModel, "correlation"),
                         )
@@ -1088,16 +1094,16 @@ mod tests {
         c.set(Param::Hardness, 3e9).unwrap();
         let e = c.microhardness().unwrap_err();
         assert!(e
-            .render(crate::params::FrontEnd::Cli)
+            .render(roughcontact_core::params::FrontEnd::Cli)
             .contains("--vickers-c1 and --vickers-c2"));
         assert!(e
-            .render(crate::params::FrontEnd::Python)
+            .render(roughcontact_core::params::FrontEnd::Python)
             .contains("vickers_c1 and vickers_c2"));
         let mut c = table1();
         c.set(Param::SummitRadius, 2e-5).unwrap();
         let e = c.problem().unwrap_err();
         assert!(
-            e.render(crate::params::FrontEnd::Cli)
+            e.render(roughcontact_core::params::FrontEnd::Cli)
                 .contains("(--asperity-model elastic)"),
             "{e}"
         );

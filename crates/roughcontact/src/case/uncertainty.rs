@@ -4,11 +4,13 @@
 //! (`crate::report::uncertainty`) only evaluate the command on the plan's samples.
 
 use crate::case::CaseSpec;
-use crate::choices::Model;
-use crate::error::{ParamError, SolveError};
-use crate::gas::Gas;
-use crate::params::{Command, FrontEnd, Group, Key, Kind, Name, Param};
-use crate::uncertainty::{self, Distribution, Evaluate, Factor, ModelError, Plan, Sensitivity};
+use roughcontact_core::choices::Model;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::{Command, FrontEnd, Group, Key, Kind, Name, Param};
+use roughcontact_model::gas::Gas;
+use roughcontact_model::uncertainty::{
+    self, Distribution, Evaluate, Factor, ModelError, Plan, Sensitivity,
+};
 
 /// An uncertainty study's resolved inputs.
 #[derive(Debug, Clone)]
@@ -48,7 +50,7 @@ impl CaseSpec {
             }
             if factors.iter().any(|f: &Factor| f.name == Name::Key(*key)) {
                 return Err(ParamError::conflict(
-                    crate::message::Message::text("")
+                    roughcontact_core::message::Message::text("")
                         .n(*key)
                         .t(" is varied twice"),
                 )
@@ -132,7 +134,7 @@ pub fn can_vary(key: Key, evaluate: Evaluate) -> bool {
 
 /// The keys that can vary for `evaluate`, as `front_end` spells them.
 pub fn varying_keys(evaluate: Evaluate, front_end: FrontEnd) -> Vec<String> {
-    crate::params::all_keys()
+    roughcontact_core::params::all_keys()
         .into_iter()
         .filter(|k| can_vary(*k, evaluate))
         .map(|k| k.spelled(front_end))

@@ -1,19 +1,19 @@
 //! `deterministic`: the rough sphere simulated on realised Gaussian surfaces by the
-//! boundary-element method ([`crate::bem`]), averaged over an ensemble of seeds, beside
+//! boundary-element method ([`roughcontact_model::bem`]), averaged over an ensemble of seeds, beside
 //! the statistical full model for the same case (constant hardness; the realised mean
 //! sigma and slope).
 
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use crate::bem::ensemble;
-use crate::bem::surface::CUTOFF_PIXELS;
 use crate::case::CaseSpec;
-use crate::diagnostics::Diagnostics;
-use crate::error::{ParamError, SolveError};
-use crate::hertz::HertzContact;
-use crate::params::Param;
-use crate::solver::Solver;
+use roughcontact_core::diagnostics::Diagnostics;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::Param;
+use roughcontact_model::bem::ensemble;
+use roughcontact_model::bem::surface::CUTOFF_PIXELS;
+use roughcontact_model::hertz::HertzContact;
+use roughcontact_model::solver::Solver;
 
 pub use crate::case::deterministic::DEFAULT_SEEDS;
 use crate::case::deterministic::{DeterministicGrid, DeterministicInputs};
@@ -174,11 +174,11 @@ const MIN_CONTACT_PIXELS: f64 = 100.0;
 
 /// [`deterministic`], or with `map` the measured height map instead of generated
 /// surfaces: its central square (levelled, an even side of at most
-/// [`crate::bem::MAX_GRID`] pixels) is the grid and the window, its Sq and RMS profile
+/// [`roughcontact_model::bem::MAX_GRID`] pixels) is the grid and the window, its Sq and RMS profile
 /// slope replace the case's roughness and slope, one surface (no seeds).
 pub fn deterministic_with(
     case: &CaseSpec,
-    map: Option<&crate::heightmap::HeightMap>,
+    map: Option<&roughcontact_model::heightmap::HeightMap>,
     solver: &Solver,
 ) -> Result<DeterministicReport, SolveError> {
     deterministic_observed(case, map, solver, &|| {})
@@ -188,7 +188,7 @@ pub fn deterministic_with(
 /// progress bar: the number of seeds is the case's `seeds`, 1 with a map).
 pub fn deterministic_observed(
     case: &CaseSpec,
-    map: Option<&crate::heightmap::HeightMap>,
+    map: Option<&roughcontact_model::heightmap::HeightMap>,
     solver: &Solver,
     seed_done: &(dyn Fn() + Sync),
 ) -> Result<DeterministicReport, SolveError> {
@@ -221,7 +221,7 @@ pub fn deterministic_observed(
     let case = &case;
     let mut diagnostics = Diagnostics::default();
     if smooth && case.number(Param::Slope).is_some_and(|m| m > 0.0) {
-        diagnostics.push(crate::diagnostics::Diagnostic::SlopeIgnored);
+        diagnostics.push(roughcontact_core::diagnostics::Diagnostic::SlopeIgnored);
     }
     let (results, spectrum) = match &measured {
         Some((p, heights, _, _)) => {
@@ -234,7 +234,7 @@ pub fn deterministic_observed(
             let q = ensemble::wavenumbers(&spec)?;
             let cutoff = 2.0 * std::f64::consts::PI / q.cutoff;
             if cutoff < CUTOFF_PIXELS * pixel * (1.0 - 1e-9) {
-                diagnostics.push(crate::diagnostics::Diagnostic::CoarseGrid {
+                diagnostics.push(roughcontact_core::diagnostics::Diagnostic::CoarseGrid {
                     cutoff,
                     pixel,
                     pixels: cutoff / pixel,
@@ -249,15 +249,18 @@ pub fn deterministic_observed(
     // few pixels in contact
     let spots = est(&|s| s.central_spots as f64).mean;
     if !smooth && spots * (results.len() as f64) < MIN_CENTRAL_SPOTS {
-        diagnostics.push(crate::diagnostics::Diagnostic::FewCentralSpots {
-            spots: spots * results.len() as f64,
-            central_radius: spec.central_radius,
-            rolloff: spectrum.map(|q| 2.0 * std::f64::consts::PI / q.rolloff),
-        });
+        diagnostics.push(
+            roughcontact_core::diagnostics::Diagnostic::FewCentralSpots {
+                spots: spots * results.len() as f64,
+                central_radius: spec.central_radius,
+                rolloff: spectrum.map(|q| 2.0 * std::f64::consts::PI / q.rolloff),
+            },
+        );
     }
     let pixels = est(&|s| s.contact_pixels as f64).mean;
     if pixels < MIN_CONTACT_PIXELS {
-        diagnostics.push(crate::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
+        diagnostics
+            .push(roughcontact_core::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
     }
     let slope_est = est(&|s| s.slope);
     // the full model for the same case: constant hardness, the realised mean slope
@@ -410,6 +413,6 @@ pub fn deterministic_observed(
         },
         diagnostics,
     };
-    super::finite::check(&report)?;
+    crate::finite::check(&report)?;
     Ok(report)
 }

@@ -16,25 +16,26 @@
 //!   or `solve` over distributions of the inputs; [`UncertaintyRun`] in chunks)
 
 mod deterministic;
-pub(crate) mod finite;
 mod types;
 mod uncertainty;
+pub mod validation;
 
-pub use finite::first_non_finite;
+use crate::finite;
+pub use crate::finite::first_non_finite;
 
 use crate::case::thermal::{CurvedThermalInputs, FlatJointInputs, ThermalInputs, ThermalJoint};
 use crate::case::{CaseSpec, Geometry};
-use crate::correlations::ApproxSolution;
-use crate::diagnostics::{Diagnostic, Diagnostics};
-use crate::error::SolveError;
-use crate::gas::GasLibrary as _;
-use crate::hertz::HertzContact;
-use crate::micro::AsperityModel;
-use crate::nondim;
-use crate::params::Param;
-use crate::solver::{Problem, Solution, Solver};
-use crate::surface::SlopeSource;
-use crate::thermal::{self, MicroResistance, ThermalResistance};
+use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
+use roughcontact_core::error::SolveError;
+use roughcontact_core::params::Param;
+use roughcontact_model::correlations::ApproxSolution;
+use roughcontact_model::gas::GasLibrary as _;
+use roughcontact_model::hertz::HertzContact;
+use roughcontact_model::micro::AsperityModel;
+use roughcontact_model::nondim;
+use roughcontact_model::solver::{Problem, Solution, Solver};
+use roughcontact_model::surface::SlopeSource;
+use roughcontact_model::thermal::{self, MicroResistance, ThermalResistance};
 
 pub use deterministic::{
     deterministic, deterministic_observed, deterministic_with, DeterministicProfile,
@@ -47,7 +48,7 @@ pub use uncertainty::{
     UncertaintyReport, UncertaintyRun, NOT_RESULTS, SAMPLES_FORMAT, SAMPLES_VERSION,
 };
 
-pub use crate::choices::Model;
+pub use roughcontact_core::choices::Model;
 
 /// Smooth (Hertz) contact of the case and its dimensionless groups.
 ///
@@ -140,8 +141,11 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
         diagnostics.push(Diagnostic::RealAreaRatio { max: max_ratio });
     }
     if let Some(b) = case.body_radius()? {
-        let flatness =
-            crate::correlations::FlatnessCriterion::new(b, contact.roughness(), contact.radius());
+        let flatness = roughcontact_model::correlations::FlatnessCriterion::new(
+            b,
+            contact.roughness(),
+            contact.radius(),
+        );
         if contact.roughness() > 0.0 && flatness.flat {
             diagnostics.push(Diagnostic::FlatSurface {
                 ratio: flatness.body_radius_squared_over_sigma_rho,
@@ -220,15 +224,15 @@ pub fn solve_approx(case: &CaseSpec) -> Result<ApproxReport, SolveError> {
 
 fn solve_approx_unchecked(case: &CaseSpec) -> Result<ApproxReport, SolveError> {
     if !case.law().has_correlations() {
-        return Err(SolveError::Param(crate::ParamError::conflict(
-            crate::message::Message::text(
+        return Err(SolveError::Param(roughcontact_core::ParamError::conflict(
+            roughcontact_core::message::Message::text(
                 "the approximate model's correlations are for plastic asperities: use ",
             )
             .set(Param::Model, "full")
             .t(" with ")
             .set(
                 Param::AsperityModel,
-                crate::params::Choice::name(case.asperity_model()),
+                roughcontact_core::params::Choice::name(case.asperity_model()),
             ),
         )));
     }
@@ -340,7 +344,7 @@ fn thermal_curved(
     let gas = environment
         .and_then(|e| e.gas.as_ref())
         .map(|g| g.gap_gas());
-    let to_gaps = |g: Option<crate::gap::GapConductances>| thermal::GapResistances {
+    let to_gaps = |g: Option<roughcontact_model::gap::GapConductances>| thermal::GapResistances {
         microgap: g.map(|g| 1.0 / g.microgap),
         macrogap: g.and_then(|g| (g.macrogap > 0.0).then(|| 1.0 / g.macrogap)),
         radiation,
@@ -359,7 +363,7 @@ fn thermal_curved(
             let gaps = match &gas {
                 Some(g) => {
                     let joint = curved.conforming()?;
-                    Some(crate::gap::approximate_gaps(
+                    Some(roughcontact_model::gap::approximate_gaps(
                         &a,
                         |p| joint.at_pressure(p, Param::Load).ok().map(|s| s.separation),
                         contact.radius(),
@@ -382,7 +386,7 @@ fn thermal_curved(
             let s = solver_for(case, solver)?.solve(&problem)?;
             let r = thermal::full(&s, contact, k_s, curved.body_radius, law)?;
             let gaps = gas.map(|g| {
-                crate::gap::full_model_gaps(
+                roughcontact_model::gap::full_model_gaps(
                     &s,
                     contact.modulus(),
                     contact.radius(),
@@ -558,14 +562,14 @@ fn conforming_report(
     if flat.model_chosen {
         diagnostics.push(Diagnostic::FlatJointModel);
     }
-    let plasticity = surface
-        .modulus
-        .map(|e| crate::conforming::plasticity_index(state.microhardness, e, surface.slope));
+    let plasticity = surface.modulus.map(|e| {
+        roughcontact_model::conforming::plasticity_index(state.microhardness, e, surface.slope)
+    });
     if let Some((gamma, mode)) = plasticity {
-        if mode != crate::conforming::Deformation::Plastic {
+        if mode != roughcontact_model::conforming::Deformation::Plastic {
             diagnostics.push(Diagnostic::PlasticityIndex {
                 index: gamma,
-                elastic: mode == crate::conforming::Deformation::Elastic,
+                elastic: mode == roughcontact_model::conforming::Deformation::Elastic,
             });
         }
     }
@@ -602,9 +606,9 @@ pub fn solve_flat(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
 
 fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
     if !case.law().has_flat_mechanics() {
-        return Err(SolveError::Param(crate::ParamError::conflict(
-            crate::message::Message::text("the mechanics of a flat-flat joint are those of plastic microcontacts (CMY); for elastic asperities ")
-                .set(Param::AsperityModel, crate::params::Choice::name(case.asperity_model()))
+        return Err(SolveError::Param(roughcontact_core::ParamError::conflict(
+            roughcontact_core::message::Message::text("the mechanics of a flat-flat joint are those of plastic microcontacts (CMY); for elastic asperities ")
+                .set(Param::AsperityModel, roughcontact_core::params::Choice::name(case.asperity_model()))
                 .t(" the thermal command reports Mikic's conductance"),
         )));
     }
@@ -692,7 +696,7 @@ fn compare_unchecked(case: &CaseSpec, solver: &Solver) -> Result<CompareReport, 
     }
     elastic.set_choice(Param::AsperityModel, AsperityModel::Elastic)?;
     if case.microhardness()?.is_none() {
-        return Err(SolveError::Param(crate::ParamError::missing(
+        return Err(SolveError::Param(roughcontact_core::ParamError::missing(
             Param::Hardness,
             "compare needs the microhardness for the plastic model",
         )));
@@ -780,7 +784,7 @@ pub struct BatchRecord {
 
 impl BatchRecord {
     /// The record of a solution.
-    pub fn of(s: &crate::solver::Solution) -> Self {
+    pub fn of(s: &roughcontact_model::solver::Solution) -> Self {
         Self {
             contact: Macrocontact::of(s),
             approach: s.approach,
@@ -801,24 +805,26 @@ impl BatchRecord {
 #[allow(clippy::type_complexity)]
 pub fn solve_batch(
     base: &CaseSpec,
-    arrays: &[(crate::params::Key, Vec<f64>)],
+    arrays: &[(roughcontact_core::params::Key, Vec<f64>)],
     solver: &Solver,
-) -> Result<Vec<Result<BatchRecord, SolveError>>, (Option<usize>, crate::ParamError)> {
+) -> Result<Vec<Result<BatchRecord, SolveError>>, (Option<usize>, roughcontact_core::ParamError)> {
     let n = arrays.first().map_or(1, |(_, v)| v.len());
     if let Some((key, v)) = arrays.iter().find(|(_, v)| v.len() != n) {
         return Err((
             None,
-            crate::ParamError::conflict(
-                crate::message::Message::text("every array of a batch has the same length: ")
-                    .n(*key)
-                    .t(format!(" has {}, the first {n}", v.len())),
+            roughcontact_core::ParamError::conflict(
+                roughcontact_core::message::Message::text(
+                    "every array of a batch has the same length: ",
+                )
+                .n(*key)
+                .t(format!(" has {}, the first {n}", v.len())),
             ),
         ));
     }
     if base.choice_given(Param::Model) && base.choice::<Model>(Param::Model) != Model::Full {
         return Err((
             None,
-            crate::ParamError::invalid(
+            roughcontact_core::ParamError::invalid(
                 Param::Model,
                 f64::NAN,
                 "a batch is solved by the full model only: leave model out (or give \"full\"); \
@@ -849,73 +855,4 @@ pub fn solve_batch(
         .collect())
 }
 
-/// `surface`: the parameters of the measured trace `text` (CSV, `x, z`) with the case's
-/// `form`, `form_degree`, `cutoff`, `x_unit` and `z_unit`. A trace that cannot be used is
-/// the [`crate::trace::TraceError`] in `Err(Err(..))`; a parameter breaking its rule is
-/// `Err(Ok(..))`.
-pub fn surface(
-    case: &CaseSpec,
-    text: &str,
-) -> Result<crate::trace::SurfaceReport, Result<crate::ParamError, crate::trace::TraceError>> {
-    let positive = |p: Param| {
-        case.number(p)
-            .map(|v| crate::check::positive(p, v))
-            .transpose()
-            .map_err(Ok)
-    };
-    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
-    let trace = crate::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
-    surface_of(case, &trace)
-}
-
-/// `surface` of a height map: the matrix of heights `text` on the case's `pixel`, in units
-/// of its `z_unit` (default metres).
-pub fn surface_map(
-    case: &CaseSpec,
-    text: &str,
-) -> Result<crate::heightmap::MapReport, Result<crate::ParamError, crate::trace::TraceError>> {
-    let pixel = case
-        .number(Param::Pixel)
-        .ok_or_else(|| {
-            Ok(crate::ParamError::missing(
-                Param::Pixel,
-                "a height map needs its pixel size",
-            ))
-        })
-        .and_then(|v| crate::check::positive(Param::Pixel, v).map_err(Ok))?;
-    let z_unit = case
-        .number(Param::ZUnit)
-        .map(|v| crate::check::positive(Param::ZUnit, v))
-        .transpose()
-        .map_err(Ok)?
-        .unwrap_or(1.0);
-    let map = crate::heightmap::HeightMap::from_text(text, pixel, z_unit).map_err(Err)?;
-    let report = map.parameters().map_err(Err)?;
-    finite::check(&report).map_err(|e| match e {
-        SolveError::Param(p) => Ok(p),
-        other => Ok(crate::ParamError::invalid(
-            Param::ZUnit,
-            z_unit,
-            format!("gives a result that is not finite ({other})"),
-        )),
-    })?;
-    Ok(report)
-}
-
-/// `surface` on a trace already read (positions and heights in m): the case's `form`,
-/// `form_degree` and `cutoff`.
-pub fn surface_of(
-    case: &CaseSpec,
-    trace: &crate::trace::Trace,
-) -> Result<crate::trace::SurfaceReport, Result<crate::ParamError, crate::trace::TraceError>> {
-    let cutoff = case
-        .number(Param::Cutoff)
-        .map(|v| crate::check::positive(Param::Cutoff, v))
-        .transpose()
-        .map_err(Ok)?;
-    let form: crate::trace::Form = case.choice(Param::Form);
-    let degree = case
-        .count(Param::FormDegree)
-        .unwrap_or(Param::FormDegree.table_default() as u64) as usize;
-    crate::trace::analyse(trace, form, degree, cutoff).map_err(Err)
-}
+pub use crate::case::{surface, surface_map, surface_of};

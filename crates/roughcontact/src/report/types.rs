@@ -6,17 +6,17 @@ use serde::Serialize;
 
 use super::Model;
 use crate::case::FlatSurface;
-use crate::conforming::{ConformingState, Deformation, HardnessMethod};
-use crate::correlations::{
+use roughcontact_core::diagnostics::Diagnostics;
+use roughcontact_model::conforming::{ConformingState, Deformation, HardnessMethod};
+use roughcontact_model::correlations::{
     ApproxProfile, CorrelationSet, FlatnessCriterion, RadiusCorrelation, Regime,
 };
-use crate::diagnostics::Diagnostics;
-use crate::hardness::Microhardness;
-use crate::hertz::HertzContact;
-use crate::micro::AsperityModel;
-use crate::solver::{Convergence, Profile};
-use crate::surface::EquivalentContact;
-use crate::thermal::ThermalResistance;
+use roughcontact_model::hardness::Microhardness;
+use roughcontact_model::hertz::HertzContact;
+use roughcontact_model::micro::AsperityModel;
+use roughcontact_model::solver::{Convergence, Profile};
+use roughcontact_model::surface::EquivalentContact;
+use roughcontact_model::thermal::ThermalResistance;
 
 /// The inputs as resolved (SI), echoed in every result.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -110,7 +110,7 @@ pub struct Macrocontact {
 
 impl Macrocontact {
     /// The macrocontact of a full-model solution (gamma by Eq. 19 from its P0' and a_L').
-    pub fn of(s: &crate::solver::Solution) -> Self {
+    pub fn of(s: &roughcontact_model::solver::Solution) -> Self {
         Self {
             alpha: s.alpha,
             tau: s.tau,
@@ -119,7 +119,7 @@ impl Macrocontact {
             macrocontact_radius: s.macrocontact_radius,
             max_pressure_ratio: s.max_pressure_ratio,
             macrocontact_radius_ratio: s.macrocontact_radius_ratio,
-            gamma: crate::correlations::profile_exponent(
+            gamma: roughcontact_model::correlations::profile_exponent(
                 s.max_pressure_ratio,
                 s.macrocontact_radius_ratio,
             ),
@@ -390,10 +390,10 @@ pub struct ThermalReport {
     pub radiation_conductance: Option<f64>,
     /// The gas in the gaps (absent: a vacuum).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub gas: Option<crate::gas::GasState>,
+    pub gas: Option<roughcontact_model::gas::GasState>,
     /// Radiation across the gaps (absent: none).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub radiation: Option<crate::gas::Radiation>,
+    pub radiation: Option<roughcontact_model::gas::Radiation>,
     /// The mechanics underneath (a `solve` result).
     pub mechanics: Mechanics,
 }
@@ -585,14 +585,14 @@ pub struct GasReport {
     /// "gas".
     pub command: &'static str,
     /// The gas.
-    pub gas: crate::gas::Gas,
+    pub gas: roughcontact_model::gas::Gas,
     /// Temperature, K.
     #[schemars(extend("x-unit" = "K"))]
     pub temperature: f64,
     /// The temperatures the library's data of the gas cover, K (none for a custom gas).
     pub valid_range: Option<[f64; 2]>,
     /// The properties at the temperature.
-    pub properties: crate::gas::GasProperties,
+    pub properties: roughcontact_model::gas::GasProperties,
     /// `beta = 2 gamma / ((gamma + 1) Pr)`.
     pub beta: f64,
     /// Gas pressure, Pa, if given.

@@ -1,6 +1,6 @@
 //! `uncertainty`: a case's inputs drawn from distributions, `thermal` or `solve` evaluated
 //! at every sample, statistics of every scalar result and Sobol' indices
-//! ([`crate::uncertainty`] does the sampling and the statistics).
+//! ([`roughcontact_model::uncertainty`] does the sampling and the statistics).
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -15,16 +15,16 @@ pub use crate::case::uncertainty::{
     can_vary, correlation_keys, study_from_toml, vary_key, varying_keys,
 };
 use crate::case::CaseSpec;
-use crate::diagnostics::Diagnostics;
-use crate::error::{ParamError, SolveError};
-use crate::params::{FrontEnd, Key, Kind, Name, Param};
-use crate::resume::{Mismatch, ResumeError};
-use crate::solver::Solver;
-use crate::uncertainty::{
+use crate::report::validation;
+use roughcontact_core::diagnostics::Diagnostics;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::{FrontEnd, Key, Kind, Name, Param};
+use roughcontact_core::resume::{Mismatch, ResumeError};
+use roughcontact_model::solver::Solver;
+use roughcontact_model::uncertainty::{
     self, Distribution, Evaluate, Evaluation, Failure, Failures, IndexRecord, OutputStats, Plan,
     Sample, Sampling,
 };
-use crate::validation;
 
 /// Subtrees and fields of a result that are not results: the inputs echoed, the hardness
 /// given, the numerical convergence record, the profile arrays, the Newton counters, the
@@ -315,7 +315,7 @@ impl UncertaintyRun {
         // a cancelled run skips the rest of its rows at once
         if solver
             .cancel_token()
-            .is_some_and(crate::budget::Cancel::is_cancelled)
+            .is_some_and(roughcontact_core::budget::Cancel::is_cancelled)
         {
             let e = SolveError::Cancelled;
             return Err(Failure {
@@ -443,14 +443,14 @@ impl UncertaintyRun {
     /// difference is named: an input, varied or not, the seed, the plan); every row must
     /// be a row of the plan with the plan's inputs at it, bit for bit, and no row may come
     /// twice. A row cut off by a kill at the end is left out
-    /// ([`crate::resume::complete_lines`]); anything else there is an error. Returns the
+    /// ([`roughcontact_core::resume::complete_lines`]); anything else there is an error. Returns the
     /// samples and the length of the complete part (an empty text has neither).
     pub fn read_samples(&self, text: &str) -> Result<(Vec<Sample>, usize), ResumeError> {
         use serde_json::Value;
         let header = self.header();
-        let complete = crate::resume::complete_lines(text, |f| {
+        let complete = roughcontact_core::resume::complete_lines(text, |f| {
             if text.contains('\n') {
-                crate::resume::begins_as(f, "{\"row\":")
+                roughcontact_core::resume::begins_as(f, "{\"row\":")
             } else {
                 // cut in its first line: the header being written
                 header.starts_with(f)
@@ -586,7 +586,7 @@ pub fn uncertainty(
     let samples = run.evaluate(0..run.plan().rows(), solver, &|_| {});
     if solver
         .cancel_token()
-        .is_some_and(crate::budget::Cancel::is_cancelled)
+        .is_some_and(roughcontact_core::budget::Cancel::is_cancelled)
     {
         return Err(SolveError::Cancelled);
     }

@@ -13,9 +13,9 @@ pub use reports::{fit, uncertainty};
 
 use std::fmt::Write as _;
 
-use crate::diagnostics::Diagnostics;
-use crate::message::Message;
-use crate::params::FrontEnd;
+use roughcontact_core::diagnostics::Diagnostics;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::FrontEnd;
 
 /// A result that has a readable summary and diagnostics.
 pub trait Summarise {

@@ -1,15 +1,15 @@
 //! The readable summaries of the library's results (the `table` format).
 
-use crate::conforming::HardnessMethod;
-use crate::correlations::{CorrelationSet, RadiusCorrelation, Regime};
-use crate::diagnostics::Diagnostics;
-use crate::message::Message;
-use crate::params::{Body, Key, Name, Param};
+use crate::report::validation::{ConformingValidation, Errors, ThermalValidation};
 use crate::report::{
     ApproxReport, BothReport, CompareReport, ConformingReport, FullReport, HertzReport,
     Macrocontact, Mechanics, Model, SolveReport, ThermalOutcome, ThermalReport,
 };
-use crate::validation::{ConformingValidation, Errors, ThermalValidation};
+use roughcontact_core::diagnostics::Diagnostics;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Body, Key, Name, Param};
+use roughcontact_model::conforming::HardnessMethod;
+use roughcontact_model::correlations::{CorrelationSet, RadiusCorrelation, Regime};
 
 use super::{
     area, force, length, pressure, significant, Columns, Section, Summarise, Summary, Table,
@@ -64,7 +64,7 @@ fn library_rows(t: &mut Table, materials: &[crate::case::LibraryValues]) {
             .iter()
             .map(|v| {
                 let name = v.key.rsplit('.').next().unwrap_or(&v.key).to_string();
-                let conductivity = crate::Param::Conductivity.info().name;
+                let conductivity = roughcontact_core::Param::Conductivity.info().name;
                 match (name.as_str(), m.conductivity_temperature) {
                     (n, Some(temp)) if n == conductivity => format!(
                         "conductivity {} W/(m K) at {} K",
@@ -114,7 +114,7 @@ fn measured_diagnostics(surfaces: &[crate::case::MeasuredSurface]) -> Vec<&Diagn
         .collect()
 }
 
-impl Summarise for crate::trace::SurfaceReport {
+impl Summarise for roughcontact_model::trace::SurfaceReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
     }
@@ -160,7 +160,7 @@ impl Summarise for crate::trace::SurfaceReport {
             "form removed, cutoff",
             format!(
                 "{}{}, {}",
-                crate::params::Choice::name(self.form),
+                roughcontact_core::params::Choice::name(self.form),
                 self.form_degree
                     .map(|d| format!(" of degree {d}"))
                     .unwrap_or_default(),
@@ -174,7 +174,7 @@ impl Summarise for crate::trace::SurfaceReport {
     }
 }
 
-impl Summarise for crate::heightmap::MapReport {
+impl Summarise for roughcontact_model::heightmap::MapReport {
     fn summary(&self) -> Summary {
         let mut t = Table::new(format!(
             "Height map: {} x {} pixels of {} (plane removed; ISO 25178)",
@@ -218,7 +218,7 @@ impl Summarise for crate::report::GasReport {
         let p = &self.properties;
         let mut t = Table::new(format!(
             "Gas properties: {} at {} K",
-            crate::params::Choice::name(self.gas),
+            roughcontact_core::params::Choice::name(self.gas),
             significant(self.temperature, 6)
         ));
         t.row(
@@ -344,7 +344,7 @@ pub fn full_table(s: &FullReport) -> Table {
             s.convergence.load_error
         ),
     );
-    let hertz_limit = s.convergence.grid == crate::solver::GridKind::HertzLimit;
+    let hertz_limit = s.convergence.grid == roughcontact_model::solver::GridKind::HertzLimit;
     if hertz_limit {
         t.row(
             "solved",
@@ -542,8 +542,11 @@ fn resistance_table(r: &ThermalReport) -> Table {
         _ => "Thermal joint resistance ({}), R_s from the full model's profiles",
     };
     let surroundings = match (&r.gas, &r.radiation) {
-        (Some(g), Some(_)) => format!("{}, radiation", crate::params::Choice::name(g.gas)),
-        (Some(g), None) => crate::params::Choice::name(g.gas).to_string(),
+        (Some(g), Some(_)) => format!(
+            "{}, radiation",
+            roughcontact_core::params::Choice::name(g.gas)
+        ),
+        (Some(g), None) => roughcontact_core::params::Choice::name(g.gas).to_string(),
         (None, Some(_)) => "vacuum, radiation".to_string(),
         (None, None) => "vacuum".to_string(),
     };
@@ -553,7 +556,7 @@ fn resistance_table(r: &ThermalReport) -> Table {
             "gas, pressure, temperature",
             format!(
                 "{}, {}, {} K",
-                crate::params::Choice::name(g.gas),
+                roughcontact_core::params::Choice::name(g.gas),
                 pressure(g.pressure),
                 significant(g.temperature, 5)
             ),
@@ -572,7 +575,7 @@ fn resistance_table(r: &ThermalReport) -> Table {
                 "{:.3}, {:.3} ({}), {}",
                 g.accommodation[0],
                 g.accommodation[1],
-                crate::params::Choice::name(g.accommodation_source[0]),
+                roughcontact_core::params::Choice::name(g.accommodation_source[0]),
                 length(g.gas_parameter)
             ),
         );
@@ -938,7 +941,7 @@ impl Summarise for ConformingValidation {
     }
 }
 
-impl Summarise for crate::validation::GasValidation {
+impl Summarise for crate::report::validation::GasValidation {
     fn summary(&self) -> Summary {
         let head = Section::text(format!(
             "Joints in a gas vs measurements ({} points, {})\n\
@@ -966,9 +969,9 @@ impl Summarise for crate::validation::GasValidation {
     }
 }
 
-impl Summarise for crate::materials::MaterialsReport {
+impl Summarise for roughcontact_model::materials::MaterialsReport {
     fn summary(&self) -> Summary {
-        use crate::materials::Conductivity;
+        use roughcontact_model::materials::Conductivity;
         let heading = Message::text("Materials library (")
             .n(Key::body(Param::Material, Body::One))
             .t(", ")
@@ -1099,7 +1102,7 @@ impl Summarise for crate::report::DeterministicReport {
         t.into()
     }
 
-    fn diagnostics(&self) -> Vec<&crate::diagnostics::Diagnostics> {
+    fn diagnostics(&self) -> Vec<&roughcontact_core::diagnostics::Diagnostics> {
         vec![&self.diagnostics]
     }
 }
@@ -1114,9 +1117,10 @@ pub fn uncertainty(r: &crate::report::UncertaintyReport, result: &str) -> Summar
         ));
         for i in &r.inputs {
             let d = &i.distribution;
-            let unit = crate::Key::parse(&i.name, crate::params::FrontEnd::Toml)
-                .and_then(|k| k.si_unit())
-                .map_or(String::new(), |u| format!(" {u}"));
+            let unit =
+                roughcontact_core::Key::parse(&i.name, roughcontact_core::params::FrontEnd::Toml)
+                    .and_then(|k| k.si_unit())
+                    .map_or(String::new(), |u| format!(" {u}"));
             let mut text = format!("{:?}", d.shape).to_lowercase();
             for (name, v) in [
                 ("mean", d.mean),
@@ -1190,7 +1194,7 @@ pub fn uncertainty(r: &crate::report::UncertaintyReport, result: &str) -> Summar
 }
 
 /// The summary of the correlations' refit to `source`'s solved cases.
-pub fn fit(r: &crate::fit::FitReport, source: &str) -> Summary {
+pub fn fit(r: &roughcontact_model::fit::FitReport, source: &str) -> Summary {
     {
         use std::fmt::Write as _;
         let path = source;
@@ -1198,7 +1202,7 @@ pub fn fit(r: &crate::fit::FitReport, source: &str) -> Summary {
         let pct = |x: f64| format!("{:.2} %", 100.0 * x);
         let _ = writeln!(out, "Fits to {} solved cases of {}", r.points, path);
         let _ = writeln!(out, "relative errors (value / full model - 1): RMS, max\n");
-        let pm = |f: &crate::fit::FormFit, name: &str| {
+        let pm = |f: &roughcontact_model::fit::FormFit, name: &str| {
             format!(
                 "{name} = {} +- {}",
                 significant(f.coefficients[name], 5),

@@ -1,6 +1,6 @@
 //! Choices: enums whose values users name (`--model approx`, `model = "approx"`).
 //!
-//! [`choice!`](crate::choice) defines the enum, its values' names and help texts once and
+//! `choice!` defines the enum, its values' names and help texts once and
 //! derives `FromStr`, `Display`, serde (the value's name), a JSON schema, [`Default`] and
 //! [`Choice::INFO`].
 
@@ -40,7 +40,7 @@ impl ChoiceInfo {
     }
 }
 
-/// A choice enum (made with [`choice!`](crate::choice)).
+/// A choice enum (made with `choice!`).
 pub trait Choice: Sized + Copy + Default + std::str::FromStr + std::fmt::Display + 'static {
     /// The values and their help.
     const INFO: ChoiceInfo;
@@ -50,7 +50,6 @@ pub trait Choice: Sized + Copy + Default + std::str::FromStr + std::fmt::Display
 
 /// Defines a choice enum: `choice! { /// doc  pub enum X { /// doc  A = "a", ... } default A }`.
 /// Each variant's doc comment is its help text.
-#[macro_export]
 macro_rules! choice {
     (
         $(#[$meta:meta])*
@@ -71,10 +70,10 @@ macro_rules! choice {
             }
         }
 
-        impl $crate::params::Choice for $name {
-            const INFO: $crate::params::ChoiceInfo = $crate::params::ChoiceInfo {
+        impl $crate::choice::Choice for $name {
+            const INFO: $crate::choice::ChoiceInfo = $crate::choice::ChoiceInfo {
                 type_name: stringify!($name),
-                values: &[ $( $crate::params::ChoiceValue { name: $text, help: $vhelp.trim_ascii() }, )+ ],
+                values: &[ $( $crate::choice::ChoiceValue { name: $text, help: $vhelp.trim_ascii() }, )+ ],
                 default: match $name::$default { $( $name::$variant => $text, )+ },
             };
             fn name(self) -> &'static str {
@@ -84,7 +83,7 @@ macro_rules! choice {
 
         impl std::fmt::Display for $name {
             fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str($crate::params::Choice::name(*self))
+                f.write_str($crate::choice::Choice::name(*self))
             }
         }
 
@@ -96,7 +95,7 @@ macro_rules! choice {
                     $( $text => Ok($name::$variant), )+
                     _ => Err(format!(
                         "{s:?} is not one of {}",
-                        <$name as $crate::params::Choice>::INFO.names()
+                        <$name as $crate::choice::Choice>::INFO.names()
                     )),
                 }
             }
@@ -115,3 +114,6 @@ macro_rules! choice {
         }
     };
 }
+
+/// The macro, at its module's path (`crate::choice::choice!`) rather than the crate's root.
+pub(crate) use choice;

@@ -17,12 +17,12 @@ use schemars::JsonSchema;
 use serde::Serialize;
 
 use crate::case::CaseSpec;
-pub use crate::datafile::DataError;
-use crate::datafile::{read_rows, FieldError, Fields};
-use crate::error::SolveError;
-use crate::params::Param;
 use crate::report::{self, Model, ThermalOutcome};
-use crate::solver::Solver;
+use roughcontact_core::error::SolveError;
+use roughcontact_core::params::Param;
+pub use roughcontact_model::datafile::DataError;
+use roughcontact_model::datafile::{read_rows, FieldError, Fields};
+use roughcontact_model::solver::Solver;
 
 /// A case input of a data row in the file's unit (`scale` to SI), checked by the
 /// parameter's rules and set on `case`; returns the value as in the file.
@@ -41,10 +41,13 @@ fn input(
 }
 
 /// A step of resolving a row's case; a refused parameter names its column.
-fn resolved<T>(row: &Fields, step: Result<T, crate::ParamError>) -> Result<T, FieldError> {
+fn resolved<T>(
+    row: &Fields,
+    step: Result<T, roughcontact_core::ParamError>,
+) -> Result<T, FieldError> {
     step.map_err(|e| {
         let column = match e.param() {
-            Some(crate::params::Name::Key(k)) => row.column_of(k.param),
+            Some(roughcontact_core::params::Name::Key(k)) => row.column_of(k.param),
             _ => None,
         };
         FieldError::new(column.unwrap_or("inputs"), e.to_string())
@@ -110,7 +113,7 @@ impl ThermalDataRow {
     }
 
     /// The row as a case of the vocabulary (SI).
-    pub fn case(&self) -> Result<CaseSpec, crate::ParamError> {
+    pub fn case(&self) -> Result<CaseSpec, roughcontact_core::ParamError> {
         Ok(self.case.clone())
     }
 
@@ -176,7 +179,8 @@ fn each_row<R: Sync, T: Send>(
 
 /// The 205 vacuum measurements of Bahrami's thesis shipped in the library
 /// (data/nonconforming-vacuum-bahrami2004.csv): the model error of uncertainty runs.
-pub const THERMAL_DATA: &str = include_str!("../../../data/nonconforming-vacuum-bahrami2004.csv");
+pub const THERMAL_DATA: &str =
+    include_str!("../../../../data/nonconforming-vacuum-bahrami2004.csv");
 
 /// RMS and mean of relative errors.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Serialize, JsonSchema)]
@@ -264,7 +268,7 @@ pub struct ThermalValidation {
 }
 
 /// The resistances of a one-model thermal result (sphere-flat rows always have them).
-fn resistances(outcome: ThermalOutcome) -> Option<crate::thermal::ThermalResistance> {
+fn resistances(outcome: ThermalOutcome) -> Option<roughcontact_model::thermal::ThermalResistance> {
     match outcome {
         ThermalOutcome::One(r) => r.resistance,
         ThermalOutcome::Both(b) => b.full.resistance,
@@ -288,7 +292,7 @@ pub fn validate_thermal(
             let mut case = row.case()?;
             case.set_choice(Param::Model, Model::Approx)?;
             let compact = resistances(report::thermal(&case, solver)?).ok_or_else(|| {
-                crate::ParamError::invalid(
+                roughcontact_core::ParamError::invalid(
                     Param::Radius,
                     row.rho_m,
                     "must be finite: a row of sphere-flat data is a curved contact",
@@ -400,7 +404,7 @@ impl ConformingDataRow {
     }
 
     /// The row as a flat-flat case of the vocabulary (SI).
-    pub fn case(&self) -> Result<CaseSpec, crate::ParamError> {
+    pub fn case(&self) -> Result<CaseSpec, roughcontact_core::ParamError> {
         Ok(self.case.clone())
     }
 
@@ -490,7 +494,7 @@ pub struct ConformingValidation {
     /// The data file as named by the caller.
     pub data: String,
     /// The variant of `overall` and `specimens`: the implicit microhardness (the default).
-    pub hardness_method: crate::conforming::HardnessMethod,
+    pub hardness_method: roughcontact_model::conforming::HardnessMethod,
     /// All points (implicit microhardness).
     pub overall: Errors,
     /// Per specimen pair (implicit microhardness).
@@ -527,7 +531,7 @@ pub fn validate_conforming(
     solver: &Solver,
     progress: &(dyn Fn() + Sync),
 ) -> Result<ConformingValidation, RowFailure> {
-    use crate::conforming::HardnessMethod;
+    use roughcontact_model::conforming::HardnessMethod;
     let points = each_row(
         rows,
         progress,
@@ -586,7 +590,7 @@ pub struct GasDataRow {
     /// Point id.
     pub case_id: String,
     /// The gas.
-    pub gas: crate::gas::Gas,
+    pub gas: roughcontact_model::gas::Gas,
     /// Material of the specimen pair.
     pub material: String,
     /// The flat-flat case: pressure, surface, microhardness, gas, gas pressure,
@@ -600,7 +604,7 @@ pub struct GasDataRow {
 
 impl GasDataRow {
     fn read(row: &mut Fields) -> Result<Self, FieldError> {
-        use crate::gas::{AccommodationModel, Gas};
+        use roughcontact_model::gas::{AccommodationModel, Gas};
         let mut case = CaseSpec::new();
         input(row, &mut case, "pressure_MPa", Param::Pressure, 1e6)?;
         input(row, &mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;
@@ -681,7 +685,7 @@ pub struct GasPoint {
     /// Point id.
     pub case_id: String,
     /// The gas.
-    pub gas: crate::gas::Gas,
+    pub gas: roughcontact_model::gas::Gas,
     /// Gas parameter over mean-plane separation, M/Y.
     pub gas_parameter_over_separation: f64,
     /// Rarefaction regime.
@@ -737,8 +741,8 @@ pub fn validate_gas(
     data: &str,
     progress: &(dyn Fn() + Sync),
 ) -> Result<GasValidation, RowFailure> {
-    use crate::conforming::{Conforming, HardnessMethod};
-    use crate::gap::GapConductance;
+    use roughcontact_model::conforming::{Conforming, HardnessMethod};
+    use roughcontact_model::gap::GapConductance;
     let points = each_row(
         rows,
         progress,
@@ -799,7 +803,7 @@ pub fn validate_gas(
         command: "validate gas",
         data: data.to_string(),
         overall: group("all", &all),
-        gases: by(&|p| crate::params::Choice::name(p.gas).to_string()),
+        gases: by(&|p| roughcontact_core::params::Choice::name(p.gas).to_string()),
         regimes: by(&|p| p.regime.clone()),
         points,
     })
@@ -884,7 +888,7 @@ mod tests {
 mod thermal_rows {
     use super::*;
 
-    const DATA: &str = include_str!("../../../data/nonconforming-vacuum-bahrami2004.csv");
+    const DATA: &str = include_str!("../../../../data/nonconforming-vacuum-bahrami2004.csv");
 
     #[test]
     fn the_shipped_file_reads_and_a_spoiled_row_is_named() {

@@ -13,7 +13,7 @@
 
 use serde::ser::{self, Serialize};
 
-use crate::error::SolveError;
+use roughcontact_core::error::SolveError;
 
 /// Fields whose value may be +infinity by meaning (a flat surface, an unbounded body).
 const MAY_BE_INFINITE: [&str; 6] = [

@@ -1,0 +1,193 @@
+//! Charts of a command's result: the pressure profile of `solve` (full, approximate or
+//! both models, with Hertz) and the joint resistance of a `thermal` range.
+
+use roughcontact::report::{ApproxReport, SolveReport, ThermalRow};
+use roughcontact::solver::{Profile, Solution};
+use roughcontact::HertzContact;
+
+use super::chart::{Chart, Kind, Legend, Series};
+use super::{MM, MPA};
+
+pub(super) fn profile_series(
+    profile: &Profile,
+    column: &[f64],
+    scale: f64,
+    label: &str,
+    color: usize,
+    upto: f64,
+) -> Series {
+    let keep: Vec<usize> = (0..profile.len())
+        .filter(|&i| profile.r[i] <= upto && column[i].is_finite())
+        .collect();
+    Series::new(
+        label,
+        keep.iter().map(|&i| profile.r[i] * MM).collect(),
+        keep.iter().map(|&i| column[i] * scale).collect(),
+        Kind::Line,
+        color,
+    )
+}
+
+/// Hertz pressure (MPa) on `[0, upto]` (m), for the chart in mm.
+pub(super) fn hertz_series(hertz: &HertzContact, upto: f64) -> Series {
+    let r: Vec<f64> = (0..=200).map(|i| upto * i as f64 / 200.0).collect();
+    Series::new(
+        "Hertz (Eq. 16)",
+        r.iter().map(|x| x * MM).collect(),
+        r.iter().map(|&x| hertz.pressure(x) * MPA).collect(),
+        Kind::Dashed,
+        1,
+    )
+}
+
+/// Fig. 5-style chart of one solution: pressure vs Hertz with a_L marked.
+pub fn pressure_chart(profile: &Profile, hertz: &HertzContact, a_l: f64, title: &str) -> Chart {
+    let upto = 1.8 * a_l;
+    Chart {
+        title: title.into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series: vec![
+            profile_series(profile, &profile.pressure, MPA, "present model", 0, upto),
+            hertz_series(hertz, upto),
+        ],
+        vlines: vec![(a_l * MM, format!("a_L = {:.3} mm", a_l * MM))],
+        ..Default::default()
+    }
+}
+
+/// The approximate model's profile (Eq. 17 or 27) against Hertz.
+pub fn approx_chart(s: &ApproxReport) -> Chart {
+    let c = &s.contact;
+    let upto = 1.5 * c.macrocontact_radius;
+    let p = &s.profile;
+    let r: Vec<f64> = (0..=300).map(|i| upto * i as f64 / 300.0).collect();
+    Chart {
+        title: "Pressure distribution, approximate model".into(),
+        x_label: "r (mm)".into(),
+        y_label: "P (MPa)".into(),
+        series: vec![
+            Series::new(
+                "approximate model",
+                p.r.iter().map(|x| x * MM).collect(),
+                p.pressure.iter().map(|x| x * MPA).collect(),
+                Kind::Line,
+                3,
+            ),
+            Series::new(
+                "Hertz (Eq. 16)",
+                r.iter().map(|x| x * MM).collect(),
+                r.iter().map(|&x| c.hertz.pressure(x) * MPA).collect(),
+                Kind::Dashed,
+                1,
+            ),
+        ],
+        vlines: vec![(
+            c.macrocontact_radius * MM,
+            format!("a_L = {:.3} mm", c.macrocontact_radius * MM),
+        )],
+        ..Default::default()
+    }
+}
+
+/// The chart of a thermal range (`thermal --load A:B --plot`, and the web page): R_j and
+/// every network element against the load (or the gas pressure, `over_pressure`), log-log,
+/// the case's own value marked; none when no row has an answer.
+pub fn resistance_chart(
+    rows: &[ThermalRow],
+    over_pressure: bool,
+    mark: Option<f64>,
+) -> Option<Chart> {
+    let x_of = |r: &ThermalRow| {
+        if over_pressure {
+            r.gas_pressure
+        } else {
+            Some(r.load)
+        }
+    };
+    type Get = fn(&ThermalRow) -> Option<f64>;
+    let elements: [(&str, Get, Kind); 6] = [
+        ("joint R_j", |r| r.joint_resistance, Kind::Line),
+        ("microcontacts R_s", |r| r.micro_resistance, Kind::Dashed),
+        ("macrocontact R_L", |r| r.macro_resistance, Kind::Dashed),
+        ("microgap R_g,mic", |r| r.microgap_resistance, Kind::Dashed),
+        ("macrogap R_G", |r| r.macrogap_resistance, Kind::Dashed),
+        ("radiation R_r", |r| r.radiation_resistance, Kind::Dashed),
+    ];
+    let mut series = Vec::new();
+    for (color, (label, get, kind)) in elements.into_iter().enumerate() {
+        let (x, y): (Vec<f64>, Vec<f64>) = rows
+            .iter()
+            .filter_map(|r| Some((x_of(r)?, get(r)?)))
+            .filter(|(x, y)| *x > 0.0 && *y > 0.0 && x.is_finite() && y.is_finite())
+            .unzip();
+        if !x.is_empty() {
+            series.push(Series::new(label, x, y, kind, color));
+        }
+    }
+    if series.is_empty() || series[0].label != "joint R_j" {
+        return None;
+    }
+    let (x_label, what) = if over_pressure {
+        ("gas pressure p_g (Pa)", "gas pressure")
+    } else {
+        ("load F (N)", "load")
+    };
+    Some(Chart {
+        title: format!("Thermal joint resistance against {what}"),
+        x_label: x_label.into(),
+        y_label: "R (K/W)".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        vlines: mark
+            .map(|m| {
+                let (symbol, unit) = if over_pressure {
+                    ("p_g", "Pa")
+                } else {
+                    ("F", "N")
+                };
+                (
+                    m,
+                    format!("{symbol} = {} {unit}", crate::output::significant(m, 4)),
+                )
+            })
+            .into_iter()
+            .collect(),
+        legend: Legend::UpperRight,
+        ..Default::default()
+    })
+}
+
+/// The chart of `solve --plot`: the model's pressure against Hertz (both models together
+/// for `model = "both"`); none for a flat-flat joint (uniform pressure).
+pub fn solve_chart(r: &SolveReport) -> Option<Chart> {
+    Some(match r {
+        SolveReport::Conforming(_) => return None,
+        SolveReport::Full(f) => pressure_chart(
+            &f.profile,
+            &f.contact.hertz,
+            f.contact.macrocontact_radius,
+            "Pressure distribution, full model",
+        ),
+        SolveReport::Approx(a) => approx_chart(a),
+        SolveReport::Both(b) => {
+            let f = &b.full;
+            let mut chart = pressure_chart(
+                &f.profile,
+                &f.contact.hertz,
+                f.contact.macrocontact_radius,
+                "Pressure distribution: full and approximate models",
+            );
+            chart.series[0].label = "full model".into();
+            let mut extra = approx_chart(&b.approx).series.remove(0);
+            extra.color = 2;
+            chart.series.push(extra);
+            chart
+        }
+    })
+}
+
+pub(super) fn solution_chart(s: &Solution, title: &str) -> Chart {
+    pressure_chart(&s.profile, &s.hertz, s.macrocontact_radius, title)
+}
