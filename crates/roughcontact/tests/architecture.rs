@@ -159,7 +159,10 @@ fn case_resolution_names_no_report_and_reports_no_summary() {
     let src = root().join("crates/roughcontact/src");
     let rules: [(&str, &[&str]); 3] = [
         ("case", &["crate::report", "crate::summary"]),
-        ("finite.rs", &["crate::case", "crate::report", "crate::summary"]),
+        (
+            "finite.rs",
+            &["crate::case", "crate::report", "crate::summary"],
+        ),
         ("report", &["crate::summary"]),
     ];
     for (place, forbidden) in rules {
@@ -192,9 +195,25 @@ fn case_resolution_names_no_report_and_reports_no_summary() {
 #[test]
 fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
     let core = [
-        "budget", "check", "choices", "diagnostics", "error", "limits", "message", "params",
-        "resume", "units", "Metre", "Newton", "Pascal", "Conductivity", "ParamError",
-        "SolveError", "Param", "Key", "FrontEnd",
+        "budget",
+        "check",
+        "choices",
+        "diagnostics",
+        "error",
+        "limits",
+        "message",
+        "params",
+        "resume",
+        "units",
+        "Metre",
+        "Newton",
+        "Pascal",
+        "Conductivity",
+        "ParamError",
+        "SolveError",
+        "Param",
+        "Key",
+        "FrontEnd",
     ];
     for (file, line) in code_lines(&root().join("crates/roughcontact-model/src")) {
         for name in core {
