@@ -214,6 +214,8 @@ crate::choice::choice! {
         Plastic = "plastic",
         /// Elastic Hertzian summits (Greenwood-Williamson; Greenwood and Tripp's model).
         Elastic = "elastic",
+        /// Elastic-plastic summits (Jackson-Green on Greenwood-Williamson statistics): Hertz to fully plastic.
+        Elastoplastic = "elastoplastic",
     }
     default Plastic
 }

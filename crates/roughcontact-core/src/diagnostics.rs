@@ -44,6 +44,19 @@ pub enum Diagnostic {
         /// The estimated slope.
         slope: f64,
     },
+    /// The yield strength of elastic-plastic asperities from the microhardness,
+    /// `S_y = H*/2.8`.
+    YieldFromHardness {
+        /// S_y, Pa.
+        yield_strength: f64,
+        /// H* (the microhardness at the diagonal sigma/m), Pa.
+        hardness: f64,
+    },
+    /// Poisson's ratio of elastic-plastic asperities assumed (none given).
+    PoissonAssumed {
+        /// The value used.
+        poisson: f64,
+    },
     /// No roughness was given, so alpha is not computed (Hertz).
     NoRoughness,
     /// alpha or tau outside the range where Eqs. (24)-(26) were fitted.
@@ -251,6 +264,8 @@ impl Diagnostic {
             Self::Continuation => "continuation",
             Self::HertzLimit { .. } => "hertz_limit",
             Self::LambertSlope { .. } => "lambert_slope",
+            Self::YieldFromHardness { .. } => "yield_from_hardness",
+            Self::PoissonAssumed { .. } => "poisson_assumed",
             Self::NoRoughness => "no_roughness",
             Self::OutsideFittedRange { .. } => "outside_fitted_range",
             Self::OutsideImprovedRange { .. } => "outside_improved_range",
@@ -289,6 +304,8 @@ impl Diagnostic {
             | Self::Continuation
             | Self::HertzLimit { .. }
             | Self::LambertSlope { .. }
+            | Self::YieldFromHardness { .. }
+            | Self::PoissonAssumed { .. }
             | Self::NoRoughness
             | Self::FlatJointModel
             | Self::AccommodationEstimated { .. }
@@ -340,6 +357,31 @@ impl Diagnostic {
             ))
             .n(crate::params::Param::Accuracy)
             .t(")"),
+            Self::YieldFromHardness {
+                yield_strength,
+                hardness,
+            } => Message::text(format!(
+                "yield strength S_y = H*/2.8 = {:.4} GPa from the microhardness H* = {:.4} GPa at \
+                 the diagonal sigma/m (give ",
+                yield_strength / 1e9,
+                hardness / 1e9
+            ))
+            .n(crate::params::Param::YieldStrength)
+            .t(" to set it)"),
+            Self::PoissonAssumed { poisson } => Message::text(format!(
+                "Poisson's ratio of the softer body taken as {poisson} for the elastic-plastic \
+                 summits (give "
+            ))
+            .n(crate::params::Key::body(
+                crate::params::Param::Poisson,
+                crate::params::Body::One,
+            ))
+            .t(" and ")
+            .n(crate::params::Key::body(
+                crate::params::Param::Poisson,
+                crate::params::Body::Two,
+            ))
+            .t(" to set it)"),
             Self::LambertSlope { slope } => {
                 format!("slope estimated with Lambert's correlation (Eq. 20): m = {slope:.4}")
                     .into()

@@ -258,6 +258,9 @@ params! {
     /// Summit density of elastic asperities.
     SummitDensity = "summit_density", Q(Quantity::Density), Effective, Contact, None,
         "2000/mm^2", "Summit density eta of elastic asperities, e.g. 2000/mm^2 or 2e9 (1/m^2)", "";
+    /// Yield strength of the softer body (elastic-plastic asperities).
+    YieldStrength = "yield_strength", Q(Quantity::Pressure), Effective, Contact, None,
+        "1.1GPa", "Yield strength S_y of the softer body for elastic-plastic asperities (Jackson-Green), e.g. 1.1GPa; without it S_y = H/2.8 from the microhardness", "";
     /// Thermal conductivity: k_s or per body.
     Conductivity = "conductivity", Q(Quantity::Conductivity), Both, Thermal, alt(Family::Conductivity, 0, 1),
         "16.6W/mK", "Effective (harmonic-mean) thermal conductivity k_s, e.g. 16.6W/mK",

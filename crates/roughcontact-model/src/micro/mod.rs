@@ -3,6 +3,8 @@
 //!
 //! * [`plastic`]: Cooper, Mikic and Yovanovich (1969), the paper's law (Eqs. 2, 9-11, 15).
 //! * [`elastic`]: Greenwood and Williamson (1966) summits, as Greenwood and Tripp (1967).
+//! * [`elastoplastic`]: Jackson and Green's (2005) elastic-plastic summits on the same
+//!   statistics.
 //!
 //! A law maps the local separation `Y` (m) to the equivalent pressure `P` (Pa) and its
 //! derivative; the full numerical model ([`crate::solver`]) is written against the
@@ -12,6 +14,7 @@
 
 pub mod conductance;
 pub mod elastic;
+pub mod elastoplastic;
 pub mod plastic;
 
 use std::sync::Arc;
@@ -36,6 +39,50 @@ pub struct MicrocontactState {
     pub mean_radius: Option<Metre>,
     /// Microhardness at this separation, Pa (plastic laws only).
     pub microhardness: Option<Pascal>,
+}
+
+/// The microcontacts of a surface element at one separation by regime (elastic,
+/// elastic-plastic, fully plastic): their number per unit apparent area (1/m^2) and the
+/// pressure they carry (Pa).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RegimeDensities {
+    /// Microcontacts per unit area, by regime.
+    pub contacts: [f64; 3],
+    /// Pressure, by regime.
+    pub pressure: [f64; 3],
+}
+
+/// Shares of the three regimes (elastic, elastic-plastic, fully plastic), each in [0, 1].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct RegimeShares {
+    /// Elastic.
+    pub elastic: f64,
+    /// Elastic-plastic.
+    pub elastic_plastic: f64,
+    /// Fully plastic.
+    pub fully_plastic: f64,
+}
+
+impl RegimeShares {
+    /// The shares of `parts` (`None` when they sum to nothing).
+    pub fn of(parts: [f64; 3]) -> Option<Self> {
+        let total: f64 = parts.iter().sum();
+        (total > 0.0 && total.is_finite()).then(|| Self {
+            elastic: parts[0] / total,
+            elastic_plastic: parts[1] / total,
+            fully_plastic: parts[2] / total,
+        })
+    }
+}
+
+/// Which regime a contact's microcontacts are in, over the whole contact: the shares of
+/// their number and of the load.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct Regimes {
+    /// Shares of the microcontacts' number.
+    pub contacts: RegimeShares,
+    /// Shares of the load.
+    pub load: RegimeShares,
 }
 
 /// A microcontact law: equivalent pressure as a function of the local separation, and
@@ -64,6 +111,12 @@ pub trait MicrocontactLaw: Sync + Send + std::fmt::Debug {
     /// What it means when the solution is pinned at [`Self::min_separation`] (the law's
     /// pressure maximum cannot carry the load); `None`: report non-convergence.
     fn saturation_error(&self) -> Option<SolveError> {
+        None
+    }
+
+    /// The microcontacts by regime at separation `Y` (m), for a law whose spots can be in
+    /// more than one; `None` for a law of one regime (plastic, elastic).
+    fn regimes(&self, _separation: Metre) -> Option<RegimeDensities> {
         None
     }
 

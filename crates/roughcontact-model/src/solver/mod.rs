@@ -1134,6 +1134,22 @@ impl Solver {
         let count = (0..n)
             .map(|i| density.get(i + 1).copied().unwrap_or(0.0) * ring_area[i])
             .sum();
+        // the regimes' shares of the microcontacts and of the load, over the rings
+        let regimes = law.and_then(|law| {
+            let mut contacts = [0.0; 3];
+            let mut load = [0.0; 3];
+            for (y, ring) in st.y.iter().zip(&ring_area) {
+                let d = law.regimes(y * omega0)?;
+                for j in 0..3 {
+                    contacts[j] += d.contacts[j] * ring;
+                    load[j] += d.pressure[j] * ring;
+                }
+            }
+            Some(crate::micro::Regimes {
+                contacts: crate::micro::RegimeShares::of(contacts)?,
+                load: crate::micro::RegimeShares::of(load)?,
+            })
+        });
         let a_l = crossing(&grid.x, &ev.p, p0 * MACROCONTACT_PRESSURE).unwrap_or(grid.outer());
         let mut notes = Vec::new();
         if convergence.continuation {
@@ -1146,6 +1162,7 @@ impl Solver {
             load: problem.load() * (1.0 + ev.load_error),
             real_contact_area: real_area,
             microcontact_count: Some(count),
+            regimes,
             max_pressure_ratio: p0,
             macrocontact_radius_ratio: a_l,
             alpha: problem.alpha(),

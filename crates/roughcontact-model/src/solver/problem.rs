@@ -5,6 +5,7 @@ use std::sync::Arc;
 use crate::hardness::Microhardness;
 use crate::hertz::HertzContact;
 use crate::micro::elastic::ElasticLaw;
+use crate::micro::elastoplastic::ElastoplasticLaw;
 use crate::micro::plastic::PlasticLaw;
 use crate::micro::MicrocontactLaw;
 use crate::nondim;
@@ -135,6 +136,34 @@ impl Problem {
                 contact.modulus(),
             )?))
         } else {
+            None
+        };
+        Self::with_law(contact, load, law)
+    }
+
+    /// Elastic-plastic summits (Jackson and Green) of radius `beta` (m) and density `eta`
+    /// (1/m^2), with Poisson's ratio `nu` and yield strength `S_y` (Pa) of the softer body.
+    pub fn elastoplastic(
+        contact: EquivalentContact,
+        load: Newton,
+        summit_radius: Metre,
+        summit_density: f64,
+        poisson: f64,
+        yield_strength: f64,
+    ) -> Result<Self, ParamError> {
+        let law: Option<Arc<dyn MicrocontactLaw>> = if contact.roughness() > 0.0 {
+            Some(Arc::new(ElastoplasticLaw::new(
+                contact.roughness(),
+                summit_radius,
+                summit_density,
+                contact.modulus(),
+                poisson,
+                yield_strength,
+            )?))
+        } else {
+            roughcontact_core::check::positive(Param::SummitRadius, summit_radius)?;
+            roughcontact_core::check::positive(Param::SummitDensity, summit_density)?;
+            roughcontact_core::check::positive(Param::YieldStrength, yield_strength)?;
             None
         };
         Self::with_law(contact, load, law)

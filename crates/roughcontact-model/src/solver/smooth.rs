@@ -131,6 +131,7 @@ impl Solver {
             load: problem.load(),
             real_contact_area: PI * a * a,
             microcontact_count: None,
+            regimes: None,
             max_pressure_ratio: 1.0,
             macrocontact_radius_ratio: 1.0,
             alpha: 0.0,

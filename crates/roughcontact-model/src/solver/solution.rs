@@ -116,6 +116,8 @@ pub struct Solution {
     pub real_contact_area: f64,
     /// Total number of microcontacts (null for a smooth surface).
     pub microcontact_count: Option<f64>,
+    /// The microcontacts' regimes over the solved domain (laws with more than one).
+    pub regimes: Option<crate::micro::Regimes>,
     /// P0 / P0_Hz.
     pub max_pressure_ratio: f64,
     /// a_L / a_Hz.

@@ -25,6 +25,9 @@ pub trait Law: Sync {
     /// Its value of `asperity_model`.
     fn model(&self) -> AsperityModel;
 
+    /// Its name as a person reads it in a summary ("elastic (Greenwood-Tripp)").
+    fn label(&self) -> &'static str;
+
     /// Whether the case gives this law's own inputs (then another law refuses the case).
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError>;
 
@@ -54,6 +57,15 @@ pub trait Law: Sync {
         None
     }
 
+    /// Notes on how the case's inputs became the law's (a value derived or assumed).
+    fn notes(
+        &self,
+        _case: &CaseSpec,
+        _contact: &EquivalentContact,
+    ) -> Vec<roughcontact_core::diagnostics::Diagnostic> {
+        Vec::new()
+    }
+
     /// Whether a slope estimated by Lambert's correlation is noted (it sets the plastic
     /// law's microhardness and its pressure).
     fn notes_lambert_slope(&self) -> bool {
@@ -67,6 +79,11 @@ pub trait Law: Sync {
 
     /// Whether the thermal model of a curved contact takes this law's microcontacts.
     fn has_curved_thermal(&self) -> bool {
+        false
+    }
+
+    /// Whether this law also takes `other`'s inputs (then they are not refused under it).
+    fn takes_inputs_of(&self, _other: AsperityModel) -> bool {
         false
     }
 
@@ -93,6 +110,9 @@ struct Plastic;
 impl Law for Plastic {
     fn model(&self) -> AsperityModel {
         AsperityModel::Plastic
+    }
+    fn label(&self) -> &'static str {
+        "plastic (Cooper-Mikic-Yovanovich)"
     }
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
         Ok(case.microhardness()?.is_some())
@@ -144,6 +164,9 @@ struct Elastic;
 impl Law for Elastic {
     fn model(&self) -> AsperityModel {
         AsperityModel::Elastic
+    }
+    fn label(&self) -> &'static str {
+        "elastic (Greenwood-Tripp)"
     }
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
         Ok(case.number(Param::SummitRadius).is_some()
@@ -216,8 +239,150 @@ impl Law for Elastic {
     }
 }
 
+/// Elastic-plastic summits (Jackson and Green on Greenwood-Williamson statistics): the
+/// elastic law's summits with a yield strength, given or from the microhardness.
+struct Elastoplastic;
+
+/// Tabor's ratio of the hardness to the yield strength (Kogut and Etsion's own relation).
+pub const HARDNESS_OVER_YIELD: f64 = 2.8;
+
+/// Poisson's ratio when none is given.
+pub const DEFAULT_POISSON: f64 = 0.3;
+
+impl Elastoplastic {
+    /// `S_y`: given, or `H / 2.8` with the microhardness at the diagonal `sigma/m` (the
+    /// compact thermal model's effective microhardness `H*`; a constant one as is).
+    fn yield_strength(
+        &self,
+        case: &CaseSpec,
+        contact: &EquivalentContact,
+    ) -> Result<f64, ParamError> {
+        if let Some(s) = case.number(Param::YieldStrength) {
+            return roughcontact_core::check::positive(Param::YieldStrength, s);
+        }
+        let h = case.microhardness()?.ok_or_else(|| {
+            ParamError::missing(
+                Param::YieldStrength,
+                Message::text("the elastoplastic model needs the yield strength (")
+                    .n(Param::YieldStrength)
+                    .t(") or the microhardness (S_y = H/2.8)"),
+            )
+        })?;
+        Ok(roughcontact_model::thermal::effective_microhardness(
+            &h,
+            contact.roughness(),
+            contact.slope(),
+        ) / HARDNESS_OVER_YIELD)
+    }
+
+    /// Poisson's ratio of the softer body: of the body with the lower Young's modulus when
+    /// both are given, the one given, else 0.3.
+    fn poisson(&self, case: &CaseSpec) -> f64 {
+        use roughcontact_core::params::Body;
+        let nu = |b| case.body_number(Param::Poisson, b);
+        let e = |b| case.body_number(Param::Modulus, b);
+        match (nu(Body::One), nu(Body::Two)) {
+            (Some(a), Some(b)) => match (e(Body::One), e(Body::Two)) {
+                (Some(e1), Some(e2)) if e2 < e1 => b,
+                _ => a,
+            },
+            (Some(a), None) => a,
+            (None, Some(b)) => b,
+            (None, None) => DEFAULT_POISSON,
+        }
+    }
+}
+
+impl Law for Elastoplastic {
+    fn model(&self) -> AsperityModel {
+        AsperityModel::Elastoplastic
+    }
+    fn label(&self) -> &'static str {
+        "elastic-plastic (Jackson-Green)"
+    }
+    fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
+        Ok(case.number(Param::YieldStrength).is_some())
+    }
+    fn inputs(&self) -> Message {
+        Message::default().n(Param::YieldStrength)
+    }
+    fn takes_inputs_of(&self, other: AsperityModel) -> bool {
+        matches!(other, AsperityModel::Plastic | AsperityModel::Elastic)
+    }
+    fn problem(
+        &self,
+        case: &CaseSpec,
+        contact: EquivalentContact,
+        load: f64,
+    ) -> Result<Problem, ParamError> {
+        let summits = Elastic.given(case)?;
+        if contact.roughness() == 0.0 && !summits && !self.given(case)? {
+            return Problem::smooth(contact, load);
+        }
+        let why = "the elastoplastic model needs the summit radius and the summit density";
+        let beta = case
+            .number(Param::SummitRadius)
+            .ok_or_else(|| ParamError::missing(Param::SummitRadius, why))?;
+        let eta = case
+            .number(Param::SummitDensity)
+            .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
+        let s_y = self.yield_strength(case, &contact)?;
+        Problem::elastoplastic(contact, load, beta, eta, self.poisson(case), s_y)
+    }
+    fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
+        case.microhardness()
+    }
+    fn notes(
+        &self,
+        case: &CaseSpec,
+        contact: &EquivalentContact,
+    ) -> Vec<roughcontact_core::diagnostics::Diagnostic> {
+        use roughcontact_core::diagnostics::Diagnostic;
+        use roughcontact_core::params::Body;
+        let mut out = Vec::new();
+        if contact.roughness() == 0.0 {
+            return out;
+        }
+        if case.number(Param::YieldStrength).is_none() {
+            if let Ok(s_y) = self.yield_strength(case, contact) {
+                out.push(Diagnostic::YieldFromHardness {
+                    yield_strength: s_y,
+                    hardness: s_y * HARDNESS_OVER_YIELD,
+                });
+            }
+        }
+        if Body::BOTH
+            .iter()
+            .all(|&b| case.body_number(Param::Poisson, b).is_none())
+        {
+            out.push(Diagnostic::PoissonAssumed {
+                poisson: DEFAULT_POISSON,
+            });
+        }
+        out
+    }
+    fn greenwood_tripp_mu(&self, case: &CaseSpec, contact: &EquivalentContact) -> Option<f64> {
+        Elastic.greenwood_tripp_mu(case, contact)
+    }
+    fn flat_conductance(
+        &self,
+        _joint: &Conforming,
+        _state: &ConformingState,
+        _surface: &FlatSurface,
+        _k_s: f64,
+        _law: ConductanceLaw,
+    ) -> Result<f64, SolveError> {
+        Err(ParamError::conflict(
+            Message::text("a flat-flat joint's conductance with ")
+                .set(Param::AsperityModel, AsperityModel::Elastoplastic.name())
+                .t(" is not available yet: choose the plastic (CMY) or elastic (Mikic) law"),
+        )
+        .into())
+    }
+}
+
 /// Every law, one entry each.
-pub static LAWS: [&dyn Law; 2] = [&Plastic, &Elastic];
+pub static LAWS: [&dyn Law; 3] = [&Plastic, &Elastic, &Elastoplastic];
 
 /// The registered law of `model`.
 pub fn law(model: AsperityModel) -> &'static dyn Law {
@@ -248,7 +413,10 @@ impl CaseSpec {
     /// the microhardness`.
     pub fn refuse_other_laws(&self, model: AsperityModel) -> Result<(), ParamError> {
         let this = law(model);
-        for other in LAWS.iter().filter(|l| l.model() != model) {
+        for other in LAWS
+            .iter()
+            .filter(|l| l.model() != model && !this.takes_inputs_of(l.model()))
+        {
             if other.given(self)? {
                 let verb = if other.inputs_plural() {
                     " belong to the "

@@ -122,6 +122,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
     let law = crate::case::laws::law(asperity_model);
     let contact = problem.contact().clone();
     let mut diagnostics: Diagnostics = s.notes.iter().cloned().collect();
+    diagnostics.extend(law.notes(case, &contact));
     if law.notes_lambert_slope()
         && contact.roughness() > 0.0
         && contact.slope_source() == SlopeSource::Lambert
@@ -188,6 +189,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
         load: s.load,
         real_contact_area: s.real_contact_area,
         microcontact_count: s.microcontact_count,
+        regimes: s.regimes,
         finite_body: FiniteBody::default(),
         iterations: s.convergence.iterations,
         residual: s.convergence.residual,
@@ -275,6 +277,7 @@ fn approx_report(case: &CaseSpec, a: ApproxSolution) -> Result<ApproxReport, Sol
         load,
         real_contact_area: None,
         microcontact_count: None,
+        regimes: None,
         uniform_pressure: a.uniform_pressure,
         radius_correlation: a.radius_correlation,
         correlations: a.correlations,

@@ -169,6 +169,10 @@ pub struct FullReport {
     pub real_contact_area: f64,
     /// Number of microcontacts (null for a smooth surface).
     pub microcontact_count: Option<f64>,
+    /// Shares of the microcontacts' number and of the load in each regime (elastic,
+    /// elastic-plastic, fully plastic) over the solved domain; null for a law of one
+    /// regime (plastic, elastic) and a smooth surface.
+    pub regimes: Option<crate::micro::Regimes>,
     /// Finite-body quantities (approximate model only; null here).
     #[serde(flatten)]
     pub finite_body: FiniteBody,
@@ -215,6 +219,8 @@ pub struct ApproxReport {
     pub real_contact_area: Option<f64>,
     /// Not given by the correlations: null.
     pub microcontact_count: Option<f64>,
+    /// Regime shares (the full model with elastic-plastic asperities only; null here).
+    pub regimes: Option<crate::micro::Regimes>,
     /// Uniform (Winkler) part of the pressure above the critical load, Pa (Eq. 27).
     #[schemars(extend("x-unit" = "Pa"))]
     pub uniform_pressure: f64,

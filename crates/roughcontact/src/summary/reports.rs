@@ -336,6 +336,18 @@ pub fn full_table(s: &FullReport) -> Table {
         t.row("real contact area", area(s.real_contact_area))
             .row("microcontacts", significant(count, 4));
     }
+    if let Some(r) = &s.regimes {
+        let shares = |x: &crate::micro::RegimeShares| {
+            format!(
+                "elastic {:.1} %, elastic-plastic {:.1} %, fully plastic {:.1} %",
+                100.0 * x.elastic,
+                100.0 * x.elastic_plastic,
+                100.0 * x.fully_plastic
+            )
+        };
+        t.row("microcontacts by regime", shares(&r.contacts))
+            .row("load by regime", shares(&r.load));
+    }
     t.gap().row(
         "load recovered",
         format!(
@@ -382,7 +394,8 @@ pub fn full_table(s: &FullReport) -> Table {
         t.row(
             "asperities",
             format!(
-                "elastic (Greenwood-Tripp), alpha = {}, mu = {}",
+                "{}, alpha = {}, mu = {}",
+                crate::case::laws::law(s.asperity_model).label(),
                 significant(g.alpha, 5),
                 significant(g.mu, 5)
             ),

@@ -1,0 +1,172 @@
+//! The elastic-plastic (Jackson-Green) law in the full solver and through the case: the
+//! elastic limit, the order of the laws between the elastic and the hardness-limited
+//! answer, force balance, grid convergence, the yield strength from the microhardness,
+//! and the refusals.
+
+use roughcontact::case::laws::HARDNESS_OVER_YIELD;
+use roughcontact::micro::AsperityModel;
+use roughcontact::report::{self, SolveReport};
+use roughcontact::solver::{Problem, Solution, Solver, SolverConfig};
+use roughcontact::{CaseSpec, EquivalentContact, Param};
+
+/// Table 1's contact with summits of 20 um at 2000/mm^2 (the README's elastic example).
+fn contact() -> EquivalentContact {
+    roughcontact::reference::table1::contact()
+}
+const BETA: f64 = 20e-6;
+const ETA: f64 = 2e9;
+
+fn solve(p: &Problem) -> Solution {
+    Solver::default().solve(p).unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+#[test]
+fn a_yield_strength_far_above_the_pressures_gives_the_elastic_law() {
+    let elastic = solve(&Problem::elastic(contact(), 50.0, BETA, ETA).unwrap());
+    // S_y = 50 GPa: omega_c = 18 sigma, so no summit within ten sigma of the mean plane yields
+    let ep = solve(&Problem::elastoplastic(contact(), 50.0, BETA, ETA, 0.3, 50e9).unwrap());
+    // the two laws agree to 1e-9 (the law's tests); the solver's answers to its default
+    // accuracy (1e-4) and closer, since the iterations are the same
+    assert!(rel(ep.max_pressure, elastic.max_pressure) < 1e-6);
+    assert!(rel(ep.macrocontact_radius, elastic.macrocontact_radius) < 1e-6);
+    assert!(rel(ep.real_contact_area, elastic.real_contact_area) < 1e-6);
+    let r = ep.regimes.unwrap();
+    assert!(r.contacts.elastic > 1.0 - 1e-9 && r.load.elastic > 1.0 - 1e-9);
+}
+
+#[test]
+fn softer_summits_spread_the_contact_monotonically_and_balance_the_load() {
+    let mut last: Option<Solution> = None;
+    for s_y in [50e9, 5e9, 1.5e9, 0.5e9, 0.2e9] {
+        let s = solve(&Problem::elastoplastic(contact(), 50.0, BETA, ETA, 0.3, s_y).unwrap());
+        assert!(rel(s.load, 50.0) < 1e-8, "force balance at S_y {s_y}");
+        let r = s.regimes.unwrap();
+        let sum = r.contacts.elastic + r.contacts.elastic_plastic + r.contacts.fully_plastic;
+        assert!((sum - 1.0).abs() < 1e-12);
+        if let Some(l) = &last {
+            // a lower yield strength: more compliant summits, a lower and wider pressure
+            assert!(s.max_pressure < l.max_pressure, "P0 at S_y {s_y}");
+            assert!(
+                s.macrocontact_radius > l.macrocontact_radius,
+                "a_L at S_y {s_y}"
+            );
+            assert!(
+                s.real_contact_area > l.real_contact_area,
+                "A_r at S_y {s_y}"
+            );
+            let lr = l.regimes.unwrap();
+            assert!(r.contacts.elastic <= lr.contacts.elastic);
+        }
+        last = Some(s);
+    }
+    // at 0.2 GPa (S_y/E' = 1.8e-3) nearly all the load is carried by fully plastic spots
+    assert!(last.unwrap().regimes.unwrap().load.fully_plastic > 0.9);
+}
+
+#[test]
+fn the_full_model_converges_on_its_grids_with_this_law() {
+    // from nearly elastic to hardness-limited: the default accuracy against a solve
+    // to 1e-7 (the error estimate the solver reports is the test's tolerance: 1e-4)
+    for s_y in [5e9, 1.5e9, 0.3e9] {
+        let p = Problem::elastoplastic(contact(), 50.0, BETA, ETA, 0.3, s_y).unwrap();
+        let coarse = solve(&p);
+        let fine = Solver::new(SolverConfig::default().accuracy(1e-7).unwrap())
+            .solve(&p)
+            .unwrap();
+        for (a, b) in [
+            (coarse.max_pressure, fine.max_pressure),
+            (coarse.macrocontact_radius, fine.macrocontact_radius),
+        ] {
+            assert!(rel(a, b) < 1e-4, "S_y {s_y}: {a} vs {b}");
+        }
+    }
+}
+
+fn table1(extra: &[(Param, f64)], model: AsperityModel) -> CaseSpec {
+    let mut c = CaseSpec::from_toml(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/table1.toml"
+        ))
+        .unwrap(),
+        "table1.toml",
+    )
+    .unwrap();
+    c.set_choice(Param::AsperityModel, model).unwrap();
+    for &(p, v) in extra {
+        c.set(p, v).unwrap();
+    }
+    c
+}
+
+#[test]
+fn the_yield_strength_comes_from_the_microhardness_when_not_given() {
+    let summits = [(Param::SummitRadius, BETA), (Param::SummitDensity, ETA)];
+    let from_hardness = table1(&summits, AsperityModel::Elastoplastic);
+    // H* = c1 (sigma/m / 1 um)^c2, the compact model's effective microhardness
+    let h_star = 6.27e9 * ((1.41e-6 / 1e-6) / 0.107f64).powf(-0.15);
+    let mut given = table1(&summits, AsperityModel::Elastoplastic);
+    given.remove(Param::VickersC1);
+    given.remove(Param::VickersC2);
+    given
+        .set(Param::YieldStrength, h_star / HARDNESS_OVER_YIELD)
+        .unwrap();
+    let solver = Solver::default();
+    let (a, b) = match (
+        report::solve(&from_hardness, &solver).unwrap(),
+        report::solve(&given, &solver).unwrap(),
+    ) {
+        (SolveReport::Full(a), SolveReport::Full(b)) => (a, b),
+        _ => panic!("the full model"),
+    };
+    assert!(rel(a.contact.max_pressure, b.contact.max_pressure) < 1e-9);
+    assert!(a.regimes.is_some());
+}
+
+#[test]
+fn each_law_refuses_the_inputs_it_does_not_take() {
+    let solver = Solver::default();
+    // a yield strength under the plastic or the elastic law
+    for model in [AsperityModel::Plastic, AsperityModel::Elastic] {
+        let c = table1(
+            &[
+                (Param::YieldStrength, 1e9),
+                (Param::SummitRadius, BETA),
+                (Param::SummitDensity, ETA),
+            ],
+            model,
+        );
+        let e = report::solve(&c, &solver).unwrap_err().to_string();
+        assert!(
+            e.contains("yield_strength") || e.contains("summit_radius"),
+            "{e}"
+        );
+    }
+    // the elastoplastic law without summits names them; without any strength, S_y
+    let c = table1(&[], AsperityModel::Elastoplastic);
+    let e = report::solve(&c, &solver).unwrap_err().to_string();
+    assert!(e.contains("summit_radius"), "{e}");
+    let mut c = table1(
+        &[(Param::SummitRadius, BETA), (Param::SummitDensity, ETA)],
+        AsperityModel::Elastoplastic,
+    );
+    c.remove(Param::VickersC1);
+    c.remove(Param::VickersC2);
+    let e = report::solve(&c, &solver).unwrap_err().to_string();
+    assert!(e.contains("yield_strength"), "{e}");
+    // a negative yield strength is named
+    let c = table1(
+        &[
+            (Param::SummitRadius, BETA),
+            (Param::SummitDensity, ETA),
+            (Param::YieldStrength, -1.0),
+        ],
+        AsperityModel::Elastoplastic,
+    );
+    let e = report::solve(&c, &solver).unwrap_err().to_string();
+    assert!(e.contains("yield_strength"), "{e}");
+}
