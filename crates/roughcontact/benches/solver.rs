@@ -27,6 +27,24 @@ fn solve(c: &mut Criterion) {
     group.bench_function("default_accuracy_constant_hardness", |b| {
         b.iter(|| default.solve(black_box(&constant)).unwrap())
     });
+    // Jackson-Green summits (20 um, 2000/mm^2, S_y = H*/2.8 = 1.52 GPa): with the law's
+    // tables cached (a repeated case), and with a new law each time (its tables built)
+    let elastoplastic = |s_y: f64| {
+        let contact = roughcontact::reference::table1::contact();
+        Problem::elastoplastic(contact, 50.0, 20e-6, 2e9, 0.3, s_y).unwrap()
+    };
+    let cached = elastoplastic(1.52e9);
+    group.bench_function("default_accuracy_elastoplastic", |b| {
+        b.iter(|| default.solve(black_box(&cached)).unwrap())
+    });
+    let mut fresh = 0u64;
+    group.bench_function("default_accuracy_elastoplastic_new_law", |b| {
+        b.iter(|| {
+            fresh += 1;
+            let p = elastoplastic(1.52e9 * (1.0 + 1e-12 * fresh as f64));
+            default.solve(black_box(&p)).unwrap()
+        })
+    });
     for n in [100, 200, 400, 800] {
         let solver = Solver::new(SolverConfig::default().grid_points(n).unwrap());
         group.bench_with_input(BenchmarkId::new("grid", n), &n, |b, _| {

@@ -25,7 +25,7 @@ fn hertz(alpha: f64) -> Problem {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: repeat_solve table1|hertz-1e-4|hertz-1e-6|study N";
+    let usage = "usage: repeat_solve table1|table1-elastoplastic|hertz-1e-4|hertz-1e-6|study N";
     let (Some(name), Some(n)) = (
         args.get(1),
         args.get(2).and_then(|n| n.parse::<usize>().ok()),
@@ -38,6 +38,10 @@ fn main() {
             let contact = roughcontact::reference::table1::contact();
             let hardness = roughcontact::reference::table1::hardness();
             vec![Problem::plastic(contact, 50.0, hardness).unwrap()]
+        }
+        "table1-elastoplastic" => {
+            let contact = roughcontact::reference::table1::contact();
+            vec![Problem::elastoplastic(contact, 50.0, 20e-6, 2e9, 0.3, 1.52e9).unwrap()]
         }
         "hertz-1e-4" => vec![hertz(1e-4)],
         "hertz-1e-6" => vec![hertz(1e-6)],

@@ -280,7 +280,7 @@ impl Nodes {
         let first = elastic.min(PANEL).min(top);
         edges.push(first);
         let mut at = first;
-        for stop in [elastic, top] {
+        for stop in [elastic.min(top), (FULLY_PLASTIC * k).min(top), top] {
             if stop <= at {
                 continue;
             }
@@ -336,6 +336,24 @@ impl Nodes {
         out
     }
 
+    /// `G_P` by regime at `h` (a panel boundary at each regime's limit: each node is in
+    /// one regime).
+    fn regime_integrals(&self, h: f64, k: f64) -> [f64; 3] {
+        let mut g = [0.0; 3];
+        for i in 0..self.u.len() {
+            let w = self.u[i] / k;
+            let regime = if w <= ELASTIC_LIMIT {
+                0
+            } else if w <= FULLY_PLASTIC {
+                1
+            } else {
+                2
+            };
+            g[regime] += self.weight[i] * phi(self.u[i] + h) * self.load[i];
+        }
+        g
+    }
+
     /// `(G_P, G_D, G_A)` at `h`.
     fn integrals(&self, h: f64) -> [f64; 3] {
         let mut g = [0.0; 3];
@@ -355,69 +373,110 @@ impl Nodes {
 #[derive(Debug)]
 struct Table {
     coefficients: Vec<[[f64; DEGREE + 1]; 3]>,
+    /// The same of `G_P` by regime, built on the first call for the regimes.
+    regimes: OnceLock<Vec<[[f64; DEGREE + 1]; 3]>>,
+    nodes: Nodes,
     params: [f64; 4],
+}
+
+/// Chebyshev pieces of `ln g(h)` (three functions) on `[H_MIN, H_MAX]`.
+fn chebyshev(g: impl Fn(f64) -> [f64; 3]) -> Vec<[[f64; DEGREE + 1]; 3]> {
+    let width = (H_MAX - H_MIN) / PIECES as f64;
+    let m = DEGREE + 1;
+    (0..PIECES)
+        .map(|piece| {
+            let (lo, hi) = (
+                H_MIN + piece as f64 * width,
+                H_MIN + (piece + 1) as f64 * width,
+            );
+            let values: Vec<[f64; 3]> = (0..m)
+                .map(|j| {
+                    let x = (PI * (j as f64 + 0.5) / m as f64).cos();
+                    g(0.5 * (lo + hi) + 0.5 * (hi - lo) * x).map(|v| v.max(f64::MIN_POSITIVE).ln())
+                })
+                .collect();
+            let mut c3 = [[0.0; DEGREE + 1]; 3];
+            for (which, c) in c3.iter_mut().enumerate() {
+                for (i, ci) in c.iter_mut().enumerate() {
+                    let s: f64 = (0..m)
+                        .map(|j| {
+                            values[j][which] * (PI * i as f64 * (j as f64 + 0.5) / m as f64).cos()
+                        })
+                        .sum();
+                    *ci = 2.0 * s / m as f64;
+                }
+                c[0] *= 0.5;
+            }
+            c3
+        })
+        .collect()
+}
+
+/// The three functions of `coefficients` at `h` in `[H_MIN, H_MAX]`.
+fn evaluate(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64) -> [f64; 3] {
+    evaluate_only(coefficients, h, [true; 3])
+}
+
+/// Those of the functions that `which` names (the others 0).
+fn evaluate_only(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64, which: [bool; 3]) -> [f64; 3] {
+    let width = (H_MAX - H_MIN) / PIECES as f64;
+    let piece = (((h - H_MIN) / width) as usize).min(PIECES - 1);
+    let lo = H_MIN + piece as f64 * width;
+    let x = 2.0 * (h - lo) / width - 1.0;
+    let mut i = 0;
+    coefficients[piece].map(|c| {
+        i += 1;
+        if !which[i - 1] {
+            return 0.0;
+        }
+        let (mut b1, mut b2) = (0.0, 0.0);
+        for &ci in c.iter().skip(1).rev() {
+            let b0 = 2.0 * x * b1 - b2 + ci;
+            b2 = b1;
+            b1 = b0;
+        }
+        (x * b1 - b2 + c[0]).exp()
+    })
 }
 
 impl Table {
     fn build(k: f64, q: f64, b: f64, c: f64) -> Self {
         let nodes = Nodes::new(k, q, b, c, -H_MIN + REACH);
-        let width = (H_MAX - H_MIN) / PIECES as f64;
-        let m = DEGREE + 1;
-        let coefficients = (0..PIECES)
-            .map(|piece| {
-                let (lo, hi) = (
-                    H_MIN + piece as f64 * width,
-                    H_MIN + (piece + 1) as f64 * width,
-                );
-                let values: Vec<[f64; 3]> = (0..m)
-                    .map(|j| {
-                        let x = (PI * (j as f64 + 0.5) / m as f64).cos();
-                        let g = nodes.integrals(0.5 * (lo + hi) + 0.5 * (hi - lo) * x);
-                        g.map(|v| v.max(f64::MIN_POSITIVE).ln())
-                    })
-                    .collect();
-                let mut c3 = [[0.0; DEGREE + 1]; 3];
-                for (which, c) in c3.iter_mut().enumerate() {
-                    for (i, ci) in c.iter_mut().enumerate() {
-                        let s: f64 = (0..m)
-                            .map(|j| {
-                                values[j][which]
-                                    * (PI * i as f64 * (j as f64 + 0.5) / m as f64).cos()
-                            })
-                            .sum();
-                        *ci = 2.0 * s / m as f64;
-                    }
-                    c[0] *= 0.5;
-                }
-                c3
-            })
-            .collect();
         Self {
-            coefficients,
+            coefficients: chebyshev(|h| nodes.integrals(h)),
+            regimes: OnceLock::new(),
+            nodes,
             params: [k, q, b, c],
         }
     }
 
     fn integrals(&self, h: f64) -> [f64; 3] {
+        self.integrals_only(h, [true; 3])
+    }
+
+    /// Those of `(G_P, G_D, G_A)` that `which` names (the pressure needs two).
+    fn integrals_only(&self, h: f64, which: [bool; 3]) -> [f64; 3] {
         if h > H_MAX {
             return [0.0; 3];
         }
         if h < H_MIN {
             return deep_integrals(h, self.params);
         }
-        let width = (H_MAX - H_MIN) / PIECES as f64;
-        let piece = (((h - H_MIN) / width) as usize).min(PIECES - 1);
-        let lo = H_MIN + piece as f64 * width;
-        let x = 2.0 * (h - lo) / width - 1.0;
-        self.coefficients[piece].map(|c| {
-            let (mut b1, mut b2) = (0.0, 0.0);
-            for &ci in c.iter().skip(1).rev() {
-                let b0 = 2.0 * x * b1 - b2 + ci;
-                b2 = b1;
-                b1 = b0;
-            }
-            (x * b1 - b2 + c[0]).exp()
-        })
+        evaluate_only(&self.coefficients, h, which)
+    }
+
+    /// `G_P` by regime at `h` (zero above the table).
+    fn regime_integrals(&self, h: f64) -> [f64; 3] {
+        if h > H_MAX {
+            return [0.0; 3];
+        }
+        if h < H_MIN {
+            return regime_integrals(h, self.params);
+        }
+        let coefficients = self
+            .regimes
+            .get_or_init(|| chebyshev(|h| self.nodes.regime_integrals(h, self.params[0])));
+        evaluate(coefficients, h)
     }
 }
 
@@ -612,14 +671,14 @@ impl ElastoplasticLaw {
 impl MicrocontactLaw for ElastoplasticLaw {
     fn pressure(&self, separation: Metre) -> (Pascal, f64) {
         let h = separation / self.roughness;
-        let [gp, gd, _] = self.table.integrals(h);
+        let [gp, gd, _] = self.table.integrals_only(h, [true, true, false]);
         let scale = self.summit_density * self.summit.critical_load;
         (scale * gp, -scale * gd / self.roughness)
     }
 
     fn microcontacts(&self, separation: Metre) -> MicrocontactState {
         let h = separation / self.roughness;
-        let [_, _, ga] = self.table.integrals(h);
+        let [_, _, ga] = self.table.integrals_only(h, [false, false, true]);
         let ratio = self.summit_density
             * PI
             * self.summit.summit_radius
@@ -656,7 +715,7 @@ impl MicrocontactLaw for ElastoplasticLaw {
         );
         let eta = self.summit_density;
         let scale = eta * self.summit.critical_load;
-        let g = regime_integrals(h, self.table.params);
+        let g = self.table.regime_integrals(h);
         Some(RegimeDensities {
             contacts: [eta * (all - plastic), eta * (plastic - fully), eta * fully],
             pressure: g.map(|x| scale * x),
