@@ -96,6 +96,8 @@ fn cases() -> Vec<(&'static str, Vec<String>)> {
         ("compare_table", "compare T1 --hardness 3GPa --summit-radius 20um --summit-density 1e10"),
         ("thermal_full", "thermal T1T --format json"),
         ("thermal_table", "thermal T1T"),
+        ("thermal_elastoplastic", "thermal T1T --asperity-model elastoplastic --summit-radius 20um --summit-density 2000/mm^2 --format json"),
+        ("thermal_elastic_table", "thermal --load 50N --radius 25mm --roughness 1.41um --slope 0.107 --modulus 112.1GPa --conductivity 16.6W/mK --body-radius 12.5mm --asperity-model elastic --summit-radius 20um --summit-density 2000/mm^2"),
         ("thermal_approx", "thermal T1T --model approx --format json"),
         ("thermal_both", "thermal T1T --model both --format json"),
         ("thermal_exact", "thermal T1T --conductance-law exact --format json"),

@@ -544,6 +544,39 @@ pub fn full(
     ))
 }
 
+/// The full model's thermal resistance with the spots of a law that describes them
+/// ([`crate::micro::MicrocontactLaw::spot_conductance`]: elastic and elastic-plastic
+/// summits): `1/R_s = int h_s(Y(r)) 2 pi r dr` over the solved profile, `h_s` the spots'
+/// own conductance (no correlation, no microhardness). `None` for a law without one.
+pub fn full_spots(
+    solution: &Solution,
+    law: &dyn crate::micro::MicrocontactLaw,
+    k_s: Conductivity,
+    body_radius: Option<Metre>,
+) -> Result<Option<ThermalResistance>, ParamError> {
+    let k_s = check::invertible(Param::Conductivity, k_s)?;
+    let body_radius = body_radius
+        .map(|b| check::positive(Param::BodyRadius, b))
+        .transpose()?;
+    let p = &solution.profile;
+    if law.spot_conductance(0.0, k_s).is_none() {
+        return Ok(None);
+    }
+    let weights = p.area_weights();
+    let conductance: f64 = (0..p.len())
+        .filter(|&i| weights[i] > 0.0)
+        .map(|i| law.spot_conductance(p.separation[i], k_s).unwrap_or(0.0) * weights[i])
+        .sum();
+    Ok(Some(ThermalResistance::new(
+        1.0 / conductance,
+        solution.macrocontact_radius,
+        body_radius,
+        k_s,
+        None,
+        None,
+    )))
+}
+
 /// The approximate model's `R_s` (K/W) with the microcontact conductance of a conforming
 /// joint, `h_c(P)` ([`crate::conforming::Conforming`], with its microhardness method and
 /// `law`), integrated over the approximate pressure profile (Eq. 17, or Eq. 27 above the

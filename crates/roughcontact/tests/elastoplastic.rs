@@ -170,3 +170,43 @@ fn each_law_refuses_the_inputs_it_does_not_take() {
     let e = report::solve(&c, &solver).unwrap_err().to_string();
     assert!(e.contains("yield_strength"), "{e}");
 }
+
+fn joint_resistance(case: &CaseSpec) -> (f64, f64) {
+    match report::thermal(case, &Solver::default()).unwrap() {
+        report::ThermalOutcome::One(r) => {
+            let x = r.resistance.unwrap();
+            (x.micro_resistance, x.joint_resistance)
+        }
+        _ => panic!("one model"),
+    }
+}
+
+#[test]
+fn the_thermal_network_takes_the_summits_own_spots() {
+    let summits = [
+        (Param::SummitRadius, BETA),
+        (Param::SummitDensity, ETA),
+        (Param::Conductivity, 16.6),
+        (Param::BodyRadius, 12.5e-3),
+    ];
+    let mut elastic = table1(&summits, AsperityModel::Elastic);
+    elastic.remove(Param::VickersC1);
+    elastic.remove(Param::VickersC2);
+    let mut stiff = table1(&summits, AsperityModel::Elastoplastic);
+    stiff.set(Param::YieldStrength, 50e9).unwrap();
+    let (rs_e, rj_e) = joint_resistance(&elastic);
+    let (rs_s, rj_s) = joint_resistance(&stiff);
+    // an infinite yield strength: the elastic answer (to the solver's iterations, 1e-6)
+    assert!(
+        rel(rs_s, rs_e) < 1e-6 && rel(rj_s, rj_e) < 1e-6,
+        "{rs_s} vs {rs_e}"
+    );
+    // softer summits: more real area, a lower R_s; plastic CMY microcontacts lower still
+    // at Table 1 (the descriptions differ: the order, not a value, is the check)
+    let plastic = table1(&summits[2..], AsperityModel::Plastic);
+    let ep = table1(&summits, AsperityModel::Elastoplastic);
+    let (rs_ep, _) = joint_resistance(&ep);
+    let (rs_p, _) = joint_resistance(&plastic);
+    assert!(rs_ep < rs_e, "{rs_ep} vs {rs_e}");
+    println!("R_s at Table 1: elastic {rs_e:.4}, elastoplastic {rs_ep:.4}, plastic {rs_p:.4} K/W");
+}

@@ -242,6 +242,16 @@ impl MicrocontactLaw for ElasticLaw {
         f64::INFINITY
     }
 
+    /// `N_a = eta sqrt(beta sigma) F_1/2(h)` (a Hertz spot's radius is `sqrt(beta omega)`).
+    fn spot_conductance(&self, separation: Metre, conductivity: f64) -> Option<f64> {
+        let h = separation / self.roughness;
+        let radii = self.summit_density
+            * (self.summit_radius * self.roughness).sqrt()
+            * gw_integral(0.5, h);
+        let ratio = self.microcontacts(separation).real_area_ratio;
+        Some(crate::micro::spot_conductance(conductivity, radii, ratio))
+    }
+
     fn at_roughness(&self, roughness: Metre) -> Result<Arc<dyn MicrocontactLaw>, ParamError> {
         Ok(Arc::new(Self::new(
             roughness,

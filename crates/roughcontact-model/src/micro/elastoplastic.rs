@@ -336,6 +336,16 @@ impl Nodes {
         out
     }
 
+    /// `G_a = int sqrt(a(u/k)) phi(u + h) du` at `h` (in the first entry): the spots'
+    /// radii, `a_1 = sqrt(beta omega_c a(w))`.
+    fn radius_integral(&self, h: f64) -> [f64; 3] {
+        let mut g = 0.0;
+        for i in 0..self.u.len() {
+            g += self.weight[i] * phi(self.u[i] + h) * self.area[i].sqrt();
+        }
+        [g, 1.0, 1.0]
+    }
+
     /// `G_P` by regime at `h` (a panel boundary at each regime's limit: each node is in
     /// one regime).
     fn regime_integrals(&self, h: f64, k: f64) -> [f64; 3] {
@@ -375,6 +385,8 @@ struct Table {
     coefficients: Vec<[[f64; DEGREE + 1]; 3]>,
     /// The same of `G_P` by regime, built on the first call for the regimes.
     regimes: OnceLock<Vec<[[f64; DEGREE + 1]; 3]>>,
+    /// The same of the spots' radii (`G_a`), built on the first call for a conductance.
+    radii: OnceLock<Vec<[[f64; DEGREE + 1]; 3]>>,
     nodes: Nodes,
     params: [f64; 4],
 }
@@ -445,6 +457,7 @@ impl Table {
         Self {
             coefficients: chebyshev(|h| nodes.integrals(h)),
             regimes: OnceLock::new(),
+            radii: OnceLock::new(),
             nodes,
             params: [k, q, b, c],
         }
@@ -463,6 +476,23 @@ impl Table {
             return deep_integrals(h, self.params);
         }
         evaluate_only(&self.coefficients, h, which)
+    }
+
+    /// `G_a` at `h` (zero above the table; below it, the spots are those of a summit at
+    /// the mean interference, a conductance that the alleviation factor, near zero there,
+    /// makes immaterial: evaluated directly all the same).
+    fn radius_integral(&self, h: f64) -> f64 {
+        if h > H_MAX {
+            return 0.0;
+        }
+        if h < H_MIN {
+            let [k, _, b, _] = self.params;
+            return deep_radius_integral(h, k, b);
+        }
+        let coefficients = self
+            .radii
+            .get_or_init(|| chebyshev(|h| self.nodes.radius_integral(h)));
+        evaluate_only(coefficients, h, [true, false, false])[0]
     }
 
     /// `G_P` by regime at `h` (zero above the table).
@@ -505,6 +535,20 @@ fn deep_integrals(h: f64, [k, q, b, c]: [f64; 4]) -> [f64; 3] {
             g[0] += d * f;
             g[1] += d * f * v;
             g[2] += d * area_ratio(u / k, b);
+        }
+    }
+    g
+}
+
+/// `G_a` below the table: Gauss-Legendre in the summit height over `[-REACH, REACH]`.
+fn deep_radius_integral(h: f64, k: f64, b: f64) -> f64 {
+    let (gx, gw) = gauss_legendre();
+    let mut g = 0.0;
+    for i in 0..((2.0 * REACH / PANEL) as usize) {
+        let (lo, hi) = (-REACH + i as f64 * PANEL, -REACH + (i + 1) as f64 * PANEL);
+        for (x, w) in gx.iter().zip(gw) {
+            let v = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x;
+            g += 0.5 * (hi - lo) * w * phi(v) * area_ratio((v - h) / k, b).sqrt();
         }
     }
     g
@@ -702,6 +746,16 @@ impl MicrocontactLaw for ElastoplasticLaw {
         f64::INFINITY
     }
 
+    /// `N_a = eta sqrt(beta omega_c) G_a(h)`.
+    fn spot_conductance(&self, separation: Metre, conductivity: f64) -> Option<f64> {
+        let h = separation / self.roughness;
+        let radii = self.summit_density
+            * (self.summit.summit_radius * self.summit.critical_interference).sqrt()
+            * self.table.radius_integral(h);
+        let ratio = self.microcontacts(separation).real_area_ratio;
+        Some(crate::micro::spot_conductance(conductivity, radii, ratio))
+    }
+
     fn regimes(&self, separation: Metre) -> Option<RegimeDensities> {
         let h = separation / self.roughness;
         if h > H_MAX {
@@ -858,6 +912,12 @@ mod tests {
             let (m, me) = (ep.microcontacts(y), elastic.microcontacts(y));
             assert!((m.real_area_ratio / me.real_area_ratio - 1.0).abs() < 1e-9);
             assert!((m.density / me.density - 1.0).abs() < 1e-12);
+            // the spots' conductance: the elastic law's F_1/2 from the table of sqrt(a)
+            let (h, he) = (
+                ep.spot_conductance(y, 16.6).unwrap(),
+                elastic.spot_conductance(y, 16.6).unwrap(),
+            );
+            assert!(h == he || (h / he - 1.0).abs() < 1e-8, "{y}: {h} vs {he}");
             let r = ep.regimes(y).unwrap();
             assert!(r.contacts[0] / m.density > 1.0 - 1e-12);
             assert!((r.pressure[0] / p - 1.0).abs() < 1e-6, "{y}");

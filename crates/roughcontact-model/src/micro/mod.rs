@@ -85,6 +85,16 @@ pub struct Regimes {
     pub load: RegimeShares,
 }
 
+/// `2 k_s N_a (1 - sqrt(A_r/A_a))^(3/2)`, W/(m^2 K): spots whose radii sum to `N_a` (1/m)
+/// per unit area, covering the fraction `A_r/A_a` (0 once they cover it all, no gap left to
+/// constrict the flow: the conductance is then unbounded, infinite).
+pub fn spot_conductance(conductivity: f64, radii_per_area: f64, real_area_ratio: f64) -> f64 {
+    if real_area_ratio >= 1.0 {
+        return f64::INFINITY;
+    }
+    2.0 * conductivity * radii_per_area * (1.0 - real_area_ratio.max(0.0).sqrt()).powf(1.5)
+}
+
 /// A microcontact law: equivalent pressure as a function of the local separation, and
 /// what the solver needs besides (continuation, the pressure limit, the failure it means).
 pub trait MicrocontactLaw: Sync + Send + std::fmt::Debug {
@@ -111,6 +121,18 @@ pub trait MicrocontactLaw: Sync + Send + std::fmt::Debug {
     /// What it means when the solution is pinned at [`Self::min_separation`] (the law's
     /// pressure maximum cannot carry the load); `None`: report non-convergence.
     fn saturation_error(&self) -> Option<SolveError> {
+        None
+    }
+
+    /// The conductance of the microcontacts of a surface element at separation `Y` (m),
+    /// W/(m^2 K), from the law's own spots, for laws that describe them (summits of known
+    /// radius and density): each spot of radius `a` an isothermal disc on the two
+    /// half-spaces, `2 k_s a`, with the alleviation of neighbouring spots of
+    /// Cooper, Mikic and Yovanovich, `h = 2 k_s N_a (1 - sqrt(A_r/A_a))^(3/2)`, `N_a` the
+    /// sum of the spots' radii per unit area. `None`: the law's conductance is a
+    /// correlation in the pressure and the microhardness (plastic microcontacts,
+    /// [`conductance::Conductance`]).
+    fn spot_conductance(&self, _separation: Metre, _conductivity: f64) -> Option<f64> {
         None
     }
 

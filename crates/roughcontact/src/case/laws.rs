@@ -199,6 +199,9 @@ impl Law for Elastic {
             .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
         Problem::elastic(contact, load, beta, eta)
     }
+    fn has_curved_thermal(&self) -> bool {
+        true
+    }
     fn greenwood_tripp_mu(&self, case: &CaseSpec, contact: &EquivalentContact) -> Option<f64> {
         match (
             case.number(Param::SummitRadius),
@@ -363,6 +366,9 @@ impl Law for Elastoplastic {
     }
     fn greenwood_tripp_mu(&self, case: &CaseSpec, contact: &EquivalentContact) -> Option<f64> {
         Elastic.greenwood_tripp_mu(case, contact)
+    }
+    fn has_curved_thermal(&self) -> bool {
+        true
     }
     fn flat_conductance(
         &self,

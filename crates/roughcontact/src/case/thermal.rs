@@ -55,8 +55,9 @@ pub struct CurvedThermalInputs {
     pub contact: EquivalentContact,
     /// F, N.
     pub load: Newton,
-    /// The microhardness.
-    pub hardness: Microhardness,
+    /// The microhardness (required by the plastic law; the summits' laws need it only for
+    /// a yield strength).
+    pub hardness: Option<Microhardness>,
     /// The approximate model's microcontact resistance (compact or integrated).
     pub micro_resistance: MicroResistance,
     /// The conforming hardness method (the approximate model's integrated resistance and
@@ -71,9 +72,19 @@ impl CurvedThermalInputs {
         Conforming::new(
             self.contact.roughness(),
             self.contact.slope(),
-            self.hardness,
+            self.required_hardness()?,
             self.conforming_hardness,
         )
+    }
+
+    /// The microhardness, for the models that need it (the approximate model's).
+    pub fn required_hardness(&self) -> Result<Microhardness, ParamError> {
+        self.hardness.ok_or_else(|| {
+            ParamError::missing(
+                Param::Hardness,
+                "the approximate thermal model needs the microhardness",
+            )
+        })
     }
 }
 
@@ -149,7 +160,12 @@ impl CaseSpec {
         let body_radius = self.body_radius()?;
         let contact = self.contact(true)?;
         let load = self.load()?;
-        let hardness = self.required_microhardness()?;
+        // the plastic law needs the microhardness; the summits' laws take it if given
+        let hardness = if self.law().has_correlations() {
+            Some(self.required_microhardness()?)
+        } else {
+            self.microhardness()?
+        };
         // the gas and radiation are bounded by the flux tube
         let gap_radius = match (environment, body_radius) {
             (Some(e), None) if e.gas.is_some() || e.radiation.is_some() => {

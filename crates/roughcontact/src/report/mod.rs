@@ -356,9 +356,13 @@ fn thermal_curved(
         Model::Approx => {
             let a = case.approximate()?;
             let r = match curved.micro_resistance {
-                MicroResistance::Compact => {
-                    thermal::compact_from(&a, contact, curved.load, &curved.hardness, k_s)?
-                }
+                MicroResistance::Compact => thermal::compact_from(
+                    &a,
+                    contact,
+                    curved.load,
+                    &curved.required_hardness()?,
+                    k_s,
+                )?,
                 MicroResistance::Integrated => {
                     thermal::integrated(&a, &curved.conforming()?, k_s, law)?
                 }
@@ -387,7 +391,16 @@ fn thermal_curved(
         _ => {
             let problem = case.problem()?;
             let s = solver_for(case, solver)?.solve(&problem)?;
-            let r = thermal::full(&s, contact, k_s, curved.body_radius, law)?;
+            // the law's own spots where it describes them (summits), else the plastic
+            // correlation over the microhardness profile
+            let spots = match problem.law() {
+                Some(l) => thermal::full_spots(&s, l.as_ref(), k_s, curved.body_radius)?,
+                None => None,
+            };
+            let r = match spots {
+                Some(r) => r,
+                None => thermal::full(&s, contact, k_s, curved.body_radius, law)?,
+            };
             let gaps = gas.map(|g| {
                 roughcontact_model::gap::full_model_gaps(
                     &s,
