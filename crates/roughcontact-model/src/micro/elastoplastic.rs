@@ -917,7 +917,11 @@ mod tests {
                 ep.spot_conductance(y, 16.6).unwrap(),
                 elastic.spot_conductance(y, 16.6).unwrap(),
             );
-            assert!(h == he || (h / he - 1.0).abs() < 1e-8, "{y}: {h} vs {he}");
+            let both_infinite = h.is_infinite() && he.is_infinite();
+            assert!(
+                both_infinite || (h / he - 1.0).abs() < 1e-8,
+                "{y}: {h} vs {he}"
+            );
             let r = ep.regimes(y).unwrap();
             assert!(r.contacts[0] / m.density > 1.0 - 1e-12);
             assert!((r.pressure[0] / p - 1.0).abs() < 1e-6, "{y}");
