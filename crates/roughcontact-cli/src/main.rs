@@ -35,7 +35,7 @@ enum Command {
     Hertz(commands::hertz::HertzArgs),
     /// Rough contact: pressure, macrocontact radius, microcontacts (full model).
     Solve(commands::solve::SolveArgs),
-    /// Plastic vs elastic (Greenwood-Tripp) asperities vs Hertz for one case.
+    /// Plastic vs elastic-plastic (Jackson-Green) vs elastic (Greenwood-Tripp) asperities vs Hertz for one case.
     Compare(commands::compare::CompareArgs),
     /// Write the paper's figures (SVG, PNG and CSV) computed by this tool.
     Figures(commands::figures::FiguresArgs),

@@ -197,6 +197,7 @@ fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
     let core = [
         "budget",
         "check",
+        "choice",
         "choices",
         "diagnostics",
         "error",

@@ -124,6 +124,8 @@ class CompareReport(Result):
     """Plastic asperities (the paper's model)."""
     elastic: FullReport
     """Elastic asperities (Greenwood-Tripp)."""
+    elastoplastic: FullReport
+    """Elastic-plastic asperities (Jackson-Green summits: the elastic law's, with the yield strength given or from the microhardness)."""
     relative_difference: Differences
     """elastic / plastic - 1."""
 

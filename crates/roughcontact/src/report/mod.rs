@@ -705,12 +705,20 @@ fn compare_unchecked(case: &CaseSpec, solver: &Solver) -> Result<CompareReport, 
     let mut plastic = case.clone();
     plastic.remove(Param::SummitRadius);
     plastic.remove(Param::SummitDensity);
+    plastic.remove(Param::YieldStrength);
     plastic.set_choice(Param::AsperityModel, AsperityModel::Plastic)?;
     let mut elastic = case.clone();
-    for p in [Param::Hardness, Param::VickersC1, Param::VickersC2] {
+    for p in [
+        Param::Hardness,
+        Param::VickersC1,
+        Param::VickersC2,
+        Param::YieldStrength,
+    ] {
         elastic.remove(p);
     }
     elastic.set_choice(Param::AsperityModel, AsperityModel::Elastic)?;
+    let mut elastoplastic = case.clone();
+    elastoplastic.set_choice(Param::AsperityModel, AsperityModel::Elastoplastic)?;
     if case.microhardness()?.is_none() {
         return Err(SolveError::Param(roughcontact_core::ParamError::missing(
             Param::Hardness,
@@ -719,6 +727,7 @@ fn compare_unchecked(case: &CaseSpec, solver: &Solver) -> Result<CompareReport, 
     }
     let p = solve_full(&plastic, solver)?;
     let e = solve_full(&elastic, solver)?;
+    let ep = solve_full(&elastoplastic, solver)?;
     Ok(CompareReport {
         command: "compare",
         hertz: p.contact.hertz,
@@ -728,6 +737,7 @@ fn compare_unchecked(case: &CaseSpec, solver: &Solver) -> Result<CompareReport, 
         relative_difference: Differences::of(&e.contact, &p.contact),
         plastic: p,
         elastic: e,
+        elastoplastic: ep,
     })
 }
 

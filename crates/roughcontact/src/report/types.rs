@@ -524,6 +524,9 @@ pub struct CompareReport {
     pub plastic: FullReport,
     /// Elastic asperities (Greenwood-Tripp).
     pub elastic: FullReport,
+    /// Elastic-plastic asperities (Jackson-Green summits: the elastic law's, with the
+    /// yield strength given or from the microhardness).
+    pub elastoplastic: FullReport,
     /// elastic / plastic - 1.
     pub relative_difference: Differences,
 }
@@ -543,12 +546,18 @@ pub struct ComparedProfiles {
     /// Elastic asperities, Pa.
     #[schemars(extend("x-unit" = "Pa"))]
     pub elastic_pressure: Vec<f64>,
+    /// Elastic-plastic asperities, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub elastoplastic_pressure: Vec<f64>,
     /// Plastic asperities, m.
     #[schemars(extend("x-unit" = "m"))]
     pub plastic_separation: Vec<f64>,
     /// Elastic asperities, m.
     #[schemars(extend("x-unit" = "m"))]
     pub elastic_separation: Vec<f64>,
+    /// Elastic-plastic asperities, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub elastoplastic_separation: Vec<f64>,
 }
 
 /// Linear interpolation of a profile column at `r` (NaN beyond its last point).
@@ -564,12 +573,17 @@ fn at(rs: &[f64], column: &[f64], r: f64) -> f64 {
 impl CompareReport {
     /// The profiles on `n` equal steps from 0 to the smaller of the two domains.
     pub fn profiles(&self, n: usize) -> ComparedProfiles {
-        let (p, e) = (&self.plastic.profile, &self.elastic.profile);
+        let (p, e, ep) = (
+            &self.plastic.profile,
+            &self.elastic.profile,
+            &self.elastoplastic.profile,
+        );
         let outer = self
             .plastic
             .convergence
             .domain_radius
-            .min(self.elastic.convergence.domain_radius);
+            .min(self.elastic.convergence.domain_radius)
+            .min(self.elastoplastic.convergence.domain_radius);
         let r: Vec<f64> = (0..n)
             .map(|i| outer * i as f64 / (n.max(2) - 1) as f64)
             .collect();
@@ -578,8 +592,10 @@ impl CompareReport {
             hertz_pressure: r.iter().map(|&x| self.hertz.pressure(x)).collect(),
             plastic_pressure: col(&p.r, &p.pressure),
             elastic_pressure: col(&e.r, &e.pressure),
+            elastoplastic_pressure: col(&ep.r, &ep.pressure),
             plastic_separation: col(&p.r, &p.separation),
             elastic_separation: col(&e.r, &e.separation),
+            elastoplastic_separation: col(&ep.r, &ep.separation),
             r,
         }
     }

@@ -790,9 +790,14 @@ impl Summarise for ThermalOutcome {
 
 impl Summarise for CompareReport {
     fn summary(&self) -> Summary {
-        let (p, e, hz) = (&self.plastic, &self.elastic, &self.hertz);
+        let (p, e, ep, hz) = (
+            &self.plastic,
+            &self.elastic,
+            &self.elastoplastic,
+            &self.hertz,
+        );
         let mut t = Table::new(
-            "Plastic (Bahrami et al. 2004) vs elastic (Greenwood-Tripp 1967) asperities vs Hertz",
+            "Plastic (Bahrami et al. 2004) vs elastic-plastic (Jackson-Green 2005) vs elastic (Greenwood-Tripp 1967) asperities vs Hertz",
         );
         t.row(
             "alpha, tau",
@@ -805,57 +810,79 @@ impl Summarise for CompareReport {
         if let Some(g) = self.greenwood_tripp {
             t.row("Greenwood-Tripp mu", significant(g.mu, 5));
         }
+        let four =
+            |a: String, b: String, c: String, d: String| format!("{a:<15} {b:<15} {c:<15} {d:<15}");
         t.gap()
             .row(
                 "",
                 format!(
-                    "{:<15} {:<15} {:<15} {}",
-                    "Hertz", "plastic", "elastic", "elastic/plastic - 1"
+                    "{} {}",
+                    four(
+                        "Hertz".into(),
+                        "plastic".into(),
+                        "el.-plastic".into(),
+                        "elastic".into()
+                    ),
+                    "elastic/plastic - 1"
                 ),
             )
             .row(
                 "max pressure P0",
                 format!(
-                    "{:<15} {:<15} {:<15} {:+.1} %",
-                    pressure(hz.max_pressure),
-                    pressure(p.contact.max_pressure),
-                    pressure(e.contact.max_pressure),
+                    "{} {:+.1} %",
+                    four(
+                        pressure(hz.max_pressure),
+                        pressure(p.contact.max_pressure),
+                        pressure(ep.contact.max_pressure),
+                        pressure(e.contact.max_pressure)
+                    ),
                     100.0 * self.relative_difference.max_pressure
                 ),
             )
             .row(
                 "macrocontact radius a_L",
                 format!(
-                    "{:<15} {:<15} {:<15} {:+.1} %",
-                    length(hz.contact_radius),
-                    length(p.contact.macrocontact_radius),
-                    length(e.contact.macrocontact_radius),
+                    "{} {:+.1} %",
+                    four(
+                        length(hz.contact_radius),
+                        length(p.contact.macrocontact_radius),
+                        length(ep.contact.macrocontact_radius),
+                        length(e.contact.macrocontact_radius)
+                    ),
                     100.0 * self.relative_difference.macrocontact_radius
                 ),
             )
             .row(
                 "approach u0",
-                format!(
-                    "{:<15} {:<15} {:<15}",
+                four(
                     length(hz.approach),
                     length(p.approach),
-                    length(e.approach)
-                ),
+                    length(ep.approach),
+                    length(e.approach),
+                )
+                .trim_end()
+                .to_string(),
             )
             .row(
                 "real contact area",
-                format!(
-                    "{:<15} {:<15} {:<15}",
+                four(
                     area(std::f64::consts::PI * hz.contact_radius.powi(2)),
                     area(p.real_contact_area),
-                    area(e.real_contact_area)
-                ),
+                    area(ep.real_contact_area),
+                    area(e.real_contact_area),
+                )
+                .trim_end()
+                .to_string(),
             );
         t.into()
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
-        // both models' notes and warnings (one that both give is printed once)
-        vec![&self.plastic.diagnostics, &self.elastic.diagnostics]
+        // the models' notes and warnings (one that several give is printed once)
+        vec![
+            &self.plastic.diagnostics,
+            &self.elastoplastic.diagnostics,
+            &self.elastic.diagnostics,
+        ]
     }
 }
 
