@@ -52,6 +52,11 @@ pub enum Diagnostic {
         /// H* (the microhardness at the diagonal sigma/m), Pa.
         hardness: f64,
     },
+    /// The summit parameters of a trace depend on its sampling interval.
+    SummitSampling {
+        /// The sampling interval, m.
+        interval: f64,
+    },
     /// Poisson's ratio of elastic-plastic asperities assumed (none given).
     PoissonAssumed {
         /// The value used.
@@ -266,6 +271,7 @@ impl Diagnostic {
             Self::LambertSlope { .. } => "lambert_slope",
             Self::YieldFromHardness { .. } => "yield_from_hardness",
             Self::PoissonAssumed { .. } => "poisson_assumed",
+            Self::SummitSampling { .. } => "summit_sampling",
             Self::NoRoughness => "no_roughness",
             Self::OutsideFittedRange { .. } => "outside_fitted_range",
             Self::OutsideImprovedRange { .. } => "outside_improved_range",
@@ -306,6 +312,7 @@ impl Diagnostic {
             | Self::LambertSlope { .. }
             | Self::YieldFromHardness { .. }
             | Self::PoissonAssumed { .. }
+            | Self::SummitSampling { .. }
             | Self::NoRoughness
             | Self::FlatJointModel
             | Self::AccommodationEstimated { .. }
@@ -368,6 +375,15 @@ impl Diagnostic {
             ))
             .n(crate::params::Param::YieldStrength)
             .t(" to set it)"),
+            Self::SummitSampling { interval } => Message::text(format!(
+                "the curvature (m4) and the summit parameters from it depend on the sampling \
+                 interval ({:.4} um) even more than the slope does: compare traces sampled \
+                 at two intervals before taking them as ",
+                interval * 1e6
+            ))
+            .n(crate::params::Param::SummitRadius)
+            .t(" and ")
+            .n(crate::params::Param::SummitDensity),
             Self::PoissonAssumed { poisson } => Message::text(format!(
                 "Poisson's ratio of the softer body taken as {poisson} for the elastic-plastic \
                  summits (give "

@@ -305,6 +305,23 @@ pub struct SurfaceReport {
     /// Waviness cutoff lambda_c of the Gaussian filter, m (null: not filtered).
     #[schemars(extend("x-unit" = "m"))]
     pub cutoff: Option<f64>,
+    /// RMS profile curvature (the square root of the fourth spectral moment `m4`), 1/m.
+    #[schemars(extend("x-unit" = "1/m"))]
+    pub curvature: f64,
+    /// Nayak's bandwidth `alpha = m0 m4 / m2^2` (`m0 = Rq^2`, `m2 = Delta q^2`).
+    #[schemars(extend("x-unit" = "-"))]
+    pub bandwidth: f64,
+    /// Summit density of an isotropic Gaussian surface with these profile moments,
+    /// `eta = m4 / (6 pi sqrt(3) m2)` (Nayak 1971; McCool 1986), 1/m^2.
+    #[schemars(extend("x-unit" = "1/m^2"))]
+    pub summit_density: f64,
+    /// Mean summit radius `beta = 0.375 sqrt(pi / m4)` (McCool 1986), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub summit_radius: f64,
+    /// Standard deviation of the summit heights `sigma sqrt(1 - 0.8968 / alpha)` (McCool
+    /// 1986), m; null for a bandwidth below 0.8968 (the formula has no value there).
+    #[schemars(extend("x-unit" = "m"))]
+    pub summit_roughness: Option<f64>,
     /// Lambert's correlation (Eq. 20) at this Rq, for comparison only.
     #[schemars(extend("x-unit" = "-"))]
     pub lambert_slope: f64,
@@ -636,7 +653,17 @@ pub fn analyse(
         })
         .collect();
     let dq = (slopes.iter().map(|s| s * s).sum::<f64>() / slopes.len() as f64).sqrt();
-    if ![rq, ra, skewness, kurtosis, dq]
+    // the second derivative to sixth order, as the slope
+    let curvatures = (3..n - 3).map(|i| {
+        (2.0 * z[i - 3] - 27.0 * z[i - 2] + 270.0 * z[i - 1] - 490.0 * z[i] + 270.0 * z[i + 1]
+            - 27.0 * z[i + 2]
+            + 2.0 * z[i + 3])
+            / (180.0 * dx * dx)
+    });
+    let m4 = curvatures.map(|c| c * c).sum::<f64>() / (n - 6) as f64;
+    let m2 = dq * dq;
+    let bandwidth = rq * rq * m4 / (m2 * m2);
+    if ![rq, ra, skewness, kurtosis, dq, m4, bandwidth]
         .iter()
         .all(|v| v.is_finite())
     {
@@ -659,6 +686,7 @@ pub fn analyse(
     if skewness.abs() > SKEWNESS_LIMIT || (kurtosis - 3.0).abs() > KURTOSIS_LIMIT {
         diagnostics.push(Diagnostic::NonGaussianHeights { skewness, kurtosis });
     }
+    diagnostics.push(Diagnostic::SummitSampling { interval: dx });
     Ok(SurfaceReport {
         command: "surface",
         roughness: rq,
@@ -676,6 +704,11 @@ pub fn analyse(
         form,
         form_degree: (form == Form::Polynomial).then_some(degree),
         cutoff,
+        curvature: m4.sqrt(),
+        bandwidth,
+        summit_density: m4 / (6.0 * std::f64::consts::PI * 3f64.sqrt() * m2),
+        summit_radius: 0.375 * (std::f64::consts::PI / m4).sqrt(),
+        summit_roughness: (bandwidth > 0.8968).then(|| rq * (1.0 - 0.8968 / bandwidth).sqrt()),
         lambert_slope: crate::surface::lambert_slope(rq),
         diagnostics,
     })
@@ -684,6 +717,43 @@ pub fn analyse(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn curvature_bandwidth_and_summits_of_a_sinusoid() {
+        // z = A sin(k x): m0 = A^2/2, m2 = A^2 k^2/2, m4 = A^2 k^4/2, alpha = 1 (a single
+        // wavelength: the narrowest band, where McCool's summit sd has no value)
+        let (a, lambda) = (1e-6, 100e-6);
+        let k = 2.0 * std::f64::consts::PI / lambda;
+        let n = 20_001;
+        let dx = 10.0 * lambda / (n - 1) as f64;
+        let x: Vec<f64> = (0..n).map(|i| i as f64 * dx).collect();
+        let z: Vec<f64> = x.iter().map(|x| a * (k * x).sin()).collect();
+        let t = Trace::new(x, z).unwrap();
+        let r = analyse(&t, Form::Line, 1, None).unwrap();
+        let m4 = a * a * k.powi(4) / 2.0;
+        let m2 = a * a * k * k / 2.0;
+        // sixth-order differences at 2000 points a wavelength are exact to 1e-18; the six
+        // points the differences trim leave a window 3 dx short of whole wavelengths at
+        // each end, which raises the mean of cos^2 by 3 dx / L = 1.5e-4: 5e-4 allowed
+        assert!(
+            (r.curvature / m4.sqrt() - 1.0).abs() < 5e-4,
+            "{}",
+            r.curvature
+        );
+        // the line removed from ten periods of a sine takes 0.5 % of its variance (m0)
+        assert!((r.bandwidth - 1.0).abs() < 1e-2, "{}", r.bandwidth);
+        let eta = m4 / (6.0 * std::f64::consts::PI * 3f64.sqrt() * m2);
+        assert!((r.summit_density / eta - 1.0).abs() < 5e-4);
+        assert!(
+            (r.summit_radius / (0.375 * (std::f64::consts::PI / m4).sqrt()) - 1.0).abs() < 5e-4
+        );
+        assert!(r.summit_roughness.is_some_and(|s| s < 0.4 * r.roughness));
+        assert!(r
+            .diagnostics
+            .typed()
+            .iter()
+            .any(|d| matches!(d, Diagnostic::SummitSampling { .. })));
+    }
 
     /// A reproducible random walk (the correlated profile that made the direct sums
     /// quadratic) of `n` points.

@@ -216,6 +216,50 @@ fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
         "Key",
         "FrontEnd",
     ];
+    // the top crate too, for the lower crates' modules (its own, case, report, summary,
+    // finite, are its own layers)
+    let model = [
+        "bem",
+        "conforming",
+        "correlations",
+        "datafile",
+        "fit",
+        "gap",
+        "gas",
+        "halfspace",
+        "hardness",
+        "heightmap",
+        "hertz",
+        "materials",
+        "micro",
+        "nondim",
+        "reference",
+        "roots",
+        "solver",
+        "surface",
+        "sweep",
+        "thermal",
+        "trace",
+        "uncertainty",
+    ];
+    let top = code_lines(&root().join("crates/roughcontact/src"))
+        .into_iter()
+        .filter(|(f, _)| !f.ends_with("lib.rs"));
+    for (file, line) in top {
+        for name in core.iter().chain(&model) {
+            let through_root = format!("crate::{name}");
+            let whole = line.find(&through_root).is_some_and(|i| {
+                let rest = &line[i + through_root.len()..];
+                !rest.starts_with(|c: char| c.is_alphanumeric() || c == '_')
+            });
+            assert!(
+                !whole && !line.contains("use crate::{"),
+                "{}: `{}` takes a lower crate's module through the crate root",
+                file.display(),
+                line.trim()
+            );
+        }
+    }
     for (file, line) in code_lines(&root().join("crates/roughcontact-model/src")) {
         for name in core {
             let through_root = format!("crate::{name}");

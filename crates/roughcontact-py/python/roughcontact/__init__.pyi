@@ -750,6 +750,16 @@ class SurfaceReport(Result):
     """Degree of the polynomial form (null for a line or a circle)."""
     cutoff: Optional[float]
     """Waviness cutoff lambda_c of the Gaussian filter, m (null: not filtered). [m]"""
+    curvature: float
+    """RMS profile curvature (the square root of the fourth spectral moment `m4`), 1/m. [1/m]"""
+    bandwidth: float
+    """Nayak's bandwidth `alpha = m0 m4 / m2^2` (`m0 = Rq^2`, `m2 = Delta q^2`). [-]"""
+    summit_density: float
+    """Summit density of an isotropic Gaussian surface with these profile moments, `eta = m4 / (6 pi sqrt(3) m2)` (Nayak 1971; McCool 1986), 1/m^2. [1/m^2]"""
+    summit_radius: float
+    """Mean summit radius `beta = 0.375 sqrt(pi / m4)` (McCool 1986), m. [m]"""
+    summit_roughness: Optional[float]
+    """Standard deviation of the summit heights `sigma sqrt(1 - 0.8968 / alpha)` (McCool 1986), m; null for a bandwidth below 0.8968 (the formula has no value there). [m]"""
     lambert_slope: float
     """Lambert's correlation (Eq. 20) at this Rq, for comparison only. [-]"""
     notes: list[str]

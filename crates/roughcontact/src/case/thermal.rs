@@ -8,15 +8,15 @@
 
 use crate::case::resolve::{FlatSurface, NominalPressure};
 use crate::case::{CaseSpec, Geometry};
-use crate::conforming::{Conforming, HardnessMethod};
-use crate::diagnostics::Diagnostic;
-use crate::error::{ParamError, SolveError};
-use crate::gas::Environment;
-use crate::hardness::Microhardness;
-use crate::params::Param;
-use crate::surface::EquivalentContact;
-use crate::thermal::{ConductanceLaw, Conductivity, MicroResistance};
-use crate::{Metre, Newton};
+use roughcontact_core::diagnostics::Diagnostic;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::Param;
+use roughcontact_core::{Metre, Newton};
+use roughcontact_model::conforming::{Conforming, HardnessMethod};
+use roughcontact_model::gas::Environment;
+use roughcontact_model::hardness::Microhardness;
+use roughcontact_model::surface::EquivalentContact;
+use roughcontact_model::thermal::{ConductanceLaw, Conductivity, MicroResistance};
 
 /// The thermal command's inputs for one case.
 #[derive(Debug, Clone)]
@@ -146,12 +146,12 @@ impl CaseSpec {
     ) -> Result<(Conductivity, ThermalJoint), SolveError> {
         if !self.law().has_curved_thermal() {
             return Err(SolveError::Param(ParamError::conflict(
-                crate::message::Message::text(
+                roughcontact_core::message::Message::text(
                     "the thermal model of a curved contact is built on plastic microcontacts (CMY): ",
                 )
                 .set(
                     Param::AsperityModel,
-                    crate::params::Choice::name(self.asperity_model()),
+                    roughcontact_core::params::Choice::name(self.asperity_model()),
                 )
                 .t(" is not available for it"),
             )));
@@ -206,8 +206,8 @@ impl CaseSpec {
             method,
             joint,
             model_chosen: self.choice_given(Param::Model)
-                && self.choice::<crate::choices::Model>(Param::Model)
-                    != crate::choices::Model::Full,
+                && self.choice::<roughcontact_core::choices::Model>(Param::Model)
+                    != roughcontact_core::choices::Model::Full,
         })
     }
 }

@@ -172,7 +172,7 @@ pub struct FullReport {
     /// Shares of the microcontacts' number and of the load in each regime (elastic,
     /// elastic-plastic, fully plastic) over the solved domain; null for a law of one
     /// regime (plastic, elastic) and a smooth surface.
-    pub regimes: Option<crate::micro::Regimes>,
+    pub regimes: Option<roughcontact_model::micro::Regimes>,
     /// Finite-body quantities (approximate model only; null here).
     #[serde(flatten)]
     pub finite_body: FiniteBody,
@@ -220,7 +220,7 @@ pub struct ApproxReport {
     /// Not given by the correlations: null.
     pub microcontact_count: Option<f64>,
     /// Regime shares (the full model with elastic-plastic asperities only; null here).
-    pub regimes: Option<crate::micro::Regimes>,
+    pub regimes: Option<roughcontact_model::micro::Regimes>,
     /// Uniform (Winkler) part of the pressure above the critical load, Pa (Eq. 27).
     #[schemars(extend("x-unit" = "Pa"))]
     pub uniform_pressure: f64,

@@ -150,6 +150,23 @@ impl Summarise for roughcontact_model::trace::SurfaceReport {
                 significant(self.kurtosis, 3)
             ),
         )
+        .row(
+            "RMS curvature, bandwidth",
+            format!(
+                "{} 1/mm, alpha = {}",
+                significant(self.curvature * 1e-3, 4),
+                significant(self.bandwidth, 4)
+            ),
+        )
+        .row(
+            "summits (McCool)",
+            format!(
+                "radius {}, density {}/mm^2, height sd {}",
+                um(self.summit_radius),
+                significant(self.summit_density * 1e-6, 4),
+                self.summit_roughness.map_or("-".to_string(), um)
+            ),
+        )
         .row("sampling interval", um(self.sampling_interval))
         .row(
             "correlation length",
@@ -337,7 +354,7 @@ pub fn full_table(s: &FullReport) -> Table {
             .row("microcontacts", significant(count, 4));
     }
     if let Some(r) = &s.regimes {
-        let shares = |x: &crate::micro::RegimeShares| {
+        let shares = |x: &roughcontact_model::micro::RegimeShares| {
             format!(
                 "elastic {:.1} %, elastic-plastic {:.1} %, fully plastic {:.1} %",
                 100.0 * x.elastic,
