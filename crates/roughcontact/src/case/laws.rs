@@ -158,6 +158,18 @@ impl Law for Plastic {
     }
 }
 
+/// The summits' radius and density of a case, which `who` needs (named when missing).
+fn summits(case: &CaseSpec, who: &str) -> Result<(f64, f64), ParamError> {
+    let why = format!("{who} needs the summit radius and the summit density");
+    let beta = case
+        .number(Param::SummitRadius)
+        .ok_or_else(|| ParamError::missing(Param::SummitRadius, why.clone()))?;
+    let eta = case
+        .number(Param::SummitDensity)
+        .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
+    Ok((beta, eta))
+}
+
 /// Elastic Hertzian summits (Greenwood-Williamson statistics; Greenwood and Tripp).
 struct Elastic;
 
@@ -190,13 +202,7 @@ impl Law for Elastic {
         if contact.roughness() == 0.0 && !self.given(case)? {
             return Problem::smooth(contact, load);
         }
-        let why = "the elastic model needs the summit radius and the summit density";
-        let beta = case
-            .number(Param::SummitRadius)
-            .ok_or_else(|| ParamError::missing(Param::SummitRadius, why))?;
-        let eta = case
-            .number(Param::SummitDensity)
-            .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
+        let (beta, eta) = summits(case, "the elastic model")?;
         Problem::elastic(contact, load, beta, eta)
     }
     fn has_curved_thermal(&self) -> bool {
@@ -318,17 +324,11 @@ impl Law for Elastoplastic {
         contact: EquivalentContact,
         load: f64,
     ) -> Result<Problem, ParamError> {
-        let summits = Elastic.given(case)?;
-        if contact.roughness() == 0.0 && !summits && !self.given(case)? {
+        let summits_given = Elastic.given(case)?;
+        if contact.roughness() == 0.0 && !summits_given && !self.given(case)? {
             return Problem::smooth(contact, load);
         }
-        let why = "the elastoplastic model needs the summit radius and the summit density";
-        let beta = case
-            .number(Param::SummitRadius)
-            .ok_or_else(|| ParamError::missing(Param::SummitRadius, why))?;
-        let eta = case
-            .number(Param::SummitDensity)
-            .ok_or_else(|| ParamError::missing(Param::SummitDensity, why))?;
+        let (beta, eta) = summits(case, "the elastoplastic model")?;
         let s_y = self.yield_strength(case, &contact)?;
         Problem::elastoplastic(contact, load, beta, eta, self.poisson(case), s_y)
     }
