@@ -120,6 +120,22 @@ impl JacksonGreen {
         let critical_interference = q * q * summit_radius;
         let critical_load =
             4.0 / 3.0 * (summit_radius / modulus).powi(2) * (c * PI * yield_strength / 2.0).powi(3);
+        // when the yield strength's own factors (q^2, B, (C pi S_y/2)^3) are usable, an
+        // interference or a load out of range is the summit radius's doing: name it
+        let q_usable = (q * q).is_normal()
+            && b.is_finite()
+            && (c * PI * yield_strength / 2.0).powi(3).is_normal();
+        if q_usable
+            && !(critical_interference.is_normal()
+                && critical_load.is_finite()
+                && critical_load > 0.0)
+        {
+            return Err(ParamError::invalid(
+                Param::SummitRadius,
+                summit_radius,
+                "gives a critical interference or load that is not a finite positive number",
+            ));
+        }
         if !(critical_interference.is_finite()
             && critical_interference > 0.0
             && critical_load.is_finite()
@@ -947,5 +963,14 @@ mod tests {
         assert!(e.to_string().contains("yield_strength"), "{e}");
         let e = ElastoplasticLaw::new(1.41e-6, 20e-6, 1e10, 112.1e9, 0.7, 1e9).unwrap_err();
         assert!(e.to_string().contains("poisson"), "{e}");
+        // an extreme summit radius is named as such, not as the yield strength
+        for beta in [1e-320, 1e308] {
+            let e = ElastoplasticLaw::new(1.41e-6, beta, 1e10, 112.1e9, 0.3, 1e9).unwrap_err();
+            assert!(e.to_string().contains("summit_radius"), "{beta}: {e}");
+        }
+        for s_y in [1e-320, 1e308] {
+            let e = ElastoplasticLaw::new(1.41e-6, 20e-6, 1e10, 112.1e9, 0.3, s_y).unwrap_err();
+            assert!(e.to_string().contains("yield_strength"), "{s_y}: {e}");
+        }
     }
 }
