@@ -105,6 +105,8 @@ fn cases() -> Vec<(&'static str, Vec<String>)> {
         ("thermal_radiation", "thermal T1T --temperature 400K --emissivity1 0.3 --emissivity2 0.3 --format json"),
         ("thermal_flat", "thermal --radius flat --pressure 1MPa --roughness 1.41um --slope 0.107 --modulus 112.1GPa --vickers-c1 6.27GPa --vickers-c2 -0.15 --conductivity 16.6W/mK --body-radius 12.5mm --format json"),
         ("thermal_flat_gas", "thermal --radius flat --pressure 1MPa --roughness 1.41um --slope 0.107 --modulus 112.1GPa --vickers-c1 6.27GPa --vickers-c2 -0.15 --conductivity 16.6W/mK --body-radius 12.5mm --gas helium --gas-pressure 10kPa --temperature 300K --accommodation 0.4"),
+        ("thermal_flat_elastoplastic", "thermal --radius flat --pressure 1MPa --roughness 1.41um --slope 0.107 --modulus 112.1GPa --vickers-c1 6.27GPa --vickers-c2 -0.15 --conductivity 16.6W/mK --body-radius 12.5mm --asperity-model elastoplastic --summit-radius 20um --summit-density 2000/mm^2 --gas helium --gas-pressure 10kPa --temperature 300K --accommodation 0.4"),
+        ("solve_flat_elastoplastic", "solve --radius flat --pressure 1MPa --roughness 1.41um --slope 0.107 --modulus 112.1GPa --vickers-c1 6.27GPa --vickers-c2 -0.15 --asperity-model elastoplastic --summit-radius 20um --summit-density 2000/mm^2 --format json"),
         ("thermal_load_range", "thermal T1T --load 10N:1kN:log:5"),
         ("thermal_pressure_range", "thermal T1T --gas nitrogen --temperature 300K --accommodation 0.8 --gas-pressure 1Pa:100kPa:log:4"),
         ("sweep_grid", "sweep --alpha 0.1,1,10 --tau 100 --modulus-to-hardness 30"),

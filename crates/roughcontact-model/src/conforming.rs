@@ -280,6 +280,91 @@ impl Conforming {
     }
 }
 
+/// A flat-flat joint whose microcontacts are a summit law's (Greenwood-Williamson
+/// statistics: the elastic-plastic summits of [`crate::micro::elastoplastic`]): the
+/// separation `d` of the flat from the summits' mean plane (the surface's own: the
+/// summits' heights have the surface's sigma, Greenwood and Tripp's choice) where the
+/// law's pressure is the nominal one, and the microcontacts there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SummitJoint {
+    /// The microcontacts at the nominal pressure; `microhardness` is the mean pressure on
+    /// the spots, `P A_a / A_r` (what `A_r/A_a = P/H_mic` makes it for summits), `lambda`
+    /// the separation over `sqrt(2) sigma`.
+    pub state: ConformingState,
+    /// The spots by regime (`None` for a law of one regime).
+    pub regimes: Option<crate::micro::Regimes>,
+}
+
+/// The joint of `law`'s summits (on a surface of roughness `roughness`, m) at nominal
+/// pressure `p` (Pa); `pressure` names the key the pressure came from.
+///
+/// The law's pressure falls monotonically with the separation; the root is bracketed
+/// between `12 sigma` (no summit touches beyond the tables' reach) and a separation found
+/// by stepping down by `sigma`, doubling, at most 60 times (a pressure the summits cannot
+/// carry within `-2^60 sigma` is refused), then bisected to `1e-13 (|lo| + |hi| +
+/// sigma)`.
+pub fn summit_joint(
+    law: &dyn MicrocontactLaw,
+    roughness: Metre,
+    p: Pascal,
+    pressure: Param,
+) -> Result<SummitJoint, SolveError> {
+    let p = check::positive(pressure, p)?;
+    let sigma = check::positive(Param::Roughness, roughness)?;
+    let hi = 12.0 * sigma;
+    let floor = law.min_separation();
+    let mut step = sigma;
+    let mut lo: f64 = 0.0;
+    let mut found = false;
+    for _ in 0..60 {
+        let at = lo.max(floor);
+        if law.pressure(at).0 > p {
+            lo = at;
+            found = true;
+            break;
+        }
+        if at <= floor {
+            break;
+        }
+        lo -= step;
+        step *= 2.0;
+    }
+    if !found {
+        return Err(ParamError::invalid(
+            pressure,
+            p,
+            "is more than the summits can carry (the flat would pass through the surface)",
+        )
+        .into());
+    }
+    let d = roots::midpoint(roots::bisect(
+        lo,
+        hi,
+        |x| law.pressure(x).0 > p,
+        roots::Tol::Span(1e-13, sigma),
+        200,
+    ));
+    let m = law.microcontacts(d);
+    let regimes = law.regimes(d).and_then(|r| {
+        Some(crate::micro::Regimes {
+            contacts: crate::micro::RegimeShares::of(r.contacts)?,
+            load: crate::micro::RegimeShares::of(r.pressure)?,
+        })
+    });
+    Ok(SummitJoint {
+        state: ConformingState {
+            pressure: p,
+            lambda: d / (std::f64::consts::SQRT_2 * sigma),
+            separation: d,
+            real_area_ratio: m.real_area_ratio,
+            microcontact_density: m.density,
+            microcontact_radius: m.mean_radius.filter(|r| r.is_finite()),
+            microhardness: p / m.real_area_ratio,
+        },
+        regimes,
+    })
+}
+
 /// Mikic's (1974) elastic conductance per unit apparent area, W/(m^2 K):
 /// `1.54 k_s (m/sigma) (sqrt(2) P / (E' m))^0.94`.
 pub fn mikic_elastic_conductance(

@@ -210,3 +210,111 @@ fn the_thermal_network_takes_the_summits_own_spots() {
     assert!(rs_ep < rs_e, "{rs_ep} vs {rs_e}");
     println!("R_s at Table 1: elastic {rs_e:.4}, elastoplastic {rs_ep:.4}, plastic {rs_p:.4} K/W");
 }
+
+/// A flat-flat joint of Table 1's surface (sigma 1.41 um, m 0.107, E' 112.1 GPa) with the
+/// summits, `k_s` 16.6 W/mK, at nominal pressure `p`.
+fn flat(p: f64, model: AsperityModel, extra: &[(Param, f64)]) -> CaseSpec {
+    let mut c = CaseSpec::default();
+    c.set(Param::Radius, f64::INFINITY).unwrap();
+    for (k, v) in [
+        (Param::Pressure, p),
+        (Param::Roughness, 1.41e-6),
+        (Param::Slope, 0.107),
+        (Param::Modulus, 112.1e9),
+        (Param::Conductivity, 16.6),
+    ]
+    .into_iter()
+    .chain(extra.iter().copied())
+    {
+        c.set(k, v).unwrap();
+    }
+    c.set_choice(Param::AsperityModel, model).unwrap();
+    c
+}
+
+/// The contact conductance of a flat joint and its plastic (CMY) and elastic (Mikic)
+/// conductances beside it, W/m^2K; the load's share on fully plastic spots.
+fn flat_conductances(c: &CaseSpec) -> (f64, f64, f64, f64) {
+    match report::thermal(c, &Solver::default()).unwrap() {
+        report::ThermalOutcome::One(r) => {
+            let plastic_share = match &r.mechanics {
+                report::Mechanics::Conforming(m) => m.regimes.unwrap().load.fully_plastic,
+                _ => panic!("the conforming model"),
+            };
+            (
+                r.contact_conductance.unwrap(),
+                r.plastic_contact_conductance.unwrap(),
+                r.elastic_contact_conductance.unwrap(),
+                plastic_share,
+            )
+        }
+        _ => panic!("one model"),
+    }
+}
+
+#[test]
+fn a_flat_joint_of_these_summits_tends_to_mikic_when_stiff_and_to_cmy_when_soft() {
+    let summits = [(Param::SummitRadius, BETA), (Param::SummitDensity, ETA)];
+    for p in [1e5, 1e6, 1e7] {
+        // S_y = 1000 GPa: every spot elastic; the GW spots' conductance against Mikic's
+        // correlation (a different description of the surface: measured 7-15 % lower
+        // here, within the tens of per cent the note expects; 20 % is the bound)
+        let stiff = [
+            summits[0],
+            summits[1],
+            (Param::YieldStrength, 1e12),
+            (Param::Hardness, 1e9),
+        ];
+        let (h, _, mikic, _) = flat_conductances(&flat(p, AsperityModel::Elastoplastic, &stiff));
+        assert!(
+            rel(h, mikic) < 0.2,
+            "elastic at {p} Pa: {h} vs Mikic {mikic}"
+        );
+        // a constant hardness of 1 GPa, S_y = H/2.8: almost every spot fully plastic; the
+        // spots' conductance against CMY's at the same hardness (measured within 1.5 % at
+        // P/H <= 1e-3, 10 % at 1e-2, where GW's real area grows faster than CMY's)
+        let soft = [summits[0], summits[1], (Param::Hardness, 1e9)];
+        let (h, cmy, _, share) = flat_conductances(&flat(p, AsperityModel::Elastoplastic, &soft));
+        assert!(share > 0.95, "fully plastic share at {p} Pa: {share}");
+        let bound = if p <= 1e6 { 0.03 } else { 0.15 };
+        assert!(rel(h, cmy) < bound, "plastic at {p} Pa: {h} vs CMY {cmy}");
+    }
+}
+
+#[test]
+fn a_flat_joint_of_these_summits_carries_the_nominal_pressure() {
+    use roughcontact::micro::MicrocontactLaw as _;
+    let law = roughcontact::micro::elastoplastic::ElastoplasticLaw::new(
+        1.41e-6, BETA, ETA, 112.1e9, 0.3, 1.5e9,
+    )
+    .unwrap();
+    for p in [1e3, 1e5, 1e7, 1e8] {
+        let j = roughcontact::conforming::summit_joint(&law, 1.41e-6, p, Param::Pressure).unwrap();
+        // the bisection's floor, 1e-13 of the separation, moves P by far less than 1e-9
+        assert!(rel(law.pressure(j.state.separation).0, p) < 1e-9, "{p}");
+        assert!(rel(j.state.microhardness * j.state.real_area_ratio, p) < 1e-12);
+    }
+    // a pressure no summit can carry is named
+    let e = roughcontact::conforming::summit_joint(&law, 1.41e-6, 1e30, Param::Pressure)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("pressure"), "{e}");
+    // the case resolves the same joint: its separation is the law's root
+    let c = flat(
+        1e6,
+        AsperityModel::Elastoplastic,
+        &[
+            (Param::SummitRadius, BETA),
+            (Param::SummitDensity, ETA),
+            (Param::YieldStrength, 1.5e9),
+            (Param::Hardness, 4e9),
+        ],
+    );
+    match report::solve(&c, &Solver::default()).unwrap() {
+        SolveReport::Conforming(r) => {
+            assert!(rel(law.pressure(r.state.separation).0, 1e6) < 1e-9);
+            assert_eq!(r.asperity_model, AsperityModel::Elastoplastic);
+        }
+        _ => panic!("the conforming model"),
+    }
+}

@@ -8,17 +8,21 @@
 //! library matches on [`AsperityModel`]: adding a law is its module, its value of
 //! `AsperityModel` (`roughcontact-core/src/choices.rs`) and one entry here.
 
+use super::thermal::FlatJointInputs;
 use super::CaseSpec;
 use super::FlatSurface;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Choice as _, Param};
-use roughcontact_model::conforming::{Conforming, ConformingState};
+use roughcontact_model::conforming::ConformingState;
 use roughcontact_model::hardness::Microhardness;
+use roughcontact_model::micro::elastoplastic::ElastoplasticLaw;
 use roughcontact_model::micro::AsperityModel;
+use roughcontact_model::micro::MicrocontactLaw;
 use roughcontact_model::solver::Problem;
 use roughcontact_model::surface::EquivalentContact;
 use roughcontact_model::thermal::ConductanceLaw;
+use std::sync::Arc;
 
 /// What the library knows of one microcontact law.
 pub trait Law: Sync {
@@ -57,11 +61,13 @@ pub trait Law: Sync {
         None
     }
 
-    /// Notes on how the case's inputs became the law's (a value derived or assumed).
+    /// Notes on how the case's inputs became the law's (a value derived or assumed), for
+    /// a sum surface of roughness `sigma` (m) and slope `m`.
     fn notes(
         &self,
         _case: &CaseSpec,
-        _contact: &EquivalentContact,
+        _roughness: f64,
+        _slope: f64,
     ) -> Vec<roughcontact_core::diagnostics::Diagnostic> {
         Vec::new()
     }
@@ -92,13 +98,29 @@ pub trait Law: Sync {
         false
     }
 
+    /// Whether a flat-flat joint's mechanics are this law's summits ([`Law::flat_summits`]).
+    fn has_flat_summits(&self) -> bool {
+        false
+    }
+
+    /// The summits of a flat-flat joint whose mechanics are this law's own (a law of
+    /// summits on Greenwood-Williamson statistics); `None`: the joint is solved with the
+    /// plastic mechanics (CMY).
+    fn flat_summits(
+        &self,
+        _case: &CaseSpec,
+        _surface: &FlatSurface,
+    ) -> Result<Option<Arc<dyn MicrocontactLaw>>, ParamError> {
+        Ok(None)
+    }
+
     /// A flat-flat joint's contact conductance (W/m^2K) with this law's microcontacts, at
-    /// the joint's state (the plastic mechanics, which the flat joint is solved with).
+    /// `state`: the joint's under its mechanics (the plastic ones, or the law's own
+    /// summits, [`Law::flat_summits`]).
     fn flat_conductance(
         &self,
-        joint: &Conforming,
+        flat: &FlatJointInputs,
         state: &ConformingState,
-        surface: &FlatSurface,
         k_s: f64,
         law: ConductanceLaw,
     ) -> Result<f64, SolveError>;
@@ -148,13 +170,12 @@ impl Law for Plastic {
     }
     fn flat_conductance(
         &self,
-        joint: &Conforming,
+        flat: &FlatJointInputs,
         state: &ConformingState,
-        _surface: &FlatSurface,
         k_s: f64,
         law: ConductanceLaw,
     ) -> Result<f64, SolveError> {
-        Ok(joint.conductance(state, k_s, law))
+        Ok(flat.joint.conductance(state, k_s, law))
     }
 }
 
@@ -226,12 +247,12 @@ impl Law for Elastic {
     }
     fn flat_conductance(
         &self,
-        _joint: &Conforming,
+        flat: &FlatJointInputs,
         state: &ConformingState,
-        surface: &FlatSurface,
         k_s: f64,
         _law: ConductanceLaw,
     ) -> Result<f64, SolveError> {
+        let surface = &flat.surface;
         let e = surface.modulus.ok_or_else(|| {
             ParamError::missing(
                 Param::Modulus,
@@ -264,7 +285,8 @@ impl Elastoplastic {
     fn yield_strength(
         &self,
         case: &CaseSpec,
-        contact: &EquivalentContact,
+        roughness: f64,
+        slope: f64,
     ) -> Result<f64, ParamError> {
         if let Some(s) = case.number(Param::YieldStrength) {
             return roughcontact_core::check::positive(Param::YieldStrength, s);
@@ -277,11 +299,10 @@ impl Elastoplastic {
                     .t(") or the microhardness (S_y = H/2.8)"),
             )
         })?;
-        Ok(roughcontact_model::thermal::effective_microhardness(
-            &h,
-            contact.roughness(),
-            contact.slope(),
-        ) / HARDNESS_OVER_YIELD)
+        Ok(
+            roughcontact_model::thermal::effective_microhardness(&h, roughness, slope)
+                / HARDNESS_OVER_YIELD,
+        )
     }
 
     /// Poisson's ratio of the softer body: of the body with the lower Young's modulus when
@@ -329,7 +350,7 @@ impl Law for Elastoplastic {
             return Problem::smooth(contact, load);
         }
         let (beta, eta) = summits(case, "the elastoplastic model")?;
-        let s_y = self.yield_strength(case, &contact)?;
+        let s_y = self.yield_strength(case, contact.roughness(), contact.slope())?;
         Problem::elastoplastic(contact, load, beta, eta, self.poisson(case), s_y)
     }
     fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
@@ -338,16 +359,17 @@ impl Law for Elastoplastic {
     fn notes(
         &self,
         case: &CaseSpec,
-        contact: &EquivalentContact,
+        roughness: f64,
+        slope: f64,
     ) -> Vec<roughcontact_core::diagnostics::Diagnostic> {
         use roughcontact_core::diagnostics::Diagnostic;
         use roughcontact_core::params::Body;
         let mut out = Vec::new();
-        if contact.roughness() == 0.0 {
+        if roughness == 0.0 {
             return out;
         }
         if case.number(Param::YieldStrength).is_none() {
-            if let Ok(s_y) = self.yield_strength(case, contact) {
+            if let Ok(s_y) = self.yield_strength(case, roughness, slope) {
                 out.push(Diagnostic::YieldFromHardness {
                     yield_strength: s_y,
                     hardness: s_y * HARDNESS_OVER_YIELD,
@@ -370,20 +392,53 @@ impl Law for Elastoplastic {
     fn has_curved_thermal(&self) -> bool {
         true
     }
+    fn has_flat_mechanics(&self) -> bool {
+        true
+    }
+    fn has_flat_summits(&self) -> bool {
+        true
+    }
+    fn flat_summits(
+        &self,
+        case: &CaseSpec,
+        surface: &FlatSurface,
+    ) -> Result<Option<Arc<dyn MicrocontactLaw>>, ParamError> {
+        let (beta, eta) = summits(case, "the elastoplastic model")?;
+        let modulus = surface.modulus.ok_or_else(|| {
+            ParamError::missing(
+                Param::Modulus,
+                "the elastoplastic summits of a flat-flat joint need the effective modulus",
+            )
+        })?;
+        let s_y = self.yield_strength(case, surface.roughness, surface.slope)?;
+        Ok(Some(Arc::new(ElastoplasticLaw::new(
+            surface.roughness,
+            beta,
+            eta,
+            modulus,
+            self.poisson(case),
+            s_y,
+        )?)))
+    }
     fn flat_conductance(
         &self,
-        _joint: &Conforming,
-        _state: &ConformingState,
-        _surface: &FlatSurface,
-        _k_s: f64,
+        flat: &FlatJointInputs,
+        state: &ConformingState,
+        k_s: f64,
         _law: ConductanceLaw,
     ) -> Result<f64, SolveError> {
-        Err(ParamError::conflict(
-            Message::text("a flat-flat joint's conductance with ")
-                .set(Param::AsperityModel, AsperityModel::Elastoplastic.name())
-                .t(" is not available yet: choose the plastic (CMY) or elastic (Mikic) law"),
-        )
-        .into())
+        let summits = flat.summits.as_ref().ok_or_else(|| {
+            SolveError::Param(ParamError::conflict(Message::text(
+                "the elastoplastic conductance of a flat-flat joint needs its summits",
+            )))
+        })?;
+        summits
+            .spot_conductance(state.separation, k_s)
+            .ok_or_else(|| {
+                SolveError::Param(ParamError::conflict(Message::text(
+                    "the summits of a flat-flat joint describe no spots",
+                )))
+            })
     }
 }
 

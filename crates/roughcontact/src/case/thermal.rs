@@ -104,6 +104,9 @@ pub struct FlatJointInputs {
     /// Whether a model other than the full one was chosen (a flat joint has one model: a
     /// note says so).
     pub model_chosen: bool,
+    /// The summits when the joint's mechanics are the law's own (the elastic-plastic
+    /// summits); `None`: the plastic mechanics of `joint`.
+    pub summits: Option<std::sync::Arc<dyn roughcontact_model::micro::MicrocontactLaw>>,
 }
 
 impl CaseSpec {
@@ -199,7 +202,9 @@ impl CaseSpec {
         let hardness = self.required_microhardness()?;
         let method: HardnessMethod = self.choice(Param::ConformingHardness);
         let joint = Conforming::new(surface.roughness, surface.slope, hardness, method)?;
+        let summits = self.law().flat_summits(self, &surface)?;
         Ok(FlatJointInputs {
+            summits,
             pressure,
             surface,
             hardness,

@@ -28,6 +28,7 @@ use crate::case::{CaseSpec, Geometry};
 use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
 use roughcontact_core::error::SolveError;
 use roughcontact_core::params::Param;
+use roughcontact_model::conforming::ConformingState;
 use roughcontact_model::correlations::ApproxSolution;
 use roughcontact_model::gas::GasLibrary as _;
 use roughcontact_model::hertz::HertzContact;
@@ -122,7 +123,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
     let law = crate::case::laws::law(asperity_model);
     let contact = problem.contact().clone();
     let mut diagnostics: Diagnostics = s.notes.iter().cloned().collect();
-    diagnostics.extend(law.notes(case, &contact));
+    diagnostics.extend(law.notes(case, contact.roughness(), contact.slope()));
     if law.notes_lambert_slope()
         && contact.roughness() > 0.0
         && contact.slope_source() == SlopeSource::Lambert
@@ -436,16 +437,22 @@ fn thermal_flat(
     let environment = inputs.environment.as_ref();
     let k_s = inputs.conductivity;
     let law = inputs.conductance_law;
-    let mechanics = conforming_report(case, flat)?;
-    let joint = &flat.joint;
+    let (mechanics, plastic_state) = conforming_report(case, flat)?;
     let surface = mechanics.input.surface;
-    let conductance_of = |m: AsperityModel| {
-        crate::case::laws::law(m).flat_conductance(joint, &mechanics.state, &surface, k_s, law)
+    let conductance_of = |m: AsperityModel, state: &ConformingState| {
+        crate::case::laws::law(m).flat_conductance(flat, state, k_s, law)
     };
     // the result reports both laws' conductances (the elastic one needs E')
-    let plastic = conductance_of(AsperityModel::Plastic)?;
-    let elastic = conductance_of(AsperityModel::Elastic).ok();
-    let h = conductance_of(case.asperity_model())?;
+    // (the plastic and the elastic ones at the plastic mechanics' state; the chosen law's
+    // at its own)
+    let plastic = match &plastic_state {
+        Some(st) => Some(conductance_of(AsperityModel::Plastic, st)?),
+        None => None,
+    };
+    let elastic = plastic_state
+        .as_ref()
+        .and_then(|st| conductance_of(AsperityModel::Elastic, st).ok());
+    let h = conductance_of(case.asperity_model(), &mechanics.state)?;
     finite("contact_conductance", h)?;
     // the microgap and radiation over the apparent area, in parallel with the microcontacts
     let h_g = environment.and_then(|e| e.gas.as_ref()).map(|g| {
@@ -476,7 +483,7 @@ fn thermal_flat(
         resistance,
         contact_conductance: Some(h),
         elastic_contact_conductance: elastic,
-        plastic_contact_conductance: Some(plastic),
+        plastic_contact_conductance: plastic,
         gap_conductance: h_g,
         radiation_conductance: h_r,
         gas: environment.and_then(|e| e.gas.clone()),
@@ -561,14 +568,31 @@ fn thermal_unchecked(case: &CaseSpec, solver: &Solver) -> Result<ThermalOutcome,
     })))
 }
 
-/// The conforming model's report of a flat-flat joint.
+/// The conforming model's report of a flat-flat joint, and the plastic mechanics' state
+/// (the joint's own, or beside the summits' when the law has them: `None` when the plastic
+/// microcontacts cannot carry the pressure the summits do).
 fn conforming_report(
     case: &CaseSpec,
     flat: &FlatJointInputs,
-) -> Result<ConformingReport, SolveError> {
+) -> Result<(ConformingReport, Option<ConformingState>), SolveError> {
     let np = flat.pressure;
     let surface = flat.surface;
-    let state = flat.joint.at_pressure(np.pressure, np.from)?;
+    let (state, regimes, plastic) = match &flat.summits {
+        Some(law) => {
+            let j = roughcontact_model::conforming::summit_joint(
+                law.as_ref(),
+                surface.roughness,
+                np.pressure,
+                np.from,
+            )?;
+            let plastic = flat.joint.at_pressure(np.pressure, np.from).ok();
+            (j.state, j.regimes, plastic)
+        }
+        None => {
+            let state = flat.joint.at_pressure(np.pressure, np.from)?;
+            (state, None, Some(state))
+        }
+    };
     let mut diagnostics = Diagnostics::default();
     if surface.slope_source == SlopeSource::Lambert {
         diagnostics.push(Diagnostic::LambertSlope {
@@ -578,8 +602,10 @@ fn conforming_report(
     if flat.model_chosen {
         diagnostics.push(Diagnostic::FlatJointModel);
     }
-    let plasticity = surface.modulus.map(|e| {
-        roughcontact_model::conforming::plasticity_index(state.microhardness, e, surface.slope)
+    diagnostics.extend(case.law().notes(case, surface.roughness, surface.slope));
+    // Mikic's index of the plastic mechanics' microhardness
+    let plasticity = surface.modulus.zip(plastic).map(|(e, p)| {
+        roughcontact_model::conforming::plasticity_index(p.microhardness, e, surface.slope)
     });
     if let Some((gamma, mode)) = plasticity {
         if mode != roughcontact_model::conforming::Deformation::Plastic {
@@ -589,7 +615,7 @@ fn conforming_report(
             });
         }
     }
-    Ok(ConformingReport {
+    let report = ConformingReport {
         command: "solve",
         geometry: "flat",
         input: FlatInput {
@@ -600,15 +626,18 @@ fn conforming_report(
             area: np.area,
             surface,
         },
+        asperity_model: case.asperity_model(),
         hardness: Some(flat.hardness),
         hardness_method: flat.method,
         real_contact_area: np.area.map(|a| a * state.real_area_ratio),
         microcontact_count: np.area.map(|a| a * state.microcontact_density),
         state,
+        regimes,
         plasticity_index: plasticity.map(|p| p.0),
         deformation: plasticity.map(|p| p.1),
         diagnostics,
-    })
+    };
+    Ok((report, plastic))
 }
 
 /// The conforming model for a flat-flat case.
@@ -628,7 +657,7 @@ fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError>
                 .t(" the thermal command reports Mikic's conductance"),
         )));
     }
-    conforming_report(case, &case.flat_joint_inputs()?)
+    conforming_report(case, &case.flat_joint_inputs()?).map(|(r, _)| r)
 }
 
 /// A gas's properties at the case's temperature, and its mean free path at the case's gas

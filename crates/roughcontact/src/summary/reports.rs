@@ -354,16 +354,7 @@ pub fn full_table(s: &FullReport) -> Table {
             .row("microcontacts", significant(count, 4));
     }
     if let Some(r) = &s.regimes {
-        let shares = |x: &roughcontact_model::micro::RegimeShares| {
-            format!(
-                "elastic {:.1} %, elastic-plastic {:.1} %, fully plastic {:.1} %",
-                100.0 * x.elastic,
-                100.0 * x.elastic_plastic,
-                100.0 * x.fully_plastic
-            )
-        };
-        t.row("microcontacts by regime", shares(&r.contacts))
-            .row("load by regime", shares(&r.load));
+        regime_rows(&mut t, r);
     }
     t.gap().row(
         "load recovered",
@@ -565,6 +556,11 @@ impl Summarise for SolveReport {
 
 fn resistance_table(r: &ThermalReport) -> Table {
     let title = match (&r.mechanics, r.model) {
+        (Mechanics::Conforming(c), _)
+            if crate::case::laws::law(c.asperity_model).has_flat_summits() =>
+        {
+            "Thermal contact resistance ({}), flat-flat joint (the law's summits)"
+        }
         (Mechanics::Conforming(_), _) => "Thermal contact resistance ({}), flat-flat joint (CMY)",
         (_, Model::Approx) => {
             "Thermal joint resistance ({}), compact model (Bahrami et al. 2004, Part 2)"
@@ -688,11 +684,33 @@ fn resistance_table(r: &ThermalReport) -> Table {
 }
 
 /// The readable summary of a flat-flat joint.
+/// The rows of the microcontacts' and the load's shares by regime.
+fn regime_rows(t: &mut Table, r: &roughcontact_model::micro::Regimes) {
+    let shares = |x: &roughcontact_model::micro::RegimeShares| {
+        format!(
+            "elastic {:.1} %, elastic-plastic {:.1} %, fully plastic {:.1} %",
+            100.0 * x.elastic,
+            100.0 * x.elastic_plastic,
+            100.0 * x.fully_plastic
+        )
+    };
+    t.row("microcontacts by regime", shares(&r.contacts))
+        .row("load by regime", shares(&r.load));
+}
+
 pub fn conforming_table(c: &ConformingReport) -> Table {
     let i = &c.input;
     let s = &c.state;
-    let mut t =
-        Table::new("Flat-flat rough joint, conforming model (CMY, Bahrami et al. 2004, Eq. 2)");
+    let own = crate::case::laws::law(c.asperity_model);
+    let summits = own.has_flat_summits();
+    let mut t = if summits {
+        Table::new(&format!(
+            "Flat-flat rough joint, {} summits (Greenwood-Williamson)",
+            own.label()
+        ))
+    } else {
+        Table::new("Flat-flat rough joint, conforming model (CMY, Bahrami et al. 2004, Eq. 2)")
+    };
     t.row("nominal pressure P", pressure(i.pressure));
     if let (Some(a), Some(f)) = (i.area, i.load) {
         t.row(
@@ -703,8 +721,14 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
     t.row("roughness sigma", length(i.surface.roughness))
         .row("slope m", significant(i.surface.slope, 4));
     origin_rows(&mut t, &i.origins);
-    t.gap()
-        .row(
+    t.gap();
+    if summits {
+        t.row(
+            "mean pressure on the spots",
+            format!("{}   (P A_a/A_r)", pressure(s.microhardness)),
+        );
+    } else {
+        t.row(
             "microhardness H_mic",
             format!(
                 "{}   ({})",
@@ -715,21 +739,25 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
                     HardnessMethod::Explicit => "Song and Yovanovich's explicit form",
                 }
             ),
-        )
-        .row(
-            "separation Y (lambda)",
-            format!("{}   ({})", length(s.separation), significant(s.lambda, 5)),
-        )
-        .row("real area ratio A_r/A_a", significant(s.real_area_ratio, 5))
-        .row(
-            "microcontacts n_s, a_s",
-            format!(
-                "{} /mm^2, {}",
-                significant(s.microcontact_density * 1e-6, 5),
-                s.microcontact_radius
-                    .map_or("unbounded (merged)".to_string(), length)
-            ),
         );
+    }
+    t.row(
+        "separation Y (lambda)",
+        format!("{}   ({})", length(s.separation), significant(s.lambda, 5)),
+    )
+    .row("real area ratio A_r/A_a", significant(s.real_area_ratio, 5))
+    .row(
+        "microcontacts n_s, a_s",
+        format!(
+            "{} /mm^2, {}",
+            significant(s.microcontact_density * 1e-6, 5),
+            s.microcontact_radius
+                .map_or("unbounded (merged)".to_string(), length)
+        ),
+    );
+    if let Some(r) = &c.regimes {
+        regime_rows(&mut t, r);
+    }
     if let (Some(g), Some(d)) = (c.plasticity_index, c.deformation) {
         t.row(
             "plasticity index H/(E' m)",
