@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use roughcontact::micro::AsperityModel;
 use roughcontact::validation::{self, ConformingValidation, GasValidation, ThermalValidation};
 use roughcontact::Solver;
 
@@ -49,10 +50,14 @@ fn evaluate<R, T>(
 }
 
 /// Reads and evaluates a thermal data file.
-pub fn thermal_validation(path: &Path, solver: &Solver) -> Result<ThermalValidation, CliError> {
+pub fn thermal_validation(
+    path: &Path,
+    solver: &Solver,
+    law: AsperityModel,
+) -> Result<ThermalValidation, CliError> {
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
     evaluate(path, validation::read_thermal_data(&text), |rows, tick| {
-        validation::validate_thermal(rows, &path.display().to_string(), solver, tick)
+        validation::validate_thermal(rows, &path.display().to_string(), solver, law, tick)
     })
 }
 
@@ -60,13 +65,14 @@ pub fn thermal_validation(path: &Path, solver: &Solver) -> Result<ThermalValidat
 pub fn conforming_validation(
     path: &Path,
     solver: &Solver,
+    law: AsperityModel,
 ) -> Result<ConformingValidation, CliError> {
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
     evaluate(
         path,
         validation::read_conforming_data(&text),
         |rows, tick| {
-            validation::validate_conforming(rows, &path.display().to_string(), solver, tick)
+            validation::validate_conforming(rows, &path.display().to_string(), solver, law, tick)
         },
     )
 }

@@ -342,6 +342,28 @@ impl EquivalentContact {
     }
 }
 
+/// The product `eta beta sigma` of Greenwood and Williamson's summits that
+/// [`summits_from_roughness`] assumes: the middle of the range 0.03 to 0.05 Greenwood and
+/// Williamson (1966) found for their surfaces.
+pub const SUMMIT_PRODUCT: f64 = 0.04;
+
+/// Summits for a surface known only by its roughness `sigma` (m) and mean absolute slope
+/// `m`, for data without the fourth spectral moment (`docs/elastoplastic.md`): McCool's
+/// `eta = m4 / (6 pi sqrt(3) m2)` and `beta = 0.375 sqrt(pi / m4)` with the mean square
+/// slope of Gaussian slopes `m2 = (pi/2) m^2` and the bandwidth `alpha = sigma^2 m4 /
+/// m2^2` set by `eta beta sigma = 0.375 sqrt(alpha) / (6 sqrt(3 pi)) =` [`SUMMIT_PRODUCT`]
+/// (so `alpha = 3.86`). Returns `(beta, eta)`, m and 1/m^2. An assumption, not a
+/// measurement: no fitted value.
+pub fn summits_from_roughness(roughness: Metre, slope: f64) -> (Metre, f64) {
+    use std::f64::consts::PI;
+    let m2 = 0.5 * PI * slope * slope;
+    let sqrt_alpha = SUMMIT_PRODUCT * 6.0 * (3.0 * PI).sqrt() / 0.375;
+    let m4 = sqrt_alpha * sqrt_alpha * m2 * m2 / (roughness * roughness);
+    let beta = 0.375 * (PI / m4).sqrt();
+    let eta = m4 / (6.0 * PI * 3f64.sqrt() * m2);
+    (beta, eta)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -423,5 +445,23 @@ mod tests {
         assert!(EquivalentContact::new(1e9, f64::INFINITY, 1e-6, None).is_err());
         assert!(EquivalentContact::new(1e9, 0.01, 1e-6, Some(0.0)).is_err());
         assert!(EquivalentContact::new(1e9, 0.01, 0.0, Some(0.0)).is_ok());
+    }
+    #[test]
+    fn summits_from_roughness_keep_the_product_and_mccools_relations() {
+        let (sigma, m) = (1.41e-6, 0.107);
+        let (beta, eta) = summits_from_roughness(sigma, m);
+        assert!((eta * beta * sigma / SUMMIT_PRODUCT - 1.0).abs() < 1e-12);
+        // McCool's relations give back m4 twice the same: from beta and from eta
+        let pi = std::f64::consts::PI;
+        let m2 = 0.5 * pi * m * m;
+        let m4_beta = pi * (0.375 / beta).powi(2);
+        let m4_eta = eta * 6.0 * pi * 3f64.sqrt() * m2;
+        assert!((m4_beta / m4_eta - 1.0).abs() < 1e-12);
+        // the bandwidth is 3.86 (sqrt(alpha) = 0.04 * 6 sqrt(3 pi) / 0.375)
+        let alpha = sigma * sigma * m4_beta / (m2 * m2);
+        assert!((alpha - 3.8603).abs() < 1e-3, "{alpha}");
+        // Table 1's surface: 26.5 um and about 1070 summits per mm^2
+        assert!((beta - 26.5e-6).abs() < 0.1e-6, "{beta}");
+        assert!((eta * 1e-6 - 1070.0).abs() < 10.0, "{eta}");
     }
 }

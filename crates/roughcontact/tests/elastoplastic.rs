@@ -318,3 +318,56 @@ fn a_flat_joint_of_these_summits_carries_the_nominal_pressure() {
         _ => panic!("the conforming model"),
     }
 }
+
+#[test]
+fn the_validations_run_the_law_beside_cmy_with_summits_from_sigma_and_m() {
+    use roughcontact::validation;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/conforming-vacuum-hegazy1985.csv"
+    ))
+    .unwrap();
+    let rows = validation::read_conforming_data(&text).unwrap();
+    let v = validation::validate_conforming(
+        &rows,
+        "hegazy",
+        &Solver::default(),
+        AsperityModel::Elastoplastic,
+        &|| {},
+    )
+    .unwrap();
+    // every row answered by the law, and the CMY columns are those of a plastic run
+    let law = v.law.as_ref().unwrap();
+    assert_eq!(law.overall.points, rows.len());
+    let plastic = validation::validate_conforming(
+        &rows,
+        "hegazy",
+        &Solver::default(),
+        AsperityModel::Plastic,
+        &|| {},
+    )
+    .unwrap();
+    assert!(plastic.law.is_none());
+    assert_eq!(plastic.overall, v.overall);
+    // the first row's law column is the thermal command's answer on the row with the
+    // summits of the stated rule
+    let mut case = rows[0].case().unwrap();
+    let (beta, eta) = roughcontact::surface::summits_from_roughness(
+        case.flat_surface().unwrap().roughness,
+        case.flat_surface().unwrap().slope,
+    );
+    case.set(Param::SummitRadius, beta).unwrap();
+    case.set(Param::SummitDensity, eta).unwrap();
+    case.set_choice(Param::AsperityModel, AsperityModel::Elastoplastic)
+        .unwrap();
+    let h = match report::thermal(&case, &Solver::default()).unwrap() {
+        report::ThermalOutcome::One(r) => r.contact_conductance.unwrap(),
+        _ => panic!("one model"),
+    };
+    assert_eq!(Some(h), v.points[0].law);
+    // the elastic law is refused, named
+    let e = validation::check_validation_law(AsperityModel::Elastic)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("asperity_model"), "{e}");
+}

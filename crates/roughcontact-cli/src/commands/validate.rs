@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
+use roughcontact::micro::AsperityModel;
 use roughcontact::Solver;
 
 use crate::datasets::{conforming_validation, gas_validation, thermal_validation};
@@ -34,19 +35,33 @@ pub struct ThermalValidateArgs {
     /// The data file (columns as in data/README.md).
     #[arg(value_name = "DATA.csv")]
     data: PathBuf,
+    /// Also run the full model with this asperity law beside CMY's (elastoplastic: its
+    /// summits from each row's sigma and m, see docs/elastoplastic.md); plastic: CMY only
+    #[arg(long, value_name = "LAW", default_value = "plastic")]
+    asperity_model: AsperityModel,
     #[command(flatten)]
     format: FormatArgs,
+}
+
+impl ThermalValidateArgs {
+    /// The law of the extra column, named by the library's choice.
+    fn law(&self) -> Result<AsperityModel, CliError> {
+        let law = self.asperity_model;
+        roughcontact::validation::check_validation_law(law)
+            .map_err(|e| CliError::from(roughcontact::SolveError::Param(e)))?;
+        Ok(law)
+    }
 }
 
 /// Runs the command.
 pub fn run(args: &ValidateArgs) -> Result<(), CliError> {
     match &args.what {
         ValidateWhat::Thermal(a) => {
-            let report = thermal_validation(&a.data, &Solver::default())?;
+            let report = thermal_validation(&a.data, &Solver::default(), a.law()?)?;
             output::emit(&report, a.format.format)
         }
         ValidateWhat::Conforming(a) => {
-            let report = conforming_validation(&a.data, &Solver::default())?;
+            let report = conforming_validation(&a.data, &Solver::default(), a.law()?)?;
             output::emit(&report, a.format.format)
         }
         ValidateWhat::Gas(a) => {

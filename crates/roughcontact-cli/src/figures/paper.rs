@@ -493,11 +493,25 @@ fn agreement_band(lo: f64, hi: f64) -> Vec<Series> {
 
 fn thermal_validation(c: &Context) -> Result<Chart, CliError> {
     let points = match &c.data {
-        Some(path) => crate::datasets::thermal_validation(path, &c.solver)?.points,
+        Some(path) => {
+            crate::datasets::thermal_validation(
+                path,
+                &c.solver,
+                roughcontact::micro::AsperityModel::Plastic,
+            )?
+            .points
+        }
         None => {
             let rows = roughcontact::validation::read_thermal_data(THERMAL_DATA)
                 .map_err(|e| CliError::Other(format!("the shipped data: {e}")))?;
-            roughcontact::validation::validate_thermal(&rows, "shipped", &c.solver, &|| {})?.points
+            roughcontact::validation::validate_thermal(
+                &rows,
+                "shipped",
+                &c.solver,
+                roughcontact::micro::AsperityModel::Plastic,
+                &|| {},
+            )?
+            .points
         }
     };
     let measured: Vec<f64> = points.iter().map(|p| p.measured).collect();
@@ -637,7 +651,13 @@ fn flat_limit(c: &Context) -> Result<Chart, CliError> {
 fn conforming_validation(c: &Context) -> Result<Chart, CliError> {
     let rows = roughcontact::validation::read_conforming_data(CONFORMING_DATA)
         .map_err(|e| CliError::Other(format!("the shipped data: {e}")))?;
-    let v = roughcontact::validation::validate_conforming(&rows, "shipped", &c.solver, &|| {})?;
+    let v = roughcontact::validation::validate_conforming(
+        &rows,
+        "shipped",
+        &c.solver,
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| {},
+    )?;
     let measured: Vec<f64> = v.points.iter().map(|p| p.measured).collect();
     Ok(Chart {
         title: format!(

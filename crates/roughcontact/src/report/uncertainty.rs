@@ -130,8 +130,14 @@ pub fn model_error_stats(model: Model) -> Result<ModelErrorStats, SolveError> {
                 why: e.to_string(),
             }
         })?;
-        let v = validation::validate_thermal(&rows, "shipped", &Solver::default(), &|| {})
-            .map_err(|f| f.error)?;
+        let v = validation::validate_thermal(
+            &rows,
+            "shipped",
+            &Solver::default(),
+            roughcontact_model::micro::AsperityModel::Plastic,
+            &|| {},
+        )
+        .map_err(|f| f.error)?;
         let logs: Vec<f64> = v
             .points
             .iter()

@@ -22,6 +22,7 @@ use roughcontact_core::error::SolveError;
 use roughcontact_core::params::Param;
 pub use roughcontact_model::datafile::DataError;
 use roughcontact_model::datafile::{read_rows, FieldError, Fields};
+use roughcontact_model::micro::AsperityModel;
 use roughcontact_model::solver::Solver;
 
 /// A case input of a data row in the file's unit (`scale` to SI), checked by the
@@ -226,6 +227,13 @@ pub struct ThermalPoint {
     pub full: Option<f64>,
     /// Why the full model did not answer.
     pub full_error: Option<String>,
+    /// The full model's R_j with the chosen asperity law (its summits from the row's sigma
+    /// and m by [`roughcontact_model::surface::summits_from_roughness`]), K/W; `null` for
+    /// the plastic law (the `full` column).
+    #[schemars(extend("x-unit" = "K/W"))]
+    pub law: Option<f64>,
+    /// Why the full model with the chosen law did not answer.
+    pub law_error: Option<String>,
 }
 
 /// Statistics of one programme (or all).
@@ -237,6 +245,8 @@ pub struct Group {
     pub compact: Stats,
     /// Full-model variant.
     pub full: Stats,
+    /// The full model with the chosen asperity law (`null` for the plastic law).
+    pub law: Option<Stats>,
 }
 
 /// The compact model against the thesis' own tabulated model columns.
@@ -257,6 +267,8 @@ pub struct ThermalValidation {
     pub command: &'static str,
     /// The data file as named by the caller.
     pub data: String,
+    /// The asperity law of the `law` columns (`plastic`: none beside CMY's).
+    pub asperity_model: AsperityModel,
     /// All points.
     pub overall: Group,
     /// Per programme, by name.
@@ -275,13 +287,62 @@ fn resistances(outcome: ThermalOutcome) -> Option<roughcontact_model::thermal::T
     }
 }
 
+/// The row's case with the asperity law `law` in place of the plastic microcontacts: its
+/// summits from the row's sigma and m ([`roughcontact_model::surface::summits_from_roughness`]),
+/// the yield strength from its microhardness, Poisson's ratio 0.3 (the rows give none).
+/// `None` for the plastic law (the rows' own).
+fn with_law(
+    case: &CaseSpec,
+    law: AsperityModel,
+) -> Result<Option<CaseSpec>, roughcontact_core::ParamError> {
+    check_validation_law(law)?;
+    if law == AsperityModel::Plastic {
+        return Ok(None);
+    }
+    let mut case = case.clone();
+    let (sigma, m) = match case.geometry()? {
+        crate::case::Geometry::Flat => {
+            let s = case.flat_surface()?;
+            (s.roughness, s.slope)
+        }
+        _ => {
+            let c = case.contact(true)?;
+            (c.roughness(), c.slope())
+        }
+    };
+    let (beta, eta) = roughcontact_model::surface::summits_from_roughness(sigma, m);
+    case.set(Param::SummitRadius, beta)?;
+    case.set(Param::SummitDensity, eta)?;
+    case.set_choice(Param::AsperityModel, law)?;
+    Ok(Some(case))
+}
+
+/// Whether `law` can stand beside the plastic law in a validation (its inputs from a row's
+/// sigma, m and microhardness): the elastic-plastic summits. The elastic law is refused:
+/// its flat-flat conductance is Mikic's correlation (the conforming validation's rows
+/// report it beside CMY's in `thermal`), and its summits have no microhardness to take.
+pub fn check_validation_law(law: AsperityModel) -> Result<(), roughcontact_core::ParamError> {
+    match law {
+        AsperityModel::Plastic | AsperityModel::Elastoplastic => Ok(()),
+        _ => Err(roughcontact_core::ParamError::conflict(
+            roughcontact_core::message::Message::text("a validation takes ")
+                .set(Param::AsperityModel, "plastic")
+                .t(" or ")
+                .set(Param::AsperityModel, "elastoplastic")
+                .t(": the elastic summits take no microhardness, and the rows give no summits"),
+        )),
+    }
+}
+
 /// Evaluates every row with the compact model (`thermal`, model approx) and the
-/// full-model variant (`thermal`, model full, CMY correlation), and gathers the
-/// statistics. `data` names the file in the report.
+/// full-model variant (`thermal`, model full, CMY correlation), and, for a law other than
+/// the plastic one, the full model with that law; gathers the statistics. `data` names the
+/// file in the report.
 pub fn validate_thermal(
     rows: &[ThermalDataRow],
     data: &str,
     solver: &Solver,
+    law: AsperityModel,
     progress: &(dyn Fn() + Sync),
 ) -> Result<ThermalValidation, RowFailure> {
     let evaluated = each_row(
@@ -299,10 +360,15 @@ pub fn validate_thermal(
                 )
             })?;
             case.set_choice(Param::Model, Model::Full)?;
-            let (full, full_error) = match report::thermal(&case, solver) {
-                Ok(o) => (resistances(o).map(|r| r.joint_resistance), None),
-                Err(SolveError::Param(p)) => return Err(SolveError::Param(p)),
-                Err(e) => (None, Some(e.to_string())),
+            let joint = |case: &CaseSpec| match report::thermal(case, solver) {
+                Ok(o) => Ok((resistances(o).map(|r| r.joint_resistance), None)),
+                Err(SolveError::Param(p)) => Err(SolveError::Param(p)),
+                Err(e) => Ok((None, Some(e.to_string()))),
+            };
+            let (full, full_error) = joint(&case)?;
+            let (with, law_error) = match with_law(&case, law)? {
+                Some(c) => joint(&c)?,
+                None => (None, None),
             };
             Ok((
                 ThermalPoint {
@@ -312,6 +378,8 @@ pub fn validate_thermal(
                     compact: compact.joint_resistance,
                     full,
                     full_error,
+                    law: with,
+                    law_error,
                 },
                 compact,
             ))
@@ -337,6 +405,13 @@ pub fn validate_thermal(
                 .filter_map(|p| p.full.map(|f| f / p.measured - 1.0))
                 .collect::<Vec<_>>(),
         ),
+        law: (law != AsperityModel::Plastic).then(|| {
+            Stats::of(
+                &pts.iter()
+                    .filter_map(|p| p.law.map(|f| f / p.measured - 1.0))
+                    .collect::<Vec<_>>(),
+            )
+        }),
     };
     let mut by: BTreeMap<String, Vec<&ThermalPoint>> = BTreeMap::new();
     for p in &points {
@@ -348,6 +423,7 @@ pub fn validate_thermal(
     Ok(ThermalValidation {
         command: "validate thermal",
         data: data.to_string(),
+        asperity_model: law,
         overall,
         programmes,
         thesis_agreement: ThesisAgreement {
@@ -484,6 +560,11 @@ pub struct ConformingPoint {
     /// Model h_c with Song and Yovanovich's explicit microhardness, W/(m^2 K).
     #[schemars(extend("x-unit" = "W/(m^2 K)"))]
     pub explicit: f64,
+    /// Model h_c with the chosen asperity law (its summits from the row's sigma and m, the
+    /// yield strength from the implicit microhardness), W/(m^2 K); `null` for the plastic
+    /// law.
+    #[schemars(extend("x-unit" = "W/(m^2 K)"))]
+    pub law: Option<f64>,
 }
 
 /// `validate conforming`: the conforming model's contact conductance against measurements.
@@ -501,18 +582,24 @@ pub struct ConformingValidation {
     pub specimens: Vec<SpecimenErrors>,
     /// With Song and Yovanovich's explicit microhardness.
     pub explicit: VariantErrors,
+    /// The asperity law of `law` (`plastic`: none beside CMY's).
+    pub asperity_model: AsperityModel,
+    /// With the chosen asperity law (`null` for the plastic law).
+    pub law: Option<VariantErrors>,
     /// Every point.
     pub points: Vec<ConformingPoint>,
 }
 
 fn variant(points: &[ConformingPoint], model: fn(&ConformingPoint) -> f64) -> VariantErrors {
     let err = |p: &ConformingPoint| model(p) / p.measured - 1.0;
+    let points: Vec<&ConformingPoint> = points.iter().filter(|p| model(p).is_finite()).collect();
+    let points = &points;
     let mut by: BTreeMap<String, Vec<f64>> = BTreeMap::new();
     for p in points {
         by.entry(p.specimen.clone()).or_default().push(err(p));
     }
     VariantErrors {
-        overall: Errors::of(&points.iter().map(err).collect::<Vec<_>>()),
+        overall: Errors::of(&points.iter().map(|p| err(p)).collect::<Vec<_>>()),
         specimens: by
             .into_iter()
             .map(|(specimen, e)| SpecimenErrors {
@@ -524,11 +611,13 @@ fn variant(points: &[ConformingPoint], model: fn(&ConformingPoint) -> f64) -> Va
 }
 
 /// Evaluates every row with the conforming model (`thermal` on a flat-flat case, CMY
-/// correlation) with the implicit and the explicit microhardness.
+/// correlation) with the implicit and the explicit microhardness, and, for a law other
+/// than the plastic one, with that law's summits.
 pub fn validate_conforming(
     rows: &[ConformingDataRow],
     data: &str,
     solver: &Solver,
+    law: AsperityModel,
     progress: &(dyn Fn() + Sync),
 ) -> Result<ConformingValidation, RowFailure> {
     use roughcontact_model::conforming::HardnessMethod;
@@ -555,6 +644,13 @@ pub fn validate_conforming(
                     value: f64::NAN,
                 })?;
             }
+            let with = match with_law(&row.case()?, law)? {
+                Some(c) => match report::thermal(&c, solver)? {
+                    ThermalOutcome::One(r) => r.contact_conductance,
+                    ThermalOutcome::Both(b) => b.full.contact_conductance,
+                },
+                None => None,
+            };
             Ok(ConformingPoint {
                 case_id: row.case_id.clone(),
                 specimen: row.specimen(),
@@ -562,6 +658,7 @@ pub fn validate_conforming(
                 measured: row.h_measured,
                 implicit: h[0],
                 explicit: h[1],
+                law: with,
             })
         },
     )?;
@@ -573,6 +670,9 @@ pub fn validate_conforming(
         overall: implicit.overall,
         specimens: implicit.specimens,
         explicit: variant(&points, |p| p.explicit),
+        asperity_model: law,
+        law: (law != AsperityModel::Plastic)
+            .then(|| variant(&points, |p| p.law.unwrap_or(f64::NAN))),
         points,
     })
 }

@@ -939,28 +939,66 @@ impl Summarise for ThermalValidation {
             self.overall.compact.points, self.data
         ))];
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
-        let mut c = Columns::new(
-            &[
-                "programme",
-                "points",
-                "compact RMS",
-                "compact mean",
-                "full RMS",
-                "full mean",
-            ],
-            &[22, 6, 14, 14, 14, 14],
-        );
+        let with_law = self.overall.law.is_some();
+        if with_law {
+            sections.push(Section::text(format!(
+                "law = full mechanics with {} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
+                crate::case::laws::law(self.asperity_model).label(),
+                roughcontact_model::surface::SUMMIT_PRODUCT
+            )));
+        }
+        let mut heads = vec![
+            "programme",
+            "points",
+            "compact RMS",
+            "compact mean",
+            "full RMS",
+            "full mean",
+        ];
+        let mut widths = vec![22, 6, 14, 14, 14, 14];
+        if with_law {
+            heads.extend(["law points", "law RMS", "law mean"]);
+            widths.extend([10, 14, 14]);
+        }
+        let mut c = Columns::new(&heads, &widths);
         for g in self.programmes.iter().chain([&self.overall]) {
-            c.row(vec![
+            let mut cells = vec![
                 g.programme.clone(),
                 g.compact.points.to_string(),
                 pct(g.compact.rms_relative_error),
                 pct(g.compact.mean_relative_error),
                 pct(g.full.rms_relative_error),
                 pct(g.full.mean_relative_error),
-            ]);
+            ];
+            if let Some(l) = &g.law {
+                cells.extend([
+                    l.points.to_string(),
+                    pct(l.rms_relative_error),
+                    pct(l.mean_relative_error),
+                ]);
+            }
+            c.row(cells);
         }
         sections.push(c.into());
+        let failed: Vec<_> = self
+            .points
+            .iter()
+            .filter(|p| with_law && p.law.is_none())
+            .collect();
+        if !failed.is_empty() {
+            let mut text = format!(
+                "\n  the law's full model not solved for {} points:\n",
+                failed.len()
+            );
+            for p in failed {
+                text.push_str(&format!(
+                    "    {}: {}\n",
+                    p.case_id,
+                    p.law_error.as_deref().unwrap_or("")
+                ));
+            }
+            sections.push(Section::text(text));
+        }
         let failed: Vec<_> = self.points.iter().filter(|p| p.full.is_none()).collect();
         if !failed.is_empty() {
             let mut text = format!("\n  full model not solved for {} points:\n", failed.len());
@@ -994,32 +1032,58 @@ impl Summarise for ConformingValidation {
             self.overall.points, self.data
         ));
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
-        let mut c = Columns::new(
-            &[
-                "specimen",
-                "points",
-                "implicit RMS",
-                "implicit mean",
-                "explicit RMS",
-                "explicit mean",
-            ],
-            &[14, 6, 14, 14, 14, 14],
-        );
-        let mut line = |name: &str, a: &Errors, b: &Errors| {
-            c.row(vec![
+        let mut sections = vec![head];
+        if self.law.is_some() {
+            sections.push(Section::text(format!(
+                "law = {} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
+                crate::case::laws::law(self.asperity_model).label(),
+                roughcontact_model::surface::SUMMIT_PRODUCT
+            )));
+        }
+        let mut heads = vec![
+            "specimen",
+            "points",
+            "implicit RMS",
+            "implicit mean",
+            "explicit RMS",
+            "explicit mean",
+        ];
+        let mut widths = vec![14, 6, 14, 14, 14, 14];
+        if self.law.is_some() {
+            heads.extend(["law RMS", "law mean"]);
+            widths.extend([14, 14]);
+        }
+        let mut c = Columns::new(&heads, &widths);
+        let mut line = |name: &str, a: &Errors, b: &Errors, l: Option<&Errors>| {
+            let mut cells = vec![
                 name.to_string(),
                 a.points.to_string(),
                 pct(a.rms),
                 pct(a.mean),
                 pct(b.rms),
                 pct(b.mean),
-            ]);
+            ];
+            if let Some(l) = l {
+                cells.extend([pct(l.rms), pct(l.mean)]);
+            }
+            c.row(cells);
         };
         for (a, b) in self.specimens.iter().zip(&self.explicit.specimens) {
-            line(&a.specimen, &a.errors, &b.errors);
+            let l = self
+                .law
+                .as_ref()
+                .and_then(|v| v.specimens.iter().find(|s| s.specimen == a.specimen))
+                .map(|s| &s.errors);
+            line(&a.specimen, &a.errors, &b.errors, l);
         }
-        line("all", &self.overall, &self.explicit.overall);
-        Summary::of([head, c.into()])
+        line(
+            "all",
+            &self.overall,
+            &self.explicit.overall,
+            self.law.as_ref().map(|v| &v.overall),
+        );
+        sections.push(c.into());
+        Summary::of(sections)
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
