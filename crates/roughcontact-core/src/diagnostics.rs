@@ -57,6 +57,14 @@ pub enum Diagnostic {
         /// The sampling interval, m.
         interval: f64,
     },
+    /// The summits of the deterministic check's model column from the realised spectrum's
+    /// moments (McCool), none given.
+    SummitsFromSpectrum {
+        /// Summit radius, m.
+        radius: f64,
+        /// Summit density, 1/m^2.
+        density: f64,
+    },
     /// Poisson's ratio of elastic-plastic asperities assumed (none given).
     PoissonAssumed {
         /// The value used.
@@ -272,6 +280,7 @@ impl Diagnostic {
             Self::YieldFromHardness { .. } => "yield_from_hardness",
             Self::PoissonAssumed { .. } => "poisson_assumed",
             Self::SummitSampling { .. } => "summit_sampling",
+            Self::SummitsFromSpectrum { .. } => "summits_from_spectrum",
             Self::NoRoughness => "no_roughness",
             Self::OutsideFittedRange { .. } => "outside_fitted_range",
             Self::OutsideImprovedRange { .. } => "outside_improved_range",
@@ -313,6 +322,7 @@ impl Diagnostic {
             | Self::YieldFromHardness { .. }
             | Self::PoissonAssumed { .. }
             | Self::SummitSampling { .. }
+            | Self::SummitsFromSpectrum { .. }
             | Self::NoRoughness
             | Self::FlatJointModel
             | Self::AccommodationEstimated { .. }
@@ -375,6 +385,16 @@ impl Diagnostic {
             ))
             .n(crate::params::Param::YieldStrength)
             .t(" to set it)"),
+            Self::SummitsFromSpectrum { radius, density } => Message::text(format!(
+                "the model's summits from the realised spectrum's moments (McCool: beta = \
+                 0.375 sqrt(pi/m4), eta = m4/(6 pi sqrt(3) m2)): {:.4} um, {:.4} /mm^2 (give ",
+                radius * 1e6,
+                density * 1e-6
+            ))
+            .n(crate::params::Param::SummitRadius)
+            .t(" and ")
+            .n(crate::params::Param::SummitDensity)
+            .t(" to set them)"),
             Self::SummitSampling { interval } => Message::text(format!(
                 "the curvature (m4) and the summit parameters from it depend on the sampling \
                  interval ({:.4} um) even more than the slope does: compare traces sampled \

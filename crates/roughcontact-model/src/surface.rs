@@ -359,9 +359,15 @@ pub fn summits_from_roughness(roughness: Metre, slope: f64) -> (Metre, f64) {
     let m2 = 0.5 * PI * slope * slope;
     let sqrt_alpha = SUMMIT_PRODUCT * 6.0 * (3.0 * PI).sqrt() / 0.375;
     let m4 = sqrt_alpha * sqrt_alpha * m2 * m2 / (roughness * roughness);
-    let beta = 0.375 * (PI / m4).sqrt();
-    let eta = m4 / (6.0 * PI * 3f64.sqrt() * m2);
-    (beta, eta)
+    mccool_summits(m2, m4)
+}
+
+/// McCool's (1986) summits of an isotropic Gaussian surface from a profile's mean square
+/// slope `m2` and mean square curvature `m4` (Nayak 1971): `beta = 0.375 sqrt(pi / m4)`
+/// (m) and `eta = m4 / (6 pi sqrt(3) m2)` (1/m^2), returned as `(beta, eta)`.
+pub fn mccool_summits(m2: f64, m4: f64) -> (Metre, f64) {
+    use std::f64::consts::PI;
+    (0.375 * (PI / m4).sqrt(), m4 / (6.0 * PI * 3f64.sqrt() * m2))
 }
 
 #[cfg(test)]

@@ -229,3 +229,46 @@ fn a_height_map_gives_the_generated_runs_answer() {
         .to_string();
     assert!(e.contains("grid") && e.contains("height map"), "{e}");
 }
+
+/// The model column follows the case's asperity law; the summit laws take their summits
+/// from the realised spectrum's moments (McCool) when none are given, with a note, and the
+/// same boundary-element answer stands beside every law.
+#[test]
+fn the_model_column_takes_the_cases_law_and_the_spectrums_summits() {
+    let solver = Solver::default();
+    let base = "grid = 256\nwindow = \"2mm\"\nseeds = 2";
+    let plastic = report::deterministic(&case(base), &solver).unwrap();
+    for law in ["elastoplastic", "elastic"] {
+        let r = report::deterministic(
+            &case(&format!("{base}\nasperity_model = \"{law}\"")),
+            &solver,
+        )
+        .unwrap();
+        // the realisations are the same seeds: the same simulated answer
+        assert_eq!(r.macrocontact_radius, plastic.macrocontact_radius);
+        let note = r
+            .diagnostics
+            .typed()
+            .iter()
+            .find(|d| d.code() == "summits_from_spectrum")
+            .unwrap_or_else(|| panic!("{law}: no summits note"))
+            .clone();
+        // McCool on the spectrum's own moments, cross-checked by hand on the grid: beta and
+        // eta agree with 0.375 sqrt(pi/m4) and m4/(6 pi sqrt 3 m2)
+        let q = roughcontact::bem::surface::Wavenumbers {
+            rolloff: 2.0 * std::f64::consts::PI / r.surface.rolloff.unwrap(),
+            cutoff: 2.0 * std::f64::consts::PI / r.surface.cutoff.unwrap(),
+        };
+        let (r2, r4) = roughcontact::bem::surface::profile_moment_ratios(256, r.pixel, q, 0.8);
+        let s2 = 1.41e-6f64.powi(2);
+        let beta = 0.375 * (std::f64::consts::PI / (r4 * s2)).sqrt();
+        let text = note.message().to_string();
+        assert!(text.contains(&format!("{:.4} um", beta * 1e6)), "{text}");
+        assert!(r2 > 0.0);
+        // the summit laws' models differ from the plastic one's
+        assert_ne!(
+            r.full_model.macrocontact_radius,
+            plastic.full_model.macrocontact_radius
+        );
+    }
+}

@@ -896,6 +896,7 @@ impl Command {
                 Group::Surface,
                 Group::Deterministic,
                 Group::Heights,
+                Group::Model,
             ],
         }
     }

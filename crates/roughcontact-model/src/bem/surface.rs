@@ -108,6 +108,27 @@ fn slope_ratio(n: usize, d: f64, qr: f64, qs: f64, hurst: f64) -> f64 {
     }
 }
 
+/// The expected profile moments along x of the spectrum `q` on a grid of `n` pixels of
+/// side `d` (m): `(m2/m0, m4/m0)`, 1/m^2 and 1/m^4 (the summits' statistics, McCool).
+pub fn profile_moment_ratios(n: usize, d: f64, q: Wavenumbers, hurst: f64) -> (f64, f64) {
+    let (mut m0, mut m2, mut m4) = (0.0, 0.0, 0.0);
+    for r in 0..n {
+        let qy = wavenumber(r, n, d);
+        for c in 0..n {
+            let qx = wavenumber(c, n, d);
+            let a2 = amplitude(qx.hypot(qy), q.rolloff, q.cutoff, hurst).powi(2);
+            m0 += a2;
+            m2 += a2 * qx * qx;
+            m4 += a2 * qx.powi(4);
+        }
+    }
+    if m0 > 0.0 {
+        (m2 / m0, m4 / m0)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 /// The spectrum's wavenumbers on a grid of `n` pixels of side `d`: with a roll-off given,
 /// the cutoff (between it and the grid's Nyquist wavenumber) whose spectrum has the slope
 /// asked for; without, the cutoff at [`CUTOFF_PIXELS`] pixels and the roll-off (between it

@@ -88,6 +88,17 @@ pub trait Law: Sync {
         false
     }
 
+    /// Whether the law's microcontacts are summits of a radius and a density
+    /// ([`Param::SummitRadius`], [`Param::SummitDensity`]).
+    fn takes_summits(&self) -> bool {
+        false
+    }
+
+    /// Whether the law takes a microhardness (its own or to derive another input from).
+    fn takes_hardness(&self) -> bool {
+        false
+    }
+
     /// Whether this law also takes `other`'s inputs (then they are not refused under it).
     fn takes_inputs_of(&self, _other: AsperityModel) -> bool {
         false
@@ -159,6 +170,9 @@ impl Law for Plastic {
     fn notes_lambert_slope(&self) -> bool {
         true
     }
+    fn takes_hardness(&self) -> bool {
+        true
+    }
     fn has_correlations(&self) -> bool {
         true
     }
@@ -212,6 +226,9 @@ impl Law for Elastic {
             .n(Param::SummitDensity)
     }
     fn inputs_plural(&self) -> bool {
+        true
+    }
+    fn takes_summits(&self) -> bool {
         true
     }
     fn problem(
@@ -338,6 +355,12 @@ impl Law for Elastoplastic {
     }
     fn takes_inputs_of(&self, other: AsperityModel) -> bool {
         matches!(other, AsperityModel::Plastic | AsperityModel::Elastic)
+    }
+    fn takes_summits(&self) -> bool {
+        true
+    }
+    fn takes_hardness(&self) -> bool {
+        true
     }
     fn problem(
         &self,

@@ -194,8 +194,20 @@ pub fn deterministic_observed(
 ) -> Result<DeterministicReport, SolveError> {
     let inputs = case.deterministic_inputs(map)?;
     // the approximate model's a_L sizes the window
+    // (with the plastic microcontacts, whatever the case's law: a size, not a result)
     let mut approx_case = inputs.case.clone();
     approx_case.set_choice(Param::Model, super::Model::Approx)?;
+    approx_case.set_choice(
+        Param::AsperityModel,
+        roughcontact_model::micro::AsperityModel::Plastic,
+    )?;
+    for p in [
+        Param::SummitRadius,
+        Param::SummitDensity,
+        Param::YieldStrength,
+    ] {
+        approx_case.remove(p);
+    }
     let expected = match super::solve(&approx_case, solver)? {
         super::SolveReport::Approx(a) => a.contact.macrocontact_radius,
         _ => inputs.hertz.contact_radius,
@@ -263,14 +275,39 @@ pub fn deterministic_observed(
             .push(roughcontact_core::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
     }
     let slope_est = est(&|s| s.slope);
-    // the full model for the same case: constant hardness, the realised mean slope
+    // the full model for the same case with the case's law: constant hardness (for a law
+    // that takes one), the realised mean slope, and summits from the realised spectrum's
+    // moments when the law has summits and none are given
+    let law = case.law();
     let mut full_case = case.clone();
     full_case.set_choice(Param::Model, super::Model::Full)?;
-    full_case.set(Param::Hardness, hardness)?;
     full_case.remove(Param::VickersC1);
     full_case.remove(Param::VickersC2);
+    if law.takes_hardness() {
+        full_case.set(Param::Hardness, hardness)?;
+    } else {
+        full_case.remove(Param::Hardness);
+    }
     let mut realised = CaseSpec::new();
     realised.set(Param::Slope, slope_est.mean)?;
+    let summits_given =
+        case.number(Param::SummitRadius).is_some() || case.number(Param::SummitDensity).is_some();
+    if let (true, false, Some(q)) = (law.takes_summits(), summits_given, spectrum) {
+        let (r2, r4) = roughcontact_model::bem::surface::profile_moment_ratios(
+            spec.grid,
+            pixel,
+            q,
+            spec.spectrum.hurst,
+        );
+        let sigma2 = spec.spectrum.roughness.powi(2);
+        let (m2, m4) = (r2 * sigma2, r4 * sigma2);
+        let (radius, density) = roughcontact_model::surface::mccool_summits(m2, m4);
+        realised.set(Param::SummitRadius, radius)?;
+        realised.set(Param::SummitDensity, density)?;
+        diagnostics.push(
+            roughcontact_core::diagnostics::Diagnostic::SummitsFromSpectrum { radius, density },
+        );
+    }
     let full_case = full_case.merged_with(&realised);
     let full = match super::solve(&full_case, solver)? {
         super::SolveReport::Full(f) => f,
