@@ -91,6 +91,59 @@ fn load_sweep_over_a_case() {
     assert!(rows[0].contains(",10,") || rows.iter().any(|r| r.split(',').nth(5) == Some("10")));
 }
 
+/// A load sweep with the elastic-plastic law: each row is `solve`'s answer at its load.
+#[test]
+fn load_sweep_with_the_elastoplastic_law_is_solve_at_each_load() {
+    let case = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/table1.toml");
+    let law = [
+        "--asperity-model",
+        "elastoplastic",
+        "--summit-radius",
+        "20um",
+        "--summit-density",
+        "2000/mm^2",
+    ];
+    let out = bin()
+        .args([
+            "sweep",
+            case.to_str().unwrap(),
+            "--load",
+            "10N:100N:log:2",
+            "--format",
+            "jsonl",
+        ])
+        .args(law)
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    let mut rows: Vec<Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    rows.sort_by_key(|r| r["case"].as_u64());
+    for (row, load) in rows.iter().zip(["10N", "100N"]) {
+        let solved = bin()
+            .args([
+                "solve",
+                case.to_str().unwrap(),
+                "--load",
+                load,
+                "--format",
+                "json",
+            ])
+            .args(law)
+            .assert()
+            .success();
+        let s: Value = serde_json::from_slice(&solved.get_output().stdout).unwrap();
+        // the same problem solved cold: the same ratio to the last bit
+        assert_eq!(
+            row["max_pressure_ratio"], s["max_pressure_ratio"],
+            "{row} vs {}",
+            s["max_pressure_ratio"]
+        );
+    }
+}
+
 #[test]
 fn refusals() {
     let refused = |args: &[&str], needle: &str| {

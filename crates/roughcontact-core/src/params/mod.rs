@@ -901,9 +901,19 @@ impl Command {
         }
     }
 
+    /// Parameters this command takes outside its groups: a load sweep solves the full
+    /// model with the case's asperity law (the rest of the model group, the approximate
+    /// model's choices, has no meaning there).
+    pub fn extra_params(self) -> &'static [Param] {
+        match self {
+            Command::Sweep => &[Param::AsperityModel],
+            _ => &[],
+        }
+    }
+
     /// Whether this command takes `key`.
     pub fn takes(self, key: Key) -> bool {
-        self.groups().contains(&key.param.info().group)
+        self.groups().contains(&key.param.info().group) || self.extra_params().contains(&key.param)
     }
 
     /// Every key this command takes, in table order.
