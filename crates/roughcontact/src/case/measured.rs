@@ -132,7 +132,61 @@ impl CaseSpec {
             }
             self.measured.push(measured);
         }
+        self.summits_from_traces();
         Ok(())
+    }
+
+    /// The summits of the sum surface from the measured traces, when the case's law has
+    /// summits and none are given, and every rough body's surface is a measured trace (a
+    /// body without a surface file must be smooth: its `m4` is unknown): the profile
+    /// moments of independent surfaces add (`m2 = sum slope^2`, `m4 = sum curvature^2`),
+    /// and McCool's relations give `summit_radius` and `summit_density`
+    /// ([`roughcontact_model::surface::mccool_summits`]; origin: the files). The traces'
+    /// `summit_sampling` note says they depend on the sampling interval.
+    fn summits_from_traces(&mut self) {
+        if self.measured.is_empty()
+            || !self.law().takes_summits()
+            || [Param::SummitRadius, Param::SummitDensity]
+                .iter()
+                .any(|p| self.contains(Key::effective(*p)))
+        {
+            return;
+        }
+        let (mut m2, mut m4) = (0.0, 0.0);
+        let mut files = Vec::new();
+        for body in Body::BOTH {
+            match self.measured.iter().find(|m| m.body == body.number()) {
+                Some(MeasuredSurface {
+                    trace: Some(t),
+                    file,
+                    ..
+                }) => {
+                    m2 += t.slope * t.slope;
+                    m4 += t.curvature * t.curvature;
+                    files.push(file.clone());
+                }
+                Some(_) => return,
+                None => {
+                    if self.body_number(Param::Roughness, body) != Some(0.0) {
+                        return;
+                    }
+                }
+            }
+        }
+        if !(m2 > 0.0 && m4 > 0.0 && m2.is_finite() && m4.is_finite()) {
+            return;
+        }
+        let (beta, eta) = roughcontact_model::surface::mccool_summits(m2, m4);
+        let origin = Origin::Measured(files.join(" + "));
+        for (param, v) in [(Param::SummitRadius, beta), (Param::SummitDensity, eta)] {
+            self.entries.insert(
+                Key::effective(param),
+                Entry {
+                    value: Value::Number(v),
+                    origin: origin.clone(),
+                },
+            );
+        }
     }
 }
 
@@ -364,5 +418,54 @@ mod tests {
             m.roughness
         );
         assert_eq!(c.body_number(Param::Slope, Body::One), Some(m.slope));
+    }
+
+    #[test]
+    fn traces_give_the_summits_of_a_law_that_has_them() {
+        use roughcontact_model::micro::AsperityModel;
+        let text = sine(1.0, 100.0);
+        // body 1 measured, body 2 smooth: McCool's summits of the trace's own moments
+        let mut c = case_with(&[(Body::One, "a.csv")]);
+        c.set_body(Param::Roughness, Body::Two, 0.0).unwrap();
+        c.set_choice(Param::AsperityModel, AsperityModel::Elastoplastic)
+            .unwrap();
+        c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
+        let t = surface(&CaseSpec::default(), &text).unwrap();
+        assert_eq!(c.number(Param::SummitRadius), Some(t.summit_radius));
+        assert!((c.number(Param::SummitDensity).unwrap() / t.summit_density - 1.0).abs() < 1e-12);
+        assert_eq!(
+            c.entry(Key::effective(Param::SummitRadius)).unwrap().origin,
+            Origin::Measured("a.csv".into())
+        );
+        // two traces: the moments add
+        let mut c = case_with(&[(Body::One, "a.csv"), (Body::Two, "b.csv")]);
+        c.set_choice(Param::AsperityModel, AsperityModel::Elastic)
+            .unwrap();
+        c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
+        let (beta, eta) = roughcontact_model::surface::mccool_summits(
+            2.0 * t.slope * t.slope,
+            2.0 * t.curvature * t.curvature,
+        );
+        assert_eq!(c.number(Param::SummitRadius), Some(beta));
+        assert_eq!(c.number(Param::SummitDensity), Some(eta));
+        // the plastic law takes none; a body of unknown m4 (roughness given) gives none;
+        // summits given are kept
+        let mut c = case_with(&[(Body::One, "a.csv")]);
+        c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
+        assert_eq!(c.number(Param::SummitRadius), None);
+        let mut c = case_with(&[(Body::One, "a.csv")]);
+        c.set_body(Param::Roughness, Body::Two, 1e-6).unwrap();
+        c.set_choice(Param::AsperityModel, AsperityModel::Elastoplastic)
+            .unwrap();
+        c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
+        assert_eq!(c.number(Param::SummitRadius), None);
+        let mut c = case_with(&[(Body::One, "a.csv")]);
+        c.set_body(Param::Roughness, Body::Two, 0.0).unwrap();
+        c.set(Param::SummitRadius, 3e-5).unwrap();
+        c.set(Param::SummitDensity, 1e9).unwrap();
+        c.set_choice(Param::AsperityModel, AsperityModel::Elastoplastic)
+            .unwrap();
+        c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
+        assert_eq!(c.number(Param::SummitRadius), Some(3e-5));
     }
 }
