@@ -216,6 +216,8 @@ crate::choice::choice! {
         Elastic = "elastic",
         /// Elastic-plastic summits (Jackson-Green on Greenwood-Williamson statistics): Hertz to fully plastic.
         Elastoplastic = "elastoplastic",
+        /// Elastic-plastic summits, Kogut and Etsion's piecewise fit (2002) on the same statistics.
+        KogutEtsion = "kogut_etsion",
     }
     default Plastic
 }

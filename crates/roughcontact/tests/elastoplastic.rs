@@ -371,3 +371,46 @@ fn the_validations_run_the_law_beside_cmy_with_summits_from_sigma_and_m() {
         .to_string();
     assert!(e.contains("asperity_model"), "{e}");
 }
+
+#[test]
+fn kogut_etsions_fit_is_one_more_value_with_the_same_limits() {
+    use roughcontact::micro::elastoplastic::Fit;
+    let elastic = solve(&Problem::elastic(contact(), 50.0, BETA, ETA).unwrap());
+    let stiff = solve(
+        &Problem::elastoplastic_fit(Fit::KogutEtsion, contact(), 50.0, BETA, ETA, 0.3, 50e9)
+            .unwrap(),
+    );
+    // S_y = 50 GPa: no summit yields, the elastic law's answer (as Jackson and Green's)
+    assert!(rel(stiff.max_pressure, elastic.max_pressure) < 1e-6);
+    assert!(rel(stiff.macrocontact_radius, elastic.macrocontact_radius) < 1e-6);
+    for s_y in [5e9, 1.5e9, 0.3e9] {
+        let ke = solve(
+            &Problem::elastoplastic_fit(Fit::KogutEtsion, contact(), 50.0, BETA, ETA, 0.3, s_y)
+                .unwrap(),
+        );
+        let jg = solve(&Problem::elastoplastic(contact(), 50.0, BETA, ETA, 0.3, s_y).unwrap());
+        assert!(rel(ke.load, 50.0) < 1e-8, "force balance at {s_y}");
+        // two fits of finite elements of the same problem: a_L within 5 % of each other
+        // (measured 0.9 % at Table 1's 1.5 GPa)
+        assert!(
+            rel(ke.macrocontact_radius, jg.macrocontact_radius) < 0.05,
+            "{s_y}: {} vs {}",
+            ke.macrocontact_radius,
+            jg.macrocontact_radius
+        );
+        assert!(ke.regimes.is_some());
+    }
+    // through the case: the choice's value, its label, and the jump-free derivative lets
+    // the solver converge to the default accuracy
+    let c = table1(
+        &[(Param::SummitRadius, BETA), (Param::SummitDensity, ETA)],
+        AsperityModel::KogutEtsion,
+    );
+    match report::solve(&c, &Solver::default()).unwrap() {
+        SolveReport::Full(r) => {
+            assert_eq!(r.asperity_model, AsperityModel::KogutEtsion);
+            assert!(r.regimes.is_some());
+        }
+        _ => panic!("the full model"),
+    }
+}

@@ -85,13 +85,57 @@ fn phi(s: f64) -> f64 {
     (-0.5 * s * s).exp() / (2.0 * PI).sqrt()
 }
 
-/// Jackson and Green's elastic-plastic summit.
+/// The fit of the elastic-plastic summit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fit {
+    /// Jackson and Green (2005): one expression beyond Hertz, continuous at full
+    /// plasticity (the default).
+    JacksonGreen,
+    /// Kogut and Etsion (2002): piecewise power laws in `1 <= w <= 6` and `6 < w <= 110`,
+    /// fully plastic (`A = 2 pi beta omega`, `P = H A`) beyond.
+    KogutEtsion,
+}
+
+impl Fit {
+    /// The interference `omega / omega_c` up to which a summit is Hertz's.
+    pub fn elastic_limit(self) -> f64 {
+        match self {
+            Fit::JacksonGreen => ELASTIC_LIMIT,
+            Fit::KogutEtsion => 1.0,
+        }
+    }
+
+    /// Where the fit's pieces meet, or a regime changes (quadrature panels end there).
+    fn breaks(self) -> &'static [f64] {
+        match self {
+            Fit::JacksonGreen => &[ELASTIC_LIMIT, FULLY_PLASTIC],
+            Fit::KogutEtsion => &[1.0, 6.0, FULLY_PLASTIC],
+        }
+    }
+}
+
+/// What the load and the area ratios of a summit depend on besides `w`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JacksonGreen {
+struct Shape {
+    fit: Fit,
+    q: f64,
+    b: f64,
+    c: f64,
+}
+
+/// Jackson and Green's elastic-plastic summit (the default fit of [`Summit`]).
+pub type JacksonGreen = Summit;
+
+/// An elastic-plastic summit: Jackson and Green's (2005) fit ([`Summit::new`]) or Kogut
+/// and Etsion's (2002) ([`Summit::with_fit`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Summit {
+    fit: Fit,
     modulus: Pascal,
     summit_radius: Metre,
     yield_strength: Pascal,
-    /// `C = 1.295 exp(0.736 nu)`.
+    /// Jackson and Green's `C = 1.295 exp(0.736 nu)`; Kogut and Etsion's `2.8 K`, `K =
+    /// 0.454 + 0.41 nu` (both: `omega_c = (pi C S_y / (2 E'))^2 beta`).
     c: f64,
     /// `B = 0.14 exp(23 S_y / E')`.
     b: f64,
@@ -101,10 +145,29 @@ pub struct JacksonGreen {
     critical_load: f64,
 }
 
-impl JacksonGreen {
-    /// A summit of radius `beta` (m) with effective modulus `E'` (Pa), Poisson's ratio
-    /// `nu` and yield strength `S_y` (Pa) of the softer body.
+impl Summit {
+    /// Jackson and Green's summit of radius `beta` (m) with effective modulus `E'` (Pa),
+    /// Poisson's ratio `nu` and yield strength `S_y` (Pa) of the softer body.
     pub fn new(
+        modulus: Pascal,
+        summit_radius: Metre,
+        poisson: f64,
+        yield_strength: Pascal,
+    ) -> Result<Self, ParamError> {
+        Self::with_fit(
+            Fit::JacksonGreen,
+            modulus,
+            summit_radius,
+            poisson,
+            yield_strength,
+        )
+    }
+
+    /// The summit of `fit`: Kogut and Etsion's with `K = 0.454 + 0.41 nu`, `H = 2.8 S_y`,
+    /// `omega_c = (pi K H / (2 E'))^2 beta` and `P_c` Hertz's load there (what the note
+    /// writes as `(4/3) E' beta^(1/2) omega_c^(3/2)`).
+    pub fn with_fit(
+        fit: Fit,
         modulus: Pascal,
         summit_radius: Metre,
         poisson: f64,
@@ -114,9 +177,14 @@ impl JacksonGreen {
         let summit_radius = check::positive(Param::SummitRadius, summit_radius)?;
         let yield_strength = check::positive(Param::YieldStrength, yield_strength)?;
         let poisson = check::by_rule(Param::Poisson, poisson)?;
-        let c = 1.295 * (0.736 * poisson).exp();
+        let (c, b) = match fit {
+            Fit::JacksonGreen => (
+                1.295 * (0.736 * poisson).exp(),
+                0.14 * (23.0 * yield_strength / modulus).exp(),
+            ),
+            Fit::KogutEtsion => (KE_HARDNESS_OVER_YIELD * (0.454 + 0.41 * poisson), 0.0),
+        };
         let q = PI * c * yield_strength / (2.0 * modulus);
-        let b = 0.14 * (23.0 * yield_strength / modulus).exp();
         let critical_interference = q * q * summit_radius;
         let critical_load =
             4.0 / 3.0 * (summit_radius / modulus).powi(2) * (c * PI * yield_strength / 2.0).powi(3);
@@ -149,6 +217,7 @@ impl JacksonGreen {
             ));
         }
         Ok(Self {
+            fit,
             modulus,
             summit_radius,
             yield_strength,
@@ -158,6 +227,20 @@ impl JacksonGreen {
             critical_interference,
             critical_load,
         })
+    }
+
+    /// The fit.
+    pub fn fit(&self) -> Fit {
+        self.fit
+    }
+
+    fn shape(&self) -> Shape {
+        Shape {
+            fit: self.fit,
+            q: self.q,
+            b: self.b,
+            c: self.c,
+        }
     }
 
     /// The critical interference `omega_c`, m.
@@ -172,12 +255,12 @@ impl JacksonGreen {
 
     /// `P / P_c` at `w = omega / omega_c`.
     pub fn load_ratio(&self, w: f64) -> f64 {
-        load_ratio(w, self.q, self.b, self.c)
+        load_ratio(w, &self.shape())
     }
 
     /// `A / A_c` at `w` (`A_c = pi beta omega_c`).
     pub fn area_ratio(&self, w: f64) -> f64 {
-        area_ratio(w, self.b)
+        area_ratio(w, &self.shape())
     }
 
     /// The load on the summit at interference `omega` (m), N.
@@ -203,10 +286,43 @@ impl JacksonGreen {
         self.load(interference) / self.area(interference)
     }
 
-    /// The relative jump of the load at `w = 1.9` (the fit's value over Hertz's, less 1).
+    /// The relative jump of the load at the elastic limit (`w = 1.9`; Kogut and Etsion's
+    /// `w = 1`): the fit's value over Hertz's, less 1.
     pub fn jump(&self) -> f64 {
-        let hertz = ELASTIC_LIMIT.powf(1.5);
-        jg_load_ratio(ELASTIC_LIMIT, self.q, self.b, self.c) / hertz - 1.0
+        let limit = self.fit.elastic_limit();
+        let beyond = match self.fit {
+            Fit::JacksonGreen => jg_load_ratio(limit, self.q, self.b, self.c),
+            Fit::KogutEtsion => ke_load_ratio(limit, self.c),
+        };
+        beyond / limit.powf(1.5) - 1.0
+    }
+}
+
+/// Tabor's `H = 2.8 S_y`, as Kogut and Etsion take it.
+const KE_HARDNESS_OVER_YIELD: f64 = 2.8;
+
+/// Kogut and Etsion's `P / P_c` beyond the elastic limit (`C = 2.8 K`): `1.03 w^1.425` to
+/// `w = 6`, `1.40 w^1.263` to 110, `P = H A` (`A = 2 pi beta omega`) beyond, which is
+/// `(3 / K) w` in these units (`P_c = (2/3) pi K H beta omega_c`).
+fn ke_load_ratio(w: f64, c: f64) -> f64 {
+    if w <= 6.0 {
+        1.03 * w.powf(1.425)
+    } else if w <= FULLY_PLASTIC {
+        1.40 * w.powf(1.263)
+    } else {
+        3.0 * KE_HARDNESS_OVER_YIELD / c * w
+    }
+}
+
+/// Kogut and Etsion's `A / A_c` beyond the elastic limit: `0.93 w^1.136`, `0.94
+/// w^1.146`, `2 w` (fully plastic).
+fn ke_area_ratio(w: f64) -> f64 {
+    if w <= 6.0 {
+        0.93 * w.powf(1.136)
+    } else if w <= FULLY_PLASTIC {
+        0.94 * w.powf(1.146)
+    } else {
+        2.0 * w
     }
 }
 
@@ -218,23 +334,29 @@ fn jg_load_ratio(w: f64, q: f64, b: f64, c: f64) -> f64 {
         + 4.0 * hardness_over_yield / c * (1.0 - (-w.powf(5.0 / 9.0) / 25.0).exp()) * w
 }
 
-fn load_ratio(w: f64, q: f64, b: f64, c: f64) -> f64 {
+fn load_ratio(w: f64, s: &Shape) -> f64 {
     if w <= 0.0 {
         0.0
-    } else if w <= ELASTIC_LIMIT {
+    } else if w <= s.fit.elastic_limit() {
         w.powf(1.5)
     } else {
-        jg_load_ratio(w, q, b, c)
+        match s.fit {
+            Fit::JacksonGreen => jg_load_ratio(w, s.q, s.b, s.c),
+            Fit::KogutEtsion => ke_load_ratio(w, s.c),
+        }
     }
 }
 
-fn area_ratio(w: f64, b: f64) -> f64 {
+fn area_ratio(w: f64, s: &Shape) -> f64 {
     if w <= 0.0 {
         0.0
-    } else if w <= ELASTIC_LIMIT {
+    } else if w <= s.fit.elastic_limit() {
         w
     } else {
-        w * (w / ELASTIC_LIMIT).powf(b)
+        match s.fit {
+            Fit::JacksonGreen => w * (w / ELASTIC_LIMIT).powf(s.b),
+            Fit::KogutEtsion => ke_area_ratio(w),
+        }
     }
 }
 
@@ -287,16 +409,23 @@ struct Nodes {
 }
 
 impl Nodes {
-    /// Nodes covering `[0, top]`, a panel boundary at the elastic limit `1.9 k`, the first
-    /// panel in `u = t^2`.
-    fn new(k: f64, q: f64, b: f64, c: f64, top: f64) -> Self {
+    /// Nodes covering `[0, top]`, a panel boundary at each of the fit's breaks (the
+    /// elastic limit, where the load jumps, ...), the first panel in `u = t^2`.
+    fn new(k: f64, shape: &Shape, top: f64) -> Self {
         let (gx, gw) = gauss_legendre();
-        let elastic = ELASTIC_LIMIT * k;
+        let elastic = shape.fit.elastic_limit() * k;
         let mut edges = vec![0.0];
         let first = elastic.min(PANEL).min(top);
         edges.push(first);
         let mut at = first;
-        for stop in [elastic.min(top), (FULLY_PLASTIC * k).min(top), top] {
+        let stops: Vec<f64> = shape
+            .fit
+            .breaks()
+            .iter()
+            .map(|w| (w * k).min(top))
+            .chain([top])
+            .collect();
+        for stop in stops {
             if stop <= at {
                 continue;
             }
@@ -345,8 +474,8 @@ impl Nodes {
                 };
                 out.u.push(u);
                 out.weight.push(weight);
-                out.load.push(load_ratio(u / k, q, b, c));
-                out.area.push(area_ratio(u / k, b));
+                out.load.push(load_ratio(u / k, shape));
+                out.area.push(area_ratio(u / k, shape));
             }
         }
         out
@@ -364,11 +493,11 @@ impl Nodes {
 
     /// `G_P` by regime at `h` (a panel boundary at each regime's limit: each node is in
     /// one regime).
-    fn regime_integrals(&self, h: f64, k: f64) -> [f64; 3] {
+    fn regime_integrals(&self, h: f64, k: f64, fit: Fit) -> [f64; 3] {
         let mut g = [0.0; 3];
         for i in 0..self.u.len() {
             let w = self.u[i] / k;
-            let regime = if w <= ELASTIC_LIMIT {
+            let regime = if w <= fit.elastic_limit() {
                 0
             } else if w <= FULLY_PLASTIC {
                 1
@@ -404,7 +533,8 @@ struct Table {
     /// The same of the spots' radii (`G_a`), built on the first call for a conductance.
     radii: OnceLock<Vec<[[f64; DEGREE + 1]; 3]>>,
     nodes: Nodes,
-    params: [f64; 4],
+    k: f64,
+    shape: Shape,
 }
 
 /// Chebyshev pieces of `ln g(h)` (three functions) on `[H_MIN, H_MAX]`.
@@ -468,14 +598,15 @@ fn evaluate_only(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64, which: [bool; 
 }
 
 impl Table {
-    fn build(k: f64, q: f64, b: f64, c: f64) -> Self {
-        let nodes = Nodes::new(k, q, b, c, -H_MIN + REACH);
+    fn build(k: f64, shape: Shape) -> Self {
+        let nodes = Nodes::new(k, &shape, -H_MIN + REACH);
         Self {
             coefficients: chebyshev(|h| nodes.integrals(h)),
             regimes: OnceLock::new(),
             radii: OnceLock::new(),
             nodes,
-            params: [k, q, b, c],
+            k,
+            shape,
         }
     }
 
@@ -489,7 +620,7 @@ impl Table {
             return [0.0; 3];
         }
         if h < H_MIN {
-            return deep_integrals(h, self.params);
+            return deep_integrals(h, self.k, &self.shape);
         }
         evaluate_only(&self.coefficients, h, which)
     }
@@ -502,8 +633,7 @@ impl Table {
             return 0.0;
         }
         if h < H_MIN {
-            let [k, _, b, _] = self.params;
-            return deep_radius_integral(h, k, b);
+            return deep_radius_integral(h, self.k, &self.shape);
         }
         let coefficients = self
             .radii
@@ -517,11 +647,11 @@ impl Table {
             return [0.0; 3];
         }
         if h < H_MIN {
-            return regime_integrals(h, self.params);
+            return regime_integrals(h, self.k, &self.shape);
         }
         let coefficients = self
             .regimes
-            .get_or_init(|| chebyshev(|h| self.nodes.regime_integrals(h, self.params[0])));
+            .get_or_init(|| chebyshev(|h| self.nodes.regime_integrals(h, self.k, self.shape.fit)));
         evaluate(coefficients, h)
     }
 }
@@ -530,16 +660,18 @@ impl Table {
 /// height density is in contact): Gauss-Legendre in the summit height `v = u + h` over
 /// `[-REACH, REACH]`, a panel boundary where a summit reaches the elastic limit, the law
 /// evaluated at each node (a fixed cost, whatever `h`).
-fn deep_integrals(h: f64, [k, q, b, c]: [f64; 4]) -> [f64; 3] {
+fn deep_integrals(h: f64, k: f64, shape: &Shape) -> [f64; 3] {
     let (gx, gw) = gauss_legendre();
     let mut edges: Vec<f64> = (0..=((2.0 * REACH / PANEL) as usize))
         .map(|i| -REACH + i as f64 * PANEL)
         .collect();
-    let limit = h + ELASTIC_LIMIT * k;
-    if limit > -REACH && limit < REACH {
-        edges.push(limit);
-        edges.sort_by(f64::total_cmp);
+    for w in shape.fit.breaks() {
+        let limit = h + w * k;
+        if limit > -REACH && limit < REACH {
+            edges.push(limit);
+        }
     }
+    edges.sort_by(f64::total_cmp);
     let mut g = [0.0; 3];
     for pair in edges.windows(2).filter(|p| p[1] > p[0]) {
         let (lo, hi) = (pair[0], pair[1]);
@@ -547,24 +679,24 @@ fn deep_integrals(h: f64, [k, q, b, c]: [f64; 4]) -> [f64; 3] {
             let v = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x;
             let d = 0.5 * (hi - lo) * w * phi(v);
             let u = v - h;
-            let f = load_ratio(u / k, q, b, c);
+            let f = load_ratio(u / k, shape);
             g[0] += d * f;
             g[1] += d * f * v;
-            g[2] += d * area_ratio(u / k, b);
+            g[2] += d * area_ratio(u / k, shape);
         }
     }
     g
 }
 
 /// `G_a` below the table: Gauss-Legendre in the summit height over `[-REACH, REACH]`.
-fn deep_radius_integral(h: f64, k: f64, b: f64) -> f64 {
+fn deep_radius_integral(h: f64, k: f64, shape: &Shape) -> f64 {
     let (gx, gw) = gauss_legendre();
     let mut g = 0.0;
     for i in 0..((2.0 * REACH / PANEL) as usize) {
         let (lo, hi) = (-REACH + i as f64 * PANEL, -REACH + (i + 1) as f64 * PANEL);
         for (x, w) in gx.iter().zip(gw) {
             let v = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x;
-            g += 0.5 * (hi - lo) * w * phi(v) * area_ratio((v - h) / k, b).sqrt();
+            g += 0.5 * (hi - lo) * w * phi(v) * area_ratio((v - h) / k, shape).sqrt();
         }
     }
     g
@@ -573,13 +705,22 @@ fn deep_radius_integral(h: f64, k: f64, b: f64) -> f64 {
 /// `G_P` by regime (elastic, elastic-plastic, fully plastic) at `h`: Gauss-Legendre in
 /// the summit height `v = u + h` over `[-REACH, REACH]`, panel boundaries where a summit
 /// touches (`u = 0`) and where it reaches each regime's limit.
-fn regime_integrals(h: f64, [k, q, b, c]: [f64; 4]) -> [f64; 3] {
+fn regime_integrals(h: f64, k: f64, shape: &Shape) -> [f64; 3] {
     let (gx, gw) = gauss_legendre();
     let mut edges: Vec<f64> = (0..=((2.0 * REACH / PANEL) as usize))
         .map(|i| -REACH + i as f64 * PANEL)
         .collect();
-    let limits = [h, h + ELASTIC_LIMIT * k, h + FULLY_PLASTIC * k];
+    let limits = [h, h + shape.fit.elastic_limit() * k, h + FULLY_PLASTIC * k];
     edges.extend(limits.iter().filter(|v| v.abs() < REACH));
+    // the fit's other breaks (Kogut and Etsion's w = 6) are panel ends too
+    edges.extend(
+        shape
+            .fit
+            .breaks()
+            .iter()
+            .map(|w| h + w * k)
+            .filter(|v| v.abs() < REACH),
+    );
     edges.sort_by(f64::total_cmp);
     let mut g = [0.0; 3];
     for pair in edges.windows(2).filter(|p| p[1] > p[0]) {
@@ -603,17 +744,23 @@ fn regime_integrals(h: f64, [k, q, b, c]: [f64; 4]) -> [f64; 3] {
             } else {
                 (mid + 0.5 * (hi - lo) * x, 0.5 * (hi - lo) * w)
             };
-            g[regime] += weight * phi(v) * load_ratio((v - h) / k, q, b, c);
+            g[regime] += weight * phi(v) * load_ratio((v - h) / k, shape);
         }
     }
     g
 }
 
-/// The table of `(k, q, B, C)`, built once for the process (at most [`CACHE`] kept).
-fn table(k: f64, q: f64, b: f64, c: f64) -> Arc<Table> {
-    type Cache = Mutex<Vec<([u64; 4], Arc<Table>)>>;
+/// The table of `(fit, k, q, B, C)`, built once for the process (at most [`CACHE`] kept).
+fn table(k: f64, shape: Shape) -> Arc<Table> {
+    type Cache = Mutex<Vec<([u64; 5], Arc<Table>)>>;
     static TABLES: OnceLock<Cache> = OnceLock::new();
-    let key = [k.to_bits(), q.to_bits(), b.to_bits(), c.to_bits()];
+    let key = [
+        shape.fit as u64,
+        k.to_bits(),
+        shape.q.to_bits(),
+        shape.b.to_bits(),
+        shape.c.to_bits(),
+    ];
     let cache = TABLES.get_or_init(|| Mutex::new(Vec::new()));
     if let Some((_, t)) = cache
         .lock()
@@ -623,7 +770,7 @@ fn table(k: f64, q: f64, b: f64, c: f64) -> Arc<Table> {
     {
         return t.clone();
     }
-    let t = Arc::new(Table::build(k, q, b, c));
+    let t = Arc::new(Table::build(k, shape));
     let mut cache = cache.lock().unwrap_or_else(|e| e.into_inner());
     if cache.len() >= CACHE {
         cache.remove(0);
@@ -632,11 +779,12 @@ fn table(k: f64, q: f64, b: f64, c: f64) -> Arc<Table> {
     t
 }
 
-/// Jackson-Green summits on Greenwood-Williamson statistics.
+/// Elastic-plastic summits (Jackson and Green's, or Kogut and Etsion's) on
+/// Greenwood-Williamson statistics.
 #[derive(Debug, Clone)]
 pub struct ElastoplasticLaw {
     roughness: Metre,
-    summit: JacksonGreen,
+    summit: Summit,
     poisson: f64,
     summit_density: f64,
     /// `k = omega_c / sigma`.
@@ -653,10 +801,31 @@ impl PartialEq for ElastoplasticLaw {
 }
 
 impl ElastoplasticLaw {
-    /// Roughness `sigma` (m), summit radius `beta` (m), summit density `eta` (1/m^2),
-    /// effective modulus `E'` (Pa), Poisson's ratio `nu` and yield strength `S_y` (Pa) of
-    /// the softer body.
+    /// Jackson and Green's summits: roughness `sigma` (m), summit radius `beta` (m), summit
+    /// density `eta` (1/m^2), effective modulus `E'` (Pa), Poisson's ratio `nu` and yield
+    /// strength `S_y` (Pa) of the softer body.
     pub fn new(
+        roughness: Metre,
+        summit_radius: Metre,
+        summit_density: f64,
+        modulus: Pascal,
+        poisson: f64,
+        yield_strength: Pascal,
+    ) -> Result<Self, ParamError> {
+        Self::with_fit(
+            Fit::JacksonGreen,
+            roughness,
+            summit_radius,
+            summit_density,
+            modulus,
+            poisson,
+            yield_strength,
+        )
+    }
+
+    /// The summits of `fit`, the other inputs as [`ElastoplasticLaw::new`]'s.
+    pub fn with_fit(
+        fit: Fit,
         roughness: Metre,
         summit_radius: Metre,
         summit_density: f64,
@@ -666,7 +835,7 @@ impl ElastoplasticLaw {
     ) -> Result<Self, ParamError> {
         let roughness = check::positive(Param::Roughness, roughness)?;
         let summit_density = check::positive(Param::SummitDensity, summit_density)?;
-        let summit = JacksonGreen::new(modulus, summit_radius, poisson, yield_strength)?;
+        let summit = Summit::with_fit(fit, modulus, summit_radius, poisson, yield_strength)?;
         let k = summit.critical_interference / roughness;
         if !(k.is_finite() && k > 0.0) {
             return Err(ParamError::invalid(
@@ -681,12 +850,12 @@ impl ElastoplasticLaw {
             poisson,
             summit_density,
             k,
-            table: table(k, summit.q, summit.b, summit.c),
+            table: table(k, summit.shape()),
         })
     }
 
     /// The summit law.
-    pub fn summit(&self) -> &JacksonGreen {
+    pub fn summit(&self) -> &Summit {
         &self.summit
     }
 
@@ -694,12 +863,12 @@ impl ElastoplasticLaw {
     /// reference of the tables' tests).
     pub fn integrals_by_quadrature(&self, h: f64) -> [f64; 3] {
         use quadrature::double_exponential::integrate;
-        let s = &self.summit;
-        let (k, q, b, c) = (self.k, s.q, s.b, s.c);
-        let elastic = ELASTIC_LIMIT * k;
+        let shape = self.summit.shape();
+        let k = self.k;
         let top = (-h).max(0.0) + 2.0 * REACH;
         let parts = |g: &dyn Fn(f64) -> f64| {
-            let mut edges = vec![0.0, elastic.min(top)];
+            let mut edges = vec![0.0];
+            edges.extend(shape.fit.breaks().iter().map(|w| (w * k).min(top)));
             let peak = (-h).clamp(0.0, top);
             edges.push(peak);
             edges.push(top);
@@ -716,9 +885,9 @@ impl ElastoplasticLaw {
             sum(1e-14 * rough.abs().max(f64::MIN_POSITIVE))
         };
         [
-            parts(&|u| load_ratio(u / k, q, b, c) * phi(u + h)),
-            parts(&|u| load_ratio(u / k, q, b, c) * (u + h) * phi(u + h)),
-            parts(&|u| area_ratio(u / k, b) * phi(u + h)),
+            parts(&|u| load_ratio(u / k, &shape) * phi(u + h)),
+            parts(&|u| load_ratio(u / k, &shape) * (u + h) * phi(u + h)),
+            parts(&|u| area_ratio(u / k, &shape) * phi(u + h)),
         ]
     }
 
@@ -780,7 +949,7 @@ impl MicrocontactLaw for ElastoplasticLaw {
         let q = |x: f64| 0.5 * libm::erfc(x / std::f64::consts::SQRT_2);
         let (all, plastic, fully) = (
             q(h),
-            q(h + ELASTIC_LIMIT * self.k),
+            q(h + self.summit.fit.elastic_limit() * self.k),
             q(h + FULLY_PLASTIC * self.k),
         );
         let eta = self.summit_density;
@@ -793,7 +962,8 @@ impl MicrocontactLaw for ElastoplasticLaw {
     }
 
     fn at_roughness(&self, roughness: Metre) -> Result<Arc<dyn MicrocontactLaw>, ParamError> {
-        Ok(Arc::new(Self::new(
+        Ok(Arc::new(Self::with_fit(
+            self.summit.fit,
             roughness,
             self.summit.summit_radius,
             self.summit_density,
@@ -971,6 +1141,83 @@ mod tests {
         for s_y in [1e-320, 1e308] {
             let e = ElastoplasticLaw::new(1.41e-6, 20e-6, 1e10, 112.1e9, 0.3, s_y).unwrap_err();
             assert!(e.to_string().contains("yield_strength"), "{s_y}: {e}");
+        }
+    }
+
+    /// Kogut and Etsion's summit, written out from the note's expressions.
+    #[test]
+    fn kogut_etsions_summit_is_its_published_power_laws() {
+        let (e, beta, nu, sy) = (112.1e9, 20e-6, 0.3, 1.121e9);
+        let s = Summit::with_fit(Fit::KogutEtsion, e, beta, nu, sy).unwrap();
+        let k = 0.454 + 0.41 * nu;
+        let h = 2.8 * sy;
+        let omega_c = (PI * k * h / (2.0 * e)).powi(2) * beta;
+        let p_c = 4.0 / 3.0 * e * beta.sqrt() * omega_c.powf(1.5);
+        let a_c = PI * beta * omega_c;
+        assert!((s.critical_interference() / omega_c - 1.0).abs() < 1e-14);
+        assert!((s.critical_load() / p_c - 1.0).abs() < 1e-12);
+        for (w, p, a) in [
+            (0.5, 0.5f64.powf(1.5), 0.5),
+            (1.0, 1.0, 1.0),
+            (3.0, 1.03 * 3f64.powf(1.425), 0.93 * 3f64.powf(1.136)),
+            (6.0, 1.03 * 6f64.powf(1.425), 0.93 * 6f64.powf(1.136)),
+            (50.0, 1.40 * 50f64.powf(1.263), 0.94 * 50f64.powf(1.146)),
+            (110.0, 1.40 * 110f64.powf(1.263), 0.94 * 110f64.powf(1.146)),
+        ] {
+            let omega = w * omega_c;
+            assert!((s.load(omega) / (p * p_c) - 1.0).abs() < 1e-12, "P at {w}");
+            assert!((s.area(omega) / (a * a_c) - 1.0).abs() < 1e-12, "A at {w}");
+        }
+        // fully plastic beyond 110: A = 2 pi beta omega, P = H A
+        for w in [111.0, 500.0, 5000.0] {
+            let omega = w * omega_c;
+            assert!((s.area(omega) / (2.0 * PI * beta * omega) - 1.0).abs() < 1e-12);
+            assert!((s.mean_pressure(omega) / h - 1.0).abs() < 1e-12);
+        }
+        // the documented jumps (a few per cent): 3 % up at w = 1; at 6 and 110
+        assert!((s.jump() - 0.03).abs() < 1e-12);
+        let at = |w: f64| s.load_ratio(w);
+        let up6 = at(6.0 + 1e-9) / at(6.0) - 1.0;
+        let up110 = at(110.0 + 1e-9) / at(110.0) - 1.0;
+        println!(
+            "Kogut-Etsion jumps: 1: 3 %, 6: {:.2} %, 110: {:.2} %",
+            100.0 * up6,
+            100.0 * up110
+        );
+        assert!(up6.abs() < 0.05 && up110.abs() < 0.10, "{up6} {up110}");
+        // the same omega_c as Jackson and Green's within 0.1 % at nu = 0.3 (2.8 K vs C)
+        let jg = Summit::new(e, beta, nu, sy).unwrap();
+        assert!((jg.critical_interference() / omega_c - 1.0).abs() < 2e-3);
+    }
+
+    #[test]
+    fn kogut_etsions_tables_agree_with_adaptive_quadrature_and_tend_to_the_elastic_law() {
+        for (sy, beta) in [(1.121e9, 20e-6), (0.3e9, 50e-6)] {
+            let law =
+                ElastoplasticLaw::with_fit(Fit::KogutEtsion, 1.41e-6, beta, 1e10, 112.1e9, 0.3, sy)
+                    .unwrap();
+            for h in [-9.7, -3.0, -1.0, 0.0, 1.0, 4.0, 9.0, -13.0] {
+                let t = law.integrals(h);
+                let r = law.integrals_by_quadrature(h);
+                for i in 0..3 {
+                    let e = (t[i] / r[i] - 1.0).abs();
+                    assert!(e < 1e-9, "S_y {sy} h {h} [{i}]: {} vs {}", t[i], r[i]);
+                }
+            }
+            // the derivative is the pressure's (the jumps are integrated, not differentiated)
+            let y = 0.5 * 1.41e-6;
+            let (p, dp) = law.pressure(y);
+            let d = 1e-6 * 1.41e-6;
+            let fd = (law.pressure(y + d).0 - law.pressure(y - d).0) / (2.0 * d);
+            assert!((fd / dp - 1.0).abs() < 1e-6, "{fd} vs {dp} (P {p})");
+        }
+        // S_y -> infinity: the elastic law
+        let ke =
+            ElastoplasticLaw::with_fit(Fit::KogutEtsion, 1.41e-6, 20e-6, 1e10, 112.1e9, 0.3, 1e12)
+                .unwrap();
+        let el = ElasticLaw::new(1.41e-6, 20e-6, 1e10, 112.1e9).unwrap();
+        for y in [-1e-6, 0.0, 2e-6] {
+            assert!((ke.pressure(y).0 / el.pressure(y).0 - 1.0).abs() < 1e-9);
         }
     }
 }

@@ -151,8 +151,31 @@ impl Problem {
         poisson: f64,
         yield_strength: f64,
     ) -> Result<Self, ParamError> {
+        Self::elastoplastic_fit(
+            crate::micro::elastoplastic::Fit::JacksonGreen,
+            contact,
+            load,
+            summit_radius,
+            summit_density,
+            poisson,
+            yield_strength,
+        )
+    }
+
+    /// [`Problem::elastoplastic`] with the summit fit `fit` (Jackson and Green's, or Kogut
+    /// and Etsion's).
+    pub fn elastoplastic_fit(
+        fit: crate::micro::elastoplastic::Fit,
+        contact: EquivalentContact,
+        load: Newton,
+        summit_radius: Metre,
+        summit_density: f64,
+        poisson: f64,
+        yield_strength: f64,
+    ) -> Result<Self, ParamError> {
         let law: Option<Arc<dyn MicrocontactLaw>> = if contact.roughness() > 0.0 {
-            Some(Arc::new(ElastoplasticLaw::new(
+            Some(Arc::new(ElastoplasticLaw::with_fit(
+                fit,
                 contact.roughness(),
                 summit_radius,
                 summit_density,

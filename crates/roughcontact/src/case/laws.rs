@@ -16,7 +16,7 @@ use roughcontact_core::message::Message;
 use roughcontact_core::params::{Choice as _, Param};
 use roughcontact_model::conforming::ConformingState;
 use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::micro::elastoplastic::ElastoplasticLaw;
+use roughcontact_model::micro::elastoplastic::{ElastoplasticLaw, Fit};
 use roughcontact_model::micro::AsperityModel;
 use roughcontact_model::micro::MicrocontactLaw;
 use roughcontact_model::solver::Problem;
@@ -286,9 +286,10 @@ impl Law for Elastic {
     }
 }
 
-/// Elastic-plastic summits (Jackson and Green on Greenwood-Williamson statistics): the
-/// elastic law's summits with a yield strength, given or from the microhardness.
-struct Elastoplastic;
+/// Elastic-plastic summits (Jackson and Green's fit, or Kogut and Etsion's, on
+/// Greenwood-Williamson statistics): the elastic law's summits with a yield strength,
+/// given or from the microhardness.
+struct Elastoplastic(Fit);
 
 /// Tabor's ratio of the hardness to the yield strength (Kogut and Etsion's own relation).
 pub const HARDNESS_OVER_YIELD: f64 = 2.8;
@@ -342,10 +343,16 @@ impl Elastoplastic {
 
 impl Law for Elastoplastic {
     fn model(&self) -> AsperityModel {
-        AsperityModel::Elastoplastic
+        match self.0 {
+            Fit::JacksonGreen => AsperityModel::Elastoplastic,
+            Fit::KogutEtsion => AsperityModel::KogutEtsion,
+        }
     }
     fn label(&self) -> &'static str {
-        "elastic-plastic (Jackson-Green)"
+        match self.0 {
+            Fit::JacksonGreen => "elastic-plastic (Jackson-Green)",
+            Fit::KogutEtsion => "elastic-plastic (Kogut-Etsion)",
+        }
     }
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
         Ok(case.number(Param::YieldStrength).is_some())
@@ -354,7 +361,8 @@ impl Law for Elastoplastic {
         Message::default().n(Param::YieldStrength)
     }
     fn takes_inputs_of(&self, other: AsperityModel) -> bool {
-        matches!(other, AsperityModel::Plastic | AsperityModel::Elastic)
+        // the microhardness (S_y from it), the summits, and the other fit's yield strength
+        other != self.model()
     }
     fn takes_summits(&self) -> bool {
         true
@@ -374,7 +382,7 @@ impl Law for Elastoplastic {
         }
         let (beta, eta) = summits(case, "the elastoplastic model")?;
         let s_y = self.yield_strength(case, contact.roughness(), contact.slope())?;
-        Problem::elastoplastic(contact, load, beta, eta, self.poisson(case), s_y)
+        Problem::elastoplastic_fit(self.0, contact, load, beta, eta, self.poisson(case), s_y)
     }
     fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
         case.microhardness()
@@ -434,7 +442,8 @@ impl Law for Elastoplastic {
             )
         })?;
         let s_y = self.yield_strength(case, surface.roughness, surface.slope)?;
-        Ok(Some(Arc::new(ElastoplasticLaw::new(
+        Ok(Some(Arc::new(ElastoplasticLaw::with_fit(
+            self.0,
             surface.roughness,
             beta,
             eta,
@@ -466,7 +475,12 @@ impl Law for Elastoplastic {
 }
 
 /// Every law, one entry each.
-pub static LAWS: [&dyn Law; 3] = [&Plastic, &Elastic, &Elastoplastic];
+pub static LAWS: [&dyn Law; 4] = [
+    &Plastic,
+    &Elastic,
+    &Elastoplastic(Fit::JacksonGreen),
+    &Elastoplastic(Fit::KogutEtsion),
+];
 
 /// The registered law of `model`.
 pub fn law(model: AsperityModel) -> &'static dyn Law {

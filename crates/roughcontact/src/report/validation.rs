@@ -323,13 +323,17 @@ fn with_law(
 /// report it beside CMY's in `thermal`), and its summits have no microhardness to take.
 pub fn check_validation_law(law: AsperityModel) -> Result<(), roughcontact_core::ParamError> {
     match law {
-        AsperityModel::Plastic | AsperityModel::Elastoplastic => Ok(()),
+        AsperityModel::Plastic | AsperityModel::Elastoplastic | AsperityModel::KogutEtsion => {
+            Ok(())
+        }
         _ => Err(roughcontact_core::ParamError::conflict(
             roughcontact_core::message::Message::text("a validation takes ")
                 .set(Param::AsperityModel, "plastic")
                 .t(" or ")
                 .set(Param::AsperityModel, "elastoplastic")
-                .t(": the elastic summits take no microhardness, and the rows give no summits"),
+                .t(" (or ")
+                .set(Param::AsperityModel, "kogut_etsion")
+                .t("): the elastic summits take no microhardness, and the rows give no summits"),
         )),
     }
 }
