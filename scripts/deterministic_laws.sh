@@ -2,7 +2,7 @@
 # The three asperity laws against boundary elements (issue 31): the Table 1 sphere on
 # realised surfaces (16 seeds, 384^2 pixels of 5.2 um over 2 mm) at H = 3 and 10 GPa,
 # the full model's column with the plastic (CMY), elastic-plastic (Jackson-Green, S_y =
-# H/2.8) and elastic (Greenwood-Tripp) laws; the summits of the last two from the
+# H/2.8; and Kogut-Etsion's fit) and elastic (Greenwood-Tripp) laws; the summits of the last two from the
 # realised spectrum's moments (McCool). Prints a Markdown table (README "Deterministic
 # check", docs/elastoplastic.md). About three minutes on 2 cores.
 set -euo pipefail
@@ -12,7 +12,7 @@ bin=target/release/roughcontact
 echo "| H | law | a_L simulated | a_L model | a_L ratio | P0 simulated | P0 model | P0 ratio |"
 echo "|---|---|---|---|---|---|---|---|"
 for h in 3GPa 10GPa; do
-    for law in plastic elastoplastic elastic; do
+    for law in plastic elastoplastic kogut_etsion elastic; do
         "$bin" deterministic examples/table1.toml --hardness "$h" --grid 384 --window 2mm \
             --seeds 16 --asperity-model "$law" --format json 2>/dev/null | python3 -c "
 import json, sys

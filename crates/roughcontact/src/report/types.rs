@@ -316,9 +316,9 @@ pub struct ConformingReport {
     pub geometry: &'static str,
     /// The inputs.
     pub input: FlatInput,
-    /// The microcontact law: `plastic` (CMY, the joint's own mechanics) or
-    /// `elastoplastic` (the summits' mechanics; the elastic law's flat joint is solved
-    /// with the plastic mechanics, its conductance Mikic's).
+    /// The microcontact law: `plastic` (CMY, the joint's own mechanics), `elastoplastic`
+    /// or `kogut_etsion` (the summits' mechanics); the elastic law's flat joint is solved
+    /// with the plastic mechanics, its conductance Mikic's.
     pub asperity_model: AsperityModel,
     /// The microhardness as given.
     pub hardness: Option<Microhardness>,
@@ -333,7 +333,7 @@ pub struct ConformingReport {
     /// Number of microcontacts n_s A_a, if the area is known.
     pub microcontact_count: Option<f64>,
     /// The microcontacts by regime (shares of their number and of the load: elastic,
-    /// elastic-plastic, fully plastic) for the elastic-plastic summits; `null` otherwise.
+    /// elastic-plastic, fully plastic) for elastic-plastic summits; `null` otherwise.
     pub regimes: Option<roughcontact_model::micro::Regimes>,
     /// Mikic's plasticity index H_mic / (E' m) (of the plastic mechanics' microhardness),
     /// if the modulus is given.
