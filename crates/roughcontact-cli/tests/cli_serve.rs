@@ -107,6 +107,51 @@ fn cli_json(args: &[&str]) -> String {
     String::from_utf8(out.get_output().stdout.clone()).unwrap()
 }
 
+/// The page takes the elastic-plastic summits: the view's summary has the regimes' rows
+/// and its result is the CLI's; the form offers the law and the yield strength.
+#[test]
+fn the_page_answers_with_elastic_plastic_summits() {
+    let s = Server::start(&[]);
+    let mut case = table1_case();
+    case["conductivity"] = json!("16.6W/mK");
+    case["body_radius"] = json!("12.5mm");
+    case["asperity_model"] = json!("elastoplastic");
+    case["summit_radius"] = json!("20um");
+    case["summit_density"] = json!("2000/mm^2");
+    let (status, view) = s.post_json("/api/view", &case);
+    assert_eq!(status, 200, "{view}");
+    let rows: Vec<&Value> = view["summary"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|sec| sec["rows"].as_array().unwrap())
+        .collect();
+    assert!(
+        rows.iter().any(|r| r[0] == "load by regime"),
+        "no regimes in {rows:?}"
+    );
+    let cli = cli_json(&[
+        "thermal",
+        &table1(),
+        "--conductivity",
+        "16.6W/mK",
+        "--body-radius",
+        "12.5mm",
+        "--asperity-model",
+        "elastoplastic",
+        "--summit-radius",
+        "20um",
+        "--summit-density",
+        "2000/mm^2",
+    ]);
+    assert_eq!(view["result"], serde_json::from_str::<Value>(&cli).unwrap());
+    let (status, page) = s.get("/");
+    assert_eq!(status, 200);
+    for needle in ["kogut_etsion", "elastoplastic", "yield_strength"] {
+        assert!(page.contains(needle), "the form has no {needle}");
+    }
+}
+
 #[test]
 fn every_endpoint_answers_table1_exactly_as_the_cli() {
     let s = Server::start(&[]);
