@@ -160,7 +160,14 @@ fn hegazy_statistics_recomputed() {
     );
     let rows = validation::read_conforming_data(&std::fs::read_to_string(path).unwrap()).unwrap();
     assert_eq!(rows.len(), 207);
-    let v = validation::validate_conforming(&rows, "hegazy", &Solver::default(), &|| {}).unwrap();
+    let v = validation::validate_conforming(
+        &rows,
+        "hegazy",
+        &Solver::default(),
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| {},
+    )
+    .unwrap();
     let errs = |f: fn(&validation::ConformingPoint) -> f64| -> (f64, f64) {
         let e: Vec<f64> = v.points.iter().map(|p| f(p) / p.measured - 1.0).collect();
         let n = e.len() as f64;

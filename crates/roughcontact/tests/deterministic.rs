@@ -265,10 +265,8 @@ fn the_model_column_takes_the_cases_law_and_the_spectrums_summits() {
         let text = note.message().to_string();
         assert!(text.contains(&format!("{:.4} um", beta * 1e6)), "{text}");
         assert!(r2 > 0.0);
-        // the summit laws' models differ from the plastic one's
-        assert_ne!(
-            r.full_model.macrocontact_radius,
-            plastic.full_model.macrocontact_radius
-        );
+        // the summit laws' models differ from the plastic one's (by 3 to 8 % here)
+        let d = r.full_model.macrocontact_radius / plastic.full_model.macrocontact_radius - 1.0;
+        assert!(d.abs() > 1e-3, "{law}: {d}");
     }
 }

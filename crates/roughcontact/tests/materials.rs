@@ -183,8 +183,22 @@ fn the_205_point_validation_from_material_names_gives_the_same_statistics() {
     };
     let solver = Solver::default();
     let (fixed_named, fixed_names) = (on_fixed_grid(&named), on_fixed_grid(&from_names));
-    let a = validation::validate_thermal(&fixed_named, "values", &solver, &|| ()).unwrap();
-    let b = validation::validate_thermal(&fixed_names, "names", &solver, &|| ()).unwrap();
+    let a = validation::validate_thermal(
+        &fixed_named,
+        "values",
+        &solver,
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| (),
+    )
+    .unwrap();
+    let b = validation::validate_thermal(
+        &fixed_names,
+        "names",
+        &solver,
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| (),
+    )
+    .unwrap();
     let close = |x: f64, y: f64, tol: f64| (x - y).abs() <= tol * x.abs().max(1e-12);
     for (x, y) in a.points.iter().zip(&b.points) {
         assert!(close(x.compact, y.compact, 1e-9), "{}", x.case_id);
@@ -211,8 +225,22 @@ fn the_205_point_validation_from_material_names_gives_the_same_statistics() {
     // answer is then within the target (1e-4 on P0 and a_L) of the converged one, so the
     // points agree to a few times that (R_L follows a_L, R_s the pressure: 1e-3 allows a
     // factor 5 on each of two answers) and the statistics as closely.
-    let a = validation::validate_thermal(&named, "values", &solver, &|| ()).unwrap();
-    let b = validation::validate_thermal(&from_names, "names", &solver, &|| ()).unwrap();
+    let a = validation::validate_thermal(
+        &named,
+        "values",
+        &solver,
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| (),
+    )
+    .unwrap();
+    let b = validation::validate_thermal(
+        &from_names,
+        "names",
+        &solver,
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| (),
+    )
+    .unwrap();
     for (x, y) in a.points.iter().zip(&b.points) {
         assert!(
             close(x.full.unwrap(), y.full.unwrap(), 1e-3),

@@ -182,7 +182,14 @@ fn accuracy_against_the_measurements() {
     // A measurement of accuracy, not a fit: the thresholds only guard against regressions
     // (measured: compact 16.4 % RMS, as the note's "about 16 %"). The statistics of the
     // library's validation are recomputed here from its points.
-    let v = validation::validate_thermal(&rows(), "data", &Solver::default(), &|| {}).unwrap();
+    let v = validation::validate_thermal(
+        &rows(),
+        "data",
+        &Solver::default(),
+        roughcontact::micro::AsperityModel::Plastic,
+        &|| {},
+    )
+    .unwrap();
     let compact_err: Vec<f64> = v
         .points
         .iter()

@@ -704,7 +704,7 @@ pub fn conforming_table(c: &ConformingReport) -> Table {
     let own = crate::case::laws::law(c.asperity_model);
     let summits = own.has_flat_summits();
     let mut t = if summits {
-        Table::new(&format!(
+        Table::new(format!(
             "Flat-flat rough joint, {} summits (Greenwood-Williamson)",
             own.label()
         ))
