@@ -931,6 +931,15 @@ impl Summarise for CompareReport {
     }
 }
 
+/// What a validation's `law` columns are: the law and the rule its summits come by.
+fn validation_law(model: roughcontact_model::micro::AsperityModel, what: &str) -> Section {
+    Section::text(format!(
+        "law = {what}{} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
+        crate::case::laws::law(model).label(),
+        roughcontact_model::surface::SUMMIT_PRODUCT
+    ))
+}
+
 impl Summarise for ThermalValidation {
     fn summary(&self) -> Summary {
         let mut sections = vec![Section::text(format!(
@@ -941,11 +950,7 @@ impl Summarise for ThermalValidation {
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
         let with_law = self.overall.law.is_some();
         if with_law {
-            sections.push(Section::text(format!(
-                "law = full mechanics with {} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
-                crate::case::laws::law(self.asperity_model).label(),
-                roughcontact_model::surface::SUMMIT_PRODUCT
-            )));
+            sections.push(validation_law(self.asperity_model, "full mechanics with "));
         }
         let mut heads = vec![
             "programme",
@@ -1034,11 +1039,7 @@ impl Summarise for ConformingValidation {
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
         let mut sections = vec![head];
         if self.law.is_some() {
-            sections.push(Section::text(format!(
-                "law = {} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
-                crate::case::laws::law(self.asperity_model).label(),
-                roughcontact_model::surface::SUMMIT_PRODUCT
-            )));
+            sections.push(validation_law(self.asperity_model, ""));
         }
         let mut heads = vec![
             "specimen",
