@@ -597,6 +597,27 @@ fn evaluate_only(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64, which: [bool; 
     })
 }
 
+/// `G_P` and `G_D` at `h` in `[H_MIN, H_MAX]` (the pressure's pair): the two Clenshaw
+/// recurrences side by side in one loop.
+fn evaluate_pair(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64) -> (f64, f64) {
+    let width = (H_MAX - H_MIN) / PIECES as f64;
+    let piece = (((h - H_MIN) / width) as usize).min(PIECES - 1);
+    let lo = H_MIN + piece as f64 * width;
+    let x = 2.0 * (h - lo) / width - 1.0;
+    let [p, d, _] = &coefficients[piece];
+    let two_x = 2.0 * x;
+    let (mut p1, mut p2, mut d1, mut d2) = (0.0, 0.0, 0.0, 0.0);
+    for i in (1..=DEGREE).rev() {
+        let p0 = two_x * p1 - p2 + p[i];
+        let d0 = two_x * d1 - d2 + d[i];
+        p2 = p1;
+        p1 = p0;
+        d2 = d1;
+        d1 = d0;
+    }
+    ((x * p1 - p2 + p[0]).exp(), (x * d1 - d2 + d[0]).exp())
+}
+
 impl Table {
     fn build(k: f64, shape: Shape) -> Self {
         let nodes = Nodes::new(k, &shape, -H_MIN + REACH);
@@ -612,6 +633,18 @@ impl Table {
 
     fn integrals(&self, h: f64) -> [f64; 3] {
         self.integrals_only(h, [true; 3])
+    }
+
+    /// `(G_P, G_D)` at `h` (the pressure and its derivative).
+    fn pressure_pair(&self, h: f64) -> (f64, f64) {
+        if h > H_MAX {
+            return (0.0, 0.0);
+        }
+        if h < H_MIN {
+            let [gp, gd, _] = deep_integrals(h, self.k, &self.shape);
+            return (gp, gd);
+        }
+        evaluate_pair(&self.coefficients, h)
     }
 
     /// Those of `(G_P, G_D, G_A)` that `which` names (the pressure needs two).
@@ -900,7 +933,7 @@ impl ElastoplasticLaw {
 impl MicrocontactLaw for ElastoplasticLaw {
     fn pressure(&self, separation: Metre) -> (Pascal, f64) {
         let h = separation / self.roughness;
-        let [gp, gd, _] = self.table.integrals_only(h, [true, true, false]);
+        let (gp, gd) = self.table.pressure_pair(h);
         let scale = self.summit_density * self.summit.critical_load;
         (scale * gp, -scale * gd / self.roughness)
     }
