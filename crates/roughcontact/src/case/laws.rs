@@ -8,13 +8,12 @@
 //! library matches on [`AsperityModel`]: adding a law is its module, its value of
 //! `AsperityModel` (`roughcontact-core/src/choices.rs`) and one entry here.
 
-use super::thermal::FlatJointInputs;
 use super::CaseSpec;
 use super::FlatSurface;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Choice as _, Param};
-use roughcontact_model::conforming::ConformingState;
+use roughcontact_model::conforming::{Conforming, ConformingState};
 use roughcontact_model::hardness::Microhardness;
 use roughcontact_model::micro::elastoplastic::{ElastoplasticLaw, Fit};
 use roughcontact_model::micro::AsperityModel;
@@ -23,6 +22,18 @@ use roughcontact_model::solver::Problem;
 use roughcontact_model::surface::EquivalentContact;
 use roughcontact_model::thermal::ConductanceLaw;
 use std::sync::Arc;
+
+/// A flat-flat joint as a law's conductance sees it: the plastic mechanics' joint, the sum
+/// surface, and the law's own summits when its mechanics are theirs.
+#[derive(Debug, Clone, Copy)]
+pub struct FlatJoint<'a> {
+    /// The conforming (plastic) model of the joint.
+    pub joint: &'a Conforming,
+    /// The sum surface.
+    pub surface: &'a FlatSurface,
+    /// The law's summits ([`Law::flat_summits`]).
+    pub summits: Option<&'a dyn MicrocontactLaw>,
+}
 
 /// What the library knows of one microcontact law.
 pub trait Law: Sync {
@@ -130,7 +141,7 @@ pub trait Law: Sync {
     /// summits, [`Law::flat_summits`]).
     fn flat_conductance(
         &self,
-        flat: &FlatJointInputs,
+        joint: &FlatJoint<'_>,
         state: &ConformingState,
         k_s: f64,
         law: ConductanceLaw,
@@ -184,7 +195,7 @@ impl Law for Plastic {
     }
     fn flat_conductance(
         &self,
-        flat: &FlatJointInputs,
+        flat: &FlatJoint<'_>,
         state: &ConformingState,
         k_s: f64,
         law: ConductanceLaw,
@@ -264,12 +275,12 @@ impl Law for Elastic {
     }
     fn flat_conductance(
         &self,
-        flat: &FlatJointInputs,
+        flat: &FlatJoint<'_>,
         state: &ConformingState,
         k_s: f64,
         _law: ConductanceLaw,
     ) -> Result<f64, SolveError> {
-        let surface = &flat.surface;
+        let surface = flat.surface;
         let e = surface.modulus.ok_or_else(|| {
             ParamError::missing(
                 Param::Modulus,
@@ -454,12 +465,12 @@ impl Law for Elastoplastic {
     }
     fn flat_conductance(
         &self,
-        flat: &FlatJointInputs,
+        flat: &FlatJoint<'_>,
         state: &ConformingState,
         k_s: f64,
         _law: ConductanceLaw,
     ) -> Result<f64, SolveError> {
-        let summits = flat.summits.as_ref().ok_or_else(|| {
+        let summits = flat.summits.ok_or_else(|| {
             SolveError::Param(ParamError::conflict(Message::text(
                 "the elastoplastic conductance of a flat-flat joint needs its summits",
             )))

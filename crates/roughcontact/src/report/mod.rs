@@ -439,8 +439,13 @@ fn thermal_flat(
     let law = inputs.conductance_law;
     let (mechanics, plastic_state) = conforming_report(case, flat)?;
     let surface = mechanics.input.surface;
+    let joint = crate::case::laws::FlatJoint {
+        joint: &flat.joint,
+        surface: &flat.surface,
+        summits: flat.summits.as_deref(),
+    };
     let conductance_of = |m: AsperityModel, state: &ConformingState| {
-        crate::case::laws::law(m).flat_conductance(flat, state, k_s, law)
+        crate::case::laws::law(m).flat_conductance(&joint, state, k_s, law)
     };
     // the result reports both laws' conductances (the elastic one needs E')
     // (the plastic and the elastic ones at the plastic mechanics' state; the chosen law's
