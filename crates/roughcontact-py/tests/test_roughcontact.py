@@ -81,6 +81,23 @@ def test_elastic_model():
     assert r.profile.microhardness is None and r.profile.microcontact_radius is not None
 
 
+@pytest.mark.parametrize("law", ["elastoplastic", "kogut_etsion"])
+def test_elastic_plastic_summits_are_the_clis(law):
+    kw = dict(TABLE1, asperity_model=law, summit_radius="20um", summit_density="2000/mm^2")
+    r = rc.solve(**kw)
+    d = cli("solve", "--radius", "25mm", "--load", "50N", "--roughness", "1.41um", "--slope", "0.107",
+            "--modulus", "112.1GPa", "--vickers-c1", "6.27GPa", "--vickers-c2", "-0.15",
+            "--asperity-model", law, "--summit-radius", "20um", "--summit-density", "2000/mm^2")
+    assert r.asperity_model == law and r.max_pressure == d["max_pressure"]
+    shares = r.regimes.load
+    assert abs(shares.elastic + shares.elastic_plastic + shares.fully_plastic - 1) < 1e-12
+    # a flat joint with these summits: its regimes and the spots' conductance
+    t = rc.thermal(radius="flat", pressure="1MPa", roughness="1.41um", slope=0.107, modulus="112.1GPa",
+                   vickers_c1="6.27GPa", vickers_c2=-0.15, conductivity="16.6W/mK", asperity_model=law,
+                   summit_radius="20um", summit_density="2000/mm^2")
+    assert t.mechanics.regimes is not None and t.contact_conductance > 0
+
+
 @pytest.mark.parametrize("kwargs, needle", [
     (dict(TABLE1, radius=-1.0), "radius = -1"),
     (dict(TABLE1, load=0.0), "load = 0"),

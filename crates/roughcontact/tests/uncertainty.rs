@@ -309,3 +309,37 @@ fn supports_agree_with_the_resolution_rules() {
         report::varying_keys(Evaluate::Thermal, FrontEnd::Toml).len() - unused.len()
     );
 }
+
+/// The elastic-plastic summits under uncertainty: the yield strength and the summits can
+/// vary, every sample answers with the law, and the band holds the nominal answer.
+#[test]
+fn the_elastoplastic_law_propagates_its_own_inputs() {
+    let solver = Solver::default();
+    let c = case(
+        "samples = 64\nseed = 1\nbody_radius = \"12.5mm\"\nasperity_model = \"elastoplastic\"\n\
+         summit_radius = \"20um\"\nsummit_density = \"2000/mm^2\"\nyield_strength = \"1.52GPa\"",
+    );
+    let varied = vary(&[
+        ("yield_strength", "uniform:1GPa:2GPa"),
+        ("summit_radius", "10%"),
+        ("summit_density", "lognormal:2000/mm^2:400/mm^2"),
+    ]);
+    let r = report::uncertainty(&c, &varied, &[], &[5.0, 50.0, 95.0], &solver).unwrap();
+    assert_eq!(r.failed.count, 0);
+    let rj = &r.outputs["joint_resistance"];
+    let nominal = match report::thermal(&c, &solver).unwrap() {
+        report::ThermalOutcome::One(t) => t.resistance.unwrap().joint_resistance,
+        _ => panic!("one model"),
+    };
+    let p = |k: &str| rj.percentiles[k];
+    assert!(
+        p("p05") < nominal && nominal < p("p95"),
+        "{nominal} in {rj:?}"
+    );
+    // the regimes are outputs too
+    assert!(
+        r.outputs.keys().any(|k| k.contains("regimes")),
+        "{:?}",
+        r.outputs.keys().collect::<Vec<_>>()
+    );
+}
