@@ -16,6 +16,7 @@ pub use roughcontact_core::{
 };
 
 pub mod bem;
+pub mod calibrate;
 pub mod conforming;
 pub mod correlations;
 pub mod datafile;

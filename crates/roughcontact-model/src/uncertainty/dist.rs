@@ -338,6 +338,50 @@ impl Distribution {
         }
     }
 
+    /// The logarithm of the density at `x` (before truncation); `-inf` outside the
+    /// support.
+    pub fn ln_pdf(&self, x: f64) -> f64 {
+        const LN_SQRT_2PI: f64 = 0.918_938_533_204_672_8;
+        match self.shape {
+            Shape::Normal => {
+                let (m, sd) = (self.mean.unwrap_or(0.0), self.std.unwrap_or(1.0));
+                let t = (x - m) / sd;
+                -0.5 * t * t - sd.ln() - LN_SQRT_2PI
+            }
+            Shape::Lognormal => {
+                if x <= 0.0 {
+                    return f64::NEG_INFINITY;
+                }
+                let (mu, s) = self.log_parameters();
+                let t = (x.ln() - mu) / s;
+                -0.5 * t * t - s.ln() - x.ln() - LN_SQRT_2PI
+            }
+            Shape::Uniform => {
+                let (lo, hi) = (self.lower.unwrap_or(0.0), self.upper.unwrap_or(1.0));
+                if x < lo || x > hi {
+                    f64::NEG_INFINITY
+                } else {
+                    -(hi - lo).ln()
+                }
+            }
+            Shape::Triangular => {
+                let (a, c, b) = (
+                    self.lower.unwrap_or(0.0),
+                    self.mode.unwrap_or(0.5),
+                    self.upper.unwrap_or(1.0),
+                );
+                let f = if x < a || x > b {
+                    0.0
+                } else if x <= c {
+                    2.0 * (x - a) / ((b - a) * (c - a))
+                } else {
+                    2.0 * (b - x) / ((b - a) * (b - c))
+                };
+                f.ln()
+            }
+        }
+    }
+
     /// The mean of the distribution (before truncation).
     pub fn mean_value(&self) -> f64 {
         match self.shape {
@@ -434,6 +478,26 @@ impl Truncated {
             u_lower,
             u_upper,
         })
+    }
+
+    /// The logarithm of the truncated density at `x` (`-inf` outside the support).
+    pub fn ln_pdf(&self, x: f64) -> f64 {
+        let s = self.support;
+        if !(x >= s.lower && x <= s.upper) {
+            return f64::NEG_INFINITY;
+        }
+        self.distribution.ln_pdf(x) - (self.u_upper - self.u_lower).ln()
+    }
+
+    /// The unit coordinate of `x`: `(F(x) - F(lo)) / (F(hi) - F(lo))`, the inverse of
+    /// [`Truncated::value`].
+    pub fn unit(&self, x: f64) -> f64 {
+        ((self.distribution.cdf(x) - self.u_lower) / (self.u_upper - self.u_lower)).clamp(0.0, 1.0)
+    }
+
+    /// The support.
+    pub fn support(&self) -> Support {
+        self.support
     }
 
     /// The probability removed by the truncation.
