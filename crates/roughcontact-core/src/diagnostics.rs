@@ -65,6 +65,27 @@ pub enum Diagnostic {
         /// Summit density, 1/m^2.
         density: f64,
     },
+    /// A calibration's MAP has no Laplace covariance (its Hessian is not positive
+    /// definite: a MAP on a prior's bound, or a direction the data do not constrain).
+    LaplaceUnavailable,
+    /// A calibration's chains did not converge within the step limit: no posterior.
+    ChainsNotConverged {
+        /// Steps run.
+        steps: usize,
+        /// The largest split R-hat.
+        rhat: f64,
+        /// The smallest effective sample size.
+        effective_samples: f64,
+    },
+    /// Two fitted inputs the data hardly tell apart (|correlation| > 0.9).
+    PoorlyIdentified {
+        /// One input.
+        first: String,
+        /// The other.
+        second: String,
+        /// Their correlation.
+        correlation: f64,
+    },
     /// Poisson's ratio of elastic-plastic asperities assumed (none given).
     PoissonAssumed {
         /// The value used.
@@ -281,6 +302,9 @@ impl Diagnostic {
             Self::PoissonAssumed { .. } => "poisson_assumed",
             Self::SummitSampling { .. } => "summit_sampling",
             Self::SummitsFromSpectrum { .. } => "summits_from_spectrum",
+            Self::LaplaceUnavailable => "laplace_unavailable",
+            Self::ChainsNotConverged { .. } => "chains_not_converged",
+            Self::PoorlyIdentified { .. } => "poorly_identified",
             Self::NoRoughness => "no_roughness",
             Self::OutsideFittedRange { .. } => "outside_fitted_range",
             Self::OutsideImprovedRange { .. } => "outside_improved_range",
@@ -385,6 +409,29 @@ impl Diagnostic {
             ))
             .n(crate::params::Param::YieldStrength)
             .t(" to set it)"),
+            Self::LaplaceUnavailable => Message::text(
+                "no Laplace covariance at the MAP: its Hessian is not positive definite (a MAP \
+                 on a prior's bound, or a direction the data do not constrain); see the \
+                 posterior",
+            ),
+            Self::ChainsNotConverged {
+                steps,
+                rhat,
+                effective_samples,
+            } => Message::text(format!(
+                "the chains did not converge in {steps} steps (largest split R-hat {rhat:.3}, \
+                 smallest effective sample size {effective_samples:.0}; needed below 1.05 and \
+                 at least 400, over 50 autocorrelation times): no posterior is reported (give \
+                 more steps, or fewer inputs)"
+            )),
+            Self::PoorlyIdentified {
+                ref first,
+                ref second,
+                correlation,
+            } => Message::text(format!(
+                "the data hardly tell {first} and {second} apart (correlation {correlation:.3}): \
+                 their values trade against each other; fix one, or add data that separate them"
+            )),
             Self::SummitsFromSpectrum { radius, density } => Message::text(format!(
                 "the model's summits from the realised spectrum's moments (McCool: beta = \
                  0.375 sqrt(pi/m4), eta = m4/(6 pi sqrt(3) m2)): {:.4} um, {:.4} /mm^2 (give ",

@@ -25,7 +25,7 @@
 //! the proposals are evaluated in parallel, so a seed gives the same chains on any number
 //! of threads). The first half of the steps is warm-up. Converged when, on the second
 //! half, for every parameter: split R-hat (Gelman et al.; each walker a chain, split in
-//! two) below [`RHAT_MAX`], the effective sample size `walkers x steps / tau` at least
+//! two) below [`RHAT_MAX`] (1.05, and why), the effective sample size `walkers x steps / tau` at least
 //! [`MIN_ESS`] with `tau` the integrated autocorrelation time (Sokal's automatic window,
 //! `c = 5`, on the walkers' mean autocorrelation, as emcee's `integrated_time`), and the
 //! steps at least [`MIN_STEPS_PER_TAU`] `tau`. A run that reaches its step limit first
@@ -38,8 +38,13 @@ use serde::Serialize;
 
 use crate::uncertainty::dist::{normal_quantile, Truncated};
 
-/// Split R-hat below which a parameter's chains are taken as mixed (Vehtari et al. 2021).
-pub const RHAT_MAX: f64 = 1.01;
+/// Split R-hat below which a parameter's chains are taken as mixed. Each walker is a
+/// chain here, and `R-hat - 1` falls as one over a walker's own effective samples (`N /
+/// (2 tau)` per half): Vehtari et al.'s (2021) 1.01 for four independent chains would ask
+/// for a hundred autocorrelation times per walker, where emcee's own criterion for an
+/// ensemble is fifty ([`MIN_STEPS_PER_TAU`]); 1.05 (the earlier practice they cite) is
+/// the check that no walker is stuck elsewhere.
+pub const RHAT_MAX: f64 = 1.05;
 /// Effective samples a parameter needs (Vehtari et al. 2021: 100 per chain of 4).
 pub const MIN_ESS: f64 = 400.0;
 /// Steps (after warm-up) per autocorrelation time (emcee's advice: 50).
@@ -351,6 +356,60 @@ pub fn invert_spd(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
         }
     }
     Some(inv)
+}
+
+/// The lower Cholesky factor of a symmetric positive-definite matrix (`None` otherwise).
+pub fn cholesky(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
+    let n = a.len();
+    let mut l = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        for j in 0..=i {
+            let s: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
+            if i == j {
+                let d = a[i][i] - s;
+                if !(d > 0.0) {
+                    return None;
+                }
+                l[i][i] = d.sqrt();
+            } else {
+                l[i][j] = (a[i][j] - s) / l[j][j];
+            }
+        }
+    }
+    Some(l)
+}
+
+/// `count` draws of the normal of mean `mean` and covariance `cov` that `keep` accepts
+/// (a support), from `seed` (at most `100 count` tries; fewer draws if the rest fall
+/// outside).
+pub fn normal_draws(
+    mean: &[f64],
+    cov: &[Vec<f64>],
+    count: usize,
+    seed: u64,
+    keep: &dyn Fn(&[f64]) -> bool,
+) -> Vec<Vec<f64>> {
+    let Some(l) = cholesky(cov) else {
+        return vec![mean.to_vec()];
+    };
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed ^ 0x5851_f42d_4c95_7f2d);
+    let mut out = Vec::with_capacity(count);
+    for _ in 0..100 * count {
+        if out.len() == count {
+            break;
+        }
+        let e: Vec<f64> = (0..mean.len()).map(|_| normal_quantile(unit(&mut rng))).collect();
+        let x: Vec<f64> = (0..mean.len())
+            .map(|i| mean[i] + (0..=i).map(|k| l[i][k] * e[k]).sum::<f64>())
+            .collect();
+        if keep(&x) {
+            out.push(x);
+        }
+    }
+    if out.is_empty() {
+        out.push(mean.to_vec());
+    }
+    out
 }
 
 /// How the ensemble sampler runs.

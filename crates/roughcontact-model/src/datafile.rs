@@ -59,6 +59,11 @@ impl Fields<'_> {
         self.record.get(i).map(str::trim)
     }
 
+    /// The columns' names, trimmed, in the file's order.
+    pub fn headers(&self) -> Vec<&str> {
+        self.headers.iter().map(str::trim).collect()
+    }
+
     /// Whether `column` holds a value.
     pub fn has(&self, column: &str) -> bool {
         self.get(column).is_some_and(|v| !v.is_empty())

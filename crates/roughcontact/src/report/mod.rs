@@ -15,6 +15,7 @@
 //! * [`uncertainty()`] -> [`UncertaintyReport`] (statistics and Sobol' indices of `thermal`
 //!   or `solve` over distributions of the inputs; [`UncertaintyRun`] in chunks)
 
+pub mod calibrate;
 mod deterministic;
 mod types;
 mod uncertainty;

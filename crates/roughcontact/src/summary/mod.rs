@@ -7,6 +7,7 @@
 //! [`area`]: `202.98 um`, `579.43 MPa`), five significant digits unless a row says
 //! otherwise.
 
+mod calibration;
 mod reports;
 
 pub use reports::{fit, uncertainty};

@@ -1,0 +1,797 @@
+//! `calibrate`: a case's inputs inferred from a user's own measurements of the joint at
+//! several conditions (loads, pressures, gas pressures or temperatures), with posteriors,
+//! and the measured quantity predicted where it was not measured, with bands.
+//!
+//! **Data** ([`read_calibration_data`]): a CSV table with one condition column (`load
+//! [N]`, `pressure [MPa]`, `gas_pressure [torr]`, `temperature [K]`: a case key and a unit
+//! of its kind), one measurement column (`joint_resistance [K/W]`, `contact_conductance
+//! [W/(m^2 K)]`, `macrocontact_radius [um]`, `max_pressure [MPa]`) and optionally `std
+//! [unit]`, the measurement's standard uncertainty in the measurement's unit. Conditions
+//! strictly increasing; measurements positive.
+//!
+//! **Likelihood**, in the logarithm of the measured quantity: `ln y_i = ln f(x; c_i) +
+//! e_i`, `e_i` normal with variance `s_i^2 + s_m^2 + s^2`, `s_i = std_i / y_i` (the
+//! relative standard uncertainty given), `s_m` the model's scatter against the 205
+//! measurements (`model_error`, optional; its bias is not applied: the fitted inputs
+//! absorb a systematic offset), `s` a fitted relative scatter (`scatter`, fitted when the
+//! data give no `std`, prior uniform on 0.5 % to 100 % unless given). **Why in the
+//! logarithm**: the quantities are positive and span decades over a load range, their
+//! errors are relative (the validations' statistics are `model / measured - 1`), and a
+//! normal error in `ln y` keeps every predicted value positive; the logarithm's variance
+//! is the relative variance to first order.
+//!
+//! **Answers**: the MAP with its Laplace covariance, then (unless only the MAP is asked
+//! for) the posterior by the ensemble sampler of [`roughcontact_model::calibrate`],
+//! reported only when its diagnostics say converged; the posterior predictive of the
+//! measured quantity at the data and at `predict`'s conditions (quantiles 5, 25, 50, 75,
+//! 95 % of the model at posterior draws with the error above added).
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use crate::case::CaseSpec;
+use crate::report::{self, Model, ThermalOutcome};
+use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::params::{FrontEnd, Key, Name, Param};
+use roughcontact_core::units::{self, Quantity};
+use roughcontact_model::calibrate::{self as cal, Coordinates, Marginal, SamplerConfig};
+use roughcontact_model::datafile::{read_rows, DataError, FieldError};
+use roughcontact_model::solver::Solver;
+use roughcontact_model::uncertainty::dist::{Distribution, Truncated};
+
+/// The quantity a calibration's data measure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Measured {
+    /// The thermal joint resistance R_j, K/W (`thermal`).
+    JointResistance,
+    /// A flat-flat joint's contact conductance h_c, W/(m^2 K) (`thermal`).
+    ContactConductance,
+    /// The macrocontact radius a_L, m (`solve`).
+    MacrocontactRadius,
+    /// The maximum contact pressure P0, Pa (`solve`).
+    MaxPressure,
+}
+
+/// The conditions a calibration's data vary.
+pub const CONDITIONS: [Param; 4] = [
+    Param::Load,
+    Param::Pressure,
+    Param::GasPressure,
+    Param::Temperature,
+];
+
+/// The units of a thermal resistance and of a conductance per area (the library's
+/// quantities have none of their own).
+const RESISTANCE_UNITS: [(&str, f64); 1] = [("K/W", 1.0)];
+const CONDUCTANCE_UNITS: [(&str, f64); 3] =
+    [("W/(m^2 K)", 1.0), ("W/m^2K", 1.0), ("W/m2K", 1.0)];
+
+impl Measured {
+    /// Every one.
+    pub const ALL: [Measured; 4] = [
+        Measured::JointResistance,
+        Measured::ContactConductance,
+        Measured::MacrocontactRadius,
+        Measured::MaxPressure,
+    ];
+
+    /// Its column's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Measured::JointResistance => "joint_resistance",
+            Measured::ContactConductance => "contact_conductance",
+            Measured::MacrocontactRadius => "macrocontact_radius",
+            Measured::MaxPressure => "max_pressure",
+        }
+    }
+
+    /// Its SI unit, for tables.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Measured::JointResistance => "K/W",
+            Measured::ContactConductance => "W/(m^2 K)",
+            Measured::MacrocontactRadius => "m",
+            Measured::MaxPressure => "Pa",
+        }
+    }
+
+    /// The factor to SI of `unit`, if it is one of this quantity's.
+    fn scale(self, unit: &str) -> Option<f64> {
+        let table: &[(&str, f64)] = match self {
+            Measured::JointResistance => &RESISTANCE_UNITS,
+            Measured::ContactConductance => &CONDUCTANCE_UNITS,
+            Measured::MacrocontactRadius => Quantity::Length.units(),
+            Measured::MaxPressure => Quantity::Pressure.units(),
+        };
+        table.iter().find(|(u, _)| *u == unit).map(|(_, s)| *s)
+    }
+
+    /// Whether the thermal command answers it (else `solve`).
+    pub fn is_thermal(self) -> bool {
+        matches!(
+            self,
+            Measured::JointResistance | Measured::ContactConductance
+        )
+    }
+
+    /// The model's value for `case`.
+    pub fn evaluate(self, case: &CaseSpec, solver: &Solver) -> Result<f64, SolveError> {
+        let missing = || SolveError::NonFinite {
+            quantity: self.name(),
+            value: f64::NAN,
+        };
+        match self {
+            Measured::JointResistance | Measured::ContactConductance => {
+                let r = match report::thermal(case, solver)? {
+                    ThermalOutcome::One(r) => *r,
+                    ThermalOutcome::Both(b) => b.full,
+                };
+                match self {
+                    Measured::JointResistance => r.resistance.map(|x| x.joint_resistance),
+                    _ => r.contact_conductance,
+                }
+                .ok_or_else(missing)
+            }
+            Measured::MacrocontactRadius | Measured::MaxPressure => {
+                let s = report::solve(case, solver)?;
+                let c = match &s {
+                    report::SolveReport::Full(f) => &f.contact,
+                    report::SolveReport::Approx(a) => &a.contact,
+                    report::SolveReport::Both(b) => &b.full.contact,
+                    report::SolveReport::Conforming(_) => return Err(missing()),
+                };
+                Ok(match self {
+                    Measured::MacrocontactRadius => c.macrocontact_radius,
+                    _ => c.max_pressure,
+                })
+            }
+        }
+    }
+}
+
+/// One measured point: the condition (SI), the measurement (SI) and its standard
+/// uncertainty if given.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct CalibrationPoint {
+    /// The condition's value, SI.
+    pub condition: f64,
+    /// The measurement, SI.
+    pub measured: f64,
+    /// Its standard uncertainty, SI.
+    pub std: Option<f64>,
+}
+
+/// A calibration's data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CalibrationData {
+    /// The condition the points vary.
+    pub condition: Param,
+    /// What they measure.
+    pub measured: Measured,
+    /// The points, the condition increasing.
+    pub points: Vec<CalibrationPoint>,
+}
+
+/// `name [unit]` of a header.
+fn name_and_unit(header: &str) -> Option<(&str, &str)> {
+    let (name, rest) = header.split_once('[')?;
+    let unit = rest.strip_suffix(']')?;
+    Some((name.trim(), unit.trim()))
+}
+
+/// The columns of a calibration file: the condition's (param, header, unit), the
+/// measurement's (what, header, factor) and the uncertainty's header.
+type Columns = ((Param, String, String), (Measured, String, f64), Option<String>);
+
+fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
+    let mut condition = Vec::new();
+    let mut measured = Vec::new();
+    let mut std = None;
+    for &h in headers {
+        let Some((name, unit)) = name_and_unit(h) else {
+            continue;
+        };
+        if let Some(p) = CONDITIONS.iter().find(|p| p.info().name == name) {
+            condition.push((*p, h.to_string(), unit.to_string()));
+        } else if let Some(m) = Measured::ALL.iter().find(|m| m.name() == name) {
+            let scale = m.scale(unit).ok_or_else(|| {
+                FieldError::new(
+                    h,
+                    format!("{unit:?} is not a unit of {} (SI: {})", m.name(), m.unit()),
+                )
+            })?;
+            measured.push((*m, h.to_string(), scale));
+        } else if name == "std" {
+            std = Some(h.to_string());
+        }
+    }
+    let names = |v: &[&str]| v.join(", ");
+    let condition_names: Vec<&str> = CONDITIONS.iter().map(|p| p.info().name).collect();
+    let measured_names: Vec<&str> = Measured::ALL.iter().map(|m| m.name()).collect();
+    if condition.len() != 1 {
+        return Err(FieldError::new(
+            "header",
+            format!(
+                "needs exactly one condition column, NAME [UNIT] with NAME one of {} (found {})",
+                names(&condition_names),
+                condition.len()
+            ),
+        ));
+    }
+    if measured.len() != 1 {
+        return Err(FieldError::new(
+            "header",
+            format!(
+                "needs exactly one measurement column, NAME [UNIT] with NAME one of {} (found {})",
+                names(&measured_names),
+                measured.len()
+            ),
+        ));
+    }
+    Ok((condition.remove(0), measured.remove(0), std))
+}
+
+/// Reads a calibration data file (module docs): every value checked, the line and column
+/// of what is refused named.
+pub fn read_calibration_data(text: &str) -> Result<CalibrationData, DataError> {
+    let rows = read_rows(text, "data", |row| {
+        let ((param, c_head, c_unit), (m, m_head, m_scale), std_head) = columns(&row.headers())?;
+        let quantity = match param.info().kind {
+            roughcontact_core::params::Kind::Quantity(q) => q,
+            _ => Quantity::Dimensionless,
+        };
+        let text = row.text(&c_head)?;
+        let condition = units::parse(&format!("{text}{c_unit}"), quantity)
+            .map_err(|e| FieldError::new(&c_head, e.to_string()))?;
+        if !(condition.is_finite() && condition > 0.0) {
+            return Err(FieldError::new(
+                &c_head,
+                format!("must be finite and > 0, got {text}"),
+            ));
+        }
+        let measured = row.measured(&m_head)? * m_scale;
+        let std = match &std_head {
+            Some(h) if row.has(h) => {
+                Some(row.number(h, false, |x| x > 0.0, "> 0 (a standard uncertainty)")? * m_scale)
+            }
+            Some(h) => return Err(FieldError::new(h, "empty value".into())),
+            None => None,
+        };
+        Ok(Some((
+            param,
+            m,
+            CalibrationPoint {
+                condition,
+                measured,
+                std,
+            },
+        )))
+    })?;
+    let (condition, measured) = (rows[0].0, rows[0].1);
+    let points: Vec<CalibrationPoint> = rows.into_iter().map(|r| r.2).collect();
+    for (i, w) in points.windows(2).enumerate() {
+        if !(w[1].condition > w[0].condition) {
+            return Err(DataError {
+                line: i + 3,
+                column: Some(condition.info().name.to_string()),
+                message: format!(
+                    "the conditions must increase strictly down the file (a duplicated or \
+                     out-of-order {}: {} after {})",
+                    condition.info().name,
+                    w[1].condition,
+                    w[0].condition
+                ),
+            });
+        }
+    }
+    Ok(CalibrationData {
+        condition,
+        measured,
+        points,
+    })
+}
+
+/// How a calibration runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CalibrationOptions {
+    /// Add the model's scatter against the 205 measurements to the error.
+    pub model_error: bool,
+    /// Sample the posterior (else the MAP and Laplace only).
+    pub mcmc: bool,
+    /// Walkers (default: the larger of 16 and four times the parameters, even).
+    pub walkers: Option<usize>,
+    /// Most sampler steps.
+    pub max_steps: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Conditions to predict at (SI).
+    pub predict: Vec<f64>,
+    /// Posterior draws of the predictive.
+    pub draws: usize,
+}
+
+impl Default for CalibrationOptions {
+    fn default() -> Self {
+        Self {
+            model_error: false,
+            mcmc: true,
+            walkers: None,
+            max_steps: 20_000,
+            seed: 0,
+            predict: Vec::new(),
+            draws: 200,
+        }
+    }
+}
+
+/// The name of the fitted relative scatter.
+pub const SCATTER: &str = "scatter";
+/// The scatter's prior when none is given: uniform on 0.5 % to 100 %.
+const SCATTER_PRIOR: (f64, f64) = (0.005, 1.0);
+
+/// A fitted input as reported.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct FittedInput {
+    /// The key (or `scatter`).
+    pub key: String,
+    /// Its prior (before truncation to the key's physical range).
+    pub prior: Distribution,
+    /// The MAP value, SI.
+    pub map: f64,
+    /// The Laplace standard deviation, SI (none where the Laplace covariance is not).
+    pub laplace_std: Option<f64>,
+    /// The posterior (none without sampling, or when the chains did not converge).
+    pub posterior: Option<Marginal>,
+}
+
+/// Quantiles of a predictive distribution, SI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct Band {
+    /// The condition, SI.
+    pub condition: f64,
+    /// The measurement there, if it is a data point.
+    pub measured: Option<f64>,
+    /// The model at the MAP.
+    pub map: f64,
+    /// 5 %.
+    pub p05: f64,
+    /// 25 %.
+    pub p25: f64,
+    /// 50 %.
+    pub p50: f64,
+    /// 75 %.
+    pub p75: f64,
+    /// 95 %.
+    pub p95: f64,
+}
+
+/// The result of `calibrate`.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CalibrationReport {
+    /// "calibrate".
+    pub command: &'static str,
+    /// The quantity measured.
+    pub measured: Measured,
+    /// The condition varied (its key).
+    pub condition: &'static str,
+    /// The data points.
+    pub points: Vec<CalibrationPoint>,
+    /// The fitted inputs.
+    pub inputs: Vec<FittedInput>,
+    /// The log posterior density at the MAP (inputs' own units).
+    pub map_log_posterior: f64,
+    /// Model evaluations (whole data sets) of the MAP search.
+    pub map_evaluations: usize,
+    /// The Laplace correlation matrix (none where the Laplace covariance is not).
+    pub laplace_correlation: Option<Vec<Vec<f64>>>,
+    /// The sampler's diagnostics (none without sampling).
+    pub sampler: Option<cal::Diagnostics>,
+    /// The posterior correlation matrix (converged chains only).
+    pub correlation: Option<Vec<Vec<f64>>>,
+    /// The model's scatter added to the error (ln), if asked for.
+    pub model_scatter: Option<f64>,
+    /// The posterior predictive at the data's conditions (the fit and its bands).
+    pub fit: Vec<Band>,
+    /// The posterior predictive at the conditions asked for.
+    pub prediction: Vec<Band>,
+    /// Notes and warnings.
+    #[serde(flatten)]
+    pub diagnostics: Diagnostics,
+}
+
+/// The prior of the scatter from `text` (`uniform:A:B`, `normal:M:S`, `lognormal:M:S`,
+/// dimensionless, relative).
+fn scatter_prior(text: &str) -> Result<Distribution, ParamError> {
+    let name = Name::Other(SCATTER);
+    let bad = |why: &str| ParamError::Unreadable {
+        param: name,
+        text: text.to_string(),
+        why: why.to_string(),
+    };
+    let parts: Vec<&str> = text.split(':').map(str::trim).collect();
+    let num = |s: &str| {
+        s.strip_suffix('%')
+            .map(|p| p.parse::<f64>().map(|v| v / 100.0))
+            .unwrap_or_else(|| s.parse::<f64>())
+            .map_err(|_| bad("expected numbers (relative: 0.05 or 5%)"))
+    };
+    match parts.as_slice() {
+        ["uniform", a, b] => Distribution::uniform(name, num(a)?, num(b)?),
+        ["normal", m, s] => Distribution::normal(name, num(m)?, num(s)?),
+        ["lognormal", m, s] => Distribution::lognormal(name, num(m)?, num(s)?),
+        _ => Err(bad(
+            "expected uniform:LOWER:UPPER, normal:MEAN:STD or lognormal:MEAN:STD",
+        )),
+    }
+}
+
+/// The fitted keys of `fits` (`KEY=PRIOR` as `front_end` spells keys), their priors
+/// truncated to their physical ranges, and the scatter's prior if fitted.
+#[allow(clippy::type_complexity)]
+fn priors(
+    case: &CaseSpec,
+    fits: &[(String, String)],
+    measured: Measured,
+    front_end: FrontEnd,
+) -> Result<(Vec<(Key, Distribution, Truncated)>, Option<(Distribution, Truncated)>), ParamError> {
+    use roughcontact_core::choices::Evaluate;
+    let evaluate = if measured.is_thermal() {
+        Evaluate::Thermal
+    } else {
+        Evaluate::Solve
+    };
+    let mut keys = Vec::new();
+    let mut scatter = None;
+    for (name, text) in fits {
+        if name.trim() == SCATTER {
+            let d = scatter_prior(text)?;
+            let support = roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
+            scatter = Some((d, Truncated::new(Name::Other(SCATTER), d, support)?));
+            continue;
+        }
+        let key = crate::case::uncertainty::vary_key(name, evaluate, front_end)?;
+        if keys.iter().any(|(k, _, _): &(Key, Distribution, Truncated)| *k == key) {
+            return Err(ParamError::conflict(
+                roughcontact_core::message::Message::default()
+                    .n(key)
+                    .t(" is fitted twice: give one prior"),
+            ));
+        }
+        let base = case.get(key);
+        let d = Distribution::parse(key, text, base)?;
+        let f = roughcontact_model::uncertainty::Factor::input(key, d)?;
+        keys.push((key, d, f.distribution));
+    }
+    if keys.is_empty() {
+        return Err(ParamError::missing(
+            Name::Other("fit"),
+            "a calibration needs at least one input to fit (KEY=PRIOR)",
+        ));
+    }
+    Ok((keys, scatter))
+}
+
+/// The case at inputs `x` (the fitted keys' values in order) and condition `c`.
+fn case_at(
+    case: &CaseSpec,
+    keys: &[Key],
+    x: &[f64],
+    condition: Param,
+    c: f64,
+) -> Result<CaseSpec, ParamError> {
+    let mut out = case.clone();
+    for (k, v) in keys.iter().zip(x) {
+        out.set(*k, *v)?;
+    }
+    out.set(condition, c)?;
+    Ok(out)
+}
+
+/// Calibrates `case` on `data`, fitting `fits` (`KEY=PRIOR` pairs; `scatter=PRIOR` for
+/// the relative scatter).
+pub fn calibrate(
+    case: &CaseSpec,
+    data: &CalibrationData,
+    fits: &[(String, String)],
+    front_end: FrontEnd,
+    options: &CalibrationOptions,
+    solver: &Solver,
+) -> Result<CalibrationReport, SolveError> {
+    let measured = data.measured;
+    let (keys, given_scatter) = priors(case, fits, measured, front_end)?;
+    let all_given = data.points.iter().all(|p| p.std.is_some());
+    let any_given = data.points.iter().any(|p| p.std.is_some());
+    if any_given && !all_given {
+        return Err(ParamError::missing(
+            Name::Other("std"),
+            "the std column must give every point's uncertainty, or none",
+        )
+        .into());
+    }
+    // the scatter: fitted when the data give no uncertainty (or when asked for)
+    let scatter = match given_scatter {
+        Some(s) => Some(s),
+        None if !all_given => {
+            let d = Distribution::uniform(Name::Other(SCATTER), SCATTER_PRIOR.0, SCATTER_PRIOR.1)?;
+            let support = roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
+            Some((d, Truncated::new(Name::Other(SCATTER), d, support)?))
+        }
+        None => None,
+    };
+    let n_params = keys.len() + usize::from(scatter.is_some());
+    if data.points.len() <= n_params {
+        return Err(ParamError::invalid(
+            Name::Other("data"),
+            data.points.len() as f64,
+            format!(
+                "points are too few for {n_params} fitted parameters (the scatter counts when \
+                 fitted): give more points than parameters"
+            ),
+        )
+        .into());
+    }
+    let model_scatter = if options.model_error {
+        let model = case.choice::<Model>(Param::Model);
+        Some(report::model_error_stats(model)?.scatter)
+    } else {
+        None
+    };
+    let key_list: Vec<Key> = keys.iter().map(|k| k.0).collect();
+    let mut truncated: Vec<Truncated> = keys.iter().map(|k| k.2).collect();
+    if let Some((_, t)) = &scatter {
+        truncated.push(*t);
+    }
+    let coords = Coordinates::new(truncated);
+    let condition = data.condition;
+    let points = &data.points;
+    // a probe at the priors' medians: an input the case cannot take is an error, named
+    let median = coords.values(&vec![0.0; coords.dim()]);
+    let probe = |x: &[f64], i: usize| -> Result<f64, SolveError> {
+        let c = case_at(case, &key_list, &x[..key_list.len()], condition, points[i].condition)?;
+        measured.evaluate(&c, solver)
+    };
+    match probe(&median, 0) {
+        Err(SolveError::Param(p)) => return Err(SolveError::Param(p)),
+        _ => {}
+    }
+    // every fitted key must change the measured quantity: else the data say nothing of it
+    for (j, key) in key_list.iter().enumerate() {
+        let mut lo = median.clone();
+        let mut hi = median.clone();
+        lo[j] = coords.priors()[j].value(0.25);
+        hi[j] = coords.priors()[j].value(0.75);
+        if let (Ok(a), Ok(b)) = (probe(&lo, 0), probe(&hi, 0)) {
+            if a == b {
+                return Err(ParamError::invalid(
+                    Name::Key(*key),
+                    lo[j],
+                    format!(
+                        "does not change the model's {} for this case: the data cannot tell \
+                         anything of it (is it an input of this case's model?)",
+                        measured.name()
+                    ),
+                )
+                .into());
+            }
+        }
+    }
+    let rel_std: Vec<f64> = points
+        .iter()
+        .map(|p| p.std.map_or(0.0, |s| s / p.measured))
+        .collect();
+    let ms2 = model_scatter.map_or(0.0, |s| s * s);
+    let n_keys = key_list.len();
+    let log_likelihood = |x: &[f64]| -> f64 {
+        let s2 = if scatter.is_some() {
+            x[n_keys] * x[n_keys]
+        } else {
+            0.0
+        };
+        let mut sum = 0.0;
+        for (i, p) in points.iter().enumerate() {
+            let f = match probe(x, i) {
+                Ok(f) if f > 0.0 && f.is_finite() => f,
+                _ => return f64::NEG_INFINITY,
+            };
+            let var = rel_std[i] * rel_std[i] + ms2 + s2;
+            let r = p.measured.ln() - f.ln();
+            sum += -0.5 * r * r / var - 0.5 * var.ln();
+        }
+        sum - 0.5 * points.len() as f64 * (2.0 * std::f64::consts::PI).ln()
+    };
+    let mut diagnostics = Diagnostics::default();
+    let optimum = cal::map_point(&coords, &log_likelihood, 4000);
+    if !optimum.value.is_finite() {
+        return Err(SolveError::NonFinite {
+            quantity: "map_log_posterior",
+            value: optimum.value,
+        });
+    }
+    let map = coords.values(&optimum.z);
+    let laplace = cal::laplace_covariance(&coords, &log_likelihood, &map);
+    if laplace.is_none() {
+        diagnostics.push(Diagnostic::LaplaceUnavailable);
+    }
+    let laplace_correlation = laplace.as_ref().map(|c| {
+        (0..c.len())
+            .map(|i| {
+                (0..c.len())
+                    .map(|j| c[i][j] / (c[i][i] * c[j][j]).sqrt())
+                    .collect()
+            })
+            .collect::<Vec<Vec<f64>>>()
+    });
+    // the posterior
+    let mut sampler = None;
+    let mut posterior_samples: Option<Vec<Vec<f64>>> = None;
+    if options.mcmc {
+        let d = coords.dim();
+        let walkers = options.walkers.unwrap_or((4 * d).max(16));
+        let walkers = walkers + walkers % 2;
+        // start: a ball around the MAP in z, of the Laplace widths mapped to z (small)
+        let z_map = &optimum.z;
+        let spread: Vec<f64> = (0..d).map(|_| 1e-2).collect();
+        let start = cal::ball(z_map, &spread, walkers, options.seed);
+        let log_p = |z: &[f64]| {
+            let x = coords.values(z);
+            let l = log_likelihood(&x);
+            if l == f64::NEG_INFINITY {
+                return l;
+            }
+            l + coords.log_prior_z(z)
+        };
+        let config = SamplerConfig {
+            walkers,
+            batch: 200,
+            max_steps: options.max_steps,
+            seed: options.seed,
+        };
+        let cancel = solver.cancel_token().cloned();
+        let stop = || cancel.as_ref().is_some_and(|c| c.is_cancelled());
+        let (chains, diag) = cal::sample(&log_p, &start, &config, &stop);
+        if diag.converged {
+            let samples: Vec<Vec<f64>> = (diag.warmup..chains.steps())
+                .flat_map(|s| {
+                    (0..chains.walkers)
+                        .map(|w| {
+                            let k = (s * chains.walkers + w) * chains.dim;
+                            coords.values(&chains.z[k..k + chains.dim])
+                        })
+                        .collect::<Vec<_>>()
+                })
+                .collect();
+            posterior_samples = Some(samples);
+        } else {
+            diagnostics.push(Diagnostic::ChainsNotConverged {
+                steps: diag.steps,
+                rhat: diag.rhat.iter().cloned().fold(0.0, f64::max),
+                effective_samples: diag
+                    .effective_samples
+                    .iter()
+                    .cloned()
+                    .fold(f64::INFINITY, f64::min),
+            });
+        }
+        sampler = Some(diag);
+    }
+    let names: Vec<String> = key_list
+        .iter()
+        .map(|k| k.spelled(front_end))
+        .chain(scatter.iter().map(|_| SCATTER.to_string()))
+        .collect();
+    let correlation = posterior_samples.as_ref().map(|s| cal::correlation(s));
+    // a pair the data cannot tell apart
+    let corr_for_warning = correlation.as_ref().or(laplace_correlation.as_ref());
+    if let Some(c) = corr_for_warning {
+        for i in 0..c.len() {
+            for j in 0..i {
+                if c[i][j].abs() > 0.9 {
+                    diagnostics.push(Diagnostic::PoorlyIdentified {
+                        first: names[j].clone(),
+                        second: names[i].clone(),
+                        correlation: c[i][j],
+                    });
+                }
+            }
+        }
+    }
+    let mut priors_all: Vec<Distribution> = keys.iter().map(|k| k.1).collect();
+    if let Some((d, _)) = &scatter {
+        priors_all.push(*d);
+    }
+    let inputs = names
+        .iter()
+        .enumerate()
+        .map(|(i, name)| FittedInput {
+            key: name.clone(),
+            prior: priors_all[i],
+            map: map[i],
+            laplace_std: laplace.as_ref().map(|c| c[i][i].sqrt()),
+            posterior: posterior_samples
+                .as_ref()
+                .map(|s| Marginal::of(&s.iter().map(|v| v[i]).collect::<Vec<_>>())),
+        })
+        .collect();
+    // the posterior predictive: draws of the posterior (or, without it, of the Laplace
+    // normal, clipped into the supports), the model at each condition, the error added
+    let draws: Vec<Vec<f64>> = match (&posterior_samples, &laplace) {
+        (Some(s), _) => {
+            let step = (s.len() / options.draws.max(1)).max(1);
+            s.iter().step_by(step).take(options.draws).cloned().collect()
+        }
+        (None, Some(cov)) => {
+            cal::normal_draws(&map, cov, options.draws, options.seed, &|x| {
+                coords.log_prior(x).is_finite()
+            })
+        }
+        (None, None) => vec![map.clone()],
+    };
+    let median_rel = {
+        let mut v = rel_std.clone();
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let band = |c: f64, rel: f64, measured_value: Option<f64>| -> Result<Band, SolveError> {
+        let map_value = measured.evaluate(
+            &case_at(case, &key_list, &map[..n_keys], condition, c)?,
+            solver,
+        )?;
+        let mut values = Vec::with_capacity(draws.len() * 8);
+        for (k, x) in draws.iter().enumerate() {
+            let Ok(f) = measured.evaluate(
+                &case_at(case, &key_list, &x[..n_keys], condition, c)?,
+                solver,
+            ) else {
+                continue;
+            };
+            let s2 = if scatter.is_some() { x[n_keys] * x[n_keys] } else { 0.0 };
+            let sd = (rel * rel + ms2 + s2).sqrt();
+            // eight error draws per posterior draw, at stratified normal scores
+            let _ = k;
+            for m in 0..8 {
+                let z = roughcontact_model::uncertainty::dist::normal_quantile((m as f64 + 0.5) / 8.0);
+                values.push(f * (sd * z).exp());
+            }
+        }
+        values.sort_by(f64::total_cmp);
+        let q = |p: f64| roughcontact_model::uncertainty::stats::percentile(&values, p);
+        Ok(Band {
+            condition: c,
+            measured: measured_value,
+            map: map_value,
+            p05: q(5.0),
+            p25: q(25.0),
+            p50: q(50.0),
+            p75: q(75.0),
+            p95: q(95.0),
+        })
+    };
+    let fit = points
+        .iter()
+        .zip(&rel_std)
+        .map(|(p, &rel)| band(p.condition, rel, Some(p.measured)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let prediction = options
+        .predict
+        .iter()
+        .map(|&c| band(c, median_rel, None))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(CalibrationReport {
+        command: "calibrate",
+        measured,
+        condition: condition.info().name,
+        points: points.clone(),
+        inputs,
+        map_log_posterior: optimum.value,
+        map_evaluations: optimum.evaluations,
+        laplace_correlation,
+        sampler,
+        correlation,
+        model_scatter,
+        fit,
+        prediction,
+        diagnostics,
+    })
+}

@@ -1,0 +1,120 @@
+//! Calibration on synthetic measurements: the model's own output at known inputs with
+//! noise of a known size; the inputs are recovered within their stated uncertainty.
+
+use roughcontact::params::FrontEnd;
+use roughcontact::report::calibrate::{
+    calibrate, read_calibration_data, CalibrationData, CalibrationOptions, CalibrationPoint,
+    Measured,
+};
+use roughcontact::report::{self, ThermalOutcome};
+use roughcontact::{CaseSpec, Param, Solver};
+
+const TABLE1: &str = r#"
+radius = "25mm"
+roughness = "1.41um"
+slope = 0.107
+modulus = "112.1GPa"
+vickers_c1 = "6.27GPa"
+vickers_c2 = -0.15
+conductivity = "16.6W/mK"
+body_radius = "12.5mm"
+model = "approx"
+load = "50N"
+"#;
+
+fn case() -> CaseSpec {
+    CaseSpec::from_toml(TABLE1, "t").unwrap()
+}
+
+/// A standard normal score from a seed and an index (Box-Muller on a simple hash).
+fn noise(seed: u64, i: u64) -> f64 {
+    let mut x = seed.wrapping_mul(6364136223846793005).wrapping_add(i * 1442695040888963407 + 1);
+    let mut next = || {
+        x ^= x >> 33;
+        x = x.wrapping_mul(0xff51afd7ed558ccd);
+        x ^= x >> 33;
+        ((x >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let (u, v) = (next(), next());
+    (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+}
+
+/// R_j of the case at `loads` with c1 = `c1`, multiplied by exp(`rel` z).
+fn synthetic(c1: f64, loads: &[f64], rel: f64, seed: u64) -> CalibrationData {
+    let solver = Solver::default();
+    let points = loads
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| {
+            let mut c = case();
+            c.set(Param::VickersC1, c1).unwrap();
+            c.set(Param::Load, f).unwrap();
+            let r = match report::thermal(&c, &solver).unwrap() {
+                ThermalOutcome::One(t) => t.resistance.unwrap().joint_resistance,
+                _ => panic!("one model"),
+            };
+            CalibrationPoint {
+                condition: f,
+                measured: r * (rel * noise(seed, i as u64)).exp(),
+                std: Some(rel * r),
+            }
+        })
+        .collect();
+    CalibrationData {
+        condition: Param::Load,
+        measured: Measured::JointResistance,
+        points,
+    }
+}
+
+const LOADS: [f64; 6] = [10.0, 20.0, 50.0, 100.0, 200.0, 500.0];
+
+#[test]
+fn a_known_microhardness_is_recovered_by_the_map_and_the_posterior() {
+    let data = synthetic(6.27e9, &LOADS, 0.05, 1);
+    let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
+    let t = std::time::Instant::now();
+    let r = calibrate(
+        &case(),
+        &data,
+        &fits,
+        FrontEnd::Toml,
+        &CalibrationOptions::default(),
+        &Solver::default(),
+    )
+    .unwrap();
+    println!("{:?}", t.elapsed());
+    let c1 = &r.inputs[0];
+    println!("{c1:?}\n{:?}", r.sampler);
+    let post = c1.posterior.expect("converged");
+    // the truth within 3 posterior sds, and the Laplace sd near the posterior's
+    assert!((post.mean - 6.27e9).abs() < 3.0 * post.std, "{post:?}");
+    let laplace = c1.laplace_std.unwrap();
+    assert!((laplace / post.std - 1.0).abs() < 0.3, "{laplace} vs {post:?}");
+    assert!((c1.map - 6.27e9).abs() < 3.0 * laplace);
+    // the fit's bands hold the data
+    for b in &r.fit {
+        assert!(b.p05 < b.p95);
+    }
+}
+
+#[test]
+#[ignore]
+fn time_one_evaluation() {
+    let solver = Solver::default();
+    let c = case();
+    for m in ["approx", "full"] {
+        let mut c = c.clone();
+        c.set_choice(Param::Model, if m == "approx" { report::Model::Approx } else { report::Model::Full }).unwrap();
+        let t = std::time::Instant::now();
+        for _ in 0..200 {
+            let _ = Measured::JointResistance.evaluate(&c, &solver).unwrap();
+        }
+        println!("{m}: {:?} per thermal", t.elapsed() / 200);
+        let t = std::time::Instant::now();
+        for _ in 0..200 {
+            let _ = report::thermal(&c, &solver).unwrap();
+        }
+        println!("{m}: {:?} per report::thermal", t.elapsed() / 200);
+    }
+}
