@@ -53,6 +53,8 @@ enum Command {
     Uncertainty(commands::uncertainty::UncertaintyArgs),
     /// The rough sphere on realised surfaces (boundary elements) beside the full model.
     Deterministic(commands::deterministic::DeterministicArgs),
+    /// Fit inputs to your own measurements: MAP, posterior, predictions with bands.
+    Calibrate(commands::calibrate::CalibrateArgs),
     /// Refit Eqs. (24), (26) and the improved correlation to a sweep.
     Fit(commands::fit::FitArgs),
     /// Check a model against measurements (validate thermal DATA.csv).
@@ -71,6 +73,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Validate(args) => commands::validate::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Fit(args) => commands::fit::run(&args),
+        Command::Calibrate(args) => commands::calibrate::run(&args),
         Command::Gas(args) => commands::gas::run(&args),
         Command::Surface(args) => commands::surface::run(&args),
         Command::Materials(args) => commands::materials::run(&args),

@@ -192,9 +192,11 @@ pub fn nelder_mead(
         let worst = simplex[n].1;
         let spread = (0..n)
             .map(|j| {
-                let (lo, hi) = simplex.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |m, v| {
-                    (m.0.min(v.0[j]), m.1.max(v.0[j]))
-                });
+                let (lo, hi) = simplex
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |m, v| {
+                        (m.0.min(v.0[j]), m.1.max(v.0[j]))
+                    });
                 hi - lo
             })
             .fold(0.0, f64::max);
@@ -306,7 +308,8 @@ pub fn laplace_covariance(
     for i in 0..n {
         hess[i][i] = (at(&[(i, 1.0)]) - 2.0 * g0 + at(&[(i, -1.0)])) / (h[i] * h[i]);
         for j in 0..i {
-            let v = (at(&[(i, 1.0), (j, 1.0)]) - at(&[(i, 1.0), (j, -1.0)])
+            let v = (at(&[(i, 1.0), (j, 1.0)])
+                - at(&[(i, 1.0), (j, -1.0)])
                 - at(&[(i, -1.0), (j, 1.0)])
                 + at(&[(i, -1.0), (j, -1.0)]))
                 / (4.0 * h[i] * h[j]);
@@ -325,34 +328,20 @@ pub fn laplace_covariance(
 /// constrains: its inverse would be the roundoff's).
 pub fn invert_spd(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
     let n = a.len();
-    let mut l = vec![vec![0.0; n]; n];
-    for i in 0..n {
-        for j in 0..=i {
-            let s: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
-            if i == j {
-                let d = a[i][i] - s;
-                if !(d > 1e-10 * a[i][i].abs()) {
-                    return None;
-                }
-                l[i][i] = d.sqrt();
-            } else {
-                l[i][j] = (a[i][j] - s) / l[j][j];
-            }
-        }
-    }
-    // inverse of L, then L^-T L^-1
+    let l = factor(a, 1e-10)?;
+    // inverse of L (lower triangular), then L^-T L^-1
     let mut li = vec![vec![0.0; n]; n];
     for i in 0..n {
+        let row: Vec<f64> = (0..i)
+            .map(|j| -(j..i).map(|k| l[i][k] * li[k][j]).sum::<f64>() / l[i][i])
+            .collect();
+        li[i][..i].copy_from_slice(&row);
         li[i][i] = 1.0 / l[i][i];
-        for j in 0..i {
-            let s: f64 = (j..i).map(|k| l[i][k] * li[k][j]).sum();
-            li[i][j] = -s / l[i][i];
-        }
     }
     let mut inv = vec![vec![0.0; n]; n];
-    for i in 0..n {
-        for j in 0..n {
-            inv[i][j] = (i.max(j)..n).map(|k| li[k][i] * li[k][j]).sum();
+    for (i, row) in inv.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = (i.max(j)..n).map(|k| li[k][i] * li[k][j]).sum();
         }
     }
     Some(inv)
@@ -360,6 +349,12 @@ pub fn invert_spd(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
 
 /// The lower Cholesky factor of a symmetric positive-definite matrix (`None` otherwise).
 pub fn cholesky(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
+    factor(a, 0.0)
+}
+
+/// The lower Cholesky factor, `None` when a pivot is not above `rel` times its diagonal
+/// entry (or is NaN).
+fn factor(a: &[Vec<f64>], rel: f64) -> Option<Vec<Vec<f64>>> {
     let n = a.len();
     let mut l = vec![vec![0.0; n]; n];
     for i in 0..n {
@@ -367,7 +362,8 @@ pub fn cholesky(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
             let s: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
             if i == j {
                 let d = a[i][i] - s;
-                if !(d > 0.0) {
+                let floor = rel * a[i][i].abs();
+                if d.partial_cmp(&floor) != Some(std::cmp::Ordering::Greater) {
                     return None;
                 }
                 l[i][i] = d.sqrt();
@@ -398,7 +394,9 @@ pub fn normal_draws(
         if out.len() == count {
             break;
         }
-        let e: Vec<f64> = (0..mean.len()).map(|_| normal_quantile(unit(&mut rng))).collect();
+        let e: Vec<f64> = (0..mean.len())
+            .map(|_| normal_quantile(unit(&mut rng)))
+            .collect();
         let x: Vec<f64> = (0..mean.len())
             .map(|i| mean[i] + (0..=i).map(|k| l[i][k] * e[k]).sum::<f64>())
             .collect();
@@ -525,7 +523,12 @@ pub fn autocorrelation_time(chains: &[Vec<f64>]) -> f64 {
             continue;
         }
         for (t, r) in rho.iter_mut().enumerate() {
-            let ct = d[..n - t].iter().zip(&d[t..]).map(|(a, b)| a * b).sum::<f64>() / n as f64;
+            let ct = d[..n - t]
+                .iter()
+                .zip(&d[t..])
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
+                / n as f64;
             *r += ct / c0 / chains.len() as f64;
         }
     }
@@ -693,7 +696,8 @@ impl Marginal {
     pub fn of(values: &[f64]) -> Self {
         let n = values.len() as f64;
         let mean = values.iter().sum::<f64>() / n;
-        let std = (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt();
+        let std =
+            (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt();
         let mut s = values.to_vec();
         s.sort_by(f64::total_cmp);
         let q = |p: f64| crate::uncertainty::stats::percentile(&s, p);
@@ -762,7 +766,10 @@ mod tests {
         let like = gaussian([3.0, -2.0], [0.5, 2.0], 0.6);
         let opt = map_point(&c, &like, 4000);
         let x = c.values(&opt.z);
-        assert!((x[0] - 3.0).abs() < 1e-3 && (x[1] + 2.0).abs() < 4e-3, "{x:?}");
+        assert!(
+            (x[0] - 3.0).abs() < 1e-3 && (x[1] + 2.0).abs() < 4e-3,
+            "{x:?}"
+        );
         let cov = laplace_covariance(&c, &like, &[3.0, -2.0]).unwrap();
         assert!((cov[0][0] / 0.25 - 1.0).abs() < 1e-4, "{cov:?}");
         assert!((cov[1][1] / 4.0 - 1.0).abs() < 1e-4);
@@ -829,7 +836,8 @@ mod tests {
         }
         assert!((c.values(&[0.0])[0] - 2.0).abs() < 1e-12);
         assert!((c.log_prior(&[2.0]) - (0.5f64).ln()).abs() < 1e-12);
-        assert_eq!(c.log_prior(&[3.5]), f64::NEG_INFINITY);
+        let outside = c.log_prior(&[3.5]);
+        assert!(outside.is_infinite() && outside < 0.0, "{outside}");
         // ln u(1-u) at z = 0 is 2 ln(1/2)
         assert!((c.log_prior_z(&[0.0]) - 2.0 * 0.5f64.ln()).abs() < 1e-12);
     }

@@ -1,5 +1,6 @@
 //! Calibration on synthetic measurements: the model's own output at known inputs with
 //! noise of a known size; the inputs are recovered within their stated uncertainty.
+#![allow(clippy::float_cmp)] // exact unit conversions of exact decimal inputs
 
 use roughcontact::params::FrontEnd;
 use roughcontact::report::calibrate::{
@@ -28,7 +29,9 @@ fn case() -> CaseSpec {
 
 /// A standard normal score from a seed and an index (Box-Muller on a simple hash).
 fn noise(seed: u64, i: u64) -> f64 {
-    let mut x = seed.wrapping_mul(6364136223846793005).wrapping_add(i * 1442695040888963407 + 1);
+    let mut x = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(i * 1442695040888963407 + 1);
     let mut next = || {
         x ^= x >> 33;
         x = x.wrapping_mul(0xff51afd7ed558ccd);
@@ -90,7 +93,10 @@ fn a_known_microhardness_is_recovered_by_the_map_and_the_posterior() {
     // the truth within 3 posterior sds, and the Laplace sd near the posterior's
     assert!((post.mean - 6.27e9).abs() < 3.0 * post.std, "{post:?}");
     let laplace = c1.laplace_std.unwrap();
-    assert!((laplace / post.std - 1.0).abs() < 0.3, "{laplace} vs {post:?}");
+    assert!(
+        (laplace / post.std - 1.0).abs() < 0.3,
+        "{laplace} vs {post:?}"
+    );
     assert!((c1.map - 6.27e9).abs() < 3.0 * laplace);
     // the fit's bands hold the data
     for b in &r.fit {
@@ -105,7 +111,15 @@ fn time_one_evaluation() {
     let c = case();
     for m in ["approx", "full"] {
         let mut c = c.clone();
-        c.set_choice(Param::Model, if m == "approx" { report::Model::Approx } else { report::Model::Full }).unwrap();
+        c.set_choice(
+            Param::Model,
+            if m == "approx" {
+                report::Model::Approx
+            } else {
+                report::Model::Full
+            },
+        )
+        .unwrap();
         let t = std::time::Instant::now();
         for _ in 0..200 {
             let _ = Measured::JointResistance.evaluate(&c, &solver).unwrap();
@@ -117,4 +131,24 @@ fn time_one_evaluation() {
         }
         println!("{m}: {:?} per report::thermal", t.elapsed() / 200);
     }
+}
+
+#[test]
+fn a_data_file_is_read_in_its_headers_units() {
+    let d = read_calibration_data(
+        "pressure [MPa],contact_conductance [W/(m^2 K)],std [W/(m^2 K)]\n0.5,1200,60\n2,4100,200\n",
+    )
+    .unwrap();
+    assert_eq!(d.condition, Param::Pressure);
+    assert_eq!(d.measured, Measured::ContactConductance);
+    assert_eq!(d.points[0].condition, 0.5e6);
+    assert_eq!(d.points[1].measured, 4100.0);
+    assert_eq!(d.points[1].std, Some(200.0));
+    let d =
+        read_calibration_data("load [kN],macrocontact_radius [um]\n0.01,300\n0.1,600\n").unwrap();
+    assert_eq!(d.points[0].condition, 10.0);
+    assert!((d.points[1].measured - 600e-6).abs() < 1e-18);
+    let e =
+        read_calibration_data("load [N],macrocontact_radius [um]\n10,300\n5,600\n").unwrap_err();
+    assert!(e.to_string().contains("increase strictly"), "{e}");
 }

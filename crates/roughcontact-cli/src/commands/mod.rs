@@ -1,6 +1,7 @@
 //! One module per subcommand: parse typed options, call the library, hand the result to
 //! an exporter.
 
+pub mod calibrate;
 pub mod compare;
 pub mod deterministic;
 pub mod figures;

@@ -65,8 +65,7 @@ pub const CONDITIONS: [Param; 4] = [
 /// The units of a thermal resistance and of a conductance per area (the library's
 /// quantities have none of their own).
 const RESISTANCE_UNITS: [(&str, f64); 1] = [("K/W", 1.0)];
-const CONDUCTANCE_UNITS: [(&str, f64); 3] =
-    [("W/(m^2 K)", 1.0), ("W/m^2K", 1.0), ("W/m2K", 1.0)];
+const CONDUCTANCE_UNITS: [(&str, f64); 3] = [("W/(m^2 K)", 1.0), ("W/m^2K", 1.0), ("W/m2K", 1.0)];
 
 impl Measured {
     /// Every one.
@@ -183,7 +182,11 @@ fn name_and_unit(header: &str) -> Option<(&str, &str)> {
 
 /// The columns of a calibration file: the condition's (param, header, unit), the
 /// measurement's (what, header, factor) and the uncertainty's header.
-type Columns = ((Param, String, String), (Measured, String, f64), Option<String>);
+type Columns = (
+    (Param, String, String),
+    (Measured, String, f64),
+    Option<String>,
+);
 
 fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
     let mut condition = Vec::new();
@@ -272,7 +275,7 @@ pub fn read_calibration_data(text: &str) -> Result<CalibrationData, DataError> {
     let (condition, measured) = (rows[0].0, rows[0].1);
     let points: Vec<CalibrationPoint> = rows.into_iter().map(|r| r.2).collect();
     for (i, w) in points.windows(2).enumerate() {
-        if !(w[1].condition > w[0].condition) {
+        if w[1].condition.partial_cmp(&w[0].condition) != Some(std::cmp::Ordering::Greater) {
             return Err(DataError {
                 line: i + 3,
                 column: Some(condition.info().name.to_string()),
@@ -435,7 +438,13 @@ fn priors(
     fits: &[(String, String)],
     measured: Measured,
     front_end: FrontEnd,
-) -> Result<(Vec<(Key, Distribution, Truncated)>, Option<(Distribution, Truncated)>), ParamError> {
+) -> Result<
+    (
+        Vec<(Key, Distribution, Truncated)>,
+        Option<(Distribution, Truncated)>,
+    ),
+    ParamError,
+> {
     use roughcontact_core::choices::Evaluate;
     let evaluate = if measured.is_thermal() {
         Evaluate::Thermal
@@ -447,12 +456,16 @@ fn priors(
     for (name, text) in fits {
         if name.trim() == SCATTER {
             let d = scatter_prior(text)?;
-            let support = roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
+            let support =
+                roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
             scatter = Some((d, Truncated::new(Name::Other(SCATTER), d, support)?));
             continue;
         }
         let key = crate::case::uncertainty::vary_key(name, evaluate, front_end)?;
-        if keys.iter().any(|(k, _, _): &(Key, Distribution, Truncated)| *k == key) {
+        if keys
+            .iter()
+            .any(|(k, _, _): &(Key, Distribution, Truncated)| *k == key)
+        {
             return Err(ParamError::conflict(
                 roughcontact_core::message::Message::default()
                     .n(key)
@@ -515,7 +528,8 @@ pub fn calibrate(
         Some(s) => Some(s),
         None if !all_given => {
             let d = Distribution::uniform(Name::Other(SCATTER), SCATTER_PRIOR.0, SCATTER_PRIOR.1)?;
-            let support = roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
+            let support =
+                roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
             Some((d, Truncated::new(Name::Other(SCATTER), d, support)?))
         }
         None => None,
@@ -549,12 +563,17 @@ pub fn calibrate(
     // a probe at the priors' medians: an input the case cannot take is an error, named
     let median = coords.values(&vec![0.0; coords.dim()]);
     let probe = |x: &[f64], i: usize| -> Result<f64, SolveError> {
-        let c = case_at(case, &key_list, &x[..key_list.len()], condition, points[i].condition)?;
+        let c = case_at(
+            case,
+            &key_list,
+            &x[..key_list.len()],
+            condition,
+            points[i].condition,
+        )?;
         measured.evaluate(&c, solver)
     };
-    match probe(&median, 0) {
-        Err(SolveError::Param(p)) => return Err(SolveError::Param(p)),
-        _ => {}
+    if let Err(SolveError::Param(p)) = probe(&median, 0) {
+        return Err(SolveError::Param(p));
     }
     // every fitted key must change the measured quantity: else the data say nothing of it
     for (j, key) in key_list.iter().enumerate() {
@@ -563,7 +582,8 @@ pub fn calibrate(
         lo[j] = coords.priors()[j].value(0.25);
         hi[j] = coords.priors()[j].value(0.75);
         if let (Ok(a), Ok(b)) = (probe(&lo, 0), probe(&hi, 0)) {
-            if a == b {
+            // no change beyond roundoff
+            if (a - b).abs() <= 1e-12 * a.abs().max(b.abs()) {
                 return Err(ParamError::invalid(
                     Name::Key(*key),
                     lo[j],
@@ -719,13 +739,15 @@ pub fn calibrate(
     let draws: Vec<Vec<f64>> = match (&posterior_samples, &laplace) {
         (Some(s), _) => {
             let step = (s.len() / options.draws.max(1)).max(1);
-            s.iter().step_by(step).take(options.draws).cloned().collect()
+            s.iter()
+                .step_by(step)
+                .take(options.draws)
+                .cloned()
+                .collect()
         }
-        (None, Some(cov)) => {
-            cal::normal_draws(&map, cov, options.draws, options.seed, &|x| {
-                coords.log_prior(x).is_finite()
-            })
-        }
+        (None, Some(cov)) => cal::normal_draws(&map, cov, options.draws, options.seed, &|x| {
+            coords.log_prior(x).is_finite()
+        }),
         (None, None) => vec![map.clone()],
     };
     let median_rel = {
@@ -746,12 +768,17 @@ pub fn calibrate(
             ) else {
                 continue;
             };
-            let s2 = if scatter.is_some() { x[n_keys] * x[n_keys] } else { 0.0 };
+            let s2 = if scatter.is_some() {
+                x[n_keys] * x[n_keys]
+            } else {
+                0.0
+            };
             let sd = (rel * rel + ms2 + s2).sqrt();
             // eight error draws per posterior draw, at stratified normal scores
             let _ = k;
             for m in 0..8 {
-                let z = roughcontact_model::uncertainty::dist::normal_quantile((m as f64 + 0.5) / 8.0);
+                let z =
+                    roughcontact_model::uncertainty::dist::normal_quantile((m as f64 + 0.5) / 8.0);
                 values.push(f * (sd * z).exp());
             }
         }

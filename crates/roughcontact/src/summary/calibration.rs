@@ -2,7 +2,6 @@
 
 use crate::report::calibrate::{Band, CalibrationReport};
 use roughcontact_core::diagnostics::Diagnostics;
-use roughcontact_core::params::Param;
 
 use super::{significant, Columns, Section, Summarise, Summary, Table};
 
@@ -17,7 +16,15 @@ impl Summarise for CalibrationReport {
             self.measured.name(),
         ))];
         let mut c = Columns::new(
-            &["input", "MAP", "Laplace sd", "posterior mean", "sd", "5 %", "95 %"],
+            &[
+                "input",
+                "MAP",
+                "Laplace sd",
+                "posterior mean",
+                "sd",
+                "5 %",
+                "95 %",
+            ],
             &[22, 14, 12, 16, 12, 12, 12],
         );
         for i in &self.inputs {
@@ -42,7 +49,11 @@ impl Summarise for CalibrationReport {
             )
             .row(
                 "split R-hat",
-                s.rhat.iter().map(|r| format!("{r:.4}")).collect::<Vec<_>>().join(", "),
+                s.rhat
+                    .iter()
+                    .map(|r| format!("{r:.4}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
             )
             .row(
                 "effective samples",
@@ -71,7 +82,9 @@ impl Summarise for CalibrationReport {
         }
         let bands = |title: &str, rows: &[Band]| -> Section {
             let mut c = Columns::new(
-                &[title, "measured", "MAP", "5 %", "25 %", "50 %", "75 %", "95 %"],
+                &[
+                    title, "measured", "MAP", "5 %", "25 %", "50 %", "75 %", "95 %",
+                ],
                 &[14, 12, 12, 12, 12, 12, 12, 12],
             );
             for b in rows {
@@ -89,17 +102,10 @@ impl Summarise for CalibrationReport {
             c.into()
         };
         let unit_of = |p: &str| {
-            [Param::Load, Param::Pressure, Param::GasPressure, Param::Temperature]
+            crate::report::calibrate::CONDITIONS
                 .iter()
                 .find(|x| x.info().name == p)
-                .map(|x| match x.info().kind {
-                    roughcontact_core::params::Kind::Quantity(q) => q
-                        .units()
-                        .iter()
-                        .find(|u| u.1 == 1.0)
-                        .map_or("", |u| u.0),
-                    _ => "",
-                })
+                .and_then(|x| roughcontact_core::params::Key::effective(*x).si_unit())
                 .unwrap_or("")
         };
         let head = format!("{} [{}]", self.condition, unit_of(self.condition));

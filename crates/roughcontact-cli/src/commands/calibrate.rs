@@ -1,0 +1,140 @@
+//! `roughcontact calibrate CASE.toml --data MEASURED.csv --fit KEY=PRIOR ...`: the inputs a
+//! user's measurements imply (MAP, Laplace, posterior by an ensemble sampler), and the
+//! measured quantity predicted where it was not measured, with bands.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use roughcontact::params::FrontEnd;
+use roughcontact::report::calibrate::{self, CalibrationOptions};
+use roughcontact::Solver;
+
+use crate::case_input::{read_text, ThermalCase};
+use crate::datasets::MAX_DATA_FILE;
+use crate::error::{AtCase, CliError};
+use crate::output::{self, FormatArgs};
+use crate::ranges;
+
+/// Arguments of `roughcontact calibrate`.
+#[derive(Debug, Args)]
+pub struct CalibrateArgs {
+    #[command(flatten)]
+    case: ThermalCase,
+    /// The measurements: a CSV with a condition column (load [N], pressure [MPa],
+    /// gas_pressure [torr] or temperature [K]), a measurement column (joint_resistance
+    /// [K/W], contact_conductance [W/(m^2 K)], macrocontact_radius [um], max_pressure
+    /// [MPa]) and optionally std [the measurement's unit].
+    #[arg(long, value_name = "MEASURED.csv", help_heading = "Calibration")]
+    data: PathBuf,
+    /// An input to fit and its prior, in the --vary syntax: vickers_c1=uniform:1GPa:10GPa,
+    /// slope=lognormal:0.1:0.03; scatter=uniform:0.01:0.3 for the relative scatter (fitted
+    /// when the data have no std column). Repeat for more inputs.
+    #[arg(
+        long = "fit",
+        value_name = "KEY=PRIOR",
+        required = true,
+        help_heading = "Calibration"
+    )]
+    fit: Vec<String>,
+    /// Predict the measured quantity over a range of the data's condition, e.g.
+    /// load=10N:1kN:log:30.
+    #[arg(long, value_name = "KEY=RANGE", help_heading = "Calibration")]
+    predict: Option<String>,
+    /// Add the model's own scatter against the 205 measurements to the error (validation).
+    #[arg(long, value_name = "validation", help_heading = "Calibration")]
+    model_error: Option<String>,
+    /// The MAP and its Laplace covariance only (no sampling).
+    #[arg(long, help_heading = "Calibration")]
+    map_only: bool,
+    /// Most steps of the sampler.
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 20_000,
+        help_heading = "Calibration"
+    )]
+    max_steps: usize,
+    /// Walkers of the sampler (default: the larger of 16 and four per parameter).
+    #[arg(long, value_name = "N", help_heading = "Calibration")]
+    walkers: Option<usize>,
+    /// Seed of the sampler.
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 0,
+        help_heading = "Calibration"
+    )]
+    seed: u64,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+/// Runs the command.
+pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
+    let case = args.case.spec()?;
+    let file = args.data.display().to_string();
+    let text = read_text(&args.data, MAX_DATA_FILE, "data file")?;
+    let data = calibrate::read_calibration_data(&text)
+        .map_err(|e| CliError::Input(format!("{file}: {e}")))?;
+    let fits = args
+        .fit
+        .iter()
+        .map(|f| {
+            f.split_once('=')
+                .map(|(k, p)| (k.trim().to_string(), p.trim().to_string()))
+                .ok_or_else(|| {
+                    CliError::Input(format!(
+                        "--fit {f:?}: expected KEY=PRIOR (e.g. vickers_c1=uniform:1GPa:10GPa)"
+                    ))
+                })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let predict = match &args.predict {
+        None => Vec::new(),
+        Some(p) => {
+            let (k, range) = p.split_once('=').ok_or_else(|| {
+                CliError::Input(format!(
+                    "--predict {p:?}: expected KEY=RANGE (load=10N:1kN:log:30)"
+                ))
+            })?;
+            let key = roughcontact::params::Key::parse(k.trim(), FrontEnd::Cli)
+                .or_else(|| roughcontact::params::Key::parse(k.trim(), FrontEnd::Toml))
+                .filter(|key| key.param == data.condition)
+                .ok_or_else(|| {
+                    CliError::Input(format!(
+                        "--predict {p:?}: the data vary {}: predict over it",
+                        data.condition.info().name
+                    ))
+                })?;
+            ranges::parse("--predict", Some(key), range.trim())?
+        }
+    };
+    let model_error = match args.model_error.as_deref() {
+        None => false,
+        Some("validation") => true,
+        Some(other) => {
+            return Err(CliError::Input(format!(
+                "--model-error {other:?}: the model error comes from the validation (validation)"
+            )))
+        }
+    };
+    let options = CalibrationOptions {
+        model_error,
+        mcmc: !args.map_only,
+        walkers: args.walkers,
+        max_steps: args.max_steps,
+        seed: args.seed,
+        predict,
+        ..CalibrationOptions::default()
+    };
+    let r = calibrate::calibrate(
+        &case,
+        &data,
+        &fits,
+        FrontEnd::Cli,
+        &options,
+        &Solver::default(),
+    )
+    .at(&case)?;
+    output::emit(&r, args.format.format)
+}

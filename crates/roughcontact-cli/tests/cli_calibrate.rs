@@ -1,0 +1,150 @@
+//! `roughcontact calibrate` through the real binary: a MAP fit on data the model made, and
+//! every kind of bad input refused with exit code 2 and a message naming it.
+
+mod common;
+use common::{bin, repo};
+
+use std::io::Write;
+
+fn data_file(text: &str) -> tempfile::NamedTempFile {
+    let mut f = tempfile::NamedTempFile::new().unwrap();
+    f.write_all(text.as_bytes()).unwrap();
+    f
+}
+
+/// R_j of the approximate model at c1 = 6.27 GPa (the case's own value), rounded to
+/// 5 digits: the MAP must come back near 6.27 GPa.
+fn model_data() -> String {
+    let mut text = String::from("load [N],joint_resistance [K/W]\n");
+    for load in ["10N", "30N", "100N", "300N"] {
+        let out = bin()
+            .args([
+                "thermal",
+                &repo("examples/table1-thermal.toml"),
+                "--model",
+                "approx",
+                "--load",
+                load,
+                "--format",
+                "json",
+            ])
+            .assert()
+            .success();
+        let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+        let r = v["joint_resistance"].as_f64().unwrap();
+        text.push_str(&format!("{},{r:.5e}\n", load.trim_end_matches('N')));
+    }
+    text
+}
+
+#[test]
+fn a_map_fit_on_the_models_own_output_finds_its_input() {
+    let data = data_file(&model_data());
+    let out = bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+            "--data",
+            data.path().to_str().unwrap(),
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--map-only",
+            "--predict",
+            "load=10N:1kN:log:3",
+            "--format",
+            "json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let c1 = &v["inputs"][0];
+    assert_eq!(
+        c1["key"], "--vickers-c1",
+        "keys as the front end spells them, as uncertainty does"
+    );
+    let map = c1["map"].as_f64().unwrap();
+    // 5 printed digits: the data are exact to 5e-6 relative; R_j ~ c1^0.9 or so, so the
+    // MAP is within 1e-3 of the truth even with the scatter fitted down to its floor.
+    assert!((map / 6.27e9 - 1.0).abs() < 1e-3, "{map}");
+    assert_eq!(v["prediction"].as_array().unwrap().len(), 3);
+    assert!(v["sampler"].is_null(), "--map-only samples nothing");
+}
+
+fn refused(args: &[&str], data: &str, needle: &str) {
+    let f = data_file(data);
+    let out = bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+        ])
+        .args(["--data", f.path().to_str().unwrap(), "--map-only"])
+        .args(args)
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(err.contains(needle), "expected {needle:?} in {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+const GOOD: &str = "load [N],joint_resistance [K/W]\n10,300\n20,200\n50,126\n100,85\n";
+
+#[test]
+fn bad_calibrations_are_refused_with_a_message_naming_the_fault() {
+    let fit = ["--fit", "vickers_c1=uniform:2GPa:12GPa"];
+    // data
+    refused(
+        &fit,
+        "load [N],joint_resistance [K/W]\n10,300\n10,200\n50,1\n",
+        "increase strictly",
+    );
+    refused(
+        &fit,
+        "load [N],joint_resistance [K/W]\n10,300\n20,NaN\n50,1\n",
+        "joint_resistance",
+    );
+    refused(
+        &fit,
+        "load [N],joint_resistance [K/W]\n10,300\n20,-2\n50,1\n",
+        "joint_resistance",
+    );
+    refused(
+        &fit,
+        "load [N],joint_resistance [K]\n10,300\n20,200\n50,1\n",
+        "not a unit",
+    );
+    refused(
+        &fit,
+        "weight [N],joint_resistance [K/W]\n10,300\n20,200\n",
+        "condition column",
+    );
+    refused(&fit, "load [N],joint_resistance [K/W]\n10,300\n", "point");
+    // fits
+    refused(&["--fit", "nonsense=uniform:1:2"], GOOD, "nonsense");
+    refused(&["--fit", "vickers_c1"], GOOD, "KEY=PRIOR");
+    refused(
+        &["--fit", "vickers_c1=uniform:-5GPa:-1GPa"],
+        GOOD,
+        "vickers_c1",
+    );
+    refused(&["--fit", "load=uniform:1N:5N"], GOOD, "load");
+    refused(
+        &["--fit", "gas_pressure=uniform:1torr:5torr"],
+        GOOD,
+        "gas-pressure",
+    );
+    // predict
+    refused(
+        &[fit[0], fit[1], "--predict", "gas_pressure=1torr:5torr:3"],
+        GOOD,
+        "predict",
+    );
+    refused(
+        &[fit[0], fit[1], "--model-error", "guess"],
+        GOOD,
+        "model-error",
+    );
+}
