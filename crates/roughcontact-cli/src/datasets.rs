@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use roughcontact::micro::AsperityModel;
+use roughcontact::report::held_out::{self, CalibrationValidation, HeldOutOptions, HeldOutRows};
 use roughcontact::validation::{self, ConformingValidation, GasValidation, ThermalValidation};
 use roughcontact::Solver;
 
@@ -75,6 +76,38 @@ pub fn conforming_validation(
             validation::validate_conforming(rows, &path.display().to_string(), solver, law, tick)
         },
     )
+}
+
+/// Reads a sphere-flat or flat-flat vacuum data file (told apart by its header) and runs
+/// the held-out calibration on it.
+pub fn calibration_validation(
+    path: &Path,
+    solver: &Solver,
+    options: &HeldOutOptions,
+) -> Result<CalibrationValidation, CliError> {
+    let text = read_text(path, MAX_DATA_FILE, "data file")?;
+    let file = path.display().to_string();
+    let header = text
+        .lines()
+        .find(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
+        .unwrap_or("");
+    let read_error = |e: validation::DataError| CliError::Input(format!("{file}: {e}"));
+    let run = |rows: HeldOutRows<'_>| {
+        held_out::validate_calibration(rows, &file, options, solver, &|| {})
+            .map_err(|e| CliError::from(e).within(&file))
+    };
+    if header.contains("force_N") {
+        let rows = validation::read_thermal_data(&text).map_err(read_error)?;
+        run(HeldOutRows::SphereFlat(&rows))
+    } else if header.contains("pressure_MPa") {
+        let rows = validation::read_conforming_data(&text).map_err(read_error)?;
+        run(HeldOutRows::FlatFlat(&rows))
+    } else {
+        Err(CliError::Input(format!(
+            "{file}: neither a sphere-flat file (a force_N column) nor a flat-flat one (a \
+             pressure_MPa column): see data/README.md"
+        )))
+    }
 }
 
 /// Reads and evaluates a data file of joints in a gas.

@@ -640,6 +640,114 @@ fn _uncertainty<'py>(
     Ok(out)
 }
 
+/// A calibration (see the Python wrapper): the report of `roughcontact calibrate --format
+/// json` from arrays of conditions, measurements and (optionally) their uncertainties.
+#[pyfunction]
+#[pyo3(signature = (condition, values, measured, data, std, fit, predict, model_error, map_only, walkers, max_steps, seed, **kwargs))]
+#[allow(clippy::too_many_arguments)]
+fn _calibrate<'py>(
+    py: Python<'py>,
+    condition: &str,
+    values: Vec<f64>,
+    measured: &str,
+    data: Vec<f64>,
+    std: Option<Vec<f64>>,
+    fit: &Bound<'py, PyDict>,
+    predict: Option<Vec<f64>>,
+    model_error: Option<String>,
+    map_only: bool,
+    walkers: Option<usize>,
+    max_steps: usize,
+    seed: u64,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use report::calibrate::{self as cal, CalibrationData, CalibrationOptions, CalibrationPoint};
+    let case = case_from(Command::Thermal, kwargs)?;
+    let names = |list: &[&str]| list.join(", ");
+    let param = cal::CONDITIONS
+        .iter()
+        .find(|p| p.info().name == condition)
+        .copied()
+        .ok_or_else(|| {
+            let all: Vec<&str> = cal::CONDITIONS.iter().map(|p| p.info().name).collect();
+            PyValueError::new_err(format!("condition = {condition:?}: one of {}", names(&all)))
+        })?;
+    let what = cal::Measured::ALL
+        .iter()
+        .find(|m| m.name() == measured)
+        .copied()
+        .ok_or_else(|| {
+            let all: Vec<&str> = cal::Measured::ALL.iter().map(|m| m.name()).collect();
+            PyValueError::new_err(format!("measured = {measured:?}: one of {}", names(&all)))
+        })?;
+    if data.len() != values.len() || std.as_ref().is_some_and(|s| s.len() != values.len()) {
+        return Err(PyValueError::new_err(format!(
+            "values, data and std must have one element per point: {} values, {} data{}",
+            values.len(),
+            data.len(),
+            std.as_ref()
+                .map_or(String::new(), |s| format!(", {} std", s.len()))
+        )));
+    }
+    let points = (0..values.len())
+        .map(|i| CalibrationPoint {
+            condition: values[i],
+            measured: data[i],
+            std: std.as_ref().map(|s| s[i]),
+        })
+        .collect();
+    let data = CalibrationData::new(param, what, points).map_err(param_error)?;
+    let mut fits = Vec::new();
+    for (k, v) in fit.iter() {
+        let name: String = k
+            .extract()
+            .map_err(|_| PyTypeError::new_err("fit: keys must be parameter names (str)"))?;
+        let prior: String = v.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "fit[{name:?}]: expected a prior as a string, e.g. \"uniform:1GPa:10GPa\""
+            ))
+        })?;
+        fits.push((name, prior));
+    }
+    let model_error = match model_error.as_deref() {
+        None => false,
+        Some("validation") => true,
+        Some(other) => {
+            return Err(PyValueError::new_err(format!(
+                "model_error = {other:?}: \"validation\" (the model's scatter against the 205 measurements) or None"
+            )))
+        }
+    };
+    let predict = predict.unwrap_or_default();
+    if let Some(x) = predict.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+        return Err(PyValueError::new_err(format!(
+            "predict: conditions must be finite and > 0, got {x}"
+        )));
+    }
+    let options = CalibrationOptions {
+        model_error,
+        mcmc: !map_only,
+        walkers,
+        max_steps,
+        seed,
+        predict,
+        ..CalibrationOptions::default()
+    };
+    let r = py
+        .detach(|| {
+            cal::calibrate(
+                &case,
+                &data,
+                &fits,
+                FrontEnd::Python,
+                &options,
+                default_solver(),
+            )
+        })
+        .map_err(solve_error)?;
+    to_python(py, &r)
+}
+
 /// First-order and total Sobol' indices of outputs `y` laid out as SALib lays a Saltelli
 /// design out without second order (`A`, `AB_1` .. `AB_d`, `B` per base point).
 #[pyfunction]
@@ -900,6 +1008,7 @@ fn _schemas() -> PyResult<String> {
 fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ConvergenceError", m.py().get_type::<ConvergenceError>())?;
     m.add_function(wrap_pyfunction!(_hertz, m)?)?;
+    m.add_function(wrap_pyfunction!(_calibrate, m)?)?;
     m.add_function(wrap_pyfunction!(_gas, m)?)?;
     m.add_function(wrap_pyfunction!(_materials, m)?)?;
     m.add_function(wrap_pyfunction!(_solve, m)?)?;

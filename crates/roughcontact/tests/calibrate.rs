@@ -152,3 +152,64 @@ fn a_data_file_is_read_in_its_headers_units() {
         read_calibration_data("load [N],macrocontact_radius [um]\n10,300\n5,600\n").unwrap_err();
     assert!(e.to_string().contains("increase strictly"), "{e}");
 }
+
+/// The fraction of `reps` seeded synthetic data sets (c1 = 6.27 GPa, 5 % noise given as
+/// each point's std) whose 90 % interval of c1 covers the truth; `interval` takes the
+/// report and gives (lower, upper).
+fn coverage(
+    reps: u64,
+    options: &CalibrationOptions,
+    interval: impl Fn(&roughcontact::report::calibrate::CalibrationReport) -> (f64, f64),
+) -> f64 {
+    let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
+    let covered = (0..reps)
+        .filter(|&seed| {
+            let data = synthetic(6.27e9, &LOADS, 0.05, 1000 + seed);
+            let options = CalibrationOptions {
+                seed,
+                ..options.clone()
+            };
+            let r = calibrate(
+                &case(),
+                &data,
+                &fits,
+                FrontEnd::Toml,
+                &options,
+                &Solver::default(),
+            )
+            .unwrap();
+            let (lo, hi) = interval(&r);
+            lo <= 6.27e9 && 6.27e9 <= hi
+        })
+        .count();
+    covered as f64 / reps as f64
+}
+
+/// 100 repetitions: a 90 % interval covers the truth 90 times in expectation, with a
+/// binomial standard deviation of 3; the bounds 80 and 97 are about 3.3 of them away.
+const COVERAGE_BOUNDS: (f64, f64) = (0.80, 0.97);
+
+#[test]
+fn laplace_90_percent_intervals_cover_the_truth_about_90_times_in_100() {
+    let options = CalibrationOptions {
+        mcmc: false,
+        ..CalibrationOptions::default()
+    };
+    let c = coverage(100, &options, |r| {
+        let c1 = &r.inputs[0];
+        let sd = c1.laplace_std.expect("a Laplace covariance");
+        (c1.map - 1.6449 * sd, c1.map + 1.6449 * sd)
+    });
+    println!("Laplace 90 % coverage: {c}");
+    assert!(c >= COVERAGE_BOUNDS.0 && c <= COVERAGE_BOUNDS.1, "{c}");
+}
+
+#[test]
+fn posterior_90_percent_intervals_cover_the_truth_about_90_times_in_100() {
+    let c = coverage(100, &CalibrationOptions::default(), |r| {
+        let p = r.inputs[0].posterior.expect("converged chains");
+        (p.p05, p.p95)
+    });
+    println!("posterior 90 % coverage: {c}");
+    assert!(c >= COVERAGE_BOUNDS.0 && c <= COVERAGE_BOUNDS.1, "{c}");
+}

@@ -8,7 +8,9 @@ use clap::{Args, Subcommand};
 use roughcontact::micro::AsperityModel;
 use roughcontact::Solver;
 
-use crate::datasets::{conforming_validation, gas_validation, thermal_validation};
+use crate::datasets::{
+    calibration_validation, conforming_validation, gas_validation, thermal_validation,
+};
 use crate::error::CliError;
 use crate::output::{self, FormatArgs};
 
@@ -27,6 +29,26 @@ enum ValidateWhat {
     Conforming(ThermalValidateArgs),
     /// Joints in a gas against measurements (e.g. data/gas-gap-conforming-song1989-digitised.csv).
     Gas(ThermalValidateArgs),
+    /// Calibration judged on held-out measurements: c1 fitted on each series' two lowest
+    /// loads (pressures), the rest predicted (a sphere-flat or a flat-flat vacuum file).
+    Calibration(CalibrationValidateArgs),
+}
+
+/// Arguments of `validate calibration`.
+#[derive(Debug, Args)]
+pub struct CalibrationValidateArgs {
+    /// The data file: sphere-flat (force_N, R_exp_K_W) or flat-flat (pressure_MPa,
+    /// h_measured_W_m2K) in a vacuum, columns as in data/README.md.
+    #[arg(value_name = "DATA.csv")]
+    data: PathBuf,
+    /// Bands from the Laplace normal of each series' MAP (no sampling; seconds).
+    #[arg(long)]
+    map_only: bool,
+    /// Seed of every series' sampler.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    seed: u64,
+    #[command(flatten)]
+    format: FormatArgs,
 }
 
 /// Arguments of `validate thermal` and `validate conforming`.
@@ -62,6 +84,14 @@ pub fn run(args: &ValidateArgs) -> Result<(), CliError> {
         }
         ValidateWhat::Conforming(a) => {
             let report = conforming_validation(&a.data, &Solver::default(), a.law()?)?;
+            output::emit(&report, a.format.format)
+        }
+        ValidateWhat::Calibration(a) => {
+            let options = roughcontact::report::held_out::HeldOutOptions {
+                mcmc: !a.map_only,
+                seed: a.seed,
+            };
+            let report = calibration_validation(&a.data, &Solver::default(), &options)?;
             output::emit(&report, a.format.format)
         }
         ValidateWhat::Gas(a) => {

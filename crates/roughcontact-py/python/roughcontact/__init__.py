@@ -373,6 +373,69 @@ def uncertainty(case=None, *, vary, input_correlation=None, percentiles=(5, 50, 
     return Result(data)
 
 
+def calibrate(case=None, *, condition, values, measured, data, fit, std=None, predict=None,
+              model_error=None, map_only=False, walkers=None, max_steps=20000, seed=0, **keywords):
+    """Inputs inferred from your own measurements, and predictions with bands.
+
+    ``condition`` names what the measurements vary (``"load"``, ``"pressure"``,
+    ``"gas_pressure"``, ``"temperature"``) and ``values`` its values (SI, strictly
+    increasing); ``measured`` names what was measured (``"joint_resistance"``,
+    ``"contact_conductance"``, ``"macrocontact_radius"``, ``"max_pressure"``) and ``data``
+    the measurements (SI), with ``std`` their standard uncertainties if known (else a
+    relative ``scatter`` is fitted). ``fit`` maps the fitted inputs to priors, as
+    :func:`uncertainty`'s ``vary`` writes them (``{"vickers_c1": "uniform:1GPa:10GPa",
+    "slope": "lognormal:0.1:0.03"}``; ``"scatter"`` sets the scatter's prior). The other
+    keywords are the case's, as for :func:`thermal`.
+
+    Returns a Result with the keys of ``roughcontact calibrate --format json``: ``inputs``
+    (``map``, ``laplace_std``, ``posterior`` with ``mean``, ``std``, ``p05``, ``p50``,
+    ``p95`` when the chains converged), ``sampler`` (split R-hat, effective samples,
+    autocorrelation times, acceptance, ``converged``), ``correlation``, ``fit`` (the
+    posterior predictive at the data) and ``prediction`` (at ``predict``, an array of
+    conditions), each band with ``map``, ``p05``, ``p25``, ``p50``, ``p75``, ``p95``.
+    ``map_only=True`` gives the MAP and its Laplace covariance alone (seconds). Seeded:
+    the same ``seed`` gives the same chains. Releases the GIL and uses all cores.
+    """
+    if case is not None and not isinstance(case, dict):
+        raise TypeError("case: expected a dict of keywords (or give them as keywords)")
+    case = {**(case or {}), **keywords}
+    if not isinstance(fit, dict):
+        raise TypeError("fit: expected a dict of parameter names to priors")
+    for name, arg in (("condition", condition), ("measured", measured)):
+        if not isinstance(arg, str):
+            raise TypeError(f"{name}: expected a name (str), got {arg!r}")
+    arrays = {"values": values, "data": data}
+    if std is not None:
+        arrays["std"] = std
+    flat = {}
+    for name, a in arrays.items():
+        a = _real(name, a)
+        if a.ndim != 1:
+            raise ValueError(f"{name}: expected a 1-D array, got {a.ndim} dimensions")
+        flat[name] = [float(x) for x in a]
+    if predict is not None:
+        p = _real("predict", predict)
+        if p.ndim != 1:
+            raise ValueError(f"predict: expected a 1-D array, got {p.ndim} dimensions")
+        predict = [float(x) for x in p]
+    if model_error is not None and not isinstance(model_error, str):
+        raise TypeError(f"model_error: expected \"validation\" or None, got {model_error!r}")
+    for name, arg in (("walkers", walkers), ("max_steps", max_steps), ("seed", seed)):
+        if arg is not None and not _is_integer(arg):
+            raise TypeError(f"{name}: expected an integer, got {arg!r}")
+        if arg is not None and arg < 0:
+            raise ValueError(f"{name} = {arg}: must be >= 0")
+    if not isinstance(map_only, (bool, np.bool_)):
+        raise TypeError(f"map_only: expected True or False, got {map_only!r}")
+    result = _roughcontact._calibrate(
+        condition, flat["values"], measured, flat["data"], flat.get("std"), fit, predict,
+        model_error, bool(map_only), walkers, int(max_steps), int(seed), **case,
+    )
+    for message in dict.fromkeys(_warnings(result)):
+        warnings.warn(message, RangeWarning, stacklevel=2)
+    return Result(result)
+
+
 def uncertainty_plan(case=None, *, vary, input_correlation=None, **keywords):
     """The plan of :func:`uncertainty` with these arguments, without evaluating it: a dict
     with ``rows`` (model evaluations: ``samples``, times ``inputs + 2`` with sensitivity),

@@ -26,6 +26,7 @@
 //! measured quantity at the data and at `predict`'s conditions (quantiles 5, 25, 50, 75,
 //! 95 % of the model at posterior draws with the error above added).
 
+use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -173,6 +174,72 @@ pub struct CalibrationData {
     pub points: Vec<CalibrationPoint>,
 }
 
+impl CalibrationData {
+    /// The data of `points` measuring `measured` against `condition` (one of
+    /// [`CONDITIONS`]), each value checked: conditions finite, positive and strictly
+    /// increasing, measurements and uncertainties finite and positive; a fault names the
+    /// point (`values[i]`, `data[i]`, `std[i]` as the front ends call the arrays).
+    pub fn new(
+        condition: Param,
+        measured: Measured,
+        points: Vec<CalibrationPoint>,
+    ) -> Result<Self, ParamError> {
+        if !CONDITIONS.contains(&condition) {
+            return Err(ParamError::invalid(
+                Name::Key(Key::effective(condition)),
+                f64::NAN,
+                format!(
+                    "is not a condition a calibration varies (one of {})",
+                    CONDITIONS.map(|p| p.info().name).join(", ")
+                ),
+            ));
+        }
+        let bad = |what: &'static str, value: f64, why: &str| {
+            ParamError::invalid(Name::Other(what), value, why.to_string())
+        };
+        for (i, p) in points.iter().enumerate() {
+            let at = |why: &str| format!("(point {i}) {why}");
+            if !(p.condition.is_finite() && p.condition > 0.0) {
+                return Err(bad("values", p.condition, &at("must be finite and > 0")));
+            }
+            if !(p.measured.is_finite() && p.measured > 0.0) {
+                return Err(bad("data", p.measured, &at("must be finite and > 0")));
+            }
+            if let Some(s) = p.std {
+                if !(s.is_finite() && s > 0.0) {
+                    return Err(bad("std", s, &at("must be finite and > 0")));
+                }
+            }
+        }
+        if let Some(i) = first_not_increasing(&points) {
+            return Err(bad(
+                "values",
+                points[i].condition,
+                &format!(
+                    "(point {i}) the conditions must increase strictly (a duplicated or \
+                     out-of-order {})",
+                    condition.info().name
+                ),
+            ));
+        }
+        Ok(Self {
+            condition,
+            measured,
+            points,
+        })
+    }
+}
+
+/// The first point whose condition does not exceed the one before it.
+fn first_not_increasing(points: &[CalibrationPoint]) -> Option<usize> {
+    points
+        .windows(2)
+        .position(|w| {
+            w[1].condition.partial_cmp(&w[0].condition) != Some(std::cmp::Ordering::Greater)
+        })
+        .map(|i| i + 1)
+}
+
 /// `name [unit]` of a header.
 fn name_and_unit(header: &str) -> Option<(&str, &str)> {
     let (name, rest) = header.split_once('[')?;
@@ -274,20 +341,18 @@ pub fn read_calibration_data(text: &str) -> Result<CalibrationData, DataError> {
     })?;
     let (condition, measured) = (rows[0].0, rows[0].1);
     let points: Vec<CalibrationPoint> = rows.into_iter().map(|r| r.2).collect();
-    for (i, w) in points.windows(2).enumerate() {
-        if w[1].condition.partial_cmp(&w[0].condition) != Some(std::cmp::Ordering::Greater) {
-            return Err(DataError {
-                line: i + 3,
-                column: Some(condition.info().name.to_string()),
-                message: format!(
-                    "the conditions must increase strictly down the file (a duplicated or \
-                     out-of-order {}: {} after {})",
-                    condition.info().name,
-                    w[1].condition,
-                    w[0].condition
-                ),
-            });
-        }
+    if let Some(i) = first_not_increasing(&points) {
+        return Err(DataError {
+            line: i + 2,
+            column: Some(condition.info().name.to_string()),
+            message: format!(
+                "the conditions must increase strictly down the file (a duplicated or \
+                 out-of-order {}: {} after {})",
+                condition.info().name,
+                points[i].condition,
+                points[i - 1].condition
+            ),
+        });
     }
     Ok(CalibrationData {
         condition,
@@ -339,6 +404,8 @@ const SCATTER_PRIOR: (f64, f64) = (0.005, 1.0);
 pub struct FittedInput {
     /// The key (or `scatter`).
     pub key: String,
+    /// The SI unit of its values (none for a dimensionless input or the scatter).
+    pub unit: Option<&'static str>,
     /// Its prior (before truncation to the key's physical range).
     pub prior: Distribution,
     /// The MAP value, SI.
@@ -609,17 +676,19 @@ pub fn calibrate(
         } else {
             0.0
         };
-        let mut sum = 0.0;
-        for (i, p) in points.iter().enumerate() {
-            let f = match probe(x, i) {
-                Ok(f) if f > 0.0 && f.is_finite() => f,
-                _ => return f64::NEG_INFINITY,
-            };
-            let var = rel_std[i] * rel_std[i] + ms2 + s2;
-            let r = p.measured.ln() - f.ln();
-            sum += -0.5 * r * r / var - 0.5 * var.ln();
-        }
-        sum - 0.5 * points.len() as f64 * (2.0 * std::f64::consts::PI).ln()
+        // the points in parallel (the MAP's simplex is sequential); the sum in order
+        let terms: Vec<f64> = (0..points.len())
+            .into_par_iter()
+            .map(|i| match probe(x, i) {
+                Ok(f) if f > 0.0 && f.is_finite() => {
+                    let var = rel_std[i] * rel_std[i] + ms2 + s2;
+                    let r = points[i].measured.ln() - f.ln();
+                    -0.5 * r * r / var - 0.5 * var.ln()
+                }
+                _ => f64::NEG_INFINITY,
+            })
+            .collect();
+        terms.iter().sum::<f64>() - 0.5 * points.len() as f64 * (2.0 * std::f64::consts::PI).ln()
     };
     let mut diagnostics = Diagnostics::default();
     let optimum = cal::map_point(&coords, &log_likelihood, 4000);
@@ -650,10 +719,21 @@ pub fn calibrate(
         let d = coords.dim();
         let walkers = options.walkers.unwrap_or((4 * d).max(16));
         let walkers = walkers + walkers % 2;
-        // start: a ball around the MAP in z, of the Laplace widths mapped to z (small)
-        let z_map = &optimum.z;
-        let spread: Vec<f64> = (0..d).map(|_| 1e-2).collect();
-        let start = cal::ball(z_map, &spread, walkers, options.seed);
+        // start: draws of the Laplace normal (so the warm-up has little to forget), or,
+        // without it, a small ball around the MAP in z
+        let start = match &laplace {
+            Some(cov) => {
+                let x0 = cal::normal_draws(&map, cov, walkers, options.seed, &|x| {
+                    coords.log_prior(x).is_finite()
+                });
+                if x0.len() == walkers {
+                    x0.iter().map(|x| coords.coordinates(x)).collect()
+                } else {
+                    cal::ball(&optimum.z, &vec![1e-2; d], walkers, options.seed)
+                }
+            }
+            None => cal::ball(&optimum.z, &vec![1e-2; d], walkers, options.seed),
+        };
         let log_p = |z: &[f64]| {
             let x = coords.values(z);
             let l = log_likelihood(&x);
@@ -664,9 +744,10 @@ pub fn calibrate(
         };
         let config = SamplerConfig {
             walkers,
-            batch: 200,
+            batch: 100,
             max_steps: options.max_steps,
             seed: options.seed,
+            de_share: cal::DE_SHARE,
         };
         let cancel = solver.cancel_token().cloned();
         let stop = || cancel.as_ref().is_some_and(|c| c.is_cancelled());
@@ -726,6 +807,7 @@ pub fn calibrate(
         .enumerate()
         .map(|(i, name)| FittedInput {
             key: name.clone(),
+            unit: key_list.get(i).and_then(Key::si_unit),
             prior: priors_all[i],
             map: map[i],
             laplace_std: laplace.as_ref().map(|c| c[i][i].sqrt()),

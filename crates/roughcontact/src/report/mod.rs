@@ -17,6 +17,7 @@
 
 pub mod calibrate;
 mod deterministic;
+pub mod held_out;
 mod types;
 mod uncertainty;
 pub mod validation;

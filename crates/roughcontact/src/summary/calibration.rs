@@ -1,9 +1,10 @@
 //! The readable summary of `calibrate`.
 
 use crate::report::calibrate::{Band, CalibrationReport};
+use crate::report::held_out::{CalibrationValidation, HeldOutStats};
 use roughcontact_core::diagnostics::Diagnostics;
 
-use super::{significant, Columns, Section, Summarise, Summary, Table};
+use super::{pressure, significant, with_unit, Columns, Section, Summarise, Summary, Table};
 
 impl Summarise for CalibrationReport {
     fn summary(&self) -> Summary {
@@ -29,10 +30,10 @@ impl Summarise for CalibrationReport {
         );
         for i in &self.inputs {
             let p = i.posterior;
-            let v = |x: Option<f64>| x.map_or("-".to_string(), |x| significant(x, 4));
+            let v = |x: Option<f64>| x.map_or("-".to_string(), |x| with_unit(x, i.unit));
             c.row(vec![
                 i.key.clone(),
-                significant(i.map, 5),
+                with_unit(i.map, i.unit),
                 v(i.laplace_std),
                 v(p.map(|p| p.mean)),
                 v(p.map(|p| p.std)),
@@ -123,5 +124,89 @@ impl Summarise for CalibrationReport {
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
+    }
+}
+
+impl Summarise for CalibrationValidation {
+    fn summary(&self) -> Summary {
+        let pct = |x: f64| format!("{:.1} %", 100.0 * x);
+        let mut sections = vec![Section::text(format!(
+            "Held-out calibration on {}: {} fitted on the {} lowest {}s of every series with at \
+             least {} points, the rest predicted ({})\n\n",
+            self.data,
+            self.fitted,
+            self.calibrated_on,
+            self.condition,
+            crate::report::held_out::MIN_SERIES_POINTS,
+            if self.sampled {
+                "posterior bands"
+            } else {
+                "Laplace bands"
+            },
+        ))];
+        let mut c = Columns::new(
+            &[
+                "series",
+                "points",
+                "error s",
+                "c1 given",
+                "c1 fitted [GPa]",
+                "RMS before",
+                "RMS after",
+                "in 90 %",
+            ],
+            &[28, 7, 9, 11, 18, 11, 11, 8],
+        );
+        for s in &self.series {
+            let st = HeldOutStats::of_series(s);
+            c.row(vec![
+                s.series.clone(),
+                s.points.to_string(),
+                format!("{:.3}", s.error),
+                pressure(s.given_c1),
+                match s.c1_std {
+                    Some(sd) => format!(
+                        "{} ± {}",
+                        significant(s.map_c1 / 1e9, 3),
+                        significant(sd / 1e9, 2)
+                    ),
+                    None => pressure(s.map_c1),
+                },
+                pct(st.uncalibrated.rms_relative_error),
+                pct(st.calibrated.rms_relative_error),
+                format!(
+                    "{}/{}",
+                    (st.inside_90 * st.points as f64).round(),
+                    st.points
+                ),
+            ]);
+        }
+        sections.push(c.into());
+        let o = &self.overall;
+        let mut t = Table::new("\nAll held-out points");
+        t.row("held-out points", o.points.to_string())
+            .row(
+                "RMS error, uncalibrated",
+                pct(o.uncalibrated.rms_relative_error),
+            )
+            .row(
+                "RMS error, calibrated",
+                pct(o.calibrated.rms_relative_error),
+            )
+            .row(
+                "mean error, uncalibrated / calibrated",
+                format!(
+                    "{} / {}",
+                    pct(o.uncalibrated.mean_relative_error),
+                    pct(o.calibrated.mean_relative_error)
+                ),
+            )
+            .row("inside the 50 % band", pct(o.inside_50))
+            .row("inside the 90 % band", pct(o.inside_90));
+        sections.push(t.into());
+        Summary::of(sections)
+    }
+    fn diagnostics(&self) -> Vec<&Diagnostics> {
+        Vec::new()
     }
 }

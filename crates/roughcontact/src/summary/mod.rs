@@ -154,6 +154,19 @@ pub fn area(m2: f64) -> String {
     scaled(m2, &[("m^2", 1.0), ("mm^2", 1e-6), ("um^2", 1e-12)])
 }
 
+/// A value in `si_unit` with a readable prefix where the unit has a family here (m, Pa,
+/// N, m^2), else the number and the unit.
+pub fn with_unit(value: f64, si_unit: Option<&str>) -> String {
+    match si_unit {
+        Some("m") => length(value),
+        Some("Pa") => pressure(value),
+        Some("N") => force(value),
+        Some("m^2") => area(value),
+        Some(u) => format!("{} {u}", significant(value, 5)),
+        None => significant(value, 5),
+    }
+}
+
 /// A two-column table with a title (or none: a text section before it is its heading).
 #[derive(Debug, Default, Clone, PartialEq)]
 pub struct Table {
