@@ -33,8 +33,9 @@ venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
 # test-only references: CoolProp (gas properties), SALib (Sobol' indices), dask[distributed]
-# (chunks of uncertainty runs and sweeps on a local cluster)
-"$venv/bin/pip" install --quiet pytest maturin CoolProp SALib "dask[distributed]"
+# (chunks of uncertainty runs and sweeps on a local cluster), emcee (the calibration
+# sampler's reference)
+"$venv/bin/pip" install --quiet pytest maturin CoolProp SALib "dask[distributed]" emcee
 "$venv/bin/pip" install --quiet ./crates/roughcontact-py
 ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
 "$venv/bin/python" examples/python_table1_fig5.py >/dev/null

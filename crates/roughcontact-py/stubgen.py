@@ -40,7 +40,10 @@ class Result:
 
 FUNCTIONS = [("hertz", "HertzReport"), ("solve", "SolveReport"), ("thermal", "ThermalOutcome"),
              ("compare", "CompareReport"), ("gas", "GasReport"), ("uncertainty", "UncertaintyReport"),
-             ("deterministic", "DeterministicReport")]
+             ("deterministic", "DeterministicReport"), ("calibrate", "CalibrationReport")]
+
+# The parameter table's command whose keywords a function takes, where it is not its own.
+PARAMS_OF = {"calibrate": "thermal"}
 
 # Keywords a function takes before the case's (not parameters of the table).
 LEADING = {
@@ -48,6 +51,10 @@ LEADING = {
     "uncertainty": "vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., "
                    "percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., "
                    "chunks: Optional[list[str]] = ..., ",
+    "calibrate": "condition: str, values: ArrayLike, measured: str, data: ArrayLike, "
+                 "fit: dict[str, str], std: Optional[ArrayLike] = ..., predict: Optional[ArrayLike] = ..., "
+                 "model_error: Optional[str] = ..., map_only: bool = ..., walkers: Optional[int] = ..., "
+                 "max_steps: int = ..., seed: int = ..., ",
 }
 
 TAIL = '''
@@ -169,10 +176,10 @@ def generate():
         out.append(f"{name} = {alias}")
     for function, result in FUNCTIONS:
         keywords = ", ".join(f"{p['python']}: Optional[{keyword_type(p['kind'], p['choices'])}] = ..."
-                             for p in _roughcontact._params(function))
+                             for p in _roughcontact._params(PARAMS_OF.get(function, function)))
         lead = LEADING.get(function, "")
         returns = f"Union[{result}, str]" if function == "uncertainty" else result
-        positional = "case: Optional[dict[str, Any]] = ..., " if function == "uncertainty" else ""
+        positional = "case: Optional[dict[str, Any]] = ..., " if function in ("uncertainty", "calibrate") else ""
         out.append(f"def {function}({positional}*, {lead}{keywords}) -> {returns}: ...")
     out.append(TAIL.rstrip())
     return "\n".join(out) + "\n"

@@ -148,3 +148,34 @@ fn bad_calibrations_are_refused_with_a_message_naming_the_fault() {
         "model-error",
     );
 }
+
+#[test]
+fn validate_calibration_holds_out_all_but_each_series_two_lowest_pressures() {
+    let out = bin()
+        .args([
+            "validate",
+            "calibration",
+            &repo("data/conforming-vacuum-hegazy1985.csv"),
+            "--map-only",
+            "--format",
+            "json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(v["command"], "validate calibration");
+    assert_eq!(v["condition"], "pressure");
+    // Hegazy's nine specimen pairs of 23 points: 9 x 21 held out
+    assert_eq!(v["series"].as_array().unwrap().len(), 9);
+    assert_eq!(v["overall"]["points"], 189);
+    let inside = v["overall"]["inside_90"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&inside));
+    // a file of neither kind is refused naming what it lacks
+    let f = data_file("a,b\n1,2\n");
+    let out = bin()
+        .args(["validate", "calibration", f.path().to_str().unwrap()])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(err.contains("force_N") && err.contains("pressure_MPa"), "{err}");
+}

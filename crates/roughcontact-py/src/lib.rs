@@ -999,6 +999,7 @@ fn _schemas() -> PyResult<String> {
         "GasReport": schemars::schema_for!(report::GasReport),
         "UncertaintyReport": schemars::schema_for!(report::UncertaintyReport),
         "DeterministicReport": schemars::schema_for!(report::DeterministicReport),
+        "CalibrationReport": schemars::schema_for!(report::calibrate::CalibrationReport),
     });
     serde_json::to_string(&schemas).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }

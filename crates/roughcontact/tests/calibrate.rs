@@ -213,3 +213,144 @@ fn posterior_90_percent_intervals_cover_the_truth_about_90_times_in_100() {
     println!("posterior 90 % coverage: {c}");
     assert!(c >= COVERAGE_BOUNDS.0 && c <= COVERAGE_BOUNDS.1, "{c}");
 }
+
+mod held_out {
+    use roughcontact::report::held_out::{validate_calibration, HeldOutOptions, HeldOutRows};
+    use roughcontact::report::validation::{
+        read_conforming_data, read_thermal_data, validate_thermal,
+    };
+    use roughcontact::Solver;
+
+    const HEGAZY: &str = include_str!("../../../data/conforming-vacuum-hegazy1985.csv");
+
+    fn map_only() -> HeldOutOptions {
+        HeldOutOptions {
+            mcmc: false,
+            seed: 0,
+        }
+    }
+
+    #[test]
+    fn the_sphere_flat_series_and_their_uncalibrated_errors_are_the_validations() {
+        let rows = read_thermal_data(roughcontact::report::validation::THERMAL_DATA).unwrap();
+        let solver = Solver::default();
+        let v = validate_calibration(
+            HeldOutRows::SphereFlat(&rows),
+            "205",
+            &map_only(),
+            &solver,
+            &|| {},
+        )
+        .unwrap();
+        // 20 of the 35 series have five points or more: 150 points, 110 held out
+        assert_eq!(v.series.len(), 20);
+        assert_eq!(v.overall.points, 110);
+        // the uncalibrated model on every held-out point is validate thermal's full model
+        let t = validate_thermal(
+            &rows,
+            "205",
+            &solver,
+            roughcontact::micro::AsperityModel::Plastic,
+            &|| {},
+        )
+        .unwrap();
+        for s in &v.series {
+            // the held-out points are the series' highest loads, two kept back
+            assert_eq!(s.held_out.len(), s.points - 2);
+            for p in &s.held_out {
+                let q = t.points.iter().find(|q| q.case_id == p.case_id).unwrap();
+                assert_eq!(Some(p.uncalibrated), q.full, "{}", p.case_id);
+                assert_eq!(p.measured, q.measured);
+                assert!(p.p05 < p.p25 && p.p25 < p.p75 && p.p75 < p.p95);
+            }
+            // each series' error comes from the others: near the pooled value, not equal
+            assert!(s.error > 0.05 && s.error < 0.3, "{}: {}", s.series, s.error);
+        }
+    }
+
+    /// A flat-flat file made by the model itself: each series' c1 off the file's value by
+    /// a known factor, 5 % log-normal noise on h.
+    fn synthetic_flat_file() -> String {
+        let rows = read_conforming_data(HEGAZY).unwrap();
+        let solver = Solver::default();
+        let mut text = String::from(
+            "case_id,sigma_eff_um,slope_eff,pressure_MPa,c1_GPa,c2,k_s_W_mK,E_eff_GPa,h_measured_W_m2K\n",
+        );
+        let factors = [0.7, 0.8, 0.9, 1.1, 1.2, 1.3, 1.4, 0.75, 1.25];
+        let mut series: Vec<String> = Vec::new();
+        for (i, r) in rows.iter().enumerate() {
+            let s = r.specimen();
+            if !series.contains(&s) {
+                series.push(s.clone());
+            }
+            let k = series.iter().position(|x| *x == s).unwrap();
+            let mut case = r.case.clone();
+            let c1 = case.get(roughcontact::Param::VickersC1).unwrap();
+            case.set(roughcontact::Param::VickersC1, c1 * factors[k])
+                .unwrap();
+            let h = roughcontact::report::calibrate::Measured::ContactConductance
+                .evaluate(&case, &solver)
+                .unwrap();
+            let h = h * (0.05 * super::noise(77, i as u64)).exp();
+            let get = |p| case.get(p).unwrap();
+            use roughcontact::Param as P;
+            text.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{}\n",
+                r.case_id,
+                get(P::Roughness) * 1e6,
+                get(P::Slope),
+                r.pressure_mpa,
+                c1 / 1e9,
+                get(P::VickersC2),
+                get(P::Conductivity),
+                get(P::Modulus) / 1e9,
+                h
+            ));
+        }
+        text
+    }
+
+    #[test]
+    fn on_data_the_model_made_the_held_out_bands_cover_about_90_percent() {
+        let rows = read_conforming_data(&synthetic_flat_file()).unwrap();
+        let v = validate_calibration(
+            HeldOutRows::FlatFlat(&rows),
+            "synthetic",
+            &map_only(),
+            &Solver::default(),
+            &|| {},
+        )
+        .unwrap();
+        println!("{:?}", v.overall);
+        // each series' c1 is recovered within 3 of its stated sds (the factors above)
+        let factors = [0.7, 0.8, 0.9, 1.1, 1.2, 1.3, 1.4, 0.75, 1.25];
+        for (s, f) in v.series.iter().zip(factors) {
+            let sd = s.c1_std.unwrap();
+            assert!(
+                (s.map_c1 - f * s.given_c1).abs() < 3.0 * sd,
+                "{}: {s:?}",
+                s.series
+            );
+            // the error from the other series is the noise (5 %) with its own error
+            assert!((s.error - 0.05).abs() < 0.01, "{}", s.error);
+        }
+        // calibration removes the offsets: the held-out RMS falls to near the noise
+        assert!(
+            v.overall.uncalibrated.rms_relative_error > 0.15,
+            "{:?}",
+            v.overall
+        );
+        assert!(
+            v.overall.calibrated.rms_relative_error < 0.08,
+            "{:?}",
+            v.overall
+        );
+        // 189 held-out points, but nine series share each c1's error: the coverage's
+        // spread is wider than a binomial's; 80-97 % as in the seeded repetitions
+        assert!(
+            v.overall.inside_90 > 0.80 && v.overall.inside_90 < 0.97,
+            "{:?}",
+            v.overall
+        );
+    }
+}

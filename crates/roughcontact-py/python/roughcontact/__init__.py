@@ -42,6 +42,7 @@ __all__ = [
     "gas",
     "sweep",
     "solve_batch",
+    "calibrate",
     "materials",
     "surface",
     "uncertainty",

@@ -394,6 +394,8 @@ impl Default for CalibrationOptions {
     }
 }
 
+/// The name of the fitted inputs' list in messages (`--fit`, `fit`).
+pub const FIT: &str = "fit";
 /// The name of the fitted relative scatter.
 pub const SCATTER: &str = "scatter";
 /// The scatter's prior when none is given: uniform on 0.5 % to 100 %.
@@ -528,7 +530,18 @@ fn priors(
             scatter = Some((d, Truncated::new(Name::Other(SCATTER), d, support)?));
             continue;
         }
-        let key = crate::case::uncertainty::vary_key(name, evaluate, front_end)?;
+        // a name that cannot vary is refused as uncertainty refuses it, but as a fit
+        let key =
+            crate::case::uncertainty::vary_key(name, evaluate, front_end).map_err(|e| match e {
+                ParamError::Unreadable { text, why, .. } => ParamError::Unreadable {
+                    param: Name::Other(FIT),
+                    text,
+                    why: why
+                        .replace("can vary", "can be fitted")
+                        .replace("can:", "can be:"),
+                },
+                other => other,
+            })?;
         if keys
             .iter()
             .any(|(k, _, _): &(Key, Distribution, Truncated)| *k == key)

@@ -1,0 +1,152 @@
+"""rc.calibrate: the sampler against emcee (a test-only reference from PyPI) on the same
+posterior, the MAP-only answer, and bad input raising ValueError/TypeError. emcee is
+installed by scripts/test.sh (the package needs only numpy)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import roughcontact as rc
+
+TABLE1 = dict(
+    radius="25mm",
+    roughness="1.41um",
+    slope=0.107,
+    modulus="112.1GPa",
+    vickers_c1="6.27GPa",
+    vickers_c2=-0.15,
+    conductivity="16.6W/mK",
+    body_radius="12.5mm",
+    model="approx",
+)
+LOADS = np.array([10.0, 20.0, 50.0, 100.0, 200.0, 500.0])
+C1 = 6.27e9
+PRIOR_C1 = (2e9, 12e9)
+PRIOR_SCATTER = (0.005, 1.0)
+
+
+def joint_resistance(c1, load):
+    return rc.thermal(**{**TABLE1, "vickers_c1": float(c1), "load": float(load)}).joint_resistance
+
+
+def synthetic(seed=3, rel=0.08):
+    rng = np.random.default_rng(seed)
+    r = np.array([joint_resistance(C1, f) for f in LOADS])
+    return r * np.exp(rel * rng.standard_normal(len(LOADS)))
+
+
+def test_the_sampler_agrees_with_emcee_on_the_same_posterior():
+    emcee = pytest.importorskip("emcee")
+    data = synthetic()
+    ours = rc.calibrate(
+        TABLE1,
+        condition="load",
+        values=LOADS,
+        measured="joint_resistance",
+        data=data,
+        fit={"vickers_c1": "uniform:2GPa:12GPa"},
+        seed=1,
+    )
+    assert ours.sampler["converged"]
+    # the same posterior for emcee: uniform priors on c1 and the scatter (the scatter's
+    # default prior), the error normal in ln R with variance scatter^2; the model on a
+    # fine grid of ln c1 (linear interpolation in ln R: its error, about 1e-7, is far
+    # below the Monte Carlo error)
+    grid = np.exp(np.linspace(math.log(PRIOR_C1[0]), math.log(PRIOR_C1[1]), 801))
+    table = np.log([[joint_resistance(c, f) for f in LOADS] for c in grid])
+    ln_data = np.log(data)
+
+    def log_prob(theta):
+        c1, s = theta[:, 0], theta[:, 1]
+        inside = (c1 >= PRIOR_C1[0]) & (c1 <= PRIOR_C1[1]) & (s >= PRIOR_SCATTER[0]) & (s <= PRIOR_SCATTER[1])
+        c1 = np.clip(c1, *PRIOR_C1)
+        s = np.clip(s, *PRIOR_SCATTER)
+        ln_model = np.stack(
+            [np.interp(np.log(c1), np.log(grid), table[:, j]) for j in range(len(LOADS))], axis=1
+        )
+        r = ln_data[None, :] - ln_model
+        ll = (-0.5 * r**2 / s[:, None] ** 2 - np.log(s)[:, None] - 0.5 * math.log(2 * math.pi)).sum(axis=1)
+        return np.where(inside, ll, -np.inf)
+
+    walkers = 32
+    rng = np.random.default_rng(0)
+    start = np.column_stack([rng.uniform(5e9, 8e9, walkers), rng.uniform(0.05, 0.2, walkers)])
+    sampler = emcee.EnsembleSampler(walkers, 2, log_prob, vectorize=True)
+    sampler.random_state = np.random.RandomState(0).get_state()
+    sampler.run_mcmc(start, 6000)
+    tau = sampler.get_autocorr_time(discard=1000)
+    chain = sampler.get_chain(discard=1000, flat=True)
+    ess_emcee = chain.shape[0] / tau
+    for i, item in enumerate(ours.inputs):
+        mine = item["posterior"]
+        ess_ours = ours.sampler["effective_samples"][i]
+        x = chain[:, i]
+        ref_mean, ref_sd = x.mean(), x.std()
+        # Monte Carlo errors: of a mean sd / sqrt(ESS); of an sd sqrt(mu4 - sd^4) / (2 sd
+        # sqrt(ESS)) (the delta method on the variance: the scatter's posterior has a long
+        # right tail, so its fourth moment, not a Gaussian's 3 sd^4, sets it); both
+        # samplers' added; 4 of them is the bound
+        mu4 = ((x - ref_mean) ** 4).mean()
+        se_mean = ref_sd * math.sqrt(1 / ess_ours + 1 / ess_emcee[i])
+        se_sd = math.sqrt(mu4 - ref_sd**4) / (2 * ref_sd) * math.sqrt(1 / ess_ours + 1 / ess_emcee[i])
+        print(item["key"], mine["mean"], ref_mean, se_mean, mine["std"], ref_sd, se_sd, ess_ours, ess_emcee[i])
+        assert abs(mine["mean"] - ref_mean) < 4 * se_mean, (item["key"], mine, ref_mean, se_mean)
+        assert abs(mine["std"] - ref_sd) < 4 * se_sd, (item["key"], mine, ref_sd, se_sd)
+
+
+def test_the_map_only_answer_and_its_bands():
+    data = synthetic(seed=5, rel=0.05)
+    r = rc.calibrate(
+        TABLE1,
+        condition="load",
+        values=LOADS,
+        measured="joint_resistance",
+        data=data,
+        std=0.05 * data,
+        fit={"vickers_c1": "uniform:2GPa:12GPa"},
+        predict=[30.0, 300.0],
+        map_only=True,
+    )
+    c1 = r.inputs[0]
+    assert c1["key"] == "vickers_c1" and c1["unit"] == "Pa"
+    assert abs(c1["map"] - C1) < 3 * c1["laplace_std"]
+    assert r.sampler is None
+    assert len(r.prediction) == 2
+    for b in r.prediction:
+        assert b["p05"] < b["p50"] < b["p95"]
+
+
+@pytest.mark.parametrize(
+    "change, error, words",
+    [
+        (dict(values=[10.0, 10.0, 50.0]), ValueError, "increase strictly"),
+        (dict(data=[1.0, -1.0, 2.0]), ValueError, "data"),
+        (dict(data=[1.0, float("nan"), 2.0]), ValueError, "data"),
+        (dict(data=[1.0, 2.0]), ValueError, "one element per point"),
+        (dict(condition="weight"), ValueError, "condition"),
+        (dict(measured="temperature_drop"), ValueError, "measured"),
+        (dict(fit={"vickers_c1": 5e9}), TypeError, "prior as a string"),
+        (dict(fit={"nonsense": "uniform:1:2"}), ValueError, "fit: cannot read \"nonsense\""),
+        (dict(fit={"vickers_c1": "uniform:-5GPa:-1GPa"}), ValueError, "vickers_c1"),
+        (dict(fit="vickers_c1"), TypeError, "fit"),
+        (dict(model_error="guess"), ValueError, "model_error"),
+        (dict(seed=-1), ValueError, "seed"),
+        (dict(values=[[10.0, 20.0, 50.0]]), ValueError, "1-D"),
+    ],
+)
+def test_bad_calibrations_raise_naming_the_fault(change, error, words):
+    args = dict(
+        condition="load",
+        values=[10.0, 20.0, 50.0],
+        measured="joint_resistance",
+        data=[300.0, 200.0, 126.0],
+        std=[15.0, 10.0, 6.0],
+        fit={"vickers_c1": "uniform:2GPa:12GPa"},
+        map_only=True,
+    )
+    args.update(change)
+    if "data" in change and "std" not in change:
+        args["std"] = None
+    with pytest.raises(error, match=words):
+        rc.calibrate(TABLE1, **args)
