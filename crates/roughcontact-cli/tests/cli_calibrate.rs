@@ -177,5 +177,65 @@ fn validate_calibration_holds_out_all_but_each_series_two_lowest_pressures() {
         .assert()
         .code(2);
     let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
-    assert!(err.contains("force_N") && err.contains("pressure_MPa"), "{err}");
+    assert!(
+        err.contains("force_N") && err.contains("pressure_MPa"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_chains_are_written_whole_with_every_step_of_every_walker() {
+    let data = data_file(&model_data());
+    let dir = tempfile::tempdir().unwrap();
+    let chains = dir.path().join("chains.csv");
+    let out = bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+            "--data",
+            data.path().to_str().unwrap(),
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--chains",
+            chains.to_str().unwrap(),
+            "--format",
+            "json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let s = &v["sampler"];
+    let text = std::fs::read_to_string(&chains).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "step,walker,warmup,vickers_c1,scatter,log_posterior"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let (steps, walkers) = (s["steps"].as_u64().unwrap(), s["walkers"].as_u64().unwrap());
+    assert_eq!(rows.len() as u64, steps * walkers);
+    let warm = rows.iter().filter(|r| r[2] > 0.5).count() as u64;
+    assert_eq!(warm, s["warmup"].as_u64().unwrap() * walkers);
+    // the posterior mean is the mean of the kept rows
+    let kept: Vec<f64> = rows.iter().filter(|r| r[2] < 0.5).map(|r| r[3]).collect();
+    let mean = kept.iter().sum::<f64>() / kept.len() as f64;
+    let reported = v["inputs"][0]["posterior"]["mean"].as_f64().unwrap();
+    assert!((mean / reported - 1.0).abs() < 1e-9, "{mean} vs {reported}");
+    // --map-only has no chains to write: refused before any work
+    bin()
+        .args(["calibrate", &repo("examples/table1-thermal.toml"), "--data"])
+        .arg(data.path())
+        .args([
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--map-only",
+            "--chains",
+        ])
+        .arg(&chains)
+        .assert()
+        .code(2);
 }

@@ -65,12 +65,21 @@ pub struct CalibrateArgs {
         help_heading = "Calibration"
     )]
     seed: u64,
+    /// Write every step of every walker (warm-up included) to this CSV: step, walker,
+    /// warmup (1 or 0), the fitted inputs (SI), log_posterior.
+    #[arg(long, value_name = "FILE.csv", help_heading = "Calibration")]
+    chains: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
 }
 
 /// Runs the command.
 pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
+    if args.map_only && args.chains.is_some() {
+        return Err(CliError::Input(
+            "--chains: --map-only samples no chains (drop one of the two)".into(),
+        ));
+    }
     let case = args.case.spec()?;
     let file = args.data.display().to_string();
     let text = read_text(&args.data, MAX_DATA_FILE, "data file")?;
@@ -136,5 +145,29 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         &Solver::default(),
     )
     .at(&case)?;
+    if let Some(path) = &args.chains {
+        if let Some(table) = &r.chains {
+            output::file::write_whole(path, chains_csv(table).as_bytes())?;
+        }
+    }
     output::emit(&r, args.format.format)
+}
+
+/// The chains as CSV (full precision).
+fn chains_csv(t: &calibrate::ChainTable) -> String {
+    let mut out = String::from("step,walker,warmup");
+    for n in &t.names {
+        out.push(',');
+        // the key as --fit and the case file name it
+        out.push_str(&n.trim_start_matches("--").replace('-', "_"));
+    }
+    out.push_str(",log_posterior\n");
+    for (step, walker, values, lp) in &t.rows {
+        out.push_str(&format!("{step},{walker},{}", u8::from(*step < t.warmup)));
+        for v in values {
+            out.push_str(&format!(",{v:e}"));
+        }
+        out.push_str(&format!(",{lp:e}\n"));
+    }
+    out
 }

@@ -97,6 +97,24 @@ class ApproxReport(Result):
     profile: ApproxProfile
     """Pressure profile on [0, 1.5 a_L]."""
 
+class Band(Result):
+    condition: float
+    """The condition, SI."""
+    measured: Optional[float]
+    """The measurement there, if it is a data point."""
+    map: float
+    """The model at the MAP."""
+    p05: float
+    """5 %."""
+    p25: float
+    """25 %."""
+    p50: float
+    """50 %."""
+    p75: float
+    """75 %."""
+    p95: float
+    """95 %."""
+
 class BothReport(Result):
     command: str
     """"solve"."""
@@ -108,6 +126,48 @@ class BothReport(Result):
     """The approximate model."""
     relative_difference: Differences
     """approx / full - 1."""
+
+class CalibrationPoint(Result):
+    condition: float
+    """The condition's value, SI."""
+    measured: float
+    """The measurement, SI."""
+    std: Optional[float]
+    """Its standard uncertainty, SI."""
+
+class CalibrationReport(Result):
+    command: str
+    """"calibrate"."""
+    measured: Literal["joint_resistance", "contact_conductance", "macrocontact_radius", "max_pressure"]
+    """The quantity measured."""
+    condition: str
+    """The condition varied (its key)."""
+    points: list[CalibrationPoint]
+    """The data points."""
+    inputs: list[FittedInput]
+    """The fitted inputs."""
+    map_log_posterior: float
+    """The log posterior density at the MAP (inputs' own units)."""
+    map_evaluations: int
+    """Model evaluations (whole data sets) of the MAP search."""
+    laplace_correlation: Optional[list[FloatArray]]
+    """The Laplace correlation matrix (none where the Laplace covariance is not)."""
+    sampler: Optional[Diagnostics]
+    """The sampler's diagnostics (none without sampling)."""
+    correlation: Optional[list[FloatArray]]
+    """The posterior correlation matrix (converged chains only)."""
+    model_scatter: Optional[float]
+    """The model's scatter added to the error (ln), if asked for."""
+    fit: list[Band]
+    """The posterior predictive at the data's conditions (the fit and its bands)."""
+    prediction: list[Band]
+    """The posterior predictive at the conditions asked for."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
 
 class CompareReport(Result):
     command: str
@@ -137,7 +197,7 @@ class ConformingReport(Result):
     input: FlatInput
     """The inputs."""
     asperity_model: Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]
-    """The microcontact law: `plastic` (CMY, the joint's own mechanics) or `elastoplastic` (the summits' mechanics; the elastic law's flat joint is solved with the plastic mechanics, its conductance Mikic's)."""
+    """The microcontact law: `plastic` (CMY, the joint's own mechanics), `elastoplastic` or `kogut_etsion` (the summits' mechanics); the elastic law's flat joint is solved with the plastic mechanics, its conductance Mikic's."""
     hardness: Optional[Any]
     """The microhardness as given."""
     hardness_method: Literal["implicit", "explicit"]
@@ -161,7 +221,7 @@ class ConformingReport(Result):
     microcontact_count: Optional[float]
     """Number of microcontacts n_s A_a, if the area is known."""
     regimes: Optional[Regimes]
-    """The microcontacts by regime (shares of their number and of the load: elastic, elastic-plastic, fully plastic) for the elastic-plastic summits; `null` otherwise."""
+    """The microcontacts by regime (shares of their number and of the load: elastic, elastic-plastic, fully plastic) for elastic-plastic summits; `null` otherwise."""
     plasticity_index: Optional[float]
     """Mikic's plasticity index H_mic / (E' m) (of the plastic mechanics' microhardness), if the modulus is given."""
     deformation: Optional[Literal["plastic", "ambiguous", "elastic"]]
@@ -275,6 +335,24 @@ class DiagnosticRecord(Result):
     message: str
     """The message."""
 
+class Diagnostics(Result):
+    steps: int
+    """Steps run."""
+    warmup: int
+    """Steps discarded as warm-up (the first quarter)."""
+    walkers: int
+    """Walkers."""
+    rhat: FloatArray
+    """Split R-hat per parameter."""
+    autocorrelation_time: FloatArray
+    """Integrated autocorrelation time per parameter, steps."""
+    effective_samples: FloatArray
+    """Effective sample size per parameter."""
+    acceptance: float
+    """Fraction of proposals accepted."""
+    converged: bool
+    """Whether every criterion holds (module docs)."""
+
 class Differences(Result):
     max_pressure: float
     """Of P0."""
@@ -320,6 +398,20 @@ class Failures(Result):
     """Failed rows."""
     causes: list[FailureCause]
     """By cause: how many and the first message."""
+
+class FittedInput(Result):
+    key: str
+    """The key (or `scatter`)."""
+    unit: Optional[str]
+    """The SI unit of its values (none for a dimensionless input or the scatter)."""
+    prior: Distribution
+    """Its prior (before truncation to the key's physical range)."""
+    map: float
+    """The MAP value, SI."""
+    laplace_std: Optional[float]
+    """The Laplace standard deviation, SI (none where the Laplace covariance is not)."""
+    posterior: Optional[Marginal]
+    """The posterior (none without sampling, or when the chains did not converge)."""
 
 class FlatInput(Result):
     pressure: float
@@ -617,6 +709,18 @@ class MapReport(Result):
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
 
+class Marginal(Result):
+    mean: float
+    """Mean."""
+    std: float
+    """Standard deviation."""
+    p05: float
+    """5 % quantile."""
+    p50: float
+    """Median."""
+    p95: float
+    """95 % quantile."""
+
 class MeasuredSurface(Result):
     body: int
     """The body (1 or 2)."""
@@ -898,6 +1002,7 @@ def compare(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., r
 def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ...) -> GasReport: ...
 def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
 def deterministic(*, height_map: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
+def calibrate(case: Optional[dict[str, Any]] = ..., *, condition: str, values: ArrayLike, measured: str, data: ArrayLike, fit: dict[str, str], std: Optional[ArrayLike] = ..., predict: Optional[ArrayLike] = ..., model_error: Optional[str] = ..., map_only: bool = ..., walkers: Optional[int] = ..., max_steps: int = ..., seed: int = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CalibrationReport: ...
 
 def uncertainty_plan(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., **keywords: Any) -> dict[str, Any]: ...
 def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...

@@ -471,6 +471,24 @@ pub struct CalibrationReport {
     /// Notes and warnings.
     #[serde(flatten)]
     pub diagnostics: Diagnostics,
+    /// Every step of every walker (warm-up included), in the inputs' own units; not in
+    /// the JSON (front ends write it as a table: `calibrate --chains FILE.csv`).
+    #[serde(skip)]
+    #[schemars(skip)]
+    pub chains: Option<ChainTable>,
+}
+
+/// The sampler's chains in the inputs' own units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainTable {
+    /// The fitted inputs' names (as in `inputs`), then `log_posterior`.
+    pub names: Vec<String>,
+    /// Walkers.
+    pub walkers: usize,
+    /// Steps discarded as warm-up.
+    pub warmup: usize,
+    /// Rows `(step, walker, values..., log posterior in z)`, step-major.
+    pub rows: Vec<(usize, usize, Vec<f64>, f64)>,
 }
 
 /// The prior of the scatter from `text` (`uniform:A:B`, `normal:M:S`, `lognormal:M:S`,
@@ -728,6 +746,8 @@ pub fn calibrate(
     // the posterior
     let mut sampler = None;
     let mut posterior_samples: Option<Vec<Vec<f64>>> = None;
+    let mut chain_rows = None;
+    let mut chain_shape = (0, 0);
     if options.mcmc {
         let d = coords.dim();
         let walkers = options.walkers.unwrap_or((4 * d).max(16));
@@ -765,6 +785,24 @@ pub fn calibrate(
         let cancel = solver.cancel_token().cloned();
         let stop = || cancel.as_ref().is_some_and(|c| c.is_cancelled());
         let (chains, diag) = cal::sample(&log_p, &start, &config, &stop);
+        chain_rows = Some(
+            (0..chains.steps())
+                .flat_map(|s| {
+                    let chains = &chains;
+                    let coords = &coords;
+                    (0..chains.walkers).map(move |w| {
+                        let k = (s * chains.walkers + w) * chains.dim;
+                        (
+                            s,
+                            w,
+                            coords.values(&chains.z[k..k + chains.dim]),
+                            chains.log_p[s * chains.walkers + w],
+                        )
+                    })
+                })
+                .collect::<Vec<_>>(),
+        );
+        chain_shape = (chains.walkers, diag.warmup);
         if diag.converged {
             let samples: Vec<Vec<f64>> = (diag.warmup..chains.steps())
                 .flat_map(|s| {
@@ -915,5 +953,11 @@ pub fn calibrate(
         fit,
         prediction,
         diagnostics,
+        chains: chain_rows.map(|rows| ChainTable {
+            names: names.clone(),
+            walkers: chain_shape.0,
+            warmup: chain_shape.1,
+            rows,
+        }),
     })
 }
