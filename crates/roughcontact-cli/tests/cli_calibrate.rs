@@ -239,3 +239,47 @@ fn the_chains_are_written_whole_with_every_step_of_every_walker() {
         .assert()
         .code(2);
 }
+
+#[test]
+fn the_fit_and_the_corner_plot_are_drawn_and_bad_file_names_refused_first() {
+    let data = data_file(&model_data());
+    let dir = tempfile::tempdir().unwrap();
+    let (fit, corner) = (dir.path().join("fit.svg"), dir.path().join("corner.png"));
+    bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+        ])
+        .arg("--data")
+        .arg(data.path())
+        .args([
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--predict",
+            "load=5N:1kN:log:9",
+        ])
+        .arg("--plot")
+        .arg(&fit)
+        .arg("--corner")
+        .arg(&corner)
+        .assert()
+        .success();
+    let svg = std::fs::read_to_string(&fit).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("90 % band") && svg.contains("load F (N)"));
+    let png = std::fs::read(&corner).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    // a file name the renderers cannot write is refused before any work
+    for flag in ["--plot", "--corner"] {
+        let out = bin()
+            .args(["calibrate", &repo("examples/table1-thermal.toml")])
+            .arg("--data")
+            .arg(data.path())
+            .args(["--fit", "vickers_c1=uniform:2GPa:12GPa", flag, "fit.pdf"])
+            .assert()
+            .code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(err.contains(flag) && err.contains(".svg or .png"), "{err}");
+    }
+}

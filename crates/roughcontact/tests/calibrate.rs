@@ -354,3 +354,14 @@ mod held_out {
         );
     }
 }
+
+#[test]
+fn comment_lines_before_the_header_are_skipped_and_lines_still_counted() {
+    let d =
+        read_calibration_data("# made up\n# twice\nload [N],joint_resistance [K/W]\n10,3\n20,2\n")
+            .unwrap();
+    assert_eq!(d.points.len(), 2);
+    let e =
+        read_calibration_data("# one\nload [N],joint_resistance [K/W]\n10,3\n20,-2\n").unwrap_err();
+    assert_eq!(e.line, 4, "{e}");
+}

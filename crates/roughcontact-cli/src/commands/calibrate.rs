@@ -69,16 +69,43 @@ pub struct CalibrateArgs {
     /// warmup (1 or 0), the fitted inputs (SI), log_posterior.
     #[arg(long, value_name = "FILE.csv", help_heading = "Calibration")]
     chains: Option<PathBuf>,
+    /// Draw the data, the model at the MAP and the 50 % and 90 % bands against the
+    /// condition (.svg or .png).
+    #[arg(long, value_name = "FILE.svg", help_heading = "Calibration")]
+    plot: Option<PathBuf>,
+    /// Draw the posterior's corner plot: each input's histogram, each pair's samples
+    /// (.svg or .png; converged chains only).
+    #[arg(long, value_name = "FILE.svg", help_heading = "Calibration")]
+    corner: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
 }
 
 /// Runs the command.
 pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
-    if args.map_only && args.chains.is_some() {
-        return Err(CliError::Input(
-            "--chains: --map-only samples no chains (drop one of the two)".into(),
-        ));
+    for (flag, given) in [
+        ("--chains", args.chains.is_some()),
+        ("--corner", args.corner.is_some()),
+    ] {
+        if args.map_only && given {
+            return Err(CliError::Input(format!(
+                "{flag}: --map-only samples no chains (drop one of the two)"
+            )));
+        }
+    }
+    for (flag, path) in [("--plot", &args.plot), ("--corner", &args.corner)] {
+        let ext = path.as_ref().map(|p| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .map(str::to_ascii_lowercase)
+        });
+        if let Some(e) = ext {
+            if !matches!(e.as_deref(), Some("svg") | Some("png")) {
+                return Err(CliError::Input(format!(
+                    "{flag}: the file must end in .svg or .png"
+                )));
+            }
+        }
     }
     let case = args.case.spec()?;
     let file = args.data.display().to_string();
@@ -145,12 +172,39 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         &Solver::default(),
     )
     .at(&case)?;
+    if let Some(path) = &args.plot {
+        let chart = crate::figures::calibration_chart(&r);
+        crate::figures::chart::render(&chart, path)?;
+    }
     if let Some(path) = &args.chains {
         if let Some(table) = &r.chains {
             output::file::write_whole(path, chains_csv(table).as_bytes())?;
         }
     }
-    output::emit(&r, args.format.format)
+    let corner = match (&args.corner, &r.chains) {
+        (Some(path), Some(table)) if r.inputs.iter().all(|i| i.posterior.is_some()) => {
+            let kept: Vec<Vec<f64>> = table
+                .rows
+                .iter()
+                .filter(|row| row.0 >= table.warmup)
+                .map(|row| row.2.clone())
+                .collect();
+            let names: Vec<String> = r
+                .inputs
+                .iter()
+                .map(|i| i.key.trim_start_matches("--").replace('-', "_"))
+                .collect();
+            let units: Vec<Option<&str>> = r.inputs.iter().map(|i| i.unit).collect();
+            crate::figures::corner::write_corner(path, &names, &units, &kept)?;
+            Ok(())
+        }
+        (Some(_), _) => Err(CliError::Solve(
+            "--corner: the chains did not converge: there is no posterior to draw".into(),
+        )),
+        (None, _) => Ok(()),
+    };
+    output::emit(&r, args.format.format)?;
+    corner
 }
 
 /// The chains as CSV (full precision).

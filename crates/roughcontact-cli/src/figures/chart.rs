@@ -117,6 +117,11 @@ const PALETTE: [RGBColor; 8] = [
 /// Width and height in pixels (readable at 600 px wide).
 pub const SIZE: (u32, u32) = (900, 620);
 
+/// Registers the embedded font for plotters' SVG layout (once).
+pub fn register_fonts() {
+    fonts();
+}
+
 fn fonts() {
     static ONCE: OnceLock<()> = OnceLock::new();
     ONCE.get_or_init(|| {

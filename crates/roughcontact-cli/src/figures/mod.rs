@@ -6,13 +6,14 @@
 //! the paper's figure studies for the `figures` command. Both draw with [`chart`].
 
 pub mod chart;
+pub mod corner;
 mod paper;
 mod results;
 
 use std::path::{Path, PathBuf};
 
 pub use paper::{write_figures, FIGURES};
-pub use results::{resistance_chart, solve_chart};
+pub use results::{calibration_chart, resistance_chart, solve_chart};
 
 use crate::error::CliError;
 use chart::Chart;

@@ -306,6 +306,19 @@ fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
 /// Reads a calibration data file (module docs): every value checked, the line and column
 /// of what is refused named.
 pub fn read_calibration_data(text: &str) -> Result<CalibrationData, DataError> {
+    // comment lines (`#`) before the header: skipped, the lines of errors still the file's
+    let comments = text
+        .lines()
+        .take_while(|l| l.trim_start().starts_with('#'))
+        .count();
+    let body: String = text.lines().skip(comments).collect::<Vec<_>>().join("\n");
+    read_calibration_rows(&body).map_err(|e| DataError {
+        line: e.line + comments,
+        ..e
+    })
+}
+
+fn read_calibration_rows(text: &str) -> Result<CalibrationData, DataError> {
     let rows = read_rows(text, "data", |row| {
         let ((param, c_head, c_unit), (m, m_head, m_scale), std_head) = columns(&row.headers())?;
         let quantity = match param.info().kind {

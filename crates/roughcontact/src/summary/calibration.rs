@@ -9,7 +9,7 @@ use super::{pressure, significant, with_unit, Columns, Section, Summarise, Summa
 impl Summarise for CalibrationReport {
     fn summary(&self) -> Summary {
         let mut sections = vec![Section::text(format!(
-            "Calibration on {} measured points of {} [{}] against {}; error in ln {} (module docs)\n\n",
+            "Calibration on {} measured points of {} [{}] against {}; error in ln {} (docs/calibration.md)\n\n",
             self.points.len(),
             self.measured.name(),
             self.measured.unit(),
