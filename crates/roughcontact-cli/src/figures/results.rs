@@ -213,7 +213,8 @@ pub fn calibration_chart(r: &CalibrationReport) -> Chart {
     };
     let mut bands: Vec<&Band> = r.fit.iter().chain(&r.prediction).collect();
     bands.sort_by(|a, b| a.condition.total_cmp(&b.condition));
-    bands.dedup_by(|a, b| a.condition == b.condition);
+    // a predicted condition that is a data point's (the same number) is drawn once
+    bands.dedup_by(|a, b| a.condition.to_bits() == b.condition.to_bits());
     let x: Vec<f64> = bands.iter().map(|b| b.condition * x_scale).collect();
     let column = |f: fn(&Band) -> f64| bands.iter().map(|b| f(b) * y_scale).collect::<Vec<_>>();
     let series = vec![
