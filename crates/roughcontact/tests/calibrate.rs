@@ -365,3 +365,45 @@ fn comment_lines_before_the_header_are_skipped_and_lines_still_counted() {
         read_calibration_data("# one\nload [N],joint_resistance [K/W]\n10,3\n20,-2\n").unwrap_err();
     assert_eq!(e.line, 4, "{e}");
 }
+
+#[test]
+fn a_measured_macrocontact_radius_calibrates_the_roughness_through_solve() {
+    let solver = Solver::default();
+    let loads = [10.0, 30.0, 100.0, 300.0, 1000.0];
+    let points = loads
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| {
+            let mut c = case();
+            c.set(Param::Load, f).unwrap();
+            let a = Measured::MacrocontactRadius.evaluate(&c, &solver).unwrap();
+            let a = a * (0.02 * noise(9, i as u64)).exp();
+            CalibrationPoint {
+                condition: f,
+                measured: a,
+                std: Some(0.02 * a),
+            }
+        })
+        .collect();
+    let data = CalibrationData::new(Param::Load, Measured::MacrocontactRadius, points).unwrap();
+    let fits = vec![("roughness".to_string(), "uniform:0.3um:5um".to_string())];
+    let options = CalibrationOptions {
+        mcmc: false,
+        ..CalibrationOptions::default()
+    };
+    let r = calibrate(&case(), &data, &fits, FrontEnd::Toml, &options, &solver).unwrap();
+    let s = &r.inputs[0];
+    assert!(
+        (s.map - 1.41e-6).abs() < 3.0 * s.laplace_std.unwrap(),
+        "{s:?}"
+    );
+    // the model's own scatter widens the error, hence the Laplace sd
+    let with = CalibrationOptions {
+        model_error: true,
+        ..options
+    };
+    let r2 = calibrate(&case(), &data, &fits, FrontEnd::Toml, &with, &solver).unwrap();
+    let scatter = r2.model_scatter.expect("the validation's scatter");
+    assert!(scatter > 0.05 && scatter < 0.5, "{scatter}");
+    assert!(r2.inputs[0].laplace_std.unwrap() > 2.0 * s.laplace_std.unwrap());
+}
