@@ -184,47 +184,103 @@ fn validate_calibration_holds_out_all_but_each_series_two_lowest_pressures() {
 }
 
 #[test]
-fn the_chains_are_written_whole_with_every_step_of_every_walker() {
+fn the_chains_are_written_as_they_come_and_a_cut_run_resumes_to_the_same_chains() {
     let data = data_file(&model_data());
     let dir = tempfile::tempdir().unwrap();
     let chains = dir.path().join("chains.csv");
-    let out = bin()
-        .args([
-            "calibrate",
-            &repo("examples/table1-thermal.toml"),
-            "--model",
-            "approx",
-            "--data",
-            data.path().to_str().unwrap(),
-            "--fit",
-            "vickers_c1=uniform:2GPa:12GPa",
-            "--chains",
-            chains.to_str().unwrap(),
-            "--format",
-            "json",
-        ])
-        .assert()
-        .success();
-    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let run = |path: &std::path::Path, extra: &[&str]| {
+        let out = bin()
+            .args([
+                "calibrate",
+                &repo("examples/table1-thermal.toml"),
+                "--model",
+                "approx",
+            ])
+            .arg("--data")
+            .arg(data.path())
+            .args(["--fit", "vickers_c1=uniform:2GPa:12GPa", "--chains"])
+            .arg(path)
+            .args(extra)
+            .args(["--format", "json"])
+            .assert()
+            .success();
+        serde_json::from_slice::<serde_json::Value>(&out.get_output().stdout).unwrap()
+    };
+    let v = run(&chains, &[]);
     let s = &v["sampler"];
     let text = std::fs::read_to_string(&chains).unwrap();
     let mut lines = text.lines();
+    assert!(lines
+        .next()
+        .unwrap()
+        .starts_with("# roughcontact calibrate chains v1 "));
     assert_eq!(
         lines.next().unwrap(),
-        "step,walker,warmup,vickers_c1,scatter,log_posterior"
+        "step,walker,vickers_c1,scatter,z_vickers_c1,z_scatter,log_posterior,accepted"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
     let (steps, walkers) = (s["steps"].as_u64().unwrap(), s["walkers"].as_u64().unwrap());
     assert_eq!(rows.len() as u64, steps * walkers);
-    let warm = rows.iter().filter(|r| r[2] > 0.5).count() as u64;
-    assert_eq!(warm, s["warmup"].as_u64().unwrap() * walkers);
-    // the posterior mean is the mean of the kept rows
-    let kept: Vec<f64> = rows.iter().filter(|r| r[2] < 0.5).map(|r| r[3]).collect();
+    // the acceptance is the accepted column's mean
+    let accepted = rows.iter().filter(|r| r[7] > 0.5).count() as f64 / rows.len() as f64;
+    assert!((accepted - s["acceptance"].as_f64().unwrap()).abs() < 1e-12);
+    // the posterior mean is the mean of the rows after warm-up
+    let warmup = s["warmup"].as_f64().unwrap();
+    let kept: Vec<f64> = rows
+        .iter()
+        .filter(|r| r[0] >= warmup)
+        .map(|r| r[2])
+        .collect();
     let mean = kept.iter().sum::<f64>() / kept.len() as f64;
     let reported = v["inputs"][0]["posterior"]["mean"].as_f64().unwrap();
     assert!((mean / reported - 1.0).abs() < 1e-9, "{mean} vs {reported}");
+    // an existing file is not replaced without --overwrite
+    bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+        ])
+        .arg("--data")
+        .arg(data.path())
+        .args(["--fit", "vickers_c1=uniform:2GPa:12GPa", "--chains"])
+        .arg(&chains)
+        .assert()
+        .code(2);
+    // a run cut off inside a row (a third of the way) resumes to the same file and report
+    let cut = dir.path().join("cut.csv");
+    let at = text.len() / 3;
+    std::fs::write(&cut, &text[..at]).unwrap();
+    let again = run(&cut, &["--resume"]);
+    assert_eq!(std::fs::read_to_string(&cut).unwrap(), text);
+    assert_eq!(again, v);
+    // another calibration's chains are refused, the file untouched
+    let other = bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+        ])
+        .arg("--data")
+        .arg(data.path())
+        .args([
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--seed",
+            "5",
+            "--resume",
+            "--chains",
+        ])
+        .arg(&cut)
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&other.get_output().stderr).to_string();
+    assert!(err.contains("another calibration"), "{err}");
+    assert_eq!(std::fs::read_to_string(&cut).unwrap(), text);
     // --map-only has no chains to write: refused before any work
     bin()
         .args(["calibrate", &repo("examples/table1-thermal.toml"), "--data"])
@@ -235,7 +291,7 @@ fn the_chains_are_written_whole_with_every_step_of_every_walker() {
             "--map-only",
             "--chains",
         ])
-        .arg(&chains)
+        .arg(dir.path().join("new.csv"))
         .assert()
         .code(2);
 }

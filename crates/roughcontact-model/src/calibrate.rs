@@ -25,7 +25,7 @@
 //! (ter Braak 2006; Nelson et al. 2014: `x + gamma (x_j - x_k)`, `gamma = 2.38 / sqrt(2
 //! d)` jittered by 10 %, a symmetric proposal) in 80 % of the half-steps and Goodman and
 //! Weare's (2010) stretch move (`a = 2`) in the rest: in two to six dimensions the
-//! mixture's autocorrelation times are a third to a half of the stretch move's alone
+//! mixture's autocorrelation times are about a third of the stretch move's alone
 //! (measured in the tests). The random numbers of a half-step are drawn in order before
 //! its proposals are evaluated in parallel, so a seed gives the same chains on any number
 //! of threads. The first quarter of the steps is warm-up. Converged when, on the rest,
@@ -455,6 +455,8 @@ pub struct Chains {
     pub log_p: Vec<f64>,
     /// Accepted proposals.
     pub accepted: usize,
+    /// `moved[step * walkers + walker]`: whether that step's proposal was accepted.
+    pub moved: Vec<bool>,
     /// Proposals.
     pub proposed: usize,
 }
@@ -629,24 +631,79 @@ pub fn sample(
     config: &SamplerConfig,
     stop: &(dyn Fn() -> bool + Sync),
 ) -> (Chains, Diagnostics) {
+    sample_from(log_p, start, None, config, stop, &mut |_, _| {})
+}
+
+/// The random numbers of step `step`'s half-step `side`: a stream of its own, from the
+/// seed and the step, so that a run continued from its first `step` steps draws what the
+/// whole run would have drawn (resumption gives the same chains).
+fn half_step_rng(seed: u64, step: usize, side: usize) -> rand_pcg::Pcg64 {
+    let index = (step as u64).wrapping_mul(2).wrapping_add(side as u64);
+    rand_pcg::Pcg64::seed_from_u64(
+        seed ^ index
+            .wrapping_add(1)
+            .wrapping_mul(0x9e37_79b9_7f4a_7c15)
+            .rotate_left(29),
+    )
+}
+
+/// [`sample`], continuing `previous` (the chains of an interrupted run of the same
+/// density, seed and walkers: the walkers restart where its last step left them, and the
+/// steps drawn are the ones the uninterrupted run would have drawn); `batch_done` is
+/// given the chains after every batch and the first step it added (to write them as they
+/// come).
+pub fn sample_from(
+    log_p: &(dyn Fn(&[f64]) -> f64 + Sync),
+    start: &[Vec<f64>],
+    previous: Option<Chains>,
+    config: &SamplerConfig,
+    stop: &(dyn Fn() -> bool + Sync),
+    batch_done: &mut dyn FnMut(&Chains, usize),
+) -> (Chains, Diagnostics) {
     let walkers = start.len();
     let dim = start.first().map_or(0, |s| s.len());
-    let mut rng = rand_pcg::Pcg64::seed_from_u64(config.seed);
-    let mut pos: Vec<Vec<f64>> = start.to_vec();
-    let mut lp: Vec<f64> = pos.par_iter().map(|z| log_p(z)).collect();
-    let mut chains = Chains {
-        walkers,
-        dim,
-        z: Vec::new(),
-        log_p: Vec::new(),
-        accepted: 0,
-        proposed: 0,
+    let (mut chains, mut pos, mut lp) = match previous {
+        Some(c) if c.walkers == walkers && c.dim == dim && c.steps() > 0 => {
+            let last = c.steps() - 1;
+            let pos: Vec<Vec<f64>> = (0..walkers)
+                .map(|w| {
+                    let k = (last * walkers + w) * dim;
+                    c.z[k..k + dim].to_vec()
+                })
+                .collect();
+            let lp = c.log_p[last * walkers..].to_vec();
+            (c, pos, lp)
+        }
+        _ => {
+            let pos: Vec<Vec<f64>> = start.to_vec();
+            let lp: Vec<f64> = pos.par_iter().map(|z| log_p(z)).collect();
+            let chains = Chains {
+                walkers,
+                dim,
+                z: Vec::new(),
+                log_p: Vec::new(),
+                accepted: 0,
+                proposed: 0,
+                moved: Vec::new(),
+            };
+            (chains, pos, lp)
+        }
     };
     let half = walkers / 2;
     let mut diagnostics = diagnose(&chains);
+    // a run that ended converged, at a batch's end as every check is: nothing to add (a
+    // cut mid-batch goes on to the batch's end, as the whole run did)
+    if diagnostics.converged && chains.steps() % config.batch.max(1) == 0 {
+        return (chains, diagnostics);
+    }
     while chains.steps() < config.max_steps && !stop() {
-        for _ in 0..config.batch {
+        let first = chains.steps();
+        // the batches of the whole run, wherever it was cut: each ends at a multiple
+        let until = ((first / config.batch.max(1)) + 1) * config.batch.max(1);
+        for step in first..until.min(config.max_steps) {
+            let mut moved = vec![false; walkers];
             for side in 0..2 {
+                let mut rng = half_step_rng(config.seed, step, side);
                 let (active, other) = if side == 0 {
                     (0..half, half..walkers)
                 } else {
@@ -704,6 +761,7 @@ pub fn sample(
                     .collect();
                 for ((w, d), (y, l)) in active.zip(&draws).zip(proposals) {
                     chains.proposed += 1;
+                    moved[w] = false;
                     let ratio = if de {
                         l - lp[w]
                     } else {
@@ -713,14 +771,17 @@ pub fn sample(
                         pos[w] = y;
                         lp[w] = l;
                         chains.accepted += 1;
+                        moved[w] = true;
                     }
                 }
             }
             for w in 0..walkers {
                 chains.z.extend_from_slice(&pos[w]);
                 chains.log_p.push(lp[w]);
+                chains.moved.push(moved[w]);
             }
         }
+        batch_done(&chains, first);
         diagnostics = diagnose(&chains);
         if diagnostics.converged {
             break;
@@ -922,9 +983,50 @@ mod tests {
             mix.autocorrelation_time, stretch.autocorrelation_time
         );
         println!("steps: mixture {}, stretch {}", mix.steps, stretch.steps);
-        // measured: 17.5 / 43.4 = 0.40 (worst parameters, seed 3); 0.6 leaves room for the
+        // measured: 18.5 / 54.7 = 0.34 (worst parameters, seed 3); 0.6 leaves room for the
         // estimates' own error (about 10 % each at 50 tau)
         assert!(worst(&mix) < 0.6 * worst(&stretch), "{mix:?} {stretch:?}");
+    }
+
+    #[test]
+    fn a_run_continued_from_its_first_steps_gives_the_same_chains() {
+        let c = Coordinates::new(vec![free(0.0, 1000.0), free(0.0, 1000.0)]);
+        let like = gaussian([3.0, -2.0], [0.5, 2.0], 0.6);
+        let log_p = |z: &[f64]| {
+            let x = c.values(z);
+            like(&x) + c.log_prior_z(z)
+        };
+        let start = ball(&c.coordinates(&[3.0, -2.0]), &[1e-3, 1e-3], 16, 7);
+        // a step limit before convergence: both runs end at it
+        let config = SamplerConfig {
+            walkers: 16,
+            batch: 100,
+            max_steps: 300,
+            seed: 11,
+            de_share: DE_SHARE,
+        };
+        let (whole, d) = sample(&log_p, &start, &config, &|| false);
+        assert_eq!(whole.steps(), 300, "{d:?}");
+        for cut in [1, 150, 200] {
+            let mut first = whole.clone();
+            first.z.truncate(cut * 16 * 2);
+            first.log_p.truncate(cut * 16);
+            first.moved.truncate(cut * 16);
+            first.accepted = first.moved.iter().filter(|m| **m).count();
+            first.proposed = cut * 16;
+            let mut added = Vec::new();
+            let (again, d2) = sample_from(
+                &log_p,
+                &start,
+                Some(first),
+                &config,
+                &|| false,
+                &mut |_, from| added.push(from),
+            );
+            assert_eq!(again, whole, "cut at {cut}");
+            assert_eq!(d2, d);
+            assert_eq!(added.first(), Some(&cut));
+        }
     }
 
     #[test]

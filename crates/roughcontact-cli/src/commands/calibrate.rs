@@ -65,10 +65,17 @@ pub struct CalibrateArgs {
         help_heading = "Calibration"
     )]
     seed: u64,
-    /// Write every step of every walker (warm-up included) to this CSV: step, walker,
-    /// warmup (1 or 0), the fitted inputs (SI), log_posterior.
+    /// Write every step of every walker (warm-up included) to this CSV as the sampler
+    /// goes: step, walker, the fitted inputs (SI), their sampler coordinates z_*,
+    /// log_posterior, accepted (1 or 0); after a first line naming the run.
     #[arg(long, value_name = "FILE.csv", help_heading = "Calibration")]
     chains: Option<PathBuf>,
+    /// Continue an interrupted run from its --chains file (the same chains as one run).
+    #[arg(long, requires = "chains", help_heading = "Calibration")]
+    resume: bool,
+    /// Replace an existing --chains file.
+    #[arg(long, conflicts_with = "resume", help_heading = "Calibration")]
+    overwrite: bool,
     /// Draw the data, the model at the MAP and the 50 % and 90 % bands against the
     /// condition (.svg or .png).
     #[arg(long, value_name = "FILE.svg", help_heading = "Calibration")]
@@ -163,31 +170,93 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         predict,
         ..CalibrationOptions::default()
     };
-    let r = calibrate::calibrate(
+    // the chains file: continued (--resume), or started; rows written batch by batch
+    let fingerprint = calibrate::chains_fingerprint(&case, &data, &fits, &options);
+    let mut previous = None;
+    let mut sink = None;
+    if let Some(path) = &args.chains {
+        if args.resume && output::file::is_regular(path) {
+            let text = read_text(
+                path,
+                roughcontact::resume::MAX_RESUME_FILE,
+                "the chains file",
+            )
+            .map_err(|e| e.within("--resume"))?;
+            let (dim, walkers) = calibrate::sampler_shape(&data, &fits, &options);
+            let (rows, keep) =
+                calibrate::read_chains(&text, &fingerprint, dim, walkers).map_err(|e| {
+                    CliError::Input(format!(
+                        "--resume: {}: {}",
+                        path.display(),
+                        e.render(FrontEnd::Cli)
+                    ))
+                })?;
+            // a step cut off by the interruption is dropped before appending
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .and_then(|f| f.set_len(keep as u64))
+                .map_err(|e| output::file::write_error(path, &e))?;
+            previous = Some(rows);
+        }
+        let header = format!("{}{fingerprint}\n", calibrate::CHAINS_MAGIC);
+        let stream = output::file::open_rows(
+            path,
+            args.resume,
+            args.overwrite,
+            "pass --resume to continue that run or --overwrite to start again",
+            Some(&header),
+        )?;
+        sink = Some((stream, previous.is_some()));
+    }
+    let mut write_error = None;
+    let mut columns_written = previous.is_some();
+    let r = calibrate::calibrate_with(
         &case,
         &data,
         &fits,
         FrontEnd::Cli,
         &options,
         &Solver::default(),
+        previous.as_deref(),
+        &mut |names, rows| {
+            use std::io::Write as _;
+            let Some((stream, _)) = sink.as_mut() else {
+                return;
+            };
+            if write_error.is_some() {
+                return;
+            }
+            let mut text = String::new();
+            if !columns_written {
+                text.push_str(&calibrate::chains_columns(names));
+                columns_written = true;
+            }
+            text.push_str(&calibrate::chains_rows(rows));
+            if let Err(e) = stream
+                .file
+                .write_all(text.as_bytes())
+                .and_then(|_| stream.file.flush())
+            {
+                write_error = Some(e);
+            }
+        },
     )
     .at(&case)?;
+    if let (Some(e), Some(path)) = (write_error, &args.chains) {
+        return Err(output::file::write_error(path, &e));
+    }
     if let Some(path) = &args.plot {
         let chart = crate::figures::calibration_chart(&r);
         crate::figures::chart::render(&chart, path)?;
-    }
-    if let Some(path) = &args.chains {
-        if let Some(table) = &r.chains {
-            output::file::write_whole(path, chains_csv(table).as_bytes())?;
-        }
     }
     let corner = match (&args.corner, &r.chains) {
         (Some(path), Some(table)) if r.inputs.iter().all(|i| i.posterior.is_some()) => {
             let kept: Vec<Vec<f64>> = table
                 .rows
                 .iter()
-                .filter(|row| row.0 >= table.warmup)
-                .map(|row| row.2.clone())
+                .filter(|row| row.step >= table.warmup)
+                .map(|row| row.x.clone())
                 .collect();
             let names: Vec<String> = r
                 .inputs
@@ -205,23 +274,4 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
     };
     output::emit(&r, args.format.format)?;
     corner
-}
-
-/// The chains as CSV (full precision).
-fn chains_csv(t: &calibrate::ChainTable) -> String {
-    let mut out = String::from("step,walker,warmup");
-    for n in &t.names {
-        out.push(',');
-        // the key as --fit and the case file name it
-        out.push_str(&n.trim_start_matches("--").replace('-', "_"));
-    }
-    out.push_str(",log_posterior\n");
-    for (step, walker, values, lp) in &t.rows {
-        out.push_str(&format!("{step},{walker},{}", u8::from(*step < t.warmup)));
-        for v in values {
-            out.push_str(&format!(",{v:e}"));
-        }
-        out.push_str(&format!(",{lp:e}\n"));
-    }
-    out
 }

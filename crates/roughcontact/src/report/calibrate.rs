@@ -491,17 +491,253 @@ pub struct CalibrationReport {
     pub chains: Option<ChainTable>,
 }
 
-/// The sampler's chains in the inputs' own units.
+/// The sampler's chains in the inputs' own units (and the sampler's coordinates).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChainTable {
-    /// The fitted inputs' names (as in `inputs`), then `log_posterior`.
+    /// The fitted inputs' names (as in `inputs`).
     pub names: Vec<String>,
     /// Walkers.
     pub walkers: usize,
     /// Steps discarded as warm-up.
     pub warmup: usize,
-    /// Rows `(step, walker, values..., log posterior in z)`, step-major.
-    pub rows: Vec<(usize, usize, Vec<f64>, f64)>,
+    /// Step-major rows.
+    pub rows: Vec<ChainRow>,
+}
+
+/// One walker at one step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainRow {
+    /// Step (from 0).
+    pub step: usize,
+    /// Walker.
+    pub walker: usize,
+    /// The fitted inputs, SI.
+    pub x: Vec<f64>,
+    /// The sampler's unbounded coordinates (module docs of the numerics).
+    pub z: Vec<f64>,
+    /// The log posterior density in `z`.
+    pub log_p: f64,
+    /// Whether this step's proposal was accepted.
+    pub accepted: bool,
+}
+
+/// Whether the relative scatter is fitted: when asked for (`scatter=PRIOR`) or when the
+/// data give no uncertainty.
+fn scatter_fitted(data: &CalibrationData, fits: &[(String, String)]) -> bool {
+    fits.iter().any(|(k, _)| k.trim() == SCATTER) || !data.points.iter().all(|p| p.std.is_some())
+}
+
+/// The walkers of a sampler of `dim` parameters: as asked for, else the larger of 16 and
+/// four per parameter; made even.
+fn walkers_of(dim: usize, options: &CalibrationOptions) -> usize {
+    let w = options.walkers.unwrap_or((4 * dim).max(16));
+    w + w % 2
+}
+
+/// The sampler's parameters and walkers for these fits (what a chains file holds per
+/// row and per step).
+pub fn sampler_shape(
+    data: &CalibrationData,
+    fits: &[(String, String)],
+    options: &CalibrationOptions,
+) -> (usize, usize) {
+    let keys = fits.iter().filter(|(k, _)| k.trim() != SCATTER).count();
+    let dim = keys + usize::from(scatter_fitted(data, fits));
+    (dim, walkers_of(dim, options))
+}
+
+/// The first characters of a chains file's first line; the rest is the run's
+/// fingerprint ([`chains_fingerprint`]).
+pub const CHAINS_MAGIC: &str = "# roughcontact calibrate chains v1 ";
+
+/// What identifies a calibration's chains: the case, the data, the fits, the error model,
+/// the seed and the walkers (FNV-1a of their canonical text, hex). A run with another of
+/// these cannot continue a file's chains; the step limit may differ.
+pub fn chains_fingerprint(
+    case: &CaseSpec,
+    data: &CalibrationData,
+    fits: &[(String, String)],
+    options: &CalibrationOptions,
+) -> String {
+    let mut text = case.to_toml();
+    text.push_str(&format!(
+        "\n{:?} {:?}\n",
+        data.condition.info().name,
+        data.measured.name()
+    ));
+    for p in &data.points {
+        text.push_str(&format!(
+            "{:x} {:x} {:?}\n",
+            p.condition.to_bits(),
+            p.measured.to_bits(),
+            p.std.map(f64::to_bits)
+        ));
+    }
+    for (k, v) in fits {
+        text.push_str(&format!("{k}={v}\n"));
+    }
+    text.push_str(&format!(
+        "{} {} {:?}",
+        options.model_error, options.seed, options.walkers
+    ));
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+/// The column line of a chains file for inputs `names` (as the front end spells keys).
+pub fn chains_columns(names: &[String]) -> String {
+    let plain: Vec<String> = names
+        .iter()
+        .map(|n| n.trim_start_matches("--").replace('-', "_"))
+        .collect();
+    let mut out = String::from("step,walker");
+    for n in &plain {
+        out.push(',');
+        out.push_str(n);
+    }
+    for n in &plain {
+        out.push_str(",z_");
+        out.push_str(n);
+    }
+    out.push_str(",log_posterior,accepted\n");
+    out
+}
+
+/// Rows of a chains file (full precision: a resumed run reads back the very numbers).
+pub fn chains_rows(rows: &[ChainRow]) -> String {
+    let mut out = String::new();
+    for r in rows {
+        out.push_str(&format!("{},{}", r.step, r.walker));
+        for v in r.x.iter().chain(&r.z) {
+            out.push_str(&format!(",{v:e}"));
+        }
+        out.push_str(&format!(",{:e},{}\n", r.log_p, u8::from(r.accepted)));
+    }
+    out
+}
+
+/// The chains of a file written by the run of `fingerprint` with `dim` inputs and
+/// `walkers` walkers: its whole steps, and the bytes they take (the rest, a step cut off
+/// by an interrupted run, is to be dropped before appending). A file of another run, or
+/// anything but a cut row at its end, is refused with its line.
+pub fn read_chains(
+    text: &str,
+    fingerprint: &str,
+    dim: usize,
+    walkers: usize,
+) -> Result<(Vec<ChainRow>, usize), roughcontact_core::resume::ResumeError> {
+    use roughcontact_core::resume::{begins_as, complete_lines, ResumeError};
+    let mut lines = text.split_inclusive('\n');
+    let first = lines.next().unwrap_or("");
+    match first.trim_end().strip_prefix(CHAINS_MAGIC.trim_end()) {
+        Some(f) if f.trim() == fingerprint => {}
+        Some(_) => {
+            return Err(ResumeError::at(
+                1,
+                "these chains are another calibration's (the case, the data, the fits, the \
+                 error model, the seed or the walkers differ): the file is left as it is",
+            ))
+        }
+        None => {
+            return Err(ResumeError::at(
+                1,
+                "not a chains file of roughcontact calibrate (the file is left as it is)",
+            ))
+        }
+    }
+    let complete = complete_lines(text, |f| {
+        f.chars()
+            .all(|c| c.is_ascii_digit() || ",.-+eE\n".contains(c))
+            || begins_as(f, "step")
+    })?;
+    let mut rows = Vec::new();
+    let mut offset = first.len();
+    let mut kept = offset;
+    for (i, line) in text[..complete].split_inclusive('\n').enumerate().skip(1) {
+        offset += line.len();
+        if i == 1 {
+            kept = offset; // the column line
+            continue;
+        }
+        let bad = |why: &str| ResumeError::at(i + 1, why.to_string());
+        let fields: Vec<&str> = line.trim_end().split(',').collect();
+        if fields.len() != 2 * dim + 4 {
+            return Err(bad(
+                "a row of the wrong number of columns for this calibration",
+            ));
+        }
+        let n = rows.len();
+        let int = |s: &str| {
+            s.parse::<usize>()
+                .map_err(|_| bad("step and walker must be counts"))
+        };
+        let (step, walker) = (int(fields[0])?, int(fields[1])?);
+        if (step, walker) != (n / walkers, n % walkers) {
+            return Err(bad("the rows are not the steps and walkers in order"));
+        }
+        let num = |s: &str| {
+            s.parse::<f64>()
+                .map_err(|_| bad("a value that is not a number"))
+        };
+        let values = fields[2..2 + 2 * dim]
+            .iter()
+            .map(|s| num(s))
+            .collect::<Result<Vec<f64>, _>>()?;
+        rows.push(ChainRow {
+            step,
+            walker,
+            x: values[..dim].to_vec(),
+            z: values[dim..].to_vec(),
+            log_p: num(fields[2 + 2 * dim])?,
+            accepted: match fields[3 + 2 * dim] {
+                "1" => true,
+                "0" => false,
+                _ => return Err(bad("accepted must be 0 or 1")),
+            },
+        });
+        if rows.len() % walkers == 0 {
+            kept = offset;
+        }
+    }
+    rows.truncate(rows.len() / walkers * walkers);
+    Ok((rows, kept))
+}
+
+/// The numerics' chains of `rows` (whole steps).
+fn chains_of(rows: &[ChainRow], walkers: usize, dim: usize) -> cal::Chains {
+    cal::Chains {
+        walkers,
+        dim,
+        z: rows.iter().flat_map(|r| r.z.iter().copied()).collect(),
+        log_p: rows.iter().map(|r| r.log_p).collect(),
+        accepted: rows.iter().filter(|r| r.accepted).count(),
+        proposed: rows.len(),
+        moved: rows.iter().map(|r| r.accepted).collect(),
+    }
+}
+
+/// The rows of `chains` from step `from` on.
+fn rows_of(chains: &cal::Chains, coords: &Coordinates, from: usize) -> Vec<ChainRow> {
+    (from..chains.steps())
+        .flat_map(|s| {
+            (0..chains.walkers).map(move |w| {
+                let i = s * chains.walkers + w;
+                let z = chains.z[i * chains.dim..(i + 1) * chains.dim].to_vec();
+                ChainRow {
+                    step: s,
+                    walker: w,
+                    x: coords.values(&z),
+                    z,
+                    log_p: chains.log_p[i],
+                    accepted: chains.moved[i],
+                }
+            })
+        })
+        .collect()
 }
 
 /// The prior of the scatter from `text` (`uniform:A:B`, `normal:M:S`, `lognormal:M:S`,
@@ -623,6 +859,33 @@ pub fn calibrate(
     options: &CalibrationOptions,
     solver: &Solver,
 ) -> Result<CalibrationReport, SolveError> {
+    calibrate_with(
+        case,
+        data,
+        fits,
+        front_end,
+        options,
+        solver,
+        None,
+        &mut |_, _| {},
+    )
+}
+
+/// [`calibrate`], the sampler continuing `previous` (the whole steps of an interrupted
+/// run's chains, [`read_chains`]; the same chains as an uninterrupted run) and giving
+/// `batch_done` the inputs' names and the rows of every batch as it ends (to write them as
+/// they come).
+#[allow(clippy::too_many_arguments)]
+pub fn calibrate_with(
+    case: &CaseSpec,
+    data: &CalibrationData,
+    fits: &[(String, String)],
+    front_end: FrontEnd,
+    options: &CalibrationOptions,
+    solver: &Solver,
+    previous: Option<&[ChainRow]>,
+    batch_done: &mut dyn FnMut(&[String], &[ChainRow]),
+) -> Result<CalibrationReport, SolveError> {
     let measured = data.measured;
     let (keys, given_scatter) = priors(case, fits, measured, front_end)?;
     let all_given = data.points.iter().all(|p| p.std.is_some());
@@ -637,7 +900,7 @@ pub fn calibrate(
     // the scatter: fitted when the data give no uncertainty (or when asked for)
     let scatter = match given_scatter {
         Some(s) => Some(s),
-        None if !all_given => {
+        None if scatter_fitted(data, fits) => {
             let d = Distribution::uniform(Name::Other(SCATTER), SCATTER_PRIOR.0, SCATTER_PRIOR.1)?;
             let support =
                 roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
@@ -756,6 +1019,11 @@ pub fn calibrate(
             })
             .collect::<Vec<Vec<f64>>>()
     });
+    let names: Vec<String> = key_list
+        .iter()
+        .map(|k| k.spelled(front_end))
+        .chain(scatter.iter().map(|_| SCATTER.to_string()))
+        .collect();
     // the posterior
     let mut sampler = None;
     let mut posterior_samples: Option<Vec<Vec<f64>>> = None;
@@ -763,8 +1031,7 @@ pub fn calibrate(
     let mut chain_shape = (0, 0);
     if options.mcmc {
         let d = coords.dim();
-        let walkers = options.walkers.unwrap_or((4 * d).max(16));
-        let walkers = walkers + walkers % 2;
+        let walkers = walkers_of(d, options);
         // start: draws of the Laplace normal (so the warm-up has little to forget), or,
         // without it, a small ball around the MAP in z
         let start = match &laplace {
@@ -797,24 +1064,12 @@ pub fn calibrate(
         };
         let cancel = solver.cancel_token().cloned();
         let stop = || cancel.as_ref().is_some_and(|c| c.is_cancelled());
-        let (chains, diag) = cal::sample(&log_p, &start, &config, &stop);
-        chain_rows = Some(
-            (0..chains.steps())
-                .flat_map(|s| {
-                    let chains = &chains;
-                    let coords = &coords;
-                    (0..chains.walkers).map(move |w| {
-                        let k = (s * chains.walkers + w) * chains.dim;
-                        (
-                            s,
-                            w,
-                            coords.values(&chains.z[k..k + chains.dim]),
-                            chains.log_p[s * chains.walkers + w],
-                        )
-                    })
-                })
-                .collect::<Vec<_>>(),
-        );
+        let previous = previous.map(|rows| chains_of(rows, walkers, d));
+        let (chains, diag) =
+            cal::sample_from(&log_p, &start, previous, &config, &stop, &mut |c, from| {
+                batch_done(&names, &rows_of(c, &coords, from))
+            });
+        chain_rows = Some(rows_of(&chains, &coords, 0));
         chain_shape = (chains.walkers, diag.warmup);
         if diag.converged {
             let samples: Vec<Vec<f64>> = (diag.warmup..chains.steps())
@@ -841,11 +1096,6 @@ pub fn calibrate(
         }
         sampler = Some(diag);
     }
-    let names: Vec<String> = key_list
-        .iter()
-        .map(|k| k.spelled(front_end))
-        .chain(scatter.iter().map(|_| SCATTER.to_string()))
-        .collect();
     let correlation = posterior_samples.as_ref().map(|s| cal::correlation(s));
     // a pair the data cannot tell apart
     let corr_for_warning = correlation.as_ref().or(laplace_correlation.as_ref());
