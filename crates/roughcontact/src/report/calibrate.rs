@@ -588,18 +588,14 @@ pub fn chains_fingerprint(
     format!("{h:016x}")
 }
 
-/// The column line of a chains file for inputs `names` (as the front end spells keys).
+/// The column line of a chains file for inputs `names` (keys as case files spell them).
 pub fn chains_columns(names: &[String]) -> String {
-    let plain: Vec<String> = names
-        .iter()
-        .map(|n| n.trim_start_matches("--").replace('-', "_"))
-        .collect();
     let mut out = String::from("step,walker");
-    for n in &plain {
+    for n in names {
         out.push(',');
         out.push_str(n);
     }
-    for n in &plain {
+    for n in names {
         out.push_str(",z_");
         out.push_str(n);
     }
@@ -873,8 +869,8 @@ pub fn calibrate(
 
 /// [`calibrate`], the sampler continuing `previous` (the whole steps of an interrupted
 /// run's chains, [`read_chains`]; the same chains as an uninterrupted run) and giving
-/// `batch_done` the inputs' names and the rows of every batch as it ends (to write them as
-/// they come).
+/// `batch_done` the inputs' names (as case files spell them) and the rows of every batch as
+/// it ends (to write them as they come).
 #[allow(clippy::too_many_arguments)]
 pub fn calibrate_with(
     case: &CaseSpec,
@@ -1024,6 +1020,12 @@ pub fn calibrate_with(
         .map(|k| k.spelled(front_end))
         .chain(scatter.iter().map(|_| SCATTER.to_string()))
         .collect();
+    // the chains' columns: the keys as case files spell them, whatever the front end
+    let columns: Vec<String> = key_list
+        .iter()
+        .map(|k| k.spelled(FrontEnd::Toml))
+        .chain(scatter.iter().map(|_| SCATTER.to_string()))
+        .collect();
     // the posterior
     let mut sampler = None;
     let mut posterior_samples: Option<Vec<Vec<f64>>> = None;
@@ -1067,7 +1069,7 @@ pub fn calibrate_with(
         let previous = previous.map(|rows| chains_of(rows, walkers, d));
         let (chains, diag) =
             cal::sample_from(&log_p, &start, previous, &config, &stop, &mut |c, from| {
-                batch_done(&names, &rows_of(c, &coords, from))
+                batch_done(&columns, &rows_of(c, &coords, from))
             });
         chain_rows = Some(rows_of(&chains, &coords, 0));
         chain_shape = (chains.walkers, diag.warmup);
