@@ -147,6 +147,30 @@ fn bad_calibrations_are_refused_with_a_message_naming_the_fault() {
         GOOD,
         "model-error",
     );
+    // the sampler's size (a sampled run's: --map-only has none)
+    let sampled = |args: &[&str], needle: &str| {
+        let f = data_file(GOOD);
+        let out = bin()
+            .args([
+                "calibrate",
+                &repo("examples/table1-thermal.toml"),
+                "--model",
+                "approx",
+            ])
+            .args(["--data", f.path().to_str().unwrap()])
+            .args(fit)
+            .args(args)
+            .assert()
+            .code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(
+            err.contains(needle) && !err.contains("panicked"),
+            "{needle}: {err}"
+        );
+    };
+    sampled(&["--walkers", "0"], "walkers");
+    sampled(&["--walkers", "3"], "at least 6");
+    sampled(&["--max-steps", "1000000000000"], "held in memory");
 }
 
 #[test]

@@ -709,13 +709,13 @@ fn _calibrate<'py>(
         })?;
         fits.push((name, prior));
     }
+    // the library's choice (uncertainty's model_error), its message naming the values
     let model_error = match model_error.as_deref() {
         None => false,
-        Some("validation") => true,
-        Some(other) => {
-            return Err(PyValueError::new_err(format!(
-                "model_error = {other:?}: \"validation\" (the model's scatter against the 205 measurements) or None"
-            )))
+        Some(text) => {
+            text.parse::<roughcontact::choices::ModelError>()
+                .map_err(|e| PyValueError::new_err(format!("model_error: {e}")))?
+                == roughcontact::choices::ModelError::Validation
         }
     };
     let predict = predict.unwrap_or_default();

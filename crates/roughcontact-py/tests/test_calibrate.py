@@ -132,6 +132,8 @@ def test_the_map_only_answer_and_its_bands():
         (dict(fit="vickers_c1"), TypeError, "fit"),
         (dict(model_error="guess"), ValueError, "model_error"),
         (dict(seed=-1), ValueError, "seed"),
+        (dict(walkers=0, map_only=False), ValueError, "walkers"),
+        (dict(max_steps=10**12, map_only=False), ValueError, "max_steps"),
         (dict(values=[[10.0, 20.0, 50.0]]), ValueError, "1-D"),
     ],
 )

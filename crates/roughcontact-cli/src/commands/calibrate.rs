@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use roughcontact::choices::ModelError;
 use roughcontact::params::FrontEnd;
 use roughcontact::report::calibrate::{self, CalibrationOptions};
 use roughcontact::Solver;
@@ -40,9 +41,15 @@ pub struct CalibrateArgs {
     /// load=10N:1kN:log:30.
     #[arg(long, value_name = "KEY=RANGE", help_heading = "Calibration")]
     predict: Option<String>,
-    /// Add the model's own scatter against the 205 measurements to the error (validation).
-    #[arg(long, value_name = "validation", help_heading = "Calibration")]
-    model_error: Option<String>,
+    /// Add the model's own scatter against the 205 measurements to the error
+    /// (validation), as `uncertainty --model-error` does.
+    #[arg(
+        long,
+        value_name = "CHOICE",
+        default_value = "none",
+        help_heading = "Calibration"
+    )]
+    model_error: ModelError,
     /// The MAP and its Laplace covariance only (no sampling).
     #[arg(long, help_heading = "Calibration")]
     map_only: bool,
@@ -100,18 +107,10 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
             )));
         }
     }
+    // a file name the renderers cannot write is refused before any work
     for (flag, path) in [("--plot", &args.plot), ("--corner", &args.corner)] {
-        let ext = path.as_ref().map(|p| {
-            p.extension()
-                .and_then(|e| e.to_str())
-                .map(str::to_ascii_lowercase)
-        });
-        if let Some(e) = ext {
-            if !matches!(e.as_deref(), Some("svg") | Some("png")) {
-                return Err(CliError::Input(format!(
-                    "{flag}: the file must end in .svg or .png"
-                )));
-            }
+        if let Some(p) = path {
+            crate::figures::chart::wants_png(p).map_err(|e| e.within(flag))?;
         }
     }
     let case = args.case.spec()?;
@@ -152,15 +151,7 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
             ranges::parse("--predict", Some(key), range.trim())?
         }
     };
-    let model_error = match args.model_error.as_deref() {
-        None => false,
-        Some("validation") => true,
-        Some(other) => {
-            return Err(CliError::Input(format!(
-                "--model-error {other:?}: the model error comes from the validation (validation)"
-            )))
-        }
-    };
+    let model_error = args.model_error == ModelError::Validation;
     let options = CalibrationOptions {
         model_error,
         mcmc: !args.map_only,
@@ -258,13 +249,8 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
                 .filter(|row| row.step >= table.warmup)
                 .map(|row| row.x.clone())
                 .collect();
-            let names: Vec<String> = r
-                .inputs
-                .iter()
-                .map(|i| i.key.trim_start_matches("--").replace('-', "_"))
-                .collect();
             let units: Vec<Option<&str>> = r.inputs.iter().map(|i| i.unit).collect();
-            crate::figures::corner::write_corner(path, &names, &units, &kept)?;
+            crate::figures::corner::write_corner(path, &table.names, &units, &kept)?;
             Ok(())
         }
         (Some(_), _) => Err(CliError::Solve(

@@ -386,25 +386,40 @@ pub fn png_of_svg(svg: &str) -> Result<Vec<u8>, String> {
     pixmap.encode_png().map_err(|e| e.to_string())
 }
 
-/// Renders `chart` to `path` (.svg or .png), written whole or not at all.
-pub fn render(chart: &Chart, path: &Path) -> Result<(), CliError> {
-    let fail = |e: String| CliError::Other(format!("cannot draw {}: {e}", path.display()));
-    let bytes = match path
+/// Whether `path` asks for a PNG (`.png`) rather than an SVG (`.svg`), in any case; any
+/// other name is refused.
+pub fn wants_png(path: &Path) -> Result<bool, CliError> {
+    match path
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
         .as_deref()
     {
-        Some("svg") => svg(chart).map_err(fail)?.into_bytes(),
-        Some("png") => png_of_svg(&svg(chart).map_err(fail)?).map_err(fail)?,
-        _ => {
-            return Err(CliError::Input(format!(
-                "{}: the plot file must end in .svg or .png",
-                path.display()
-            )))
-        }
-    };
-    crate::output::file::write_whole(path, &bytes)
+        Some("svg") => Ok(false),
+        Some("png") => Ok(true),
+        _ => Err(CliError::Input(format!(
+            "{}: the plot file must end in .svg or .png",
+            path.display()
+        ))),
+    }
+}
+
+/// An SVG text as the bytes of `path`'s format ([`wants_png`]).
+pub fn image_bytes(svg: String, path: &Path) -> Result<Vec<u8>, CliError> {
+    let fail = |e: String| CliError::Other(format!("cannot draw {}: {e}", path.display()));
+    if wants_png(path)? {
+        png_of_svg(&svg).map_err(fail)
+    } else {
+        Ok(svg.into_bytes())
+    }
+}
+
+/// Renders `chart` to `path` (.svg or .png), written whole or not at all.
+pub fn render(chart: &Chart, path: &Path) -> Result<(), CliError> {
+    wants_png(path)?;
+    let text =
+        svg(chart).map_err(|e| CliError::Other(format!("cannot draw {}: {e}", path.display())))?;
+    crate::output::file::write_whole(path, &image_bytes(text, path)?)
 }
 
 /// Writes the chart's data as CSV: `series,<x label>,<y label>`, one row per point (the

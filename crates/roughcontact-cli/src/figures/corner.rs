@@ -7,7 +7,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::chart::{png_of_svg, register_fonts};
+use super::chart::{image_bytes, register_fonts, wants_png};
 use crate::error::CliError;
 
 /// Bins of a diagonal histogram.
@@ -160,22 +160,8 @@ pub fn write_corner(
     units: &[Option<&str>],
     samples: &[Vec<f64>],
 ) -> Result<(), CliError> {
-    let fail = |e: String| CliError::Other(format!("cannot draw {}: {e}", path.display()));
-    let svg = corner_svg(names, units, samples).map_err(fail)?;
-    let bytes = match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
-        Some("svg") => svg.into_bytes(),
-        Some("png") => png_of_svg(&svg).map_err(fail)?,
-        _ => {
-            return Err(CliError::Input(format!(
-                "{}: the corner plot file must end in .svg or .png",
-                path.display()
-            )))
-        }
-    };
-    crate::output::file::write_whole(path, &bytes)
+    wants_png(path)?;
+    let svg = corner_svg(names, units, samples)
+        .map_err(|e| CliError::Other(format!("cannot draw {}: {e}", path.display())))?;
+    crate::output::file::write_whole(path, &image_bytes(svg, path)?)
 }

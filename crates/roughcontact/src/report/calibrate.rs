@@ -407,6 +407,8 @@ impl Default for CalibrationOptions {
     }
 }
 
+/// Most rows (walkers x steps) a sampler may hold: 12 times the default run's 16 x 20 000.
+pub const MAX_CHAIN_ROWS: usize = 4_000_000;
 /// The name of the fitted inputs' list in messages (`--fit`, `fit`).
 pub const FIT: &str = "fit";
 /// The name of the fitted relative scatter.
@@ -494,7 +496,7 @@ pub struct CalibrationReport {
 /// The sampler's chains in the inputs' own units (and the sampler's coordinates).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChainTable {
-    /// The fitted inputs' names (as in `inputs`).
+    /// The fitted inputs' names as case files spell them (the chains file's columns).
     pub names: Vec<String>,
     /// Walkers.
     pub walkers: usize,
@@ -1034,6 +1036,27 @@ pub fn calibrate_with(
     if options.mcmc {
         let d = coords.dim();
         let walkers = walkers_of(d, options);
+        // an ensemble spans the space only with more walkers than twice the parameters;
+        // the chains are held whole, so walkers x steps is bounded
+        if walkers < 2 * d + 2 {
+            return Err(ParamError::invalid(
+                Name::Other("walkers"),
+                walkers as f64,
+                format!("must be at least {} for {d} fitted parameters", 2 * d + 2),
+            )
+            .into());
+        }
+        if walkers.saturating_mul(options.max_steps) > MAX_CHAIN_ROWS {
+            return Err(ParamError::invalid(
+                Name::Other("max_steps"),
+                options.max_steps as f64,
+                format!(
+                    "times the walkers ({walkers}) must be at most {MAX_CHAIN_ROWS} (the chains \
+                     are held in memory)"
+                ),
+            )
+            .into());
+        }
         // start: draws of the Laplace normal (so the warm-up has little to forget), or,
         // without it, a small ball around the MAP in z
         let start = match &laplace {
@@ -1219,7 +1242,7 @@ pub fn calibrate_with(
         prediction,
         diagnostics,
         chains: chain_rows.map(|rows| ChainTable {
-            names: names.clone(),
+            names: columns.clone(),
             walkers: chain_shape.0,
             warmup: chain_shape.1,
             rows,
