@@ -10,6 +10,7 @@ mod error;
 mod figures;
 mod output;
 mod ranges;
+#[cfg(feature = "serve")]
 mod serve;
 
 use std::process::ExitCode;
@@ -23,10 +24,33 @@ use crate::error::{CliError, EXIT_OTHER};
 ///
 /// Numbers are SI or carry a unit: 25mm, 1.41um, 112.1GPa, 50N.
 #[derive(Debug, Parser)]
-#[command(name = "roughcontact", version, about, long_about = None)]
-struct Cli {
+#[command(name = "roughcontact", version = version(), about, long_about = None)]
+pub struct Cli {
     #[command(subcommand)]
     command: Command,
+}
+
+/// `roughcontact --version`: the release, the commit it was built from (build.rs), the
+/// JSON outputs' schema version and the optional parts built in.
+fn version() -> String {
+    let mut parts = Vec::new();
+    if cfg!(feature = "figures") {
+        parts.push("figures");
+    }
+    if cfg!(feature = "serve") {
+        parts.push("serve");
+    }
+    format!(
+        "{} (commit {}, JSON schema_version {}, features: {})",
+        env!("CARGO_PKG_VERSION"),
+        env!("ROUGHCONTACT_COMMIT"),
+        roughcontact::schema::SCHEMA_VERSION,
+        if parts.is_empty() {
+            "none".to_string()
+        } else {
+            parts.join(", ")
+        }
+    )
 }
 
 #[derive(Debug, Subcommand)]
@@ -60,7 +84,14 @@ enum Command {
     /// Check a model against measurements (validate thermal DATA.csv).
     Validate(commands::validate::ValidateArgs),
     /// A calculator in the browser and a JSON API on 127.0.0.1 (default port 8787).
+    #[cfg(feature = "serve")]
     Serve(serve::ServeArgs),
+    /// The JSON Schemas of the outputs (each with its schema_version).
+    Schema(commands::schema::SchemaArgs),
+    /// Shell completions: roughcontact completions bash|zsh|fish|powershell|elvish.
+    Completions(commands::shell::CompletionsArgs),
+    /// The man pages (roff), generated from the same definitions as the flags.
+    Man(commands::shell::ManArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -79,7 +110,11 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Materials(args) => commands::materials::run(&args),
         Command::Uncertainty(args) => commands::uncertainty::run(&args),
         Command::Deterministic(args) => commands::deterministic::run(&args),
+        #[cfg(feature = "serve")]
         Command::Serve(args) => serve::run(&args),
+        Command::Schema(args) => commands::schema::run(&args),
+        Command::Completions(args) => commands::shell::completions(&args),
+        Command::Man(args) => commands::shell::man(&args),
     }
 }
 

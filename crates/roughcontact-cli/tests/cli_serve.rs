@@ -107,6 +107,15 @@ fn cli_json(args: &[&str]) -> String {
     String::from_utf8(out.get_output().stdout.clone()).unwrap()
 }
 
+/// The CLI's JSON as a result embedded in the page's view: without the document's
+/// `schema_version` (the view carries it once, at its top).
+fn embedded(cli: &str) -> Value {
+    let mut v: Value = serde_json::from_str(cli).unwrap();
+    let version = v.as_object_mut().unwrap().remove("schema_version");
+    assert_eq!(version, Some(json!(roughcontact::schema::SCHEMA_VERSION)));
+    v
+}
+
 /// The page takes the elastic-plastic summits: the view's summary has the regimes' rows
 /// and its result is the CLI's; the form offers the law and the yield strength.
 #[test]
@@ -144,7 +153,7 @@ fn the_page_answers_with_elastic_plastic_summits() {
         "--summit-density",
         "2000/mm^2",
     ]);
-    assert_eq!(view["result"], serde_json::from_str::<Value>(&cli).unwrap());
+    assert_eq!(view["result"], embedded(&cli));
     let (status, page) = s.get("/");
     assert_eq!(status, 200);
     for needle in ["kogut_etsion", "elastoplastic", "yield_strength"] {
@@ -190,6 +199,11 @@ fn every_endpoint_answers_table1_exactly_as_the_cli() {
     // the page's view: the CLI's summary rows, both figures, the downloads
     let (status, view) = s.post_json("/api/view", &thermal_case);
     assert_eq!(status, 200);
+    assert_eq!(
+        view.as_object().unwrap().keys().next().map(String::as_str),
+        Some("schema_version"),
+        "every answer of the API begins with its schema version"
+    );
     let rows: Vec<&Value> = view["summary"]
         .as_array()
         .unwrap()
@@ -205,7 +219,7 @@ fn every_endpoint_answers_table1_exactly_as_the_cli() {
     assert!(view["resistance_svg"].as_str().unwrap().starts_with("<svg"));
     assert_eq!(
         view["result"],
-        serde_json::from_str::<Value>(&cli).unwrap(),
+        embedded(&cli),
         "the view's result is the CLI's JSON"
     );
     assert!(view["profile_csv"].as_str().unwrap().starts_with("r [m],"));

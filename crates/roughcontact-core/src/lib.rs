@@ -29,6 +29,12 @@ pub mod params;
 pub mod resume;
 pub mod units;
 
+/// The version of the JSON outputs' schema, defined once for every layer: each JSON
+/// document and JSON Lines row the tool writes carries it as `"schema_version"`, its first
+/// key (`roughcontact::schema`). Raised when a field is removed or renamed or changes its
+/// unit or meaning; never for an added field (CHANGELOG.md).
+pub const SCHEMA_VERSION: u32 = 1;
+
 /// Length in metres.
 pub type Metre = f64;
 /// Force in newtons.

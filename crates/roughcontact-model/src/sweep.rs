@@ -336,8 +336,8 @@ pub fn scan_output(
 ) -> Result<Resumable, ResumeError> {
     use serde_json::Value;
     // a trailing fragment must be a row cut off by a kill: a CSV row begins with its case
-    // number, a JSON line with its `case` field (the first of the row), and a file cut
-    // in its first line with the header
+    // number, a JSON line with its `schema_version` (then `case`, the row's first field),
+    // and a file cut in its first line with the header
     let complete = roughcontact_core::resume::complete_lines(text, |f| match format {
         RowFormat::Csv if !text.contains('\n') => {
             roughcontact_core::resume::begins_as(f, csv_header)
@@ -346,7 +346,7 @@ pub fn scan_output(
             let first = f.split(',').next().unwrap_or("");
             !first.is_empty() && first.bytes().all(|b| b.is_ascii_digit())
         }
-        RowFormat::Jsonl => roughcontact_core::resume::begins_as(f, "{\"case\":"),
+        RowFormat::Jsonl => roughcontact_core::resume::begins_as(f, "{\"schema_version\":"),
     })?;
     let columns: Vec<&str> = csv_header
         .split(',')
@@ -367,6 +367,17 @@ pub fn scan_output(
         let fields = match format {
             RowFormat::Csv => csv_fields(line, &columns),
             RowFormat::Jsonl => match serde_json::from_str::<Value>(line) {
+                Ok(Value::Object(m))
+                    if m.get("schema_version")
+                        != Some(&Value::from(roughcontact_core::SCHEMA_VERSION)) =>
+                {
+                    Err(format!(
+                        "written with schema_version {}, this tool writes {}: start the \
+                         sweep again with another output",
+                        m.get("schema_version").unwrap_or(&Value::Null),
+                        roughcontact_core::SCHEMA_VERSION
+                    ))
+                }
                 Ok(Value::Object(m)) => Ok(m),
                 Ok(_) => Err("not a JSON object".into()),
                 Err(e) => Err(e.to_string()),

@@ -42,6 +42,7 @@ pub mod case;
 #[doc(hidden)]
 pub mod fuzz_checks;
 pub mod report;
+pub mod schema;
 pub mod summary;
 
 pub(crate) mod finite;

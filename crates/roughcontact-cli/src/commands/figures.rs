@@ -35,6 +35,7 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
             .collect();
         return crate::output::write_stdout(&text);
     }
+    crate::figures::chart::require_renderer("figures")?;
     if let Some(empty) = args.only.iter().find(|o| o.trim().is_empty()) {
         return Err(CliError::Input(format!(
             "--only: {empty:?} names no figure (give names or prefixes such as fig05,fig12; --list lists them)"

@@ -58,6 +58,15 @@ pub fn run(args: &FitArgs) -> Result<(), CliError> {
 #[serde(transparent)]
 struct Study<'a>(&'a FitReport, #[serde(skip)] &'a PathBuf);
 
+impl schemars::JsonSchema for Study<'_> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        FitReport::schema_name()
+    }
+    fn json_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        FitReport::json_schema(generator)
+    }
+}
+
 impl Summarise for Study<'_> {
     fn diagnostics(&self) -> Vec<&roughcontact::diagnostics::Diagnostics> {
         Vec::new()

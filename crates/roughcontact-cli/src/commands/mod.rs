@@ -9,6 +9,8 @@ pub mod fit;
 pub mod gas;
 pub mod hertz;
 pub mod materials;
+pub mod schema;
+pub mod shell;
 pub mod solve;
 pub mod surface;
 pub mod sweep;

@@ -65,7 +65,10 @@ fn line(row: &SweepRow, format: SweepFormat) -> Result<String, CliError> {
             w.row(row)?;
             Ok(String::from_utf8_lossy(&w.finish()?).into_owned())
         }
-        SweepFormat::Jsonl => Ok(format!("{}\n", serde_json::to_string(row)?)),
+        SweepFormat::Jsonl => Ok(format!(
+            "{}\n",
+            serde_json::to_string(&roughcontact::schema::Versioned::new(row))?
+        )),
     }
 }
 

@@ -434,6 +434,15 @@ impl serde::Serialize for Shown<'_> {
     }
 }
 
+impl schemars::JsonSchema for Shown<'_> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        UncertaintyReport::schema_name()
+    }
+    fn json_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        UncertaintyReport::json_schema(generator)
+    }
+}
+
 impl Summarise for Shown<'_> {
     fn summary(&self) -> Summary {
         roughcontact::summary::uncertainty(self.report, self.result)

@@ -5,18 +5,25 @@
 
 use std::path::Path;
 
+#[cfg(feature = "figures")]
 use plotters::prelude::*;
 
-use super::chart::{image_bytes, register_fonts, wants_png};
+#[cfg(feature = "figures")]
+use super::chart::register_fonts;
+use super::chart::{image_bytes, wants_png};
 use crate::error::CliError;
 
 /// Bins of a diagonal histogram.
+#[cfg(feature = "figures")]
 const BINS: usize = 30;
 /// Most samples drawn in a pair's panel (every k-th of the posterior's).
+#[cfg(feature = "figures")]
 const MAX_POINTS: usize = 3000;
 /// Pixels of one panel.
+#[cfg(feature = "figures")]
 const PANEL: u32 = 260;
 
+#[cfg_attr(not(feature = "figures"), allow(dead_code))]
 /// A display unit for values in `si`: (label, factor) so that the numbers read well.
 fn display(si: Option<&str>, values: &[f64]) -> (String, f64) {
     let typical = values.iter().map(|v| v.abs()).fold(0.0, f64::max);
@@ -30,6 +37,7 @@ fn display(si: Option<&str>, values: &[f64]) -> (String, f64) {
     }
 }
 
+#[cfg_attr(not(feature = "figures"), allow(dead_code))]
 fn bounds(v: &[f64]) -> (f64, f64) {
     let lo = v.iter().cloned().fold(f64::INFINITY, f64::min);
     let hi = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
@@ -39,6 +47,7 @@ fn bounds(v: &[f64]) -> (f64, f64) {
 
 /// The corner plot of `samples` (each a vector of the inputs `names`, SI, with their SI
 /// `units`) as SVG text.
+#[cfg(feature = "figures")]
 pub fn corner_svg(
     names: &[String],
     units: &[Option<&str>],
@@ -151,6 +160,16 @@ pub fn corner_svg(
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(text)
+}
+
+/// The corner plot: not in a build without the renderer.
+#[cfg(not(feature = "figures"))]
+pub fn corner_svg(
+    _names: &[String],
+    _units: &[Option<&str>],
+    _samples: &[Vec<f64>],
+) -> Result<String, String> {
+    Err("no picture renderer in this build".into())
 }
 
 /// Writes the corner plot to `path` (.svg or .png), whole or not at all.

@@ -10,6 +10,8 @@ use std::io::Write as _;
 use clap::{Args, ValueEnum};
 use roughcontact::diagnostics::{Diagnostics, Level};
 use roughcontact::params::FrontEnd;
+use roughcontact::schema::Versioned;
+use schemars::JsonSchema;
 use serde::Serialize;
 
 use crate::error::CliError;
@@ -60,9 +62,10 @@ pub fn stderr_line(line: &str) {
     let _ = writeln!(err, "{line}");
 }
 
-/// Prints `value` as pretty JSON on stdout.
+/// Prints `value` as pretty JSON on stdout, its schema version first
+/// ([`roughcontact::schema`]).
 pub fn print_json<T: Serialize>(value: &T) -> Result<(), CliError> {
-    let mut text = serde_json::to_string_pretty(value)?;
+    let mut text = serde_json::to_string_pretty(&Versioned::new(value))?;
     text.push('\n');
     write_stdout(&text)
 }
@@ -85,7 +88,10 @@ pub fn print_diagnostics(diagnostics: &[&Diagnostics]) {
 }
 
 /// Writes a result in `format`: JSON, or the summary with its diagnostics on stderr.
-pub fn emit<R: Summarise + Serialize>(report: &R, format: Format) -> Result<(), CliError> {
+pub fn emit<R: Summarise + Serialize + JsonSchema>(
+    report: &R,
+    format: Format,
+) -> Result<(), CliError> {
     match format {
         Format::Json => print_json(report),
         Format::Table => {

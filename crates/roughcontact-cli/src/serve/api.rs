@@ -19,7 +19,7 @@ use roughcontact::{ParamError, SolveError, Solver};
 use serde::Serialize;
 use tokio::sync::Semaphore;
 
-use super::http::{json_response, ApiError, ErrorKind, BODY_TIMEOUT, MAX_BODY};
+use super::http::{json_response, raw_json_response, ApiError, ErrorKind, BODY_TIMEOUT, MAX_BODY};
 use super::{openapi, page};
 
 /// Work a request may spend on the light lane before it is moved to the heavy one
@@ -201,7 +201,7 @@ async fn guard(
 }
 
 async fn openapi_document() -> Response {
-    json_response(StatusCode::OK, &openapi::document())
+    raw_json_response(StatusCode::OK, &openapi::document())
 }
 
 /// The body of a request: declared `application/json` (415 otherwise: a page of another

@@ -166,8 +166,14 @@ impl IntoResponse for ApiError {
     }
 }
 
-/// `value` as a JSON response (pretty, as the CLI prints it).
+/// `value` as a JSON response (pretty, as the CLI prints it, its schema version first).
 pub fn json_response<T: Serialize>(status: StatusCode, value: &T) -> Response {
+    raw_json_response(status, &roughcontact::schema::Versioned::new(value))
+}
+
+/// `value` as a JSON response as it is (the OpenAPI document, which carries its own
+/// versions).
+pub fn raw_json_response<T: Serialize>(status: StatusCode, value: &T) -> Response {
     match serde_json::to_string_pretty(value) {
         Ok(mut text) => {
             text.push('\n');

@@ -4,6 +4,7 @@
 use roughcontact::case::DESCRIPTIVE_KEYS;
 use roughcontact::params::{Choice, Command, FrontEnd, Key, Kind};
 use roughcontact::report::{HertzReport, SolveReport, ThermalOutcome};
+use roughcontact::schema::Versioned;
 use schemars::generate::SchemaSettings;
 use serde_json::{json, Map, Value};
 
@@ -118,11 +119,11 @@ pub fn document() -> Value {
         .into_generator();
     let mut refs = |which: usize| -> Value {
         let schema = match which {
-            0 => generator.subschema_for::<HertzReport>(),
-            1 => generator.subschema_for::<SolveReport>(),
-            2 => generator.subschema_for::<ThermalOutcome>(),
-            3 => generator.subschema_for::<View>(),
-            _ => generator.subschema_for::<ErrorBody>(),
+            0 => generator.subschema_for::<Versioned<HertzReport>>(),
+            1 => generator.subschema_for::<Versioned<SolveReport>>(),
+            2 => generator.subschema_for::<Versioned<ThermalOutcome>>(),
+            3 => generator.subschema_for::<Versioned<View>>(),
+            _ => generator.subschema_for::<Versioned<ErrorBody>>(),
         };
         schema.to_value()
     };
