@@ -18,7 +18,7 @@ use serde::Serialize;
 
 use roughcontact::case::{CaseSpec, Input, Origin};
 use roughcontact::correlations::{self, improved, RadiusCorrelation};
-use roughcontact::params::{Command, FrontEnd, Key, Kind};
+use roughcontact::params::{Command, FrontEnd, Key, Kind, Param};
 use roughcontact::report;
 use roughcontact::report::UncertaintyRun;
 use roughcontact::summary::{Section, Summarise};
@@ -301,6 +301,40 @@ fn _thermal<'py>(
     command(py, Command::Thermal, kwargs, report::thermal)
 }
 
+/// The thermal model over a range of `over` (`load` or `gas_pressure`): one row per value,
+/// as `roughcontact thermal --load A:B:log:N` writes them (a failed solve is a row with
+/// its error).
+#[pyfunction]
+#[pyo3(signature = (over, values, **kwargs))]
+fn _thermal_range<'py>(
+    py: Python<'py>,
+    over: &str,
+    values: Vec<f64>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let key = match Key::parse(over, FrontEnd::Python) {
+        Some(k) if matches!(k.param, Param::Load | Param::GasPressure) => k,
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "over = {over:?}: a thermal range is over \"load\" or \"gas_pressure\""
+            )))
+        }
+    };
+    if kwargs.is_some_and(|k| k.contains(over).unwrap_or(false)) {
+        return Err(PyTypeError::new_err(format!(
+            "{over}: given by values (over = {over:?}), not as a keyword too"
+        )));
+    }
+    if values.is_empty() {
+        return Err(PyValueError::new_err("values: give at least one value"));
+    }
+    let case = case_from(Command::Thermal, kwargs)?;
+    let rows = py
+        .detach(|| report::thermal_range(&case, key.param, &values, default_solver()))
+        .map_err(solve_error)?;
+    to_python(py, &rows)
+}
+
 /// Plastic vs elastic asperities vs Hertz: the `compare` command's result.
 #[pyfunction]
 #[pyo3(signature = (**kwargs))]
@@ -512,10 +546,20 @@ fn vary_of(
 
 /// The samples as columns: rows, each factor's and each output's values (NaN where a row
 /// has none), the failure causes and messages.
-fn sample_columns<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bound<'py, PyDict>> {
+fn sample_columns<'py>(
+    py: Python<'py>,
+    samples: &[Sample],
+    plan: &uncertainty::Plan,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let rows: Vec<f64> = samples.iter().map(|s| s.row as f64).collect();
     d.set_item("row", PyArray1::from_vec(py, rows))?;
+    // the base sample (Saltelli's A rows): the rows the report's statistics are of
+    let base: Vec<bool> = samples
+        .iter()
+        .map(|s| plan.role(s.row).1 == uncertainty::Role::A)
+        .collect();
+    d.set_item("base", numpy::PyArray1::from_vec(py, base))?;
     for (field, get) in [
         (
             "inputs",
@@ -635,7 +679,7 @@ fn _uncertainty<'py>(
     let r = run.report(&samples, &percentiles).map_err(param_error)?;
     let out = to_python(py, &r)?;
     if let Ok(d) = out.cast::<PyDict>() {
-        d.set_item("sample_data", sample_columns(py, &samples)?)?;
+        d.set_item("sample_data", sample_columns(py, &samples, run.plan())?)?;
     }
     Ok(out)
 }
@@ -1014,6 +1058,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_materials, m)?)?;
     m.add_function(wrap_pyfunction!(_solve, m)?)?;
     m.add_function(wrap_pyfunction!(_thermal, m)?)?;
+    m.add_function(wrap_pyfunction!(_thermal_range, m)?)?;
     m.add_function(wrap_pyfunction!(_compare, m)?)?;
     m.add_function(wrap_pyfunction!(_solve_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(_sweep, m)?)?;

@@ -38,7 +38,11 @@ impl<T> Versioned<T> {
 /// The JSON Schema (draft 2020-12) of `T`'s output as the tool writes it: with its
 /// `schema_version`, units in `x-unit`.
 pub fn json_schema<T: JsonSchema>() -> serde_json::Value {
-    let mut schema = schemars::schema_for!(Versioned<T>);
+    // the schema of what is written (a field skipped when empty is not required)
+    let mut schema = schemars::generate::SchemaSettings::draft2020_12()
+        .for_serialize()
+        .into_generator()
+        .into_root_schema_for::<Versioned<T>>();
     if let Some(object) = schema.as_object_mut() {
         object.insert(
             "title".into(),

@@ -112,6 +112,7 @@ fn response(description: &str, schema: Value) -> Value {
 /// The document.
 pub fn document() -> Value {
     let mut generator = SchemaSettings::draft2020_12()
+        .for_serialize()
         .with(|s| {
             s.definitions_path = "/components/schemas".into();
             s.meta_schema = None;

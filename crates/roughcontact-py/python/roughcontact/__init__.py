@@ -30,14 +30,17 @@ import numpy as np
 
 from . import _roughcontact
 from ._roughcontact import ConvergenceError
+from ._tables import Table, result_frame, result_plot
 
 __all__ = [
     "ConvergenceError",
     "RangeWarning",
     "Result",
+    "Table",
     "hertz",
     "solve",
     "thermal",
+    "thermal_range",
     "compare",
     "gas",
     "sweep",
@@ -103,6 +106,24 @@ class Result:
     def to_dict(self):
         """The result as a dict (nested dicts; numpy arrays for the profiles)."""
         return self._data
+
+    def to_pandas(self, table=None):
+        """The result's table as a ``pandas.DataFrame`` (pandas is optional: an
+        ImportError says how to install it): the profile of ``solve`` and
+        ``deterministic`` (one row per radius), the samples of ``uncertainty`` (inputs,
+        outputs, ``base``: the rows its statistics are of, ``failure``), the fit of
+        ``calibrate`` at the data (``table="prediction"`` for the prediction), the
+        ``materials`` list. A result without a table raises TypeError."""
+        return result_frame(self, table)
+
+    def plot(self, ax=None, **options):
+        """Draws the result's natural picture on ``ax`` (a new matplotlib figure when
+        ``None``; matplotlib is optional) and returns the axes: the pressure profile
+        against Hertz's with a_L marked (``solve``, ``deterministic``), the histogram of an
+        output with its percentiles (``uncertainty``; ``output="joint_resistance"``,
+        ``bins=40``), the data with the model at the MAP and the 50 % and 90 % bands
+        (``calibrate``). R_j against load: :func:`thermal_range` ``(...).plot()``."""
+        return result_plot(self, ax, **options)
 
     def __repr__(self):
         if self._summary is not None:
@@ -221,12 +242,43 @@ def _flat(**arrays):
     return b[0].shape, [np.require(x, requirements=["C", "A"]).ravel() for x in b]
 
 
+def thermal_range(over="load", values=None, **case):
+    """The thermal model over a range of ``over`` (``"load"`` or ``"gas_pressure"``):
+    ``values`` (SI: N or Pa; an array) and the other keywords of :func:`thermal`. Returns a
+    :class:`Table` with one entry per value, as ``roughcontact thermal --load A:B:log:N``
+    writes its rows: ``load``, ``gas_pressure``, ``micro_resistance``,
+    ``macro_resistance``, the gas and radiation elements, ``joint_resistance`` (K/W),
+    ``macrocontact_radius``, ``joint_conductance``, ``gas_heat_flow_share`` (NaN where the
+    element is absent or the solve failed) and ``errors`` (``None`` where solved; a
+    RuntimeWarning says how many failed). ``.plot()`` draws R_j and its elements against
+    ``over``, log-log; ``.to_pandas()`` gives a DataFrame."""
+    if not isinstance(over, str):
+        raise TypeError(f"over: expected \"load\" or \"gas_pressure\", got {over!r}")
+    if values is None:
+        raise TypeError("thermal_range() needs values (an array of loads or gas pressures, SI)")
+    a = _real("values", values)
+    if a.ndim != 1:
+        raise ValueError(f"values: expected a 1-D array, got {a.ndim} dimensions")
+    rows = _roughcontact._thermal_range(over, [float(x) for x in a], **case)
+    table = Table()
+    for key in rows[0]:
+        if key == "error":
+            continue
+        table[key] = np.array([np.nan if r[key] is None else float(r[key]) for r in rows])
+    table["errors"] = [r["error"] for r in rows]
+    table.over = over
+    failed = sum(e is not None for e in table["errors"])
+    if failed:
+        warnings.warn(f"{failed} of {len(rows)} values have no answer (see errors)", RuntimeWarning, stacklevel=2)
+    return table
+
+
 def sweep(alpha, tau, modulus_to_hardness):
     """The full model (constant hardness) over arrays of the dimensionless groups.
 
     ``alpha`` (Eq. 22), ``tau`` (Eq. 23) and ``modulus_to_hardness`` (E'/H_mic) broadcast
-    against each other. Solved in parallel without the GIL. Returns a dict of float64
-    arrays of the broadcast shape, one per numeric field of a sweep record (the columns of
+    against each other. Solved in parallel without the GIL. Returns a :class:`Table` (a
+    dict, with ``to_pandas()`` and ``plot(x, y)``) of float64 arrays of the broadcast shape, one per numeric field of a sweep record (the columns of
     ``roughcontact sweep``: ``max_pressure_ratio``, ``macrocontact_radius_ratio``,
     ``gamma``, ``iterations``, the paper's and the improved correlations and their errors,
     ``hardness_to_hertz_pressure``, ...); and ``errors`` (a list, ``None`` where solved;
@@ -236,7 +288,7 @@ def sweep(alpha, tau, modulus_to_hardness):
     out, errors, failed = _roughcontact._sweep(a, t, e)
     for message in failed:
         warnings.warn(message, RuntimeWarning, stacklevel=2)
-    result = {k: v.reshape(shape) for k, v in out.items()}
+    result = Table({k: v.reshape(shape) for k, v in out.items()})
     result["errors"] = errors
     return result
 
@@ -248,7 +300,7 @@ def solve_batch(**case):
     tuple of numbers, SI units) varies, one case per element, and the arrays broadcast
     against each other; the others (floats or strings with units) are shared. Solved on
     all cores without the GIL, each case starting from its neighbour's solution. Returns
-    a dict of float64 arrays of the broadcast shape (``max_pressure``,
+    a :class:`Table` (a dict, with ``to_pandas()`` and ``plot(x, y)``) of float64 arrays of the broadcast shape (``max_pressure``,
     ``macrocontact_radius``, ``max_pressure_ratio``, ``macrocontact_radius_ratio``,
     ``approach``, ``load``, ``real_contact_area``, ``alpha``, ``tau``, ``gamma``,
     ``grid_points``, ``error_estimate``; NaN where a case failed, and ``error_estimate``
@@ -265,7 +317,7 @@ def solve_batch(**case):
     out, errors, failed = _roughcontact._solve_batch(dict(zip(arrays, flat)), **scalars)
     for message in failed:
         warnings.warn(message, RuntimeWarning, stacklevel=2)
-    result = {k: v.reshape(shape) for k, v in out.items()}
+    result = Table({k: v.reshape(shape) for k, v in out.items()})
     result["errors"] = errors
     return result
 
