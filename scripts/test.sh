@@ -28,14 +28,40 @@ fi
 node crates/roughcontact-cli/tests/browser/e2e.mjs "$PWD/target/release/roughcontact" \
   "$PWD/target/serve-screenshot.png"
 
-echo "== Python package: build into a fresh virtual environment, run its tests"
+echo "== lean build: the solver commands alone (cargo --no-default-features)"
+cargo clippy -p roughcontact-cli --no-default-features --release -- -D warnings
+cargo build --release -p roughcontact-cli --no-default-features
+mkdir -p target/lean
+cp target/release/roughcontact target/lean/roughcontact
+cargo build --release -p roughcontact-cli   # the full binary back in target/release
+scripts/lean-smoke.sh target/lean/roughcontact target/release/roughcontact
+
+echo "== Python package: build the wheel and the sdist, install the wheel alone, run the tests"
+tools="$(mktemp -d)/tools"
+python3 -m venv "$tools"
+"$tools/bin/pip" install --quiet --upgrade pip
+"$tools/bin/pip" install --quiet maturin
+MATURIN="$tools/bin/maturin" scripts/wheel.sh
+wheel="$(ls dist/roughcontact-*-abi3-*.whl)"
+sdist="$(ls dist/roughcontact-*.tar.gz)"
+# the sdist carries the whole engine (every crate it builds from) and the lock file
+for f in Cargo.lock crates/roughcontact-py/Cargo.toml crates/roughcontact/src/lib.rs \
+         crates/roughcontact-model/src/solver.rs crates/roughcontact-core/src/params.rs; do
+  tar tzf "$sdist" | grep -q "/$f\$" || { echo "sdist lacks $f"; exit 1; }
+done
 venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
+"$venv/bin/pip" install --quiet "$wheel"
 # test-only references: CoolProp (gas properties), SALib (Sobol' indices), dask[distributed]
 # (chunks of uncertainty runs and sweeps on a local cluster), emcee (the calibration
-# sampler's reference)
-"$venv/bin/pip" install --quiet pytest maturin CoolProp SALib "dask[distributed]" emcee
-"$venv/bin/pip" install --quiet ./crates/roughcontact-py
-ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
-"$venv/bin/python" examples/python_table1_fig5.py >/dev/null
+# sampler's reference), jsonschema (the outputs against their schemas), pandas and
+# matplotlib (to_pandas, plot); the docs' tools (Sphinx, MyST, programoutput)
+"$venv/bin/pip" install --quiet pytest CoolProp SALib "dask[distributed]" emcee jsonschema \
+  pandas matplotlib sphinx myst-parser sphinxcontrib-programoutput
+ROUGHCONTACT_WHEEL_TEST=1 ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" MPLBACKEND=Agg \
+  "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
+MPLBACKEND=Agg "$venv/bin/python" examples/python_table1_fig5.py >/dev/null
+
+echo "== documentation site: every example run, warnings and broken links are errors"
+PYTHON="$venv/bin/python" ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" scripts/docs.sh

@@ -16,7 +16,7 @@ Invalid input raises ``ValueError`` (the message names the parameter and the rul
 of the wrong type or an unknown keyword ``TypeError``; a solver that does not converge
 raises :class:`ConvergenceError` (a ``RuntimeError``). A result outside a model's range
 (the ``diagnostics`` of level ``warning`` in its JSON) also issues a
-:class:`RangeWarning` through :mod:`warnings`, so that it is seen.
+:class:`RangeWarning` through Python's ``warnings``, so that it is seen.
 """
 
 from __future__ import annotations

@@ -179,9 +179,9 @@ fn each_row<R: Sync, T: Send>(
 }
 
 /// The 205 vacuum measurements of Bahrami's thesis shipped in the library
-/// (data/nonconforming-vacuum-bahrami2004.csv): the model error of uncertainty runs.
-pub const THERMAL_DATA: &str =
-    include_str!("../../../../data/nonconforming-vacuum-bahrami2004.csv");
+/// (data/nonconforming-vacuum-bahrami2004.csv, a link to the crate's own copy so that a
+/// packaged crate, or the Python sdist, carries it): the model error of uncertainty runs.
+pub const THERMAL_DATA: &str = include_str!("../../data/nonconforming-vacuum-bahrami2004.csv");
 
 /// RMS and mean of relative errors.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Serialize, JsonSchema)]
@@ -992,7 +992,7 @@ mod tests {
 mod thermal_rows {
     use super::*;
 
-    const DATA: &str = include_str!("../../../../data/nonconforming-vacuum-bahrami2004.csv");
+    const DATA: &str = include_str!("../../data/nonconforming-vacuum-bahrami2004.csv");
 
     #[test]
     fn the_shipped_file_reads_and_a_spoiled_row_is_named() {
