@@ -3,7 +3,7 @@
 # realised surfaces (16 seeds, 384^2 pixels of 5.2 um over 2 mm) at H = 3 and 10 GPa,
 # the full model's column with the plastic (CMY), elastic-plastic (Jackson-Green, S_y =
 # H/2.8; and Kogut-Etsion's fit) and elastic (Greenwood-Tripp) laws; the summits of the last two from the
-# realised spectrum's moments (McCool). Prints a Markdown table (README "Deterministic
+# realised spectrum's moments (McCool). Prints a Markdown table (docs/guide/deterministic.md "Deterministic
 # check", docs/elastoplastic.md). About three minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -2,7 +2,7 @@
 # Where the statistical model holds: the Table 1 sphere on realised surfaces (16 seeds,
 # 384^2 pixels of 5.2 um over 2 mm) against the full model, varying the hardness and the
 # slope (the spectrum's cutoff follows from sigma and m). Prints a Markdown table
-# (README "Deterministic check"). About two minutes on 2 cores.
+# (docs/guide/deterministic.md "Deterministic check"). About two minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -q -p roughcontact-cli

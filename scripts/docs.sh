@@ -15,4 +15,9 @@ rm -rf "$out"
 # -W: warnings are errors; -n: nitpicky (every cross-reference must resolve)
 "$python" -m sphinx -W --keep-going -n -q -b html docs "$out/html"
 "$python" -m sphinx -W --keep-going -n -q -b doctest docs "$out/doctest"
+# the Rust API (cargo doc, built before: CI runs it first) beside the guide
+if [ -d target/doc/roughcontact ]; then
+  cp -r target/doc "$out/html/rust"
+  test -f "$out/html/rust/roughcontact/index.html"
+fi
 echo "docs: $out/html/index.html"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The deterministic solver against ContactMechanics 1.8 (PyPI) on the same problem, side by
-# side in one run (README "Deterministic check"). Installs the peer into a scratch virtual
+# side in one run (docs/guide/deterministic.md "Deterministic check"). Installs the peer into a scratch virtual
 # environment (or the one in $PEER_VENV); builds the CLI first. Not part of CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Load test of `roughcontact serve` (loopback only, bounded in time): 16 concurrent clients
 # POST the Table 1 case to /api/solve for 30 s (wrk, from Debian's package of that name;
-# installed if missing), then p50/p99 latency and throughput. The README records the
+# installed if missing), then p50/p99 latency and throughput. docs/guide/web.md records the
 # figures. Usage: scripts/serve_load.sh [SECONDS] [CONNECTIONS]
 set -euo pipefail
 cd "$(dirname "$0")/.."

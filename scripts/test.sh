@@ -44,10 +44,13 @@ python3 -m venv "$tools"
 MATURIN="$tools/bin/maturin" scripts/wheel.sh
 wheel="$(ls dist/roughcontact-*-abi3-*.whl)"
 sdist="$(ls dist/roughcontact-*.tar.gz)"
-# the sdist carries the whole engine (every crate it builds from) and the lock file
-for f in Cargo.lock crates/roughcontact-py/Cargo.toml crates/roughcontact/src/lib.rs \
-         crates/roughcontact-model/src/solver.rs crates/roughcontact-core/src/params.rs; do
-  tar tzf "$sdist" | grep -q "/$f\$" || { echo "sdist lacks $f"; exit 1; }
+# the sdist carries the whole engine: every source, data and package file of the crates it
+# builds from, and the lock file (the package's Python files sit at its top, python/)
+listing="$(tar tzf "$sdist")"
+for f in Cargo.lock $(git ls-files crates/roughcontact-core crates/roughcontact-model crates/roughcontact/src \
+                        crates/roughcontact/data crates/roughcontact-py/src crates/roughcontact-py/python); do
+  case "$f" in crates/roughcontact-py/python/*) f="${f#crates/roughcontact-py/}" ;; esac
+  grep -qF "/$f" <<<"$listing" || { echo "sdist lacks $f"; exit 1; }
 done
 venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"

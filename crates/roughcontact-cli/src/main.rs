@@ -15,7 +15,7 @@ mod serve;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
 use crate::error::{CliError, EXIT_OTHER};
 
@@ -25,7 +25,7 @@ use crate::error::{CliError, EXIT_OTHER};
 /// Numbers are SI or carry a unit: 25mm, 1.41um, 112.1GPa, 50N.
 #[derive(Debug, Parser)]
 #[command(name = "roughcontact", version = version(), about, long_about = None)]
-pub struct Cli {
+struct Cli {
     #[command(subcommand)]
     command: Command,
 }
@@ -113,8 +113,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         #[cfg(feature = "serve")]
         Command::Serve(args) => serve::run(&args),
         Command::Schema(args) => commands::schema::run(&args),
-        Command::Completions(args) => commands::shell::completions(&args),
-        Command::Man(args) => commands::shell::man(&args),
+        Command::Completions(args) => commands::shell::completions(&args, Cli::command()),
+        Command::Man(args) => commands::shell::man(&args, Cli::command()),
     }
 }
 

@@ -431,7 +431,7 @@ fn unphysical_finite_body_inputs_are_refused() {
 fn improved_correlation_is_selectable_and_needs_the_hardness() {
     let v = solve_json(&["--model", "approx", "--correlation", "improved"]);
     assert!(v["correlations"]["improved"]["hardness"].as_f64().is_some());
-    // Close to the full model on Table 1 (README: 0.5419 vs 0.5425, 2.004 vs 1.997).
+    // Close to the full model on Table 1 (docs/guide/parametric.md: 0.5419 vs 0.5425, 2.004 vs 1.997).
     let full = solve_json(&[]);
     let rel = |k: &str| (v[k].as_f64().unwrap() / full[k].as_f64().unwrap() - 1.0).abs();
     assert!(rel("max_pressure_ratio") < 0.01 && rel("macrocontact_radius_ratio") < 0.01);

@@ -18,10 +18,18 @@ TABLE1 = dict(radius="25mm", load="50N", roughness="1.41um", slope=0.107, modulu
               vickers_c1="6.27GPa", vickers_c2=-0.15)
 
 
+def unversioned(document):
+    """The CLI's JSON document without its schema_version (the first key), which a Python
+    result does not repeat: the rest is the result's to_dict()."""
+    keys = list(document)
+    assert keys[0] == "schema_version" and document["schema_version"] == 1, keys[:2]
+    return {k: v for k, v in document.items() if k != "schema_version"}
+
+
 def cli(*args):
     assert BIN.exists(), f"build the binary first (cargo build --release): {BIN}"
     out = subprocess.run([str(BIN), *args, "--format", "json"], check=True, capture_output=True, text=True)
-    return json.loads(out.stdout)
+    return unversioned(json.loads(out.stdout))
 
 
 def close(a, b, tol=1e-12):
@@ -366,7 +374,7 @@ def test_surface_from_arrays_and_from_a_file_equal_the_cli(tmp_path):
     f = rc.surface(str(path))
     assert abs(f.roughness / r.roughness - 1) < 1e-9
     out = subprocess.run([BIN, "surface", str(path), "--format", "json"], capture_output=True, text=True, check=True)
-    cli = json.loads(out.stdout)
+    cli = unversioned(json.loads(out.stdout))
     assert cli.keys() == f.to_dict().keys()
     assert abs(cli["slope"] / f.slope - 1) < 1e-12
     g = rc.surface(str(path), form="polynomial", form_degree=3, cutoff="0.25mm")

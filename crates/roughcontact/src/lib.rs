@@ -19,6 +19,25 @@
 //!   parameter and the rule it broke; solvers return [`error::SolveError`] when they do
 //!   not converge.
 
+//! ## Example
+//!
+//! The paper's Table 1 case from its case file, solved by the full model:
+//!
+//! ```
+//! use roughcontact::{report, CaseSpec, Solver};
+//!
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/table1.toml");
+//! let case = CaseSpec::from_toml(&std::fs::read_to_string(path)?, "table1.toml")?;
+//! let r = report::solve(&case, &Solver::default())?;
+//! let json = serde_json::to_value(&r)?;
+//! // P0 = 314.32 MPa, a_L = 405.31 um (the README's first command prints the same)
+//! assert_eq!(format!("{:.2}", json["max_pressure"].as_f64().unwrap() / 1e6), "314.32");
+//! assert_eq!(format!("{:.2}", json["macrocontact_radius"].as_f64().unwrap() * 1e6), "405.31");
+//! # Ok(())
+//! # }
+//! ```
+
 //! ## Layers
 //!
 //! The library is three crates whose dependencies are its layers (docs/architecture.md):

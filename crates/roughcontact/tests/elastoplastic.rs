@@ -9,7 +9,7 @@ use roughcontact::report::{self, SolveReport};
 use roughcontact::solver::{Problem, Solution, Solver, SolverConfig};
 use roughcontact::{CaseSpec, EquivalentContact, Param};
 
-/// Table 1's contact with summits of 20 um at 2000/mm^2 (the README's elastic example).
+/// Table 1's contact with summits of 20 um at 2000/mm^2 (the elastic example of docs/guide/greenwood-tripp.md).
 fn contact() -> EquivalentContact {
     roughcontact::reference::table1::contact()
 }

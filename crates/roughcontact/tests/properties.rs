@@ -364,7 +364,7 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(cases(48)))]
 
-    /// The documented range of the full model (README: alpha 1e-4 to 1e3, tau 5 to 1e6,
+    /// The documented range of the full model (docs/guide/full-model.md: alpha 1e-4 to 1e3, tau 5 to 1e6,
     /// E'/H_mic 3 to 1000): every case converges, balances the load to the solver's load
     /// tolerance and gives finite numbers.
     #[test]

@@ -154,7 +154,7 @@ fn model_error_widens_the_band_by_the_validation_scatter() {
     .unwrap();
     let me = with.model_error.unwrap();
     assert_eq!(me.points, 205);
-    // the full-model variant is 16 % RMS off the measurements (README): the log scatter
+    // the full-model variant is 16 % RMS off the measurements (docs/validation.md): the log scatter
     // is of that order
     assert!(me.scatter > 0.10 && me.scatter < 0.25, "{me:?}");
     let sd = |r: &report::UncertaintyReport| {

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, CommandFactory};
+use clap::Args;
 use clap_complete::Shell;
 
 use crate::error::CliError;
@@ -26,9 +26,9 @@ pub struct ManArgs {
     out_dir: Option<PathBuf>,
 }
 
-/// Runs `completions`.
-pub fn completions(args: &CompletionsArgs) -> Result<(), CliError> {
-    let mut cmd = crate::Cli::command();
+/// Runs `completions` for the tool's command line `cmd` (main's `Cli::command()`: the
+/// definitions of every flag).
+pub fn completions(args: &CompletionsArgs, mut cmd: clap::Command) -> Result<(), CliError> {
     let mut bytes = Vec::new();
     clap_complete::generate(args.shell, &mut cmd, "roughcontact", &mut bytes);
     output::write_stdout(&String::from_utf8_lossy(&bytes))
@@ -42,9 +42,8 @@ fn page(cmd: clap::Command) -> Result<Vec<u8>, CliError> {
     Ok(bytes)
 }
 
-/// Runs `man`.
-pub fn man(args: &ManArgs) -> Result<(), CliError> {
-    let mut cmd = crate::Cli::command();
+/// Runs `man` for the tool's command line `cmd` (as [`completions`]).
+pub fn man(args: &ManArgs, mut cmd: clap::Command) -> Result<(), CliError> {
     cmd.build();
     let Some(dir) = &args.out_dir else {
         return output::write_stdout(&String::from_utf8_lossy(&page(cmd)?));
