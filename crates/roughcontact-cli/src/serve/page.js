@@ -127,7 +127,9 @@ form.addEventListener("submit", (e) => { e.preventDefault(); compute(); });
 $("table1").addEventListener("click", () => { fill(EXAMPLE); compute(); });
 $("clear").addEventListener("click", () => { fill({}); clearMessages(); history.replaceState(null, "", "#"); });
 $("dl-toml").addEventListener("click", () => last && download("case.toml", "application/toml", last.case_toml));
-$("dl-json").addEventListener("click", () => last && download("result.json", "application/json", JSON.stringify(last.result, null, 2) + "\n"));
+$("dl-json").addEventListener("click", () => last && download("result.json", "application/json",
+  // the CLI's document: the schema version first, then the result
+  JSON.stringify({ schema_version: last.schema_version, ...last.result }, null, 2) + "\n"));
 $("dl-csv").addEventListener("click", () => last && last.profile_csv && download("profile.csv", "text/csv", last.profile_csv));
 $("copy-link").addEventListener("click", () => navigator.clipboard && navigator.clipboard.writeText(location.href));
 
