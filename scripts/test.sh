@@ -4,21 +4,23 @@
 # for apt-get when Chromium is missing); everything else it installs itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# each stage says when it starts, in seconds since the suite began (the CI budget is 25 min)
+stage() { echo "== $* [${SECONDS} s]"; }
 
-echo "== cargo fmt --check"
+stage "cargo fmt --check"
 cargo fmt --all -- --check
 
-echo "== cargo clippy (warnings are errors)"
+stage "cargo clippy (warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
 
-echo "== cargo doc (library documentation, warnings are errors)"
+stage "cargo doc (library documentation, warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p roughcontact-core -p roughcontact-model -p roughcontact
 
-echo "== cargo test --release (library, CLI through the real binary, doc tests)"
+stage "cargo test --release (library, CLI through the real binary, doc tests)"
 cargo test --workspace --release --exclude roughcontact-py
 cargo build --release -p roughcontact-cli
 
-echo "== roughcontact serve in headless Chromium (Debian's chromium, playwright-core from npm)"
+stage "roughcontact serve in headless Chromium (Debian's chromium, playwright-core from npm)"
 if [ ! -x /usr/bin/chromium ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
@@ -28,7 +30,7 @@ fi
 node crates/roughcontact-cli/tests/browser/e2e.mjs "$PWD/target/release/roughcontact" \
   "$PWD/target/serve-screenshot.png"
 
-echo "== lean build: the solver commands alone (cargo --no-default-features)"
+stage "lean build: the solver commands alone (cargo --no-default-features)"
 cargo clippy -p roughcontact-cli --no-default-features --release -- -D warnings
 cargo build --release -p roughcontact-cli --no-default-features
 mkdir -p target/lean
@@ -36,7 +38,7 @@ cp target/release/roughcontact target/lean/roughcontact
 cargo build --release -p roughcontact-cli   # the full binary back in target/release
 scripts/lean-smoke.sh target/lean/roughcontact target/release/roughcontact
 
-echo "== Python package: build the wheel and the sdist, install the wheel alone, run the tests"
+stage "Python package: build the wheel and the sdist, install the wheel alone, run the tests"
 tools="$(mktemp -d)/tools"
 python3 -m venv "$tools"
 "$tools/bin/pip" install --quiet --upgrade pip
@@ -66,5 +68,6 @@ ROUGHCONTACT_WHEEL_TEST=1 ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" MP
   "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
 MPLBACKEND=Agg "$venv/bin/python" examples/python_table1_fig5.py >/dev/null
 
-echo "== documentation site: every example run, warnings and broken links are errors"
+stage "documentation site: every example run, warnings and broken links are errors"
 PYTHON="$venv/bin/python" ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" scripts/docs.sh
+stage "all passed"
