@@ -22,7 +22,7 @@ pub enum Format {
     /// A readable summary with units.
     #[default]
     Table,
-    /// One JSON object, SI units, snake_case keys.
+    /// One JSON object, SI units, snake_case keys, its schema_version first.
     Json,
 }
 
