@@ -559,7 +559,7 @@ fn sample_columns<'py>(
         .iter()
         .map(|s| plan.role(s.row).1 == uncertainty::Role::A)
         .collect();
-    d.set_item("base", numpy::PyArray1::from_vec(py, base))?;
+    d.set_item("base", PyArray1::from_vec(py, base))?;
     for (field, get) in [
         (
             "inputs",

@@ -90,12 +90,7 @@ fn pretty(value: &Value) -> Result<String, CliError> {
 pub fn run(args: &SchemaArgs) -> Result<(), CliError> {
     let all = outputs();
     if let Some(dir) = &args.out_dir {
-        if !dir.is_dir() {
-            return Err(CliError::Input(format!(
-                "--out-dir {}: not a directory",
-                dir.display()
-            )));
-        }
+        let dir = file::existing_dir(dir, "--out-dir")?;
         for o in &all {
             let path = dir.join(format!("{}.schema.json", o.name));
             file::write_whole(&path, pretty(&(o.schema)())?.as_bytes())?;

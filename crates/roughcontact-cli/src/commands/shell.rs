@@ -48,12 +48,7 @@ pub fn man(args: &ManArgs, mut cmd: clap::Command) -> Result<(), CliError> {
     let Some(dir) = &args.out_dir else {
         return output::write_stdout(&String::from_utf8_lossy(&page(cmd)?));
     };
-    if !dir.is_dir() {
-        return Err(CliError::Input(format!(
-            "--out-dir {}: not a directory",
-            dir.display()
-        )));
-    }
+    let dir = file::existing_dir(dir, "--out-dir")?;
     file::write_whole(&dir.join("roughcontact.1"), &page(cmd.clone())?)?;
     for sub in cmd.get_subcommands() {
         if sub.get_name() == "help" {

@@ -29,6 +29,19 @@ pub fn write_error(path: &Path, e: &io::Error) -> CliError {
     CliError::Other(format!("cannot write {}: {e}", path.display()))
 }
 
+/// `dir`, which `flag` gave as the directory to write into: it must exist already (nothing
+/// is created on a guess).
+pub fn existing_dir<'a>(dir: &'a Path, flag: &str) -> Result<&'a Path, CliError> {
+    if dir.is_dir() {
+        Ok(dir)
+    } else {
+        Err(CliError::Input(format!(
+            "{flag} {}: not a directory",
+            dir.display()
+        )))
+    }
+}
+
 /// What a path leads to once its symbolic links are followed.
 #[derive(Debug)]
 pub enum Target {

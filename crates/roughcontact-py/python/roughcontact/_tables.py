@@ -96,7 +96,7 @@ def result_frame(result, table=None):
         if table not in ("fit", "prediction"):
             raise ValueError(f"table = {table!r}: a calibration has \"fit\" (at the data) and \"prediction\"")
         return pd.DataFrame(list(data[table] or []))
-    if command == "materials" or "materials" in data and command is None:
+    if "materials" in data and command in (None, "materials"):
         return pd.DataFrame([{k: v for k, v in m.items() if not isinstance(v, (dict, list))} for m in data["materials"]])
     profile = data.get("profile")
     if isinstance(profile, dict):
