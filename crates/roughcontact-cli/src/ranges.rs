@@ -11,15 +11,6 @@ fn max_values() -> usize {
     usize::try_from(roughcontact::limits::max_sweep_cases()).unwrap_or(usize::MAX)
 }
 
-/// The limit's statement for messages.
-fn limit_text() -> String {
-    format!(
-        "{} (the sweep-size limit; the environment variable {} raises it)",
-        max_values(),
-        roughcontact::limits::SWEEP_CASES_VAR
-    )
-}
-
 /// Whether `text` describes more than one value.
 pub fn is_range(text: &str) -> bool {
     text.contains(':') || text.contains(',')
@@ -58,7 +49,10 @@ pub fn parse(flag: &str, key: Option<Key>, text: &str) -> Result<Vec<f64>, CliEr
             .parse()
             .map_err(|_| bad("N must be a whole number"))?;
         if !(1..=max_values()).contains(&n) {
-            return Err(bad(&format!("N must be from 1 to {}", limit_text())));
+            return Err(bad(&format!(
+                "N must be from 1 to {}",
+                roughcontact::limits::sweep_limit_text()
+            )));
         }
         if !(a.is_finite() && b.is_finite()) {
             return Err(bad("the ends must be finite"));
@@ -101,7 +95,10 @@ pub fn parse(flag: &str, key: Option<Key>, text: &str) -> Result<Vec<f64>, CliEr
     }
     let items: Vec<&str> = text.split(',').collect();
     if items.len() > max_values() {
-        return Err(bad(&format!("more than {} values", limit_text())));
+        return Err(bad(&format!(
+            "more than {} values",
+            roughcontact::limits::sweep_limit_text()
+        )));
     }
     items.into_iter().map(|t| value(t.trim())).collect()
 }

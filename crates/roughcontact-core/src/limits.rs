@@ -47,6 +47,15 @@ pub fn max_sweep_cases() -> u64 {
     *V.get_or_init(|| from_env(SWEEP_CASES_VAR, DEFAULT_MAX_SWEEP_CASES, u64::MAX))
 }
 
+/// The statement of the sweep-size limit for messages: the number and how to raise it
+/// (a range of values, CLI or Python, is held to it too).
+pub fn sweep_limit_text() -> String {
+    format!(
+        "{} (the sweep-size limit; the environment variable {SWEEP_CASES_VAR} raises it)",
+        max_sweep_cases()
+    )
+}
+
 /// The rule text of the grid-points limit.
 pub fn grid_points_rule() -> String {
     format!(

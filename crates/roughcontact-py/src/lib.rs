@@ -328,6 +328,14 @@ fn _thermal_range<'py>(
     if values.is_empty() {
         return Err(PyValueError::new_err("values: give at least one value"));
     }
+    // the CLI's range limit: no more values than a sweep may have cases
+    if values.len() as u64 > roughcontact::limits::max_sweep_cases() {
+        return Err(PyValueError::new_err(format!(
+            "values: {} values, more than {}",
+            values.len(),
+            roughcontact::limits::sweep_limit_text()
+        )));
+    }
     let case = case_from(Command::Thermal, kwargs)?;
     let rows = py
         .detach(|| report::thermal_range(&case, key.param, &values, default_solver()))

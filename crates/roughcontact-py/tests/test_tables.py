@@ -46,6 +46,26 @@ def test_thermal_range_is_thermal_at_each_load():
         rc.thermal_range("load", loads, **THERMAL)
     with pytest.raises(ValueError, match="load"):
         rc.thermal_range("load", [-1.0], **case)
+    # hostile input: NaN and values the model cannot scale are refused by name, before any solve
+    for bad in ([float("nan")], [1e-320], [1e308]):
+        with pytest.raises(ValueError, match="load = "):
+            rc.thermal_range("load", bad, **case)
+    with pytest.raises(ValueError, match="values: give at least one"):
+        rc.thermal_range("load", [], **case)
+
+
+def test_thermal_range_is_bounded_as_the_cli_range():
+    # the sweep-size limit (ROUGHCONTACT_MAX_SWEEP_CASES, read once at start-up): a fresh
+    # interpreter with a limit of 3 refuses 4 values before solving any
+    import subprocess
+    code = ("import roughcontact as rc\n"
+            "try:\n"
+            "    rc.thermal_range('load', [1.0, 2.0, 3.0, 4.0], radius='25mm')\n"
+            "except ValueError as e:\n"
+            "    print(e)\n")
+    env = dict(os.environ, ROUGHCONTACT_MAX_SWEEP_CASES="3")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    assert "values: 4 values, more than 3 (the sweep-size limit" in out.stdout, out
 
 
 def test_to_pandas_holds_the_results_numbers():

@@ -250,7 +250,8 @@ def thermal_range(over="load", values=None, **case):
     ``macro_resistance``, the gas and radiation elements, ``joint_resistance`` (K/W),
     ``macrocontact_radius``, ``joint_conductance``, ``gas_heat_flow_share`` (NaN where the
     element is absent or the solve failed) and ``errors`` (``None`` where solved; a
-    RuntimeWarning says how many failed). ``.plot()`` draws R_j and its elements against
+    RuntimeWarning says how many failed); at most as many values as a sweep may have cases
+    (``ROUGHCONTACT_MAX_SWEEP_CASES``, 1 000 000 by default). ``.plot()`` draws R_j and its elements against
     ``over``, log-log; ``.to_pandas()`` gives a DataFrame."""
     if not isinstance(over, str):
         raise TypeError(f"over: expected \"load\" or \"gas_pressure\", got {over!r}")
