@@ -416,13 +416,20 @@ fn resume_refuses_a_file_of_another_sweep_and_leaves_it_untouched() {
                 v.to_string()
             }
         };
-        let cases = [
+        // JSONL rows carry their schema version: a row of another version (or of a build
+        // before versions) is refused by name
+        let other_version = if format == "jsonl" {
+            Some((with("schema_version", "0"), "written with schema_version 0"))
+        } else {
+            None
+        };
+        let cases = other_version.into_iter().chain([
             (with("alpha", "0.2"), "plans"),
             (with("solved", "maybe"), "solved"),
             (with("max_pressure_ratio", "NaN"), "not a number"),
             (with("case", "7"), "this sweep has 3 cases"),
             (lines[first_row + 1].to_string(), "twice"),
-        ];
+        ]);
         for (bad_row, needle) in cases {
             let text = spoil(&bad_row);
             std::fs::write(&path, &text).unwrap();

@@ -35,6 +35,10 @@ pub mod units;
 /// unit or meaning; never for an added field (CHANGELOG.md).
 pub const SCHEMA_VERSION: u32 = 1;
 
+/// The key [`SCHEMA_VERSION`] is written under (the field of `roughcontact::schema::Versioned`,
+/// whose test holds the two together).
+pub const SCHEMA_VERSION_KEY: &str = "schema_version";
+
 /// Length in metres.
 pub type Metre = f64;
 /// Force in newtons.

@@ -346,7 +346,10 @@ pub fn scan_output(
             let first = f.split(',').next().unwrap_or("");
             !first.is_empty() && first.bytes().all(|b| b.is_ascii_digit())
         }
-        RowFormat::Jsonl => roughcontact_core::resume::begins_as(f, "{\"schema_version\":"),
+        RowFormat::Jsonl => roughcontact_core::resume::begins_as(
+            f,
+            &format!("{{\"{}\":", roughcontact_core::SCHEMA_VERSION_KEY),
+        ),
     })?;
     let columns: Vec<&str> = csv_header
         .split(',')
@@ -368,13 +371,14 @@ pub fn scan_output(
             RowFormat::Csv => csv_fields(line, &columns),
             RowFormat::Jsonl => match serde_json::from_str::<Value>(line) {
                 Ok(Value::Object(m))
-                    if m.get("schema_version")
+                    if m.get(roughcontact_core::SCHEMA_VERSION_KEY)
                         != Some(&Value::from(roughcontact_core::SCHEMA_VERSION)) =>
                 {
                     Err(format!(
                         "written with schema_version {}, this tool writes {}: start the \
                          sweep again with another output",
-                        m.get("schema_version").unwrap_or(&Value::Null),
+                        m.get(roughcontact_core::SCHEMA_VERSION_KEY)
+                            .unwrap_or(&Value::Null),
                         roughcontact_core::SCHEMA_VERSION
                     ))
                 }

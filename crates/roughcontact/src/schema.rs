@@ -10,7 +10,7 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-pub use roughcontact_core::SCHEMA_VERSION;
+pub use roughcontact_core::{SCHEMA_VERSION, SCHEMA_VERSION_KEY};
 
 /// An output with its schema version in front: `{"schema_version": 1, ...the output's
 /// fields}`. The output must serialise as a JSON object (every report does).
@@ -73,6 +73,8 @@ mod tests {
         assert_eq!(schema["title"], "Out");
         let required = schema["required"].as_array().unwrap();
         assert!(required.iter().any(|r| r == "schema_version"));
+        // the key the lower layers read is the field's name
+        assert_eq!(SCHEMA_VERSION_KEY, "schema_version");
         assert!(required.iter().any(|r| r == "load"));
     }
 }
