@@ -20,6 +20,7 @@ pub mod calibrate;
 pub mod conforming;
 pub mod correlations;
 pub mod datafile;
+pub mod discrepancy;
 pub mod fit;
 pub mod gap;
 pub mod gas;

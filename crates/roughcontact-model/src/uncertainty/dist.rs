@@ -64,6 +64,30 @@ pub fn normal_quantile(u: f64) -> f64 {
     }
 }
 
+/// The quantile of Student's t distribution with `nu > 0` degrees of freedom, `p` in (0, 1):
+/// by the inverse regularised incomplete beta function (`t^2 = nu (1 - x) / x` with `x =
+/// I^-1_{2 min(p, 1 - p)}(nu / 2, 1 / 2)`), the sign of `p - 1/2`; the normal's beyond
+/// `nu = 1e7`, where the two agree to 1e-7. NaN for `p` or `nu` outside their ranges.
+pub fn student_t_quantile(p: f64, nu: f64) -> f64 {
+    if !(p > 0.0 && p < 1.0 && nu > 0.0) {
+        return f64::NAN;
+    }
+    if nu > 1e7 {
+        return normal_quantile(p);
+    }
+    if p == 0.5 {
+        return 0.0;
+    }
+    let tail = 2.0 * p.min(1.0 - p);
+    let x = puruspe::invbetai(tail, 0.5 * nu, 0.5);
+    let t = (nu * (1.0 - x) / x).sqrt();
+    if p < 0.5 {
+        -t
+    } else {
+        t
+    }
+}
+
 impl Distribution {
     fn two(shape: Shape, a: f64, b: f64) -> Self {
         let mut d = Self {
@@ -624,5 +648,27 @@ mod tests {
         assert!(e.contains("cannot be truncated"), "{e}");
         let d = Distribution::normal("x", -50.0, 1.0).unwrap();
         assert!(Truncated::new("x".into(), d, pos).is_err());
+    }
+
+    #[test]
+    fn student_t_quantiles_are_the_tables() {
+        // scipy.stats.t.ppf (SciPy 1.17.1): (p, nu, t)
+        for (p, nu, t) in [
+            (0.95, 1.0, 6.313_751_514_675_037),
+            (0.95, 6.0, 1.943_180_280_515_304),
+            (0.95, 10.0, 1.812_461_122_811_676),
+            (0.975, 5.0, 2.570_581_835_636_315),
+            (0.75, 8.0, 0.706_386_612_644_839),
+            (0.05, 17.0, -1.739_606_726_075_073),
+        ] {
+            let q = student_t_quantile(p, nu);
+            assert!((q - t).abs() < 1e-9 * t.abs(), "p {p} nu {nu}: {q} vs {t}");
+        }
+        // the normal's limit, and the refusals
+        assert!((student_t_quantile(0.95, 1e8) - 1.644_853_626_951_472).abs() < 1e-12);
+        assert!((student_t_quantile(0.95, 1e6) - 1.644_853_626_951_472).abs() < 1e-5);
+        assert_eq!(student_t_quantile(0.5, 3.0), 0.0);
+        assert!(student_t_quantile(1.0, 3.0).is_nan());
+        assert!(student_t_quantile(0.9, 0.0).is_nan());
     }
 }
