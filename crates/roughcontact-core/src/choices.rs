@@ -104,6 +104,46 @@ crate::choice::choice! {
     default None
 }
 
+// from report/calibrate.rs
+crate::choice::choice! {
+    /// The model's own error added to a calibration's likelihood and bands.
+    pub enum CalibrationError {
+        /// None: the measurements' own uncertainty (or a fitted scatter) alone.
+        None = "none",
+        /// The model's scatter against the 205 sphere-flat vacuum measurements (validate thermal), in the likelihood and the bands.
+        Validation = "validation",
+        /// The discrepancy learned from the shipped measurements of the case's kind (sphere-flat or flat-flat): the held-out error of validate calibration's procedure, its bias corrected, its Student-t band.
+        Learned = "learned",
+    }
+    default None
+}
+
+// from report/held_out.rs
+crate::choice::choice! {
+    /// Which points of a series a held-out calibration fits (validate calibration).
+    pub enum CalibrateOn {
+        /// The lowest, the middle and the highest condition (N points evenly spread by rank over the series): every held-out point lies between calibration points.
+        Spread = "spread",
+        /// The N lowest conditions.
+        Lowest = "lowest",
+        /// The lowest ceil(N/2) and the highest floor(N/2) conditions.
+        Ends = "ends",
+    }
+    default Spread
+}
+
+// from report/held_out.rs
+crate::choice::choice! {
+    /// How a held-out calibration's prior on the fitted input draws on the other series.
+    pub enum Pooling {
+        /// A lognormal prior from the other series of the same material (random effects, DerSimonian-Laird): a series with little information borrows from the others.
+        Material = "material",
+        /// Each series alone, uniform on a third to three times the row's value.
+        None = "none",
+    }
+    default None
+}
+
 // from uncertainty/mod.rs
 crate::choice::choice! {
     /// The command an uncertainty run evaluates.

@@ -79,12 +79,47 @@ pub enum Diagnostic {
     },
     /// Two fitted inputs the data hardly tell apart (|correlation| > 0.9).
     PoorlyIdentified {
-        /// One input.
+        /// One input (its key as case files spell it, or `scatter`).
         first: String,
         /// The other.
         second: String,
         /// Their correlation.
         correlation: f64,
+    },
+    /// A calibration's bands would come from a Laplace normal with a fitted scatter on too
+    /// few points: withheld.
+    BandsWithheld {
+        /// Points given.
+        points: usize,
+        /// Points a Laplace answer with a fitted scatter needs.
+        needed: usize,
+    },
+    /// A calibration's model error is the discrepancy learned from a shipped file.
+    LearnedModelError {
+        /// The file.
+        data: String,
+        /// Its series.
+        series: usize,
+        /// The calibration points of the procedure it was learned from.
+        points: usize,
+    },
+    /// Predictions where the learned discrepancy expects calibrating to make them worse.
+    CalibrationWorse {
+        /// How many predicted conditions.
+        predictions: usize,
+        /// The lowest of them, SI.
+        lowest: f64,
+        /// The highest, SI.
+        highest: f64,
+    },
+    /// Predictions outside the range of u the learned discrepancy was learned on.
+    LearnedErrorExtrapolated {
+        /// How many predicted conditions.
+        predictions: usize,
+        /// The range's lower end, ln(x / x_c).
+        lowest: f64,
+        /// Its upper end.
+        highest: f64,
     },
     /// Poisson's ratio of elastic-plastic asperities assumed (none given).
     PoissonAssumed {
@@ -305,6 +340,10 @@ impl Diagnostic {
             Self::LaplaceUnavailable => "laplace_unavailable",
             Self::ChainsNotConverged { .. } => "chains_not_converged",
             Self::PoorlyIdentified { .. } => "poorly_identified",
+            Self::BandsWithheld { .. } => "bands_withheld",
+            Self::LearnedModelError { .. } => "learned_model_error",
+            Self::CalibrationWorse { .. } => "calibration_worse",
+            Self::LearnedErrorExtrapolated { .. } => "learned_error_extrapolated",
             Self::NoRoughness => "no_roughness",
             Self::OutsideFittedRange { .. } => "outside_fitted_range",
             Self::OutsideImprovedRange { .. } => "outside_improved_range",
@@ -345,6 +384,7 @@ impl Diagnostic {
             | Self::LambertSlope { .. }
             | Self::YieldFromHardness { .. }
             | Self::PoissonAssumed { .. }
+            | Self::LearnedModelError { .. }
             | Self::SummitSampling { .. }
             | Self::SummitsFromSpectrum { .. }
             | Self::NoRoughness
@@ -428,9 +468,54 @@ impl Diagnostic {
                 ref first,
                 ref second,
                 correlation,
+            } => {
+                // a key as the front end spells it; the scatter by its name
+                let name = |m: Message, n: &str| match crate::params::Key::parse(n, FrontEnd::Toml) {
+                    Some(k) => m.n(k),
+                    None => m.t(n.to_string()),
+                };
+                name(
+                    name(Message::text("the data hardly tell "), first).t(" and "),
+                    second,
+                )
+                .t(format!(
+                    " apart (correlation {correlation:.3}): their values trade against each \
+                     other; fix one, or add data that separate them"
+                ))
+            }
+            Self::BandsWithheld { points, needed } => Message::text(format!(
+                "no bands: without converged chains they would come from the Laplace normal, \
+                 which with a fitted scatter needs at least {needed} points ({points} given; \
+                 docs/calibration.md): give more steps, the data's std, or more points"
+            )),
+            Self::LearnedModelError {
+                ref data,
+                series,
+                points,
             } => Message::text(format!(
-                "the data hardly tell {first} and {second} apart (correlation {correlation:.3}): \
-                 their values trade against each other; fix one, or add data that separate them"
+                "the model error is the discrepancy learned from {data} ({series} series; \
+                 validate calibration's procedure, vickers_c1 on {points} points spread over \
+                 each series): its bias corrected at each condition relative to the data's, \
+                 its Student-t band about the MAP; a calibration unlike it is assumed to err \
+                 alike"
+            )),
+            Self::CalibrationWorse {
+                predictions,
+                lowest,
+                highest,
+            } => Message::text(format!(
+                "at {predictions} predicted conditions ({lowest:.4e} to {highest:.4e}, SI) the \
+                 learned discrepancy expects the calibrated prediction to be worse than the \
+                 uncalibrated model (its band is wider there): calibrating does not help there"
+            )),
+            Self::LearnedErrorExtrapolated {
+                predictions,
+                lowest,
+                highest,
+            } => Message::text(format!(
+                "{predictions} predicted conditions lie outside the range the discrepancy was \
+                 learned on (ln(x / x_c) from {lowest:.2} to {highest:.2}, x_c the data's \
+                 geometric mean): its bias and spread are extrapolated there"
             )),
             Self::SummitsFromSpectrum { radius, density } => Message::text(format!(
                 "the model's summits from the realised spectrum's moments (McCool: beta = \

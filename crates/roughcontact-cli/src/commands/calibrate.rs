@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use roughcontact::choices::ModelError;
+use roughcontact::choices::CalibrationError;
 use roughcontact::params::FrontEnd;
 use roughcontact::report::calibrate::{self, CalibrationOptions};
 use roughcontact::Solver;
@@ -41,15 +41,17 @@ pub struct CalibrateArgs {
     /// load=10N:1kN:log:30.
     #[arg(long, value_name = "KEY=RANGE", help_heading = "Calibration")]
     predict: Option<String>,
-    /// Add the model's own scatter against the 205 measurements to the error
-    /// (validation), as `uncertainty --model-error` does.
+    /// The model's own error: none; validation (its scatter against the 205 sphere-flat
+    /// measurements, as `uncertainty --model-error` adds it); learned (the discrepancy of
+    /// calibrated predictions learned from the shipped measurements of the case's kind,
+    /// flat-flat or sphere-flat: bias corrected, Student-t bands; see validate calibration).
     #[arg(
         long,
         value_name = "CHOICE",
         default_value = "none",
         help_heading = "Calibration"
     )]
-    model_error: ModelError,
+    model_error: CalibrationError,
     /// The MAP and its Laplace covariance only (no sampling).
     #[arg(long, help_heading = "Calibration")]
     map_only: bool,
@@ -151,7 +153,8 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
             ranges::parse("--predict", Some(key), range.trim())?
         }
     };
-    let model_error = args.model_error == ModelError::Validation;
+    let model_error = roughcontact::report::held_out::model_error_of(args.model_error, &case, &data)
+        .map_err(CliError::from)?;
     let options = CalibrationOptions {
         model_error,
         mcmc: !args.map_only,

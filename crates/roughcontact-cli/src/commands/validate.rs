@@ -29,8 +29,9 @@ enum ValidateWhat {
     Conforming(ThermalValidateArgs),
     /// Joints in a gas against measurements (e.g. data/gas-gap-conforming-song1989-digitised.csv).
     Gas(ThermalValidateArgs),
-    /// Calibration judged on held-out measurements: c1 fitted on each series' two lowest
-    /// loads (pressures), the rest predicted (a sphere-flat or a flat-flat vacuum file).
+    /// Calibration judged on held-out measurements: c1 fitted on a few points of each
+    /// series (by default the lowest, middle and highest load), the rest predicted with the
+    /// error learned from the other series (a sphere-flat or a flat-flat vacuum file).
     Calibration(CalibrationValidateArgs),
 }
 
@@ -41,10 +42,22 @@ pub struct CalibrationValidateArgs {
     /// h_measured_W_m2K) in a vacuum, columns as in data/README.md.
     #[arg(value_name = "DATA.csv")]
     data: PathBuf,
-    /// Bands from the Laplace normal of each series' MAP (no sampling; seconds).
-    #[arg(long)]
-    map_only: bool,
-    /// Seed of every series' sampler.
+    /// Which points of each series to calibrate on: spread (lowest, middle, highest:
+    /// N points evenly spread by rank), lowest (the N lowest), ends (the lowest and
+    /// highest).
+    #[arg(long, value_name = "RULE", default_value = "spread")]
+    calibrate_on: roughcontact::choices::CalibrateOn,
+    /// How many points of each series to calibrate on (series need two more).
+    #[arg(long, value_name = "N", default_value_t = roughcontact::report::held_out::CALIBRATION_POINTS)]
+    calibration_points: usize,
+    /// The prior of each series' c1: none (uniform, a third to three times the row's) or
+    /// material (pooled from the other series of its material, random effects).
+    #[arg(long, value_name = "CHOICE", default_value = "none")]
+    pooling: roughcontact::choices::Pooling,
+    /// Resamples of the series bootstrap of the overall scores.
+    #[arg(long, value_name = "N", default_value_t = 2000)]
+    bootstrap: usize,
+    /// Seed of the bootstrap.
     #[arg(long, value_name = "N", default_value_t = 0)]
     seed: u64,
     #[command(flatten)]
@@ -88,7 +101,10 @@ pub fn run(args: &ValidateArgs) -> Result<(), CliError> {
         }
         ValidateWhat::Calibration(a) => {
             let options = roughcontact::report::held_out::HeldOutOptions {
-                mcmc: !a.map_only,
+                calibrate_on: a.calibrate_on,
+                points: a.calibration_points,
+                pooling: a.pooling,
+                bootstrap: a.bootstrap,
                 seed: a.seed,
             };
             let report = calibration_validation(&a.data, &Solver::default(), &options)?;

@@ -32,12 +32,14 @@ use serde::Serialize;
 
 use crate::case::CaseSpec;
 use crate::report::{self, Model, ThermalOutcome};
+use roughcontact_core::choices::{CalibrateOn, CalibrationError};
 use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Name, Param};
 use roughcontact_core::units::{self, Quantity};
 use roughcontact_model::calibrate::{self as cal, Coordinates, Marginal, SamplerConfig};
 use roughcontact_model::datafile::{read_rows, DataError, FieldError};
+use roughcontact_model::discrepancy::Discrepancy;
 use roughcontact_model::solver::Solver;
 use roughcontact_model::uncertainty::dist::{Distribution, Truncated};
 
@@ -377,8 +379,8 @@ fn read_calibration_rows(text: &str) -> Result<CalibrationData, DataError> {
 /// How a calibration runs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CalibrationOptions {
-    /// Add the model's scatter against the 205 measurements to the error.
-    pub model_error: bool,
+    /// The model's own error in the likelihood and the bands.
+    pub model_error: ErrorModel,
     /// Sample the posterior (else the MAP and Laplace only).
     pub mcmc: bool,
     /// Walkers (default: the larger of 16 and four times the parameters, even).
@@ -391,20 +393,121 @@ pub struct CalibrationOptions {
     pub predict: Vec<f64>,
     /// Posterior draws of the predictive.
     pub draws: usize,
+    /// Compute the bands at the data and at `predict` (a held-out study needs the MAP
+    /// alone).
+    pub bands: bool,
 }
 
 impl Default for CalibrationOptions {
     fn default() -> Self {
         Self {
-            model_error: false,
+            model_error: ErrorModel::None,
             mcmc: true,
             walkers: None,
             max_steps: 20_000,
             seed: 0,
             predict: Vec::new(),
             draws: 200,
+            bands: true,
         }
     }
+}
+
+/// The model's own error in a calibration (the choice [`CalibrationError`] made data).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ErrorModel {
+    /// None: the measurements' uncertainty or a fitted scatter alone.
+    None,
+    /// The model's scatter against the 205 sphere-flat vacuum measurements (ln), added to
+    /// each point's variance; its bias is not applied.
+    Validation,
+    /// A discrepancy learned from shipped measurements (`held_out::learned_error`).
+    Learned(Box<LearnedError>),
+}
+
+impl ErrorModel {
+    /// The choice it was made from.
+    pub fn choice(&self) -> CalibrationError {
+        match self {
+            ErrorModel::None => CalibrationError::None,
+            ErrorModel::Validation => CalibrationError::Validation,
+            ErrorModel::Learned(_) => CalibrationError::Learned,
+        }
+    }
+}
+
+/// The discrepancy of calibrated predictions learned from shipped measurements: the
+/// held-out errors of `validate calibration`'s procedure over every series of a file
+/// (docs/calibration.md). With it, a calibration's likelihood gives each point the file's
+/// within-series scatter, and its bands are the model at the MAP times the learned
+/// error's Student-t quantiles at `u = ln(x / x_c)`, `x_c` the geometric mean of the
+/// data's conditions; its bias is corrected (the band's median).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct LearnedError {
+    /// The file it was learned from.
+    pub data: String,
+    /// What the file measures.
+    pub measured: Measured,
+    /// Series of the file it was learned from.
+    pub series: usize,
+    /// The fitted input of the procedure (its key).
+    pub fitted: &'static str,
+    /// The procedure's calibration points.
+    pub calibrate_on: CalibrateOn,
+    /// How many.
+    pub calibration_points: usize,
+    /// The file's pooled within-series standard deviation of ln(measured / model): each
+    /// point's error in the likelihood.
+    pub within_series: f64,
+    /// The calibrated predictions' error against u.
+    pub calibrated: Discrepancy,
+    /// The uncalibrated model's error against u (the same points).
+    pub uncalibrated: Discrepancy,
+}
+
+impl LearnedError {
+    /// `+1` when `measured` is the file's quantity, `-1` when it is its reciprocal (a
+    /// joint resistance against a conductance: the error in ln changes sign), none when
+    /// the file says nothing of it.
+    pub fn sign(&self, measured: Measured) -> Option<f64> {
+        use Measured::{ContactConductance as H, JointResistance as R};
+        match (self.measured, measured) {
+            (a, b) if a == b => Some(1.0),
+            (R, H) | (H, R) => Some(-1.0),
+            _ => None,
+        }
+    }
+
+    /// The quantiles `ps` (fractions) of the measured quantity at `u`, around `map`, for
+    /// data measuring `measured` (`sign`); and whether calibrating helps there (the
+    /// calibrated error's spread no wider than the uncalibrated model's).
+    pub fn band(&self, map: f64, u: f64, sign: f64, ps: &[f64]) -> (Vec<f64>, bool) {
+        let q = ps
+            .iter()
+            .map(|&p| {
+                let e = if sign > 0.0 {
+                    self.calibrated.quantile(u, p)
+                } else {
+                    -self.calibrated.quantile(u, 1.0 - p)
+                };
+                map * e.exp()
+            })
+            .collect();
+        (q, self.calibrated.spread(u) <= self.uncalibrated.spread(u))
+    }
+}
+
+/// The fewest residual degrees of freedom (points less fitted inputs) for a Laplace
+/// answer with a fitted scatter: with fewer, the normal's 90 % band is narrower than the
+/// Student-t predictive it stands for by more than 10 % (`t_0.95(nu) / z_0.95 > 1.1`;
+/// 11, computed), and the scatter's MAP collapses towards zero on few points.
+pub fn min_scatter_dof() -> usize {
+    let z = roughcontact_model::uncertainty::dist::normal_quantile(0.95);
+    (1..1000)
+        .find(|&nu| {
+            roughcontact_model::uncertainty::dist::student_t_quantile(0.95, nu as f64) / z <= 1.1
+        })
+        .unwrap_or(1000)
 }
 
 /// Most rows (walkers x steps) a sampler may hold: 12 times the default run's 16 x 20 000.
@@ -452,6 +555,10 @@ pub struct Band {
     pub p75: f64,
     /// 95 %.
     pub p95: f64,
+    /// With a learned model error: whether calibrating is expected to help here (the
+    /// calibrated error's learned spread no wider than the uncalibrated model's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub calibration_helps: Option<bool>,
 }
 
 /// The result of `calibrate`.
@@ -477,8 +584,11 @@ pub struct CalibrationReport {
     pub sampler: Option<cal::Diagnostics>,
     /// The posterior correlation matrix (converged chains only).
     pub correlation: Option<Vec<Vec<f64>>>,
-    /// The model's scatter added to the error (ln), if asked for.
+    /// The model's scatter added to each point's error (ln), if asked for.
     pub model_scatter: Option<f64>,
+    /// The learned model error, with `model_error = learned`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub learned_error: Option<LearnedError>,
     /// The posterior predictive at the data's conditions (the fit and its bands).
     pub fit: Vec<Band>,
     /// The posterior predictive at the conditions asked for.
@@ -523,10 +633,16 @@ pub struct ChainRow {
     pub accepted: bool,
 }
 
-/// Whether the relative scatter is fitted: when asked for (`scatter=PRIOR`) or when the
-/// data give no uncertainty.
-fn scatter_fitted(data: &CalibrationData, fits: &[(String, String)]) -> bool {
-    fits.iter().any(|(k, _)| k.trim() == SCATTER) || !data.points.iter().all(|p| p.std.is_some())
+/// Whether the relative scatter is fitted: when asked for (`scatter=PRIOR`), or when the
+/// data give no uncertainty and no learned error stands for it.
+fn scatter_fitted(
+    data: &CalibrationData,
+    fits: &[(String, String)],
+    options: &CalibrationOptions,
+) -> bool {
+    fits.iter().any(|(k, _)| k.trim() == SCATTER)
+        || (!data.points.iter().all(|p| p.std.is_some())
+            && !matches!(options.model_error, ErrorModel::Learned(_)))
 }
 
 /// The walkers of a sampler of `dim` parameters: as asked for, else the larger of 16 and
@@ -544,7 +660,7 @@ pub fn sampler_shape(
     options: &CalibrationOptions,
 ) -> (usize, usize) {
     let keys = fits.iter().filter(|(k, _)| k.trim() != SCATTER).count();
-    let dim = keys + usize::from(scatter_fitted(data, fits));
+    let dim = keys + usize::from(scatter_fitted(data, fits, options));
     (dim, walkers_of(dim, options))
 }
 
@@ -578,9 +694,15 @@ pub fn chains_fingerprint(
     for (k, v) in fits {
         text.push_str(&format!("{k}={v}\n"));
     }
+    let learned = match &options.model_error {
+        ErrorModel::Learned(l) => l.data.as_str(),
+        _ => "",
+    };
     text.push_str(&format!(
-        "{} {} {:?}",
-        options.model_error, options.seed, options.walkers
+        "{} {learned} {} {:?}",
+        options.model_error.choice(),
+        options.seed,
+        options.walkers
     ));
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in text.bytes() {
@@ -898,7 +1020,7 @@ pub fn calibrate_with(
     // the scatter: fitted when the data give no uncertainty (or when asked for)
     let scatter = match given_scatter {
         Some(s) => Some(s),
-        None if scatter_fitted(data, fits) => {
+        None if scatter_fitted(data, fits, options) => {
             let d = Distribution::uniform(Name::Other(SCATTER), SCATTER_PRIOR.0, SCATTER_PRIOR.1)?;
             let support =
                 roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
@@ -918,12 +1040,49 @@ pub fn calibrate_with(
         )
         .into());
     }
-    let model_scatter = if options.model_error {
-        let model = case.choice::<Model>(Param::Model);
-        Some(report::model_error_stats(model)?.scatter)
-    } else {
-        None
+    let model_scatter = match &options.model_error {
+        ErrorModel::None => None,
+        ErrorModel::Validation => {
+            let model = case.choice::<Model>(Param::Model);
+            Some(report::model_error_stats(model)?.scatter)
+        }
+        ErrorModel::Learned(l) => Some(l.within_series),
     };
+    let learned = match &options.model_error {
+        ErrorModel::Learned(l) => {
+            let sign = l.sign(measured).ok_or_else(|| {
+                ParamError::invalid(
+                    Name::Key(Key::effective(Param::ModelError)),
+                    f64::NAN,
+                    format!(
+                        "learned: the discrepancy was learned on {} data; these measure {}",
+                        l.measured.name(),
+                        measured.name()
+                    ),
+                )
+            })?;
+            Some((l.as_ref(), sign))
+        }
+        _ => None,
+    };
+    // a Laplace answer with a fitted scatter needs residual degrees of freedom
+    let dof = data.points.len().saturating_sub(keys.len());
+    let few_for_laplace = scatter.is_some() && dof < min_scatter_dof();
+    if few_for_laplace && !options.mcmc && options.bands {
+        return Err(ParamError::invalid(
+            Name::Other("map_only"),
+            data.points.len() as f64,
+            format!(
+                "points with a fitted scatter are too few for a Laplace answer: it needs at \
+                 least {} points more than fitted inputs ({} here; with fewer the normal's band \
+                 is more than 10 % narrower than the Student-t it stands for, and the \
+                 scatter's MAP collapses): sample the posterior, or give the data's std",
+                min_scatter_dof(),
+                dof
+            ),
+        )
+        .into());
+    }
     let key_list: Vec<Key> = keys.iter().map(|k| k.0).collect();
     let mut truncated: Vec<Truncated> = keys.iter().map(|k| k.2).collect();
     if let Some((_, t)) = &scatter {
@@ -1017,17 +1176,14 @@ pub fn calibrate_with(
             })
             .collect::<Vec<Vec<f64>>>()
     });
+    // the inputs' names in the report and the chains' columns: the keys as case files
+    // spell them, whatever the front end (messages spell them the front end's way)
     let names: Vec<String> = key_list
-        .iter()
-        .map(|k| k.spelled(front_end))
-        .chain(scatter.iter().map(|_| SCATTER.to_string()))
-        .collect();
-    // the chains' columns: the keys as case files spell them, whatever the front end
-    let columns: Vec<String> = key_list
         .iter()
         .map(|k| k.spelled(FrontEnd::Toml))
         .chain(scatter.iter().map(|_| SCATTER.to_string()))
         .collect();
+    let columns = names.clone();
     // the posterior
     let mut sampler = None;
     let mut posterior_samples: Option<Vec<Vec<f64>>> = None;
@@ -1176,56 +1332,111 @@ pub fn calibrate_with(
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
     };
+    // the learned error's u: the condition against the data's geometric mean
+    let x_c = (points.iter().map(|p| p.condition.ln()).sum::<f64>() / points.len() as f64).exp();
+    let quantiles = [0.05, 0.25, 0.5, 0.75, 0.95];
     let band = |c: f64, rel: f64, measured_value: Option<f64>| -> Result<Band, SolveError> {
         let map_value = measured.evaluate(
             &case_at(case, &key_list, &map[..n_keys], condition, c)?,
             solver,
         )?;
-        let mut values = Vec::with_capacity(draws.len() * 8);
-        for (k, x) in draws.iter().enumerate() {
-            let Ok(f) = measured.evaluate(
-                &case_at(case, &key_list, &x[..n_keys], condition, c)?,
-                solver,
-            ) else {
-                continue;
-            };
-            let s2 = if scatter.is_some() {
-                x[n_keys] * x[n_keys]
-            } else {
-                0.0
-            };
-            let sd = (rel * rel + ms2 + s2).sqrt();
-            // eight error draws per posterior draw, at stratified normal scores
-            let _ = k;
-            for m in 0..8 {
-                let z =
-                    roughcontact_model::uncertainty::dist::normal_quantile((m as f64 + 0.5) / 8.0);
-                values.push(f * (sd * z).exp());
+        let (q, helps) = if let Some((l, sign)) = learned {
+            // the learned error about the MAP: it holds the fitted input's own uncertainty
+            let (q, helps) = l.band(map_value, (c / x_c).ln(), sign, &quantiles);
+            (q, Some(helps))
+        } else {
+            let mut values = Vec::with_capacity(draws.len() * 8);
+            for x in &draws {
+                let Ok(f) = measured.evaluate(
+                    &case_at(case, &key_list, &x[..n_keys], condition, c)?,
+                    solver,
+                ) else {
+                    continue;
+                };
+                let s2 = if scatter.is_some() {
+                    x[n_keys] * x[n_keys]
+                } else {
+                    0.0
+                };
+                let sd = (rel * rel + ms2 + s2).sqrt();
+                // eight error draws per posterior draw, at stratified normal scores
+                for m in 0..8 {
+                    let z = roughcontact_model::uncertainty::dist::normal_quantile(
+                        (m as f64 + 0.5) / 8.0,
+                    );
+                    values.push(f * (sd * z).exp());
+                }
             }
-        }
-        values.sort_by(f64::total_cmp);
-        let q = |p: f64| roughcontact_model::uncertainty::stats::percentile(&values, p);
+            values.sort_by(f64::total_cmp);
+            let q = |p: f64| roughcontact_model::uncertainty::stats::percentile(&values, p);
+            (quantiles.iter().map(|p| q(100.0 * p)).collect(), None)
+        };
         Ok(Band {
             condition: c,
             measured: measured_value,
             map: map_value,
-            p05: q(5.0),
-            p25: q(25.0),
-            p50: q(50.0),
-            p75: q(75.0),
-            p95: q(95.0),
+            p05: q[0],
+            p25: q[1],
+            p50: q[2],
+            p75: q[3],
+            p95: q[4],
+            calibration_helps: helps,
         })
     };
-    let fit = points
-        .iter()
-        .zip(&rel_std)
-        .map(|(p, &rel)| band(p.condition, rel, Some(p.measured)))
-        .collect::<Result<Vec<_>, _>>()?;
-    let prediction = options
-        .predict
-        .iter()
-        .map(|&c| band(c, median_rel, None))
-        .collect::<Result<Vec<_>, _>>()?;
+    // bands from a Laplace normal with a fitted scatter on too few points are withheld
+    let withhold = few_for_laplace && posterior_samples.is_none() && learned.is_none();
+    if withhold && options.bands {
+        diagnostics.push(Diagnostic::BandsWithheld {
+            points: points.len(),
+            needed: min_scatter_dof() + n_keys,
+        });
+    }
+    let (fit, prediction) = if options.bands && !withhold {
+        let fit = points
+            .iter()
+            .zip(&rel_std)
+            .map(|(p, &rel)| band(p.condition, rel, Some(p.measured)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let prediction = options
+            .predict
+            .iter()
+            .map(|&c| band(c, median_rel, None))
+            .collect::<Result<Vec<_>, _>>()?;
+        (fit, prediction)
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    if let Some((l, _)) = learned {
+        diagnostics.push(Diagnostic::LearnedModelError {
+            data: l.data.clone(),
+            series: l.series,
+            points: l.calibration_points,
+        });
+        let worse: Vec<f64> = prediction
+            .iter()
+            .filter(|b| b.calibration_helps == Some(false))
+            .map(|b| b.condition)
+            .collect();
+        if let (Some(lo), Some(hi)) = (worse.first(), worse.last()) {
+            diagnostics.push(Diagnostic::CalibrationWorse {
+                predictions: worse.len(),
+                lowest: *lo,
+                highest: *hi,
+            });
+        }
+        let outside: Vec<f64> = prediction
+            .iter()
+            .map(|b| (b.condition / x_c).ln())
+            .filter(|u| !l.calibrated.covers(*u))
+            .collect();
+        if !outside.is_empty() {
+            diagnostics.push(Diagnostic::LearnedErrorExtrapolated {
+                predictions: outside.len(),
+                lowest: l.calibrated.u_range[0],
+                highest: l.calibrated.u_range[1],
+            });
+        }
+    }
     Ok(CalibrationReport {
         command: "calibrate",
         measured,
@@ -1238,6 +1449,7 @@ pub fn calibrate_with(
         sampler,
         correlation,
         model_scatter,
+        learned_error: learned.map(|(l, _)| l.clone()),
         fit,
         prediction,
         diagnostics,

@@ -183,6 +183,10 @@ fn each_row<R: Sync, T: Send>(
 /// packaged crate, or the Python sdist, carries it): the model error of uncertainty runs.
 pub const THERMAL_DATA: &str = include_str!("../../data/nonconforming-vacuum-bahrami2004.csv");
 
+/// The 207 flat-flat vacuum measurements of Hegazy (1985), as `data/` ships them (the
+/// learned model error of a flat joint's calibration comes from them).
+pub const CONFORMING_DATA: &str = include_str!("../../data/conforming-vacuum-hegazy1985.csv");
+
 /// RMS and mean of relative errors.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Serialize, JsonSchema)]
 pub struct Stats {
@@ -451,6 +455,11 @@ pub struct ConformingDataRow {
     pub pressure_mpa: f64,
     /// Measured contact conductance, W/(m^2 K).
     pub h_measured: f64,
+    /// The specimens' material (`material_a`), if the file names it.
+    pub material: Option<String>,
+    /// The experimental programme: the `source` column's "data orig. NAME" (or the whole
+    /// source), if the file has one.
+    pub programme: Option<String>,
 }
 
 impl ConformingDataRow {
@@ -480,6 +489,20 @@ impl ConformingDataRow {
             case,
             pressure_mpa,
             h_measured: row.measured("h_measured_W_m2K")?,
+            material: if row.has("material_a") {
+                Some(row.text("material_a")?)
+            } else {
+                None
+            },
+            programme: if row.has("source") {
+                let s = row.text("source")?;
+                Some(match s.split_once("data orig. ") {
+                    Some((_, name)) => name.trim_end_matches(')').trim().to_string(),
+                    None => s,
+                })
+            } else {
+                None
+            },
         })
     }
 
@@ -686,7 +709,7 @@ pub fn validate_conforming(
 /// process as Song and Yovanovich's specimens, whose own microhardness the digitised gas
 /// data do not carry): c1 (Pa), c2.
 pub const GAS_DATA_MICROHARDNESS: [(&str, f64, f64); 2] =
-    [("SS304", 6.3e9, -0.26), ("Ni200", 6.3e9, -0.26)];
+    [("SS304", 6.27e9, -0.23), ("Ni200", 6.3e9, -0.26)];
 
 /// One row of a gas-gap data file (conforming joints in a gas).
 #[derive(Debug, Clone, PartialEq)]

@@ -1,7 +1,7 @@
 //! The readable summary of `calibrate`.
 
 use crate::report::calibrate::{Band, CalibrationReport};
-use crate::report::held_out::{CalibrationValidation, HeldOutStats};
+use crate::report::held_out::CalibrationValidation;
 use roughcontact_core::diagnostics::Diagnostics;
 
 use super::{pressure, significant, with_unit, Columns, Section, Summarise, Summary, Table};
@@ -129,40 +129,48 @@ impl Summarise for CalibrationReport {
 
 impl Summarise for CalibrationValidation {
     fn summary(&self) -> Summary {
+        use crate::report::held_out::{ACCEPTED_50, ACCEPTED_90};
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
+        let range = |r: [f64; 2]| format!("{:.1}-{:.1} %", 100.0 * r[0], 100.0 * r[1]);
+        let yes = |b: bool| if b { "yes" } else { "no" };
+        let least = crate::report::held_out::MIN_SERIES_POINTS
+            .max(self.calibration_points + crate::report::held_out::MIN_HELD_OUT);
         let mut sections = vec![Section::text(format!(
-            "Held-out calibration on {}: {} fitted on the {} lowest {}s of every series with at \
-             least {} points, the rest predicted ({})\n\n",
+            "Held-out calibration on {}: {} fitted on {} points ({}) of every series with at \
+             least {least} points, the rest predicted; prior pooled: {}; bands: the error \
+             learned from the other series (docs/calibration.md)\n\
+             d ln {} / d ln {} (where it is identified), lowest / middle / highest third of \
+             each series: {:.2} / {:.2} / {:.2}\n\n",
             self.data,
             self.fitted,
-            self.calibrated_on,
-            self.condition,
-            crate::report::held_out::MIN_SERIES_POINTS,
-            if self.sampled {
-                "posterior bands"
-            } else {
-                "Laplace bands"
-            },
+            self.calibration_points,
+            self.calibrate_on,
+            self.pooling,
+            self.measured.name(),
+            self.fitted,
+            self.sensitivity_by_third[0],
+            self.sensitivity_by_third[1],
+            self.sensitivity_by_third[2],
         ))];
         let mut c = Columns::new(
             &[
                 "series",
                 "points",
-                "error s",
                 "c1 given",
                 "c1 fitted [GPa]",
                 "RMS before",
                 "RMS after",
+                "in 50 %",
                 "in 90 %",
             ],
-            &[28, 7, 9, 11, 18, 11, 11, 8],
+            &[28, 7, 11, 18, 11, 11, 8, 8],
         );
         for s in &self.series {
-            let st = HeldOutStats::of_series(s);
+            let st = &s.stats;
+            let count = |f: f64| format!("{}/{}", (f * st.points as f64).round(), st.points);
             c.row(vec![
                 s.series.clone(),
                 s.points.to_string(),
-                format!("{:.3}", s.error),
                 pressure(s.given_c1),
                 match s.c1_std {
                     Some(sd) => format!(
@@ -174,35 +182,89 @@ impl Summarise for CalibrationValidation {
                 },
                 pct(st.uncalibrated.rms_relative_error),
                 pct(st.calibrated.rms_relative_error),
-                format!(
-                    "{}/{}",
-                    (st.inside_90 * st.points as f64).round(),
-                    st.points
-                ),
+                count(st.calibrated_band.inside_50),
+                count(st.calibrated_band.inside_90),
             ]);
         }
         sections.push(c.into());
         let o = &self.overall;
-        let mut t = Table::new("\nAll held-out points");
+        let b = &self.bootstrap;
+        let mut t = Table::new("\nAll held-out points (5-95 % of a series bootstrap in brackets)");
         t.row("held-out points", o.points.to_string())
             .row(
-                "RMS error, uncalibrated",
-                pct(o.uncalibrated.rms_relative_error),
-            )
-            .row(
-                "RMS error, calibrated",
-                pct(o.calibrated.rms_relative_error),
-            )
-            .row(
-                "mean error, uncalibrated / calibrated",
+                "RMS error, uncalibrated / calibrated",
                 format!(
                     "{} / {}",
-                    pct(o.uncalibrated.mean_relative_error),
-                    pct(o.calibrated.mean_relative_error)
+                    pct(o.uncalibrated.rms_relative_error),
+                    pct(o.calibrated.rms_relative_error)
                 ),
             )
-            .row("inside the 50 % band", pct(o.inside_50))
-            .row("inside the 90 % band", pct(o.inside_90));
+            .row(
+                "  without the learned bias / with it",
+                format!(
+                    "calibrated {}; uncalibrated with it {}",
+                    pct(o.calibrated_map.rms_relative_error),
+                    pct(o.uncalibrated_with_bias.rms_relative_error)
+                ),
+            )
+            .row(
+                "inside the 50 % band",
+                format!(
+                    "{} [{}]; uncalibrated band {}",
+                    pct(o.calibrated_band.inside_50),
+                    range(b.inside_50),
+                    pct(o.uncalibrated_band.inside_50)
+                ),
+            )
+            .row(
+                "inside the 90 % band",
+                format!(
+                    "{} [{}]; uncalibrated band {}",
+                    pct(o.calibrated_band.inside_90),
+                    range(b.inside_90),
+                    pct(o.uncalibrated_band.inside_90)
+                ),
+            )
+            .row(
+                "interval score 50 % (ln), calibrated / uncalibrated",
+                format!(
+                    "{:.3} / {:.3}",
+                    o.calibrated_band.interval_score_50, o.uncalibrated_band.interval_score_50
+                ),
+            )
+            .row(
+                "interval score 90 % (ln), calibrated / uncalibrated",
+                format!(
+                    "{:.3} / {:.3}",
+                    o.calibrated_band.interval_score_90, o.uncalibrated_band.interval_score_90
+                ),
+            )
+            .row(
+                "points where calibrating is not expected to help",
+                o.calibration_not_helping.to_string(),
+            );
+        sections.push(t.into());
+        let v = &self.verdict;
+        let mut t = Table::new("\nVerdict");
+        t.row("RMS error no worse", yes(v.rms_no_worse))
+            .row("interval score (90 %) no worse", yes(v.interval_score_no_worse))
+            .row(
+                format!(
+                    "90 % coverage consistent with {:.0}-{:.0} %",
+                    100.0 * ACCEPTED_90.0,
+                    100.0 * ACCEPTED_90.1
+                ),
+                yes(v.coverage_90_consistent),
+            )
+            .row(
+                format!(
+                    "50 % coverage consistent with {:.0}-{:.0} %",
+                    100.0 * ACCEPTED_50.0,
+                    100.0 * ACCEPTED_50.1
+                ),
+                yes(v.coverage_50_consistent),
+            )
+            .row("calibration earns its place", yes(v.earns_its_place));
         sections.push(t.into());
         Summary::of(sections)
     }
