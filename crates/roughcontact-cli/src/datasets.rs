@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use roughcontact::micro::AsperityModel;
-use roughcontact::report::held_out::{self, CalibrationValidation, HeldOutOptions, HeldOutRows};
+use roughcontact::report::held_out::{self, CalibrationValidation, HeldOutOptions};
 use roughcontact::validation::{self, ConformingValidation, GasValidation, ThermalValidation};
 use roughcontact::Solver;
 
@@ -12,7 +12,7 @@ use crate::case_input::read_text;
 use crate::error::CliError;
 
 /// Largest data file read, bytes.
-pub const MAX_DATA_FILE: u64 = 64 << 20;
+pub use roughcontact::limits::MAX_DATA_FILE;
 
 /// A progress bar on stderr when it is a terminal (a long file takes minutes).
 fn progress(rows: usize) -> Option<indicatif::ProgressBar> {
@@ -87,27 +87,10 @@ pub fn calibration_validation(
 ) -> Result<CalibrationValidation, CliError> {
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
     let file = path.display().to_string();
-    let header = text
-        .lines()
-        .find(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
-        .unwrap_or("");
-    let read_error = |e: validation::DataError| CliError::Input(format!("{file}: {e}"));
-    let run = |rows: HeldOutRows<'_>| {
-        held_out::validate_calibration(rows, &file, options, solver, &|| {})
-            .map_err(|e| CliError::from(e).within(&file))
-    };
-    if header.contains("force_N") {
-        let rows = validation::read_thermal_data(&text).map_err(read_error)?;
-        run(HeldOutRows::SphereFlat(&rows))
-    } else if header.contains("pressure_MPa") {
-        let rows = validation::read_conforming_data(&text).map_err(read_error)?;
-        run(HeldOutRows::FlatFlat(&rows))
-    } else {
-        Err(CliError::Input(format!(
-            "{file}: neither a sphere-flat file (a force_N column) nor a flat-flat one (a \
-             pressure_MPa column): see data/README.md"
-        )))
-    }
+    let data =
+        held_out::HeldOutData::read(&text).map_err(|e| CliError::Input(format!("{file}: {e}")))?;
+    held_out::validate_calibration(data.rows(), &file, options, solver, &|| {})
+        .map_err(|e| CliError::from(e).within(&file))
 }
 
 /// Reads and evaluates a data file of joints in a gas.

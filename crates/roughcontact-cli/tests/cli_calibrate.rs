@@ -15,7 +15,16 @@ fn data_file(text: &str) -> tempfile::NamedTempFile {
 /// R_j of the approximate model at c1 = 6.27 GPa (the case's own value), rounded to
 /// 5 digits: the MAP must come back near 6.27 GPa.
 fn model_data() -> String {
-    let mut text = String::from("load [N],joint_resistance [K/W]\n");
+    model_data_with(false)
+}
+
+/// [`model_data`], with a 1 % std column if `std`.
+fn model_data_with(std: bool) -> String {
+    let mut text = String::from(if std {
+        "load [N],joint_resistance [K/W],std [K/W]\n"
+    } else {
+        "load [N],joint_resistance [K/W]\n"
+    });
     for load in ["10N", "30N", "100N", "300N"] {
         let out = bin()
             .args([
@@ -32,14 +41,19 @@ fn model_data() -> String {
             .success();
         let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
         let r = v["joint_resistance"].as_f64().unwrap();
-        text.push_str(&format!("{},{r:.5e}\n", load.trim_end_matches('N')));
+        text.push_str(&format!("{},{r:.5e}", load.trim_end_matches('N')));
+        text.push_str(&if std {
+            format!(",{:.5e}\n", 0.01 * r)
+        } else {
+            "\n".to_string()
+        });
     }
     text
 }
 
 #[test]
 fn a_map_fit_on_the_models_own_output_finds_its_input() {
-    let data = data_file(&model_data());
+    let data = data_file(&model_data_with(true));
     let out = bin()
         .args([
             "calibrate",
@@ -61,15 +75,109 @@ fn a_map_fit_on_the_models_own_output_finds_its_input() {
     let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
     let c1 = &v["inputs"][0];
     assert_eq!(
-        c1["key"], "--vickers-c1",
-        "keys as the front end spells them, as uncertainty does"
+        c1["key"], "vickers_c1",
+        "keys as case files spell them, as every output does"
     );
     let map = c1["map"].as_f64().unwrap();
     // 5 printed digits: the data are exact to 5e-6 relative; R_j ~ c1^0.9 or so, so the
-    // MAP is within 1e-3 of the truth even with the scatter fitted down to its floor.
+    // MAP is within 1e-3 of the truth.
     assert!((map / 6.27e9 - 1.0).abs() < 1e-3, "{map}");
     assert_eq!(v["prediction"].as_array().unwrap().len(), 3);
     assert!(v["sampler"].is_null(), "--map-only samples nothing");
+    // without std the scatter is fitted: four points are too few for a Laplace answer
+    let bare = data_file(&model_data());
+    let out = bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--model",
+            "approx",
+            "--data",
+            bare.path().to_str().unwrap(),
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--map-only",
+        ])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        err.contains("--map-only") && err.contains("at least 11 points more"),
+        "{err}"
+    );
+}
+
+/// Three measurements of a flat joint with the learned model error: no scatter fitted,
+/// the learned error named, every band saying whether calibrating helps there.
+#[test]
+fn three_measurements_get_the_learned_error_s_bands() {
+    let data =
+        data_file("pressure [MPa],contact_conductance [W/(m^2 K)]\n0.5,2200\n2,7600\n8,26000\n");
+    let out = bin()
+        .args([
+            "calibrate",
+            "--radius",
+            "flat",
+            "--pressure",
+            "1MPa",
+            "--roughness",
+            "3.43um",
+            "--slope",
+            "0.19",
+            "--vickers-c1",
+            "6.3GPa",
+            "--vickers-c2",
+            "-0.26",
+            "--conductivity",
+            "76W/mK",
+            "--data",
+            data.path().to_str().unwrap(),
+            "--fit",
+            "vickers_c1=uniform:2GPa:12GPa",
+            "--model-error",
+            "learned",
+            "--map-only",
+            "--predict",
+            "pressure=0.5MPa:8MPa:log:5",
+            "--format",
+            "json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(v["inputs"].as_array().unwrap().len(), 1);
+    assert!(v["learned_error"]["data"]
+        .as_str()
+        .unwrap()
+        .contains("hegazy"));
+    for b in v["prediction"].as_array().unwrap() {
+        assert!(b["calibration_helps"].is_boolean(), "{b}");
+        assert!(b["p05"].as_f64().unwrap() < b["p95"].as_f64().unwrap());
+    }
+    let notes = v["notes"].as_array().unwrap();
+    assert!(notes
+        .iter()
+        .any(|n| n.as_str().unwrap().contains("learned from")));
+    // the shipped files say nothing of a_L: refused, naming the option
+    let a_l = data_file("load [N],macrocontact_radius [um]\n10,300\n30,400\n100,500\n");
+    let out = bin()
+        .args([
+            "calibrate",
+            &repo("examples/table1-thermal.toml"),
+            "--data",
+            a_l.path().to_str().unwrap(),
+            "--fit",
+            "roughness=uniform:0.5um:5um",
+            "--model-error",
+            "learned",
+        ])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        err.contains("--model-error") && err.contains("macrocontact_radius"),
+        "{err}"
+    );
 }
 
 fn refused(args: &[&str], data: &str, needle: &str) {
@@ -174,13 +282,16 @@ fn bad_calibrations_are_refused_with_a_message_naming_the_fault() {
 }
 
 #[test]
-fn validate_calibration_holds_out_all_but_each_series_two_lowest_pressures() {
+fn validate_calibration_holds_out_all_but_the_calibration_points() {
     let out = bin()
         .args([
             "validate",
             "calibration",
             &repo("data/conforming-vacuum-hegazy1985.csv"),
-            "--map-only",
+            "--calibrate-on",
+            "lowest",
+            "--calibration-points",
+            "2",
             "--format",
             "json",
         ])
@@ -189,11 +300,34 @@ fn validate_calibration_holds_out_all_but_each_series_two_lowest_pressures() {
     let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
     assert_eq!(v["command"], "validate calibration");
     assert_eq!(v["condition"], "pressure");
+    assert_eq!(v["calibrate_on"], "lowest");
+    assert_eq!(v["pooling"], "none");
     // Hegazy's nine specimen pairs of 23 points: 9 x 21 held out
     assert_eq!(v["series"].as_array().unwrap().len(), 9);
     assert_eq!(v["overall"]["points"], 189);
-    let inside = v["overall"]["inside_90"].as_f64().unwrap();
+    let inside = v["overall"]["calibrated_band"]["inside_90"]
+        .as_f64()
+        .unwrap();
     assert!((0.0..=1.0).contains(&inside));
+    assert!(v["verdict"]["earns_its_place"].is_boolean());
+    // options out of their ranges, named
+    for (args, needle) in [
+        (&["--calibration-points", "1"][..], "calibration_points = 1"),
+        (&["--calibrate-on", "middle"][..], "middle"),
+        (&["--pooling", "all"][..], "all"),
+    ] {
+        let out = bin()
+            .args([
+                "validate",
+                "calibration",
+                &repo("data/conforming-vacuum-hegazy1985.csv"),
+            ])
+            .args(args)
+            .assert()
+            .code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(err.contains(needle), "{needle}: {err}");
+    }
     // a file of neither kind is refused naming what it lacks
     let f = data_file("a,b\n1,2\n");
     let out = bin()

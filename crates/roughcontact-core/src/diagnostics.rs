@@ -470,7 +470,8 @@ impl Diagnostic {
                 correlation,
             } => {
                 // a key as the front end spells it; the scatter by its name
-                let name = |m: Message, n: &str| match crate::params::Key::parse(n, FrontEnd::Toml) {
+                let name = |m: Message, n: &str| match crate::params::Key::parse(n, FrontEnd::Toml)
+                {
                     Some(k) => m.n(k),
                     None => m.t(n.to_string()),
                 };

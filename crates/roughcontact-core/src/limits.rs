@@ -84,6 +84,9 @@ pub const DILUTE_GAS_PRESSURE: f64 = 1e6;
 /// Most points of a trace (a profilometer's millions fit; the analysis is O(n log n)).
 pub const MAX_TRACE_POINTS: usize = 1 << 24;
 
+/// Largest measurement file a front end reads (`validate`, `calibrate --data`), bytes.
+pub const MAX_DATA_FILE: u64 = 64 << 20;
+
 /// Largest trace or height-map file a front end reads (`surface`, `body1.surface`), bytes.
 pub const MAX_TRACE_FILE: u64 = 64 << 20;
 

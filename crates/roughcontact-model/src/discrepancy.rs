@@ -105,10 +105,7 @@ impl Discrepancy {
         let mut v = line(r2.iter().copied())?;
         if v[1] < 0.0 {
             // no growth with |u|: the weighted mean square
-            v = [
-                r2.iter().map(|(_, r, w)| r * w).sum::<f64>() / total,
-                0.0,
-            ];
+            v = [r2.iter().map(|(_, r, w)| r * w).sum::<f64>() / total, 0.0];
         } else if v[0] < 0.0 {
             // growth alone: through the origin
             let num: f64 = r2.iter().map(|(x, r, w)| w * x * r).sum();
@@ -116,9 +113,11 @@ impl Discrepancy {
             v = [0.0, if den > 0.0 { num / den } else { 0.0 }];
         }
         let scale = n_eff / (n_eff - 2.0);
-        let (lo, hi) = kept.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
-            (a.min(s.u), b.max(s.u))
-        });
+        let (lo, hi) = kept
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+                (a.min(s.u), b.max(s.u))
+            });
         Some(Self {
             bias,
             variance: [v[0] * scale, v[1] * scale],
@@ -138,8 +137,7 @@ impl Discrepancy {
     /// The predictive standard deviation at `u` (ln): the variance there, widened by the
     /// mean's own uncertainty (`1 + 1/n_eff`).
     pub fn spread(&self, u: f64) -> f64 {
-        ((self.variance[0] + self.variance[1] * u * u) * (1.0 + 1.0 / self.effective_series))
-            .sqrt()
+        ((self.variance[0] + self.variance[1] * u * u) * (1.0 + 1.0 / self.effective_series)).sqrt()
     }
 
     /// The `p` quantile of the error at `u` (ln): `mean + t_nu(p) spread`.
@@ -158,9 +156,7 @@ impl Discrepancy {
 /// distance by which `y` falls outside it. Lower is better; a wider band pays for its
 /// width, a narrower one for its misses.
 pub fn interval_score(lower: f64, upper: f64, y: f64, alpha: f64) -> f64 {
-    (upper - lower)
-        + (2.0 / alpha) * (lower - y).max(0.0)
-        + (2.0 / alpha) * (y - upper).max(0.0)
+    (upper - lower) + (2.0 / alpha) * (lower - y).max(0.0) + (2.0 / alpha) * (y - upper).max(0.0)
 }
 
 /// DerSimonian and Laird's (1986) random-effects estimate from per-series estimates and
@@ -193,7 +189,12 @@ impl RandomEffects {
         let w: Vec<f64> = estimates.iter().map(|(_, v)| 1.0 / v).collect();
         let sw: f64 = w.iter().sum();
         let sw2: f64 = w.iter().map(|w| w * w).sum();
-        let fixed = estimates.iter().zip(&w).map(|((x, _), w)| w * x).sum::<f64>() / sw;
+        let fixed = estimates
+            .iter()
+            .zip(&w)
+            .map(|((x, _), w)| w * x)
+            .sum::<f64>()
+            / sw;
         let q: f64 = estimates
             .iter()
             .zip(&w)
@@ -203,7 +204,12 @@ impl RandomEffects {
         let ws: Vec<f64> = estimates.iter().map(|(_, v)| 1.0 / (v + tau2)).collect();
         let sws: f64 = ws.iter().sum();
         Some(Self {
-            mean: estimates.iter().zip(&ws).map(|((x, _), w)| w * x).sum::<f64>() / sws,
+            mean: estimates
+                .iter()
+                .zip(&ws)
+                .map(|((x, _), w)| w * x)
+                .sum::<f64>()
+                / sws,
             tau2,
             mean_variance: 1.0 / sws,
             series: m,
@@ -367,9 +373,8 @@ mod tests {
     #[test]
     fn the_series_bootstrap_is_seeded_and_brackets_the_statistic() {
         let values = [0.1, 0.5, 0.9, 0.3, 0.7];
-        let mean = |pick: &[usize]| {
-            vec![pick.iter().map(|&i| values[i]).sum::<f64>() / pick.len() as f64]
-        };
+        let mean =
+            |pick: &[usize]| vec![pick.iter().map(|&i| values[i]).sum::<f64>() / pick.len() as f64];
         let a = series_bootstrap(5, 2000, 0, &mean);
         let b = series_bootstrap(5, 2000, 0, &mean);
         assert_eq!(a, b);

@@ -761,15 +761,17 @@ fn _calibrate<'py>(
         })?;
         fits.push((name, prior));
     }
-    // the library's choice (uncertainty's model_error), its message naming the values
-    let model_error = match model_error.as_deref() {
-        None => false,
-        Some(text) => {
-            text.parse::<roughcontact::choices::ModelError>()
-                .map_err(|e| PyValueError::new_err(format!("model_error: {e}")))?
-                == roughcontact::choices::ModelError::Validation
-        }
+    // the library's choice, its message naming the values; the learned error from the
+    // shipped data of the case's kind
+    let choice = match model_error.as_deref() {
+        None => roughcontact::choices::CalibrationError::None,
+        Some(text) => text
+            .parse::<roughcontact::choices::CalibrationError>()
+            .map_err(|e| PyValueError::new_err(format!("model_error: {e}")))?,
     };
+    let model_error = py
+        .detach(|| report::held_out::model_error_of(choice, &case, &data))
+        .map_err(solve_error)?;
     let predict = predict.unwrap_or_default();
     if let Some(x) = predict.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
         return Err(PyValueError::new_err(format!(
@@ -798,6 +800,57 @@ fn _calibrate<'py>(
         })
         .map_err(solve_error)?;
     to_python(py, &r)
+}
+
+/// The held-out validation of calibration on a data file (see the Python wrapper): the
+/// report of `roughcontact validate calibration --format json`.
+#[pyfunction]
+#[pyo3(signature = (path, calibrate_on, calibration_points, pooling, bootstrap, seed))]
+fn _validate_calibration<'py>(
+    py: Python<'py>,
+    path: std::path::PathBuf,
+    calibrate_on: Option<&str>,
+    calibration_points: Option<usize>,
+    pooling: Option<&str>,
+    bootstrap: Option<usize>,
+    seed: Option<u64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use report::held_out::{self, HeldOutData, HeldOutOptions};
+    let text = roughcontact::limits::read_bounded(&path, roughcontact::limits::MAX_DATA_FILE)
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::InvalidInput | std::io::ErrorKind::InvalidData => {
+                PyValueError::new_err(format!("path: {}: {e}", path.display()))
+            }
+            _ => PyErr::from(e),
+        })?;
+    let data = HeldOutData::read(&text)
+        .map_err(|e| PyValueError::new_err(format!("path: {}: {e}", path.display())))?;
+    // the library's defaults for what is not given
+    let d = HeldOutOptions::default();
+    let options = HeldOutOptions {
+        calibrate_on: match calibrate_on {
+            Some(t) => t
+                .parse()
+                .map_err(|e| PyValueError::new_err(format!("calibrate_on: {e}")))?,
+            None => d.calibrate_on,
+        },
+        points: calibration_points.unwrap_or(d.points),
+        pooling: match pooling {
+            Some(t) => t
+                .parse()
+                .map_err(|e| PyValueError::new_err(format!("pooling: {e}")))?,
+            None => d.pooling,
+        },
+        bootstrap: bootstrap.unwrap_or(d.bootstrap),
+        seed: seed.unwrap_or(d.seed),
+    };
+    let file = path.display().to_string();
+    let r = py
+        .detach(|| {
+            held_out::validate_calibration(data.rows(), &file, &options, default_solver(), &|| {})
+        })
+        .map_err(solve_error)?;
+    with_summary(py, &r)
 }
 
 /// First-order and total Sobol' indices of outputs `y` laid out as SALib lays a Saltelli
@@ -1052,6 +1105,7 @@ fn _schemas() -> PyResult<String> {
         "UncertaintyReport": schemars::schema_for!(report::UncertaintyReport),
         "DeterministicReport": schemars::schema_for!(report::DeterministicReport),
         "CalibrationReport": schemars::schema_for!(report::calibrate::CalibrationReport),
+        "CalibrationValidation": schemars::schema_for!(report::held_out::CalibrationValidation),
     });
     serde_json::to_string(&schemas).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
@@ -1062,6 +1116,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ConvergenceError", m.py().get_type::<ConvergenceError>())?;
     m.add_function(wrap_pyfunction!(_hertz, m)?)?;
     m.add_function(wrap_pyfunction!(_calibrate, m)?)?;
+    m.add_function(wrap_pyfunction!(_validate_calibration, m)?)?;
     m.add_function(wrap_pyfunction!(_gas, m)?)?;
     m.add_function(wrap_pyfunction!(_materials, m)?)?;
     m.add_function(wrap_pyfunction!(_solve, m)?)?;

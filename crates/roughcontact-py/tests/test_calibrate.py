@@ -3,6 +3,8 @@ posterior, the MAP-only answer, and bad input raising ValueError/TypeError. emce
 installed by scripts/test.sh (the package needs only numpy)."""
 
 import math
+import os
+import pathlib
 
 import numpy as np
 import pytest
@@ -152,3 +154,66 @@ def test_bad_calibrations_raise_naming_the_fault(change, error, words):
         args["std"] = None
     with pytest.raises(error, match=words):
         rc.calibrate(TABLE1, **args)
+
+
+DATA = pathlib.Path(__file__).resolve().parents[3] / "data"
+
+
+def test_validate_calibration_is_the_command_line_s():
+    import json
+    import subprocess
+    path = DATA / "conforming-vacuum-hegazy1985.csv"
+    r = rc.validate_calibration(path)
+    assert r.calibrate_on == "spread" and r.calibration_points == 3 and r.pooling == "none"
+    assert r.overall["points"] == 180
+    assert r.verdict["earns_its_place"] is True
+    assert "Held-out calibration" in repr(r)
+    binary = os.environ.get("ROUGHCONTACT_BIN")
+    if binary:
+        cli = json.loads(subprocess.run([binary, "validate", "calibration", str(path), "--format", "json"],
+                                        check=True, capture_output=True, text=True).stdout)
+        cli.pop("schema_version")
+        assert cli == r.to_dict()
+    other = rc.validate_calibration(path, calibrate_on="lowest", calibration_points=2, pooling="material",
+                                    bootstrap=100, seed=3)
+    assert other.overall["points"] == 189 and other.bootstrap["draws"] == 100
+
+
+@pytest.mark.parametrize(
+    "change, error, words",
+    [
+        (dict(calibrate_on="middle"), ValueError, "calibrate_on"),
+        (dict(pooling=1), TypeError, "pooling"),
+        (dict(calibration_points=1), ValueError, "calibration_points"),
+        (dict(calibration_points=2.5), TypeError, "calibration_points"),
+        (dict(seed=2**64), ValueError, "seed"),
+        (dict(bootstrap=-1), ValueError, "bootstrap"),
+    ],
+)
+def test_bad_validations_raise_naming_the_fault(change, error, words):
+    with pytest.raises(error, match=words):
+        rc.validate_calibration(DATA / "conforming-vacuum-hegazy1985.csv", **change)
+
+
+def test_a_missing_or_foreign_file_is_named():
+    with pytest.raises(OSError):
+        rc.validate_calibration(DATA / "no-such-file.csv")
+    with pytest.raises(ValueError, match="neither a sphere-flat file"):
+        rc.validate_calibration(DATA / "gas-gap-conforming-song1989-digitised.csv")
+    with pytest.raises(TypeError, match="path"):
+        rc.validate_calibration(3)
+
+
+def test_three_measurements_with_the_learned_error():
+    flat = dict(radius="flat", pressure="1MPa", roughness="3.43um", slope=0.19, vickers_c1="6.3GPa",
+                vickers_c2=-0.26, conductivity="76W/mK")
+    r = rc.calibrate(flat, condition="pressure", values=[0.5e6, 2e6, 8e6], measured="contact_conductance",
+                     data=[2200.0, 7600.0, 26000.0], fit={"vickers_c1": "uniform:2GPa:12GPa"},
+                     model_error="learned", map_only=True, predict=[1e6, 4e6])
+    assert len(r.inputs) == 1 and r.inputs[0]["key"] == "vickers_c1"
+    assert "hegazy" in r.learned_error["data"]
+    assert all(isinstance(b["calibration_helps"], bool) for b in r.prediction)
+    # a fitted scatter on three points has no Laplace answer
+    with pytest.raises(ValueError, match="map_only with a fitted scatter"):
+        rc.calibrate(flat, condition="pressure", values=[0.5e6, 2e6, 8e6], measured="contact_conductance",
+                     data=[2200.0, 7600.0, 26000.0], fit={"vickers_c1": "uniform:2GPa:12GPa"}, map_only=True)

@@ -22,7 +22,8 @@ def unversioned(document):
     """The CLI's JSON document without its schema_version (the first key), which a Python
     result does not repeat: the rest is the result's to_dict()."""
     keys = list(document)
-    assert keys[0] == "schema_version" and document["schema_version"] == 1, keys[:2]
+    # 2: roughcontact_core::SCHEMA_VERSION (raised when calibration's outputs changed)
+    assert keys[0] == "schema_version" and document["schema_version"] == 2, keys[:2]
     return {k: v for k, v in document.items() if k != "schema_version"}
 
 

@@ -37,7 +37,10 @@ CASES = [
     ("materials", ["materials"]),
     ("uncertainty", ["uncertainty", str(ROOT / "examples" / "table1-uncertainty.toml"), "--samples", "32"]),
     ("calibrate", ["calibrate", THERMAL, "--data", str(ROOT / "examples" / "table1-synthetic-measurements.csv"),
-                   "--fit", "vickers_c1=uniform:1GPa:20GPa", "--map-only"]),
+                   "--fit", "vickers_c1=uniform:1GPa:20GPa", "--model-error", "learned", "--map-only",
+                   "--predict", "load=5N:2kN:log:4"]),
+    ("validate-calibration", ["validate", "calibration",
+                              str(ROOT / "data" / "conforming-vacuum-hegazy1985.csv")]),
     ("validate-thermal", ["validate", "thermal", str(ROOT / "data" / "nonconforming-vacuum-bahrami2004.csv")]),
 ]
 

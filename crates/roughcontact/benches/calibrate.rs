@@ -4,7 +4,8 @@
 //! by the ensemble sampler to converged diagnostics (target under 30 s). The data are the
 //! model's own R_j at ten loads from 10 N to 1 kN with 5 % log-normal noise (Python's
 //! `random.seed(4)`, `gauss(0, 1)`), written out here so that the benchmark reads no
-//! file. Each timing includes the posterior predictive at the data (200 draws).
+//! file. The posterior's timing includes its predictive at the data (200 draws); the
+//! MAP's has no bands (a Laplace answer with a scatter fitted on ten points is refused).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use roughcontact::case::CaseSpec;
@@ -50,8 +51,12 @@ fn bench(c: &mut Criterion) {
     .iter()
     .map(|(k, p)| (k.to_string(), p.to_string()))
     .collect();
+    // the MAP and its Laplace covariance without the bands: with a scatter fitted on ten
+    // points a Laplace answer is refused (docs/calibration.md), but it is still what the
+    // sampler starts from
     let map_only = CalibrationOptions {
         mcmc: false,
+        bands: false,
         ..CalibrationOptions::default()
     };
     let mut group = c.benchmark_group("calibrate");

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 pub use roughcontact_core::{SCHEMA_VERSION, SCHEMA_VERSION_KEY};
 
-/// An output with its schema version in front: `{"schema_version": 1, ...the output's
+/// An output with its schema version in front: `{"schema_version": 2, ...the output's
 /// fields}`. The output must serialise as a JSON object (every report does).
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 #[schemars(rename = "Versioned{T}")]

@@ -215,19 +215,39 @@ fn posterior_90_percent_intervals_cover_the_truth_about_90_times_in_100() {
 }
 
 mod held_out {
-    use roughcontact::report::held_out::{validate_calibration, HeldOutOptions, HeldOutRows};
+    use roughcontact::choices::{CalibrateOn, CalibrationError, Pooling};
+    use roughcontact::report::calibrate::{
+        calibrate, min_scatter_dof, CalibrationData, CalibrationOptions, CalibrationPoint, Measured,
+    };
+    use roughcontact::report::held_out::{
+        calibration_ranks, model_error_of, validate_calibration, CalibrationValidation,
+        HeldOutData, HeldOutOptions, HeldOutRows,
+    };
     use roughcontact::report::validation::{
         read_conforming_data, read_thermal_data, validate_thermal,
     };
-    use roughcontact::Solver;
+    use roughcontact::{CaseSpec, FrontEnd, Param, Solver};
 
     const HEGAZY: &str = include_str!("../../../data/conforming-vacuum-hegazy1985.csv");
+    const EXTENDED: &str = include_str!("../../../data/conforming-vacuum-bahrami2004-extended.csv");
 
-    fn map_only() -> HeldOutOptions {
-        HeldOutOptions {
-            mcmc: false,
-            seed: 0,
-        }
+    fn run(text: &str, options: &HeldOutOptions) -> CalibrationValidation {
+        let data = HeldOutData::read(text).unwrap();
+        validate_calibration(data.rows(), "t", options, &Solver::default(), &|| {}).unwrap()
+    }
+
+    #[test]
+    fn the_rules_pick_the_ranks_they_say() {
+        assert_eq!(calibration_ranks(CalibrateOn::Spread, 3, 5), [0, 2, 4]);
+        // 2.5 rounds up: the ranks stay evenly spread and distinct
+        assert_eq!(calibration_ranks(CalibrateOn::Spread, 3, 6), [0, 3, 5]);
+        assert_eq!(
+            calibration_ranks(CalibrateOn::Spread, 4, 23),
+            [0, 7, 15, 22]
+        );
+        assert_eq!(calibration_ranks(CalibrateOn::Lowest, 2, 9), [0, 1]);
+        assert_eq!(calibration_ranks(CalibrateOn::Ends, 3, 6), [0, 1, 5]);
+        assert_eq!(calibration_ranks(CalibrateOn::Ends, 2, 6), [0, 5]);
     }
 
     #[test]
@@ -237,14 +257,14 @@ mod held_out {
         let v = validate_calibration(
             HeldOutRows::SphereFlat(&rows),
             "205",
-            &map_only(),
+            &HeldOutOptions::default(),
             &solver,
             &|| {},
         )
         .unwrap();
-        // 20 of the 35 series have five points or more: 150 points, 110 held out
+        // 20 of the 35 series have five points or more: 150 points, 60 calibrated on
         assert_eq!(v.series.len(), 20);
-        assert_eq!(v.overall.points, 110);
+        assert_eq!(v.overall.points, 90);
         // the uncalibrated model on every held-out point is validate thermal's full model
         let t = validate_thermal(
             &rows,
@@ -255,17 +275,138 @@ mod held_out {
         )
         .unwrap();
         for s in &v.series {
-            // the held-out points are the series' highest loads, two kept back
-            assert_eq!(s.held_out.len(), s.points - 2);
+            // calibrated on the lowest, middle and highest load; the rest held out
+            assert_eq!(s.calibrated_on.len(), 3);
+            assert_eq!(s.held_out.len(), s.points - 3);
+            let lo = s.calibrated_on[0];
+            let hi = s.calibrated_on[2];
             for p in &s.held_out {
+                assert!(p.condition > lo && p.condition < hi, "{}", p.case_id);
                 let q = t.points.iter().find(|q| q.case_id == p.case_id).unwrap();
                 assert_eq!(Some(p.uncalibrated), q.full, "{}", p.case_id);
                 assert_eq!(p.measured, q.measured);
-                assert!(p.p05 < p.p25 && p.p25 < p.p75 && p.p75 < p.p95);
+                for b in [p.calibrated_band, p.uncalibrated_band] {
+                    assert!(b.p05 < b.p25 && b.p25 < b.p50 && b.p50 < b.p75 && b.p75 < b.p95);
+                }
+                // R_s grows with c1, R_j with it: a positive sensitivity below 1
+                assert!(p.sensitivity > 0.0 && p.sensitivity < 1.0, "{}", p.case_id);
             }
             // each series' error comes from the others: near the pooled value, not equal
             assert!(s.error > 0.05 && s.error < 0.3, "{}: {}", s.series, s.error);
         }
+        // c1 is identified at light loads: the sensitivity falls with the load
+        let [low, mid, high] = v.sensitivity_by_third;
+        assert!(low > mid && mid > high, "{:?}", v.sensitivity_by_third);
+    }
+
+    /// The numbers docs/calibration.md and the README report, held (version 2, the
+    /// defaults). Tolerance 5e-4 (the tables print 0.1 %); the coverages are counts.
+    #[test]
+    fn the_held_out_scores_on_the_three_files_are_the_documented_ones() {
+        let close = |a: f64, b: f64, what: &str| {
+            assert!((a - b).abs() < 5e-4, "{what}: {a} vs documented {b}");
+        };
+        let sphere = run(
+            roughcontact::report::validation::THERMAL_DATA,
+            &HeldOutOptions::default(),
+        );
+        let flat = run(HEGAZY, &HeldOutOptions::default());
+        let extended = run(EXTENDED, &HeldOutOptions::default());
+        // (points, RMS uncalibrated, RMS calibrated, inside 50, inside 90, IS90 cal, IS90 unc)
+        for (v, doc) in [
+            (&sphere, (90, 0.147, 0.135, 0.600, 0.933, 0.595, 0.746)),
+            (&flat, (180, 0.108, 0.060, 0.500, 0.983, 0.279, 0.411)),
+            (&extended, (129, 0.129, 0.123, 0.519, 0.891, 0.539, 0.597)),
+        ] {
+            let o = &v.overall;
+            println!("{o:?}\n{:?}\n{:?}", v.bootstrap, v.verdict);
+            assert_eq!(o.points, doc.0);
+            close(o.uncalibrated.rms_relative_error, doc.1, "RMS uncalibrated");
+            close(o.calibrated.rms_relative_error, doc.2, "RMS calibrated");
+            close(o.calibrated_band.inside_50, doc.3, "inside 50 %");
+            close(o.calibrated_band.inside_90, doc.4, "inside 90 %");
+            close(
+                o.calibrated_band.interval_score_90,
+                doc.5,
+                "interval score, calibrated",
+            );
+            close(
+                o.uncalibrated_band.interval_score_90,
+                doc.6,
+                "interval score, uncalibrated",
+            );
+            // what the issue asks of the default rule, on every file
+            assert!(v.verdict.earns_its_place, "{:?}", v.verdict);
+        }
+    }
+
+    /// The partial pool on Hegazy's Ni 200 series: the random effects find no between-series
+    /// variance, so every series' c1 goes to its material's mean (docs/calibration.md,
+    /// "its one revision"); and where c1 is not identified (the two lowest loads of a
+    /// sphere-flat series) pooling narrows the error.
+    #[test]
+    fn pooling_by_material_collapses_where_every_series_is_identified() {
+        let pooled = HeldOutOptions {
+            pooling: Pooling::Material,
+            ..HeldOutOptions::default()
+        };
+        // the largest ratio of two fitted c1 among the Ni 200 series
+        let spread = |v: &CalibrationValidation| {
+            let c1: Vec<f64> = v
+                .series
+                .iter()
+                .filter(|s| s.material == "Ni200")
+                .map(|s| s.map_c1)
+                .collect();
+            assert_eq!(c1.len(), 5);
+            c1.iter().cloned().fold(0.0, f64::max)
+                / c1.iter().cloned().fold(f64::INFINITY, f64::min)
+        };
+        let pooled_spread = spread(&run(HEGAZY, &pooled));
+        let alone = spread(&run(HEGAZY, &HeldOutOptions::default()));
+        // measured: 1.003 against 1.21
+        assert!(
+            pooled_spread < 1.01 && alone > 1.15,
+            "{pooled_spread} vs {alone}"
+        );
+        let lowest = |pooling| HeldOutOptions {
+            calibrate_on: CalibrateOn::Lowest,
+            points: 2,
+            pooling,
+            ..HeldOutOptions::default()
+        };
+        let t = roughcontact::report::validation::THERMAL_DATA;
+        let a = run(t, &lowest(Pooling::None)).overall;
+        let b = run(t, &lowest(Pooling::Material)).overall;
+        assert!(
+            b.calibrated.rms_relative_error < a.calibrated.rms_relative_error,
+            "{a:?} {b:?}"
+        );
+    }
+
+    #[test]
+    fn too_few_series_or_points_are_refused_by_name() {
+        let one: String = HEGAZY.lines().take(24).collect::<Vec<_>>().join("\n");
+        let rows = read_conforming_data(&one).unwrap();
+        let e = validate_calibration(
+            HeldOutRows::FlatFlat(&rows),
+            "one",
+            &HeldOutOptions::default(),
+            &Solver::default(),
+            &|| {},
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("too few (1 of 1 series)"), "{e}");
+        let e = HeldOutOptions {
+            calibrate_on: CalibrateOn::Spread,
+            points: 1,
+            ..HeldOutOptions::default()
+        }
+        .checked()
+        .unwrap_err();
+        assert!(e.to_string().contains("at least 2 for spread"), "{e}");
+        let e = HeldOutData::read("a,b\n1,2\n").unwrap_err();
+        assert!(e.message.contains("neither a sphere-flat file"), "{e}");
     }
 
     /// A flat-flat file made by the model itself: each series' c1 off the file's value by
@@ -285,10 +426,9 @@ mod held_out {
             }
             let k = series.iter().position(|x| *x == s).unwrap();
             let mut case = r.case.clone();
-            let c1 = case.get(roughcontact::Param::VickersC1).unwrap();
-            case.set(roughcontact::Param::VickersC1, c1 * factors[k])
-                .unwrap();
-            let h = roughcontact::report::calibrate::Measured::ContactConductance
+            let c1 = case.get(Param::VickersC1).unwrap();
+            case.set(Param::VickersC1, c1 * factors[k]).unwrap();
+            let h = Measured::ContactConductance
                 .evaluate(&case, &solver)
                 .unwrap();
             let h = h * (0.05 * super::noise(77, i as u64)).exp();
@@ -312,15 +452,7 @@ mod held_out {
 
     #[test]
     fn on_data_the_model_made_the_held_out_bands_cover_about_90_percent() {
-        let rows = read_conforming_data(&synthetic_flat_file()).unwrap();
-        let v = validate_calibration(
-            HeldOutRows::FlatFlat(&rows),
-            "synthetic",
-            &map_only(),
-            &Solver::default(),
-            &|| {},
-        )
-        .unwrap();
+        let v = run(&synthetic_flat_file(), &HeldOutOptions::default());
         println!("{:?}", v.overall);
         // each series' c1 is recovered within 3 of its stated sds (the factors above)
         let factors = [0.7, 0.8, 0.9, 1.1, 1.2, 1.3, 1.4, 0.75, 1.25];
@@ -334,23 +466,153 @@ mod held_out {
             // the error from the other series is the noise (5 %) with its own error
             assert!((s.error - 0.05).abs() < 0.01, "{}", s.error);
         }
-        // calibration removes the offsets: the held-out RMS falls to near the noise
+        // calibration removes the offsets: the held-out RMS falls to near the noise, and
+        // no bias is learned where there is none
+        let o = &v.overall;
+        assert!(o.uncalibrated.rms_relative_error > 0.15, "{o:?}");
+        assert!(o.calibrated.rms_relative_error < 0.08, "{o:?}");
+        assert!(v.learned.calibrated.bias[0].abs() < 0.02, "{:?}", v.learned);
+        // 180 held-out points, but nine series share each c1's error: the coverage's
+        // spread is wider than a binomial's; 80-97 % as the verdict accepts
         assert!(
-            v.overall.uncalibrated.rms_relative_error > 0.15,
-            "{:?}",
-            v.overall
+            o.calibrated_band.inside_90 > 0.80 && o.calibrated_band.inside_90 < 0.97,
+            "{o:?}"
         );
-        assert!(
-            v.overall.calibrated.rms_relative_error < 0.08,
-            "{:?}",
-            v.overall
+        assert!(v.verdict.earns_its_place, "{:?}", v.verdict);
+    }
+
+    fn flat_case() -> CaseSpec {
+        CaseSpec::from_toml(
+            "radius = \"flat\"\npressure = \"1MPa\"\nroughness = \"3.43um\"\nslope = 0.19\n\
+             vickers_c1 = \"6.3GPa\"\nvickers_c2 = -0.26\nconductivity = \"76W/mK\"\n",
+            "flat",
+        )
+        .unwrap()
+    }
+
+    /// Three measurements of a flat joint: the learned error gives bands (no scatter to
+    /// fit), says where it comes from, and marks where calibrating helps.
+    #[test]
+    fn three_measurements_with_the_learned_error_get_its_bands() {
+        let solver = Solver::default();
+        let pressures = [0.5e6, 2e6, 8e6];
+        let points: Vec<CalibrationPoint> = pressures
+            .iter()
+            .map(|&p| {
+                let mut c = flat_case();
+                c.set(Param::Pressure, p).unwrap();
+                c.set(Param::VickersC1, 5.0e9).unwrap();
+                let h = Measured::ContactConductance.evaluate(&c, &solver).unwrap();
+                CalibrationPoint {
+                    condition: p,
+                    measured: h,
+                    std: None,
+                }
+            })
+            .collect();
+        let data =
+            CalibrationData::new(Param::Pressure, Measured::ContactConductance, points).unwrap();
+        let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
+        let model_error = model_error_of(CalibrationError::Learned, &flat_case(), &data).unwrap();
+        let options = CalibrationOptions {
+            mcmc: false,
+            model_error,
+            predict: vec![1e6, 4e6, 50e6],
+            ..CalibrationOptions::default()
+        };
+        let r = calibrate(
+            &flat_case(),
+            &data,
+            &fits,
+            FrontEnd::Toml,
+            &options,
+            &solver,
+        )
+        .unwrap();
+        // the case file's key, not a flag
+        assert_eq!(
+            r.inputs.len(),
+            1,
+            "no scatter fitted beside the learned error"
         );
-        // 189 held-out points, but nine series share each c1's error: the coverage's
-        // spread is wider than a binomial's; 80-97 % as in the seeded repetitions
+        assert_eq!(r.inputs[0].key, "vickers_c1");
         assert!(
-            v.overall.inside_90 > 0.80 && v.overall.inside_90 < 0.97,
+            (r.inputs[0].map / 5.0e9 - 1.0).abs() < 0.01,
             "{:?}",
-            v.overall
+            r.inputs[0]
+        );
+        let l = r.learned_error.as_ref().expect("the learned error");
+        assert!(l.data.contains("hegazy"), "{}", l.data);
+        // the band: the MAP times the learned quantiles, its median the bias-corrected
+        for b in &r.prediction {
+            let u = (b.condition / (0.5e6f64 * 2e6 * 8e6).cbrt()).ln();
+            let expect = b.map * l.calibrated.quantile(u, 0.95).exp();
+            assert!((b.p95 / expect - 1.0).abs() < 1e-12, "{b:?}");
+            assert!(b.calibration_helps.is_some());
+        }
+        let codes: Vec<&str> = r.diagnostics.typed().iter().map(|d| d.code()).collect();
+        assert!(codes.contains(&"learned_model_error"), "{codes:?}");
+        // 50 MPa is beyond the pressures the discrepancy was learned on
+        assert!(codes.contains(&"learned_error_extrapolated"), "{codes:?}");
+        // the sphere-flat file for a curved case; neither for what they did not measure,
+        // nor for a gas
+        let mut gas = flat_case();
+        gas.set_choice(Param::Gas, roughcontact::gas::Gas::Helium)
+            .unwrap();
+        gas.set(Param::GasPressure, 1e4).unwrap();
+        let e = model_error_of(CalibrationError::Learned, &gas, &data).unwrap_err();
+        assert!(e.to_string().contains("vacuum"), "{e}");
+        let a_l = CalibrationData::new(
+            Param::Load,
+            Measured::MacrocontactRadius,
+            vec![CalibrationPoint {
+                condition: 10.0,
+                measured: 1e-4,
+                std: None,
+            }],
+        )
+        .unwrap();
+        let e = model_error_of(CalibrationError::Learned, &super::case(), &a_l).unwrap_err();
+        assert!(e.to_string().contains("macrocontact_radius"), "{e}");
+    }
+
+    /// The rule for a Laplace answer with a fitted scatter: the fewest residual degrees of
+    /// freedom whose Student-t 95 % point is within 10 % of the normal's.
+    #[test]
+    fn a_laplace_answer_with_a_fitted_scatter_needs_eleven_spare_points() {
+        use roughcontact::uncertainty::dist::{normal_quantile, student_t_quantile};
+        let nu = min_scatter_dof();
+        assert_eq!(nu, 11);
+        let z = normal_quantile(0.95);
+        assert!(student_t_quantile(0.95, nu as f64) / z <= 1.1);
+        assert!(student_t_quantile(0.95, (nu - 1) as f64) / z > 1.1);
+        let data = super::synthetic(6.27e9, &super::LOADS, 0.05, 3);
+        let data = CalibrationData {
+            points: data
+                .points
+                .iter()
+                .map(|p| CalibrationPoint { std: None, ..*p })
+                .collect(),
+            ..data
+        };
+        let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
+        let options = CalibrationOptions {
+            mcmc: false,
+            ..CalibrationOptions::default()
+        };
+        let e = calibrate(
+            &super::case(),
+            &data,
+            &fits,
+            FrontEnd::Toml,
+            &options,
+            &Solver::default(),
+        )
+        .unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("map_only with a fitted scatter needs at least 11 points more"),
+            "{text}"
         );
     }
 }
@@ -399,7 +661,7 @@ fn a_measured_macrocontact_radius_calibrates_the_roughness_through_solve() {
     );
     // the model's own scatter widens the error, hence the Laplace sd
     let with = CalibrationOptions {
-        model_error: true,
+        model_error: roughcontact::report::calibrate::ErrorModel::Validation,
         ..options
     };
     let r2 = calibrate(&case(), &data, &fits, FrontEnd::Toml, &with, &solver).unwrap();

@@ -152,13 +152,10 @@ fn flat_joint_mechanics_and_refusals() {
     );
 }
 
-#[test]
-fn hegazy_statistics_recomputed() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/conforming-vacuum-hegazy1985.csv"
-    );
-    let rows = validation::read_conforming_data(&std::fs::read_to_string(path).unwrap()).unwrap();
+/// The RMS and mean relative errors of the implicit and explicit CMY conductances on a
+/// conforming data file's rows.
+fn hegazy_statistics(text: &str) -> ((f64, f64), (f64, f64)) {
+    let rows = validation::read_conforming_data(text).unwrap();
     assert_eq!(rows.len(), 207);
     let v = validation::validate_conforming(
         &rows,
@@ -188,13 +185,46 @@ fn hegazy_statistics_recomputed() {
     assert!((v.overall.rms - rms).abs() < 1e-15 && (v.overall.mean - mean).abs() < 1e-15);
     assert!((v.explicit.overall.rms - rms_x).abs() < 1e-15);
     assert_eq!(v.specimens.len(), 9);
+    ((rms, mean), (rms_x, mean_x))
+}
+
+#[test]
+fn hegazy_statistics_recomputed() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/conforming-vacuum-hegazy1985.csv"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
     // The independent CMY implementation with the explicit hardness reports 12.7 % RMS and
-    // a mean of +3.8 % on these points (the issue); ours agrees to the rounding of those
-    // figures.
+    // a mean of +3.8 % on these points as it has them, its SS 304 rows with Ni 200's
+    // microhardness coefficients (6.3 GPa, -0.26); ours agrees to the rounding of those
+    // figures on the same inputs.
+    let as_the_reference: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("PSS") {
+                l.replacen(",6.27,-0.23,", ",6.3,-0.26,", 1)
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_ne!(as_the_reference, text.trim_end());
+    let (_, (rms_x, mean_x)) = hegazy_statistics(&as_the_reference);
     assert!(
         (rms_x - 0.127).abs() < 0.0005 && (mean_x - 0.038).abs() < 0.0005,
         "{rms_x} {mean_x}"
     );
-    // Regression guard, not a fit: measured 12.4 % RMS for the implicit hardness.
-    assert!(rms < 0.13);
+    // With SS 304's own coefficients (data/README.md): measured 12.29 % RMS, mean -1.11 %
+    // (implicit), 12.29 %, -0.11 % (explicit); a regression guard to the tables' 0.01 %.
+    let ((rms, mean), (rms_x, mean_x)) = hegazy_statistics(&text);
+    for (a, b) in [
+        (rms, 0.1229),
+        (mean, -0.0111),
+        (rms_x, 0.1229),
+        (mean_x, -0.0011),
+    ] {
+        assert!((a - b).abs() < 5e-5, "{a} vs {b}");
+    }
 }

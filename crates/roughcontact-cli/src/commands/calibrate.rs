@@ -153,8 +153,9 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
             ranges::parse("--predict", Some(key), range.trim())?
         }
     };
-    let model_error = roughcontact::report::held_out::model_error_of(args.model_error, &case, &data)
-        .map_err(CliError::from)?;
+    let model_error =
+        roughcontact::report::held_out::model_error_of(args.model_error, &case, &data)
+            .map_err(CliError::from)?;
     let options = CalibrationOptions {
         model_error,
         mcmc: !args.map_only,

@@ -46,6 +46,7 @@ __all__ = [
     "sweep",
     "solve_batch",
     "calibrate",
+    "validate_calibration",
     "materials",
     "surface",
     "uncertainty",
@@ -447,7 +448,12 @@ def calibrate(case=None, *, condition, values, measured, data, fit, std=None, pr
     autocorrelation times, acceptance, ``converged``), ``correlation``, ``fit`` (the
     posterior predictive at the data) and ``prediction`` (at ``predict``, an array of
     conditions), each band with ``map``, ``p05``, ``p25``, ``p50``, ``p75``, ``p95``.
-    ``map_only=True`` gives the MAP and its Laplace covariance alone (seconds). Seeded:
+    ``model_error="learned"`` takes the model's error from the shipped measurements of the
+    case's kind (the discrepancy ``validate_calibration`` learns: bias corrected, Student-t
+    bands, ``learned_error`` in the result; each band's ``calibration_helps`` says whether
+    calibrating is expected to help there); ``"validation"`` adds the scatter against the
+    205 sphere-flat measurements. ``map_only=True`` gives the MAP and its Laplace covariance
+    alone (seconds; refused with a fitted scatter on too few points). Seeded:
     the same ``seed`` gives the same chains. Releases the GIL and uses all cores.
     """
     if case is not None and not isinstance(case, dict):
@@ -473,7 +479,8 @@ def calibrate(case=None, *, condition, values, measured, data, fit, std=None, pr
             raise ValueError(f"predict: expected a 1-D array, got {p.ndim} dimensions")
         predict = [float(x) for x in p]
     if model_error is not None and not isinstance(model_error, str):
-        raise TypeError(f"model_error: expected \"validation\" or None, got {model_error!r}")
+        raise TypeError(
+            f"model_error: expected \"validation\", \"learned\" or None, got {model_error!r}")
     for name, arg in (("walkers", walkers), ("max_steps", max_steps), ("seed", seed)):
         if arg is not None and not _is_integer(arg):
             raise TypeError(f"{name}: expected an integer, got {arg!r}")
@@ -488,6 +495,42 @@ def calibrate(case=None, *, condition, values, measured, data, fit, std=None, pr
     for message in dict.fromkeys(_warnings(result)):
         warnings.warn(message, RangeWarning, stacklevel=2)
     return Result(result)
+
+
+def validate_calibration(path, *, calibrate_on=None, calibration_points=None, pooling=None,
+                         bootstrap=None, seed=None):
+    """Calibration judged on measurements it did not see: ``roughcontact validate
+    calibration`` on a sphere-flat or flat-flat vacuum data file ``path`` (columns as in
+    ``data/README.md``). For every series, ``vickers_c1`` is calibrated on
+    ``calibration_points`` of its points chosen by ``calibrate_on`` (``"spread"``,
+    ``"lowest"``, ``"ends"``) with the prior ``pooling`` (``"none"``, ``"material"``); the
+    rest are predicted with the error learned from the other series, and scored beside the
+    uncalibrated model with its own learned band. What is not given takes the command's
+    defaults (spread, 3 points, no pooling, a 2000-resample series bootstrap, seed 0).
+
+    Returns a Result with the keys of ``--format json``: ``overall`` (RMS errors, coverage
+    and interval scores of both bands), ``bootstrap``, ``verdict``, ``learned`` (the
+    discrepancy ``calibrate(model_error="learned")`` uses) and ``series`` with their
+    ``held_out`` points.
+    """
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path: expected a file name (str or path), got {path!r}")
+    for name, arg in (("calibrate_on", calibrate_on), ("pooling", pooling)):
+        if arg is not None and not isinstance(arg, str):
+            raise TypeError(f"{name}: expected a name (str), got {arg!r}")
+    for name, arg in (("calibration_points", calibration_points), ("bootstrap", bootstrap),
+                      ("seed", seed)):
+        if arg is not None and not _is_integer(arg):
+            raise TypeError(f"{name}: expected an integer, got {arg!r}")
+        if arg is not None and not 0 <= arg < 2**64:
+            raise ValueError(f"{name} = {arg}: must be >= 0 and below 2**64")
+    result = _roughcontact._validate_calibration(
+        os.fspath(path), calibrate_on,
+        None if calibration_points is None else int(calibration_points), pooling,
+        None if bootstrap is None else int(bootstrap), None if seed is None else int(seed),
+    )
+    data, text, sections = result
+    return Result(data, (text, sections))
 
 
 def uncertainty_plan(case=None, *, vary, input_correlation=None, **keywords):

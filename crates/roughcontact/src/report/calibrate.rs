@@ -1065,24 +1065,7 @@ pub fn calibrate_with(
         }
         _ => None,
     };
-    // a Laplace answer with a fitted scatter needs residual degrees of freedom
-    let dof = data.points.len().saturating_sub(keys.len());
-    let few_for_laplace = scatter.is_some() && dof < min_scatter_dof();
-    if few_for_laplace && !options.mcmc && options.bands {
-        return Err(ParamError::invalid(
-            Name::Other("map_only"),
-            data.points.len() as f64,
-            format!(
-                "points with a fitted scatter are too few for a Laplace answer: it needs at \
-                 least {} points more than fitted inputs ({} here; with fewer the normal's band \
-                 is more than 10 % narrower than the Student-t it stands for, and the \
-                 scatter's MAP collapses): sample the posterior, or give the data's std",
-                min_scatter_dof(),
-                dof
-            ),
-        )
-        .into());
-    }
+
     let key_list: Vec<Key> = keys.iter().map(|k| k.0).collect();
     let mut truncated: Vec<Truncated> = keys.iter().map(|k| k.2).collect();
     if let Some((_, t)) = &scatter {
@@ -1127,6 +1110,24 @@ pub fn calibrate_with(
                 .into());
             }
         }
+    }
+    // a Laplace answer with a fitted scatter needs residual degrees of freedom
+    let dof = data.points.len().saturating_sub(keys.len());
+    let few_for_laplace = scatter.is_some() && dof < min_scatter_dof();
+    if few_for_laplace && !options.mcmc && options.bands {
+        return Err(ParamError::conflict(
+            roughcontact_core::message::Message::default()
+                .n(Name::Other("map_only"))
+                .t(format!(
+                    " with a fitted scatter needs at least {} points more than fitted inputs \
+                     ({} here): with fewer the Laplace normal's band is more than 10 % \
+                     narrower than the Student-t it stands for, and the scatter's MAP \
+                     collapses; sample the posterior, or give the data's std",
+                    min_scatter_dof(),
+                    dof
+                )),
+        )
+        .into());
     }
     let rel_std: Vec<f64> = points
         .iter()

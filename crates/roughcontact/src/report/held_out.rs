@@ -58,6 +58,48 @@ const QUANTILES: [f64; 5] = [0.05, 0.25, 0.5, 0.75, 0.95];
 /// The relative step of the sensitivity's central difference in ln c1.
 const SENSITIVITY_STEP: f64 = 0.05;
 
+/// A data file a held-out validation reads: sphere-flat or flat-flat, told apart by its
+/// header (a `force_N` column or a `pressure_MPa` one).
+#[derive(Debug, Clone, PartialEq)]
+pub enum HeldOutData {
+    /// Sphere-flat joints in a vacuum.
+    SphereFlat(Vec<ThermalDataRow>),
+    /// Flat-flat joints in a vacuum.
+    FlatFlat(Vec<ConformingDataRow>),
+}
+
+impl HeldOutData {
+    /// Reads a data file's text (comment lines `#` before the header are skipped).
+    pub fn read(text: &str) -> Result<Self, validation::DataError> {
+        let header = text
+            .lines()
+            .find(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
+            .unwrap_or("");
+        let has = |c: &str| header.split(',').any(|h| h.trim().trim_matches('"') == c);
+        if has("force_N") {
+            validation::read_thermal_data(text).map(Self::SphereFlat)
+        } else if has("pressure_MPa") {
+            validation::read_conforming_data(text).map(Self::FlatFlat)
+        } else {
+            Err(validation::DataError {
+                line: 1,
+                column: None,
+                message: "neither a sphere-flat file (a force_N column) nor a flat-flat one (a \
+                          pressure_MPa column): see data/README.md"
+                    .to_string(),
+            })
+        }
+    }
+
+    /// Its rows.
+    pub fn rows(&self) -> HeldOutRows<'_> {
+        match self {
+            Self::SphereFlat(r) => HeldOutRows::SphereFlat(r),
+            Self::FlatFlat(r) => HeldOutRows::FlatFlat(r),
+        }
+    }
+}
+
 /// The rows of a data file a held-out validation runs on.
 #[derive(Debug, Clone, Copy)]
 pub enum HeldOutRows<'a> {
@@ -448,8 +490,7 @@ fn series(rows: HeldOutRows<'_>) -> (Vec<Series>, Measured, Param) {
         }
     };
     for s in &mut order {
-        s.points
-            .sort_by(|a, b| a.condition.total_cmp(&b.condition));
+        s.points.sort_by(|a, b| a.condition.total_cmp(&b.condition));
     }
     (order, measured, condition)
 }
@@ -665,9 +706,7 @@ impl Study {
                 let others = |same: bool| -> Vec<(f64, f64)> {
                     used.iter()
                         .enumerate()
-                        .filter(|&(m, &j)| {
-                            m != k && (!same || all[j].material == all[i].material)
-                        })
+                        .filter(|&(m, &j)| m != k && (!same || all[j].material == all[i].material))
                         .filter_map(|(m, _)| pool_input[m])
                         .collect()
                 };
@@ -878,8 +917,8 @@ pub fn validate_calibration(
     let meets = |i: [f64; 2], (lo, hi): (f64, f64)| i[0] <= hi && i[1] >= lo;
     let rms_no_worse =
         overall.calibrated.rms_relative_error <= overall.uncalibrated.rms_relative_error;
-    let interval_score_no_worse = overall.calibrated_band.interval_score_90
-        <= overall.uncalibrated_band.interval_score_90;
+    let interval_score_no_worse =
+        overall.calibrated_band.interval_score_90 <= overall.uncalibrated_band.interval_score_90;
     let coverage_90_consistent = meets(bootstrap.inside_90, ACCEPTED_90);
     let coverage_50_consistent = meets(bootstrap.inside_50, ACCEPTED_50);
     let verdict = Verdict {
@@ -913,14 +952,8 @@ pub fn validate_calibration(
 /// The shipped file a calibration of `case` measuring `measured` against `condition`
 /// learns its model error from: the flat-flat file for a flat joint, the sphere-flat file
 /// otherwise; a quantity or condition the files do not vary is refused.
-fn shipped_file(
-    case: &CaseSpec,
-    measured: Measured,
-    condition: Param,
-) -> Result<bool, ParamError> {
-    let flat = case
-        .get(Param::Radius)
-        .is_some_and(|r| r == f64::INFINITY);
+fn shipped_file(case: &CaseSpec, measured: Measured, condition: Param) -> Result<bool, ParamError> {
+    let flat = case.get(Param::Radius).is_some_and(|r| r == f64::INFINITY);
     let refuse = |why: String| {
         ParamError::invalid(
             Name::Key(Key::effective(Param::ModelError)),

@@ -79,17 +79,40 @@ impl Summarise for CalibrationReport {
         if let Some(m) = self.model_scatter {
             let mut t = Table::new("");
             t.row("model scatter (ln)", format!("{m:.4}"));
+            if let Some(l) = &self.learned_error {
+                let d = &l.calibrated;
+                t.row(
+                    "learned error",
+                    format!(
+                        "{} ({} series; {} on {} points): bias {:+.3} {:+.3} u, spread \
+                         sqrt({:.4} + {:.4} u^2), t with {:.1} dof",
+                        l.data,
+                        l.series,
+                        l.fitted,
+                        l.calibration_points,
+                        d.bias[0],
+                        d.bias[1],
+                        d.variance[0],
+                        d.variance[1],
+                        d.degrees_of_freedom
+                    ),
+                );
+            }
             sections.push(t.into());
         }
+        let learned = self.learned_error.is_some();
         let bands = |title: &str, rows: &[Band]| -> Section {
-            let mut c = Columns::new(
-                &[
-                    title, "measured", "MAP", "5 %", "25 %", "50 %", "75 %", "95 %",
-                ],
-                &[14, 12, 12, 12, 12, 12, 12, 12],
-            );
+            let mut heads = vec![
+                title, "measured", "MAP", "5 %", "25 %", "50 %", "75 %", "95 %",
+            ];
+            let mut widths = vec![14, 12, 12, 12, 12, 12, 12, 12];
+            if learned {
+                heads.push("calibration helps");
+                widths.push(18);
+            }
+            let mut c = Columns::new(&heads, &widths);
             for b in rows {
-                c.row(vec![
+                let mut row = vec![
                     significant(b.condition, 5),
                     b.measured.map_or("-".into(), |m| significant(m, 5)),
                     significant(b.map, 5),
@@ -98,7 +121,15 @@ impl Summarise for CalibrationReport {
                     significant(b.p50, 5),
                     significant(b.p75, 5),
                     significant(b.p95, 5),
-                ]);
+                ];
+                if learned {
+                    row.push(match b.calibration_helps {
+                        Some(true) => "yes".into(),
+                        Some(false) => "no".into(),
+                        None => "-".into(),
+                    });
+                }
+                c.row(row);
             }
             c.into()
         };
@@ -110,12 +141,19 @@ impl Summarise for CalibrationReport {
                 .unwrap_or("")
         };
         let head = format!("{} [{}]", self.condition, unit_of(self.condition));
-        sections.push(Section::text(format!(
-            "\nThe fit: posterior predictive at the data ({} [{}])\n",
-            self.measured.name(),
-            self.measured.unit()
-        )));
-        sections.push(bands(&head, &self.fit));
+        if !self.fit.is_empty() {
+            sections.push(Section::text(format!(
+                "\nThe fit: {} at the data ({} [{}])\n",
+                if learned {
+                    "the MAP with the learned error"
+                } else {
+                    "posterior predictive"
+                },
+                self.measured.name(),
+                self.measured.unit()
+            )));
+            sections.push(bands(&head, &self.fit));
+        }
         if !self.prediction.is_empty() {
             sections.push(Section::text("\nPrediction\n"));
             sections.push(bands(&head, &self.prediction));
@@ -247,7 +285,10 @@ impl Summarise for CalibrationValidation {
         let v = &self.verdict;
         let mut t = Table::new("\nVerdict");
         t.row("RMS error no worse", yes(v.rms_no_worse))
-            .row("interval score (90 %) no worse", yes(v.interval_score_no_worse))
+            .row(
+                "interval score (90 %) no worse",
+                yes(v.interval_score_no_worse),
+            )
             .row(
                 format!(
                     "90 % coverage consistent with {:.0}-{:.0} %",
