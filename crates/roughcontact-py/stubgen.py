@@ -189,7 +189,14 @@ def generate():
         returns = f"Union[{result}, str]" if function == "uncertainty" else result
         positional = "case: Optional[dict[str, Any]] = ..., " if function in ("uncertainty", "calibrate") else ""
         out.append(f"def {function}({positional}*, {lead}{keywords}) -> {returns}: ...")
+    # validate_calibration's choices: the values its result's schema gives them
+    held = schemas["CalibrationValidation"]
+    defs = held.get("$defs", {})
+    choice = {k: py_type(held["properties"][k], defs) for k in ("calibrate_on", "pooling")}
     out.append(TAIL.rstrip())
+    out.append(f"def validate_calibration(path: str, *, calibrate_on: Optional[{choice['calibrate_on']}] = ..., "
+               f"calibration_points: Optional[int] = ..., pooling: Optional[{choice['pooling']}] = ..., "
+               "bootstrap: Optional[int] = ..., seed: Optional[int] = ...) -> CalibrationValidation: ...")
     return "\n".join(out) + "\n"
 
 

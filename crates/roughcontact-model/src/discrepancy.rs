@@ -61,12 +61,14 @@ fn line(points: impl Iterator<Item = (f64, f64, f64)>) -> Option<[f64; 2]> {
         sy += wt * y;
         sxy += wt * x * y;
     }
-    if !(w > 0.0) {
+    if w.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
     let det = w * sxx - sx * sx;
     // all x alike (to roundoff): the mean alone
-    if !(det > 1e-12 * w * sxx.max(f64::MIN_POSITIVE)) {
+    if det.partial_cmp(&(1e-12 * w * sxx.max(f64::MIN_POSITIVE)))
+        != Some(std::cmp::Ordering::Greater)
+    {
         return Some([sy / w, 0.0]);
     }
     let c1 = (w * sxy - sx * sy) / det;
@@ -91,7 +93,7 @@ impl Discrepancy {
         let total: f64 = by_series.values().sum();
         let squares: f64 = by_series.values().map(|w| w * w).sum();
         let n_eff = total * total / squares;
-        if !(n_eff > 2.0) {
+        if n_eff.is_nan() || n_eff <= 2.0 {
             return None;
         }
         let bias = line(kept.iter().map(|s| (s.u, s.error, s.weight)))?;
@@ -182,7 +184,7 @@ impl RandomEffects {
         if m < 2
             || estimates
                 .iter()
-                .any(|(x, v)| !x.is_finite() || !(v.is_finite() && *v > 0.0))
+                .any(|(x, v)| !(x.is_finite() && v.is_finite() && *v > 0.0))
         {
             return None;
         }
@@ -267,6 +269,7 @@ pub fn series_bootstrap(
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact: counts, a maximum of zero, sums of exact binary fractions
 mod tests {
     use super::*;
 
@@ -298,7 +301,7 @@ mod tests {
         assert!((d.effective_series - 4.0).abs() < 1e-12);
         assert_eq!(d.degrees_of_freedom, 2.0);
         assert_eq!(d.series, 4);
-        assert_eq!(d.u_range, [-1.0, -1.0 + 0.2 * 11.0]);
+        assert_eq!(d.u_range, [-1.0, -1.0 + 0.2 * 11.0]); // the same products as above
     }
 
     #[test]

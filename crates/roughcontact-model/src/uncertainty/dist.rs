@@ -75,7 +75,8 @@ pub fn student_t_quantile(p: f64, nu: f64) -> f64 {
     if nu > 1e7 {
         return normal_quantile(p);
     }
-    if p == 0.5 {
+    // the median exactly (the beta quantile at 1 is t = 0 only to roundoff)
+    if (p - 0.5).abs() < f64::EPSILON {
         return 0.0;
     }
     let tail = 2.0 * p.min(1.0 - p);
@@ -651,6 +652,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::float_cmp)] // the median is returned as an exact 0
     fn student_t_quantiles_are_the_tables() {
         // scipy.stats.t.ppf (SciPy 1.17.1): (p, nu, t)
         for (p, nu, t) in [
