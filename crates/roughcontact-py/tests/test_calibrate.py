@@ -173,7 +173,8 @@ def test_validate_calibration_is_the_command_line_s():
         cli = json.loads(subprocess.run([binary, "validate", "calibration", str(path), "--format", "json"],
                                         check=True, capture_output=True, text=True).stdout)
         cli.pop("schema_version")
-        assert cli == r.to_dict()
+        from test_roughcontact import same
+        same(r.to_dict(), cli, "validate_calibration")
     other = rc.validate_calibration(path, calibrate_on="lowest", calibration_points=2, pooling="material",
                                     bootstrap=100, seed=3)
     assert other.overall["points"] == 189 and other.bootstrap["draws"] == 100
@@ -195,10 +196,15 @@ def test_bad_validations_raise_naming_the_fault(change, error, words):
         rc.validate_calibration(DATA / "conforming-vacuum-hegazy1985.csv", **change)
 
 
-def test_a_missing_or_foreign_file_is_named():
+def test_a_missing_or_foreign_file_is_named(tmp_path):
     with pytest.raises(OSError):
         rc.validate_calibration(DATA / "no-such-file.csv")
+    other = tmp_path / "other.csv"
+    other.write_text("a,b\n1,2\n")
     with pytest.raises(ValueError, match="neither a sphere-flat file"):
+        rc.validate_calibration(other)
+    # a flat-flat file without the columns a calibration needs: the line and column
+    with pytest.raises(ValueError, match="column c1_GPa: missing column"):
         rc.validate_calibration(DATA / "gas-gap-conforming-song1989-digitised.csv")
     with pytest.raises(TypeError, match="path"):
         rc.validate_calibration(3)

@@ -121,6 +121,32 @@ class Band(Result):
     """75 %."""
     p95: float
     """95 %."""
+    calibration_helps: Optional[bool]
+    """With a learned model error: whether calibrating is expected to help here (the calibrated error's learned spread no wider than the uncalibrated model's)."""
+
+class BandScores(Result):
+    inside_50: float
+    """The fraction of measurements inside the 50 % band."""
+    inside_90: float
+    """Inside the 90 % band."""
+    interval_score_50: float
+    """The mean interval score of the 50 % band, in ln (Gneiting and Raftery 2007)."""
+    interval_score_90: float
+    """Of the 90 % band."""
+
+class Bootstrap(Result):
+    draws: int
+    """Resamples."""
+    seed: int
+    """Seed."""
+    inside_50: FloatArray
+    """Inside the calibrated 50 % band."""
+    inside_90: FloatArray
+    """Inside the calibrated 90 % band."""
+    rms_difference: FloatArray
+    """The calibrated RMS error less the uncalibrated model's."""
+    interval_score_90_difference: FloatArray
+    """The calibrated 90 % interval score less the uncalibrated band's."""
 
 class BothReport(Result):
     command: str
@@ -164,7 +190,9 @@ class CalibrationReport(Result):
     correlation: Optional[list[FloatArray]]
     """The posterior correlation matrix (converged chains only)."""
     model_scatter: Optional[float]
-    """The model's scatter added to the error (ln), if asked for."""
+    """The model's scatter added to each point's error (ln), if asked for."""
+    learned_error: Optional[LearnedError]
+    """The learned model error, with `model_error = learned`."""
     fit: list[Band]
     """The posterior predictive at the data's conditions (the fit and its bands)."""
     prediction: list[Band]
@@ -175,6 +203,36 @@ class CalibrationReport(Result):
     """Where the answer is outside a model's range (messages)."""
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
+
+class CalibrationValidation(Result):
+    command: str
+    """"validate calibration"."""
+    data: str
+    """The data file."""
+    measured: Literal["joint_resistance", "contact_conductance", "macrocontact_radius", "max_pressure"]
+    """What the series measure."""
+    condition: str
+    """The condition they vary (its key)."""
+    fitted: str
+    """The fitted input (its key)."""
+    calibrate_on: Literal["spread", "lowest", "ends"]
+    """Which points each series is calibrated on."""
+    calibration_points: int
+    """How many."""
+    pooling: Literal["material", "none"]
+    """The prior of each series' c1."""
+    sensitivity_by_third: FloatArray
+    """The mean sensitivity `d ln y / d ln c1` of the used series' points by thirds of each series' range (lowest, middle, highest conditions): where c1 is identified."""
+    overall: HeldOutStats
+    """All held-out points."""
+    bootstrap: Bootstrap
+    """The series bootstrap of `overall`."""
+    verdict: Verdict
+    """The verdict."""
+    learned: LearnedError
+    """The discrepancy learned from every series (what `calibrate --model-error learned` uses for a case of this kind)."""
+    series: list[HeldOutSeries]
+    """Per series."""
 
 class CompareReport(Result):
     command: str
@@ -365,6 +423,22 @@ class Differences(Result):
     """Of P0."""
     macrocontact_radius: float
     """Of a_L."""
+
+class Discrepancy(Result):
+    bias: FloatArray
+    """The mean error `a + b u`: `[a, b]` (ln)."""
+    variance: FloatArray
+    """The error variance about the mean, `v0 + v1 u^2`: `[v0, v1]` (ln^2), scaled by `n_eff / (n_eff - 2)` for the two mean coefficients."""
+    effective_series: float
+    """Kish's effective number of series, `(sum W)^2 / sum W^2` of the series' weights."""
+    degrees_of_freedom: float
+    """The Student-t degrees of freedom, `n_eff - 2`."""
+    u_range: FloatArray
+    """The range of `u` the errors span: a prediction outside it extrapolates the fit."""
+    points: int
+    """Errors learned from."""
+    series: int
+    """Series they came from."""
 
 class Distribution(Result):
     shape: Literal["normal", "lognormal", "uniform", "triangular"]
@@ -588,6 +662,72 @@ class GreenwoodTripp(Result):
     mu: float
     """mu = (8/3) eta sigma sqrt(2 rho beta)."""
 
+class HeldOutPoint(Result):
+    case_id: str
+    """Point id."""
+    condition: float
+    """The load (N) or pressure (Pa)."""
+    u: float
+    """`ln(condition / x_c)`, `x_c` the series' calibration conditions' geometric mean."""
+    measured: float
+    """The measurement (R_j, K/W, or h, W/(m^2 K))."""
+    sensitivity: float
+    """`d ln y / d ln c1` of the uncalibrated model here."""
+    uncalibrated: float
+    """The uncalibrated model."""
+    uncalibrated_band: Quantiles
+    """The uncalibrated model's learned band (its median the model with the learned bias)."""
+    calibrated_map: float
+    """The calibrated model at the MAP."""
+    calibrated_band: Quantiles
+    """The calibrated prediction's learned band (its median the prediction)."""
+    calibration_helps: bool
+    """Whether calibrating is expected to help here (the calibrated band's learned spread no wider than the uncalibrated model's)."""
+
+class HeldOutSeries(Result):
+    series: str
+    """The series (table and test, or the specimen pair)."""
+    programme: str
+    """Its experimental programme."""
+    material: str
+    """Its material (the pooling's group)."""
+    points: int
+    """Its points."""
+    calibrated_on: FloatArray
+    """The conditions calibrated on, SI."""
+    error: float
+    """The relative error `s` given to each calibration point (the other series' within-series standard deviation, ln)."""
+    given_c1: float
+    """The row's own c1, Pa."""
+    pooled_prior: Optional[FloatArray]
+    """The pooled prior's median of c1, Pa, and its geometric standard deviation (none without pooling, or with too few other series)."""
+    map_c1: float
+    """The calibrated c1 at the MAP, Pa."""
+    c1_std: Optional[float]
+    """Its Laplace standard deviation, Pa (none where the Hessian is not positive definite)."""
+    stats: HeldOutStats
+    """Its held-out points' statistics."""
+    held_out: list[HeldOutPoint]
+    """The held-out points."""
+
+class HeldOutStats(Result):
+    points: int
+    """Held-out points."""
+    uncalibrated: Stats
+    """The uncalibrated model's errors (`model / measured - 1`)."""
+    uncalibrated_with_bias: Stats
+    """The uncalibrated model with its learned bias."""
+    calibrated_map: Stats
+    """The calibrated model at the MAP, without the learned bias."""
+    calibrated: Stats
+    """The calibrated prediction (the MAP with the learned bias: the band's median)."""
+    uncalibrated_band: BandScores
+    """The uncalibrated model's learned bands."""
+    calibrated_band: BandScores
+    """The calibrated predictions' bands."""
+    calibration_not_helping: int
+    """Points where calibrating is expected not to help."""
+
 class HertzContact(Result):
     contact_radius: float
     """Contact radius `a_Hz`, m. [m]"""
@@ -651,6 +791,26 @@ class InputRecord(Result):
     """The physical range it is truncated to, e.g. `(0, inf)`."""
     truncated_mass: float
     """Probability the truncation removed."""
+
+class LearnedError(Result):
+    data: str
+    """The file it was learned from."""
+    measured: Literal["joint_resistance", "contact_conductance", "macrocontact_radius", "max_pressure"]
+    """What the file measures."""
+    series: int
+    """Series of the file it was learned from."""
+    fitted: str
+    """The fitted input of the procedure (its key)."""
+    calibrate_on: Literal["spread", "lowest", "ends"]
+    """The procedure's calibration points."""
+    calibration_points: int
+    """How many."""
+    within_series: float
+    """The file's pooled within-series standard deviation of ln(measured / model): each point's error in the likelihood."""
+    calibrated: Discrepancy
+    """The calibrated predictions' error against u."""
+    uncalibrated: Discrepancy
+    """The uncalibrated model's error against u (the same points)."""
 
 class LibraryValue(Result):
     key: str
@@ -782,6 +942,18 @@ class Profile(Result):
     real_area_ratio: FloatArray
     """Real over apparent area A_r/A_a(r) (Eq. 9). [-]"""
 
+class Quantiles(Result):
+    p05: float
+    """5 %."""
+    p25: float
+    """25 %."""
+    p50: float
+    """50 % (the point prediction)."""
+    p75: float
+    """75 %."""
+    p95: float
+    """95 %."""
+
 class Radiation(Result):
     emissivity: FloatArray
     """Emissivities of body 1 and body 2."""
@@ -831,6 +1003,14 @@ class Resistances(Result):
     """Macrogap (gas outside the macrocontact)."""
     radiation_resistance: Optional[float]
     """Radiation."""
+
+class Stats(Result):
+    points: int
+    """Number of points."""
+    rms_relative_error: float
+    """RMS of model / measured - 1."""
+    mean_relative_error: float
+    """Mean of model / measured - 1."""
 
 class SurfaceReport(Result):
     command: str
@@ -994,6 +1174,18 @@ class UncertaintyReport(Result):
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
 
+class Verdict(Result):
+    rms_no_worse: bool
+    """The calibrated RMS error no higher than the uncalibrated model's."""
+    interval_score_no_worse: bool
+    """The calibrated 90 % interval score no higher than the uncalibrated band's."""
+    coverage_90_consistent: bool
+    """The bootstrap interval of the 90 % coverage meets [`ACCEPTED_90`]."""
+    coverage_50_consistent: bool
+    """The bootstrap interval of the 50 % coverage meets [`ACCEPTED_50`]."""
+    earns_its_place: bool
+    """All four."""
+
 class VickersCorrelation(Result):
     c1: float
     """Coefficient c1, Pa. [Pa]"""
@@ -1021,3 +1213,4 @@ def max_pressure_ratio(alpha: ArrayLike, tau: ArrayLike) -> Union[float, FloatAr
 def macrocontact_radius_ratio(alpha: ArrayLike, tau: ArrayLike, correlation: str = "eq26") -> Union[float, FloatArray]: ...
 def improved_max_pressure_ratio(alpha: ArrayLike, hardness_to_hertz_pressure: ArrayLike) -> Union[float, FloatArray]: ...
 def improved_macrocontact_radius_ratio(alpha: ArrayLike, hardness_to_hertz_pressure: ArrayLike) -> Union[float, FloatArray]: ...
+def validate_calibration(path: str, *, calibrate_on: Optional[Literal["spread", "lowest", "ends"]] = ..., calibration_points: Optional[int] = ..., pooling: Optional[Literal["material", "none"]] = ..., bootstrap: Optional[int] = ..., seed: Optional[int] = ...) -> CalibrationValidation: ...
