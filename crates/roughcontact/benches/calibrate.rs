@@ -1,4 +1,5 @@
-//! Benchmarks of `calibrate` (issue #30) on the Table 1 thermal case (full model), on all
+//! Benchmarks of `calibrate` (issue #30) and `validate calibration` (issue 38, below) on
+//! the Table 1 thermal case (full model), on all
 //! cores: three parameters (`vickers_c1`, `slope`, the fitted scatter) on ten
 //! measurements, the MAP with its Laplace covariance (target under 1 s) and the posterior
 //! by the ensemble sampler to converged diagnostics (target under 30 s). The data are the
@@ -92,5 +93,39 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+/// `validate calibration` on the two shipped files with its defaults (issue 38's targets:
+/// under 3 minutes for the sphere-flat file, under 10 s for the flat-flat one).
+fn held_out(c: &mut Criterion) {
+    use roughcontact::report::held_out::{validate_calibration, HeldOutOptions, HeldOutRows};
+    use roughcontact::report::validation::{
+        read_conforming_data, read_thermal_data, CONFORMING_DATA, THERMAL_DATA,
+    };
+    let solver = Solver::default();
+    let sphere = read_thermal_data(THERMAL_DATA).unwrap();
+    let flat = read_conforming_data(CONFORMING_DATA).unwrap();
+    let options = HeldOutOptions::default();
+    let mut group = c.benchmark_group("validate_calibration");
+    group.sample_size(10);
+    group.bench_function("sphere_flat_205", |b| {
+        b.iter(|| {
+            validate_calibration(
+                HeldOutRows::SphereFlat(&sphere),
+                "b",
+                &options,
+                &solver,
+                &|| {},
+            )
+            .unwrap()
+        })
+    });
+    group.bench_function("flat_flat_hegazy_207", |b| {
+        b.iter(|| {
+            validate_calibration(HeldOutRows::FlatFlat(&flat), "b", &options, &solver, &|| {})
+                .unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench, held_out);
 criterion_main!(benches);
