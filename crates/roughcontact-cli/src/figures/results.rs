@@ -194,8 +194,8 @@ pub(super) fn solution_chart(s: &Solution, title: &str) -> Chart {
 }
 
 /// The chart of `calibrate --plot`: the measurements, the model at the MAP and the 50 %
-/// and 90 % bands of a new measurement (posterior predictive), over the data and the
-/// predicted conditions, log-log.
+/// and 90 % bands of a new measurement (posterior predictive, or the learned error's),
+/// over the data and the predicted conditions, log-log.
 pub fn calibration_chart(r: &CalibrationReport) -> Chart {
     // the condition's and the measurement's display units
     let (x_name, x_unit, x_scale) = match r.condition {
@@ -239,11 +239,13 @@ pub fn calibration_chart(r: &CalibrationReport) -> Chart {
     ];
     Chart {
         title: format!(
-            "Calibration: {y_name} against {x_name}, posterior predictive{}",
-            if r.sampler.as_ref().is_some_and(|s| s.converged) {
-                ""
+            "Calibration: {y_name} against {x_name}, {}",
+            if r.learned_error.is_some() {
+                "the MAP with the learned error"
+            } else if r.sampler.as_ref().is_some_and(|s| s.converged) {
+                "posterior predictive"
             } else {
-                " (Laplace)"
+                "posterior predictive (Laplace)"
             }
         ),
         x_label: format!("{x_name} ({x_unit})"),
