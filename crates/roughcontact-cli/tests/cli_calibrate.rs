@@ -277,8 +277,31 @@ fn bad_calibrations_are_refused_with_a_message_naming_the_fault() {
         );
     };
     sampled(&["--walkers", "0"], "walkers");
-    sampled(&["--walkers", "3"], "at least 6");
+    // the value given, not a rounded one (issue 39)
+    sampled(&["--walkers", "3"], "walkers = 3: must be even");
+    sampled(&["--walkers", "4"], "walkers = 4: must be at least 6");
+    sampled(&["--max-steps", "0"], "max_steps = 0: must be at least 100");
     sampled(&["--max-steps", "1000000000000"], "held in memory");
+    sampled(
+        &[
+            "--fit",
+            "scatter=uniform:0.01:0.3",
+            "--fit",
+            "scatter=uniform:0.01:0.5",
+        ],
+        "scatter is fitted twice",
+    );
+    // a plot into a directory that does not exist: refused before the sampler runs
+    sampled(
+        &["--corner", "/nonexistent-dir/corner.svg"],
+        "does not exist",
+    );
+    // the std column in a unit of another quantity (it was read as K/W)
+    refused(
+        &fit,
+        "load [N],joint_resistance [K/W],std [N]\n10,300,5\n20,200,5\n50,126,5\n",
+        "\"N\" is not a unit of joint_resistance",
+    );
 }
 
 #[test]
@@ -439,6 +462,72 @@ fn the_chains_are_written_as_they_come_and_a_cut_run_resumes_to_the_same_chains(
     let err = String::from_utf8_lossy(&other.get_output().stderr).to_string();
     assert!(err.contains("another calibration"), "{err}");
     assert_eq!(std::fs::read_to_string(&cut).unwrap(), text);
+    // a file cut right after its first line resumes with its column line (issue 39)
+    let first = dir.path().join("first.csv");
+    let head = &text[..text.find('\n').unwrap() + 1];
+    std::fs::write(&first, head).unwrap();
+    assert_eq!(run(&first, &["--resume"]), v);
+    assert_eq!(std::fs::read_to_string(&first).unwrap(), text);
+    // edited rows are refused by their line, the file untouched: an input, a renamed
+    // column, a NaN log posterior, a last step's log posterior
+    let lines: Vec<&str> = text.lines().collect();
+    let edit = |k: usize, f: &dyn Fn(&str) -> String| -> String {
+        let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        out[k] = f(lines[k]);
+        // cut inside the run so that --resume has work to do
+        out.truncate(lines.len() / 2);
+        out.join("\n") + "\n"
+    };
+    let field = |l: &str, i: usize, to: &str| {
+        let mut c: Vec<&str> = l.split(',').collect();
+        c[i] = to;
+        c.join(",")
+    };
+    for (name, bad, needle) in [
+        (
+            "input",
+            edit(5, &|l| field(l, 2, "7e9")),
+            "line 6: its inputs are not its sampler coordinates'",
+        ),
+        (
+            "column",
+            edit(1, &|l| l.replace("vickers_c1,", "c1,")),
+            "line 2: the column line is not this calibration's",
+        ),
+        (
+            "nan",
+            edit(7, &|l| field(l, 6, "NaN")),
+            "line 8: a log posterior that is not a number",
+        ),
+    ] {
+        let f = dir.path().join(format!("{name}.csv"));
+        std::fs::write(&f, &bad).unwrap();
+        let out = bin()
+            .args([
+                "calibrate",
+                &repo("examples/table1-thermal.toml"),
+                "--model",
+                "approx",
+            ])
+            .arg("--data")
+            .arg(data.path())
+            .args([
+                "--fit",
+                "vickers_c1=uniform:2GPa:12GPa",
+                "--resume",
+                "--chains",
+            ])
+            .arg(&f)
+            .assert()
+            .code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(err.contains(needle), "{name}: {err}");
+        assert_eq!(
+            std::fs::read_to_string(&f).unwrap(),
+            bad,
+            "{name}: the file untouched"
+        );
+    }
     // --map-only has no chains to write: refused before any work
     bin()
         .args(["calibrate", &repo("examples/table1-thermal.toml"), "--data"])

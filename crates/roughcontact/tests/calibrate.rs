@@ -669,3 +669,127 @@ fn a_measured_macrocontact_radius_calibrates_the_roughness_through_solve() {
     assert!(scatter > 0.05 && scatter < 0.5, "{scatter}");
     assert!(r2.inputs[0].laplace_std.unwrap() > 2.0 * s.laplace_std.unwrap());
 }
+
+/// Issue 39, kind 1: a column's unit is read or refused, never ignored.
+#[test]
+fn the_std_column_s_unit_is_read_or_refused() {
+    let d = read_calibration_data("load [N],joint_resistance [K/W],std [%]\n10,300,5\n20,200,5\n")
+        .unwrap();
+    assert!(
+        (d.points[0].std.unwrap() - 15.0).abs() < 1e-12,
+        "5 % of 300"
+    );
+    let d = read_calibration_data(
+        "pressure [MPa],contact_conductance [W/(m^2 K)],std [W/m2K]\n1,3000,150\n2,5000,250\n",
+    )
+    .unwrap();
+    assert_eq!(d.points[1].std, Some(250.0));
+    for (text, needle) in [
+        (
+            "load [N],joint_resistance [K/W],std [N]\n10,300,5\n",
+            "\"N\" is not a unit of joint_resistance",
+        ),
+        (
+            "load [N],joint_resistance [K/W],std [W/K]\n10,300,5\n",
+            "\"W/K\" is not a unit",
+        ),
+        (
+            "load [],joint_resistance [K/W]\n10,300\n",
+            "\"\" is not a unit of load",
+        ),
+        (
+            "load [K],joint_resistance [K/W]\n10,300\n",
+            "\"K\" is not a unit of load",
+        ),
+        (
+            "load [N],joint_resistance [K/W],std\n10,300,5\n",
+            "std [UNIT]",
+        ),
+        ("load,joint_resistance [K/W]\n10,300\n", "load [UNIT]"),
+    ] {
+        let e = read_calibration_data(text).unwrap_err();
+        assert!(e.to_string().contains(needle), "{text:?}: {e}");
+    }
+}
+
+/// Issue 39, kinds 5, 8, 9, 10: what a calibration refuses before any search, naming what
+/// the user gave.
+#[test]
+fn a_calibration_is_refused_before_any_search_when_it_cannot_answer() {
+    let solver = Solver::default();
+    let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
+    let points = |c: &[f64]| {
+        c.iter()
+            .map(|&x| CalibrationPoint {
+                condition: x,
+                measured: 100.0,
+                std: Some(5.0),
+            })
+            .collect::<Vec<_>>()
+    };
+    let map = CalibrationOptions {
+        mcmc: false,
+        ..CalibrationOptions::default()
+    };
+    let refuse = |data: &CalibrationData, options: &CalibrationOptions, needle: &str| {
+        let e = calibrate(&case(), data, &fits, FrontEnd::Toml, options, &solver).unwrap_err();
+        assert!(e.to_string().contains(needle), "{needle}: {e}");
+    };
+    // a condition the model ignores: the temperature of a joint in a vacuum
+    let t = CalibrationData::new(
+        Param::Temperature,
+        Measured::JointResistance,
+        points(&[300.0, 400.0, 500.0]),
+    )
+    .unwrap();
+    refuse(&t, &map, "does not change with temperature");
+    // data outside the full model's range (issue 39's loads of 10 kN to 1 MN on Table 1):
+    // named by its point, before the search (it ran 75 s to a bare "-inf")
+    let full = CaseSpec::from_toml(&TABLE1.replace("model = \"approx\"\n", ""), "full").unwrap();
+    let huge = CalibrationData::new(
+        Param::Load,
+        Measured::JointResistance,
+        points(&[1e4, 1e5, 1e6]),
+    )
+    .unwrap();
+    let t0 = std::time::Instant::now();
+    let e = calibrate(&full, &huge, &fits, FrontEnd::Toml, &map, &solver).unwrap_err();
+    println!("{e} ({:?})", t0.elapsed());
+    assert!(e.to_string().contains("load"), "{e}");
+    // the work bound: 100 000 points
+    let many: Vec<f64> = (0..100_000).map(|i| 10.0 + i as f64 * 1e-2).collect();
+    let many = CalibrationData::new(Param::Load, Measured::JointResistance, points(&many)).unwrap();
+    refuse(&many, &CalibrationOptions::default(), "too large");
+    // the sampler's options as given
+    let few = synthetic(6.27e9, &LOADS, 0.05, 1);
+    for (walkers, needle) in [
+        (5, "walkers = 5: must be even"),
+        (2, "walkers = 2: must be at least 4"),
+    ] {
+        let o = CalibrationOptions {
+            walkers: Some(walkers),
+            ..CalibrationOptions::default()
+        };
+        refuse(&few, &o, needle);
+    }
+    let o = CalibrationOptions {
+        max_steps: 0,
+        ..CalibrationOptions::default()
+    };
+    refuse(&few, &o, "max_steps = 0: must be at least 100");
+    // the scatter fitted twice
+    let twice = vec![
+        ("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string()),
+        ("scatter".to_string(), "uniform:0.01:0.3".to_string()),
+        ("scatter".to_string(), "uniform:0.01:0.5".to_string()),
+    ];
+    let e = calibrate(&case(), &few, &twice, FrontEnd::Toml, &map, &solver).unwrap_err();
+    assert!(e.to_string().contains("scatter is fitted twice"), "{e}");
+    // the bound itself: the default sampler on ten points is far inside it
+    let ten =
+        roughcontact::report::calibrate::calibration_solves(10, 2, &CalibrationOptions::default());
+    assert!(
+        ten < roughcontact::report::calibrate::MAX_CALIBRATION_SOLVES / 20.0,
+        "{ten}"
+    );
+}

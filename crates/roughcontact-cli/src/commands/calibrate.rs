@@ -113,6 +113,7 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
     for (flag, path) in [("--plot", &args.plot), ("--corner", &args.corner)] {
         if let Some(p) = path {
             crate::figures::chart::wants_png(p).map_err(|e| e.within(flag))?;
+            output::file::check_writable(p).map_err(|e| e.within(flag))?;
         }
     }
     let case = args.case.spec()?;
@@ -168,6 +169,8 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
     // the chains file: continued (--resume), or started; rows written batch by batch
     let fingerprint = calibrate::chains_fingerprint(&case, &data, &fits, &options);
     let mut previous = None;
+    let mut header_kept = false;
+    let mut cut: Option<u64> = None;
     let mut sink = None;
     if let Some(path) = &args.chains {
         if args.resume && output::file::is_regular(path) {
@@ -177,21 +180,23 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
                 "the chains file",
             )
             .map_err(|e| e.within("--resume"))?;
-            let (dim, walkers) = calibrate::sampler_shape(&data, &fits, &options);
-            let (rows, keep) =
-                calibrate::read_chains(&text, &fingerprint, dim, walkers).map_err(|e| {
+            let (_, walkers) = calibrate::sampler_shape(&data, &fits, &options);
+            let names = calibrate::chain_names(&case, &data, &fits, FrontEnd::Cli, &options)
+                .map_err(|e| CliError::from(roughcontact::SolveError::Param(e)))?;
+            let (rows, keep) = calibrate::read_chains(&text, &fingerprint, &names, walkers)
+                .map_err(|e| {
                     CliError::Input(format!(
                         "--resume: {}: {}",
                         path.display(),
                         e.render(FrontEnd::Cli)
                     ))
                 })?;
-            // a step cut off by the interruption is dropped before appending
-            std::fs::OpenOptions::new()
-                .write(true)
-                .open(path)
-                .and_then(|f| f.set_len(keep as u64))
-                .map_err(|e| output::file::write_error(path, &e))?;
+            // a step cut off by the interruption is dropped before appending: when the
+            // library has checked the rows and writes its first batch (a file the check
+            // refuses stays as it is)
+            cut = Some(keep as u64);
+            // the column line is kept only when the file had it whole
+            header_kept = keep > calibrate::CHAINS_MAGIC.len() + fingerprint.len() + 1;
             previous = Some(rows);
         }
         let header = format!("{}{fingerprint}\n", calibrate::CHAINS_MAGIC);
@@ -205,7 +210,7 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         sink = Some((stream, previous.is_some()));
     }
     let mut write_error = None;
-    let mut columns_written = previous.is_some();
+    let mut columns_written = header_kept;
     let r = calibrate::calibrate_with(
         &case,
         &data,
@@ -221,6 +226,12 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
             };
             if write_error.is_some() {
                 return;
+            }
+            if let Some(k) = cut.take() {
+                if let Err(e) = stream.file.set_len(k) {
+                    write_error = Some(e);
+                    return;
+                }
             }
             let mut text = String::new();
             if !columns_written {
@@ -238,6 +249,12 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         },
     )
     .at(&case)?;
+    // a resumed run with nothing left to sample still drops the cut step
+    if let (Some(k), Some((stream, _))) = (cut, sink.as_mut()) {
+        if let Err(e) = stream.file.set_len(k) {
+            write_error = Some(e);
+        }
+    }
     if let (Some(e), Some(path)) = (write_error, &args.chains) {
         return Err(output::file::write_error(path, &e));
     }

@@ -83,6 +83,30 @@ pub fn resolve(path: &Path) -> io::Result<Target> {
     )))
 }
 
+/// Checks, before the work that produces it, that `path` can be written by
+/// [`write_whole`]: not a directory, not a link loop, and its directory exists (else an
+/// input error, exit 2).
+pub fn check_writable(path: &Path) -> Result<(), CliError> {
+    // the path as given cannot be written: the user's input (exit 2), said before any work
+    let fail = |e: io::Error| CliError::Input(format!("cannot write {}: {e}", path.display()));
+    let target = match resolve(path).map_err(fail)? {
+        Target::New(p) | Target::Regular(p, _) => p,
+        Target::Stream(_) => return Ok(()),
+    };
+    let dir = match target.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if dir.is_dir() {
+        Ok(())
+    } else {
+        Err(fail(io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("its directory {} does not exist", dir.display()),
+        )))
+    }
+}
+
 /// Writes `bytes` to `path`: a regular file (or a new one, or a link's target) whole or
 /// not at all; a device, FIFO or terminal streamed (see the module). Errors name `path`.
 pub fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), CliError> {

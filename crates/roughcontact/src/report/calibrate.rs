@@ -249,12 +249,20 @@ fn name_and_unit(header: &str) -> Option<(&str, &str)> {
     Some((name.trim(), unit.trim()))
 }
 
+/// How a calibration file's `std` column is read: in the measurement's unit (its factor
+/// to SI), or relative (`std [%]`, percent of the measurement).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum StdUnit {
+    Absolute(f64),
+    Percent,
+}
+
 /// The columns of a calibration file: the condition's (param, header, unit), the
-/// measurement's (what, header, factor) and the uncertainty's header.
+/// measurement's (what, header, factor) and the uncertainty's (header, unit).
 type Columns = (
     (Param, String, String),
     (Measured, String, f64),
-    Option<String>,
+    Option<(String, StdUnit)>,
 );
 
 fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
@@ -263,9 +271,36 @@ fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
     let mut std = None;
     for &h in headers {
         let Some((name, unit)) = name_and_unit(h) else {
+            // a column the file means but whose unit it does not say
+            let bare = h.trim();
+            if bare == "std"
+                || CONDITIONS.iter().any(|p| p.info().name == bare)
+                || Measured::ALL.iter().any(|m| m.name() == bare)
+            {
+                return Err(FieldError::new(
+                    h,
+                    format!("needs its unit in the header: {bare} [UNIT]"),
+                ));
+            }
             continue;
         };
         if let Some(p) = CONDITIONS.iter().find(|p| p.info().name == name) {
+            // a unit of the condition's kind, checked on the header (a bare number would
+            // read as SI, so an empty unit is refused: say it)
+            let quantity = match p.info().kind {
+                roughcontact_core::params::Kind::Quantity(q) => q,
+                _ => Quantity::Dimensionless,
+            };
+            if unit.is_empty() || units::parse(&format!("1{unit}"), quantity).is_err() {
+                let si = Key::effective(*p).si_unit().unwrap_or("");
+                return Err(FieldError::new(
+                    h,
+                    format!(
+                        "{unit:?} is not a unit of {name} (give one in the header, e.g. {name} \
+                         [{si}])"
+                    ),
+                ));
+            }
             condition.push((*p, h.to_string(), unit.to_string()));
         } else if let Some(m) = Measured::ALL.iter().find(|m| m.name() == name) {
             let scale = m.scale(unit).ok_or_else(|| {
@@ -276,7 +311,7 @@ fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
             })?;
             measured.push((*m, h.to_string(), scale));
         } else if name == "std" {
-            std = Some(h.to_string());
+            std = Some((h.to_string(), unit.to_string()));
         }
     }
     let names = |v: &[&str]| v.join(", ");
@@ -302,7 +337,27 @@ fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
             ),
         ));
     }
-    Ok((condition.remove(0), measured.remove(0), std))
+    let measured = measured.remove(0);
+    // the uncertainty in the measurement's unit (any of its kind) or in percent of it
+    let std = match std {
+        None => None,
+        Some((h, unit)) if unit == "%" => Some((h, StdUnit::Percent)),
+        Some((h, unit)) => match measured.0.scale(&unit) {
+            Some(f) => Some((h, StdUnit::Absolute(f))),
+            None => {
+                return Err(FieldError::new(
+                    &h,
+                    format!(
+                        "{unit:?} is not a unit of {} (the std is the measurement's standard \
+                         uncertainty: give it in the measurement's unit, SI {}, or in %)",
+                        measured.0.name(),
+                        measured.0.unit()
+                    ),
+                ))
+            }
+        },
+    };
+    Ok((condition.remove(0), measured, std))
 }
 
 /// Reads a calibration data file (module docs): every value checked, the line and column
@@ -338,10 +393,14 @@ fn read_calibration_rows(text: &str) -> Result<CalibrationData, DataError> {
         }
         let measured = row.measured(&m_head)? * m_scale;
         let std = match &std_head {
-            Some(h) if row.has(h) => {
-                Some(row.number(h, false, |x| x > 0.0, "> 0 (a standard uncertainty)")? * m_scale)
+            Some((h, unit)) if row.has(h) => {
+                let x = row.number(h, false, |x| x > 0.0, "> 0 (a standard uncertainty)")?;
+                Some(match unit {
+                    StdUnit::Absolute(f) => x * f,
+                    StdUnit::Percent => x / 100.0 * measured,
+                })
             }
-            Some(h) => return Err(FieldError::new(h, "empty value".into())),
+            Some((h, _)) => return Err(FieldError::new(h, "empty value".into())),
             None => None,
         };
         Ok(Some((
@@ -648,8 +707,40 @@ fn scatter_fitted(
 /// The walkers of a sampler of `dim` parameters: as asked for, else the larger of 16 and
 /// four per parameter; made even.
 fn walkers_of(dim: usize, options: &CalibrationOptions) -> usize {
-    let w = options.walkers.unwrap_or((4 * dim).max(16));
-    w + w % 2
+    options
+        .walkers
+        .unwrap_or_else(|| (4 * dim).max(16).next_multiple_of(2))
+}
+
+/// Most model evaluations (solves) a calibration may make: the data's points times the
+/// MAP's and the sampler's evaluations, and the posterior draws times the points and the
+/// predictions. 1e8: the default sampler on ten points needs about 3.3e6, so 30 times that
+/// (about 6 hours of the full model on two cores at its 0.2 ms a solve, far less for
+/// flat joints); a calibration beyond it is refused before any solve.
+pub const MAX_CALIBRATION_SOLVES: f64 = 1e8;
+
+/// The sampler's steps between its convergence checks (and chains-file writes).
+const SAMPLER_BATCH: usize = 100;
+
+/// The MAP search's most evaluations of the posterior.
+const MAP_EVALUATIONS: usize = 4000;
+
+/// The most solves a calibration of `points` points with `dim` parameters and these
+/// options can make ([`MAX_CALIBRATION_SOLVES`] bounds it).
+pub fn calibration_solves(points: usize, dim: usize, options: &CalibrationOptions) -> f64 {
+    let laplace = 2 * dim * dim + 2 * dim + 1;
+    let sampler = if options.mcmc {
+        walkers_of(dim, options) as f64 * options.max_steps as f64
+    } else {
+        0.0
+    };
+    let per_point = (MAP_EVALUATIONS + laplace) as f64 + sampler;
+    let bands = if options.bands {
+        (options.draws as f64 + 1.0) * (points + options.predict.len()) as f64
+    } else {
+        0.0
+    };
+    points as f64 * per_point + bands
 }
 
 /// The sampler's parameters and walkers for these fits (what a chains file holds per
@@ -747,9 +838,11 @@ pub fn chains_rows(rows: &[ChainRow]) -> String {
 pub fn read_chains(
     text: &str,
     fingerprint: &str,
-    dim: usize,
+    names: &[String],
     walkers: usize,
 ) -> Result<(Vec<ChainRow>, usize), roughcontact_core::resume::ResumeError> {
+    let dim = names.len();
+    let expected_columns = chains_columns(names);
     use roughcontact_core::resume::{begins_as, complete_lines, ResumeError};
     let mut lines = text.split_inclusive('\n');
     let first = lines.next().unwrap_or("");
@@ -780,7 +873,18 @@ pub fn read_chains(
     for (i, line) in text[..complete].split_inclusive('\n').enumerate().skip(1) {
         offset += line.len();
         if i == 1 {
-            kept = offset; // the column line
+            // the column line, as this calibration writes it
+            if line.trim_end() != expected_columns.trim_end() {
+                return Err(ResumeError::at(
+                    2,
+                    format!(
+                        "the column line is not this calibration's ({}): the file is left as \
+                         it is",
+                        expected_columns.trim_end()
+                    ),
+                ));
+            }
+            kept = offset;
             continue;
         }
         let bad = |why: &str| ResumeError::at(i + 1, why.to_string());
@@ -807,12 +911,16 @@ pub fn read_chains(
             .iter()
             .map(|s| num(s))
             .collect::<Result<Vec<f64>, _>>()?;
+        let log_p = num(fields[2 + 2 * dim])?;
+        if log_p.is_nan() || log_p == f64::INFINITY {
+            return Err(bad("a log posterior that is not a number or -inf"));
+        }
         rows.push(ChainRow {
             step,
             walker,
             x: values[..dim].to_vec(),
             z: values[dim..].to_vec(),
-            log_p: num(fields[2 + 2 * dim])?,
+            log_p,
             accepted: match fields[3 + 2 * dim] {
                 "1" => true,
                 "0" => false,
@@ -825,6 +933,65 @@ pub fn read_chains(
     }
     rows.truncate(rows.len() / walkers * walkers);
     Ok((rows, kept))
+}
+
+/// The names of the inputs a calibration fits (the chains file's columns; keys as case files
+/// spell them, `scatter` last when fitted).
+pub fn chain_names(
+    case: &CaseSpec,
+    data: &CalibrationData,
+    fits: &[(String, String)],
+    front_end: FrontEnd,
+    options: &CalibrationOptions,
+) -> Result<Vec<String>, ParamError> {
+    let (keys, given) = priors(case, fits, data.measured, front_end)?;
+    Ok(keys
+        .iter()
+        .map(|k| k.0.spelled(FrontEnd::Toml))
+        .chain(
+            (given.is_some() || scatter_fitted(data, fits, options)).then(|| SCATTER.to_string()),
+        )
+        .collect())
+}
+
+/// The rows of a resumed chains file checked against this calibration: each row's inputs
+/// are its coordinates' (to the bit: the file holds both at full precision), and the last
+/// step's log posteriors are recomputed (so an edited value cannot steer the chains).
+fn check_previous(
+    rows: &[ChainRow],
+    coords: &Coordinates,
+    walkers: usize,
+    log_p: &(dyn Fn(&[f64]) -> f64 + Sync),
+) -> Result<(), roughcontact_core::resume::ResumeError> {
+    use roughcontact_core::resume::ResumeError;
+    // the file's line of a row: the fingerprint and the columns come first
+    let line = |k: usize| k + 3;
+    for (k, r) in rows.iter().enumerate() {
+        let x = coords.values(&r.z);
+        if x.iter().zip(&r.x).any(|(a, b)| a.to_bits() != b.to_bits()) {
+            return Err(ResumeError::at(
+                line(k),
+                "its inputs are not its sampler coordinates' (an edited value?): the file is \
+                 left as it is",
+            ));
+        }
+    }
+    let last = rows.len().saturating_sub(walkers);
+    let recomputed: Vec<f64> = rows[last..].par_iter().map(|r| log_p(&r.z)).collect();
+    for (k, (r, lp)) in rows[last..].iter().zip(recomputed).enumerate() {
+        let same = r.log_p == lp || (r.log_p - lp).abs() <= 1e-9 * lp.abs().max(1.0);
+        if !same {
+            return Err(ResumeError::at(
+                line(last + k),
+                format!(
+                    "its log posterior {:e} is not this calibration's at its coordinates \
+                     ({lp:e}): the file is left as it is",
+                    r.log_p
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The numerics' chains of `rows` (whole steps).
@@ -911,6 +1078,13 @@ fn priors(
     let mut scatter = None;
     for (name, text) in fits {
         if name.trim() == SCATTER {
+            if scatter.is_some() {
+                return Err(ParamError::conflict(
+                    roughcontact_core::message::Message::text(format!(
+                        "{SCATTER} is fitted twice: give one prior"
+                    )),
+                ));
+            }
             let d = scatter_prior(text)?;
             let support =
                 roughcontact_core::params::Support::between(0.0, false, f64::INFINITY, false);
@@ -1040,6 +1214,66 @@ pub fn calibrate_with(
         )
         .into());
     }
+    // the sampler's options and the work, before any solve
+    if options.mcmc {
+        let d = n_params;
+        let walkers = walkers_of(d, options);
+        // the ensemble moves one half of the walkers against the other
+        if walkers % 2 == 1 {
+            return Err(ParamError::invalid(
+                Name::Other("walkers"),
+                walkers as f64,
+                "must be even (the ensemble moves one half against the other)".to_string(),
+            )
+            .into());
+        }
+        // an ensemble spans the space only with more walkers than twice the parameters
+        if walkers < 2 * d + 2 {
+            return Err(ParamError::invalid(
+                Name::Other("walkers"),
+                walkers as f64,
+                format!("must be at least {} for {d} fitted parameters", 2 * d + 2),
+            )
+            .into());
+        }
+        if options.max_steps < SAMPLER_BATCH {
+            return Err(ParamError::invalid(
+                Name::Other("max_steps"),
+                options.max_steps as f64,
+                format!(
+                    "must be at least {SAMPLER_BATCH} (one batch of the sampler; its \
+                     diagnostics need the steps after a quarter's warm-up)"
+                ),
+            )
+            .into());
+        }
+        // the chains are held whole
+        if walkers.saturating_mul(options.max_steps) > MAX_CHAIN_ROWS {
+            return Err(ParamError::invalid(
+                Name::Other("max_steps"),
+                options.max_steps as f64,
+                format!(
+                    "times the walkers ({walkers}) must be at most {MAX_CHAIN_ROWS} (the chains \
+                     are held in memory)"
+                ),
+            )
+            .into());
+        }
+    }
+    let solves = calibration_solves(data.points.len(), n_params, options);
+    if solves > MAX_CALIBRATION_SOLVES {
+        return Err(ParamError::invalid(
+            Name::Other("data"),
+            data.points.len() as f64,
+            format!(
+                "points make the calibration too large: up to {solves:.3e} model evaluations \
+                 (points x the MAP's and the sampler's evaluations, plus the posterior draws x \
+                 points and predictions) against the bound {MAX_CALIBRATION_SOLVES:e}: give \
+                 fewer points, predictions, steps or walkers"
+            ),
+        )
+        .into());
+    }
     let model_scatter = match &options.model_error {
         ErrorModel::None => None,
         ErrorModel::Validation => {
@@ -1086,8 +1320,49 @@ pub fn calibrate_with(
         )?;
         measured.evaluate(&c, solver)
     };
-    if let Err(SolveError::Param(p)) = probe(&median, 0) {
-        return Err(SolveError::Param(p));
+    // the data against the model's range, before any search: every point must have an
+    // answer with the fitted inputs at their priors' medians
+    let at_median: Vec<Result<f64, SolveError>> = (0..points.len())
+        .into_par_iter()
+        .map(|i| probe(&median, i))
+        .collect();
+    for (i, r) in at_median.iter().enumerate() {
+        match r {
+            Ok(_) => {}
+            Err(SolveError::Param(p)) => return Err(SolveError::Param(p.clone())),
+            Err(e) => {
+                return Err(ParamError::invalid(
+                    Name::Other("data"),
+                    points[i].condition,
+                    format!(
+                        "(point {i}, {} = {:e} SI) the model has no answer there with the \
+                         fitted inputs at their priors' medians ({}): the data lie outside the \
+                         model's range",
+                        condition.info().name,
+                        points[i].condition,
+                        e.render(front_end)
+                    ),
+                )
+                .into())
+            }
+        }
+    }
+    // the data's condition must change the model's answer: else they cannot calibrate it
+    if let (Some(Ok(first)), Some(Ok(last))) = (at_median.first(), at_median.last()) {
+        if points.len() > 1 && (first - last).abs() <= 1e-12 * first.abs().max(last.abs()) {
+            return Err(ParamError::invalid(
+                Name::Key(Key::effective(condition)),
+                points[points.len() - 1].condition,
+                format!(
+                    "the model's {} does not change with {} for this case (as the \
+                     temperature of a joint in a vacuum with a given conductivity): its \
+                     variation in the data cannot be the model's",
+                    measured.name(),
+                    condition.info().name
+                ),
+            )
+            .into());
+        }
     }
     // every fitted key must change the measured quantity: else the data say nothing of it
     for (j, key) in key_list.iter().enumerate() {
@@ -1156,7 +1431,7 @@ pub fn calibrate_with(
         terms.iter().sum::<f64>() - 0.5 * points.len() as f64 * (2.0 * std::f64::consts::PI).ln()
     };
     let mut diagnostics = Diagnostics::default();
-    let optimum = cal::map_point(&coords, &log_likelihood, 4000);
+    let optimum = cal::map_point(&coords, &log_likelihood, MAP_EVALUATIONS);
     if !optimum.value.is_finite() {
         return Err(SolveError::NonFinite {
             quantity: "map_log_posterior",
@@ -1193,27 +1468,6 @@ pub fn calibrate_with(
     if options.mcmc {
         let d = coords.dim();
         let walkers = walkers_of(d, options);
-        // an ensemble spans the space only with more walkers than twice the parameters;
-        // the chains are held whole, so walkers x steps is bounded
-        if walkers < 2 * d + 2 {
-            return Err(ParamError::invalid(
-                Name::Other("walkers"),
-                walkers as f64,
-                format!("must be at least {} for {d} fitted parameters", 2 * d + 2),
-            )
-            .into());
-        }
-        if walkers.saturating_mul(options.max_steps) > MAX_CHAIN_ROWS {
-            return Err(ParamError::invalid(
-                Name::Other("max_steps"),
-                options.max_steps as f64,
-                format!(
-                    "times the walkers ({walkers}) must be at most {MAX_CHAIN_ROWS} (the chains \
-                     are held in memory)"
-                ),
-            )
-            .into());
-        }
         // start: draws of the Laplace normal (so the warm-up has little to forget), or,
         // without it, a small ball around the MAP in z
         let start = match &laplace {
@@ -1239,13 +1493,22 @@ pub fn calibrate_with(
         };
         let config = SamplerConfig {
             walkers,
-            batch: 100,
+            batch: SAMPLER_BATCH,
             max_steps: options.max_steps,
             seed: options.seed,
             de_share: cal::DE_SHARE,
         };
         let cancel = solver.cancel_token().cloned();
         let stop = || cancel.as_ref().is_some_and(|c| c.is_cancelled());
+        if let Some(rows) = previous {
+            check_previous(rows, &coords, walkers, &log_p).map_err(|e| {
+                ParamError::conflict(
+                    roughcontact_core::message::Message::default()
+                        .n(Name::Other("resume"))
+                        .t(format!(": the chains file's {}", e.render(front_end))),
+                )
+            })?;
+        }
         let previous = previous.map(|rows| chains_of(rows, walkers, d));
         let (chains, diag) =
             cal::sample_from(&log_p, &start, previous, &config, &stop, &mut |c, from| {
