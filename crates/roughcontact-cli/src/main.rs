@@ -123,7 +123,30 @@ fn main() -> ExitCode {
     std::panic::set_hook(Box::new(|info| {
         output::stderr_line(&format!("internal error (please report): {info}"));
     }));
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // help and version go to stdout: a failed write is an error, not a success
+        Err(e)
+            if matches!(
+                e.kind(),
+                clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion
+            ) =>
+        {
+            use std::io::Write as _;
+            let written = e.print().and_then(|()| std::io::stdout().flush());
+            return match written {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(err) if err.kind() == std::io::ErrorKind::BrokenPipe => {
+                    ExitCode::from(CliError::Quiet.exit_code())
+                }
+                Err(err) => {
+                    output::stderr_line(&format!("error: cannot write to stdout: {err}"));
+                    ExitCode::from(EXIT_OTHER)
+                }
+            };
+        }
+        Err(e) => e.exit(),
+    };
     // a closed stdout (`>&-`) loses every write without an error: say so before any work
     // (and before a file opened later could take its descriptor)
     if !output::file::stdout_is_open() {

@@ -401,6 +401,14 @@ fn kind11_stdout_errors_are_reported_plainly() {
     let e = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(e.contains("cannot write to stdout"), "{e}");
     assert!(!e.contains("internal error"), "{e}");
+    // help and version too (issue 39: `--help > /dev/full` exited 0)
+    for args in [vec!["--help"], vec!["--version"], vec!["solve", "--help"]] {
+        let out = exe().args(&args).stdout(full()).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let e = String::from_utf8_lossy(&out.stderr).to_string();
+        assert!(e.contains("cannot write to stdout"), "{args:?}: {e}");
+    }
+    assert!(exe().arg("--help").output().unwrap().status.success());
     // a closed pipe (the reader went away): quiet, no message
     for args in [
         vec!["solve", t1.as_str()],

@@ -424,7 +424,11 @@ fn resume_refuses_a_file_of_another_sweep_and_leaves_it_untouched() {
             None
         };
         let cases = other_version.into_iter().chain([
-            (with("alpha", "0.2"), "plans"),
+            // the value as a number, not Rust's Some(0.2) (issue 39)
+            (
+                with("alpha", "0.2"),
+                "has alpha = 0.2, this sweep plans 0.1",
+            ),
             (with("solved", "maybe"), "solved"),
             (with("max_pressure_ratio", "NaN"), "not a number"),
             (with("case", "7"), "this sweep has 3 cases"),
@@ -438,6 +442,7 @@ fn resume_refuses_a_file_of_another_sweep_and_leaves_it_untouched() {
                 .code(2);
             let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
             assert!(e.contains(needle), "{format}: {e}");
+            assert!(!e.contains("Some("), "{format}: {e}");
             assert_eq!(
                 std::fs::read_to_string(&path).unwrap(),
                 text,

@@ -345,6 +345,22 @@ pub fn summit_joint(
         200,
     ));
     let m = law.microcontacts(d);
+    // more real than apparent area: the summits cannot carry the pressure on separate
+    // microcontacts (a yield strength far below the pressure); the plastic law refuses the
+    // same case, and so does this one, naming the pressure and the area it would need
+    if !(m.real_area_ratio < 1.0) {
+        return Err(ParamError::invalid(
+            pressure,
+            p,
+            format!(
+                "is more than the summits can carry on separate microcontacts: A_r/A_a would be \
+                 {:.3e} (more real than apparent area; the law's yield strength or hardness is \
+                 far below the pressure)",
+                m.real_area_ratio
+            ),
+        )
+        .into());
+    }
     let regimes = law.regimes(d).and_then(|r| {
         Some(crate::micro::Regimes {
             contacts: crate::micro::RegimeShares::of(r.contacts)?,

@@ -407,14 +407,20 @@ pub fn scan_output(
         let solved = match fields.get("solved") {
             Some(Value::Bool(b)) => *b,
             Some(Value::String(s)) if s == "true" || s == "false" => s == "true",
-            other => return Err(fail(format!("case {case}: solved is {other:?}"))),
+            other => {
+                let shown = other.map_or("missing".to_string(), Value::to_string);
+                return Err(fail(format!(
+                    "case {case}: solved is {shown}, not true or false"
+                )));
+            }
         };
         for (name, want) in &expected {
             let got = fields.get(name).and_then(Value::as_f64);
             let wrong = match want.as_f64() {
                 Some(w) => (!got.is_some_and(|g| (g - w).abs() <= 1e-12 * w.abs())).then(|| {
+                    let shown = got.map_or("not a number".to_string(), |g| g.to_string());
                     format!(
-                        "case {case} has {name} = {got:?}, this sweep plans {w}: was it \
+                        "case {case} has {name} = {shown}, this sweep plans {w}: was it \
                          written for another sweep?"
                     )
                 }),

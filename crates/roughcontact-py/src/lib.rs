@@ -802,6 +802,25 @@ fn _calibrate<'py>(
     to_python(py, &r)
 }
 
+/// The text of the file `path` (the `path` argument) as the CLI reads it: a regular file (a
+/// FIFO or a device is refused, not read) of at most `limit` bytes. Errors name the
+/// argument and the path: a file that is not text or too large is a ValueError, a
+/// missing one a FileNotFoundError, others an OSError.
+fn read_file(path: &std::path::Path, limit: u64) -> PyResult<String> {
+    use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyPermissionError};
+    roughcontact::limits::read_bounded(path, limit).map_err(|e| {
+        let message = format!("path: {}: {e}", path.display());
+        match e.kind() {
+            std::io::ErrorKind::InvalidInput | std::io::ErrorKind::InvalidData => {
+                PyValueError::new_err(message)
+            }
+            std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(message),
+            std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(message),
+            _ => PyOSError::new_err(message),
+        }
+    })
+}
+
 /// The held-out validation of calibration on a data file (see the Python wrapper): the
 /// report of `roughcontact validate calibration --format json`.
 #[pyfunction]
@@ -816,13 +835,7 @@ fn _validate_calibration<'py>(
     seed: Option<u64>,
 ) -> PyResult<Bound<'py, PyAny>> {
     use report::held_out::{self, HeldOutData, HeldOutOptions};
-    let text = roughcontact::limits::read_bounded(&path, roughcontact::limits::MAX_DATA_FILE)
-        .map_err(|e| match e.kind() {
-            std::io::ErrorKind::InvalidInput | std::io::ErrorKind::InvalidData => {
-                PyValueError::new_err(format!("path: {}: {e}", path.display()))
-            }
-            _ => PyErr::from(e),
-        })?;
+    let text = read_file(&path, roughcontact::limits::MAX_DATA_FILE)?;
     let data = HeldOutData::read(&text)
         .map_err(|e| PyValueError::new_err(format!("path: {}: {e}", path.display())))?;
     // the library's defaults for what is not given
@@ -908,16 +921,7 @@ fn _surface<'py>(
     // the CLI's checks: a regular file (a FIFO or a device is refused, not read) of at
     // most the trace limit; a missing file is an OSError
     let text = match &path {
-        Some(p) => Some(
-            roughcontact::limits::read_bounded(p, roughcontact::limits::MAX_TRACE_FILE).map_err(
-                |e| match e.kind() {
-                    std::io::ErrorKind::InvalidInput | std::io::ErrorKind::InvalidData => {
-                        PyValueError::new_err(format!("{}: {e}", p.display()))
-                    }
-                    _ => PyErr::from(e),
-                },
-            )?,
-        ),
+        Some(p) => Some(read_file(p, roughcontact::limits::MAX_TRACE_FILE)?),
         None => None,
     };
     let to_py = |e: Result<ParamError, roughcontact::trace::TraceError>| match e {
@@ -934,6 +938,20 @@ fn _surface<'py>(
     let r = match (text, x, z) {
         (Some(t), None, None) => py.detach(|| report::surface(&case, &t)).map_err(to_py)?,
         (None, Some(x), Some(z)) => {
+            // the arrays are a trace in metres: a file's options would be ignored, so say so
+            for p in [
+                roughcontact::Param::Pixel,
+                roughcontact::Param::XUnit,
+                roughcontact::Param::ZUnit,
+            ] {
+                if case.contains(p) {
+                    return Err(PyValueError::new_err(format!(
+                        "{}: an option of a file (a height map's pixel, a trace file's units); \
+                         x and z are a trace in metres: drop it, or give the file",
+                        Key::effective(p).spelled(FrontEnd::Python)
+                    )));
+                }
+            }
             // before anything is copied
             let limit = roughcontact::limits::MAX_TRACE_POINTS;
             if x.len()? > limit || z.len()? > limit {
@@ -968,19 +986,43 @@ fn elementwise<'py>(
     if x.len() != y.len() {
         return Err(PyValueError::new_err("arguments must have the same length"));
     }
-    // the correlations' domain: every group finite and > 0 (the element is named)
+    let at = |i: usize| {
+        if x.len() > 1 {
+            format!(" (element {i})")
+        } else {
+            String::new()
+        }
+    };
+    // the correlations' domain: every group finite and > 0 (the element is named), and a
+    // normal number (a subnormal 1e-320 has lost its precision: no group is that small)
     for (values, name) in [(x, names[0]), (y, names[1])] {
         if let Some(i) = values.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
             let e = roughcontact::check::positive(name, values[i]).unwrap_err();
-            let at = if values.len() > 1 {
-                format!(" (element {i})")
-            } else {
-                String::new()
-            };
-            return Err(PyValueError::new_err(format!("{e}{at}")));
+            return Err(PyValueError::new_err(format!("{e}{}", at(i))));
+        }
+        if let Some(i) = values.iter().position(|v| !v.is_normal()) {
+            return Err(PyValueError::new_err(format!(
+                "{name} = {:e}: must be a normal number (at least {:e}){}",
+                values[i],
+                f64::MIN_POSITIVE,
+                at(i)
+            )));
         }
     }
     let out: Vec<f64> = py.detach(|| x.iter().zip(y).map(|(a, b)| f(*a, *b)).collect());
+    // an answer that is not a finite number is refused with its inputs, not returned
+    if let Some(i) = out.iter().position(|v| !v.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "{} = {:e}, {} = {:e}: the correlation has no finite answer there (it came out \
+             {}){}",
+            names[0],
+            x[i],
+            names[1],
+            y[i],
+            out[i],
+            at(i)
+        )));
+    }
     Ok(PyArray1::from_vec(py, out))
 }
 

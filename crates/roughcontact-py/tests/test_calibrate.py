@@ -134,6 +134,9 @@ def test_the_map_only_answer_and_its_bands():
         (dict(fit="vickers_c1"), TypeError, "fit"),
         (dict(model_error="guess"), ValueError, "model_error"),
         (dict(seed=-1), ValueError, "seed"),
+        # issue 39: not an OverflowError naming nothing
+        (dict(seed=2**64), ValueError, "seed = 18446744073709551616"),
+        (dict(walkers=2**64, map_only=False), ValueError, "walkers"),
         (dict(walkers=0, map_only=False), ValueError, "walkers"),
         (dict(max_steps=10**12, map_only=False), ValueError, "max_steps"),
         (dict(values=[[10.0, 20.0, 50.0]]), ValueError, "1-D"),

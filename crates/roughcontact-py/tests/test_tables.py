@@ -112,6 +112,21 @@ def test_solve_plot_is_the_profile_against_hertz():
         rc.gas(gas="argon", temperature="300K").plot()
 
 
+def test_deterministic_plot_and_tables_by_name():
+    # issue 39: the ensemble's a_L is a statistic (it raised TypeError), and a table's
+    # name is checked (to_pandas("bogus") gave the profile)
+    d = rc.deterministic(load="50N", radius="25mm", roughness="1.41um", slope=0.107, modulus="112.1GPa",
+                         hardness="3GPa", grid=64, window="2mm", seeds=1)
+    ax = d.plot()
+    assert ax.lines[0].get_xdata() == pytest.approx(d.profile.r * 1e3)
+    a_l = [line for line in ax.lines if line.get_label() == "a_L"][0]
+    assert a_l.get_xdata()[0] == pytest.approx(d.macrocontact_radius.mean * 1e3)
+    assert len(d.to_pandas("profile")) == len(d.profile.r)
+    for result in (d, rc.solve(**TABLE1)):
+        with pytest.raises(ValueError, match="table = 'bogus'"):
+            result.to_pandas("bogus")
+
+
 def test_thermal_range_plot_is_rj_against_load_log_log():
     case = {k: v for k, v in THERMAL.items() if k != "load"}
     t = rc.thermal_range("load", np.geomspace(10, 1000, 5), **case)

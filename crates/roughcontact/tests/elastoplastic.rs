@@ -299,6 +299,47 @@ fn a_flat_joint_of_these_summits_carries_the_nominal_pressure() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("pressure"), "{e}");
+    // issue 39: a yield strength far below the pressure gave A_r/A_a = 2.1e7 without a
+    // word; now refused, naming the pressure and the area it would need
+    for (p, law_name) in [(1e6, "Jackson-Green"), (1e10, "Jackson-Green")] {
+        let soft = roughcontact::micro::elastoplastic::ElastoplasticLaw::new(
+            1.41e-6, 20e-6, 2e9, 112.1e9, 0.3, 1e3,
+        )
+        .unwrap();
+        let e = roughcontact::conforming::summit_joint(&soft, 1.41e-6, p, Param::Pressure)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("A_r/A_a would be"), "{law_name} at {p}: {e}");
+    }
+    // and where the microcontacts merge a flat joint's report warns (measured: A_r/A_a
+    // 0.976 at 2.6 GPa on these summits with S_y = 1.5 GPa; 0.889 at 2.4 GPa, no warning)
+    for (p, warned) in [(2.4e9, false), (2.6e9, true)] {
+        let c = CaseSpec::from_toml(
+            &format!(
+                "radius = \"flat\"\npressure = {p}\nroughness = \"1.41um\"\nslope = 0.107\n\
+                 modulus = \"112.1GPa\"\nvickers_c1 = \"6.27GPa\"\nvickers_c2 = -0.15\n\
+                 asperity_model = \"elastoplastic\"\nsummit_radius = \"20um\"\n\
+                 summit_density = \"2000/mm^2\"\nyield_strength = \"1.5GPa\"\n"
+            ),
+            "merge",
+        )
+        .unwrap();
+        let r = roughcontact::report::solve(&c, &Solver::default()).unwrap();
+        let v = serde_json::to_value(&r).unwrap();
+        let ratio = v["real_area_ratio"].as_f64().unwrap();
+        assert!(ratio < 1.0, "{ratio}");
+        let codes: Vec<&str> = v["diagnostics"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| d["code"].as_str().unwrap())
+            .collect();
+        assert_eq!(
+            codes.contains(&"real_area_ratio"),
+            warned,
+            "{p}: {ratio} {codes:?}"
+        );
+    }
     // the case resolves the same joint: its separation is the law's root
     let c = flat(
         1e6,

@@ -492,3 +492,118 @@ mod distributions {
         }
     }
 }
+
+/// Issue 39: the calibration data reader on arbitrary text never panics, and what it reads
+/// is finite, positive and increasing; the elastic-plastic flat joint over wide inputs
+/// answers with A_r/A_a below 1 or refuses.
+mod calibration_and_flat_joints {
+    use super::cases;
+    use proptest::prelude::*;
+    use roughcontact::report::calibrate::read_calibration_data;
+    use roughcontact::CaseSpec;
+
+    fn header() -> impl Strategy<Value = String> {
+        let condition = prop::sample::select(vec![
+            "load [N]",
+            "load [kN]",
+            "load []",
+            "load",
+            "pressure [MPa]",
+            "temperature [K]",
+            "gas_pressure [torr]",
+            "weight [N]",
+        ]);
+        let measured = prop::sample::select(vec![
+            "joint_resistance [K/W]",
+            "joint_resistance [W/K]",
+            "contact_conductance [W/(m^2 K)]",
+            "macrocontact_radius [um]",
+            "max_pressure [MPa]",
+            "joint_resistance",
+        ]);
+        let std = prop::sample::select(vec![
+            "",
+            ",std [K/W]",
+            ",std [%]",
+            ",std [N]",
+            ",std",
+            ",std [W/(m^2 K)]",
+        ]);
+        (condition, measured, std).prop_map(|(c, m, s)| format!("{c},{m}{s}"))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases(1500)))]
+
+        #[test]
+        fn calibration_data_are_read_whole_or_refused(
+            head in header(),
+            rows in prop::collection::vec(
+                prop::collection::vec(
+                    prop_oneof![
+                        (-1e3f64..1e6).prop_map(|x| format!("{x}")),
+                        Just("NaN".to_string()),
+                        Just("".to_string()),
+                        Just("1e400".to_string()),
+                        ".{0,6}",
+                    ],
+                    1..4,
+                ),
+                0..8,
+            ),
+        ) {
+            let text = std::iter::once(head)
+                .chain(rows.iter().map(|r| r.join(",")))
+                .collect::<Vec<_>>()
+                .join("\n");
+            if let Ok(d) = read_calibration_data(&text) {
+                prop_assert!(!d.points.is_empty());
+                for w in d.points.windows(2) {
+                    prop_assert!(w[1].condition > w[0].condition, "{text}");
+                }
+                for p in &d.points {
+                    prop_assert!(p.condition.is_finite() && p.condition > 0.0, "{text}");
+                    prop_assert!(p.measured.is_finite() && p.measured > 0.0, "{text}");
+                    prop_assert!(p.std.is_none_or(|s| s.is_finite() && s > 0.0), "{text}");
+                }
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases(120)))]
+
+        #[test]
+        fn elastic_plastic_flat_joints_keep_the_real_area_below_the_apparent(
+            log_p in 2.0f64..11.0,
+            log_sy in 2.0f64..10.5,
+            sigma_um in 0.05f64..20.0,
+            slope in 0.01f64..0.5,
+            log_eta in 8.0f64..11.0,
+            beta_um in 1.0f64..500.0,
+            law in prop::sample::select(vec!["elastoplastic", "kogut_etsion", "elastic"]),
+        ) {
+            let toml = format!(
+                "radius = \"flat\"\npressure = {}\nroughness = {}\nslope = {slope}\n\
+                 modulus = \"112.1GPa\"\nvickers_c1 = \"6.27GPa\"\nvickers_c2 = -0.15\n\
+                 asperity_model = \"{law}\"\nsummit_radius = {}\nsummit_density = {}\n\
+                 yield_strength = {}\n",
+                10f64.powf(log_p),
+                sigma_um * 1e-6,
+                beta_um * 1e-6,
+                10f64.powf(log_eta),
+                10f64.powf(log_sy),
+            );
+            let Ok(case) = CaseSpec::from_toml(&toml, "p") else { return Ok(()) };
+            if let Ok(r) = roughcontact::report::solve(&case, &roughcontact::Solver::default()) {
+                let v = serde_json::to_value(&r).unwrap();
+                let ratio = v["real_area_ratio"].as_f64().unwrap();
+                prop_assert!(ratio < 1.0, "{toml}: A_r/A_a = {ratio}");
+                let warned = v["warnings"].as_array().unwrap().iter().any(|w| {
+                    w.as_str().unwrap().contains("A_r/A_a reaches")
+                });
+                prop_assert!(ratio < 0.9 || warned, "{toml}: A_r/A_a = {ratio} without a warning");
+            }
+        }
+    }
+}

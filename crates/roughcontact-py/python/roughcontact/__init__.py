@@ -484,8 +484,8 @@ def calibrate(case=None, *, condition, values, measured, data, fit, std=None, pr
     for name, arg in (("walkers", walkers), ("max_steps", max_steps), ("seed", seed)):
         if arg is not None and not _is_integer(arg):
             raise TypeError(f"{name}: expected an integer, got {arg!r}")
-        if arg is not None and arg < 0:
-            raise ValueError(f"{name} = {arg}: must be >= 0")
+        if arg is not None and not 0 <= arg < 2**64:
+            raise ValueError(f"{name} = {arg}: must be >= 0 and below 2**64")
     if not isinstance(map_only, (bool, np.bool_)):
         raise TypeError(f"map_only: expected True or False, got {map_only!r}")
     result = _roughcontact._calibrate(
@@ -549,6 +549,11 @@ def sobol_indices(y, inputs, seed=0):
     ``A``, ``AB_1`` .. ``AB_d``, ``B`` per base point): the estimators
     :func:`uncertainty` uses (Saltelli et al. 2010 first order, Jansen total), for any
     model."""
+    for name, arg in (("inputs", inputs), ("seed", seed)):
+        if not _is_integer(arg):
+            raise TypeError(f"{name}: expected an integer, got {arg!r}")
+        if not 0 <= arg < 2**64:
+            raise ValueError(f"{name} = {arg}: must be >= 0 and below 2**64")
     return _roughcontact._sobol_indices(_real("y", y).ravel(), int(inputs), int(seed))
 
 

@@ -89,7 +89,14 @@ def result_frame(result, table=None):
     pd = _pandas()
     data = result.to_dict()
     command = data.get("command")
+
+    def only(name):
+        # a result with one table takes its name or none: another name is refused
+        if table is not None and table != name:
+            raise ValueError(f"table = {table!r}: {command or 'this result'} has one table, {name!r}")
+
     if command == "uncertainty":
+        only("samples")
         return pd.DataFrame(_columns(data["sample_data"]))
     if command == "calibrate":
         table = table or "fit"
@@ -97,9 +104,11 @@ def result_frame(result, table=None):
             raise ValueError(f"table = {table!r}: a calibration has \"fit\" (at the data) and \"prediction\"")
         return pd.DataFrame(list(data[table] or []))
     if "materials" in data and command in (None, "materials"):
+        only("materials")
         return pd.DataFrame([{k: v for k, v in m.items() if not isinstance(v, (dict, list))} for m in data["materials"]])
     profile = data.get("profile")
     if isinstance(profile, dict):
+        only("profile")
         return pd.DataFrame({k: v for k, v in profile.items() if isinstance(v, np.ndarray)})
     raise TypeError(f"{command or 'this result'}: no table to give (results with one: solve and "
                     "deterministic (the profile), uncertainty (the samples), calibrate, materials)")
@@ -159,8 +168,12 @@ def result_plot(result, ax=None, output=None, bins=40):
             rh = np.linspace(0, a, 200)
             ax.plot(rh * 1e3, p0 * np.sqrt(np.clip(1 - (rh / a) ** 2, 0, None)) * 1e-6, "--", color="#dc3220",
                     label="Hertz (smooth)")
-        if data.get("macrocontact_radius"):
-            ax.axvline(data["macrocontact_radius"] * 1e3, color="0.4", lw=1, ls=":", label="a_L")
+        a_l = data.get("macrocontact_radius")
+        # a deterministic ensemble's a_L is a statistic: its mean
+        if isinstance(a_l, dict):
+            a_l = a_l.get("mean")
+        if a_l:
+            ax.axvline(a_l * 1e3, color="0.4", lw=1, ls=":", label="a_L")
         ax.set_xlabel("r (mm)")
         ax.set_ylabel("pressure (MPa)")
         ax.legend()

@@ -609,6 +609,12 @@ fn conforming_report(
     if flat.model_chosen {
         diagnostics.push(Diagnostic::FlatJointModel);
     }
+    // the microcontacts merge: the flat joint's relations assume them separate
+    if state.real_area_ratio >= REAL_AREA_WARNING {
+        diagnostics.push(Diagnostic::RealAreaRatio {
+            max: state.real_area_ratio,
+        });
+    }
     diagnostics.extend(case.law().notes(case, surface.roughness, surface.slope));
     // Mikic's index of the plastic mechanics' microhardness
     let plasticity = surface.modulus.zip(plastic).map(|(e, p)| {
@@ -871,6 +877,21 @@ pub fn solve_batch(
     solver: &Solver,
 ) -> Result<Vec<Result<BatchRecord, SolveError>>, (Option<usize>, roughcontact_core::ParamError)> {
     let n = arrays.first().map_or(1, |(_, v)| v.len());
+    // held to the sweep-size limit, as a range of values is, before any case is built
+    if n as u64 > roughcontact_core::limits::max_sweep_cases() {
+        let key = arrays[0].0;
+        return Err((
+            None,
+            roughcontact_core::ParamError::conflict(
+                roughcontact_core::message::Message::default()
+                    .n(key)
+                    .t(format!(
+                        " has {n} values: a batch has at most {}",
+                        roughcontact_core::limits::sweep_limit_text()
+                    )),
+            ),
+        ));
+    }
     if let Some((key, v)) = arrays.iter().find(|(_, v)| v.len() != n) {
         return Err((
             None,
