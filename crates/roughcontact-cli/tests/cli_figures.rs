@@ -119,6 +119,21 @@ fn only_and_list_and_solve_plot() {
         ])
         .assert()
         .code(2);
+    // a refused run leaves no directory behind (issue 39)
+    let fresh = dir.path().join("not-made");
+    let out = bin()
+        .args([
+            "figures",
+            "--out",
+            fresh.to_str().unwrap(),
+            "--only",
+            "bogus",
+        ])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(err.contains("--only: unknown figure \"bogus\""), "{err}");
+    assert!(!fresh.exists());
     for (model, file) in [("full", "p.png"), ("approx", "a.svg"), ("both", "b.png")] {
         let path = dir.path().join(file);
         bin()

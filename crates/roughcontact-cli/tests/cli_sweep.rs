@@ -372,6 +372,43 @@ fn fit_reports_the_papers_forms_and_the_improved_correlation() {
 }
 
 #[test]
+fn resume_of_a_file_of_blank_lines_starts_it_afresh() {
+    // issue 39: the blank lines were kept and the header and rows written after them
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("blank.csv");
+    let args = [
+        "sweep",
+        "--alpha",
+        "0.1,1",
+        "--tau",
+        "100",
+        "--modulus-to-hardness",
+        "30",
+    ];
+    bin()
+        .args(args)
+        .args(["-o", path.to_str().unwrap()])
+        .assert()
+        .success();
+    let whole = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, "\n\n  \n").unwrap();
+    bin()
+        .args(args)
+        .args(["-o", path.to_str().unwrap(), "--resume"])
+        .assert()
+        .success();
+    // rows are written as cases finish: the same lines, the header first
+    let again = std::fs::read_to_string(&path).unwrap();
+    let sorted = |t: &str| {
+        let mut l: Vec<String> = t.lines().skip(1).map(str::to_string).collect();
+        l.sort();
+        l
+    };
+    assert_eq!(again.lines().next(), whole.lines().next());
+    assert_eq!(sorted(&again), sorted(&whole));
+}
+
+#[test]
 fn resume_refuses_a_file_of_another_sweep_and_leaves_it_untouched() {
     let dir = tempfile::tempdir().unwrap();
     let grid = [

@@ -88,6 +88,12 @@ fn resume_state(
         "the sweep output",
     )
     .map_err(|e| e.within("--resume"))?;
+    // a file of blank lines holds no row of any sweep: started afresh, from its first byte
+    // (not after the blanks)
+    if !text.is_empty() && text.trim().is_empty() {
+        OpenOptions::new().write(true).open(path)?.set_len(0)?;
+        return Ok(HashSet::new());
+    }
     let header = RowWriter::<Vec<u8>>::header_line::<SweepRow>();
     let format = match format {
         SweepFormat::Csv => sweep::RowFormat::Csv,

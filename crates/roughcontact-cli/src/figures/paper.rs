@@ -838,20 +838,23 @@ pub fn write_figures(
     only: &[String],
     data: Option<PathBuf>,
 ) -> Result<Vec<PathBuf>, CliError> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| CliError::Other(format!("cannot create {}: {e}", dir.display())))?;
-    let unknown: Vec<&String> = only
+    // every refusal before the directory is made: a refused run leaves nothing behind
+    let unknown: Vec<String> = only
         .iter()
         .filter(|o| !FIGURES.iter().any(|f| f.name.starts_with(o.as_str())))
+        .map(|o| format!("{o:?}"))
         .collect();
     if !unknown.is_empty() {
         let names: Vec<&str> = FIGURES.iter().map(|f| f.name).collect();
         return Err(CliError::Input(format!(
-            "unknown figure {unknown:?}; figures: {}",
+            "--only: unknown figure {}; figures: {}",
+            unknown.join(", "),
             names.join(", ")
         )));
     }
     let ctx = Context::new(data)?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::Other(format!("cannot create {}: {e}", dir.display())))?;
     let mut written = Vec::new();
     for f in FIGURES
         .iter()

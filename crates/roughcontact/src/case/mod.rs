@@ -136,6 +136,41 @@ pub fn expected(kind: Kind) -> String {
 
 pub use roughcontact_core::params::count_rule;
 
+/// A JSON object's members in order, refused when a key comes twice (after its escapes:
+/// `"load"` and `"\u006coad"` are one key): serde_json's maps keep the last, which would
+/// answer a request with a value the client may not have meant, where the CLI refuses a
+/// repeated flag and TOML a repeated key.
+struct UniqueKeys(Vec<(String, Box<serde_json::value::RawValue>)>);
+
+impl<'de> serde::Deserialize<'de> for UniqueKeys {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = UniqueKeys;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut m: A,
+            ) -> Result<UniqueKeys, A::Error> {
+                let mut out: Vec<(String, Box<serde_json::value::RawValue>)> = Vec::new();
+                while let Some(k) = m.next_key::<String>()? {
+                    if out.iter().any(|(seen, _)| *seen == k) {
+                        return Err(serde::de::Error::custom(format!(
+                            "the key {k:?} is given twice"
+                        )));
+                    }
+                    let v: Box<serde_json::value::RawValue> = m.next_value()?;
+                    out.push((k, v));
+                }
+                Ok(UniqueKeys(out))
+            }
+        }
+        d.deserialize_map(Visit)
+    }
+}
+
 impl CaseSpec {
     /// An empty case.
     pub fn new() -> Self {
@@ -308,8 +343,7 @@ impl CaseSpec {
     /// is refused naming its key; only a body that is not a JSON object at all is refused
     /// as a whole.
     pub fn from_json(text: &str, origin: &str) -> Result<CaseSpec, ParamError> {
-        use serde_json::value::RawValue;
-        type Raw = std::collections::BTreeMap<String, Box<RawValue>>;
+        type Raw = UniqueKeys;
         let top: Raw =
             serde_json::from_str(text).map_err(|e: serde_json::Error| ParamError::Unreadable {
                 param: Name::Other(BODY),
@@ -317,19 +351,19 @@ impl CaseSpec {
                 why: format!("not a JSON object of case keys ({e})"),
             })?;
         let mut table = toml::Table::new();
-        for (name, raw) in top {
+        for (name, raw) in top.0 {
             if name == "body1" || name == "body2" {
-                let body: Raw = serde_json::from_str(raw.get()).map_err(|_| {
-                    ParamError::Unreadable {
+                let body: Raw =
+                    serde_json::from_str(raw.get()).map_err(|e| ParamError::Unreadable {
                         param: Name::Other(BODY),
                         text: raw.get().chars().take(40).collect(),
                         why: format!(
-                            "{name} must be an object of the body's keys, e.g. {{\"modulus\": \"207GPa\"}}"
+                            "{name} must be an object of the body's keys, each once, e.g. \
+                             {{\"modulus\": \"207GPa\"}} ({e})"
                         ),
-                    }
-                })?;
+                    })?;
                 let mut inner = toml::Table::new();
-                for (k, v) in body {
+                for (k, v) in body.0 {
                     inner.insert(k.clone(), json_value(&format!("{name}.{k}"), &v)?);
                 }
                 table.insert(name, toml::Value::Table(inner));
@@ -755,6 +789,15 @@ mod tests {
                 Err(ParamError::Unreadable { param, .. }) => assert_eq!(param.name(), name),
                 other => panic!("{text}: {other:?}"),
             }
+        }
+        // a key given twice, also through an escape, is refused (issue 39)
+        for text in [
+            "{\"load\": 1, \"load\": 5000}",
+            "{\"load\": 1, \"\\u006coad\": 5000}",
+            "{\"body1\": {\"modulus\": 1, \"modulus\": 2}}",
+        ] {
+            let e = CaseSpec::from_json(text, "r").unwrap_err().to_string();
+            assert!(e.contains("given twice"), "{text}: {e}");
         }
         assert!(matches!(
             CaseSpec::from_json("{\"lod\": 1}", "r"),
