@@ -296,6 +296,11 @@ fn bad_calibrations_are_refused_with_a_message_naming_the_fault() {
         &["--corner", "/nonexistent-dir/corner.svg"],
         "does not exist",
     );
+    // a prediction at a negative load: named as a prediction (it blamed the case file)
+    sampled(
+        &["--map-only", "--predict", "load=-1N:10N:lin:5"],
+        "predict = -1",
+    );
     // the std column in a unit of another quantity (it was read as K/W)
     refused(
         &fit,

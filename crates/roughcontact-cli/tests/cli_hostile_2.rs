@@ -423,3 +423,103 @@ fn uncertainty_prints_units() {
     let svg = std::fs::read_to_string(&h).unwrap();
     assert!(svg.contains("joint_resistance [K/W]"));
 }
+
+/// The third campaign's kind 7 (issue "The new surfaces as hard as the old"): each refusal
+/// names what the user gave, not an input derived from it.
+#[test]
+fn refusals_name_what_was_given_not_what_was_derived() {
+    let case = [
+        "solve",
+        "--radius",
+        "25mm",
+        "--load",
+        "50N",
+        "--slope",
+        "0.107",
+        "--modulus",
+        "112.1GPa",
+        "--summit-radius",
+        "20um",
+        "--summit-density",
+        "2000/mm^2",
+    ];
+    fn with<'a>(case: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+        [case, extra].concat()
+    }
+    // a smooth surface leaves no yield strength from the microhardness: the roughness
+    refused_with(
+        &with(
+            &case,
+            &[
+                "--roughness",
+                "0",
+                "--vickers-c1",
+                "6.27GPa",
+                "--vickers-c2",
+                "-0.15",
+                "--asperity-model",
+                "elastoplastic",
+            ],
+        ),
+        2,
+        "--roughness: roughness = 0: leaves no yield strength",
+    );
+    // a hardness that makes S_y absurd: the hardness (it said --yield-strength)
+    refused_with(
+        &with(
+            &case,
+            &[
+                "--roughness",
+                "1.41um",
+                "--hardness",
+                "1e15",
+                "--asperity-model",
+                "elastoplastic",
+            ],
+        ),
+        2,
+        "--hardness: hardness = 1000000000000000: gives the yield strength",
+    );
+    // a yield strength beyond the modulus: the rule, not an overflow
+    refused_with(
+        &with(
+            &case,
+            &[
+                "--roughness",
+                "1.41um",
+                "--vickers-c1",
+                "6.27GPa",
+                "--vickers-c2",
+                "-0.15",
+                "--asperity-model",
+                "kogut_etsion",
+                "--yield-strength",
+                "1e13",
+            ],
+        ),
+        2,
+        "must be below the effective modulus",
+    );
+    // a modulus of 1e-300 GPa: every input of alpha named with its value
+    refused_with(
+        &[
+            "solve",
+            "--radius",
+            "25mm",
+            "--load",
+            "50N",
+            "--roughness",
+            "1.41um",
+            "--slope",
+            "0.107",
+            "--modulus",
+            "1e-300GPa",
+            "--vickers-c1",
+            "6.27GPa",
+            "--vickers-c2",
+            "-0.15",
+        ],
+        2,
+        "--modulus = 1e-291 Pa",
+    );
+}

@@ -38,6 +38,12 @@ impl Message {
         self
     }
 
+    /// Appends another message's pieces.
+    pub fn then(mut self, other: Message) -> Self {
+        self.0.extend(other.0);
+        self
+    }
+
     /// Appends a parameter name.
     pub fn n(mut self, name: impl Into<Name>) -> Self {
         self.0.push(Piece::Name(name.into()));

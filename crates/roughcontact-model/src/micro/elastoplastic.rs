@@ -177,6 +177,19 @@ impl Summit {
         let summit_radius = check::positive(Param::SummitRadius, summit_radius)?;
         let yield_strength = check::positive(Param::YieldStrength, yield_strength)?;
         let poisson = check::by_rule(Param::Poisson, poisson)?;
+        // an asperity that yields only beyond its modulus never yields: the fits' range is
+        // metals' (S_y/E' of 1e-4 to 1e-2), and Jackson-Green's B = 0.14 exp(23 S_y/E')
+        // overflows near S_y = 31 E'
+        if yield_strength >= modulus {
+            return Err(ParamError::invalid(
+                Param::YieldStrength,
+                yield_strength,
+                format!(
+                    "must be below the effective modulus E' ({modulus:.4e} Pa): summits that \
+                     yield only beyond it stay elastic (give the elastic law)"
+                ),
+            ));
+        }
         let (c, b) = match fit {
             Fit::JacksonGreen => (
                 1.295 * (0.736 * poisson).exp(),

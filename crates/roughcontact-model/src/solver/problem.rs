@@ -83,14 +83,26 @@ impl Problem {
         // law's scales (sigma against the Hertz approach) are lost in floating point
         let alpha = problem.alpha();
         if problem.law.is_some() && alpha < MIN_ALPHA {
-            return Err(ParamError::invalid(
-                Param::Roughness,
-                problem.contact.roughness(),
-                format!(
-                    "gives alpha = sigma rho/a_Hz^2 = {alpha:.3e} with this load, below \
-                     {MIN_ALPHA:e}: so smooth against this contact that the answer is \
-                     Hertz's; give roughness 0 for it"
-                ),
+            // alpha is the four inputs' together: name each with its value, so that the
+            // extreme one (a roughness, or a modulus of 1e-300 GPa) is seen, not blamed on
+            // the roughness alone
+            let c = &problem.contact;
+            return Err(ParamError::conflict(
+                crate::message::Message::text(format!(
+                    "alpha = sigma rho/a_Hz^2 = {alpha:.3e} is below {MIN_ALPHA:e}, from "
+                ))
+                .n(Param::Roughness)
+                .t(format!(" = {:e} m, ", c.roughness()))
+                .n(Param::Radius)
+                .t(format!(" = {:e} m, ", c.radius()))
+                .n(Param::Load)
+                .t(format!(" = {:e} N and ", problem.load()))
+                .n(Param::Modulus)
+                .t(format!(
+                    " = {:e} Pa: so smooth against this contact that the answer is Hertz's; \
+                     check the one that is extreme, or give roughness 0 for Hertz's answer",
+                    c.modulus()
+                )),
             ));
         }
         Ok(problem)

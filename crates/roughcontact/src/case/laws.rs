@@ -328,10 +328,55 @@ impl Elastoplastic {
                     .t(") or the microhardness (S_y = H/2.8)"),
             )
         })?;
-        Ok(
-            roughcontact_model::thermal::effective_microhardness(&h, roughness, slope)
-                / HARDNESS_OVER_YIELD,
-        )
+        let s_y = roughcontact_model::thermal::effective_microhardness(&h, roughness, slope)
+            / HARDNESS_OVER_YIELD;
+        // a smooth surface has no diagonal sigma/m to take the microhardness at: say so, by
+        // the input that makes it, not by the yield strength nobody gave
+        if !(s_y.is_finite() && s_y > 0.0) {
+            return Err(ParamError::invalid(
+                Param::Roughness,
+                roughness,
+                Message::text(
+                    "leaves no yield strength from the microhardness (S_y = H*/2.8 at the \
+                     diagonal sigma/m): give ",
+                )
+                .n(Param::YieldStrength)
+                .t(", or no summits for the smooth (Hertz) answer"),
+            ));
+        }
+        Ok(s_y)
+    }
+
+    /// An error of the law's construction that names the yield strength, when the yield
+    /// strength was not given but taken from the microhardness: named by the hardness input
+    /// it came from (with the value it gave), not by the yield strength nobody gave.
+    fn from_hardness(&self, case: &CaseSpec, e: ParamError) -> ParamError {
+        if case.number(Param::YieldStrength).is_some() {
+            return e;
+        }
+        match e {
+            ParamError::Invalid {
+                param: roughcontact_core::params::Name::Key(k),
+                value,
+                rule,
+            } if k.param == Param::YieldStrength => {
+                let source = if case.number(Param::Hardness).is_some() {
+                    Param::Hardness
+                } else {
+                    Param::VickersC1
+                };
+                ParamError::invalid(
+                    source,
+                    case.number(source).unwrap_or(f64::NAN),
+                    Message::text(format!(
+                        "gives the yield strength S_y = H*/2.8 = {value:.4e} Pa (none given), \
+                         which "
+                    ))
+                    .then(rule),
+                )
+            }
+            other => other,
+        }
     }
 
     /// Poisson's ratio of the softer body: of the body with the lower Young's modulus when
@@ -394,6 +439,7 @@ impl Law for Elastoplastic {
         let (beta, eta) = summits(case, "the elastoplastic model")?;
         let s_y = self.yield_strength(case, contact.roughness(), contact.slope())?;
         Problem::elastoplastic_fit(self.0, contact, load, beta, eta, self.poisson(case), s_y)
+            .map_err(|e| self.from_hardness(case, e))
     }
     fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
         case.microhardness()
@@ -453,15 +499,18 @@ impl Law for Elastoplastic {
             )
         })?;
         let s_y = self.yield_strength(case, surface.roughness, surface.slope)?;
-        Ok(Some(Arc::new(ElastoplasticLaw::with_fit(
-            self.0,
-            surface.roughness,
-            beta,
-            eta,
-            modulus,
-            self.poisson(case),
-            s_y,
-        )?)))
+        Ok(Some(Arc::new(
+            ElastoplasticLaw::with_fit(
+                self.0,
+                surface.roughness,
+                beta,
+                eta,
+                modulus,
+                self.poisson(case),
+                s_y,
+            )
+            .map_err(|e| self.from_hardness(case, e))?,
+        )))
     }
     fn flat_conductance(
         &self,

@@ -1214,6 +1214,23 @@ pub fn calibrate_with(
         )
         .into());
     }
+    // the conditions to predict at: values of the data's condition, named as predictions
+    // (not as the case's own value, which they are not)
+    if let Some(x) = options
+        .predict
+        .iter()
+        .find(|x| !(x.is_finite() && **x > 0.0))
+    {
+        return Err(ParamError::invalid(
+            Name::Other("predict"),
+            *x,
+            format!(
+                "must be finite and > 0 (a {} to predict at, SI)",
+                data.condition.info().name
+            ),
+        )
+        .into());
+    }
     // the sampler's options and the work, before any solve
     if options.mcmc {
         let d = n_params;
