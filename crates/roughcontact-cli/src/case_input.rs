@@ -208,13 +208,21 @@ pub fn complete(case: &mut CaseSpec) -> Result<(), CliError> {
 
 /// Reads a regular text file of at most `limit` bytes, or says why it cannot.
 pub fn read_limited(path: &Path, limit: u64) -> Result<String, String> {
-    roughcontact::limits::read_bounded(path, limit).map_err(|e| e.to_string())
+    roughcontact::limits::read_input(path, limit).map_err(|e| e.to_string())
 }
 
-/// Reads a text file of at most `limit` bytes; `what` names it in messages.
+/// Reads an input text file of at most `limit` bytes (a leading byte-order mark dropped);
+/// `what` names it in messages.
 pub fn read_text(path: &Path, limit: u64, what: &str) -> Result<String, CliError> {
     // A file that cannot be read is an I/O error (exit code 1), not invalid input.
     read_limited(path, limit)
+        .map_err(|e| CliError::Other(format!("cannot read {what} {}: {e}", path.display())))
+}
+
+/// Reads a file this program wrote and resumes, byte for byte (its offsets are the
+/// file's); `what` names it in messages.
+pub fn read_resumed(path: &Path, limit: u64, what: &str) -> Result<String, CliError> {
+    roughcontact::limits::read_bounded(path, limit)
         .map_err(|e| CliError::Other(format!("cannot read {what} {}: {e}", path.display())))
 }
 

@@ -101,6 +101,31 @@ fn a_height_map_file_through_surface_and_deterministic() {
     assert_eq!(v["rows"], 64);
     assert!(v["roughness"].as_f64().unwrap() > 0.5e-6);
     assert!((v["gradient_to_slope"].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-12);
+    // the same map saved with a UTF-8 byte-order mark (as spreadsheets write): the same
+    // answer (issue 39: it was refused, "cannot read \u{feff}0.09471")
+    let bom = dir.path().join("bom.csv");
+    let unmarked: String = text.lines().skip(1).collect::<Vec<_>>().join("\n");
+    std::fs::write(&bom, format!("\u{feff}{unmarked}\n")).unwrap();
+    let plain = dir.path().join("plain.csv");
+    std::fs::write(&plain, format!("{unmarked}\n")).unwrap();
+    let run = |f: &std::path::Path| {
+        let out = bin()
+            .args([
+                "surface",
+                f.to_str().unwrap(),
+                "--pixel",
+                "8um",
+                "--z-unit",
+                "1um",
+            ])
+            .args(["--format", "json"])
+            .assert()
+            .success();
+        let mut v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+        v.as_object_mut().unwrap().remove("file");
+        v
+    };
+    assert_eq!(run(&bom), run(&plain));
     // a map with a missing point: exit 2 naming the place
     let bad = dir.path().join("bad.csv");
     let mut lines: Vec<String> = text.lines().map(String::from).collect();

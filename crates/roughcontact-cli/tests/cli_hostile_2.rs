@@ -234,11 +234,17 @@ fn deterministic_says_when_a_realisation_cannot_resolve_the_contact() {
     args.extend(["--load", "50N", "--slope", "0.03"]);
     let v = json(&args);
     assert!(codes(&v).contains(&"few_central_spots".to_string()), "{v}");
-    // a load a pixel carries
+    // a load a pixel carries: its central disk holds no pixel, so there is no realised P0
+    // (it answered max_pressure 0 as a success; issue 39): refused, naming the load
     let mut args = base.to_vec();
     args.extend(["--load", "1e-6N", "--slope", "0.107"]);
+    refused_with(&args, 2, "holds no pixel");
+    refused_with(&args, 2, "give a larger --load");
+    // a contact of a few pixels: answered, with the warning
+    let mut args = base.to_vec();
+    args.extend(["--load", "1e-2N", "--slope", "0.107"]);
     let v = json(&args);
-    assert!(codes(&v).contains(&"unresolved_contact".to_string()));
+    assert!(codes(&v).contains(&"unresolved_contact".to_string()), "{v}");
     // a smooth sphere with the usual flags: the slope ignored, with a note
     let mut args = base.to_vec();
     args[4] = "0";
@@ -521,5 +527,65 @@ fn refusals_name_what_was_given_not_what_was_derived() {
         ],
         2,
         "--modulus = 1e-291 Pa",
+    );
+    // deterministic: a contact larger than the sphere names the load, modulus and radius
+    // (it blamed the window the program derived)
+    let det = [
+        "deterministic",
+        "--radius",
+        "25mm",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.04",
+        "--hardness",
+        "3GPa",
+        "--grid",
+        "64",
+        "--seeds",
+        "1",
+    ];
+    for extra in [
+        ["--load", "1MN", "--modulus", "112.1GPa"],
+        ["--load", "50N", "--modulus", "1e-3Pa"],
+    ] {
+        let args = [&det[..], &extra[..]].concat();
+        refused_with(&args, 2, "the contact is too large for the sphere");
+        refused_with(&args, 2, "--load =");
+    }
+    // and a measured map smaller than the contact names the map, not a window
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("map.csv");
+    let rows: Vec<String> = (0..64)
+        .map(|i| {
+            (0..64)
+                .map(|j| format!("{:.6}", (j as f64 * 0.2).sin() + (i as f64 * 0.145).cos()))
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect();
+    std::fs::write(&map, rows.join("\n")).unwrap();
+    refused_with(
+        &[
+            "deterministic",
+            "--height-map",
+            map.to_str().unwrap(),
+            "--pixel",
+            "8um",
+            "--z-unit",
+            "1um",
+            "--radius",
+            "25mm",
+            "--load",
+            "1N",
+            "--modulus",
+            "112.1GPa",
+            "--hardness",
+            "3GPa",
+            "--roughness",
+            "3um",
+        ],
+        2,
+        "the height map (64 x 8.0000e-6 m",
     );
 }

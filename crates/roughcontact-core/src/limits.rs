@@ -111,6 +111,17 @@ pub fn open_bounded(path: &std::path::Path, limit: u64) -> std::io::Result<std::
     std::fs::File::open(path)
 }
 
+/// [`read_bounded`] for a file of input data (a case, a trace, a height map, a table of
+/// measurements): a leading UTF-8 byte-order mark, as spreadsheet programs write it, is
+/// dropped. (A file this program writes and resumes is read as it is, byte for byte: its
+/// offsets are the file's.)
+pub fn read_input(path: &std::path::Path, limit: u64) -> std::io::Result<String> {
+    read_bounded(path, limit).map(|t| match t.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => t,
+    })
+}
+
 /// Reads a regular text file of at most `limit` bytes (a FIFO or a device would block or
 /// never end: only regular files are read). For the front ends.
 pub fn read_bounded(path: &std::path::Path, limit: u64) -> std::io::Result<String> {

@@ -152,7 +152,7 @@ fn case_from(command: Command, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<C
     let mut io_error = None;
     let measured = spec.complete(&mut |path, _| {
         let limit = roughcontact::limits::MAX_TRACE_FILE;
-        roughcontact::limits::read_bounded(std::path::Path::new(path), limit).map_err(|e| {
+        roughcontact::limits::read_input(std::path::Path::new(path), limit).map_err(|e| {
             let why = e.to_string();
             io_error = Some(PyErr::from(e));
             why
@@ -808,7 +808,7 @@ fn _calibrate<'py>(
 /// missing one a FileNotFoundError, others an OSError.
 fn read_file(path: &std::path::Path, limit: u64) -> PyResult<String> {
     use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyPermissionError};
-    roughcontact::limits::read_bounded(path, limit).map_err(|e| {
+    roughcontact::limits::read_input(path, limit).map_err(|e| {
         let message = format!("path: {}: {e}", path.display());
         match e.kind() {
             std::io::ErrorKind::InvalidInput | std::io::ErrorKind::InvalidData => {

@@ -10,7 +10,7 @@ use roughcontact::params::FrontEnd;
 use roughcontact::report::calibrate::{self, CalibrationOptions};
 use roughcontact::Solver;
 
-use crate::case_input::{read_text, ThermalCase};
+use crate::case_input::{read_resumed, read_text, ThermalCase};
 use crate::datasets::MAX_DATA_FILE;
 use crate::error::{AtCase, CliError};
 use crate::output::{self, FormatArgs};
@@ -174,7 +174,7 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
     let mut sink = None;
     if let Some(path) = &args.chains {
         if args.resume && output::file::is_regular(path) {
-            let text = read_text(
+            let text = read_resumed(
                 path,
                 roughcontact::resume::MAX_RESUME_FILE,
                 "the chains file",

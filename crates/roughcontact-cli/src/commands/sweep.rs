@@ -82,7 +82,7 @@ fn resume_state(
     problems: &[Problem],
     planned: &[sweep::DimensionlessCase],
 ) -> Result<HashSet<usize>, CliError> {
-    let text = crate::case_input::read_text(
+    let text = crate::case_input::read_resumed(
         path,
         roughcontact::resume::MAX_RESUME_FILE,
         "the sweep output",

@@ -129,7 +129,7 @@ fn percentiles(text: &str) -> Result<Vec<f64>, CliError> {
 /// row its inputs); a trailing row cut off by a kill is dropped. A file that does not
 /// match is refused untouched.
 fn resume_state(path: &Path, run: &UncertaintyRun) -> Result<Vec<Sample>, CliError> {
-    let text = crate::case_input::read_text(
+    let text = crate::case_input::read_resumed(
         path,
         roughcontact::resume::MAX_RESUME_FILE,
         "the samples file",

@@ -200,6 +200,27 @@ impl DeterministicInputs {
             Some(w) => roughcontact_core::check::positive(Param::Window, w)?,
             None => WINDOW_IN_RADII * expected,
         };
+        if window > window_limit && measured.is_none() && case.number(Param::Window).is_none() {
+            // the window is the contact's (WINDOW_IN_RADII a_L): the inputs that make the
+            // contact that large are what the user gave, each named with its value
+            return Err(ParamError::conflict(
+                roughcontact_core::message::Message::text(format!(
+                    "the contact is too large for the sphere: the approximate model's a_L is \
+                     {expected:.4e} m, so the window ({WINDOW_IN_RADII} a_L = {window:.4e} m) \
+                     is larger than the sphere's radius ({window_limit:.4e} m), from "
+                ))
+                .n(Param::Load)
+                .t(format!(" = {load:e} N, "))
+                .n(Param::Modulus)
+                .t(format!(" = {:e} Pa and ", contact.modulus()))
+                .n(Param::Radius)
+                .t(format!(
+                    " = {:e} m: a smaller load, a stiffer modulus or a larger radius",
+                    contact.radius()
+                )),
+            )
+            .into());
+        }
         if window > window_limit {
             let (param, value) = match &measured {
                 Some((_, _, _, pixel)) => (Param::Pixel, *pixel),
@@ -217,6 +238,21 @@ impl DeterministicInputs {
             .into());
         }
         if window < MIN_WINDOW_IN_RADII * expected {
+            if let Some((_, _, side, pixel)) = &measured {
+                // the map's size is the window: say so, not a window nobody gave
+                return Err(ParamError::conflict(
+                    roughcontact_core::message::Message::text(format!(
+                        "the height map ({side} x {pixel:.4e} m = {window:.4e} m a side) is \
+                         smaller than the expected contact: the approximate model's a_L is \
+                         {expected:.4e} m, and the map must span at least \
+                         {MIN_WINDOW_IN_RADII} a_L ({:.4e} m) for the pressure to vanish inside \
+                         it; a larger map, or a smaller ",
+                        MIN_WINDOW_IN_RADII * expected
+                    ))
+                    .n(Param::Load),
+                )
+                .into());
+            }
             return Err(ParamError::invalid(
                 Param::Window,
                 window,

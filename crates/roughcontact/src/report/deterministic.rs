@@ -270,6 +270,25 @@ pub fn deterministic_observed(
         );
     }
     let pixels = est(&|s| s.contact_pixels as f64).mean;
+    // a central disk that holds no pixel has no realised P0 (its mean over no pixels
+    // would read 0): refused, naming the load and the grid, not answered as a success
+    if spec.central_radius < 0.5 * pixel {
+        return Err(ParamError::conflict(
+            roughcontact_core::message::Message::text(format!(
+                "the realised contact is smaller than the grid resolves: its central disk \
+                 (r < {:.4e} m) holds no pixel of {pixel:.4e} m ({pixels:.0} pixels in contact \
+                 on average), so there is no realised P0; give a larger ",
+                spec.central_radius
+            ))
+            .n(Param::Load)
+            .t(", or a finer grid (")
+            .n(Param::Grid)
+            .t(" or a smaller ")
+            .n(Param::Window)
+            .t(")"),
+        )
+        .into());
+    }
     if pixels < MIN_CONTACT_PIXELS {
         diagnostics
             .push(roughcontact_core::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
