@@ -227,7 +227,11 @@ deterministic = _command(
 def _real(name, a):
     """``a`` as float64; complex, boolean and non-numeric values are a TypeError naming
     the argument (a float cannot hold them without changing their meaning)."""
-    kind = np.asarray(a).dtype.kind
+    try:
+        kind = np.asarray(a).dtype.kind
+    except (ValueError, TypeError) as e:
+        # a ragged list (rows of different lengths) is not an array: name the argument
+        raise ValueError(f"{name}: not a rectangular array of numbers ({e})") from None
     if kind == "c":
         raise TypeError(f"{name}: expected real numbers, got complex values")
     if kind == "b":
@@ -239,7 +243,12 @@ def _real(name, a):
 
 
 def _flat(**arrays):
-    b = np.broadcast_arrays(*[_real(n, a) for n, a in arrays.items()])
+    real = [_real(n, a) for n, a in arrays.items()]
+    try:
+        b = np.broadcast_arrays(*real)
+    except ValueError:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(arrays, real))
+        raise ValueError(f"the arrays do not broadcast against each other: {shapes}") from None
     return b[0].shape, [np.require(x, requirements=["C", "A"]).ravel() for x in b]
 
 
