@@ -116,7 +116,7 @@ def test_deterministic_plot_and_tables_by_name():
     # issue 39: the ensemble's a_L is a statistic (it raised TypeError), and a table's
     # name is checked (to_pandas("bogus") gave the profile)
     d = rc.deterministic(load="50N", radius="25mm", roughness="1.41um", slope=0.107, modulus="112.1GPa",
-                         hardness="3GPa", grid=64, window="2mm", seeds=1)
+                         hardness="3GPa", grid=256, window="2mm", seeds=1)
     ax = d.plot()
     assert ax.lines[0].get_xdata() == pytest.approx(d.profile.r * 1e3)
     a_l = [line for line in ax.lines if line.get_label() == "a_L"][0]
