@@ -348,7 +348,7 @@ pub fn summit_joint(
     // more real than apparent area: the summits cannot carry the pressure on separate
     // microcontacts (a yield strength far below the pressure); the plastic law refuses the
     // same case, and so does this one, naming the pressure and the area it would need
-    if !(m.real_area_ratio < 1.0) {
+    if m.real_area_ratio.is_nan() || m.real_area_ratio >= 1.0 {
         return Err(ParamError::invalid(
             pressure,
             p,

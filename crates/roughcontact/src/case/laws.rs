@@ -350,7 +350,7 @@ impl Elastoplastic {
     /// An error of the law's construction that names the yield strength, when the yield
     /// strength was not given but taken from the microhardness: named by the hardness input
     /// it came from (with the value it gave), not by the yield strength nobody gave.
-    fn from_hardness(&self, case: &CaseSpec, e: ParamError) -> ParamError {
+    fn blamed_on_hardness(&self, case: &CaseSpec, e: ParamError) -> ParamError {
         if case.number(Param::YieldStrength).is_some() {
             return e;
         }
@@ -439,7 +439,7 @@ impl Law for Elastoplastic {
         let (beta, eta) = summits(case, "the elastoplastic model")?;
         let s_y = self.yield_strength(case, contact.roughness(), contact.slope())?;
         Problem::elastoplastic_fit(self.0, contact, load, beta, eta, self.poisson(case), s_y)
-            .map_err(|e| self.from_hardness(case, e))
+            .map_err(|e| self.blamed_on_hardness(case, e))
     }
     fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
         case.microhardness()
@@ -509,7 +509,7 @@ impl Law for Elastoplastic {
                 self.poisson(case),
                 s_y,
             )
-            .map_err(|e| self.from_hardness(case, e))?,
+            .map_err(|e| self.blamed_on_hardness(case, e))?,
         )))
     }
     fn flat_conductance(

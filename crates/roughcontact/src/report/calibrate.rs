@@ -979,7 +979,9 @@ fn check_previous(
     let last = rows.len().saturating_sub(walkers);
     let recomputed: Vec<f64> = rows[last..].par_iter().map(|r| log_p(&r.z)).collect();
     for (k, (r, lp)) in rows[last..].iter().zip(recomputed).enumerate() {
-        let same = r.log_p == lp || (r.log_p - lp).abs() <= 1e-9 * lp.abs().max(1.0);
+        // bit for bit (an -inf included), or to the roundoff of a sum in another order
+        let same =
+            r.log_p.to_bits() == lp.to_bits() || (r.log_p - lp).abs() <= 1e-9 * lp.abs().max(1.0);
         if !same {
             return Err(ResumeError::at(
                 line(last + k),
