@@ -178,7 +178,7 @@ def cli_campaign(timeout):
     cli(["compare", "--radius", "25mm", "--load", "50N", "--roughness", "1.41um", "--slope", "0.107",
          "--modulus", "112.1GPa", "--hardness", "1e15", *SUMMITS], "refuse", "--hardness", timeout)
     cli(["solve", *CASE, "--asperity-model", "elastoplastic", *SUMMITS, "--yield-strength", "1e13"],
-        "refuse", "below the effective modulus", timeout)
+        "refuse", "Jackson and Green's fit", timeout)
     cli(["solve", *CASE[:8], "--modulus", "1e-300GPa", *CASE[10:]], "refuse", "--modulus", timeout)
     # kind 11: help and version into a full stdout
     for args in (["--help"], ["--version"], ["solve", "--help"]):

@@ -486,7 +486,7 @@ fn refusals_name_what_was_given_not_what_was_derived() {
         2,
         "--hardness: hardness = 1000000000000000: gives the yield strength",
     );
-    // a yield strength beyond the modulus: the rule, not an overflow
+    // a yield strength beyond what the fit takes: the rule, not an overflow
     refused_with(
         &with(
             &case,
@@ -498,13 +498,13 @@ fn refusals_name_what_was_given_not_what_was_derived() {
                 "--vickers-c2",
                 "-0.15",
                 "--asperity-model",
-                "kogut_etsion",
+                "elastoplastic",
                 "--yield-strength",
                 "1e13",
             ],
         ),
         2,
-        "must be below the effective modulus",
+        "is beyond what Jackson and Green's fit takes",
     );
     // a modulus of 1e-300 GPa: every input of alpha named with its value
     refused_with(

@@ -177,16 +177,20 @@ impl Summit {
         let summit_radius = check::positive(Param::SummitRadius, summit_radius)?;
         let yield_strength = check::positive(Param::YieldStrength, yield_strength)?;
         let poisson = check::by_rule(Param::Poisson, poisson)?;
-        // an asperity that yields only beyond its modulus never yields: the fits' range is
-        // metals' (S_y/E' of 1e-4 to 1e-2), and Jackson-Green's B = 0.14 exp(23 S_y/E')
-        // overflows near S_y = 31 E'
-        if yield_strength >= modulus {
+        // Jackson-Green's B = 0.14 exp(23 S_y/E') overflows beyond S_y/E' = (ln MAX -
+        // ln 0.14)/23 = 30.9: summits that yield that late stay elastic (the law tends to the
+        // elastic one well before: S_y = E' is already it), so say so by that rule rather
+        // than by an infinite critical interference
+        let most = (f64::MAX.ln() - 0.14f64.ln()) / 23.0;
+        if fit == Fit::JacksonGreen && yield_strength / modulus >= most {
             return Err(ParamError::invalid(
                 Param::YieldStrength,
                 yield_strength,
                 format!(
-                    "must be below the effective modulus E' ({modulus:.4e} Pa): summits that \
-                     yield only beyond it stay elastic (give the elastic law)"
+                    "is beyond what Jackson and Green's fit takes: its B = 0.14 exp(23 S_y/E') \
+                     overflows from S_y = {most:.1} E' ({:.4e} Pa); summits that yield that late \
+                     stay elastic (give the elastic law)",
+                    most * modulus
                 ),
             ));
         }

@@ -88,7 +88,7 @@ impl Problem {
             // the roughness alone
             let c = &problem.contact;
             return Err(ParamError::conflict(
-                crate::message::Message::text(format!(
+                roughcontact_core::message::Message::text(format!(
                     "alpha = sigma rho/a_Hz^2 = {alpha:.3e} is below {MIN_ALPHA:e}, from "
                 ))
                 .n(Param::Roughness)
