@@ -17,6 +17,9 @@ use serde::Serialize;
 use crate::uncertainty::dist::student_t_quantile;
 use crate::uncertainty::stats::percentile;
 
+/// The quantiles of a predictive band, fractions: 5, 25, 50, 75 and 95 %.
+pub const BAND_QUANTILES: [f64; 5] = [0.05, 0.25, 0.5, 0.75, 0.95];
+
 /// One held-out error the discrepancy learns from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
@@ -145,6 +148,20 @@ impl Discrepancy {
     /// The `p` quantile of the error at `u` (ln): `mean + t_nu(p) spread`.
     pub fn quantile(&self, u: f64, p: f64) -> f64 {
         self.mean(u) + student_t_quantile(p, self.degrees_of_freedom) * self.spread(u)
+    }
+
+    /// The [`BAND_QUANTILES`] of a quantity predicted as `f` at `u` with this error in its
+    /// logarithm, or (`sign` negative) in its reciprocal's (a resistance against a
+    /// conductance): `f exp(+-q(u, p))`.
+    pub fn band(&self, f: f64, u: f64, sign: f64) -> [f64; 5] {
+        BAND_QUANTILES.map(|p| {
+            let e = if sign > 0.0 {
+                self.quantile(u, p)
+            } else {
+                -self.quantile(u, 1.0 - p)
+            };
+            f * e.exp()
+        })
     }
 
     /// Whether `u` lies inside the range the errors were learned on.

@@ -39,7 +39,7 @@ use roughcontact_core::params::{FrontEnd, Key, Name, Param};
 use roughcontact_core::units::{self, Quantity};
 use roughcontact_model::calibrate::{self as cal, Coordinates, Marginal, SamplerConfig};
 use roughcontact_model::datafile::{read_rows, DataError, FieldError};
-use roughcontact_model::discrepancy::Discrepancy;
+use roughcontact_model::discrepancy::{Discrepancy, BAND_QUANTILES};
 use roughcontact_model::solver::Solver;
 use roughcontact_model::uncertainty::dist::{Distribution, Truncated};
 
@@ -537,22 +537,14 @@ impl LearnedError {
         }
     }
 
-    /// The quantiles `ps` (fractions) of the measured quantity at `u`, around `map`, for
-    /// data measuring `measured` (`sign`); and whether calibrating helps there (the
+    /// The band's quantiles ([`BAND_QUANTILES`]) of the measured quantity at `u` about
+    /// `map`, for data measuring it with `sign`; and whether calibrating helps there (the
     /// calibrated error's spread no wider than the uncalibrated model's).
-    pub fn band(&self, map: f64, u: f64, sign: f64, ps: &[f64]) -> (Vec<f64>, bool) {
-        let q = ps
-            .iter()
-            .map(|&p| {
-                let e = if sign > 0.0 {
-                    self.calibrated.quantile(u, p)
-                } else {
-                    -self.calibrated.quantile(u, 1.0 - p)
-                };
-                map * e.exp()
-            })
-            .collect();
-        (q, self.calibrated.spread(u) <= self.uncalibrated.spread(u))
+    pub fn band(&self, map: f64, u: f64, sign: f64) -> ([f64; 5], bool) {
+        (
+            self.calibrated.band(map, u, sign),
+            self.calibrated.spread(u) <= self.uncalibrated.spread(u),
+        )
     }
 }
 
@@ -1617,7 +1609,6 @@ pub fn calibrate_with(
     };
     // the learned error's u: the condition against the data's geometric mean
     let x_c = (points.iter().map(|p| p.condition.ln()).sum::<f64>() / points.len() as f64).exp();
-    let quantiles = [0.05, 0.25, 0.5, 0.75, 0.95];
     let band = |c: f64, rel: f64, measured_value: Option<f64>| -> Result<Band, SolveError> {
         let map_value = measured.evaluate(
             &case_at(case, &key_list, &map[..n_keys], condition, c)?,
@@ -1625,7 +1616,7 @@ pub fn calibrate_with(
         )?;
         let (q, helps) = if let Some((l, sign)) = learned {
             // the learned error about the MAP: it holds the fitted input's own uncertainty
-            let (q, helps) = l.band(map_value, (c / x_c).ln(), sign, &quantiles);
+            let (q, helps) = l.band(map_value, (c / x_c).ln(), sign);
             (q, Some(helps))
         } else {
             let mut values = Vec::with_capacity(draws.len() * 8);
@@ -1652,7 +1643,7 @@ pub fn calibrate_with(
             }
             values.sort_by(f64::total_cmp);
             let q = |p: f64| roughcontact_model::uncertainty::stats::percentile(&values, p);
-            (quantiles.iter().map(|p| q(100.0 * p)).collect(), None)
+            (BAND_QUANTILES.map(|p| q(100.0 * p)), None)
         };
         Ok(Band {
             condition: c,

@@ -53,8 +53,6 @@ pub const ACCEPTED_90: (f64, f64) = (0.80, 0.97);
 pub const ACCEPTED_50: (f64, f64) = (0.38, 0.62);
 /// The fitted input.
 pub const FITTED: Param = Param::VickersC1;
-/// The quantiles of a band, fractions.
-const QUANTILES: [f64; 5] = [0.05, 0.25, 0.5, 0.75, 0.95];
 /// The relative step of the sensitivity's central difference in ln c1.
 const SENSITIVITY_STEP: f64 = 0.05;
 
@@ -208,7 +206,7 @@ pub struct Quantiles {
 }
 
 impl Quantiles {
-    fn of(q: &[f64]) -> Self {
+    fn of(q: [f64; 5]) -> Self {
         Self {
             p05: q[0],
             p25: q[1],
@@ -841,11 +839,6 @@ impl Study {
     }
 }
 
-/// The quantiles of a prediction `f` with the learned error `d` at `u`.
-fn band_of(d: &Discrepancy, f: f64, u: f64) -> Quantiles {
-    Quantiles::of(&QUANTILES.map(|p| f * d.quantile(u, p).exp()))
-}
-
 /// Runs the held-out validation on `rows` (module docs); `data` names the file in the
 /// report; `progress` is called once per series calibration.
 pub fn validate_calibration(
@@ -872,9 +865,9 @@ pub fn validate_calibration(
                     measured: p.measured,
                     sensitivity,
                     uncalibrated,
-                    uncalibrated_band: band_of(&unc, uncalibrated, u),
+                    uncalibrated_band: Quantiles::of(unc.band(uncalibrated, u, 1.0)),
                     calibrated_map: calibrated,
-                    calibrated_band: band_of(&cal, calibrated, u),
+                    calibrated_band: Quantiles::of(cal.band(calibrated, u, 1.0)),
                     calibration_helps: cal.spread(u) <= unc.spread(u),
                 }
             })
