@@ -192,6 +192,7 @@ def test_validate_calibration_is_the_command_line_s():
         (dict(calibration_points=2.5), TypeError, "calibration_points"),
         (dict(seed=2**64), ValueError, "seed"),
         (dict(bootstrap=-1), ValueError, "bootstrap"),
+        (dict(bootstrap=0), ValueError, "bootstrap = 0: must be from 100"),
     ],
 )
 def test_bad_validations_raise_naming_the_fault(change, error, words):

@@ -405,6 +405,16 @@ mod held_out {
         .checked()
         .unwrap_err();
         assert!(e.to_string().contains("at least 2 for spread"), "{e}");
+        // a bootstrap of no resamples gave null intervals and a silent "no" verdict
+        for bootstrap in [0, 5, 1_000_001] {
+            let e = HeldOutOptions {
+                bootstrap,
+                ..HeldOutOptions::default()
+            }
+            .checked()
+            .unwrap_err();
+            assert!(e.to_string().contains("must be from 100 to 1000000"), "{e}");
+        }
         let e = HeldOutData::read("a,b\n1,2\n").unwrap_err();
         assert!(e.message.contains("neither a sphere-flat file"), "{e}");
     }

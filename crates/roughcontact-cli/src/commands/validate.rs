@@ -54,7 +54,7 @@ pub struct CalibrationValidateArgs {
     /// material (pooled from the other series of its material, random effects).
     #[arg(long, value_name = "CHOICE", default_value = "none")]
     pooling: roughcontact::choices::Pooling,
-    /// Resamples of the series bootstrap of the overall scores.
+    /// Resamples of the series bootstrap of the overall scores (100 to 1 000 000).
     #[arg(long, value_name = "N", default_value_t = 2000)]
     bootstrap: usize,
     /// Seed of the bootstrap.

@@ -53,6 +53,8 @@ pub const ACCEPTED_90: (f64, f64) = (0.80, 0.97);
 pub const ACCEPTED_50: (f64, f64) = (0.38, 0.62);
 /// The fitted input.
 pub const FITTED: Param = Param::VickersC1;
+/// The fewest resamples of the series bootstrap.
+pub const MIN_BOOTSTRAP: usize = 100;
 /// The relative step of the sensitivity's central difference in ln c1.
 const SENSITIVITY_STEP: f64 = 0.05;
 
@@ -152,11 +154,13 @@ impl HeldOutOptions {
                 ),
             ));
         }
-        if self.bootstrap > 1_000_000 {
+        // a 5-95 % interval needs resamples beyond its tails: with fewer than 100 it is
+        // the resamples' own noise (none at all with 0, and the verdict would say no)
+        if !(MIN_BOOTSTRAP..=1_000_000).contains(&self.bootstrap) {
             return Err(ParamError::invalid(
                 Name::Other("bootstrap"),
                 self.bootstrap as f64,
-                "must be at most 1000000 resamples".to_string(),
+                format!("must be from {MIN_BOOTSTRAP} to 1000000 resamples"),
             ));
         }
         Ok(())
@@ -924,7 +928,7 @@ pub fn validate_calibration(
             && coverage_90_consistent
             && coverage_50_consistent,
     };
-    Ok(CalibrationValidation {
+    let report = CalibrationValidation {
         command: "validate calibration",
         data: data.to_string(),
         measured: study.measured,
@@ -939,7 +943,10 @@ pub fn validate_calibration(
         verdict,
         learned: study.learned(data, options)?,
         series: out,
-    })
+    };
+    // every number of the result checked, as every report's
+    crate::finite::check(&report)?;
+    Ok(report)
 }
 
 /// The shipped file a calibration of `case` measuring `measured` against `condition`
