@@ -460,12 +460,21 @@ fn resume_refuses_a_file_of_another_sweep_and_leaves_it_untouched() {
         } else {
             None
         };
+        // rows are written as the cases finish, so the first row may be any case: the
+        // refusal names the alpha that row's case plans (read back from the row itself)
+        let planned: f64 = if format == "csv" {
+            let at = lines[0].split(',').position(|h| h == "alpha").unwrap();
+            row.split(',').nth(at).unwrap().parse().unwrap()
+        } else {
+            serde_json::from_str::<Value>(row).unwrap()["alpha"]
+                .as_f64()
+                .unwrap()
+        };
+        assert!([0.1, 1.0, 10.0].contains(&planned), "{format}: {row}");
+        let wrong_alpha = format!("has alpha = 0.2, this sweep plans {planned}");
         let cases = other_version.into_iter().chain([
             // the value as a number, not Rust's Some(0.2) (issue 39)
-            (
-                with("alpha", "0.2"),
-                "has alpha = 0.2, this sweep plans 0.1",
-            ),
+            (with("alpha", "0.2"), wrong_alpha.as_str()),
             (with("solved", "maybe"), "solved"),
             (with("max_pressure_ratio", "NaN"), "not a number"),
             (with("case", "7"), "this sweep has 3 cases"),
