@@ -4,45 +4,76 @@
 # for apt-get when Chromium is missing); everything else it installs itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# each stage says when it starts, in seconds since the suite began (the CI budget is 25 min)
+# each stage says when it starts, in seconds since the suite began (the CI budget is 15 min)
 stage() { echo "== $* [${SECONDS} s]"; }
 
 stage "cargo fmt --check"
 cargo fmt --all -- --check
 
+# What needs the network and not the compiler starts now and goes on beside the builds:
+# Chromium and the browser test's npm packages, and the Python tools and test references.
+# Each writes a log; its stage waits for it and shows the log if it failed.
+setup="$(mktemp -d)"
+tools="$setup/tools" venv="$setup/venv"
+(
+  if [ ! -x /usr/bin/chromium ]; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq chromium >/dev/null
+  fi
+  cd crates/roughcontact-cli/tests/browser && npm ci --no-audit --no-fund --silent
+) >"$setup/browser.log" 2>&1 &
+browser_setup=$!
+(
+  python3 -m venv "$tools"
+  "$tools/bin/pip" install --quiet --upgrade pip
+  "$tools/bin/pip" install --quiet maturin
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install --quiet --upgrade pip
+  # test-only references: CoolProp (gas properties), SALib (Sobol' indices),
+  # dask[distributed] (chunks of uncertainty runs and sweeps on a local cluster), emcee (the
+  # calibration sampler's reference), jsonschema (the outputs against their schemas), pandas
+  # and matplotlib (to_pandas, plot); the docs' tools (Sphinx, MyST, programoutput). The
+  # package's own wheel is installed into this venv later, alone, with no index.
+  "$venv/bin/pip" install --quiet pytest CoolProp SALib "dask[distributed]" emcee jsonschema \
+    pandas matplotlib sphinx myst-parser sphinxcontrib-programoutput
+) >"$setup/python.log" 2>&1 &
+python_setup=$!
+waitfor() { wait "$1" || { echo "setup failed:"; cat "$2"; exit 1; }; }
+
 stage "cargo clippy (warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
 
 stage "cargo doc (library documentation, warnings are errors)"
-RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p roughcontact-core -p roughcontact-model -p roughcontact
+RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps -p roughcontact-core -p roughcontact-model -p roughcontact
 
 stage "cargo test --release (library, CLI through the real binary, doc tests)"
-cargo test --workspace --release --exclude roughcontact-py
-cargo build --release -p roughcontact-cli
+# cargo-nextest (on the machine) runs the test binaries side by side, each test in its own
+# process (.config/nextest.toml: the longest first, none past 10 minutes); the doc tests
+# after. The CLI's tests build target/release/roughcontact, which the stages below use.
+if cargo nextest --version >/dev/null 2>&1; then
+  cargo nextest run --workspace --release --exclude roughcontact-py
+  cargo test --doc --workspace --release --exclude roughcontact-py
+else
+  cargo test --workspace --release --exclude roughcontact-py
+fi
 
 stage "roughcontact serve in headless Chromium (Debian's chromium, playwright-core from npm)"
-if [ ! -x /usr/bin/chromium ]; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq chromium >/dev/null
-fi
-(cd crates/roughcontact-cli/tests/browser && npm ci --no-audit --no-fund --silent)
+waitfor "$browser_setup" "$setup/browser.log"
 node crates/roughcontact-cli/tests/browser/e2e.mjs "$PWD/target/release/roughcontact" \
   "$PWD/target/serve-screenshot.png"
 
 stage "lean build: the solver commands alone (cargo --no-default-features)"
+mkdir -p target/lean target/full
+cp target/release/roughcontact target/full/roughcontact
 cargo clippy -p roughcontact-cli --no-default-features --release -- -D warnings
 cargo build --release -p roughcontact-cli --no-default-features
-mkdir -p target/lean
 cp target/release/roughcontact target/lean/roughcontact
-cargo build --release -p roughcontact-cli   # the full binary back in target/release
+cp target/full/roughcontact target/release/roughcontact   # the full binary back, not rebuilt
 scripts/lean-smoke.sh target/lean/roughcontact target/release/roughcontact
 
 stage "Python package: build the wheel and the sdist, install the wheel alone, run the tests"
-tools="$(mktemp -d)/tools"
-python3 -m venv "$tools"
-"$tools/bin/pip" install --quiet --upgrade pip
-"$tools/bin/pip" install --quiet maturin
+waitfor "$python_setup" "$setup/python.log"
 MATURIN="$tools/bin/maturin" scripts/wheel.sh
 wheel="$(ls dist/roughcontact-*-abi3-*.whl)"
 sdist="$(ls dist/roughcontact-*.tar.gz)"
@@ -54,16 +85,8 @@ for f in Cargo.lock $(git ls-files crates/roughcontact-core crates/roughcontact-
   case "$f" in crates/roughcontact-py/python/*) f="${f#crates/roughcontact-py/}" ;; esac
   grep -qF "/$f" <<<"$listing" || { echo "sdist lacks $f"; exit 1; }
 done
-venv="$(mktemp -d)/venv"
-python3 -m venv "$venv"
-"$venv/bin/pip" install --quiet --upgrade pip
-"$venv/bin/pip" install --quiet "$wheel"
-# test-only references: CoolProp (gas properties), SALib (Sobol' indices), dask[distributed]
-# (chunks of uncertainty runs and sweeps on a local cluster), emcee (the calibration
-# sampler's reference), jsonschema (the outputs against their schemas), pandas and
-# matplotlib (to_pandas, plot); the docs' tools (Sphinx, MyST, programoutput)
-"$venv/bin/pip" install --quiet pytest CoolProp SALib "dask[distributed]" emcee jsonschema \
-  pandas matplotlib sphinx myst-parser sphinxcontrib-programoutput
+# the wheel alone: its one dependency (numpy) is already in the venv, nothing else is fetched
+"$venv/bin/pip" install --quiet --no-index "$wheel"
 ROUGHCONTACT_WHEEL_TEST=1 ROUGHCONTACT_BIN="$PWD/target/release/roughcontact" MPLBACKEND=Agg \
   "$venv/bin/python" -m pytest -q crates/roughcontact-py/tests
 MPLBACKEND=Agg "$venv/bin/python" examples/python_table1_fig5.py >/dev/null
