@@ -4,8 +4,10 @@
 use std::path::Path;
 
 use roughcontact::micro::AsperityModel;
-use roughcontact::report::held_out::{self, CalibrationValidation, HeldOutOptions};
-use roughcontact::validation::{self, ConformingValidation, GasValidation, ThermalValidation};
+use roughcontact::study::held_out::{self, CalibrationValidation, HeldOutOptions};
+use roughcontact::study::validation::{
+    self, ConformingValidation, GasValidation, ThermalValidation,
+};
 use roughcontact::Solver;
 
 use crate::case_input::read_text;
@@ -32,7 +34,7 @@ fn progress(rows: usize) -> Option<indicatif::ProgressBar> {
 /// Evaluates `rows` with `validate`, with a progress bar; errors name the file and row.
 fn evaluate<R, T>(
     path: &Path,
-    rows: Result<Vec<R>, validation::DataError>,
+    rows: Result<Vec<R>, roughcontact::case::data::DataError>,
     validate: impl FnOnce(&[R], &(dyn Fn() + Sync)) -> Result<T, validation::RowFailure>,
 ) -> Result<T, CliError> {
     let file = path.display().to_string();
@@ -57,9 +59,13 @@ pub fn thermal_validation(
     law: AsperityModel,
 ) -> Result<ThermalValidation, CliError> {
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
-    evaluate(path, validation::read_thermal_data(&text), |rows, tick| {
-        validation::validate_thermal(rows, &path.display().to_string(), solver, law, tick)
-    })
+    evaluate(
+        path,
+        roughcontact::case::data::read_thermal_data(&text),
+        |rows, tick| {
+            validation::validate_thermal(rows, &path.display().to_string(), solver, law, tick)
+        },
+    )
 }
 
 /// Reads and evaluates a conforming data file.
@@ -71,7 +77,7 @@ pub fn conforming_validation(
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
     evaluate(
         path,
-        validation::read_conforming_data(&text),
+        roughcontact::case::data::read_conforming_data(&text),
         |rows, tick| {
             validation::validate_conforming(rows, &path.display().to_string(), solver, law, tick)
         },
@@ -87,8 +93,8 @@ pub fn calibration_validation(
 ) -> Result<CalibrationValidation, CliError> {
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
     let file = path.display().to_string();
-    let data =
-        held_out::HeldOutData::read(&text).map_err(|e| CliError::Input(format!("{file}: {e}")))?;
+    let data = roughcontact::case::data::HeldOutData::read(&text)
+        .map_err(|e| CliError::Input(format!("{file}: {e}")))?;
     held_out::validate_calibration(data.rows(), &file, options, solver, &|| {})
         .map_err(|e| CliError::from(e).within(&file))
 }
@@ -96,7 +102,9 @@ pub fn calibration_validation(
 /// Reads and evaluates a data file of joints in a gas.
 pub fn gas_validation(path: &Path) -> Result<GasValidation, CliError> {
     let text = read_text(path, MAX_DATA_FILE, "data file")?;
-    evaluate(path, validation::read_gas_data(&text), |rows, tick| {
-        validation::validate_gas(rows, &path.display().to_string(), tick)
-    })
+    evaluate(
+        path,
+        roughcontact::case::data::read_gas_data(&text),
+        |rows, tick| validation::validate_gas(rows, &path.display().to_string(), tick),
+    )
 }

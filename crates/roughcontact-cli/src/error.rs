@@ -118,8 +118,8 @@ impl CliError {
 }
 
 /// A data row the model could not evaluate: exit code 2 for a parameter, 3 for the solver.
-impl From<roughcontact::validation::RowFailure> for CliError {
-    fn from(e: roughcontact::validation::RowFailure) -> Self {
+impl From<roughcontact::study::validation::RowFailure> for CliError {
+    fn from(e: roughcontact::study::validation::RowFailure) -> Self {
         CliError::from(e.error).within(&format!("case {}", e.case_id))
     }
 }

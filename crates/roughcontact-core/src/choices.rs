@@ -104,7 +104,7 @@ crate::choice::choice! {
     default None
 }
 
-// from report/calibrate.rs
+// from study/calibrate.rs
 crate::choice::choice! {
     /// The model's own error added to a calibration's likelihood and bands.
     pub enum CalibrationError {
@@ -118,7 +118,7 @@ crate::choice::choice! {
     default None
 }
 
-// from report/held_out.rs
+// from study/held_out.rs
 crate::choice::choice! {
     /// Which points of a series a held-out calibration fits (validate calibration).
     pub enum CalibrateOn {
@@ -132,7 +132,7 @@ crate::choice::choice! {
     default Spread
 }
 
-// from report/held_out.rs
+// from study/held_out.rs
 crate::choice::choice! {
     /// How a held-out calibration's prior on the fitted input draws on the other series.
     pub enum Pooling {

@@ -20,7 +20,8 @@ use roughcontact::case::{CaseSpec, Input, Origin};
 use roughcontact::correlations::{self, improved, RadiusCorrelation};
 use roughcontact::params::{Command, FrontEnd, Key, Kind, Param};
 use roughcontact::report;
-use roughcontact::report::UncertaintyRun;
+use roughcontact::study;
+use roughcontact::study::UncertaintyRun;
 use roughcontact::summary::{Section, Summarise};
 use roughcontact::sweep::{self, DimensionlessCase, Record};
 use roughcontact::uncertainty::{self, Evaluate, Sample};
@@ -391,7 +392,7 @@ fn _deterministic<'py>(
         }
     };
     command(py, Command::Deterministic, kwargs, |c, s| {
-        report::deterministic_with(c, map.as_ref(), s)
+        study::deterministic_with(c, map.as_ref(), s)
     })
 }
 
@@ -518,7 +519,7 @@ fn vary_of(
 ) -> PyResult<(Vec<(Key, String)>, Vec<(Key, Key, f64)>)> {
     let evaluate: Evaluate = case.choice(roughcontact::Param::Evaluate);
     let key = |name: &str| {
-        report::vary_key(name, evaluate, FrontEnd::Python)
+        study::vary_key(name, evaluate, FrontEnd::Python)
             .map_err(|e| PyTypeError::new_err(format!("vary: {}", e.render(FrontEnd::Python))))
     };
     let mut out = Vec::new();
@@ -542,7 +543,7 @@ fn vary_of(
             })?,
         };
         // a name that is not a parameter is a TypeError, as for vary
-        let (a, b) = report::correlation_keys(&pair, evaluate, FrontEnd::Python)
+        let (a, b) = study::correlation_keys(&pair, evaluate, FrontEnd::Python)
             .map_err(|e| PyTypeError::new_err(e.render(FrontEnd::Python)))?;
         let rho: f64 = v.extract().map_err(|_| {
             PyTypeError::new_err(format!("input_correlation[{pair}]: expected a number"))
@@ -713,23 +714,30 @@ fn _calibrate<'py>(
     seed: u64,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    use report::calibrate::{self as cal, CalibrationData, CalibrationOptions, CalibrationPoint};
+    use roughcontact::case::data::{CalibrationData, CalibrationPoint};
+    use study::calibrate::{self as cal, CalibrationOptions};
     let case = case_from(Command::Thermal, kwargs)?;
     let names = |list: &[&str]| list.join(", ");
-    let param = cal::CONDITIONS
+    let param = roughcontact::case::data::CONDITIONS
         .iter()
         .find(|p| p.info().name == condition)
         .copied()
         .ok_or_else(|| {
-            let all: Vec<&str> = cal::CONDITIONS.iter().map(|p| p.info().name).collect();
+            let all: Vec<&str> = roughcontact::case::data::CONDITIONS
+                .iter()
+                .map(|p| p.info().name)
+                .collect();
             PyValueError::new_err(format!("condition = {condition:?}: one of {}", names(&all)))
         })?;
-    let what = cal::Measured::ALL
+    let what = roughcontact::case::data::Measured::ALL
         .iter()
         .find(|m| m.name() == measured)
         .copied()
         .ok_or_else(|| {
-            let all: Vec<&str> = cal::Measured::ALL.iter().map(|m| m.name()).collect();
+            let all: Vec<&str> = roughcontact::case::data::Measured::ALL
+                .iter()
+                .map(|m| m.name())
+                .collect();
             PyValueError::new_err(format!("measured = {measured:?}: one of {}", names(&all)))
         })?;
     if data.len() != values.len() || std.as_ref().is_some_and(|s| s.len() != values.len()) {
@@ -770,7 +778,7 @@ fn _calibrate<'py>(
             .map_err(|e| PyValueError::new_err(format!("model_error: {e}")))?,
     };
     let model_error = py
-        .detach(|| report::held_out::model_error_of(choice, &case, &data))
+        .detach(|| study::held_out::model_error_of(choice, &case, &data))
         .map_err(solve_error)?;
     let predict = predict.unwrap_or_default();
     if let Some(x) = predict.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
@@ -834,7 +842,8 @@ fn _validate_calibration<'py>(
     bootstrap: Option<usize>,
     seed: Option<u64>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    use report::held_out::{self, HeldOutData, HeldOutOptions};
+    use roughcontact::case::data::HeldOutData;
+    use study::held_out::{self, HeldOutOptions};
     let text = read_file(&path, roughcontact::limits::MAX_DATA_FILE)?;
     let data = HeldOutData::read(&text)
         .map_err(|e| PyValueError::new_err(format!("path: {}: {e}", path.display())))?;
@@ -1144,10 +1153,10 @@ fn _schemas() -> PyResult<String> {
         "ThermalOutcome": schemars::schema_for!(report::ThermalOutcome),
         "CompareReport": schemars::schema_for!(report::CompareReport),
         "GasReport": schemars::schema_for!(report::GasReport),
-        "UncertaintyReport": schemars::schema_for!(report::UncertaintyReport),
-        "DeterministicReport": schemars::schema_for!(report::DeterministicReport),
-        "CalibrationReport": schemars::schema_for!(report::calibrate::CalibrationReport),
-        "CalibrationValidation": schemars::schema_for!(report::held_out::CalibrationValidation),
+        "UncertaintyReport": schemars::schema_for!(study::UncertaintyReport),
+        "DeterministicReport": schemars::schema_for!(study::DeterministicReport),
+        "CalibrationReport": schemars::schema_for!(study::calibrate::CalibrationReport),
+        "CalibrationValidation": schemars::schema_for!(study::held_out::CalibrationValidation),
     });
     serde_json::to_string(&schemas).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }

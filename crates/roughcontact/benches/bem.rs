@@ -10,7 +10,7 @@ use roughcontact::bem::elastic::HalfSpace;
 use roughcontact::bem::fft2::Fft2;
 use roughcontact::bem::surface::{generate, spectrum_for, SpectrumSpec};
 use roughcontact::case::CaseSpec;
-use roughcontact::report;
+use roughcontact::study;
 use roughcontact::Solver;
 use std::hint::black_box;
 
@@ -48,7 +48,7 @@ fn bem(c: &mut Criterion) {
     .unwrap();
     let solver = Solver::default();
     group.bench_function("table1_ensemble_40_seeds_256", |b| {
-        b.iter(|| report::deterministic(black_box(&case), &solver).unwrap())
+        b.iter(|| study::deterministic(black_box(&case), &solver).unwrap())
     });
     group.finish();
 }

@@ -9,10 +9,11 @@
 //! MAP's has no bands (a Laplace answer with a scatter fitted on ten points is refused).
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use roughcontact::case::data::read_calibration_data;
 use roughcontact::case::CaseSpec;
 use roughcontact::params::FrontEnd;
-use roughcontact::report::calibrate::{calibrate, read_calibration_data, CalibrationOptions};
 use roughcontact::solver::Solver;
+use roughcontact::study::calibrate::{calibrate, CalibrationOptions};
 use std::hint::black_box;
 
 const TABLE1: &str = r#"
@@ -96,10 +97,11 @@ fn bench(c: &mut Criterion) {
 /// `validate calibration` on the two shipped files with its defaults (issue 38's targets:
 /// under 3 minutes for the sphere-flat file, under 10 s for the flat-flat one).
 fn held_out(c: &mut Criterion) {
-    use roughcontact::report::held_out::{validate_calibration, HeldOutOptions, HeldOutRows};
-    use roughcontact::report::validation::{
+    use roughcontact::case::data::HeldOutRows;
+    use roughcontact::case::data::{
         read_conforming_data, read_thermal_data, CONFORMING_DATA, THERMAL_DATA,
     };
+    use roughcontact::study::held_out::{validate_calibration, HeldOutOptions};
     let solver = Solver::default();
     let sphere = read_thermal_data(THERMAL_DATA).unwrap();
     let flat = read_conforming_data(CONFORMING_DATA).unwrap();

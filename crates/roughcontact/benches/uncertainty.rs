@@ -7,8 +7,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use roughcontact::case::CaseSpec;
 use roughcontact::params::{FrontEnd, Key};
-use roughcontact::report;
 use roughcontact::solver::Solver;
+use roughcontact::study;
 use std::hint::black_box;
 
 const TABLE1: &str = r#"
@@ -57,10 +57,10 @@ fn uncertainty(c: &mut Criterion) {
     let mut group = c.benchmark_group("uncertainty");
     group.sample_size(10);
     group.bench_function("table1_thermal_4096_samples", |b| {
-        b.iter(|| report::uncertainty(black_box(&case), &three, &[], &p, &solver).unwrap())
+        b.iter(|| study::uncertainty(black_box(&case), &three, &[], &p, &solver).unwrap())
     });
     group.bench_function("table1_thermal_sobol_indices_6_inputs_4096", |b| {
-        b.iter(|| report::uncertainty(black_box(&sensitivity), &six, &[], &p, &solver).unwrap())
+        b.iter(|| study::uncertainty(black_box(&sensitivity), &six, &[], &p, &solver).unwrap())
     });
     group.finish();
 }

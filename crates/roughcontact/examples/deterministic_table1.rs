@@ -2,7 +2,7 @@
 //! `cargo run --release --example deterministic_table1 -- [grid] [seeds] [window_mm]`.
 
 use roughcontact::case::CaseSpec;
-use roughcontact::report;
+use roughcontact::study;
 use roughcontact::Solver;
 
 fn main() {
@@ -17,9 +17,9 @@ fn main() {
     );
     let case = CaseSpec::from_toml(&toml, "example").expect("case");
     let t = std::time::Instant::now();
-    let r = report::deterministic(&case, &Solver::default()).expect("solved");
+    let r = study::deterministic(&case, &Solver::default()).expect("solved");
     let secs = t.elapsed().as_secs_f64();
-    let e = |x: &report::Estimate| format!("{:.4e} +- {:.1e}", x.mean, x.std_error.unwrap_or(0.0));
+    let e = |x: &study::Estimate| format!("{:.4e} +- {:.1e}", x.mean, x.std_error.unwrap_or(0.0));
     println!(
         "grid {} pixel {:.3} um, {} seeds, {secs:.2} s, max iterations {}",
         r.grid,

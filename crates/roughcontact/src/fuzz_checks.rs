@@ -4,7 +4,6 @@
 //! reports) and returns quietly otherwise.
 
 use crate::case::CaseSpec;
-use crate::report::validation;
 use crate::report::{self, first_non_finite, Model};
 use roughcontact_core::units::{parse, Quantity};
 use roughcontact_core::Param;
@@ -71,10 +70,10 @@ pub fn case_toml(data: &[u8]) {
 /// measured values.
 pub fn data_readers(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
-    if let Ok(rows) = validation::read_thermal_data(&text) {
+    if let Ok(rows) = crate::case::data::read_thermal_data(&text) {
         assert!(rows.iter().all(|r| r.r_exp.is_finite() && r.r_exp > 0.0));
     }
-    if let Ok(rows) = validation::read_conforming_data(&text) {
+    if let Ok(rows) = crate::case::data::read_conforming_data(&text) {
         assert!(rows
             .iter()
             .all(|r| r.h_measured.is_finite() && r.h_measured > 0.0));

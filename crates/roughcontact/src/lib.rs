@@ -62,10 +62,10 @@ pub mod case;
 pub mod fuzz_checks;
 pub mod report;
 pub mod schema;
+pub mod study;
 pub mod summary;
 
 pub(crate) mod finite;
-pub use report::validation;
 
 pub use case::CaseSpec;
 pub use error::{ParamError, SolveError};

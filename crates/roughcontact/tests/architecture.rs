@@ -150,20 +150,26 @@ fn code_lines(dir: &Path) -> Vec<(PathBuf, String)> {
     out
 }
 
-/// Inside the top library crate the layers run case resolution -> reports (and the
-/// validations among them) -> summaries: `case/` and `finite.rs` name no report, the
-/// reports name no summary. (Between crates the compiler holds the layers; inside one,
-/// this test does.)
+/// Inside the top library crate the layers run case resolution (with the data-file
+/// readers) -> one-case reports -> studies (many cases each) -> summaries: `case/` and
+/// `finite.rs` name no report, the reports no study, neither a summary. (Between crates the
+/// compiler holds the layers; inside one, this test does.)
 #[test]
 fn case_resolution_names_no_report_and_reports_no_summary() {
     let src = root().join("crates/roughcontact/src");
-    let rules: [(&str, &[&str]); 3] = [
-        ("case", &["crate::report", "crate::summary"]),
+    let rules: [(&str, &[&str]); 4] = [
+        ("case", &["crate::report", "crate::study", "crate::summary"]),
         (
             "finite.rs",
-            &["crate::case", "crate::report", "crate::summary"],
+            &[
+                "crate::case",
+                "crate::report",
+                "crate::study",
+                "crate::summary",
+            ],
         ),
-        ("report", &["crate::summary"]),
+        ("report", &["crate::study", "crate::summary"]),
+        ("study", &["crate::summary"]),
     ];
     for (place, forbidden) in rules {
         let path = src.join(place);
@@ -216,8 +222,8 @@ fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
         "Key",
         "FrontEnd",
     ];
-    // the top crate too, for the lower crates' modules (its own, case, report, summary,
-    // finite, are its own layers)
+    // the top crate too, for the lower crates' modules (its own, case, report, study,
+    // summary, finite, are its own layers)
     let model = [
         "bem",
         "conforming",
@@ -273,6 +279,84 @@ fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
                 "{}: `{}` takes the vocabulary through the crate root",
                 file.display(),
                 line.trim()
+            );
+        }
+    }
+}
+
+/// docs/layout.md's tree is the tree: every crate, every module of the three library
+/// crates (a file or folder under `src/`) and every script is named in it, and every
+/// `src/` path it names exists.
+#[test]
+fn the_layout_names_every_module_and_script() {
+    let text = std::fs::read_to_string(root().join("docs/layout.md")).unwrap();
+    let start = text.find("```\n").unwrap() + 4;
+    let tree = &text[start..start + text[start..].find("```").unwrap()];
+    // each line's words, with the crate (or top folder) it sits under
+    let mut under = String::new();
+    let mut named: BTreeSet<(String, String)> = BTreeSet::new();
+    for line in tree.lines() {
+        if !line.starts_with(' ') {
+            under = line.split_whitespace().next().unwrap_or("").to_string();
+        }
+        let mut folder = String::new();
+        for word in line.split_whitespace() {
+            let word = word.trim_end_matches([',', ';', ':']);
+            if let Some(rest) = word.strip_prefix("src/") {
+                // `src/solver/ roots.rs`: later plain file names are in src/ too
+                let path = rest.trim_end_matches('/');
+                named.insert((under.clone(), path.to_string()));
+                folder = path
+                    .rsplit_once('/')
+                    .map_or(String::new(), |(f, _)| f.to_string());
+            } else if word.ends_with(".rs") && line.trim_start().starts_with("src/") {
+                let path = if folder.is_empty() || !word.contains('/') {
+                    word.to_string()
+                } else {
+                    format!("{folder}/{word}")
+                };
+                named.insert((under.clone(), path));
+            }
+        }
+    }
+    for (name, dir) in members() {
+        let crate_dir = format!("{}/", dir.strip_prefix(root()).unwrap().display());
+        assert!(
+            tree.lines().any(|l| l.starts_with(&crate_dir)),
+            "docs/layout.md does not name {crate_dir} ({name})"
+        );
+        if !["roughcontact-core", "roughcontact-model", "roughcontact"].contains(&name.as_str()) {
+            continue;
+        }
+        // every module of the crate: a file or folder under src/, and the folders' files
+        // where the tree names them (src/case/data/)
+        for e in std::fs::read_dir(dir.join("src")).unwrap() {
+            let path = e.unwrap().path();
+            let file = path.file_name().unwrap().to_string_lossy().to_string();
+            if file == "lib.rs" {
+                continue;
+            }
+            let key = file.trim_end_matches('/').to_string();
+            assert!(
+                named.contains(&(crate_dir.clone(), key.clone())),
+                "docs/layout.md does not name src/{key} of {crate_dir}"
+            );
+        }
+    }
+    // every path the tree names exists
+    for (crate_dir, path) in &named {
+        assert!(
+            root().join(crate_dir).join("src").join(path).exists(),
+            "docs/layout.md names {crate_dir}src/{path}, which is not in the tree"
+        );
+    }
+    // every script
+    for e in std::fs::read_dir(root().join("scripts")).unwrap() {
+        let file = e.unwrap().file_name().to_string_lossy().to_string();
+        if file.ends_with(".sh") {
+            assert!(
+                tree.contains(&file),
+                "docs/layout.md does not name scripts/{file}"
             );
         }
     }

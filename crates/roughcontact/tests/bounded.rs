@@ -6,6 +6,8 @@
 
 use std::time::{Duration, Instant};
 
+use roughcontact::study;
+
 use proptest::prelude::*;
 use roughcontact::budget::Cancel;
 use roughcontact::case::CaseSpec;
@@ -156,11 +158,11 @@ fn the_uncertainty_loop_and_the_boundary_elements_stop_when_cancelled() {
     // the nominal case is checked first (it stops there), or every row is skipped
     let vary = [(roughcontact::Key::effective(Roughness), "10%".to_string())];
     let t = Instant::now();
-    let out = report::uncertainty(&c, &vary, &[], &[50.0], &solver);
+    let out = study::uncertainty(&c, &vary, &[], &[50.0], &solver);
     assert!(matches!(out, Err(SolveError::Cancelled)), "{out:?}");
     let mut c = c;
     c.set(Slope, 0.05).unwrap();
-    let out = report::deterministic(&c, &solver);
+    let out = study::deterministic(&c, &solver);
     assert!(matches!(out, Err(SolveError::Cancelled)), "{out:?}");
     assert!(t.elapsed() < Duration::from_secs(5), "{:?}", t.elapsed());
 }

@@ -2,12 +2,12 @@
 //! noise of a known size; the inputs are recovered within their stated uncertainty.
 #![allow(clippy::float_cmp)] // exact unit conversions of exact decimal inputs
 
-use roughcontact::params::FrontEnd;
-use roughcontact::report::calibrate::{
-    calibrate, read_calibration_data, CalibrationData, CalibrationOptions, CalibrationPoint,
-    Measured,
+use roughcontact::case::data::{
+    read_calibration_data, CalibrationData, CalibrationPoint, Measured,
 };
+use roughcontact::params::FrontEnd;
 use roughcontact::report::{self, ThermalOutcome};
+use roughcontact::study::calibrate::{calibrate, CalibrationOptions};
 use roughcontact::{CaseSpec, Param, Solver};
 
 const TABLE1: &str = r#"
@@ -122,7 +122,9 @@ fn time_one_evaluation() {
         .unwrap();
         let t = std::time::Instant::now();
         for _ in 0..200 {
-            let _ = Measured::JointResistance.evaluate(&c, &solver).unwrap();
+            let _ =
+                roughcontact::study::calibrate::evaluate(Measured::JointResistance, &c, &solver)
+                    .unwrap();
         }
         println!("{m}: {:?} per thermal", t.elapsed() / 200);
         let t = std::time::Instant::now();
@@ -159,7 +161,7 @@ fn a_data_file_is_read_in_its_headers_units() {
 fn coverage(
     reps: u64,
     options: &CalibrationOptions,
-    interval: impl Fn(&roughcontact::report::calibrate::CalibrationReport) -> (f64, f64),
+    interval: impl Fn(&roughcontact::study::calibrate::CalibrationReport) -> (f64, f64),
 ) -> f64 {
     let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
     let covered = (0..reps)
@@ -215,17 +217,16 @@ fn posterior_90_percent_intervals_cover_the_truth_about_90_times_in_100() {
 }
 
 mod held_out {
+    use roughcontact::case::data::{read_conforming_data, read_thermal_data};
+    use roughcontact::case::data::{CalibrationData, CalibrationPoint, Measured};
+    use roughcontact::case::data::{HeldOutData, HeldOutRows};
     use roughcontact::choices::{CalibrateOn, CalibrationError, Pooling};
-    use roughcontact::report::calibrate::{
-        calibrate, min_scatter_dof, CalibrationData, CalibrationOptions, CalibrationPoint, Measured,
-    };
-    use roughcontact::report::held_out::{
+    use roughcontact::study::calibrate::{calibrate, min_scatter_dof, CalibrationOptions};
+    use roughcontact::study::held_out::{
         calibration_ranks, model_error_of, validate_calibration, CalibrationValidation,
-        HeldOutData, HeldOutOptions, HeldOutRows,
+        HeldOutOptions,
     };
-    use roughcontact::report::validation::{
-        read_conforming_data, read_thermal_data, validate_thermal,
-    };
+    use roughcontact::study::validation::validate_thermal;
     use roughcontact::{CaseSpec, FrontEnd, Param, Solver};
 
     const HEGAZY: &str = include_str!("../../../data/conforming-vacuum-hegazy1985.csv");
@@ -252,7 +253,7 @@ mod held_out {
 
     #[test]
     fn the_sphere_flat_series_and_their_uncalibrated_errors_are_the_validations() {
-        let rows = read_thermal_data(roughcontact::report::validation::THERMAL_DATA).unwrap();
+        let rows = read_thermal_data(roughcontact::case::data::THERMAL_DATA).unwrap();
         let solver = Solver::default();
         let v = validate_calibration(
             HeldOutRows::SphereFlat(&rows),
@@ -307,7 +308,7 @@ mod held_out {
             assert!((a - b).abs() < 5e-4, "{what}: {a} vs documented {b}");
         };
         let sphere = run(
-            roughcontact::report::validation::THERMAL_DATA,
+            roughcontact::case::data::THERMAL_DATA,
             &HeldOutOptions::default(),
         );
         let flat = run(HEGAZY, &HeldOutOptions::default());
@@ -375,7 +376,7 @@ mod held_out {
             pooling,
             ..HeldOutOptions::default()
         };
-        let t = roughcontact::report::validation::THERMAL_DATA;
+        let t = roughcontact::case::data::THERMAL_DATA;
         let a = run(t, &lowest(Pooling::None)).overall;
         let b = run(t, &lowest(Pooling::Material)).overall;
         assert!(
@@ -438,9 +439,12 @@ mod held_out {
             let mut case = r.case.clone();
             let c1 = case.get(Param::VickersC1).unwrap();
             case.set(Param::VickersC1, c1 * factors[k]).unwrap();
-            let h = Measured::ContactConductance
-                .evaluate(&case, &solver)
-                .unwrap();
+            let h = roughcontact::study::calibrate::evaluate(
+                Measured::ContactConductance,
+                &case,
+                &solver,
+            )
+            .unwrap();
             let h = h * (0.05 * super::noise(77, i as u64)).exp();
             let get = |p| case.get(p).unwrap();
             use roughcontact::Param as P;
@@ -512,7 +516,12 @@ mod held_out {
                 let mut c = flat_case();
                 c.set(Param::Pressure, p).unwrap();
                 c.set(Param::VickersC1, 5.0e9).unwrap();
-                let h = Measured::ContactConductance.evaluate(&c, &solver).unwrap();
+                let h = roughcontact::study::calibrate::evaluate(
+                    Measured::ContactConductance,
+                    &c,
+                    &solver,
+                )
+                .unwrap();
                 CalibrationPoint {
                     condition: p,
                     measured: h,
@@ -648,7 +657,9 @@ fn a_measured_macrocontact_radius_calibrates_the_roughness_through_solve() {
         .map(|(i, &f)| {
             let mut c = case();
             c.set(Param::Load, f).unwrap();
-            let a = Measured::MacrocontactRadius.evaluate(&c, &solver).unwrap();
+            let a =
+                roughcontact::study::calibrate::evaluate(Measured::MacrocontactRadius, &c, &solver)
+                    .unwrap();
             let a = a * (0.02 * noise(9, i as u64)).exp();
             CalibrationPoint {
                 condition: f,
@@ -671,7 +682,7 @@ fn a_measured_macrocontact_radius_calibrates_the_roughness_through_solve() {
     );
     // the model's own scatter widens the error, hence the Laplace sd
     let with = CalibrationOptions {
-        model_error: roughcontact::report::calibrate::ErrorModel::Validation,
+        model_error: roughcontact::study::calibrate::ErrorModel::Validation,
         ..options
     };
     let r2 = calibrate(&case(), &data, &fits, FrontEnd::Toml, &with, &solver).unwrap();
@@ -797,9 +808,9 @@ fn a_calibration_is_refused_before_any_search_when_it_cannot_answer() {
     assert!(e.to_string().contains("scatter is fitted twice"), "{e}");
     // the bound itself: the default sampler on ten points is far inside it
     let ten =
-        roughcontact::report::calibrate::calibration_solves(10, 2, &CalibrationOptions::default());
+        roughcontact::study::calibrate::calibration_solves(10, 2, &CalibrationOptions::default());
     assert!(
-        ten < roughcontact::report::calibrate::MAX_CALIBRATION_SOLVES / 20.0,
+        ten < roughcontact::study::calibrate::MAX_CALIBRATION_SOLVES / 20.0,
         "{ten}"
     );
 }

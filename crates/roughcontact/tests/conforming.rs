@@ -3,8 +3,8 @@
 
 use roughcontact::correlations::{self, RadiusCorrelation};
 use roughcontact::report::{self, Mechanics, ThermalOutcome};
+use roughcontact::study::validation;
 use roughcontact::thermal::MicroResistance;
-use roughcontact::validation;
 use roughcontact::{CaseSpec, EquivalentContact, Param, Solver};
 
 /// The Table 1 surface at 50 N on bodies of b_L = 12.5 mm, k_s = 16.6 W/mK.
@@ -155,7 +155,7 @@ fn flat_joint_mechanics_and_refusals() {
 /// The RMS and mean relative errors of the implicit and explicit CMY conductances on a
 /// conforming data file's rows.
 fn hegazy_statistics(text: &str) -> ((f64, f64), (f64, f64)) {
-    let rows = validation::read_conforming_data(text).unwrap();
+    let rows = roughcontact::case::data::read_conforming_data(text).unwrap();
     assert_eq!(rows.len(), 207);
     let v = validation::validate_conforming(
         &rows,

@@ -7,7 +7,7 @@ use roughcontact::bem::elastic::{pixel_influence, HalfSpace};
 use roughcontact::bem::fft2::Fft2;
 use roughcontact::bem::surface::{generate, spectrum_for, SpectrumSpec};
 use roughcontact::case::CaseSpec;
-use roughcontact::report;
+use roughcontact::study;
 use roughcontact::Solver;
 
 const TABLE1: &str = r#"
@@ -105,7 +105,7 @@ fn elastic_rough_contact_equals_a_dense_projected_gauss_seidel() {
 fn table1_on_realised_surfaces_agrees_with_the_full_model() {
     let solver = Solver::default();
     let r =
-        report::deterministic(&case("grid = 256\nwindow = \"2mm\"\nseeds = 16"), &solver).unwrap();
+        study::deterministic(&case("grid = 256\nwindow = \"2mm\"\nseeds = 16"), &solver).unwrap();
     // force balance and the realised surface
     assert!((r.surface.slope.mean / 0.107 - 1.0).abs() < 0.01);
     assert!((r.surface.gradient.mean / r.surface.slope.mean - 2f64.sqrt()).abs() < 1e-9);
@@ -137,7 +137,7 @@ fn table1_on_realised_surfaces_agrees_with_the_full_model() {
 #[test]
 fn converged_in_the_pixel_and_the_window() {
     let solver = Solver::default();
-    let run = |extra: &str| report::deterministic(&case(extra), &solver).unwrap();
+    let run = |extra: &str| study::deterministic(&case(extra), &solver).unwrap();
     // halving the pixel (window 2 mm, 256 -> 384 pixels: 7.8 -> 5.2 um): a_L within 5 %
     let coarse = run("grid = 256\nwindow = \"2mm\"\nseeds = 8");
     let fine = run("grid = 384\nwindow = \"2mm\"\nseeds = 8");
@@ -154,7 +154,7 @@ fn converged_in_the_pixel_and_the_window() {
 fn bad_input_is_refused_naming_the_parameter() {
     let solver = Solver::default();
     let err = |extra: &str| {
-        report::deterministic(&case(extra), &solver)
+        study::deterministic(&case(extra), &solver)
             .unwrap_err()
             .to_string()
     };
@@ -169,7 +169,7 @@ fn bad_input_is_refused_naming_the_parameter() {
     // the hardness below the mean pressure over the window
     let mut soft = case("grid = 256\nwindow = \"2mm\"");
     soft.set(roughcontact::Param::Hardness, 1e6).unwrap();
-    let e = report::deterministic(&soft, &solver)
+    let e = study::deterministic(&soft, &solver)
         .unwrap_err()
         .to_string();
     assert!(e.contains("hardness"), "{e}");
@@ -180,7 +180,7 @@ fn bad_input_is_refused_naming_the_parameter() {
         "t",
     )
     .unwrap();
-    let e = report::deterministic(&vickers, &solver)
+    let e = study::deterministic(&vickers, &solver)
         .unwrap_err()
         .to_string();
     assert!(e.contains("constant hardness"), "{e}");
@@ -194,7 +194,7 @@ fn bad_input_is_refused_naming_the_parameter() {
 fn a_height_map_gives_the_generated_runs_answer() {
     let solver = Solver::default();
     let generated =
-        report::deterministic(&case("grid = 256\nwindow = \"2mm\"\nseeds = 1"), &solver).unwrap();
+        study::deterministic(&case("grid = 256\nwindow = \"2mm\"\nseeds = 1"), &solver).unwrap();
     let (n, d) = (256usize, 2e-3 / 256.0);
     let spec = SpectrumSpec {
         roughness: 1.41e-6,
@@ -216,7 +216,7 @@ fn a_height_map_gives_the_generated_runs_answer() {
         })
         .collect();
     let map = roughcontact::heightmap::HeightMap::from_text(&text, d, 1e-6).unwrap();
-    let measured = report::deterministic_with(&case(""), Some(&map), &solver).unwrap();
+    let measured = study::deterministic_with(&case(""), Some(&map), &solver).unwrap();
     assert_eq!(measured.surface.source, "height_map");
     assert_eq!((measured.grid, measured.seeds), (256, 1));
     // the map's own Sq and slope (central differences: a little below the spectral one)
@@ -224,7 +224,7 @@ fn a_height_map_gives_the_generated_runs_answer() {
     let a = measured.macrocontact_radius.mean / generated.macrocontact_radius.mean - 1.0;
     assert!(a.abs() < 0.03, "a_L: {a}");
     // grid and window come from the map
-    let e = report::deterministic_with(&case("grid = 128"), Some(&map), &solver)
+    let e = study::deterministic_with(&case("grid = 128"), Some(&map), &solver)
         .unwrap_err()
         .to_string();
     assert!(e.contains("grid") && e.contains("height map"), "{e}");
@@ -237,9 +237,9 @@ fn a_height_map_gives_the_generated_runs_answer() {
 fn the_model_column_takes_the_cases_law_and_the_spectrums_summits() {
     let solver = Solver::default();
     let base = "grid = 256\nwindow = \"2mm\"\nseeds = 2";
-    let plastic = report::deterministic(&case(base), &solver).unwrap();
+    let plastic = study::deterministic(&case(base), &solver).unwrap();
     for law in ["elastoplastic", "elastic"] {
-        let r = report::deterministic(
+        let r = study::deterministic(
             &case(&format!("{base}\nasperity_model = \"{law}\"")),
             &solver,
         )

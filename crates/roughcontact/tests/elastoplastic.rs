@@ -362,13 +362,13 @@ fn a_flat_joint_of_these_summits_carries_the_nominal_pressure() {
 
 #[test]
 fn the_validations_run_the_law_beside_cmy_with_summits_from_sigma_and_m() {
-    use roughcontact::validation;
+    use roughcontact::study::validation;
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../data/conforming-vacuum-hegazy1985.csv"
     ))
     .unwrap();
-    let rows = validation::read_conforming_data(&text).unwrap();
+    let rows = roughcontact::case::data::read_conforming_data(&text).unwrap();
     let v = validation::validate_conforming(
         &rows,
         "hegazy",

@@ -2,10 +2,11 @@
 //! range, every citation in docs/references.md), its agreement with the data sets its
 //! values come from, and the 205-point validation run from material names.
 
+use roughcontact::case::data::{read_thermal_data, THERMAL_DATA};
 use roughcontact::case::{CaseSpec, Input, Origin};
 use roughcontact::materials::{self, Conductivity};
 use roughcontact::params::{Body, Key, Param};
-use roughcontact::validation::{self, read_thermal_data, THERMAL_DATA};
+use roughcontact::study::validation;
 use roughcontact::{ParamError, Solver};
 
 const REFERENCES: &str = include_str!("../../../docs/references.md");
@@ -174,7 +175,7 @@ fn the_205_point_validation_from_material_names_gives_the_same_statistics() {
     // E' = E / (2 (1 - nu^2)) and k_s = 2 k k / (k + k) are recovered to rounding. On a
     // fixed grid (the solution continuous in the inputs) every point and the statistics
     // agree to 1e-9
-    let on_fixed_grid = |rows: &[validation::ThermalDataRow]| {
+    let on_fixed_grid = |rows: &[roughcontact::case::data::ThermalDataRow]| {
         let mut rows = rows.to_vec();
         for row in &mut rows {
             row.case.set(Key::from(Param::GridPoints), 100.0).unwrap();

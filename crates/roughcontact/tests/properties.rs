@@ -390,8 +390,8 @@ proptest! {
     #[test]
     fn readers_never_panic_on_any_bytes(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
         let text = String::from_utf8_lossy(&bytes);
-        let _ = roughcontact::validation::read_thermal_data(&text);
-        let _ = roughcontact::validation::read_conforming_data(&text);
+        let _ = roughcontact::case::data::read_thermal_data(&text);
+        let _ = roughcontact::case::data::read_conforming_data(&text);
         let _ = roughcontact::fit::read_study(&text);
         let _ = CaseSpec::from_toml(&text, "fuzz");
     }
@@ -413,7 +413,7 @@ proptest! {
         let mut w = csv::Writer::from_writer(Vec::new());
         w.write_record(&cells).unwrap();
         lines[row] = String::from_utf8(w.into_inner().unwrap()).unwrap().trim_end().to_string();
-        match roughcontact::validation::read_conforming_data(&lines.join("\n")) {
+        match roughcontact::case::data::read_conforming_data(&lines.join("\n")) {
             Ok(rows) => for r in rows {
                 prop_assert!(r.h_measured.is_finite() && r.h_measured > 0.0);
                 prop_assert!(r.pressure_mpa.is_finite() && r.pressure_mpa > 0.0);
@@ -499,7 +499,7 @@ mod distributions {
 mod calibration_and_flat_joints {
     use super::cases;
     use proptest::prelude::*;
-    use roughcontact::report::calibrate::read_calibration_data;
+    use roughcontact::case::data::read_calibration_data;
     use roughcontact::CaseSpec;
 
     fn header() -> impl Strategy<Value = String> {

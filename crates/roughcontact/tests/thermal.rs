@@ -6,7 +6,8 @@ use roughcontact::solver::{Problem, Solver};
 use roughcontact::thermal::{self, ConductanceLaw};
 use roughcontact::{EquivalentContact, Microhardness};
 
-use roughcontact::validation::{self, ThermalDataRow as Row};
+use roughcontact::case::data::ThermalDataRow as Row;
+use roughcontact::study::validation;
 
 /// A column's value, from the text the library's reader kept.
 trait Text {
@@ -36,7 +37,7 @@ const DATA: &str = concat!(
 );
 
 fn rows() -> Vec<Row> {
-    validation::read_thermal_data(&std::fs::read_to_string(DATA).expect("data file"))
+    roughcontact::case::data::read_thermal_data(&std::fs::read_to_string(DATA).expect("data file"))
         .expect("the data file reads")
 }
 

@@ -4,7 +4,9 @@
 
 use roughcontact::case::{CaseSpec, Input, Origin};
 use roughcontact::params::{FrontEnd, Key, Param};
-use roughcontact::report::{self, UncertaintyRun};
+use roughcontact::report;
+use roughcontact::study;
+use roughcontact::study::UncertaintyRun;
 use roughcontact::uncertainty::Evaluate;
 use roughcontact::{SolveError, Solver};
 
@@ -41,7 +43,7 @@ fn standard() -> Vec<(Key, String)> {
 fn table1_thermal_band_is_reproducible_and_chunks_agree() {
     let solver = Solver::default();
     let c = case("samples = 256\nseed = 3");
-    let r = report::uncertainty(&c, &standard(), &[], &[5.0, 50.0, 95.0], &solver).unwrap();
+    let r = study::uncertainty(&c, &standard(), &[], &[5.0, 50.0, 95.0], &solver).unwrap();
     assert_eq!(r.samples, 256);
     assert_eq!(r.failed.count, 0);
     let rj = &r.outputs["joint_resistance"];
@@ -56,7 +58,7 @@ fn table1_thermal_band_is_reproducible_and_chunks_agree() {
         .keys()
         .any(|k| k.contains("convergence") || k.contains("input")));
     // the same seed gives the same report, to the bit
-    let again = report::uncertainty(&c, &standard(), &[], &[5.0, 50.0, 95.0], &solver).unwrap();
+    let again = study::uncertainty(&c, &standard(), &[], &[5.0, 50.0, 95.0], &solver).unwrap();
     assert_eq!(
         serde_json::to_string(&r).unwrap(),
         serde_json::to_string(&again).unwrap()
@@ -71,7 +73,7 @@ fn table1_thermal_band_is_reproducible_and_chunks_agree() {
         serde_json::to_string(&chunked).unwrap()
     );
     // another seed, other samples
-    let other = report::uncertainty(
+    let other = study::uncertainty(
         &case("samples = 256\nseed = 4"),
         &standard(),
         &[],
@@ -86,7 +88,7 @@ fn table1_thermal_band_is_reproducible_and_chunks_agree() {
 fn sensitivity_ranks_the_inputs_of_table1() {
     let solver = Solver::default();
     let c = case("samples = 256\nsensitivity = \"sobol\"\nevaluate = \"solve\"");
-    let r = report::uncertainty(&c, &standard(), &[], &[50.0], &solver).unwrap();
+    let r = study::uncertainty(&c, &standard(), &[], &[50.0], &solver).unwrap();
     assert_eq!(r.evaluations, 256 * 5);
     let s = r.sensitivity.as_ref().unwrap();
     let p0 = s["max_pressure"].as_ref().unwrap();
@@ -107,7 +109,7 @@ fn failed_samples_are_counted_by_cause() {
     // loads up to 20 kN: the local-hardness law cannot carry the largest (Table 1's law
     // peaks at A_r/A_a about 0.89), so some samples fail with its cause
     let c = case("samples = 64\nevaluate = \"solve\"");
-    let r = report::uncertainty(
+    let r = study::uncertainty(
         &c,
         &vary(&[("load", "uniform:50N:20kN")]),
         &[],
@@ -136,7 +138,7 @@ fn failed_samples_are_counted_by_cause() {
 #[test]
 fn model_error_widens_the_band_by_the_validation_scatter() {
     let solver = Solver::default();
-    let plain = report::uncertainty(
+    let plain = study::uncertainty(
         &case("samples = 512"),
         &vary(&[("roughness", "1%")]),
         &[],
@@ -144,7 +146,7 @@ fn model_error_widens_the_band_by_the_validation_scatter() {
         &solver,
     )
     .unwrap();
-    let with = report::uncertainty(
+    let with = study::uncertainty(
         &case("samples = 512\nmodel_error = \"validation\""),
         &vary(&[("roughness", "1%")]),
         &[],
@@ -157,7 +159,7 @@ fn model_error_widens_the_band_by_the_validation_scatter() {
     // the full-model variant is 16 % RMS off the measurements (docs/validation.md): the log scatter
     // is of that order
     assert!(me.scatter > 0.10 && me.scatter < 0.25, "{me:?}");
-    let sd = |r: &report::UncertaintyReport| {
+    let sd = |r: &study::UncertaintyReport| {
         let o = &r.outputs["joint_resistance"];
         o.std / o.mean
     };
@@ -213,7 +215,7 @@ fn bad_requests_are_clear_errors() {
     // an input the case gets wrong: refused before sampling, naming the key
     assert!(err(&[("slope", "10%")], "body_radius = \"-1mm\"").contains("body_radius"));
     // an unknown name lists the valid ones
-    let e = report::vary_key("roughnes", Evaluate::Thermal, FrontEnd::Toml)
+    let e = study::vary_key("roughnes", Evaluate::Thermal, FrontEnd::Toml)
         .unwrap_err()
         .to_string();
     assert!(
@@ -221,7 +223,7 @@ fn bad_requests_are_clear_errors() {
         "{e}"
     );
     // numerics do not vary
-    assert!(report::vary_key("tolerance", Evaluate::Thermal, FrontEnd::Toml).is_err());
+    assert!(study::vary_key("tolerance", Evaluate::Thermal, FrontEnd::Toml).is_err());
     // correlation with sensitivity
     let r = Key::effective(Param::Roughness);
     let m = Key::effective(Param::Slope);
@@ -238,7 +240,7 @@ fn bad_requests_are_clear_errors() {
         .unwrap_err();
     assert!(e.to_string().contains("slope"), "{e}");
     // percentiles
-    assert!(report::uncertainty(&c, &vary(&[("roughness", "10%")]), &[], &[0.0], &solver).is_err());
+    assert!(study::uncertainty(&c, &vary(&[("roughness", "10%")]), &[], &[0.0], &solver).is_err());
 }
 
 /// Every key that can vary has a physical range ([`Param::support`]); a value outside it
@@ -254,7 +256,7 @@ fn supports_agree_with_the_resolution_rules() {
     let unused = ["pressure", "summit_radius", "summit_density"];
     let mut checked = 0;
     for key in roughcontact::params::all_keys() {
-        if !report::can_vary(key, Evaluate::Thermal) {
+        if !study::can_vary(key, Evaluate::Thermal) {
             continue;
         }
         let s = key.param.support().unwrap();
@@ -306,7 +308,7 @@ fn supports_agree_with_the_resolution_rules() {
     // every key that can vary except the three unused above
     assert_eq!(
         checked,
-        report::varying_keys(Evaluate::Thermal, FrontEnd::Toml).len() - unused.len()
+        study::varying_keys(Evaluate::Thermal, FrontEnd::Toml).len() - unused.len()
     );
 }
 
@@ -324,7 +326,7 @@ fn the_elastoplastic_law_propagates_its_own_inputs() {
         ("summit_radius", "10%"),
         ("summit_density", "lognormal:2000/mm^2:400/mm^2"),
     ]);
-    let r = report::uncertainty(&c, &varied, &[], &[5.0, 50.0, 95.0], &solver).unwrap();
+    let r = study::uncertainty(&c, &varied, &[], &[5.0, 50.0, 95.0], &solver).unwrap();
     assert_eq!(r.failed.count, 0);
     let rj = &r.outputs["joint_resistance"];
     let nominal = match report::thermal(&c, &solver).unwrap() {

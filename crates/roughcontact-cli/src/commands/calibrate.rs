@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use clap::Args;
 use roughcontact::choices::CalibrationError;
 use roughcontact::params::FrontEnd;
-use roughcontact::report::calibrate::{self, CalibrationOptions};
+use roughcontact::study::calibrate::{self, CalibrationOptions};
 use roughcontact::Solver;
 
 use crate::case_input::{read_resumed, read_text, ThermalCase};
@@ -119,7 +119,7 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
     let case = args.case.spec()?;
     let file = args.data.display().to_string();
     let text = read_text(&args.data, MAX_DATA_FILE, "data file")?;
-    let data = calibrate::read_calibration_data(&text)
+    let data = roughcontact::case::data::read_calibration_data(&text)
         .map_err(|e| CliError::Input(format!("{file}: {e}")))?;
     let fits = args
         .fit
@@ -154,9 +154,8 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
             ranges::parse("--predict", Some(key), range.trim())?
         }
     };
-    let model_error =
-        roughcontact::report::held_out::model_error_of(args.model_error, &case, &data)
-            .map_err(CliError::from)?;
+    let model_error = roughcontact::study::held_out::model_error_of(args.model_error, &case, &data)
+        .map_err(CliError::from)?;
     let options = CalibrationOptions {
         model_error,
         mcmc: !args.map_only,

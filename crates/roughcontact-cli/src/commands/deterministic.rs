@@ -6,7 +6,8 @@ use std::path::PathBuf;
 use std::io::IsTerminal as _;
 
 use clap::Args;
-use roughcontact::report::{self, DeterministicReport};
+use roughcontact::study;
+use roughcontact::study::DeterministicReport;
 use roughcontact::Solver;
 
 use crate::case_input::DeterministicCase;
@@ -134,7 +135,7 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
         1
     } else {
         case.count(roughcontact::Param::Seeds)
-            .unwrap_or(report::DEFAULT_SEEDS)
+            .unwrap_or(study::DEFAULT_SEEDS)
     };
     let progress = std::io::stderr().is_terminal().then(|| {
         let bar = indicatif::ProgressBar::new(seeds);
@@ -152,7 +153,7 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
             bar.inc(1);
         }
     };
-    let r = report::deterministic_observed(&case, map.as_ref(), &Solver::default(), &tick);
+    let r = study::deterministic_observed(&case, map.as_ref(), &Solver::default(), &tick);
     if let Some(bar) = &progress {
         bar.finish_and_clear();
     }

@@ -30,7 +30,8 @@ pub struct Output {
     pub schema: fn() -> Value,
 }
 
-use roughcontact::report::{self as r, calibrate, held_out, validation};
+use roughcontact::report as r;
+use roughcontact::study::{self as st, calibrate, held_out, validation};
 use roughcontact::{fit, heightmap, materials, sweep, trace};
 
 fn output<T: schemars::JsonSchema>(name: &'static str, written_by: &'static str) -> Output {
@@ -54,8 +55,8 @@ pub fn outputs() -> Vec<Output> {
         output::<materials::MaterialsReport>("materials", "materials --format json"),
         output::<trace::SurfaceReport>("surface", "surface --format json (a profile)"),
         output::<heightmap::MapReport>("surface-map", "surface --format json (a height map)"),
-        output::<r::UncertaintyReport>("uncertainty", "uncertainty --format json"),
-        output::<r::DeterministicReport>("deterministic", "deterministic --format json"),
+        output::<st::UncertaintyReport>("uncertainty", "uncertainty --format json"),
+        output::<st::DeterministicReport>("deterministic", "deterministic --format json"),
         output::<calibrate::CalibrationReport>("calibrate", "calibrate --format json"),
         output::<fit::FitReport>("fit", "fit --format json"),
         output::<validation::ThermalValidation>(

@@ -11,7 +11,8 @@ use std::sync::Mutex;
 use clap::Args;
 use roughcontact::case::CaseSpec;
 use roughcontact::params::{FrontEnd, Key, Param};
-use roughcontact::report::{self, UncertaintyReport, UncertaintyRun};
+use roughcontact::study;
+use roughcontact::study::{UncertaintyReport, UncertaintyRun};
 use roughcontact::uncertainty::{self, Evaluate, Sample};
 use roughcontact::Solver;
 
@@ -81,7 +82,7 @@ fn vary(args: &UncertaintyArgs, evaluate: Evaluate) -> Result<Vec<(Key, String)>
                 CliError::Input(format!("--vary {v}: expected KEY=DIST, e.g. roughness=10%"))
             })?;
             // the library's message names --vary itself
-            let key = report::vary_key(k, evaluate, FrontEnd::Cli).map_err(CliError::from)?;
+            let key = study::vary_key(k, evaluate, FrontEnd::Cli).map_err(CliError::from)?;
             Ok((key, d.to_string()))
         })
         .collect()
@@ -102,7 +103,7 @@ fn correlations(
             };
             let (pair, rho) = c.split_once('=').ok_or_else(bad)?;
             let (a, b) =
-                report::correlation_keys(pair, evaluate, FrontEnd::Cli).map_err(CliError::from)?;
+                study::correlation_keys(pair, evaluate, FrontEnd::Cli).map_err(CliError::from)?;
             let rho: f64 = rho.trim().parse().map_err(|_| bad())?;
             Ok((a, b, rho))
         })
@@ -165,7 +166,7 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
             let text =
                 crate::case_input::read_text(path, crate::case_input::MAX_CASE_FILE, "case file")?;
             let origin = path.display().to_string();
-            report::study_from_toml(&text, &origin, evaluate)
+            study::study_from_toml(&text, &origin, evaluate)
                 .map_err(|e| CliError::Param(e, Some(roughcontact::case::Origin::File(origin))))?
         }
         None => (Vec::new(), Vec::new()),

@@ -48,7 +48,7 @@ pub struct CalibrationValidateArgs {
     #[arg(long, value_name = "RULE", default_value = "spread")]
     calibrate_on: roughcontact::choices::CalibrateOn,
     /// How many points of each series to calibrate on (series need two more).
-    #[arg(long, value_name = "N", default_value_t = roughcontact::report::held_out::CALIBRATION_POINTS)]
+    #[arg(long, value_name = "N", default_value_t = roughcontact::study::held_out::CALIBRATION_POINTS)]
     calibration_points: usize,
     /// The prior of each series' c1: none (uniform, a third to three times the row's) or
     /// material (pooled from the other series of its material, random effects).
@@ -82,7 +82,7 @@ impl ThermalValidateArgs {
     /// The law of the extra column, named by the library's choice.
     fn law(&self) -> Result<AsperityModel, CliError> {
         let law = self.asperity_model;
-        roughcontact::validation::check_validation_law(law)
+        roughcontact::study::validation::check_validation_law(law)
             .map_err(|e| CliError::from(roughcontact::SolveError::Param(e)))?;
         Ok(law)
     }
@@ -100,7 +100,7 @@ pub fn run(args: &ValidateArgs) -> Result<(), CliError> {
             output::emit(&report, a.format.format)
         }
         ValidateWhat::Calibration(a) => {
-            let options = roughcontact::report::held_out::HeldOutOptions {
+            let options = roughcontact::study::held_out::HeldOutOptions {
                 calibrate_on: a.calibrate_on,
                 points: a.calibration_points,
                 pooling: a.pooling,

@@ -458,7 +458,7 @@ fn greenwood_tripp(c: &Context) -> Result<Chart, CliError> {
     })
 }
 
-pub use roughcontact::validation::THERMAL_DATA;
+pub use roughcontact::case::data::THERMAL_DATA;
 /// Hegazy's conforming data shipped in the binary (data/conforming-vacuum-hegazy1985.csv).
 pub const CONFORMING_DATA: &str = include_str!("../../../../data/conforming-vacuum-hegazy1985.csv");
 
@@ -502,9 +502,9 @@ fn thermal_validation(c: &Context) -> Result<Chart, CliError> {
             .points
         }
         None => {
-            let rows = roughcontact::validation::read_thermal_data(THERMAL_DATA)
+            let rows = roughcontact::case::data::read_thermal_data(THERMAL_DATA)
                 .map_err(|e| CliError::Other(format!("the shipped data: {e}")))?;
-            roughcontact::validation::validate_thermal(
+            roughcontact::study::validation::validate_thermal(
                 &rows,
                 "shipped",
                 &c.solver,
@@ -649,9 +649,9 @@ fn flat_limit(c: &Context) -> Result<Chart, CliError> {
 }
 
 fn conforming_validation(c: &Context) -> Result<Chart, CliError> {
-    let rows = roughcontact::validation::read_conforming_data(CONFORMING_DATA)
+    let rows = roughcontact::case::data::read_conforming_data(CONFORMING_DATA)
         .map_err(|e| CliError::Other(format!("the shipped data: {e}")))?;
-    let v = roughcontact::validation::validate_conforming(
+    let v = roughcontact::study::validation::validate_conforming(
         &rows,
         "shipped",
         &c.solver,

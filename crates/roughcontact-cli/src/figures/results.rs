@@ -1,9 +1,10 @@
 //! Charts of a command's result: the pressure profile of `solve` (full, approximate or
 //! both models, with Hertz) and the joint resistance of a `thermal` range.
 
-use roughcontact::report::calibrate::{Band, CalibrationReport, Measured};
+use roughcontact::case::data::Measured;
 use roughcontact::report::{ApproxReport, SolveReport, ThermalRow};
 use roughcontact::solver::{Profile, Solution};
+use roughcontact::study::calibrate::{Band, CalibrationReport};
 use roughcontact::HertzContact;
 
 use super::chart::{Chart, Kind, Legend, Series};

@@ -1,7 +1,7 @@
 //! The deterministic check's inputs (the `deterministic` command), resolved from a case
 //! and an optional measured height map: the contact, the load, the constant hardness, the
 //! realised surface's square and the boundary-element grid. The report
-//! ([`crate::report::deterministic`]) only runs the models on them.
+//! ([`crate::study::deterministic`]) only runs the models on them.
 
 use crate::case::CaseSpec;
 use roughcontact_core::error::{ParamError, SolveError};

@@ -27,6 +27,7 @@
 //! [`CaseSpec::microhardness`], [`CaseSpec::problem`], [`CaseSpec::approx_options`],
 //! [`CaseSpec::solver_config`].
 
+pub mod data;
 pub mod deterministic;
 pub mod laws;
 mod library;
@@ -119,7 +120,7 @@ pub const DESCRIPTIVE_KEYS: [&str; 3] = ["title", "description", "source"];
 pub use roughcontact_core::params::{INPUT_CORRELATION, VARY};
 
 /// Tables of a case file that describe an uncertainty study (`[vary]`, `[input_correlation]`):
-/// read by `uncertainty` ([`crate::report::study_from_toml`]), left alone by the case.
+/// read by `uncertainty` ([`crate::study::study_from_toml`]), left alone by the case.
 pub const STUDY_TABLES: [&str; 2] = [VARY, INPUT_CORRELATION];
 
 /// What a value of `kind` is, for messages ("a length (a number, or a string with a unit)").

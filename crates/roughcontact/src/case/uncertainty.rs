@@ -1,7 +1,7 @@
 //! The uncertainty study's inputs (the `uncertainty` command), resolved from a case and
 //! its `vary` and `input_correlation` entries: which keys can vary, the distributions, the
 //! sampling plan and the model error's choice. The run and its report
-//! (`crate::report::uncertainty`) only evaluate the command on the plan's samples.
+//! (`crate::study::uncertainty`) only evaluate the command on the plan's samples.
 
 use crate::case::CaseSpec;
 use roughcontact_core::choices::Model;

@@ -12,15 +12,11 @@
 //! * [`compare`] -> [`CompareReport`] (plastic vs elastic asperities vs Hertz)
 //! * [`thermal_range`] -> [`ThermalRow`]s (a load or gas-pressure range)
 //! * [`gas`] -> [`GasReport`] (a gas's properties)
-//! * [`uncertainty()`] -> [`UncertaintyReport`] (statistics and Sobol' indices of `thermal`
-//!   or `solve` over distributions of the inputs; [`UncertaintyRun`] in chunks)
+//!
+//! One case in, one result out: the many-case work (uncertainty, validation, calibration,
+//! deterministic ensembles) is in [`crate::study`].
 
-pub mod calibrate;
-mod deterministic;
-pub mod held_out;
 mod types;
-mod uncertainty;
-pub mod validation;
 
 use crate::finite;
 pub use crate::finite::first_non_finite;
@@ -40,16 +36,7 @@ use roughcontact_model::solver::{Problem, Solution, Solver};
 use roughcontact_model::surface::SlopeSource;
 use roughcontact_model::thermal::{self, MicroResistance, ThermalResistance};
 
-pub use deterministic::{
-    deterministic, deterministic_observed, deterministic_with, DeterministicProfile,
-    DeterministicReport, Estimate, FullModelValues, RealisedSurface, DEFAULT_SEEDS,
-};
 pub use types::*;
-pub use uncertainty::{
-    can_vary, correlation_keys, model_error_stats, scalar_results, study_from_toml, uncertainty,
-    units_of, vary_key, varying_keys, CorrelationRecord, InputRecord, ModelErrorStats,
-    UncertaintyReport, UncertaintyRun, NOT_RESULTS, SAMPLES_FORMAT, SAMPLES_VERSION,
-};
 
 pub use roughcontact_core::choices::Model;
 

@@ -1,7 +1,7 @@
 //! The readable summary of `calibrate`.
 
-use crate::report::calibrate::{Band, CalibrationReport};
-use crate::report::held_out::CalibrationValidation;
+use crate::study::calibrate::{Band, CalibrationReport};
+use crate::study::held_out::CalibrationValidation;
 use roughcontact_core::diagnostics::Diagnostics;
 
 use super::{pressure, significant, with_unit, Columns, Section, Summarise, Summary, Table};
@@ -134,7 +134,7 @@ impl Summarise for CalibrationReport {
             c.into()
         };
         let unit_of = |p: &str| {
-            crate::report::calibrate::CONDITIONS
+            crate::case::data::CONDITIONS
                 .iter()
                 .find(|x| x.info().name == p)
                 .and_then(|x| roughcontact_core::params::Key::effective(*x).si_unit())
@@ -167,12 +167,12 @@ impl Summarise for CalibrationReport {
 
 impl Summarise for CalibrationValidation {
     fn summary(&self) -> Summary {
-        use crate::report::held_out::{ACCEPTED_50, ACCEPTED_90};
+        use crate::study::held_out::{ACCEPTED_50, ACCEPTED_90};
         let pct = |x: f64| format!("{:.1} %", 100.0 * x);
         let range = |r: [f64; 2]| format!("{:.1}-{:.1} %", 100.0 * r[0], 100.0 * r[1]);
         let yes = |b: bool| if b { "yes" } else { "no" };
-        let least = crate::report::held_out::MIN_SERIES_POINTS
-            .max(self.calibration_points + crate::report::held_out::MIN_HELD_OUT);
+        let least = crate::study::held_out::MIN_SERIES_POINTS
+            .max(self.calibration_points + crate::study::held_out::MIN_HELD_OUT);
         let mut sections = vec![Section::text(format!(
             "Held-out calibration on {}: {} fitted on {} points ({}) of every series with at \
              least {least} points, the rest predicted; prior pooled: {}; bands: the error \

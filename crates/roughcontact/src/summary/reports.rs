@@ -1,10 +1,10 @@
 //! The readable summaries of the library's results (the `table` format).
 
-use crate::report::validation::{ConformingValidation, Errors, ThermalValidation};
 use crate::report::{
     ApproxReport, BothReport, CompareReport, ConformingReport, FullReport, HertzReport,
     Macrocontact, Mechanics, Model, SolveReport, ThermalOutcome, ThermalReport,
 };
+use crate::study::validation::{ConformingValidation, Errors, ThermalValidation};
 use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, Key, Name, Param};
@@ -1091,7 +1091,7 @@ impl Summarise for ConformingValidation {
     }
 }
 
-impl Summarise for crate::report::validation::GasValidation {
+impl Summarise for crate::study::validation::GasValidation {
     fn summary(&self) -> Summary {
         let head = Section::text(format!(
             "Joints in a gas vs measurements ({} points, {})\n\
@@ -1168,14 +1168,14 @@ impl Summarise for roughcontact_model::materials::MaterialsReport {
     }
 }
 
-fn estimate(e: &crate::report::Estimate, f: fn(f64) -> String) -> String {
+fn estimate(e: &crate::study::Estimate, f: fn(f64) -> String) -> String {
     match e.std_error {
         Some(s) => format!("{} +- {}", f(e.mean), f(s)),
         None => f(e.mean),
     }
 }
 
-impl Summarise for crate::report::DeterministicReport {
+impl Summarise for crate::study::DeterministicReport {
     fn summary(&self) -> Summary {
         let mut t = Table::new(format!(
             "Rough sphere on realised surfaces: {} seeds, {}^2 pixels of {} (window {})",
@@ -1259,7 +1259,7 @@ impl Summarise for crate::report::DeterministicReport {
 
 /// The summary of an uncertainty run, with the sensitivity indices of `result` (the
 /// output a person asked for; all of them are in the JSON).
-pub fn uncertainty(r: &crate::report::UncertaintyReport, result: &str) -> Summary {
+pub fn uncertainty(r: &crate::study::UncertaintyReport, result: &str) -> Summary {
     {
         let mut t = Table::new(format!(
             "Uncertainty of {} ({} {} samples, seed {}, {} evaluations)",

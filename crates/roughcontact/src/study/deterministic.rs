@@ -196,7 +196,7 @@ pub fn deterministic_observed(
     // the approximate model's a_L sizes the window
     // (with the plastic microcontacts, whatever the case's law: a size, not a result)
     let mut approx_case = inputs.case.clone();
-    approx_case.set_choice(Param::Model, super::Model::Approx)?;
+    approx_case.set_choice(Param::Model, crate::report::Model::Approx)?;
     approx_case.set_choice(
         Param::AsperityModel,
         roughcontact_model::micro::AsperityModel::Plastic,
@@ -208,8 +208,8 @@ pub fn deterministic_observed(
     ] {
         approx_case.remove(p);
     }
-    let expected = match super::solve(&approx_case, solver)? {
-        super::SolveReport::Approx(a) => a.contact.macrocontact_radius,
+    let expected = match crate::report::solve(&approx_case, solver)? {
+        crate::report::SolveReport::Approx(a) => a.contact.macrocontact_radius,
         _ => inputs.hertz.contact_radius,
     };
     let DeterministicGrid {
@@ -299,7 +299,7 @@ pub fn deterministic_observed(
     // moments when the law has summits and none are given
     let law = case.law();
     let mut full_case = case.clone();
-    full_case.set_choice(Param::Model, super::Model::Full)?;
+    full_case.set_choice(Param::Model, crate::report::Model::Full)?;
     full_case.remove(Param::VickersC1);
     full_case.remove(Param::VickersC2);
     if law.takes_hardness() {
@@ -328,8 +328,8 @@ pub fn deterministic_observed(
         );
     }
     let full_case = full_case.merged_with(&realised);
-    let full = match super::solve(&full_case, solver)? {
-        super::SolveReport::Full(f) => f,
+    let full = match crate::report::solve(&full_case, solver)? {
+        crate::report::SolveReport::Full(f) => f,
         _ => {
             return Err(ParamError::invalid(
                 Param::Model,

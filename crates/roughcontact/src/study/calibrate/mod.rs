@@ -2,12 +2,8 @@
 //! several conditions (loads, pressures, gas pressures or temperatures), with posteriors,
 //! and the measured quantity predicted where it was not measured, with bands.
 //!
-//! **Data** ([`read_calibration_data`]): a CSV table with one condition column (`load
-//! [N]`, `pressure [MPa]`, `gas_pressure [torr]`, `temperature [K]`: a case key and a unit
-//! of its kind), one measurement column (`joint_resistance [K/W]`, `contact_conductance
-//! [W/(m^2 K)]`, `macrocontact_radius [um]`, `max_pressure [MPa]`) and optionally `std
-//! [unit]`, the measurement's standard uncertainty in the measurement's unit. Conditions
-//! strictly increasing; measurements positive.
+//! **Data** ([`crate::case::data::read_calibration_data`], its format in that module):
+//! one condition column, one measurement column and optionally its standard uncertainty.
 //!
 //! **Likelihood**, in the logarithm of the measured quantity: `ln y_i = ln f(x; c_i) +
 //! e_i`, `e_i` normal with variance `s_i^2 + s_m^2 + s^2`, `s_i = std_i / y_i` (the
@@ -26,413 +22,64 @@
 //! measured quantity at the data and at `predict`'s conditions (quantiles 5, 25, 50, 75,
 //! 95 % of the model at posterior draws with the error above added).
 
+mod chains;
+
+pub use chains::{
+    chain_names, chains_columns, chains_fingerprint, chains_rows, read_chains, ChainRow,
+    ChainTable, CHAINS_MAGIC,
+};
+use chains::{chains_of, check_previous, rows_of};
+
 use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::Serialize;
 
+use crate::case::data::{CalibrationData, CalibrationPoint, Measured};
 use crate::case::CaseSpec;
 use crate::report::{self, Model, ThermalOutcome};
 use roughcontact_core::choices::{CalibrateOn, CalibrationError};
 use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Name, Param};
-use roughcontact_core::units::{self, Quantity};
+
 use roughcontact_model::calibrate::{self as cal, Coordinates, Marginal, SamplerConfig};
-use roughcontact_model::datafile::{read_rows, DataError, FieldError};
+
 use roughcontact_model::discrepancy::{Discrepancy, BAND_QUANTILES};
 use roughcontact_model::solver::Solver;
 use roughcontact_model::uncertainty::dist::{Distribution, Truncated};
 
-/// The quantity a calibration's data measure.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum Measured {
-    /// The thermal joint resistance R_j, K/W (`thermal`).
-    JointResistance,
-    /// A flat-flat joint's contact conductance h_c, W/(m^2 K) (`thermal`).
-    ContactConductance,
-    /// The macrocontact radius a_L, m (`solve`).
-    MacrocontactRadius,
-    /// The maximum contact pressure P0, Pa (`solve`).
-    MaxPressure,
-}
-
-/// The conditions a calibration's data vary.
-pub const CONDITIONS: [Param; 4] = [
-    Param::Load,
-    Param::Pressure,
-    Param::GasPressure,
-    Param::Temperature,
-];
-
-/// The units of a thermal resistance and of a conductance per area (the library's
-/// quantities have none of their own).
-const RESISTANCE_UNITS: [(&str, f64); 1] = [("K/W", 1.0)];
-const CONDUCTANCE_UNITS: [(&str, f64); 3] = [("W/(m^2 K)", 1.0), ("W/m^2K", 1.0), ("W/m2K", 1.0)];
-
-impl Measured {
-    /// Every one.
-    pub const ALL: [Measured; 4] = [
-        Measured::JointResistance,
-        Measured::ContactConductance,
-        Measured::MacrocontactRadius,
-        Measured::MaxPressure,
-    ];
-
-    /// Its column's name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Measured::JointResistance => "joint_resistance",
-            Measured::ContactConductance => "contact_conductance",
-            Measured::MacrocontactRadius => "macrocontact_radius",
-            Measured::MaxPressure => "max_pressure",
-        }
-    }
-
-    /// Its SI unit, for tables.
-    pub fn unit(self) -> &'static str {
-        match self {
-            Measured::JointResistance => "K/W",
-            Measured::ContactConductance => "W/(m^2 K)",
-            Measured::MacrocontactRadius => "m",
-            Measured::MaxPressure => "Pa",
-        }
-    }
-
-    /// The factor to SI of `unit`, if it is one of this quantity's.
-    fn scale(self, unit: &str) -> Option<f64> {
-        let table: &[(&str, f64)] = match self {
-            Measured::JointResistance => &RESISTANCE_UNITS,
-            Measured::ContactConductance => &CONDUCTANCE_UNITS,
-            Measured::MacrocontactRadius => Quantity::Length.units(),
-            Measured::MaxPressure => Quantity::Pressure.units(),
-        };
-        table.iter().find(|(u, _)| *u == unit).map(|(_, s)| *s)
-    }
-
-    /// Whether the thermal command answers it (else `solve`).
-    pub fn is_thermal(self) -> bool {
-        matches!(
-            self,
-            Measured::JointResistance | Measured::ContactConductance
-        )
-    }
-
-    /// The model's value for `case`.
-    pub fn evaluate(self, case: &CaseSpec, solver: &Solver) -> Result<f64, SolveError> {
-        let missing = || SolveError::NonFinite {
-            quantity: self.name(),
-            value: f64::NAN,
-        };
-        match self {
-            Measured::JointResistance | Measured::ContactConductance => {
-                let r = match report::thermal(case, solver)? {
-                    ThermalOutcome::One(r) => *r,
-                    ThermalOutcome::Both(b) => b.full,
-                };
-                match self {
-                    Measured::JointResistance => r.resistance.map(|x| x.joint_resistance),
-                    _ => r.contact_conductance,
-                }
-                .ok_or_else(missing)
-            }
-            Measured::MacrocontactRadius | Measured::MaxPressure => {
-                let s = report::solve(case, solver)?;
-                let c = match &s {
-                    report::SolveReport::Full(f) => &f.contact,
-                    report::SolveReport::Approx(a) => &a.contact,
-                    report::SolveReport::Both(b) => &b.full.contact,
-                    report::SolveReport::Conforming(_) => return Err(missing()),
-                };
-                Ok(match self {
-                    Measured::MacrocontactRadius => c.macrocontact_radius,
-                    _ => c.max_pressure,
-                })
-            }
-        }
-    }
-}
-
-/// One measured point: the condition (SI), the measurement (SI) and its standard
-/// uncertainty if given.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-pub struct CalibrationPoint {
-    /// The condition's value, SI.
-    pub condition: f64,
-    /// The measurement, SI.
-    pub measured: f64,
-    /// Its standard uncertainty, SI.
-    pub std: Option<f64>,
-}
-
-/// A calibration's data.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CalibrationData {
-    /// The condition the points vary.
-    pub condition: Param,
-    /// What they measure.
-    pub measured: Measured,
-    /// The points, the condition increasing.
-    pub points: Vec<CalibrationPoint>,
-}
-
-impl CalibrationData {
-    /// The data of `points` measuring `measured` against `condition` (one of
-    /// [`CONDITIONS`]), each value checked: conditions finite, positive and strictly
-    /// increasing, measurements and uncertainties finite and positive; a fault names the
-    /// point (`values[i]`, `data[i]`, `std[i]` as the front ends call the arrays).
-    pub fn new(
-        condition: Param,
-        measured: Measured,
-        points: Vec<CalibrationPoint>,
-    ) -> Result<Self, ParamError> {
-        if !CONDITIONS.contains(&condition) {
-            return Err(ParamError::invalid(
-                Name::Key(Key::effective(condition)),
-                f64::NAN,
-                format!(
-                    "is not a condition a calibration varies (one of {})",
-                    CONDITIONS.map(|p| p.info().name).join(", ")
-                ),
-            ));
-        }
-        let bad = |what: &'static str, value: f64, why: &str| {
-            ParamError::invalid(Name::Other(what), value, why.to_string())
-        };
-        for (i, p) in points.iter().enumerate() {
-            let at = |why: &str| format!("(point {i}) {why}");
-            if !(p.condition.is_finite() && p.condition > 0.0) {
-                return Err(bad("values", p.condition, &at("must be finite and > 0")));
-            }
-            if !(p.measured.is_finite() && p.measured > 0.0) {
-                return Err(bad("data", p.measured, &at("must be finite and > 0")));
-            }
-            if let Some(s) = p.std {
-                if !(s.is_finite() && s > 0.0) {
-                    return Err(bad("std", s, &at("must be finite and > 0")));
-                }
-            }
-        }
-        if let Some(i) = first_not_increasing(&points) {
-            return Err(bad(
-                "values",
-                points[i].condition,
-                &format!(
-                    "(point {i}) the conditions must increase strictly (a duplicated or \
-                     out-of-order {})",
-                    condition.info().name
-                ),
-            ));
-        }
-        Ok(Self {
-            condition,
-            measured,
-            points,
-        })
-    }
-}
-
-/// The first point whose condition does not exceed the one before it.
-fn first_not_increasing(points: &[CalibrationPoint]) -> Option<usize> {
-    points
-        .windows(2)
-        .position(|w| {
-            w[1].condition.partial_cmp(&w[0].condition) != Some(std::cmp::Ordering::Greater)
-        })
-        .map(|i| i + 1)
-}
-
-/// `name [unit]` of a header.
-fn name_and_unit(header: &str) -> Option<(&str, &str)> {
-    let (name, rest) = header.split_once('[')?;
-    let unit = rest.strip_suffix(']')?;
-    Some((name.trim(), unit.trim()))
-}
-
-/// How a calibration file's `std` column is read: in the measurement's unit (its factor
-/// to SI), or relative (`std [%]`, percent of the measurement).
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum StdUnit {
-    Absolute(f64),
-    Percent,
-}
-
-/// The columns of a calibration file: the condition's (param, header, unit), the
-/// measurement's (what, header, factor) and the uncertainty's (header, unit).
-type Columns = (
-    (Param, String, String),
-    (Measured, String, f64),
-    Option<(String, StdUnit)>,
-);
-
-fn columns(headers: &[&str]) -> Result<Columns, FieldError> {
-    let mut condition = Vec::new();
-    let mut measured = Vec::new();
-    let mut std = None;
-    for &h in headers {
-        let Some((name, unit)) = name_and_unit(h) else {
-            // a column the file means but whose unit it does not say
-            let bare = h.trim();
-            if bare == "std"
-                || CONDITIONS.iter().any(|p| p.info().name == bare)
-                || Measured::ALL.iter().any(|m| m.name() == bare)
-            {
-                return Err(FieldError::new(
-                    h,
-                    format!("needs its unit in the header: {bare} [UNIT]"),
-                ));
-            }
-            continue;
-        };
-        if let Some(p) = CONDITIONS.iter().find(|p| p.info().name == name) {
-            // a unit of the condition's kind, checked on the header (a bare number would
-            // read as SI, so an empty unit is refused: say it)
-            let quantity = match p.info().kind {
-                roughcontact_core::params::Kind::Quantity(q) => q,
-                _ => Quantity::Dimensionless,
-            };
-            if unit.is_empty() || units::parse(&format!("1{unit}"), quantity).is_err() {
-                let si = Key::effective(*p).si_unit().unwrap_or("");
-                return Err(FieldError::new(
-                    h,
-                    format!(
-                        "{unit:?} is not a unit of {name} (give one in the header, e.g. {name} \
-                         [{si}])"
-                    ),
-                ));
-            }
-            condition.push((*p, h.to_string(), unit.to_string()));
-        } else if let Some(m) = Measured::ALL.iter().find(|m| m.name() == name) {
-            let scale = m.scale(unit).ok_or_else(|| {
-                FieldError::new(
-                    h,
-                    format!("{unit:?} is not a unit of {} (SI: {})", m.name(), m.unit()),
-                )
-            })?;
-            measured.push((*m, h.to_string(), scale));
-        } else if name == "std" {
-            std = Some((h.to_string(), unit.to_string()));
-        }
-    }
-    let names = |v: &[&str]| v.join(", ");
-    let condition_names: Vec<&str> = CONDITIONS.iter().map(|p| p.info().name).collect();
-    let measured_names: Vec<&str> = Measured::ALL.iter().map(|m| m.name()).collect();
-    if condition.len() != 1 {
-        return Err(FieldError::new(
-            "header",
-            format!(
-                "needs exactly one condition column, NAME [UNIT] with NAME one of {} (found {})",
-                names(&condition_names),
-                condition.len()
-            ),
-        ));
-    }
-    if measured.len() != 1 {
-        return Err(FieldError::new(
-            "header",
-            format!(
-                "needs exactly one measurement column, NAME [UNIT] with NAME one of {} (found {})",
-                names(&measured_names),
-                measured.len()
-            ),
-        ));
-    }
-    let measured = measured.remove(0);
-    // the uncertainty in the measurement's unit (any of its kind) or in percent of it
-    let std = match std {
-        None => None,
-        Some((h, unit)) if unit == "%" => Some((h, StdUnit::Percent)),
-        Some((h, unit)) => match measured.0.scale(&unit) {
-            Some(f) => Some((h, StdUnit::Absolute(f))),
-            None => {
-                return Err(FieldError::new(
-                    &h,
-                    format!(
-                        "{unit:?} is not a unit of {} (the std is the measurement's standard \
-                         uncertainty: give it in the measurement's unit, SI {}, or in %)",
-                        measured.0.name(),
-                        measured.0.unit()
-                    ),
-                ))
-            }
-        },
+/// The model's value of `measured` for `case` (`thermal` or `solve`, as the quantity is).
+pub fn evaluate(measured: Measured, case: &CaseSpec, solver: &Solver) -> Result<f64, SolveError> {
+    let missing = || SolveError::NonFinite {
+        quantity: measured.name(),
+        value: f64::NAN,
     };
-    Ok((condition.remove(0), measured, std))
-}
-
-/// Reads a calibration data file (module docs): every value checked, the line and column
-/// of what is refused named.
-pub fn read_calibration_data(text: &str) -> Result<CalibrationData, DataError> {
-    // comment lines (`#`) before the header: skipped, the lines of errors still the file's
-    let comments = text
-        .lines()
-        .take_while(|l| l.trim_start().starts_with('#'))
-        .count();
-    let body: String = text.lines().skip(comments).collect::<Vec<_>>().join("\n");
-    read_calibration_rows(&body).map_err(|e| DataError {
-        line: e.line + comments,
-        ..e
-    })
-}
-
-fn read_calibration_rows(text: &str) -> Result<CalibrationData, DataError> {
-    let rows = read_rows(text, "data", |row| {
-        let ((param, c_head, c_unit), (m, m_head, m_scale), std_head) = columns(&row.headers())?;
-        let quantity = match param.info().kind {
-            roughcontact_core::params::Kind::Quantity(q) => q,
-            _ => Quantity::Dimensionless,
-        };
-        let text = row.text(&c_head)?;
-        let condition = units::parse(&format!("{text}{c_unit}"), quantity)
-            .map_err(|e| FieldError::new(&c_head, e.to_string()))?;
-        if !(condition.is_finite() && condition > 0.0) {
-            return Err(FieldError::new(
-                &c_head,
-                format!("must be finite and > 0, got {text}"),
-            ));
-        }
-        let measured = row.measured(&m_head)? * m_scale;
-        let std = match &std_head {
-            Some((h, unit)) if row.has(h) => {
-                let x = row.number(h, false, |x| x > 0.0, "> 0 (a standard uncertainty)")?;
-                Some(match unit {
-                    StdUnit::Absolute(f) => x * f,
-                    StdUnit::Percent => x / 100.0 * measured,
-                })
+    match measured {
+        Measured::JointResistance | Measured::ContactConductance => {
+            let r = match report::thermal(case, solver)? {
+                ThermalOutcome::One(r) => *r,
+                ThermalOutcome::Both(b) => b.full,
+            };
+            match measured {
+                Measured::JointResistance => r.resistance.map(|x| x.joint_resistance),
+                _ => r.contact_conductance,
             }
-            Some((h, _)) => return Err(FieldError::new(h, "empty value".into())),
-            None => None,
-        };
-        Ok(Some((
-            param,
-            m,
-            CalibrationPoint {
-                condition,
-                measured,
-                std,
-            },
-        )))
-    })?;
-    let (condition, measured) = (rows[0].0, rows[0].1);
-    let points: Vec<CalibrationPoint> = rows.into_iter().map(|r| r.2).collect();
-    if let Some(i) = first_not_increasing(&points) {
-        return Err(DataError {
-            line: i + 2,
-            column: Some(condition.info().name.to_string()),
-            message: format!(
-                "the conditions must increase strictly down the file (a duplicated or \
-                 out-of-order {}: {} after {})",
-                condition.info().name,
-                points[i].condition,
-                points[i - 1].condition
-            ),
-        });
+            .ok_or_else(missing)
+        }
+        Measured::MacrocontactRadius | Measured::MaxPressure => {
+            let s = report::solve(case, solver)?;
+            let c = match &s {
+                report::SolveReport::Full(f) => &f.contact,
+                report::SolveReport::Approx(a) => &a.contact,
+                report::SolveReport::Both(b) => &b.full.contact,
+                report::SolveReport::Conforming(_) => return Err(missing()),
+            };
+            Ok(match measured {
+                Measured::MacrocontactRadius => c.macrocontact_radius,
+                _ => c.max_pressure,
+            })
+        }
     }
-    Ok(CalibrationData {
-        condition,
-        measured,
-        points,
-    })
 }
 
 /// How a calibration runs.
@@ -654,36 +301,6 @@ pub struct CalibrationReport {
     pub chains: Option<ChainTable>,
 }
 
-/// The sampler's chains in the inputs' own units (and the sampler's coordinates).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ChainTable {
-    /// The fitted inputs' names as case files spell them (the chains file's columns).
-    pub names: Vec<String>,
-    /// Walkers.
-    pub walkers: usize,
-    /// Steps discarded as warm-up.
-    pub warmup: usize,
-    /// Step-major rows.
-    pub rows: Vec<ChainRow>,
-}
-
-/// One walker at one step.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ChainRow {
-    /// Step (from 0).
-    pub step: usize,
-    /// Walker.
-    pub walker: usize,
-    /// The fitted inputs, SI.
-    pub x: Vec<f64>,
-    /// The sampler's unbounded coordinates (module docs of the numerics).
-    pub z: Vec<f64>,
-    /// The log posterior density in `z`.
-    pub log_p: f64,
-    /// Whether this step's proposal was accepted.
-    pub accepted: bool,
-}
-
 /// Whether the relative scatter is fitted: when asked for (`scatter=PRIOR`), or when the
 /// data give no uncertainty and no learned error stands for it.
 fn scatter_fitted(
@@ -745,280 +362,6 @@ pub fn sampler_shape(
     let keys = fits.iter().filter(|(k, _)| k.trim() != SCATTER).count();
     let dim = keys + usize::from(scatter_fitted(data, fits, options));
     (dim, walkers_of(dim, options))
-}
-
-/// The first characters of a chains file's first line; the rest is the run's
-/// fingerprint ([`chains_fingerprint`]).
-pub const CHAINS_MAGIC: &str = "# roughcontact calibrate chains v1 ";
-
-/// What identifies a calibration's chains: the case, the data, the fits, the error model,
-/// the seed and the walkers (FNV-1a of their canonical text, hex). A run with another of
-/// these cannot continue a file's chains; the step limit may differ.
-pub fn chains_fingerprint(
-    case: &CaseSpec,
-    data: &CalibrationData,
-    fits: &[(String, String)],
-    options: &CalibrationOptions,
-) -> String {
-    let mut text = case.to_toml();
-    text.push_str(&format!(
-        "\n{:?} {:?}\n",
-        data.condition.info().name,
-        data.measured.name()
-    ));
-    for p in &data.points {
-        text.push_str(&format!(
-            "{:x} {:x} {:?}\n",
-            p.condition.to_bits(),
-            p.measured.to_bits(),
-            p.std.map(f64::to_bits)
-        ));
-    }
-    for (k, v) in fits {
-        text.push_str(&format!("{k}={v}\n"));
-    }
-    let learned = match &options.model_error {
-        ErrorModel::Learned(l) => l.data.as_str(),
-        _ => "",
-    };
-    text.push_str(&format!(
-        "{} {learned} {} {:?}",
-        options.model_error.choice(),
-        options.seed,
-        options.walkers
-    ));
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{h:016x}")
-}
-
-/// The column line of a chains file for inputs `names` (keys as case files spell them).
-pub fn chains_columns(names: &[String]) -> String {
-    let mut out = String::from("step,walker");
-    for n in names {
-        out.push(',');
-        out.push_str(n);
-    }
-    for n in names {
-        out.push_str(",z_");
-        out.push_str(n);
-    }
-    out.push_str(",log_posterior,accepted\n");
-    out
-}
-
-/// Rows of a chains file (full precision: a resumed run reads back the very numbers).
-pub fn chains_rows(rows: &[ChainRow]) -> String {
-    let mut out = String::new();
-    for r in rows {
-        out.push_str(&format!("{},{}", r.step, r.walker));
-        for v in r.x.iter().chain(&r.z) {
-            out.push_str(&format!(",{v:e}"));
-        }
-        out.push_str(&format!(",{:e},{}\n", r.log_p, u8::from(r.accepted)));
-    }
-    out
-}
-
-/// The chains of a file written by the run of `fingerprint` with `dim` inputs and
-/// `walkers` walkers: its whole steps, and the bytes they take (the rest, a step cut off
-/// by an interrupted run, is to be dropped before appending). A file of another run, or
-/// anything but a cut row at its end, is refused with its line.
-pub fn read_chains(
-    text: &str,
-    fingerprint: &str,
-    names: &[String],
-    walkers: usize,
-) -> Result<(Vec<ChainRow>, usize), roughcontact_core::resume::ResumeError> {
-    let dim = names.len();
-    let expected_columns = chains_columns(names);
-    use roughcontact_core::resume::{begins_as, complete_lines, ResumeError};
-    let mut lines = text.split_inclusive('\n');
-    let first = lines.next().unwrap_or("");
-    match first.trim_end().strip_prefix(CHAINS_MAGIC.trim_end()) {
-        Some(f) if f.trim() == fingerprint => {}
-        Some(_) => {
-            return Err(ResumeError::at(
-                1,
-                "these chains are another calibration's (the case, the data, the fits, the \
-                 error model, the seed or the walkers differ): the file is left as it is",
-            ))
-        }
-        None => {
-            return Err(ResumeError::at(
-                1,
-                "not a chains file of roughcontact calibrate (the file is left as it is)",
-            ))
-        }
-    }
-    let complete = complete_lines(text, |f| {
-        f.chars()
-            .all(|c| c.is_ascii_digit() || ",.-+eE\n".contains(c))
-            || begins_as(f, "step")
-    })?;
-    let mut rows = Vec::new();
-    let mut offset = first.len();
-    let mut kept = offset;
-    for (i, line) in text[..complete].split_inclusive('\n').enumerate().skip(1) {
-        offset += line.len();
-        if i == 1 {
-            // the column line, as this calibration writes it
-            if line.trim_end() != expected_columns.trim_end() {
-                return Err(ResumeError::at(
-                    2,
-                    format!(
-                        "the column line is not this calibration's ({}): the file is left as \
-                         it is",
-                        expected_columns.trim_end()
-                    ),
-                ));
-            }
-            kept = offset;
-            continue;
-        }
-        let bad = |why: &str| ResumeError::at(i + 1, why.to_string());
-        let fields: Vec<&str> = line.trim_end().split(',').collect();
-        if fields.len() != 2 * dim + 4 {
-            return Err(bad(
-                "a row of the wrong number of columns for this calibration",
-            ));
-        }
-        let n = rows.len();
-        let int = |s: &str| {
-            s.parse::<usize>()
-                .map_err(|_| bad("step and walker must be counts"))
-        };
-        let (step, walker) = (int(fields[0])?, int(fields[1])?);
-        if (step, walker) != (n / walkers, n % walkers) {
-            return Err(bad("the rows are not the steps and walkers in order"));
-        }
-        let num = |s: &str| {
-            s.parse::<f64>()
-                .map_err(|_| bad("a value that is not a number"))
-        };
-        let values = fields[2..2 + 2 * dim]
-            .iter()
-            .map(|s| num(s))
-            .collect::<Result<Vec<f64>, _>>()?;
-        let log_p = num(fields[2 + 2 * dim])?;
-        if log_p.is_nan() || log_p == f64::INFINITY {
-            return Err(bad("a log posterior that is not a number or -inf"));
-        }
-        rows.push(ChainRow {
-            step,
-            walker,
-            x: values[..dim].to_vec(),
-            z: values[dim..].to_vec(),
-            log_p,
-            accepted: match fields[3 + 2 * dim] {
-                "1" => true,
-                "0" => false,
-                _ => return Err(bad("accepted must be 0 or 1")),
-            },
-        });
-        if rows.len() % walkers == 0 {
-            kept = offset;
-        }
-    }
-    rows.truncate(rows.len() / walkers * walkers);
-    Ok((rows, kept))
-}
-
-/// The names of the inputs a calibration fits (the chains file's columns; keys as case files
-/// spell them, `scatter` last when fitted).
-pub fn chain_names(
-    case: &CaseSpec,
-    data: &CalibrationData,
-    fits: &[(String, String)],
-    front_end: FrontEnd,
-    options: &CalibrationOptions,
-) -> Result<Vec<String>, ParamError> {
-    let (keys, given) = priors(case, fits, data.measured, front_end)?;
-    Ok(keys
-        .iter()
-        .map(|k| k.0.spelled(FrontEnd::Toml))
-        .chain(
-            (given.is_some() || scatter_fitted(data, fits, options)).then(|| SCATTER.to_string()),
-        )
-        .collect())
-}
-
-/// The rows of a resumed chains file checked against this calibration: each row's inputs
-/// are its coordinates' (to the bit: the file holds both at full precision), and the last
-/// step's log posteriors are recomputed (so an edited value cannot steer the chains).
-fn check_previous(
-    rows: &[ChainRow],
-    coords: &Coordinates,
-    walkers: usize,
-    log_p: &(dyn Fn(&[f64]) -> f64 + Sync),
-) -> Result<(), roughcontact_core::resume::ResumeError> {
-    use roughcontact_core::resume::ResumeError;
-    // the file's line of a row: the fingerprint and the columns come first
-    let line = |k: usize| k + 3;
-    for (k, r) in rows.iter().enumerate() {
-        let x = coords.values(&r.z);
-        if x.iter().zip(&r.x).any(|(a, b)| a.to_bits() != b.to_bits()) {
-            return Err(ResumeError::at(
-                line(k),
-                "its inputs are not its sampler coordinates' (an edited value?): the file is \
-                 left as it is",
-            ));
-        }
-    }
-    let last = rows.len().saturating_sub(walkers);
-    let recomputed: Vec<f64> = rows[last..].par_iter().map(|r| log_p(&r.z)).collect();
-    for (k, (r, lp)) in rows[last..].iter().zip(recomputed).enumerate() {
-        // bit for bit (an -inf included), or to the roundoff of a sum in another order
-        let same =
-            r.log_p.to_bits() == lp.to_bits() || (r.log_p - lp).abs() <= 1e-9 * lp.abs().max(1.0);
-        if !same {
-            return Err(ResumeError::at(
-                line(last + k),
-                format!(
-                    "its log posterior {:e} is not this calibration's at its coordinates \
-                     ({lp:e}): the file is left as it is",
-                    r.log_p
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// The numerics' chains of `rows` (whole steps).
-fn chains_of(rows: &[ChainRow], walkers: usize, dim: usize) -> cal::Chains {
-    cal::Chains {
-        walkers,
-        dim,
-        z: rows.iter().flat_map(|r| r.z.iter().copied()).collect(),
-        log_p: rows.iter().map(|r| r.log_p).collect(),
-        accepted: rows.iter().filter(|r| r.accepted).count(),
-        proposed: rows.len(),
-        moved: rows.iter().map(|r| r.accepted).collect(),
-    }
-}
-
-/// The rows of `chains` from step `from` on.
-fn rows_of(chains: &cal::Chains, coords: &Coordinates, from: usize) -> Vec<ChainRow> {
-    (from..chains.steps())
-        .flat_map(|s| {
-            (0..chains.walkers).map(move |w| {
-                let i = s * chains.walkers + w;
-                let z = chains.z[i * chains.dim..(i + 1) * chains.dim].to_vec();
-                ChainRow {
-                    step: s,
-                    walker: w,
-                    x: coords.values(&z),
-                    z,
-                    log_p: chains.log_p[i],
-                    accepted: chains.moved[i],
-                }
-            })
-        })
-        .collect()
 }
 
 /// The prior of the scatter from `text` (`uniform:A:B`, `normal:M:S`, `lognormal:M:S`,
@@ -1289,7 +632,7 @@ pub fn calibrate_with(
         ErrorModel::None => None,
         ErrorModel::Validation => {
             let model = case.choice::<Model>(Param::Model);
-            Some(report::model_error_stats(model)?.scatter)
+            Some(crate::study::model_error_stats(model)?.scatter)
         }
         ErrorModel::Learned(l) => Some(l.within_series),
     };
@@ -1329,7 +672,7 @@ pub fn calibrate_with(
             condition,
             points[i].condition,
         )?;
-        measured.evaluate(&c, solver)
+        evaluate(measured, &c, solver)
     };
     // the data against the model's range, before any search: every point must have an
     // answer with the fitted inputs at their priors' medians
@@ -1610,7 +953,8 @@ pub fn calibrate_with(
     // the learned error's u: the condition against the data's geometric mean
     let x_c = (points.iter().map(|p| p.condition.ln()).sum::<f64>() / points.len() as f64).exp();
     let band = |c: f64, rel: f64, measured_value: Option<f64>| -> Result<Band, SolveError> {
-        let map_value = measured.evaluate(
+        let map_value = evaluate(
+            measured,
             &case_at(case, &key_list, &map[..n_keys], condition, c)?,
             solver,
         )?;
@@ -1621,7 +965,8 @@ pub fn calibrate_with(
         } else {
             let mut values = Vec::with_capacity(draws.len() * 8);
             for x in &draws {
-                let Ok(f) = measured.evaluate(
+                let Ok(f) = evaluate(
+                    measured,
                     &case_at(case, &key_list, &x[..n_keys], condition, c)?,
                     solver,
                 ) else {

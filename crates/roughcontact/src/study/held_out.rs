@@ -27,12 +27,10 @@ use rayon::prelude::*;
 use schemars::JsonSchema;
 use serde::Serialize;
 
+use crate::case::data::{CalibrationData, CalibrationPoint, HeldOutRows, Measured};
 use crate::case::CaseSpec;
-use crate::report::calibrate::{
-    calibrate, CalibrationData, CalibrationOptions, CalibrationPoint, ErrorModel, LearnedError,
-    Measured,
-};
-use crate::report::validation::{self, ConformingDataRow, Stats, ThermalDataRow};
+use crate::study::calibrate::{self, calibrate, CalibrationOptions, ErrorModel, LearnedError};
+use crate::study::validation::Stats;
 use roughcontact_core::choices::{CalibrateOn, CalibrationError, Pooling};
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Name, Param};
@@ -57,57 +55,6 @@ pub const FITTED: Param = Param::VickersC1;
 pub const MIN_BOOTSTRAP: usize = 100;
 /// The relative step of the sensitivity's central difference in ln c1.
 const SENSITIVITY_STEP: f64 = 0.05;
-
-/// A data file a held-out validation reads: sphere-flat or flat-flat, told apart by its
-/// header (a `force_N` column or a `pressure_MPa` one).
-#[derive(Debug, Clone, PartialEq)]
-pub enum HeldOutData {
-    /// Sphere-flat joints in a vacuum.
-    SphereFlat(Vec<ThermalDataRow>),
-    /// Flat-flat joints in a vacuum.
-    FlatFlat(Vec<ConformingDataRow>),
-}
-
-impl HeldOutData {
-    /// Reads a data file's text (comment lines `#` before the header are skipped).
-    pub fn read(text: &str) -> Result<Self, validation::DataError> {
-        let header = text
-            .lines()
-            .find(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
-            .unwrap_or("");
-        let has = |c: &str| header.split(',').any(|h| h.trim().trim_matches('"') == c);
-        if has("force_N") {
-            validation::read_thermal_data(text).map(Self::SphereFlat)
-        } else if has("pressure_MPa") {
-            validation::read_conforming_data(text).map(Self::FlatFlat)
-        } else {
-            Err(validation::DataError {
-                line: 1,
-                column: None,
-                message: "neither a sphere-flat file (a force_N column) nor a flat-flat one (a \
-                          pressure_MPa column): see data/README.md"
-                    .to_string(),
-            })
-        }
-    }
-
-    /// Its rows.
-    pub fn rows(&self) -> HeldOutRows<'_> {
-        match self {
-            Self::SphereFlat(r) => HeldOutRows::SphereFlat(r),
-            Self::FlatFlat(r) => HeldOutRows::FlatFlat(r),
-        }
-    }
-}
-
-/// The rows of a data file a held-out validation runs on.
-#[derive(Debug, Clone, Copy)]
-pub enum HeldOutRows<'a> {
-    /// Sphere-flat joints in a vacuum (R_j against load).
-    SphereFlat(&'a [ThermalDataRow]),
-    /// Flat-flat joints in a vacuum (h against pressure).
-    FlatFlat(&'a [ConformingDataRow]),
-}
 
 /// How a held-out validation runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -617,7 +564,7 @@ impl Study {
             .map(|s| {
                 s.points
                     .par_iter()
-                    .map(|p| measured.evaluate(&p.case, solver))
+                    .map(|p| calibrate::evaluate(measured, &p.case, solver))
                     .collect::<Result<Vec<f64>, SolveError>>()
             })
             .collect::<Result<_, _>>()?;
@@ -636,7 +583,7 @@ impl Study {
             let mut c = p.case.clone();
             c.set(FITTED, c1)?;
             c.set(condition, condition_value)?;
-            measured.evaluate(&c, solver)
+            calibrate::evaluate(measured, &c, solver)
         };
         let sensitivity: Vec<Vec<f64>> = used
             .iter()
@@ -1003,7 +950,7 @@ pub fn model_error_of(
             let learn = |flat: bool| -> Result<LearnedError, SolveError> {
                 let solver = Solver::default();
                 let options = HeldOutOptions::default();
-                let internal = |e: validation::DataError| SolveError::NonFinite {
+                let internal = |e: crate::case::data::DataError| SolveError::NonFinite {
                     quantity: if flat {
                         "shipped_flat_flat_data"
                     } else {
@@ -1012,13 +959,15 @@ pub fn model_error_of(
                     value: e.line as f64,
                 };
                 if flat {
-                    let rows = validation::read_conforming_data(validation::CONFORMING_DATA)
-                        .map_err(internal)?;
+                    let rows =
+                        crate::case::data::read_conforming_data(crate::case::data::CONFORMING_DATA)
+                            .map_err(internal)?;
                     Study::run(HeldOutRows::FlatFlat(&rows), &options, &solver, &|| {})?
                         .learned("data/conforming-vacuum-hegazy1985.csv", &options)
                 } else {
-                    let rows = validation::read_thermal_data(validation::THERMAL_DATA)
-                        .map_err(internal)?;
+                    let rows =
+                        crate::case::data::read_thermal_data(crate::case::data::THERMAL_DATA)
+                            .map_err(internal)?;
                     Study::run(HeldOutRows::SphereFlat(&rows), &options, &solver, &|| {})?
                         .learned("data/nonconforming-vacuum-bahrami2004.csv", &options)
                 }

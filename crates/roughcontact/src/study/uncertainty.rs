@@ -9,13 +9,13 @@ use std::sync::OnceLock;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use super::Model;
 use crate::case::uncertainty::UncertaintyInputs;
 pub use crate::case::uncertainty::{
     can_vary, correlation_keys, study_from_toml, vary_key, varying_keys,
 };
 use crate::case::CaseSpec;
-use crate::report::validation;
+use crate::report::Model;
+use crate::study::validation;
 use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Kind, Name, Param};
@@ -123,13 +123,14 @@ pub fn model_error_stats(model: Model) -> Result<ModelErrorStats, SolveError> {
         _ => &FULL,
     };
     cell.get_or_init(|| {
-        let rows = validation::read_thermal_data(validation::THERMAL_DATA).map_err(|e| {
-            ParamError::Unreadable {
-                param: Name::Other("model_error"),
-                text: "the shipped thermal data".into(),
-                why: e.to_string(),
-            }
-        })?;
+        let rows =
+            crate::case::data::read_thermal_data(crate::case::data::THERMAL_DATA).map_err(|e| {
+                ParamError::Unreadable {
+                    param: Name::Other("model_error"),
+                    text: "the shipped thermal data".into(),
+                    why: e.to_string(),
+                }
+            })?;
         let v = validation::validate_thermal(
             &rows,
             "shipped",
@@ -302,8 +303,8 @@ impl UncertaintyRun {
         // a sampled temperature changes the library's k(T)
         spec.refresh_library_conductivities()?;
         let value = match self.evaluate {
-            Evaluate::Thermal => super::thermal(&spec, solver).map(serde_json::to_value),
-            Evaluate::Solve => super::solve(&spec, solver).map(serde_json::to_value),
+            Evaluate::Thermal => crate::report::thermal(&spec, solver).map(serde_json::to_value),
+            Evaluate::Solve => crate::report::solve(&spec, solver).map(serde_json::to_value),
         }?;
         value.map_err(|e| {
             ParamError::Unreadable {
@@ -562,8 +563,8 @@ impl UncertaintyRun {
             model_error: self.model_error,
             units: {
                 let all = match self.evaluate {
-                    Evaluate::Thermal => units_of::<super::ThermalOutcome>(),
-                    Evaluate::Solve => units_of::<super::SolveReport>(),
+                    Evaluate::Thermal => units_of::<crate::report::ThermalOutcome>(),
+                    Evaluate::Solve => units_of::<crate::report::SolveReport>(),
                 };
                 a.outputs
                     .keys()
