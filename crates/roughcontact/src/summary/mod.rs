@@ -1,5 +1,6 @@
 //! A command's summary as data: sections of rows, values with their units, notes. The
-//! library builds it from a result ([`Summarise`], the impls in `summary/reports.rs`); the front
+//! library builds it from a result ([`Summarise`], one impl per result type in the file of its command: `solve.rs`,
+//! `thermal.rs`, `validation.rs`, ...); the front
 //! ends render it: the CLI's text ([`Summary::render`]), the web page's sections
 //! ([`Summary::tables`]) and Python's `summary()`. Nothing reads rendered text back.
 //!
@@ -8,9 +9,18 @@
 //! otherwise.
 
 mod calibration;
-mod reports;
+mod deterministic;
+mod fit;
+mod gas;
+mod rows;
+mod solve;
+mod surface;
+mod thermal;
+mod uncertainty;
+mod validation;
 
-pub use reports::{fit, uncertainty};
+pub use fit::fit;
+pub use uncertainty::uncertainty;
 
 use std::fmt::Write as _;
 
