@@ -161,10 +161,14 @@ fn a_data_file_is_read_in_its_headers_units() {
 fn coverage(
     reps: u64,
     options: &CalibrationOptions,
-    interval: impl Fn(&roughcontact::study::calibrate::CalibrationReport) -> (f64, f64),
+    interval: impl Fn(&roughcontact::study::calibrate::CalibrationReport) -> (f64, f64) + Sync,
 ) -> f64 {
+    use rayon::prelude::*;
     let fits = vec![("vickers_c1".to_string(), "uniform:2GPa:12GPa".to_string())];
+    // the repetitions side by side (each is seeded, so the count is the same in any order):
+    // one calibration's own parallel work is too fine-grained to keep two cores busy
     let covered = (0..reps)
+        .into_par_iter()
         .filter(|&seed| {
             let data = synthetic(6.27e9, &LOADS, 0.05, 1000 + seed);
             let options = CalibrationOptions {
