@@ -3,7 +3,7 @@
 //! answer, force balance, grid convergence, the yield strength from the microhardness,
 //! and the refusals.
 
-use roughcontact::case::laws::HARDNESS_OVER_YIELD;
+use roughcontact::micro::elastoplastic::HARDNESS_OVER_YIELD;
 use roughcontact::micro::AsperityModel;
 use roughcontact::report::{self, SolveReport};
 use roughcontact::solver::{Problem, Solution, Solver, SolverConfig};
@@ -454,4 +454,28 @@ fn kogut_etsions_fit_is_one_more_value_with_the_same_limits() {
         }
         _ => panic!("the full model"),
     }
+}
+
+/// Tabor's ratio is defined once, in the model crate's elastic-plastic law; the texts of
+/// the vocabulary crate below it (the yield strength's help, the note of a yield strength
+/// from the microhardness), which cannot name the constant, say its value.
+#[test]
+fn the_texts_say_the_one_hardness_to_yield_ratio() {
+    use roughcontact::diagnostics::Diagnostic;
+    use roughcontact::params::FrontEnd;
+    let help = Param::YieldStrength.info().help;
+    assert!(
+        help.contains(&format!("S_y = H/{HARDNESS_OVER_YIELD} ")),
+        "{help}"
+    );
+    let note = Diagnostic::YieldFromHardness {
+        yield_strength: 1e9,
+        hardness: HARDNESS_OVER_YIELD * 1e9,
+    }
+    .message()
+    .render(FrontEnd::Toml);
+    assert!(
+        note.contains(&format!("S_y = H*/{HARDNESS_OVER_YIELD} = 1.0000 GPa")),
+        "{note}"
+    );
 }

@@ -199,7 +199,7 @@ impl Summit {
                 1.295 * (0.736 * poisson).exp(),
                 0.14 * (23.0 * yield_strength / modulus).exp(),
             ),
-            Fit::KogutEtsion => (KE_HARDNESS_OVER_YIELD * (0.454 + 0.41 * poisson), 0.0),
+            Fit::KogutEtsion => (HARDNESS_OVER_YIELD * (0.454 + 0.41 * poisson), 0.0),
         };
         let q = PI * c * yield_strength / (2.0 * modulus);
         let critical_interference = q * q * summit_radius;
@@ -315,8 +315,33 @@ impl Summit {
     }
 }
 
-/// Tabor's `H = 2.8 S_y`, as Kogut and Etsion take it.
-const KE_HARDNESS_OVER_YIELD: f64 = 2.8;
+/// Tabor's ratio of the hardness to the yield strength, `H = 2.8 S_y`, as Kogut and
+/// Etsion take it; the case resolution takes a yield strength nobody gave from the
+/// microhardness by it too ([`yield_from_hardness`]).
+pub const HARDNESS_OVER_YIELD: f64 = 2.8;
+
+/// The yield strength `S_y = H / 2.8` (Pa) of a microhardness `H` (Pa).
+pub fn yield_from_hardness(hardness: f64) -> f64 {
+    hardness / HARDNESS_OVER_YIELD
+}
+
+/// Poisson's ratio when none is given.
+pub const DEFAULT_POISSON: f64 = 0.3;
+
+/// Poisson's ratio of the softer body, from each body's ratio `nu` and Young's modulus
+/// `e` where given: the body with the lower modulus when both ratios and both moduli are
+/// given, else the first ratio given, else [`DEFAULT_POISSON`].
+pub fn softer_body_poisson(nu: [Option<f64>; 2], e: [Option<f64>; 2]) -> f64 {
+    match nu {
+        [Some(a), Some(b)] => match e {
+            [Some(e1), Some(e2)] if e2 < e1 => b,
+            _ => a,
+        },
+        [Some(a), None] => a,
+        [None, Some(b)] => b,
+        [None, None] => DEFAULT_POISSON,
+    }
+}
 
 /// Kogut and Etsion's `P / P_c` beyond the elastic limit (`C = 2.8 K`): `1.03 w^1.425` to
 /// `w = 6`, `1.40 w^1.263` to 110, `P = H A` (`A = 2 pi beta omega`) beyond, which is
@@ -327,7 +352,7 @@ fn ke_load_ratio(w: f64, c: f64) -> f64 {
     } else if w <= FULLY_PLASTIC {
         1.40 * w.powf(1.263)
     } else {
-        3.0 * KE_HARDNESS_OVER_YIELD / c * w
+        3.0 * HARDNESS_OVER_YIELD / c * w
     }
 }
 

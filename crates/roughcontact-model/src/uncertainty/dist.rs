@@ -202,11 +202,29 @@ impl Distribution {
     /// * `normal:P%`, `lognormal:P%` (about `base`, standard deviation P % of it),
     ///   `uniform:P%` and `triangular:P%` (`base` +- P %, the mode at `base`).
     pub fn parse(key: Key, text: &str, base: Option<f64>) -> Result<Self, ParamError> {
-        let name = Name::Key(key);
         let quantity = match key.param.info().kind {
             Kind::Quantity(q) => q,
             _ => Quantity::Length,
         };
+        Self::parse_as(Name::Key(key), Some(quantity), text, base)
+    }
+
+    /// A distribution of a relative quantity that is no parameter (a calibration's fitted
+    /// scatter), in the grammar of [`Distribution::parse`]; its numbers are fractions,
+    /// written as numbers or as `P%` (`uniform:0.5%:100%` is `uniform:0.005:1`), and a
+    /// relative spread has no base to be taken about.
+    pub fn parse_fraction(name: Name, text: &str) -> Result<Self, ParamError> {
+        Self::parse_as(name, None, text, None)
+    }
+
+    /// The grammar of [`Distribution::parse`], its numbers read in `quantity` (`None`: a
+    /// fraction, `P%` allowed).
+    fn parse_as(
+        name: Name,
+        quantity: Option<Quantity>,
+        text: &str,
+        base: Option<f64>,
+    ) -> Result<Self, ParamError> {
         let unreadable = |why: String| ParamError::Unreadable {
             param: name,
             text: text.to_string(),
@@ -214,7 +232,18 @@ impl Distribution {
         };
         let fields: Vec<&str> = text.trim().split(':').map(str::trim).collect();
         let number = |t: &str| -> Result<f64, ParamError> {
-            units::parse(t, quantity).map_err(|e| unreadable(e.reason().to_string()))
+            match quantity {
+                Some(q) => units::parse(t, q).map_err(|e| unreadable(e.reason().to_string())),
+                None => {
+                    let (digits, scale) = match t.strip_suffix('%') {
+                        Some(p) => (p.trim(), 0.01),
+                        None => (t, 1.0),
+                    };
+                    units::parse(digits, Quantity::Dimensionless)
+                        .map(|v| v * scale)
+                        .map_err(|e| unreadable(e.reason().to_string()))
+                }
+            }
         };
         let percent = |t: &str| -> Option<Result<f64, ParamError>> {
             let p = t.strip_suffix('%')?;
@@ -228,6 +257,13 @@ impl Distribution {
             )
         };
         let base_value = || -> Result<f64, ParamError> {
+            if quantity.is_none() {
+                return Err(unreadable(
+                    "a fraction's distribution takes its numbers (uniform:0.5%:100%, \
+                     normal:0.1:0.02, ...), not a spread about a value"
+                        .into(),
+                ));
+            }
             base.filter(|b| b.is_finite()).ok_or_else(|| {
                 ParamError::missing(
                     name,
@@ -560,6 +596,32 @@ impl Truncated {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_fraction_reads_in_the_same_grammar_with_percentages_as_numbers() {
+        let name = Name::Other("scatter");
+        let u = Distribution::parse_fraction(name, "uniform:0.5%:100%").unwrap();
+        assert_eq!(u, Distribution::uniform(name, 0.005, 1.0).unwrap());
+        let l = Distribution::parse_fraction(name, "lognormal:0.1:0.03").unwrap();
+        assert_eq!(l, Distribution::lognormal(name, 0.1, 0.03).unwrap());
+        // a standard deviation as P% is of the mean, as for every other distribution
+        let n = Distribution::parse_fraction(name, "normal:10%:5%").unwrap();
+        assert_eq!(n, Distribution::normal(name, 0.1, 0.1 * 0.05).unwrap());
+        let t = Distribution::parse_fraction(name, "triangular:1%:5%:20%").unwrap();
+        assert_eq!(t, Distribution::triangular(name, 0.01, 0.05, 0.2).unwrap());
+        for bad in [
+            "uniform:5%",
+            "5%",
+            "uniform:1mm:2mm",
+            "beta:1:2",
+            "uniform:a:b",
+        ] {
+            let e = Distribution::parse_fraction(name, bad)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("scatter"), "{bad}: {e}");
+        }
+    }
     use roughcontact_core::params::Param;
 
     fn key(p: Param) -> Key {

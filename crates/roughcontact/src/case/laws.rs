@@ -15,7 +15,10 @@ use roughcontact_core::message::Message;
 use roughcontact_core::params::{Choice as _, Param};
 use roughcontact_model::conforming::{Conforming, ConformingState};
 use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::micro::elastoplastic::{ElastoplasticLaw, Fit};
+use roughcontact_model::micro::elastoplastic::{
+    softer_body_poisson, yield_from_hardness, ElastoplasticLaw, Fit, DEFAULT_POISSON,
+    HARDNESS_OVER_YIELD,
+};
 use roughcontact_model::micro::AsperityModel;
 use roughcontact_model::micro::MicrocontactLaw;
 use roughcontact_model::solver::Problem;
@@ -35,24 +38,73 @@ pub struct FlatJoint<'a> {
     pub summits: Option<&'a dyn MicrocontactLaw>,
 }
 
-/// What the library knows of one microcontact law.
-pub trait Law: Sync {
+/// What a law is and can do beyond the full model, as data: one constant per law, read
+/// by the case resolution, the reports, the studies and the summaries (none of them
+/// matches on [`AsperityModel`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Capabilities {
     /// Its value of `asperity_model`.
-    fn model(&self) -> AsperityModel;
-
+    pub model: AsperityModel,
     /// Its name as a person reads it in a summary ("elastic (Greenwood-Tripp)").
-    fn label(&self) -> &'static str;
+    pub label: &'static str,
+    /// Whether [`Law::inputs`] names more than one thing ("belong", not "belongs").
+    pub inputs_plural: bool,
+    /// Whether a slope estimated by Lambert's correlation is noted (it sets the plastic
+    /// law's microhardness and its pressure).
+    pub notes_lambert_slope: bool,
+    /// Whether the approximate model's correlations (Eqs. 24, 26) are for this law.
+    pub has_correlations: bool,
+    /// Whether the thermal model of a curved contact takes this law's microcontacts.
+    pub has_curved_thermal: bool,
+    /// Whether the law's microcontacts are summits of a radius and a density
+    /// ([`Param::SummitRadius`], [`Param::SummitDensity`]).
+    pub takes_summits: bool,
+    /// Whether the law takes a microhardness (its own or to derive another input from).
+    pub takes_hardness: bool,
+    /// The other laws whose inputs this law also takes (then they are not refused under
+    /// it).
+    pub takes_inputs_of: &'static [AsperityModel],
+    /// Whether a flat-flat joint's mechanics are this law's.
+    pub has_flat_mechanics: bool,
+    /// Whether a flat-flat joint's mechanics are this law's summits ([`Law::flat_summits`]).
+    pub has_flat_summits: bool,
+    /// Whether the validations can run it on the shipped measurements, whose rows give
+    /// sigma, m and the microhardness but no summits (its summits then from sigma and m).
+    pub validates: bool,
+}
+
+/// A law that can do nothing beyond the full model (the fields a law's constant leaves).
+const NOTHING: Capabilities = Capabilities {
+    model: AsperityModel::Plastic,
+    label: "",
+    inputs_plural: false,
+    notes_lambert_slope: false,
+    has_correlations: false,
+    has_curved_thermal: false,
+    takes_summits: false,
+    takes_hardness: false,
+    takes_inputs_of: &[],
+    has_flat_mechanics: false,
+    has_flat_summits: false,
+    validates: false,
+};
+
+/// What the library knows of one microcontact law: its capabilities as data, its inputs
+/// and how its problem is built from a case.
+pub trait Law: Sync {
+    /// What the law is and can do, as data ([`Capabilities`]).
+    fn capabilities(&self) -> &'static Capabilities;
+
+    /// Its value of `asperity_model`.
+    fn model(&self) -> AsperityModel {
+        self.capabilities().model
+    }
 
     /// Whether the case gives this law's own inputs (then another law refuses the case).
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError>;
 
     /// Its inputs, for messages ("the microhardness", "summit_radius and summit_density").
     fn inputs(&self) -> Message;
-
-    /// Whether [`Law::inputs`] names more than one thing ("belong", not "belongs").
-    fn inputs_plural(&self) -> bool {
-        false
-    }
 
     /// The full model's problem for the case (another law's inputs already refused).
     fn problem(
@@ -83,48 +135,6 @@ pub trait Law: Sync {
         Vec::new()
     }
 
-    /// Whether a slope estimated by Lambert's correlation is noted (it sets the plastic
-    /// law's microhardness and its pressure).
-    fn notes_lambert_slope(&self) -> bool {
-        false
-    }
-
-    /// Whether the approximate model's correlations (Eqs. 24, 26) are for this law.
-    fn has_correlations(&self) -> bool {
-        false
-    }
-
-    /// Whether the thermal model of a curved contact takes this law's microcontacts.
-    fn has_curved_thermal(&self) -> bool {
-        false
-    }
-
-    /// Whether the law's microcontacts are summits of a radius and a density
-    /// ([`Param::SummitRadius`], [`Param::SummitDensity`]).
-    fn takes_summits(&self) -> bool {
-        false
-    }
-
-    /// Whether the law takes a microhardness (its own or to derive another input from).
-    fn takes_hardness(&self) -> bool {
-        false
-    }
-
-    /// Whether this law also takes `other`'s inputs (then they are not refused under it).
-    fn takes_inputs_of(&self, _other: AsperityModel) -> bool {
-        false
-    }
-
-    /// Whether a flat-flat joint's mechanics are this law's.
-    fn has_flat_mechanics(&self) -> bool {
-        false
-    }
-
-    /// Whether a flat-flat joint's mechanics are this law's summits ([`Law::flat_summits`]).
-    fn has_flat_summits(&self) -> bool {
-        false
-    }
-
     /// The summits of a flat-flat joint whose mechanics are this law's own (a law of
     /// summits on Greenwood-Williamson statistics); `None`: the joint is solved with the
     /// plastic mechanics (CMY).
@@ -151,12 +161,21 @@ pub trait Law: Sync {
 /// The plastic microcontacts of the paper (Cooper-Mikic-Yovanovich).
 struct Plastic;
 
+const PLASTIC: Capabilities = Capabilities {
+    model: AsperityModel::Plastic,
+    label: "plastic (Cooper-Mikic-Yovanovich)",
+    notes_lambert_slope: true,
+    has_correlations: true,
+    has_curved_thermal: true,
+    takes_hardness: true,
+    has_flat_mechanics: true,
+    validates: true,
+    ..NOTHING
+};
+
 impl Law for Plastic {
-    fn model(&self) -> AsperityModel {
-        AsperityModel::Plastic
-    }
-    fn label(&self) -> &'static str {
-        "plastic (Cooper-Mikic-Yovanovich)"
+    fn capabilities(&self) -> &'static Capabilities {
+        &PLASTIC
     }
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
         Ok(case.microhardness()?.is_some())
@@ -177,21 +196,6 @@ impl Law for Plastic {
     }
     fn reported_hardness(&self, case: &CaseSpec) -> Result<Option<Microhardness>, ParamError> {
         case.microhardness()
-    }
-    fn notes_lambert_slope(&self) -> bool {
-        true
-    }
-    fn takes_hardness(&self) -> bool {
-        true
-    }
-    fn has_correlations(&self) -> bool {
-        true
-    }
-    fn has_curved_thermal(&self) -> bool {
-        true
-    }
-    fn has_flat_mechanics(&self) -> bool {
-        true
     }
     fn flat_conductance(
         &self,
@@ -219,12 +223,18 @@ fn summits(case: &CaseSpec, who: &str) -> Result<(f64, f64), ParamError> {
 /// Elastic Hertzian summits (Greenwood-Williamson statistics; Greenwood and Tripp).
 struct Elastic;
 
+const ELASTIC: Capabilities = Capabilities {
+    model: AsperityModel::Elastic,
+    label: "elastic (Greenwood-Tripp)",
+    inputs_plural: true,
+    has_curved_thermal: true,
+    takes_summits: true,
+    ..NOTHING
+};
+
 impl Law for Elastic {
-    fn model(&self) -> AsperityModel {
-        AsperityModel::Elastic
-    }
-    fn label(&self) -> &'static str {
-        "elastic (Greenwood-Tripp)"
+    fn capabilities(&self) -> &'static Capabilities {
+        &ELASTIC
     }
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
         Ok(case.number(Param::SummitRadius).is_some()
@@ -235,12 +245,6 @@ impl Law for Elastic {
             .n(Param::SummitRadius)
             .t(" and ")
             .n(Param::SummitDensity)
-    }
-    fn inputs_plural(&self) -> bool {
-        true
-    }
-    fn takes_summits(&self) -> bool {
-        true
     }
     fn problem(
         &self,
@@ -253,9 +257,6 @@ impl Law for Elastic {
         }
         let (beta, eta) = summits(case, "the elastic model")?;
         Problem::elastic(contact, load, beta, eta)
-    }
-    fn has_curved_thermal(&self) -> bool {
-        true
     }
     fn greenwood_tripp_mu(&self, case: &CaseSpec, contact: &EquivalentContact) -> Option<f64> {
         match (
@@ -302,12 +303,6 @@ impl Law for Elastic {
 /// given or from the microhardness.
 struct Elastoplastic(Fit);
 
-/// Tabor's ratio of the hardness to the yield strength (Kogut and Etsion's own relation).
-pub const HARDNESS_OVER_YIELD: f64 = 2.8;
-
-/// Poisson's ratio when none is given.
-pub const DEFAULT_POISSON: f64 = 0.3;
-
 impl Elastoplastic {
     /// `S_y`: given, or `H / 2.8` with the microhardness at the diagonal `sigma/m` (the
     /// compact thermal model's effective microhardness `H*`; a constant one as is).
@@ -325,21 +320,24 @@ impl Elastoplastic {
                 Param::YieldStrength,
                 Message::text("the elastoplastic model needs the yield strength (")
                     .n(Param::YieldStrength)
-                    .t(") or the microhardness (S_y = H/2.8)"),
+                    .t(format!(
+                        ") or the microhardness (S_y = H/{HARDNESS_OVER_YIELD})"
+                    )),
             )
         })?;
-        let s_y = roughcontact_model::thermal::effective_microhardness(&h, roughness, slope)
-            / HARDNESS_OVER_YIELD;
+        let s_y = yield_from_hardness(roughcontact_model::thermal::effective_microhardness(
+            &h, roughness, slope,
+        ));
         // a smooth surface has no diagonal sigma/m to take the microhardness at: say so, by
         // the input that makes it, not by the yield strength nobody gave
         if !(s_y.is_finite() && s_y > 0.0) {
             return Err(ParamError::invalid(
                 Param::Roughness,
                 roughness,
-                Message::text(
-                    "leaves no yield strength from the microhardness (S_y = H*/2.8 at the \
-                     diagonal sigma/m): give ",
-                )
+                Message::text(format!(
+                    "leaves no yield strength from the microhardness (S_y = \
+                     H*/{HARDNESS_OVER_YIELD} at the diagonal sigma/m): give ",
+                ))
                 .n(Param::YieldStrength)
                 .t(", or no summits for the smooth (Hertz) answer"),
             ));
@@ -369,8 +367,8 @@ impl Elastoplastic {
                     source,
                     case.number(source).unwrap_or(f64::NAN),
                     Message::text(format!(
-                        "gives the yield strength S_y = H*/2.8 = {value:.4e} Pa (none given), \
-                         which "
+                        "gives the yield strength S_y = H*/{HARDNESS_OVER_YIELD} = {value:.4e} \
+                         Pa (none given), which "
                     ))
                     .then(rule),
                 )
@@ -379,35 +377,49 @@ impl Elastoplastic {
         }
     }
 
-    /// Poisson's ratio of the softer body: of the body with the lower Young's modulus when
-    /// both are given, the one given, else 0.3.
+    /// Poisson's ratio of the softer body ([`softer_body_poisson`]).
     fn poisson(&self, case: &CaseSpec) -> f64 {
         use roughcontact_core::params::Body;
-        let nu = |b| case.body_number(Param::Poisson, b);
-        let e = |b| case.body_number(Param::Modulus, b);
-        match (nu(Body::One), nu(Body::Two)) {
-            (Some(a), Some(b)) => match (e(Body::One), e(Body::Two)) {
-                (Some(e1), Some(e2)) if e2 < e1 => b,
-                _ => a,
-            },
-            (Some(a), None) => a,
-            (None, Some(b)) => b,
-            (None, None) => DEFAULT_POISSON,
-        }
+        let nu = Body::BOTH.map(|b| case.body_number(Param::Poisson, b));
+        let e = Body::BOTH.map(|b| case.body_number(Param::Modulus, b));
+        softer_body_poisson(nu, e)
     }
 }
 
+/// The elastic-plastic fits: the microhardness (S_y from it), the summits, and the other
+/// fit's yield strength are theirs too.
+const JACKSON_GREEN: Capabilities = Capabilities {
+    model: AsperityModel::Elastoplastic,
+    label: "elastic-plastic (Jackson-Green)",
+    has_curved_thermal: true,
+    takes_summits: true,
+    takes_hardness: true,
+    takes_inputs_of: &[
+        AsperityModel::Plastic,
+        AsperityModel::Elastic,
+        AsperityModel::KogutEtsion,
+    ],
+    has_flat_mechanics: true,
+    has_flat_summits: true,
+    validates: true,
+    ..NOTHING
+};
+const KOGUT_ETSION: Capabilities = Capabilities {
+    model: AsperityModel::KogutEtsion,
+    label: "elastic-plastic (Kogut-Etsion)",
+    takes_inputs_of: &[
+        AsperityModel::Plastic,
+        AsperityModel::Elastic,
+        AsperityModel::Elastoplastic,
+    ],
+    ..JACKSON_GREEN
+};
+
 impl Law for Elastoplastic {
-    fn model(&self) -> AsperityModel {
+    fn capabilities(&self) -> &'static Capabilities {
         match self.0 {
-            Fit::JacksonGreen => AsperityModel::Elastoplastic,
-            Fit::KogutEtsion => AsperityModel::KogutEtsion,
-        }
-    }
-    fn label(&self) -> &'static str {
-        match self.0 {
-            Fit::JacksonGreen => "elastic-plastic (Jackson-Green)",
-            Fit::KogutEtsion => "elastic-plastic (Kogut-Etsion)",
+            Fit::JacksonGreen => &JACKSON_GREEN,
+            Fit::KogutEtsion => &KOGUT_ETSION,
         }
     }
     fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
@@ -415,16 +427,6 @@ impl Law for Elastoplastic {
     }
     fn inputs(&self) -> Message {
         Message::default().n(Param::YieldStrength)
-    }
-    fn takes_inputs_of(&self, other: AsperityModel) -> bool {
-        // the microhardness (S_y from it), the summits, and the other fit's yield strength
-        other != self.model()
-    }
-    fn takes_summits(&self) -> bool {
-        true
-    }
-    fn takes_hardness(&self) -> bool {
-        true
     }
     fn problem(
         &self,
@@ -476,15 +478,6 @@ impl Law for Elastoplastic {
     }
     fn greenwood_tripp_mu(&self, case: &CaseSpec, contact: &EquivalentContact) -> Option<f64> {
         Elastic.greenwood_tripp_mu(case, contact)
-    }
-    fn has_curved_thermal(&self) -> bool {
-        true
-    }
-    fn has_flat_mechanics(&self) -> bool {
-        true
-    }
-    fn has_flat_summits(&self) -> bool {
-        true
     }
     fn flat_summits(
         &self,
@@ -571,12 +564,11 @@ impl CaseSpec {
     /// the microhardness`.
     pub fn refuse_other_laws(&self, model: AsperityModel) -> Result<(), ParamError> {
         let this = law(model);
-        for other in LAWS
-            .iter()
-            .filter(|l| l.model() != model && !this.takes_inputs_of(l.model()))
-        {
+        for other in LAWS.iter().filter(|l| {
+            l.model() != model && !this.capabilities().takes_inputs_of.contains(&l.model())
+        }) {
             if other.given(self)? {
-                let verb = if other.inputs_plural() {
+                let verb = if other.capabilities().inputs_plural {
                     " belong to the "
                 } else {
                     " belongs to the "
@@ -608,5 +600,9 @@ mod tests {
             assert_eq!(law(m).model(), m);
         }
         assert_eq!(LAWS.len(), values.len());
+        // a law never takes its own inputs "of another"
+        for l in LAWS {
+            assert!(!l.capabilities().takes_inputs_of.contains(&l.model()));
+        }
     }
 }

@@ -145,7 +145,7 @@ impl CaseSpec {
     /// `summit_sampling` note says they depend on the sampling interval.
     fn summits_from_traces(&mut self) {
         if self.measured.is_empty()
-            || !self.law().takes_summits()
+            || !self.law().capabilities().takes_summits
             || [Param::SummitRadius, Param::SummitDensity]
                 .iter()
                 .any(|p| self.contains(Key::effective(*p)))

@@ -147,7 +147,7 @@ impl CaseSpec {
         &self,
         environment: Option<&Environment>,
     ) -> Result<(Conductivity, ThermalJoint), SolveError> {
-        if !self.law().has_curved_thermal() {
+        if !self.law().capabilities().has_curved_thermal {
             return Err(SolveError::Param(ParamError::conflict(
                 roughcontact_core::message::Message::text(
                     "the thermal model of a curved contact is built on plastic microcontacts (CMY): ",
@@ -164,7 +164,7 @@ impl CaseSpec {
         let contact = self.contact(true)?;
         let load = self.load()?;
         // the plastic law needs the microhardness; the summits' laws take it if given
-        let hardness = if self.law().has_correlations() {
+        let hardness = if self.law().capabilities().has_correlations {
             Some(self.required_microhardness()?)
         } else {
             self.microhardness()?

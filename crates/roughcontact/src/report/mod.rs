@@ -113,7 +113,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
     let contact = problem.contact().clone();
     let mut diagnostics: Diagnostics = s.notes.iter().cloned().collect();
     diagnostics.extend(law.notes(case, contact.roughness(), contact.slope()));
-    if law.notes_lambert_slope()
+    if law.capabilities().notes_lambert_slope
         && contact.roughness() > 0.0
         && contact.slope_source() == SlopeSource::Lambert
     {
@@ -215,7 +215,7 @@ pub fn solve_approx(case: &CaseSpec) -> Result<ApproxReport, SolveError> {
 }
 
 fn solve_approx_unchecked(case: &CaseSpec) -> Result<ApproxReport, SolveError> {
-    if !case.law().has_correlations() {
+    if !case.law().capabilities().has_correlations {
         return Err(SolveError::Param(roughcontact_core::ParamError::conflict(
             roughcontact_core::message::Message::text(
                 "the approximate model's correlations are for plastic asperities: use ",
@@ -650,7 +650,7 @@ pub fn solve_flat(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
 }
 
 fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
-    if !case.law().has_flat_mechanics() {
+    if !case.law().capabilities().has_flat_mechanics {
         return Err(SolveError::Param(roughcontact_core::ParamError::conflict(
             roughcontact_core::message::Message::text("the mechanics of a flat-flat joint are those of plastic microcontacts (CMY); for elastic asperities ")
                 .set(Param::AsperityModel, roughcontact_core::params::Choice::name(case.asperity_model()))

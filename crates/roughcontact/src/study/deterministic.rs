@@ -302,7 +302,7 @@ pub fn deterministic_observed(
     full_case.set_choice(Param::Model, crate::report::Model::Full)?;
     full_case.remove(Param::VickersC1);
     full_case.remove(Param::VickersC2);
-    if law.takes_hardness() {
+    if law.capabilities().takes_hardness {
         full_case.set(Param::Hardness, hardness)?;
     } else {
         full_case.remove(Param::Hardness);
@@ -311,7 +311,7 @@ pub fn deterministic_observed(
     realised.set(Param::Slope, slope_est.mean)?;
     let summits_given =
         case.number(Param::SummitRadius).is_some() || case.number(Param::SummitDensity).is_some();
-    if let (true, false, Some(q)) = (law.takes_summits(), summits_given, spectrum) {
+    if let (true, false, Some(q)) = (law.capabilities().takes_summits, summits_given, spectrum) {
         let (r2, r4) = roughcontact_model::bem::surface::profile_moment_ratios(
             spec.grid,
             pixel,

@@ -176,7 +176,7 @@ fn with_law(
     law: AsperityModel,
 ) -> Result<Option<CaseSpec>, roughcontact_core::ParamError> {
     check_validation_law(law)?;
-    if law == AsperityModel::Plastic {
+    if law == AsperityModel::default() {
         return Ok(None);
     }
     let mut case = case.clone();
@@ -198,24 +198,36 @@ fn with_law(
 }
 
 /// Whether `law` can stand beside the plastic law in a validation (its inputs from a row's
-/// sigma, m and microhardness): the elastic-plastic summits. The elastic law is refused:
-/// its flat-flat conductance is Mikic's correlation (the conforming validation's rows
-/// report it beside CMY's in `thermal`), and its summits have no microhardness to take.
+/// sigma, m and microhardness): a law whose [`Capabilities::validates`] says so (the
+/// elastic-plastic summits). The elastic law is refused: its flat-flat conductance is
+/// Mikic's correlation (the conforming validation's rows report it beside CMY's in
+/// `thermal`), and its summits have no microhardness to take.
+///
+/// [`Capabilities::validates`]: crate::case::laws::Capabilities::validates
 pub fn check_validation_law(law: AsperityModel) -> Result<(), roughcontact_core::ParamError> {
-    match law {
-        AsperityModel::Plastic | AsperityModel::Elastoplastic | AsperityModel::KogutEtsion => {
-            Ok(())
-        }
-        _ => Err(roughcontact_core::ParamError::conflict(
-            roughcontact_core::message::Message::text("a validation takes ")
-                .set(Param::AsperityModel, "plastic")
-                .t(" or ")
-                .set(Param::AsperityModel, "elastoplastic")
-                .t(" (or ")
-                .set(Param::AsperityModel, "kogut_etsion")
-                .t("): the elastic summits take no microhardness, and the rows give no summits"),
-        )),
+    use crate::case::laws::{self, LAWS};
+    if laws::law(law).capabilities().validates {
+        return Ok(());
     }
+    // "a validation takes A or B (or C, ...)": the laws that validate, from the registry
+    let mut takes = roughcontact_core::message::Message::text("a validation takes ");
+    let validating = LAWS.iter().filter(|l| l.capabilities().validates);
+    for (i, l) in validating.enumerate() {
+        takes = match i {
+            0 => takes,
+            1 => takes.t(" or "),
+            2 => takes.t(" (or "),
+            _ => takes.t(", or "),
+        }
+        .then(laws::setting(l.model()));
+    }
+    if LAWS.iter().filter(|l| l.capabilities().validates).count() > 2 {
+        takes = takes.t(")");
+    }
+    Err(roughcontact_core::ParamError::conflict(takes.t(format!(
+        ": the {} summits take no microhardness, and the rows give no summits",
+        roughcontact_core::params::Choice::name(law)
+    ))))
 }
 
 /// Evaluates every row with the compact model (`thermal`, model approx) and the
@@ -289,7 +301,7 @@ pub fn validate_thermal(
                 .filter_map(|p| p.full.map(|f| f / p.measured - 1.0))
                 .collect::<Vec<_>>(),
         ),
-        law: (law != AsperityModel::Plastic).then(|| {
+        law: (law != AsperityModel::default()).then(|| {
             Stats::of(
                 &pts.iter()
                     .filter_map(|p| p.law.map(|f| f / p.measured - 1.0))
@@ -491,7 +503,7 @@ pub fn validate_conforming(
         specimens: implicit.specimens,
         explicit: variant(&points, |p| p.explicit),
         asperity_model: law,
-        law: (law != AsperityModel::Plastic)
+        law: (law != AsperityModel::default())
             .then(|| variant(&points, |p| p.law.unwrap_or(f64::NAN))),
         points,
     })

@@ -1,4 +1,5 @@
-//! Rows that several commands' summaries share: where inputs came from, the alpha and tau row, a macrocontact's rows, the regimes.
+//! Rows that several commands' summaries share: where inputs came from, the alpha and
+//! tau row, a macrocontact's rows, the regimes.
 
 use crate::report::Macrocontact;
 use roughcontact_core::diagnostics::Diagnostics;
@@ -6,7 +7,6 @@ use roughcontact_core::diagnostics::Diagnostics;
 use super::{length, pressure, significant, Table};
 
 /// Where inputs came from: measured surfaces and library values, one row per body each.
-
 pub(super) fn origin_rows(t: &mut Table, origins: &crate::report::InputOrigins) {
     measured_rows(t, &origins.surfaces);
     library_rows(t, &origins.materials);

@@ -123,7 +123,9 @@ pub(super) fn full_table(s: &FullReport) -> Table {
             "asperities",
             format!(
                 "{}, alpha = {}, mu = {}",
-                crate::case::laws::law(s.asperity_model).label(),
+                crate::case::laws::law(s.asperity_model)
+                    .capabilities()
+                    .label,
                 significant(g.alpha, 5),
                 significant(g.mu, 5)
             ),

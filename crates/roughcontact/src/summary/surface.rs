@@ -1,4 +1,5 @@
-//! The `surface` command's summaries (a trace's, a height map's) and the `materials` listing's.
+//! The `surface` command's summaries (a trace's, a height map's) and the `materials`
+//! listing's.
 
 use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_core::message::Message;

@@ -1,4 +1,5 @@
-//! The `thermal` and `compare` commands' summaries: the resistance network's table, a conforming joint's, the two models' difference.
+//! The `thermal` and `compare` commands' summaries: the resistance network's table, a
+//! conforming joint's, the two models' difference.
 
 use crate::report::{
     CompareReport, ConformingReport, Mechanics, Model, ThermalOutcome, ThermalReport,
@@ -15,7 +16,9 @@ use super::solve::{approx_table, full_table};
 fn resistance_table(r: &ThermalReport) -> Table {
     let title = match (&r.mechanics, r.model) {
         (Mechanics::Conforming(c), _)
-            if crate::case::laws::law(c.asperity_model).has_flat_summits() =>
+            if crate::case::laws::law(c.asperity_model)
+                .capabilities()
+                .has_flat_summits =>
         {
             "Thermal contact resistance ({}), flat-flat joint (the law's summits)"
         }
@@ -145,11 +148,11 @@ pub(super) fn conforming_table(c: &ConformingReport) -> Table {
     let i = &c.input;
     let s = &c.state;
     let own = crate::case::laws::law(c.asperity_model);
-    let summits = own.has_flat_summits();
+    let summits = own.capabilities().has_flat_summits;
     let mut t = if summits {
         Table::new(format!(
             "Flat-flat rough joint, {} summits (Greenwood-Williamson)",
-            own.label()
+            own.capabilities().label
         ))
     } else {
         Table::new("Flat-flat rough joint, conforming model (CMY, Bahrami et al. 2004, Eq. 2)")

@@ -9,7 +9,7 @@ use super::{Columns, Section, Summarise, Summary, Table};
 fn validation_law(model: roughcontact_model::micro::AsperityModel, what: &str) -> Section {
     Section::text(format!(
         "law = {what}{} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
-        crate::case::laws::law(model).label(),
+        crate::case::laws::law(model).capabilities().label,
         roughcontact_model::surface::SUMMIT_PRODUCT
     ))
 }

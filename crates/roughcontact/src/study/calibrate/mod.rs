@@ -364,30 +364,10 @@ pub fn sampler_shape(
     (dim, walkers_of(dim, options))
 }
 
-/// The prior of the scatter from `text` (`uniform:A:B`, `normal:M:S`, `lognormal:M:S`,
-/// dimensionless, relative).
+/// The prior of the scatter from `text`, in the distributions' one grammar
+/// ([`Distribution::parse_fraction`]: dimensionless and relative, `5%` = 0.05).
 fn scatter_prior(text: &str) -> Result<Distribution, ParamError> {
-    let name = Name::Other(SCATTER);
-    let bad = |why: &str| ParamError::Unreadable {
-        param: name,
-        text: text.to_string(),
-        why: why.to_string(),
-    };
-    let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-    let num = |s: &str| {
-        s.strip_suffix('%')
-            .map(|p| p.parse::<f64>().map(|v| v / 100.0))
-            .unwrap_or_else(|| s.parse::<f64>())
-            .map_err(|_| bad("expected numbers (relative: 0.05 or 5%)"))
-    };
-    match parts.as_slice() {
-        ["uniform", a, b] => Distribution::uniform(name, num(a)?, num(b)?),
-        ["normal", m, s] => Distribution::normal(name, num(m)?, num(s)?),
-        ["lognormal", m, s] => Distribution::lognormal(name, num(m)?, num(s)?),
-        _ => Err(bad(
-            "expected uniform:LOWER:UPPER, normal:MEAN:STD or lognormal:MEAN:STD",
-        )),
-    }
+    Distribution::parse_fraction(Name::Other(SCATTER), text)
 }
 
 /// The fitted keys of `fits` (`KEY=PRIOR` as `front_end` spells keys), their priors
