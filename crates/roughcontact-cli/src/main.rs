@@ -16,6 +16,7 @@ mod serve;
 use std::process::ExitCode;
 
 use clap::{CommandFactory, Parser, Subcommand};
+use roughcontact::params::FrontEnd;
 
 use crate::error::{CliError, EXIT_OTHER};
 
@@ -53,44 +54,46 @@ fn version() -> String {
     )
 }
 
+/// The subcommands: one per registered command ([`roughcontact::registry::COMMANDS`]),
+/// each with its help from there; `tests` below holds the two lists equal.
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Smooth (Hertz) contact: a_Hz, P0_Hz, approach, alpha and tau.
+    #[command(about = roughcontact::registry::help("hertz", FrontEnd::Cli))]
     Hertz(commands::hertz::HertzArgs),
-    /// Rough contact: pressure, macrocontact radius, microcontacts (full model).
+    #[command(about = roughcontact::registry::help("solve", FrontEnd::Cli))]
     Solve(commands::solve::SolveArgs),
-    /// Plastic vs elastic-plastic (Jackson-Green) vs elastic (Greenwood-Tripp) asperities vs Hertz for one case.
+    #[command(about = roughcontact::registry::help("compare", FrontEnd::Cli))]
     Compare(commands::compare::CompareArgs),
-    /// Write the paper's figures (SVG, PNG and CSV) computed by this tool.
+    #[command(about = roughcontact::registry::help("figures", FrontEnd::Cli))]
     Figures(commands::figures::FiguresArgs),
-    /// Thermal joint resistance in a vacuum (micro + macro), one load or a load range.
+    #[command(about = roughcontact::registry::help("thermal", FrontEnd::Cli))]
     Thermal(commands::thermal::ThermalArgs),
-    /// Parametric study: the full model over a grid of alpha, tau, E'/H_mic or of loads.
+    #[command(about = roughcontact::registry::help("sweep", FrontEnd::Cli))]
     Sweep(commands::sweep::SweepArgs),
-    /// A gas's properties at a temperature (and mean free path at a pressure).
+    #[command(about = roughcontact::registry::help("gas", FrontEnd::Cli))]
     Gas(commands::gas::GasArgs),
-    /// The materials library: names for --material1/--material2 and their values' sources.
+    #[command(about = roughcontact::registry::help("materials", FrontEnd::Cli))]
     Materials(commands::materials::MaterialsArgs),
-    /// Roughness sigma and slope m of a measured profile (form removed, waviness filtered).
+    #[command(about = roughcontact::registry::help("surface", FrontEnd::Cli))]
     Surface(commands::surface::SurfaceArgs),
-    /// Error bars: statistics and Sobol' indices of thermal or solve over input distributions.
+    #[command(about = roughcontact::registry::help("uncertainty", FrontEnd::Cli))]
     Uncertainty(commands::uncertainty::UncertaintyArgs),
-    /// The rough sphere on realised surfaces (boundary elements) beside the full model.
+    #[command(about = roughcontact::registry::help("deterministic", FrontEnd::Cli))]
     Deterministic(commands::deterministic::DeterministicArgs),
-    /// Fit inputs to your own measurements: MAP, posterior, predictions with bands.
+    #[command(about = roughcontact::registry::help("calibrate", FrontEnd::Cli))]
     Calibrate(commands::calibrate::CalibrateArgs),
-    /// Refit Eqs. (24), (26) and the improved correlation to a sweep.
+    #[command(about = roughcontact::registry::help("fit", FrontEnd::Cli))]
     Fit(commands::fit::FitArgs),
-    /// Check a model against measurements (validate thermal DATA.csv).
+    #[command(about = roughcontact::registry::help("validate", FrontEnd::Cli))]
     Validate(commands::validate::ValidateArgs),
-    /// A calculator in the browser and a JSON API on 127.0.0.1 (default port 8787).
     #[cfg(feature = "serve")]
+    #[command(about = roughcontact::registry::help("serve", FrontEnd::Cli))]
     Serve(serve::ServeArgs),
-    /// The JSON Schemas of the outputs (each with its schema_version).
+    #[command(about = roughcontact::registry::help("schema", FrontEnd::Cli))]
     Schema(commands::schema::SchemaArgs),
-    /// Shell completions: roughcontact completions bash|zsh|fish|powershell|elvish.
+    #[command(about = roughcontact::registry::help("completions", FrontEnd::Cli))]
     Completions(commands::shell::CompletionsArgs),
-    /// The man pages (roff), generated from the same definitions as the flags.
+    #[command(about = roughcontact::registry::help("man", FrontEnd::Cli))]
     Man(commands::shell::ManArgs),
 }
 
@@ -165,5 +168,30 @@ fn main() -> ExitCode {
             ExitCode::from(e.exit_code())
         }
         Err(_) => ExitCode::from(EXIT_OTHER),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The CLI has exactly the registered commands (`serve` only in a build with it), in
+    /// the registry's order, each with the registry's help line.
+    #[test]
+    fn the_subcommands_are_the_registry() {
+        let cli = Cli::command();
+        let got: Vec<(String, String)> = cli
+            .get_subcommands()
+            .map(|c| {
+                let about = c.get_about().map(|a| a.to_string()).unwrap_or_default();
+                (c.get_name().to_string(), about)
+            })
+            .collect();
+        let want: Vec<(String, String)> = roughcontact::registry::COMMANDS
+            .iter()
+            .filter(|e| cfg!(feature = "serve") || e.name != "serve")
+            .map(|e| (e.name.to_string(), (e.help)().render(FrontEnd::Cli)))
+            .collect();
+        assert_eq!(got, want);
     }
 }

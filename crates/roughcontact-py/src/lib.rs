@@ -18,7 +18,7 @@ use serde::Serialize;
 
 use roughcontact::case::{CaseSpec, Input, Origin};
 use roughcontact::correlations::{self, improved, RadiusCorrelation};
-use roughcontact::params::{Command, FrontEnd, Key, Kind, Param};
+use roughcontact::params::{Command, FrontEnd, Key, Kind};
 use roughcontact::report;
 use roughcontact::study;
 use roughcontact::study::UncertaintyRun;
@@ -313,12 +313,18 @@ fn _thermal_range<'py>(
     values: Vec<f64>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let ranges = report::THERMAL_RANGES;
     let key = match Key::parse(over, FrontEnd::Python) {
-        Some(k) if matches!(k.param, Param::Load | Param::GasPressure) => k,
+        Some(k) if ranges.contains(&k.param) => k,
         _ => {
+            let names: Vec<String> = ranges
+                .iter()
+                .map(|p| format!("{:?}", Key::effective(*p).spelled(FrontEnd::Python)))
+                .collect();
             return Err(PyValueError::new_err(format!(
-                "over = {over:?}: a thermal range is over \"load\" or \"gas_pressure\""
-            )))
+                "over = {over:?}: a thermal range is over {}",
+                names.join(" or ")
+            )));
         }
     };
     if kwargs.is_some_and(|k| k.contains(over).unwrap_or(false)) {
@@ -1144,21 +1150,37 @@ fn _materials(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     to_python(py, &roughcontact::materials::report())
 }
 
-/// The JSON schemas of the result types, by name (for the stubs).
+/// The JSON schemas of the registered commands' result types, by name (for the stubs).
 #[pyfunction]
 fn _schemas() -> PyResult<String> {
-    let schemas = serde_json::json!({
-        "HertzReport": schemars::schema_for!(report::HertzReport),
-        "SolveReport": schemars::schema_for!(report::SolveReport),
-        "ThermalOutcome": schemars::schema_for!(report::ThermalOutcome),
-        "CompareReport": schemars::schema_for!(report::CompareReport),
-        "GasReport": schemars::schema_for!(report::GasReport),
-        "UncertaintyReport": schemars::schema_for!(study::UncertaintyReport),
-        "DeterministicReport": schemars::schema_for!(study::DeterministicReport),
-        "CalibrationReport": schemars::schema_for!(study::calibrate::CalibrationReport),
-        "CalibrationValidation": schemars::schema_for!(study::held_out::CalibrationValidation),
-    });
+    let mut schemas = serde_json::Map::new();
+    for o in roughcontact::registry::outputs() {
+        let schema = serde_json::to_value((o.plain)())
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        schemas.insert(o.type_name.to_string(), schema);
+    }
     serde_json::to_string(&schemas).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// The registered commands (`roughcontact::registry`): one dict each with its `name`,
+/// `help`, the Python functions that run it (`python`), its web path (`web`, or None) and
+/// its result types (`outputs`). The package's tests hold its functions to it.
+#[pyfunction]
+fn _commands(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
+    roughcontact::registry::COMMANDS
+        .iter()
+        .map(|e| {
+            let d = PyDict::new(py);
+            d.set_item("name", e.name)?;
+            d.set_item("help", (e.help)().render(FrontEnd::Python))?;
+            d.set_item("python", e.python.to_vec())?;
+            d.set_item("web", e.web)?;
+            d.set_item("cli_only", e.cli_only)?;
+            let outputs: Vec<&str> = e.outputs.iter().map(|o| o.type_name).collect();
+            d.set_item("outputs", outputs)?;
+            Ok(d)
+        })
+        .collect()
 }
 
 /// The compiled part of the `roughcontact` package.
@@ -1187,5 +1209,6 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_improved_macrocontact_radius_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(_params, m)?)?;
     m.add_function(wrap_pyfunction!(_schemas, m)?)?;
+    m.add_function(wrap_pyfunction!(_commands, m)?)?;
     Ok(())
 }

@@ -60,6 +60,7 @@ pub use roughcontact_model::{
 pub mod case;
 #[doc(hidden)]
 pub mod fuzz_checks;
+pub mod registry;
 pub mod report;
 pub mod schema;
 pub mod study;

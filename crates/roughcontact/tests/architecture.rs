@@ -151,14 +151,23 @@ fn code_lines(dir: &Path) -> Vec<(PathBuf, String)> {
 }
 
 /// Inside the top library crate the layers run case resolution (with the data-file
-/// readers) -> one-case reports -> studies (many cases each) -> summaries: `case/` and
-/// `finite.rs` name no report, the reports no study, neither a summary. (Between crates the
+/// readers) -> one-case reports -> studies (many cases each) -> summaries, and the
+/// registry of commands above them all: `case/` and `finite.rs` name no report, the
+/// reports no study, neither a summary, and nothing the registry. (Between crates the
 /// compiler holds the layers; inside one, this test does.)
 #[test]
 fn case_resolution_names_no_report_and_reports_no_summary() {
     let src = root().join("crates/roughcontact/src");
-    let rules: [(&str, &[&str]); 4] = [
-        ("case", &["crate::report", "crate::study", "crate::summary"]),
+    let rules: [(&str, &[&str]); 5] = [
+        (
+            "case",
+            &[
+                "crate::report",
+                "crate::study",
+                "crate::summary",
+                "crate::registry",
+            ],
+        ),
         (
             "finite.rs",
             &[
@@ -166,10 +175,15 @@ fn case_resolution_names_no_report_and_reports_no_summary() {
                 "crate::report",
                 "crate::study",
                 "crate::summary",
+                "crate::registry",
             ],
         ),
-        ("report", &["crate::study", "crate::summary"]),
-        ("study", &["crate::summary"]),
+        (
+            "report",
+            &["crate::study", "crate::summary", "crate::registry"],
+        ),
+        ("study", &["crate::summary", "crate::registry"]),
+        ("summary", &["crate::registry"]),
     ];
     for (place, forbidden) in rules {
         let path = src.join(place);

@@ -7,12 +7,11 @@ use std::io::IsTerminal as _;
 
 use clap::Args;
 use roughcontact::study;
-use roughcontact::study::DeterministicReport;
 use roughcontact::Solver;
 
 use crate::case_input::DeterministicCase;
 use crate::error::{AtCase, CliError};
-use crate::figures::chart::{self, Chart, Kind, Series};
+use crate::figures::chart::{self};
 use crate::output::{self, csv, FormatArgs};
 
 /// Arguments of `roughcontact deterministic`.
@@ -34,69 +33,6 @@ pub struct DeterministicArgs {
     height_map: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
-}
-
-/// The comparison chart: the ensemble's annulus-averaged pressure +- its standard error,
-/// the full model, Hertz.
-pub fn chart(r: &DeterministicReport) -> Chart {
-    let (mm, mpa) = (1e3, 1e-6);
-    let p = &r.profile;
-    let upto = (1.6 * r.full_model.macrocontact_radius).min(p.r.last().copied().unwrap_or(0.0));
-    let keep: Vec<usize> = (0..p.r.len()).filter(|&k| p.r[k] <= upto).collect();
-    let x: Vec<f64> = keep.iter().map(|&k| p.r[k] * mm).collect();
-    let series = |label: &str, v: &dyn Fn(usize) -> f64, kind, color| {
-        Series::new(
-            label,
-            x.clone(),
-            keep.iter().map(|&k| v(k) * mpa).collect(),
-            kind,
-            color,
-        )
-    };
-    Chart {
-        title: format!(
-            "Deterministic ({} seeds, {}^2 pixels of {:.2} um) vs the full model",
-            r.seeds,
-            r.grid,
-            r.pixel * 1e6
-        ),
-        x_label: "r (mm)".into(),
-        y_label: "P (MPa)".into(),
-        series: vec![
-            series("boundary elements, mean", &|k| p.pressure[k], Kind::Line, 0),
-            series(
-                "+- standard error",
-                &|k| p.pressure[k] + p.std_error[k],
-                Kind::Dashed,
-                7,
-            ),
-            series(
-                "",
-                &|k| (p.pressure[k] - p.std_error[k]).max(0.0),
-                Kind::Dashed,
-                7,
-            ),
-            series("full model", &|k| p.full_model[k], Kind::Line, 1),
-            series("Hertz", &|k| p.hertz[k], Kind::Dashed, 2),
-        ],
-        vlines: vec![
-            (
-                r.macrocontact_radius.mean * mm,
-                format!(
-                    "a_L = {:.3} mm (simulated)",
-                    r.macrocontact_radius.mean * mm
-                ),
-            ),
-            (
-                r.full_model.macrocontact_radius * mm,
-                format!(
-                    "a_L = {:.3} mm (full model)",
-                    r.full_model.macrocontact_radius * mm
-                ),
-            ),
-        ],
-        ..Default::default()
-    }
 }
 
 /// Runs the command.
@@ -159,7 +95,7 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
     }
     let r = r.at(&case)?;
     if let Some(path) = &args.plot {
-        let c = chart(&r);
+        let c = crate::figures::deterministic_chart(&r);
         match path.extension().and_then(|e| e.to_str()) {
             Some("csv") => chart::write_csv(&c, path)?,
             _ => chart::render(&c, path)?,

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use roughcontact::schema::json_schema;
+
 use serde_json::Value;
 
 use crate::error::CliError;
@@ -24,60 +24,38 @@ pub struct SchemaArgs {
 pub struct Output {
     /// The name `roughcontact schema NAME` takes (and the file's stem).
     pub name: &'static str,
-    /// The command that writes it.
-    pub written_by: &'static str,
+    /// The command line that writes it.
+    pub written_by: String,
     /// Its JSON Schema.
     pub schema: fn() -> Value,
 }
 
-use roughcontact::report as r;
-use roughcontact::study::{self as st, calibrate, held_out, validation};
-use roughcontact::{fit, heightmap, materials, sweep, trace};
-
-fn output<T: schemars::JsonSchema>(name: &'static str, written_by: &'static str) -> Output {
-    Output {
-        name,
-        written_by,
-        schema: json_schema::<T>,
-    }
-}
-
-/// Every JSON output, in the order of the commands.
+/// Every JSON output: the registered commands' ([`roughcontact::registry::outputs`]), in
+/// their order, then the web API's error answer (the front end's own).
 pub fn outputs() -> Vec<Output> {
     #[allow(unused_mut)]
-    let mut all = vec![
-        output::<r::HertzReport>("hertz", "hertz --format json"),
-        output::<r::SolveReport>("solve", "solve --format json"),
-        output::<r::CompareReport>("compare", "compare --format json"),
-        output::<r::ThermalOutcome>("thermal", "thermal --format json (one load)"),
-        output::<sweep::SweepRow>("sweep-row", "sweep --format jsonl (each line)"),
-        output::<r::GasReport>("gas", "gas --format json"),
-        output::<materials::MaterialsReport>("materials", "materials --format json"),
-        output::<trace::SurfaceReport>("surface", "surface --format json (a profile)"),
-        output::<heightmap::MapReport>("surface-map", "surface --format json (a height map)"),
-        output::<st::UncertaintyReport>("uncertainty", "uncertainty --format json"),
-        output::<st::DeterministicReport>("deterministic", "deterministic --format json"),
-        output::<calibrate::CalibrationReport>("calibrate", "calibrate --format json"),
-        output::<fit::FitReport>("fit", "fit --format json"),
-        output::<validation::ThermalValidation>(
-            "validate-thermal",
-            "validate thermal --format json",
-        ),
-        output::<validation::ConformingValidation>(
-            "validate-conforming",
-            "validate conforming --format json",
-        ),
-        output::<held_out::CalibrationValidation>(
-            "validate-calibration",
-            "validate calibration --format json",
-        ),
-        output::<validation::GasValidation>("validate-gas", "validate gas --format json"),
-    ];
+    let mut all: Vec<Output> = roughcontact::registry::outputs()
+        .map(|o| Output {
+            name: o.name,
+            written_by: format!(
+                "{} --format {}{}",
+                o.command,
+                if o.lines { "jsonl" } else { "json" },
+                if o.when.is_empty() {
+                    String::new()
+                } else {
+                    format!(" ({})", o.when)
+                }
+            ),
+            schema: o.schema,
+        })
+        .collect();
     #[cfg(feature = "serve")]
-    all.push(output::<crate::serve::http::ErrorBody>(
-        "serve-error",
-        "serve: an error answer of the JSON API",
-    ));
+    all.push(Output {
+        name: "serve-error",
+        written_by: "serve: an error answer of the JSON API".into(),
+        schema: roughcontact::schema::json_schema::<crate::serve::http::ErrorBody>,
+    });
     all
 }
 

@@ -36,7 +36,7 @@ pub struct ThermalArgs {
 /// Runs the command.
 pub fn run(args: &ThermalArgs) -> Result<(), CliError> {
     let solver = Solver::default();
-    let ranged: Vec<(Key, &str)> = [Param::Load, Param::GasPressure]
+    let ranged: Vec<(Key, &str)> = roughcontact::report::THERMAL_RANGES
         .into_iter()
         .map(Key::effective)
         .filter_map(|k| {

@@ -18,7 +18,7 @@ use roughcontact::Solver;
 
 use crate::case_input::UncertaintyCase;
 use crate::error::{AtCase, CliError};
-use crate::figures::chart::{self, Chart, Kind, Legend, Series};
+use crate::figures::chart::{self, Chart};
 use crate::output::file;
 use crate::output::{self, FormatArgs, Summarise, Summary};
 
@@ -285,7 +285,7 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
         )));
     }
     if let Some(path) = &args.tornado {
-        let chart = tornado(&report, &result).ok_or_else(|| {
+        let chart = crate::figures::tornado(&report, &result).ok_or_else(|| {
             CliError::Input(
                 "--tornado needs Sobol' indices: add --sensitivity sobol (and a result that varies)"
                     .into(),
@@ -299,7 +299,7 @@ pub fn run(args: &UncertaintyArgs) -> Result<(), CliError> {
             .filter(|s| run.plan().role(s.row).1 == uncertainty::Role::A)
             .filter_map(|s| s.outputs.get(&result).copied())
             .collect();
-        write_chart(&histogram(&report, &result, &values), path)?;
+        write_chart(&crate::figures::histogram(&report, &result, &values), path)?;
     }
     output::emit(
         &Shown {
@@ -314,112 +314,6 @@ fn write_chart(chart: &Chart, path: &Path) -> Result<(), CliError> {
     match path.extension().and_then(|e| e.to_str()) {
         Some("csv") => chart::write_csv(chart, path),
         _ => chart::render(chart, path),
-    }
-}
-
-/// First-order and total indices of `result` as horizontal bars, largest total on top.
-pub fn tornado(report: &UncertaintyReport, result: &str) -> Option<Chart> {
-    let ix = report.sensitivity.as_ref()?.get(result)?.as_ref()?;
-    let mut rows: Vec<(&String, &uncertainty::IndexRecord)> = ix.iter().collect();
-    rows.sort_by(|a, b| a.1.total.total_cmp(&b.1.total));
-    let (mut first, mut total) = (
-        Series::new("first order", vec![], vec![], Kind::Bars, 0),
-        Series::new("total", vec![], vec![], Kind::Bars, 1),
-    );
-    for (i, (_, r)) in rows.iter().enumerate() {
-        let y = i as f64;
-        total.x.extend([0.0, r.total.max(0.0)]);
-        total.y.extend([y, y + 0.38]);
-        first.x.extend([0.0, r.first_order.max(0.0)]);
-        first.y.extend([y - 0.38, y]);
-    }
-    let top = rows
-        .iter()
-        .map(|r| r.1.total + r.1.total_conf)
-        .fold(0.0f64, f64::max);
-    let mut series = vec![total, first];
-    // the 95 % confidence intervals as whiskers on the bars' centre lines
-    for (i, (_, r)) in rows.iter().enumerate() {
-        let y = i as f64;
-        for (v, c, at) in [
-            (r.total, r.total_conf, y + 0.19),
-            (r.first_order, r.first_order_conf, y - 0.19),
-        ] {
-            series.push(Series::new(
-                if i == 0 && at > y {
-                    "95 % interval"
-                } else {
-                    ""
-                },
-                vec![(v - c).max(0.0), v + c],
-                vec![at, at],
-                Kind::Line,
-                7,
-            ));
-        }
-    }
-    Some(Chart {
-        title: format!("Sobol' indices of {result} ({} samples)", report.samples),
-        x_label: "Sobol' index (share of the variance)".into(),
-        y_label: String::new(),
-        series,
-        x_range: Some((0.0, (top * 1.1).clamp(0.05, 1.1))),
-        y_range: Some((-0.7, rows.len() as f64 - 0.3)),
-        legend: Legend::LowerRight,
-        y_categories: rows.iter().map(|r| r.0.clone()).collect(),
-        ..Default::default()
-    })
-}
-
-/// A histogram of `values` (40 bins) with the reported percentiles marked.
-pub fn histogram(report: &UncertaintyReport, result: &str, values: &[f64]) -> Chart {
-    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
-    let (lo, hi) = finite
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
-            (l.min(v), h.max(v))
-        });
-    let bins = 40;
-    let width = if hi > lo {
-        (hi - lo) / bins as f64
-    } else {
-        1.0
-    };
-    let mut counts = vec![0usize; bins];
-    for v in &finite {
-        let k = (((v - lo) / width) as usize).min(bins - 1);
-        counts[k] += 1;
-    }
-    let mut bars = Series::new("samples", vec![], vec![], Kind::Bars, 0);
-    for (k, c) in counts.iter().enumerate() {
-        bars.x
-            .extend([lo + k as f64 * width, lo + (k + 1) as f64 * width]);
-        bars.y.extend([0.0, *c as f64]);
-    }
-    let vlines = report
-        .outputs
-        .get(result)
-        .map(|o| {
-            o.percentiles
-                .iter()
-                .map(|(k, v)| {
-                    let unit = report.units.get(result).map_or("", String::as_str);
-                    (*v, format!("{k} = {} {unit}", output::significant(*v, 4)))
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    let x_label = match report.units.get(result) {
-        Some(u) => format!("{result} [{u}]"),
-        None => result.to_string(),
-    };
-    Chart {
-        title: format!("{result}: {} samples", finite.len()),
-        x_label,
-        y_label: "samples per bin".into(),
-        series: vec![bars],
-        vlines,
-        ..Default::default()
     }
 }
 

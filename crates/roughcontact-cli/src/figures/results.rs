@@ -1,10 +1,9 @@
-//! Charts of a command's result: the pressure profile of `solve` (full, approximate or
-//! both models, with Hertz) and the joint resistance of a `thermal` range.
+//! Charts of a one-case command's result: the pressure profile of `solve` (full,
+//! approximate or both models, with Hertz) and the joint resistance of a `thermal` range.
+//! The studies' charts are in [`super::studies`].
 
-use roughcontact::case::data::Measured;
 use roughcontact::report::{ApproxReport, SolveReport, ThermalRow};
 use roughcontact::solver::{Profile, Solution};
-use roughcontact::study::calibrate::{Band, CalibrationReport};
 use roughcontact::HertzContact;
 
 use super::chart::{Chart, Kind, Legend, Series};
@@ -192,73 +191,4 @@ pub fn solve_chart(r: &SolveReport) -> Option<Chart> {
 
 pub(super) fn solution_chart(s: &Solution, title: &str) -> Chart {
     pressure_chart(&s.profile, &s.hertz, s.macrocontact_radius, title)
-}
-
-/// The chart of `calibrate --plot`: the measurements, the model at the MAP and the 50 %
-/// and 90 % bands of a new measurement (posterior predictive, or the learned error's),
-/// over the data and the predicted conditions, log-log.
-pub fn calibration_chart(r: &CalibrationReport) -> Chart {
-    // the condition's and the measurement's display units
-    let (x_name, x_unit, x_scale) = match r.condition {
-        "load" => ("load F", "N", 1.0),
-        "pressure" => ("nominal pressure P", "MPa", MPA),
-        "gas_pressure" => ("gas pressure p_g", "Pa", 1.0),
-        "temperature" => ("temperature T", "K", 1.0),
-        other => (other, "SI", 1.0),
-    };
-    let (y_name, y_unit, y_scale) = match r.measured {
-        Measured::JointResistance => ("joint resistance R_j", "K/W", 1.0),
-        Measured::ContactConductance => ("contact conductance h_c", "W/(m^2 K)", 1.0),
-        Measured::MacrocontactRadius => ("macrocontact radius a_L", "um", 1e6),
-        Measured::MaxPressure => ("maximum pressure P0", "MPa", MPA),
-    };
-    let mut bands: Vec<&Band> = r.fit.iter().chain(&r.prediction).collect();
-    bands.sort_by(|a, b| a.condition.total_cmp(&b.condition));
-    // a predicted condition that is a data point's (the same number) is drawn once
-    bands.dedup_by(|a, b| a.condition.to_bits() == b.condition.to_bits());
-    let x: Vec<f64> = bands.iter().map(|b| b.condition * x_scale).collect();
-    let column = |f: fn(&Band) -> f64| bands.iter().map(|b| f(b) * y_scale).collect::<Vec<_>>();
-    let series = vec![
-        Series::new(
-            "measured",
-            r.points.iter().map(|p| p.condition * x_scale).collect(),
-            r.points.iter().map(|p| p.measured * y_scale).collect(),
-            Kind::Points,
-            0,
-        ),
-        Series::new(
-            "model at the MAP",
-            x.clone(),
-            column(|b| b.map),
-            Kind::Line,
-            0,
-        ),
-        Series::new("50 % band", x.clone(), column(|b| b.p25), Kind::Dashed, 1),
-        Series::new("", x.clone(), column(|b| b.p75), Kind::Dashed, 1),
-        Series::new("90 % band", x.clone(), column(|b| b.p05), Kind::Dashed, 2),
-        Series::new("", x, column(|b| b.p95), Kind::Dashed, 2),
-    ];
-    Chart {
-        title: format!(
-            "Calibration: {y_name} against {x_name}, {}",
-            if r.learned_error.is_some() {
-                "the MAP with the learned error"
-            } else if r.sampler.as_ref().is_some_and(|s| s.converged) {
-                "posterior predictive"
-            } else {
-                "posterior predictive (Laplace)"
-            }
-        ),
-        x_label: format!("{x_name} ({x_unit})"),
-        y_label: format!("{y_name} ({y_unit})"),
-        x_log: true,
-        y_log: true,
-        series,
-        legend: if r.measured == Measured::JointResistance {
-            Legend::UpperRight
-        } else {
-            Legend::UpperLeft
-        },
-        ..Default::default()
-    }
 }

@@ -10,11 +10,11 @@ use axum::extract::Request;
 use axum::http::{header, Method, StatusCode};
 use axum::middleware::Next;
 use axum::response::{Html, IntoResponse, Response};
-use axum::routing::{get, post};
+use axum::routing::{get, post, MethodRouter};
 use axum::Router;
 use roughcontact::budget::{self, Cancel, Meter, Stop};
 use roughcontact::case::CaseSpec;
-use roughcontact::params::{Key, Name, Param};
+use roughcontact::params::{Command, Key, Name, Param};
 use roughcontact::{ParamError, SolveError, Solver};
 use serde::Serialize;
 use tokio::sync::Semaphore;
@@ -91,13 +91,17 @@ impl State {
 
 /// The routes, behind the checks every request passes first ([`guard`]).
 pub fn router(state: Arc<State>) -> Router {
-    Router::new()
+    let mut router = Router::new()
         .route("/", get(|| async { Html(page::html()) }))
         .route("/api/openapi.json", get(openapi_document))
-        .route("/api/hertz", post(hertz))
-        .route("/api/solve", post(solve))
-        .route("/api/thermal", post(thermal))
-        .route("/api/view", post(view))
+        .route("/api/view", post(view));
+    // the registry's served commands, each at its path
+    for (path, entry) in roughcontact::registry::web() {
+        if let Some(handler) = entry.case.and_then(handler) {
+            router = router.route(path, handler);
+        }
+    }
+    router
         .fallback(|| async {
             ApiError::new(
                 StatusCode::NOT_FOUND,
@@ -457,6 +461,18 @@ where
 
 type Shared = axum::extract::State<Arc<State>>;
 
+/// The handler of a served command (the registry's entries with a web path): the library
+/// call the endpoint runs. `None` for a command the API has no handler for, which the
+/// tests refuse for every served one.
+fn handler(command: Command) -> Option<MethodRouter<Arc<State>>> {
+    match command {
+        Command::Hertz => Some(post(hertz)),
+        Command::Solve => Some(post(solve)),
+        Command::Thermal => Some(post(thermal)),
+        _ => None,
+    }
+}
+
 async fn hertz(axum::extract::State(s): Shared, request: Request) -> Response {
     endpoint(s, request, |c, _| roughcontact::report::hertz(c)).await
 }
@@ -481,5 +497,19 @@ async fn view(axum::extract::State(s): Shared, request: Request) -> Response {
     match result {
         Ok(v) => json_response(StatusCode::OK, &v),
         Err(e) => e.into_response(),
+    }
+}
+
+#[cfg(test)]
+mod registry_tests {
+    use super::*;
+
+    /// Every command the registry serves has its handler.
+    #[test]
+    fn every_served_command_has_a_handler() {
+        for (path, entry) in roughcontact::registry::web() {
+            let command = entry.case.expect("a served command takes a case");
+            assert!(handler(command).is_some(), "{path}: no handler");
+        }
     }
 }

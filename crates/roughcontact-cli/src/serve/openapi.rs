@@ -1,9 +1,9 @@
-//! The OpenAPI 3.1 document of the API, generated from the parameter table (request
-//! bodies) and the result types' JSON schemas (responses).
+//! The OpenAPI 3.1 document of the API, generated from the registry's served commands
+//! ([`roughcontact::registry::web`]: paths), the parameter table (request bodies) and the
+//! result types' JSON schemas (responses).
 
 use roughcontact::case::DESCRIPTIVE_KEYS;
 use roughcontact::params::{Choice, Command, FrontEnd, Key, Kind};
-use roughcontact::report::{HertzReport, SolveReport, ThermalOutcome};
 use roughcontact::schema::Versioned;
 use schemars::generate::SchemaSettings;
 use serde_json::{json, Map, Value};
@@ -118,22 +118,17 @@ pub fn document() -> Value {
             s.meta_schema = None;
         })
         .into_generator();
-    let mut refs = |which: usize| -> Value {
-        let schema = match which {
-            0 => generator.subschema_for::<Versioned<HertzReport>>(),
-            1 => generator.subschema_for::<Versioned<SolveReport>>(),
-            2 => generator.subschema_for::<Versioned<ThermalOutcome>>(),
-            3 => generator.subschema_for::<Versioned<View>>(),
-            _ => generator.subschema_for::<Versioned<ErrorBody>>(),
-        };
-        schema.to_value()
-    };
-    let error = refs(4);
+    let error = generator.subschema_for::<Versioned<ErrorBody>>().to_value();
     let mut paths = Map::new();
     let mut requests = Map::new();
-    for (i, (path, command)) in ENDPOINTS.iter().enumerate() {
+    for (path, entry) in roughcontact::registry::web() {
+        let Some(command) = entry.case else { continue };
         let name = format!("Case_{}", command.name());
-        requests.insert(name.clone(), case_schema(*command));
+        requests.insert(name.clone(), case_schema(command));
+        let ok = entry
+            .outputs
+            .first()
+            .map_or(Value::Null, |o| (o.subschema)(&mut generator).to_value());
         paths.insert(
             path.to_string(),
             operation(
@@ -143,7 +138,7 @@ pub fn document() -> Value {
                     command.name()
                 ),
                 &name,
-                refs(i),
+                ok,
                 &error,
             ),
         );
@@ -155,7 +150,7 @@ pub fn document() -> Value {
             "view",
             "What the page shows: the summary, the figures as SVG, the downloads",
             &view_case,
-            refs(3),
+            generator.subschema_for::<Versioned<View>>().to_value(),
             &error,
         ),
     );
@@ -204,13 +199,6 @@ fn operation(id: &str, summary: &str, case: &str, ok: Value, error: &Value) -> V
     }})
 }
 
-/// The commands the API answers, with their paths (for the OpenAPI document).
-pub const ENDPOINTS: [(&str, Command); 3] = [
-    ("/api/hertz", Command::Hertz),
-    ("/api/solve", Command::Solve),
-    ("/api/thermal", Command::Thermal),
-];
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -247,7 +235,7 @@ mod tests {
     fn every_ref_resolves_and_every_endpoint_is_documented() {
         let doc = document();
         assert_eq!(dangling_refs(&doc), Vec::<String>::new());
-        for (path, _) in ENDPOINTS {
+        for (path, _) in roughcontact::registry::web() {
             assert!(
                 doc["paths"][path]["post"]["responses"]["200"].is_object(),
                 "{path}"

@@ -254,6 +254,22 @@ class CompareReport(Result):
     relative_difference: Differences
     """elastic / plastic - 1."""
 
+class ConformingPoint(Result):
+    case_id: str
+    """Point id."""
+    specimen: str
+    """Specimen pair."""
+    pressure: float
+    """Nominal pressure, Pa. [Pa]"""
+    measured: float
+    """Measured h_c, W/(m^2 K). [W/(m^2 K)]"""
+    implicit: float
+    """Model h_c with the implicit microhardness, W/(m^2 K). [W/(m^2 K)]"""
+    explicit: float
+    """Model h_c with Song and Yovanovich's explicit microhardness, W/(m^2 K). [W/(m^2 K)]"""
+    law: Optional[float]
+    """Model h_c with the chosen asperity law (its summits from the row's sigma and m, the yield strength from the implicit microhardness), W/(m^2 K); `null` for the plastic law. [W/(m^2 K)]"""
+
 class ConformingReport(Result):
     command: str
     """"solve"."""
@@ -297,6 +313,26 @@ class ConformingReport(Result):
     """Where the answer is outside a model's range (messages)."""
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
+
+class ConformingValidation(Result):
+    command: str
+    """"validate conforming"."""
+    data: str
+    """The data file as named by the caller."""
+    hardness_method: Literal["implicit", "explicit"]
+    """The variant of `overall` and `specimens`: the implicit microhardness (the default)."""
+    overall: Errors
+    """All points (implicit microhardness)."""
+    specimens: list[SpecimenErrors]
+    """Per specimen pair (implicit microhardness)."""
+    explicit: VariantErrors
+    """With Song and Yovanovich's explicit microhardness."""
+    asperity_model: Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]
+    """The asperity law of `law` (`plastic`: none beside CMY's)."""
+    law: Optional[VariantErrors]
+    """With the chosen asperity law (`null` for the plastic law)."""
+    points: list[ConformingPoint]
+    """Every point."""
 
 class Convergence(Result):
     iterations: int
@@ -454,11 +490,19 @@ class Distribution(Result):
     upper: Optional[float]
     """Upper bound (uniform, triangular)."""
 
+class ErrorSummary(Result):
+    rms_relative_error: float
+    """RMS of `predicted / actual - 1`."""
+    max_relative_error: float
+    """Largest `|predicted / actual - 1|`."""
+
 class Errors(Result):
+    points: int
+    """Number of points."""
+    rms: float
+    """RMS."""
     mean: float
-    """Of the mean."""
-    std: float
-    """Of the standard deviation."""
+    """Mean."""
 
 class Estimate(Result):
     mean: float
@@ -479,6 +523,18 @@ class Failures(Result):
     """Failed rows."""
     causes: list[FailureCause]
     """By cause: how many and the first message."""
+
+class FitReport(Result):
+    command: str
+    """"fit"."""
+    points: int
+    """Points used."""
+    eq24: FormFit
+    """Eq. (24), coefficients c, d."""
+    eq26: FormFit
+    """Eq. (26), coefficients c0, e."""
+    improved: ImprovedFits
+    """The improved correlation."""
 
 class FittedInput(Result):
     key: str
@@ -523,6 +579,20 @@ class FlatnessCriterion(Result):
     """`delta / sigma` with `delta = b_L^2 / (2 rho)` (Eqs. 31, 32)."""
     flat: bool
     """Whether the surface counts as flat: `b_L^2 / (sigma rho) <= 2.25`, equivalently `delta / sigma <= 1.125`."""
+
+class FormFit(Result):
+    coefficients: Any
+    """Refitted coefficients."""
+    uncertainties: Any
+    """Their 1-sigma uncertainties."""
+    rms_relative_error: float
+    """RMS of predicted / actual - 1 with the refit."""
+    max_relative_error: float
+    """Largest |predicted / actual - 1| with the refit."""
+    iterations: int
+    """Least-squares iterations."""
+    paper: PaperFit
+    """The paper's coefficients on the same data."""
 
 class FullModelValues(Result):
     max_pressure: float
@@ -598,6 +668,32 @@ class FullReport(Result):
     profile: Profile
     """Radial profiles."""
 
+class GasGroup(Result):
+    group: str
+    """The group (a gas, a regime or "all")."""
+    points: int
+    """Points."""
+    lumped: float
+    """Geometric mean of lumped / measured."""
+    integral: float
+    """Geometric mean of integral / measured."""
+
+class GasPoint(Result):
+    case_id: str
+    """Point id."""
+    gas: Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]
+    """The gas."""
+    gas_parameter_over_separation: float
+    """Gas parameter over mean-plane separation, M/Y."""
+    regime: str
+    """Rarefaction regime."""
+    measured: float
+    """Measured h_j, W/(m^2 K). [W/(m^2 K)]"""
+    lumped: float
+    """Model h_j = measured h_c (vacuum) + h_g, lumped form, W/(m^2 K). [W/(m^2 K)]"""
+    integral: float
+    """The same with the integral form. [W/(m^2 K)]"""
+
 class GasProperties(Result):
     conductivity: float
     """Thermal conductivity k_g, W/(m K). [W/(m K)]"""
@@ -656,11 +752,35 @@ class GasState(Result):
     gap_conductance: Literal["integral", "lumped"]
     """The local gap conductance form."""
 
+class GasValidation(Result):
+    command: str
+    """"validate gas"."""
+    data: str
+    """The data file."""
+    overall: GasGroup
+    """All points."""
+    gases: list[GasGroup]
+    """Per gas."""
+    regimes: list[GasGroup]
+    """Per rarefaction regime."""
+    points: list[GasPoint]
+    """Every point."""
+
 class GreenwoodTripp(Result):
     alpha: float
     """Their alpha (the paper's, Eq. 22)."""
     mu: float
     """mu = (8/3) eta sigma sqrt(2 rho beta)."""
+
+class Group(Result):
+    programme: str
+    """Programme name ("all" overall)."""
+    compact: Stats
+    """Compact model."""
+    full: Stats
+    """Full-model variant."""
+    law: Optional[Stats]
+    """The full model with the chosen asperity law (`null` for the plastic law)."""
 
 class HeldOutPoint(Result):
     case_id: str
@@ -753,6 +873,22 @@ class HertzReport(Result):
     """Where the answer is outside a model's range (messages)."""
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
+
+class ImprovedFit(Result):
+    coefficients: FloatArray
+    """Refitted coefficients."""
+    rms_relative_error: float
+    """RMS of predicted / actual - 1 with the refit."""
+    max_relative_error: float
+    """Largest |predicted / actual - 1| with the refit."""
+    builtin: ErrorSummary
+    """The shipped coefficients on the same data."""
+
+class ImprovedFits(Result):
+    max_pressure_ratio: ImprovedFit
+    """P0'."""
+    macrocontact_radius_ratio: ImprovedFit
+    """a_L'."""
 
 class IndexRecord(Result):
     first_order: float
@@ -888,6 +1024,42 @@ class Marginal(Result):
     p95: float
     """95 % quantile."""
 
+class MaterialView(Result):
+    name: str
+    """The name (lowercase; `alloy/label` for a specimen)."""
+    alloy: str
+    """The alloy (the default entry's name)."""
+    title: str
+    """What it is and whose specimens."""
+    aliases: list[str]
+    """Other names of an alloy default."""
+    tests: list[str]
+    """Rows of the measured data sets whose values this entry reproduces (`test` column of the sphere-flat data, case-id prefix of Hegazy's)."""
+    pair_modulus: float
+    """E' of a pair of two such bodies, Pa, as the source gives it. [Pa]"""
+    poisson: float
+    """Poisson's ratio. [-]"""
+    conductivity: Union[float, list[FloatArray]]
+    """Thermal conductivity, W/(m K)."""
+    vickers_c1: float
+    """Vickers coefficient c1 (Eq. 3), Pa. [Pa]"""
+    vickers_c2: float
+    """Vickers exponent c2 (Eq. 3). [-]"""
+    sources: Sources
+    """Where each value comes from."""
+    modulus: float
+    """Young's modulus E = 2 (1 - nu^2) E', Pa. [Pa]"""
+    alloy_default: bool
+    """Whether the entry is its alloy's default."""
+
+class MaterialsReport(Result):
+    command: str
+    """"materials"."""
+    materials: list[MaterialView]
+    """Every entry."""
+    not_yet: list[str]
+    """Alloys the project has no sourced values for yet."""
+
 class MeasuredSurface(Result):
     body: int
     """The body (1 or 2)."""
@@ -921,6 +1093,14 @@ class OutputStats(Result):
     """Standard deviation (n - 1)."""
     mc_error: Errors
     """Standard error of each estimate (independent-sampling formulas, see [`stats::summary`])."""
+
+class PaperFit(Result):
+    coefficients: Any
+    """The paper's coefficients."""
+    rms_relative_error: float
+    """RMS of predicted / actual - 1."""
+    max_relative_error: float
+    """Largest |predicted / actual - 1|."""
 
 class Profile(Result):
     r: FloatArray
@@ -1004,6 +1184,26 @@ class Resistances(Result):
     radiation_resistance: Optional[float]
     """Radiation."""
 
+class Sources(Result):
+    pair_modulus: str
+    """Of `pair_modulus`."""
+    poisson: str
+    """Of `poisson`."""
+    conductivity: str
+    """Of `conductivity`."""
+    vickers: str
+    """Of `vickers_c1` and `vickers_c2`."""
+
+class SpecimenErrors(Result):
+    specimen: str
+    """The specimen pair."""
+    points: int
+    """Number of points."""
+    rms: float
+    """RMS."""
+    mean: float
+    """Mean."""
+
 class Stats(Result):
     points: int
     """Number of points."""
@@ -1064,6 +1264,52 @@ class SurfaceReport(Result):
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
 
+class SweepRow(Result):
+    case: int
+    """Index of the case in the planned sweep."""
+    alpha: float
+    """Roughness parameter alpha."""
+    tau: float
+    """Geometric parameter tau."""
+    modulus_to_hardness: float
+    """E'/H_mic (constant, or the Vickers law's value at lambda = 0)."""
+    hardness_to_hertz_pressure: float
+    """H_mic / P0_Hz."""
+    load: float
+    """Load, N. [N]"""
+    max_pressure_ratio: float
+    """P0 / P0_Hz of the full model."""
+    macrocontact_radius_ratio: float
+    """a_L / a_Hz of the full model."""
+    gamma: float
+    """Effective profile exponent of the full model, Eq. (19): 1.5 P0' a_L'^2 - 1."""
+    iterations: Optional[int]
+    """Newton iterations (none for an unsolved case)."""
+    eq24_max_pressure_ratio: float
+    """Eq. (24)."""
+    eq24_error: float
+    """Relative error of Eq. (24)."""
+    eq26_macrocontact_radius_ratio: float
+    """Eq. (26)."""
+    eq26_error: float
+    """Relative error of Eq. (26)."""
+    eq25_macrocontact_radius_ratio: float
+    """Eq. (25) with Eq. (24)."""
+    eq25_error: float
+    """Relative error of Eq. (25)."""
+    improved_max_pressure_ratio: float
+    """Improved correlation for P0' ([`improved`])."""
+    improved_max_pressure_error: float
+    """Its relative error."""
+    improved_macrocontact_radius_ratio: float
+    """Improved correlation for a_L'."""
+    improved_macrocontact_radius_error: float
+    """Its relative error."""
+    solved: bool
+    """Whether the case was solved."""
+    error: Optional[str]
+    """Why not."""
+
 class ThermalBoth(Result):
     command: str
     """"thermal"."""
@@ -1081,6 +1327,24 @@ class ThermalDifferences(Result):
     """Of R_j."""
     micro_resistance: float
     """Of R_s."""
+
+class ThermalPoint(Result):
+    case_id: str
+    """Point id."""
+    programme: str
+    """Experimental programme."""
+    measured: float
+    """Measured R_j, K/W. [K/W]"""
+    compact: float
+    """Compact model's R_j, K/W. [K/W]"""
+    full: Optional[float]
+    """Full-model variant's R_j, K/W, if the full model solved the case. [K/W]"""
+    full_error: Optional[str]
+    """Why the full model did not answer."""
+    law: Optional[float]
+    """The full model's R_j with the chosen asperity law (its summits from the row's sigma and m by [`roughcontact_model::surface::summits_from_roughness`]), K/W; `null` for the plastic law (the `full` column). [K/W]"""
+    law_error: Optional[str]
+    """Why the full model with the chosen law did not answer."""
 
 class ThermalReport(Result):
     command: str
@@ -1138,6 +1402,30 @@ class ThermalReport(Result):
     mechanics: Union[FullReport, ApproxReport, ConformingReport]
     """The mechanics underneath (a `solve` result)."""
 
+class ThermalValidation(Result):
+    command: str
+    """"validate thermal"."""
+    data: str
+    """The data file as named by the caller."""
+    asperity_model: Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]
+    """The asperity law of the `law` columns (`plastic`: none beside CMY's)."""
+    overall: Group
+    """All points."""
+    programmes: list[Group]
+    """Per programme, by name."""
+    thesis_agreement: ThesisAgreement
+    """Compact model vs the thesis' tabulated model (rounded to about two decimals)."""
+    points: list[ThermalPoint]
+    """Every point."""
+
+class ThesisAgreement(Result):
+    micro_resistance: Stats
+    """R_s."""
+    macro_resistance: Stats
+    """R_L."""
+    joint_resistance: Stats
+    """R_j."""
+
 class UncertaintyReport(Result):
     command: str
     """"uncertainty"."""
@@ -1173,6 +1461,12 @@ class UncertaintyReport(Result):
     """Where the answer is outside a model's range (messages)."""
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
+
+class VariantErrors(Result):
+    overall: Errors
+    """All points."""
+    specimens: list[SpecimenErrors]
+    """Per specimen pair."""
 
 class Verdict(Result):
     rms_no_worse: bool

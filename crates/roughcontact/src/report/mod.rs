@@ -689,6 +689,10 @@ pub fn gas(case: &CaseSpec) -> Result<GasReport, SolveError> {
     Ok(report)
 }
 
+/// The inputs a thermal range may run over ([`thermal_range`]; `thermal --load A:B:log:N`,
+/// Python's `thermal_range(over=...)`).
+pub const THERMAL_RANGES: [Param; 2] = [Param::Load, Param::GasPressure];
+
 /// The thermal model over a range of one parameter (`load` or `gas_pressure`): one row
 /// per value, a failed solve as a row with its error (an invalid parameter is an error).
 pub fn thermal_range(
@@ -697,6 +701,16 @@ pub fn thermal_range(
     values: &[f64],
     solver: &Solver,
 ) -> Result<Vec<ThermalRow>, SolveError> {
+    if !THERMAL_RANGES.contains(&param) {
+        return Err(SolveError::Param(
+            roughcontact_core::error::ParamError::conflict(
+                roughcontact_core::message::Message::text("a thermal range is over ")
+                    .n(THERMAL_RANGES[0])
+                    .t(" or ")
+                    .n(THERMAL_RANGES[1]),
+            ),
+        ));
+    }
     let model = match case.choice::<Model>(Param::Model) {
         Model::Both => Model::Full,
         m => m,

@@ -1,17 +1,13 @@
 //! The `thermal` and `compare` commands' summaries: the resistance network's table, a
 //! conforming joint's, the two models' difference.
 
-use crate::report::{
-    CompareReport, ConformingReport, Mechanics, Model, ThermalOutcome, ThermalReport,
-};
+use crate::report::{CompareReport, Mechanics, Model, ThermalOutcome, ThermalReport};
 use roughcontact_core::diagnostics::Diagnostics;
-use roughcontact_model::conforming::HardnessMethod;
 
-use super::{area, force, length, pressure, significant, Section, Summarise, Summary, Table};
+use super::{area, length, pressure, significant, Section, Summarise, Summary, Table};
 
-use super::rows::{measured_diagnostics, origin_rows, regime_rows};
-/// Where inputs came from: measured surfaces and library values, one row per body each.
-use super::solve::{approx_table, full_table};
+use super::rows::measured_diagnostics;
+use super::solve::{approx_table, conforming_table, full_table};
 
 fn resistance_table(r: &ThermalReport) -> Table {
     let title = match (&r.mechanics, r.model) {
@@ -141,75 +137,6 @@ fn resistance_table(r: &ThermalReport) -> Table {
             area(x.conductance_area)
         ),
     );
-    t
-}
-
-pub(super) fn conforming_table(c: &ConformingReport) -> Table {
-    let i = &c.input;
-    let s = &c.state;
-    let own = crate::case::laws::law(c.asperity_model);
-    let summits = own.capabilities().has_flat_summits;
-    let mut t = if summits {
-        Table::new(format!(
-            "Flat-flat rough joint, {} summits (Greenwood-Williamson)",
-            own.capabilities().label
-        ))
-    } else {
-        Table::new("Flat-flat rough joint, conforming model (CMY, Bahrami et al. 2004, Eq. 2)")
-    };
-    t.row("nominal pressure P", pressure(i.pressure));
-    if let (Some(a), Some(f)) = (i.area, i.load) {
-        t.row(
-            "apparent area A_a, load F",
-            format!("{}, {}", area(a), force(f)),
-        );
-    }
-    t.row("roughness sigma", length(i.surface.roughness))
-        .row("slope m", significant(i.surface.slope, 4));
-    origin_rows(&mut t, &i.origins);
-    t.gap();
-    if summits {
-        t.row(
-            "mean pressure on the spots",
-            format!("{}   (P A_a/A_r)", pressure(s.microhardness)),
-        );
-    } else {
-        t.row(
-            "microhardness H_mic",
-            format!(
-                "{}   ({})",
-                pressure(s.microhardness),
-                match c.hardness_method {
-                    HardnessMethod::Implicit =>
-                        "Vickers law with the microcontact size, Eqs. 3, 10, 11",
-                    HardnessMethod::Explicit => "Song and Yovanovich's explicit form",
-                }
-            ),
-        );
-    }
-    t.row(
-        "separation Y (lambda)",
-        format!("{}   ({})", length(s.separation), significant(s.lambda, 5)),
-    )
-    .row("real area ratio A_r/A_a", significant(s.real_area_ratio, 5))
-    .row(
-        "microcontacts n_s, a_s",
-        format!(
-            "{} /mm^2, {}",
-            significant(s.microcontact_density * 1e-6, 5),
-            s.microcontact_radius
-                .map_or("unbounded (merged)".to_string(), length)
-        ),
-    );
-    if let Some(r) = &c.regimes {
-        regime_rows(&mut t, r);
-    }
-    if let (Some(g), Some(d)) = (c.plasticity_index, c.deformation) {
-        t.row(
-            "plasticity index H/(E' m)",
-            format!("{}   ({d:?})", significant(g, 4)),
-        );
-    }
     t
 }
 
