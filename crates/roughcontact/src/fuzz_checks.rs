@@ -7,9 +7,9 @@ use crate::case::CaseSpec;
 use crate::report::{self, first_non_finite, Model};
 use roughcontact_core::units::{parse, Quantity};
 use roughcontact_core::Param;
-use roughcontact_model::fit;
-use roughcontact_model::solver::Solver;
-use roughcontact_model::sweep::{self, DimensionlessCase, RowFormat, SweepRow};
+use roughcontact_model::mechanics::solver::Solver;
+use roughcontact_model::studies::fit;
+use roughcontact_model::studies::sweep::{self, DimensionlessCase, RowFormat, SweepRow};
 
 /// The unit parser on any bytes (as text): never panics; a unit-less reading equals the
 /// standard float parser's reading of the trimmed text.
@@ -78,22 +78,24 @@ pub fn data_readers(data: &[u8]) {
             .iter()
             .all(|r| r.h_measured.is_finite() && r.h_measured > 0.0));
     }
-    if let Ok(trace) = roughcontact_model::trace::Trace::from_csv(&text, None, None) {
+    if let Ok(trace) = roughcontact_model::surfaces::trace::Trace::from_csv(&text, None, None) {
         // every accepted trace gives a report of finite numbers or a refusal, never a panic
         for (form, cutoff) in [
-            (roughcontact_model::trace::Form::Line, None),
-            (roughcontact_model::trace::Form::Circle, None),
+            (roughcontact_model::surfaces::trace::Form::Line, None),
+            (roughcontact_model::surfaces::trace::Form::Circle, None),
             (
-                roughcontact_model::trace::Form::Polynomial,
+                roughcontact_model::surfaces::trace::Form::Polynomial,
                 Some(trace.spacing() * 20.0),
             ),
         ] {
-            if let Ok(r) = roughcontact_model::trace::analyse(&trace, form, 3, cutoff) {
+            if let Ok(r) = roughcontact_model::surfaces::trace::analyse(&trace, form, 3, cutoff) {
                 crate::finite::check(&r).expect("a surface report is finite");
             }
         }
     }
-    if let Ok(map) = roughcontact_model::heightmap::HeightMap::from_text(&text, 1e-6, 1e-6) {
+    if let Ok(map) =
+        roughcontact_model::surfaces::heightmap::HeightMap::from_text(&text, 1e-6, 1e-6)
+    {
         // an accepted height map has parameters of finite numbers, or is refused as flat
         if let Ok(p) = map.parameters() {
             assert!(p.roughness > 0.0);

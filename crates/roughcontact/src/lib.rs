@@ -52,9 +52,10 @@ pub use roughcontact_core::{
 };
 pub use roughcontact_core::{Metre, Newton, Pascal};
 pub use roughcontact_model::{
-    bem, conforming, correlations, datafile, fit, gap, gas, halfspace, hardness, heightmap, hertz,
-    materials, micro, nondim, reference, roots, solver, surface, sweep, thermal, trace,
-    uncertainty,
+    bem, data::datafile, data::materials, data::reference, heat::gap, heat::gas, heat::thermal,
+    mechanics::conforming, mechanics::correlations, mechanics::halfspace, mechanics::hardness,
+    mechanics::hertz, mechanics::micro, mechanics::nondim, mechanics::solver, roots, studies::fit,
+    studies::sweep, studies::uncertainty, surfaces::heightmap, surfaces::surface, surfaces::trace,
 };
 
 pub mod case;

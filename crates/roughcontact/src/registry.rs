@@ -21,7 +21,9 @@ use crate::schema::{json_schema, Versioned};
 use crate::study::{calibrate, held_out, validation, DeterministicReport, UncertaintyReport};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, Command, FrontEnd, Key, Param};
-use roughcontact_model::{fit, heightmap, materials, sweep, trace};
+use roughcontact_model::{
+    data::materials, studies::fit, studies::sweep, surfaces::heightmap, surfaces::trace,
+};
 
 /// One JSON output of a command: a result type and its schemas.
 #[derive(Debug, Clone, Copy)]

@@ -239,6 +239,11 @@ fn the_model_crate_imports_the_vocabulary_from_the_core_crate() {
     // the top crate too, for the lower crates' modules (its own, case, report, study,
     // summary, finite, are its own layers)
     let model = [
+        "mechanics",
+        "heat",
+        "surfaces",
+        "studies",
+        "data",
         "bem",
         "conforming",
         "correlations",
@@ -317,14 +322,18 @@ fn the_layout_names_every_module_and_script() {
         for word in line.split_whitespace() {
             let word = word.trim_end_matches([',', ';', ':']);
             if let Some(rest) = word.strip_prefix("src/") {
-                // `src/solver/ roots.rs`: later plain file names are in src/ too
+                // `src/heat/ thermal.rs gap.rs`: the later plain file names of the line are
+                // in that folder; `src/units.rs check.rs`: in src/ itself
                 let path = rest.trim_end_matches('/');
                 named.insert((under.clone(), path.to_string()));
-                folder = path
-                    .rsplit_once('/')
-                    .map_or(String::new(), |(f, _)| f.to_string());
+                folder = if rest.ends_with('/') {
+                    path.to_string()
+                } else {
+                    path.rsplit_once('/')
+                        .map_or(String::new(), |(f, _)| f.to_string())
+                };
             } else if word.ends_with(".rs") && line.trim_start().starts_with("src/") {
-                let path = if folder.is_empty() || !word.contains('/') {
+                let path = if folder.is_empty() {
                     word.to_string()
                 } else {
                     format!("{folder}/{word}")

@@ -436,7 +436,7 @@ pub const GAP_TOLERANCE: f64 = 1e-5;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hertz::HertzContact;
+    use crate::mechanics::hertz::HertzContact;
 
     /// A smooth sphere: the pressure is Hertz's to the grid's resolution.
     #[test]

@@ -254,7 +254,7 @@ pub fn generate(
     let mut noise: Vec<f64> = (0..n * n)
         .map(|_| {
             let u = ((rng.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64);
-            crate::uncertainty::dist::normal_quantile(u)
+            crate::studies::uncertainty::dist::normal_quantile(u)
         })
         .collect();
     let h = fft.half();

@@ -8,9 +8,9 @@ use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::Param;
 use roughcontact_model::bem::ensemble::EnsembleSpec;
 use roughcontact_model::bem::surface::SpectrumSpec;
-use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::hertz::HertzContact;
-use roughcontact_model::surface::EquivalentContact;
+use roughcontact_model::mechanics::hardness::Microhardness;
+use roughcontact_model::mechanics::hertz::HertzContact;
+use roughcontact_model::surfaces::surface::EquivalentContact;
 
 /// Pixels per side when none are given.
 pub const DEFAULT_GRID: u64 = Param::Grid.table_default() as u64;
@@ -29,7 +29,7 @@ pub const CENTRAL_FRACTION: f64 = 0.25;
 
 /// A measured height map's central square: its parameters, heights, side and pixel.
 pub type MeasuredSquare = (
-    roughcontact_model::heightmap::MapReport,
+    roughcontact_model::surfaces::heightmap::MapReport,
     Vec<f64>,
     usize,
     f64,
@@ -80,7 +80,7 @@ impl CaseSpec {
     /// slope, one surface (no seeds).
     pub fn deterministic_inputs(
         &self,
-        map: Option<&roughcontact_model::heightmap::HeightMap>,
+        map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
     ) -> Result<DeterministicInputs, SolveError> {
         let measured = match map {
             None => None,
@@ -101,13 +101,14 @@ impl CaseSpec {
                         .into());
                     }
                 }
-                let unusable = |e: roughcontact_model::trace::TraceError| ParamError::Unreadable {
-                    param: roughcontact_core::params::Name::Other("height map"),
-                    text: String::new(),
-                    why: e.to_string(),
-                };
+                let unusable =
+                    |e: roughcontact_model::surfaces::trace::TraceError| ParamError::Unreadable {
+                        param: roughcontact_core::params::Name::Other("height map"),
+                        text: String::new(),
+                        why: e.to_string(),
+                    };
                 let (heights, side) = m.square(roughcontact_model::bem::MAX_GRID as usize);
-                let square = roughcontact_model::heightmap::HeightMap::new(
+                let square = roughcontact_model::surfaces::heightmap::HeightMap::new(
                     side,
                     side,
                     heights.clone(),

@@ -1,7 +1,7 @@
 //! The microcontact laws of the full model, each registered once: what the case
 //! resolution, the reports and the thermal network need to know of a law is a [`Law`]
 //! value in [`LAWS`]. The law's physics is its module in `micro/` (the
-//! [`roughcontact_model::micro::MicrocontactLaw`] trait the solver works on); its registration here says
+//! [`roughcontact_model::mechanics::micro::MicrocontactLaw`] trait the solver works on); its registration here says
 //! which inputs it takes, how its problem is built from a case, what it can do beyond the
 //! full model (the approximate model's correlations, the curved thermal model, a flat
 //! joint's mechanics and conductance) and what its report echoes. Nothing else in the
@@ -13,17 +13,17 @@ use super::FlatSurface;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Choice as _, Param};
-use roughcontact_model::conforming::{Conforming, ConformingState};
-use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::micro::elastoplastic::{
+use roughcontact_model::heat::thermal::ConductanceLaw;
+use roughcontact_model::mechanics::conforming::{Conforming, ConformingState};
+use roughcontact_model::mechanics::hardness::Microhardness;
+use roughcontact_model::mechanics::micro::elastoplastic::{
     softer_body_poisson, yield_from_hardness, ElastoplasticLaw, Fit, DEFAULT_POISSON,
     HARDNESS_OVER_YIELD,
 };
-use roughcontact_model::micro::AsperityModel;
-use roughcontact_model::micro::MicrocontactLaw;
-use roughcontact_model::solver::Problem;
-use roughcontact_model::surface::EquivalentContact;
-use roughcontact_model::thermal::ConductanceLaw;
+use roughcontact_model::mechanics::micro::AsperityModel;
+use roughcontact_model::mechanics::micro::MicrocontactLaw;
+use roughcontact_model::mechanics::solver::Problem;
+use roughcontact_model::surfaces::surface::EquivalentContact;
 use std::sync::Arc;
 
 /// A flat-flat joint as a law's conductance sees it: the plastic mechanics' joint, the sum
@@ -264,7 +264,7 @@ impl Law for Elastic {
             case.number(Param::SummitDensity),
         ) {
             (Some(beta), Some(eta)) if contact.roughness() > 0.0 => {
-                Some(roughcontact_model::nondim::greenwood_tripp_mu(
+                Some(roughcontact_model::mechanics::nondim::greenwood_tripp_mu(
                     eta,
                     contact.roughness(),
                     contact.radius(),
@@ -288,13 +288,15 @@ impl Law for Elastic {
                 "Mikic's elastic conductance of a flat-flat joint needs the effective modulus",
             )
         })?;
-        Ok(roughcontact_model::conforming::mikic_elastic_conductance(
-            k_s,
-            surface.roughness,
-            surface.slope,
-            state.pressure,
-            e,
-        ))
+        Ok(
+            roughcontact_model::mechanics::conforming::mikic_elastic_conductance(
+                k_s,
+                surface.roughness,
+                surface.slope,
+                state.pressure,
+                e,
+            ),
+        )
     }
 }
 
@@ -325,7 +327,7 @@ impl Elastoplastic {
                     )),
             )
         })?;
-        let s_y = yield_from_hardness(roughcontact_model::thermal::effective_microhardness(
+        let s_y = yield_from_hardness(roughcontact_model::heat::thermal::effective_microhardness(
             &h, roughness, slope,
         ));
         // a smooth surface has no diagonal sigma/m to take the microhardness at: say so, by

@@ -6,7 +6,7 @@ use serde::Serialize;
 use super::{CaseSpec, Entry, Origin, ReadResult, Value};
 use roughcontact_core::error::ParamError;
 use roughcontact_core::params::{Body, FrontEnd, Key, Param};
-use roughcontact_model::materials::{self, Material};
+use roughcontact_model::data::materials::{self, Material};
 
 /// One value taken from the library.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]

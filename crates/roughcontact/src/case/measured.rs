@@ -11,8 +11,8 @@ use super::{CaseSpec, Entry, Origin, Value};
 use roughcontact_core::error::ParamError;
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, FrontEnd, Key, Name, Param};
-use roughcontact_model::heightmap::MapReport;
-use roughcontact_model::trace::SurfaceReport;
+use roughcontact_model::surfaces::heightmap::MapReport;
+use roughcontact_model::surfaces::trace::SurfaceReport;
 
 /// A body's surface measured from a file.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -93,10 +93,11 @@ impl CaseSpec {
                 why,
             };
             let text = read(&path, &origin).map_err(unreadable)?;
-            let located = |e: Result<ParamError, roughcontact_model::trace::TraceError>| match e {
-                Ok(p) => p,
-                Err(t) => unreadable(t.render(FrontEnd::Toml)),
-            };
+            let located =
+                |e: Result<ParamError, roughcontact_model::surfaces::trace::TraceError>| match e {
+                    Ok(p) => p,
+                    Err(t) => unreadable(t.render(FrontEnd::Toml)),
+                };
             let measured = if self.contains(Param::Pixel) {
                 let m = surface_map(self, &text).map_err(located)?;
                 MeasuredSurface {
@@ -141,7 +142,7 @@ impl CaseSpec {
     /// body without a surface file must be smooth: its `m4` is unknown): the profile
     /// moments of independent surfaces add (`m2 = sum slope^2`, `m4 = sum curvature^2`),
     /// and McCool's relations give `summit_radius` and `summit_density`
-    /// ([`roughcontact_model::surface::mccool_summits`]; origin: the files). The traces'
+    /// ([`roughcontact_model::surfaces::surface::mccool_summits`]; origin: the files). The traces'
     /// `summit_sampling` note says they depend on the sampling interval.
     fn summits_from_traces(&mut self) {
         if self.measured.is_empty()
@@ -176,7 +177,7 @@ impl CaseSpec {
         if !(m2 > 0.0 && m4 > 0.0 && m2.is_finite() && m4.is_finite()) {
             return;
         }
-        let (beta, eta) = roughcontact_model::surface::mccool_summits(m2, m4);
+        let (beta, eta) = roughcontact_model::surfaces::surface::mccool_summits(m2, m4);
         let origin = Origin::Measured(files.join(" + "));
         for (param, v) in [(Param::SummitRadius, beta), (Param::SummitDensity, eta)] {
             self.entries.insert(
@@ -192,14 +193,14 @@ impl CaseSpec {
 
 /// `surface`: the parameters of the measured trace `text` (CSV, `x, z`) with the case's
 /// `form`, `form_degree`, `cutoff`, `x_unit` and `z_unit`. A trace that cannot be used is
-/// the [`roughcontact_model::trace::TraceError`] in `Err(Err(..))`; a parameter breaking its rule is
+/// the [`roughcontact_model::surfaces::trace::TraceError`] in `Err(Err(..))`; a parameter breaking its rule is
 /// `Err(Ok(..))`.
 pub fn surface(
     case: &CaseSpec,
     text: &str,
 ) -> Result<
-    roughcontact_model::trace::SurfaceReport,
-    Result<roughcontact_core::ParamError, roughcontact_model::trace::TraceError>,
+    roughcontact_model::surfaces::trace::SurfaceReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
 > {
     let positive = |p: Param| {
         case.number(p)
@@ -208,7 +209,8 @@ pub fn surface(
             .map_err(Ok)
     };
     let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
-    let trace = roughcontact_model::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
+    let trace =
+        roughcontact_model::surfaces::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
     surface_of(case, &trace)
 }
 
@@ -218,8 +220,8 @@ pub fn surface_map(
     case: &CaseSpec,
     text: &str,
 ) -> Result<
-    roughcontact_model::heightmap::MapReport,
-    Result<roughcontact_core::ParamError, roughcontact_model::trace::TraceError>,
+    roughcontact_model::surfaces::heightmap::MapReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
 > {
     let pixel = case
         .number(Param::Pixel)
@@ -236,8 +238,8 @@ pub fn surface_map(
         .transpose()
         .map_err(Ok)?
         .unwrap_or(1.0);
-    let map =
-        roughcontact_model::heightmap::HeightMap::from_text(text, pixel, z_unit).map_err(Err)?;
+    let map = roughcontact_model::surfaces::heightmap::HeightMap::from_text(text, pixel, z_unit)
+        .map_err(Err)?;
     let report = map.parameters().map_err(Err)?;
     crate::finite::check(&report).map_err(|e| match e {
         roughcontact_core::SolveError::Param(p) => Ok(p),
@@ -254,21 +256,21 @@ pub fn surface_map(
 /// `form_degree` and `cutoff`.
 pub fn surface_of(
     case: &CaseSpec,
-    trace: &roughcontact_model::trace::Trace,
+    trace: &roughcontact_model::surfaces::trace::Trace,
 ) -> Result<
-    roughcontact_model::trace::SurfaceReport,
-    Result<roughcontact_core::ParamError, roughcontact_model::trace::TraceError>,
+    roughcontact_model::surfaces::trace::SurfaceReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
 > {
     let cutoff = case
         .number(Param::Cutoff)
         .map(|v| roughcontact_core::check::positive(Param::Cutoff, v))
         .transpose()
         .map_err(Ok)?;
-    let form: roughcontact_model::trace::Form = case.choice(Param::Form);
+    let form: roughcontact_model::surfaces::trace::Form = case.choice(Param::Form);
     let degree = case
         .count(Param::FormDegree)
         .unwrap_or(Param::FormDegree.table_default() as u64) as usize;
-    roughcontact_model::trace::analyse(trace, form, degree, cutoff).map_err(Err)
+    roughcontact_model::surfaces::trace::analyse(trace, form, degree, cutoff).map_err(Err)
 }
 
 #[cfg(test)]
@@ -422,7 +424,7 @@ mod tests {
 
     #[test]
     fn traces_give_the_summits_of_a_law_that_has_them() {
-        use roughcontact_model::micro::AsperityModel;
+        use roughcontact_model::mechanics::micro::AsperityModel;
         let text = sine(1.0, 100.0);
         // body 1 measured, body 2 smooth: McCool's summits of the trace's own moments
         let mut c = case_with(&[(Body::One, "a.csv")]);
@@ -442,7 +444,7 @@ mod tests {
         c.set_choice(Param::AsperityModel, AsperityModel::Elastic)
             .unwrap();
         c.measure_surfaces(&mut |_, _| Ok(text.clone())).unwrap();
-        let (beta, eta) = roughcontact_model::surface::mccool_summits(
+        let (beta, eta) = roughcontact_model::surfaces::surface::mccool_summits(
             2.0 * t.slope * t.slope,
             2.0 * t.curvature * t.curvature,
         );

@@ -590,7 +590,7 @@ fn parse_input(key: Key, input: Input<'_>) -> Result<Value, ParamError> {
             Input::Other(t) => Err(wrong_type(t)),
         },
         Kind::Material => match input {
-            Input::Text(t) => roughcontact_model::materials::find(t)
+            Input::Text(t) => roughcontact_model::data::materials::find(t)
                 .map(|m| Value::Text(m.name.clone()))
                 .map_err(|close| ParamError::Unreadable {
                     param: name,

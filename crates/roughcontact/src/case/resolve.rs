@@ -7,24 +7,24 @@ use roughcontact_core::error::ParamError;
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, Family, Key, Name, Param};
 use roughcontact_core::{Metre, Newton, Pascal};
-use roughcontact_model::correlations::{
+use roughcontact_model::heat::gas::GasLibrary as _;
+use roughcontact_model::mechanics::correlations::{
     self, ApproxOptions, ApproxSolution, Correlation, CorrelationSet,
 };
-use roughcontact_model::gas::GasLibrary as _;
-use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::micro::AsperityModel;
-use roughcontact_model::solver::{Problem, SolverConfig};
-use roughcontact_model::surface::{self, EquivalentContact};
+use roughcontact_model::mechanics::hardness::Microhardness;
+use roughcontact_model::mechanics::micro::AsperityModel;
+use roughcontact_model::mechanics::solver::{Problem, SolverConfig};
+use roughcontact_model::surfaces::surface::{self, EquivalentContact};
 
 /// The `gas` command's inputs ([`CaseSpec::gas_inputs`]).
 #[derive(Debug, Clone)]
 pub struct GasInputs {
     /// The gas.
-    pub gas: roughcontact_model::gas::Gas,
+    pub gas: roughcontact_model::heat::gas::Gas,
     /// T, K.
     pub temperature: f64,
     /// Its properties at T.
-    pub properties: roughcontact_model::gas::GasProperties,
+    pub properties: roughcontact_model::heat::gas::GasProperties,
     /// Notes on them (extrapolated data).
     pub notes: Vec<roughcontact_core::diagnostics::Diagnostic>,
     /// The gas pressure, Pa, if given.
@@ -67,7 +67,7 @@ pub struct FlatSurface {
     /// Mean absolute slope m (Eq. 1 or Lambert's Eq. 20).
     pub slope: f64,
     /// Where the slope came from.
-    pub slope_source: roughcontact_model::surface::SlopeSource,
+    pub slope_source: roughcontact_model::surfaces::surface::SlopeSource,
 }
 
 /// `value` in (0, 1] (an emissivity, an accommodation coefficient).
@@ -455,7 +455,7 @@ impl CaseSpec {
         let both = || Message::text("per-body conductivities need both bodies");
         match (self.number(Param::Conductivity), k1, k2) {
             (Some(k), _, _) => check::invertible(Param::Conductivity, k),
-            (None, Some(k1), Some(k2)) => roughcontact_model::thermal::harmonic_conductivity(k1, k2),
+            (None, Some(k1), Some(k2)) => roughcontact_model::heat::thermal::harmonic_conductivity(k1, k2),
             (None, Some(_), None) => Err(ParamError::missing(k(Param::Conductivity, B2), both())),
             (None, None, Some(_)) => Err(ParamError::missing(k(Param::Conductivity, B1), both())),
             (None, None, None) => Err(ParamError::missing(
@@ -664,8 +664,8 @@ impl CaseSpec {
     /// The `gas` command's inputs: a named gas (not the vacuum), its properties at the
     /// temperature (required) and the gas pressure, if given.
     pub fn gas_inputs(&self) -> Result<GasInputs, ParamError> {
-        let gas: roughcontact_model::gas::Gas = self.choice(Param::Gas);
-        if gas == roughcontact_model::gas::Gas::Vacuum {
+        let gas: roughcontact_model::heat::gas::Gas = self.choice(Param::Gas);
+        if gas == roughcontact_model::heat::gas::Gas::Vacuum {
             return Err(ParamError::missing(
                 Param::Gas,
                 "name the gas (a vacuum has no properties)",
@@ -698,16 +698,16 @@ impl CaseSpec {
     /// asked for; else it is an error).
     pub fn gas_properties(
         &self,
-        gas: roughcontact_model::gas::Gas,
+        gas: roughcontact_model::heat::gas::Gas,
         t: f64,
     ) -> Result<
         (
-            roughcontact_model::gas::GasProperties,
+            roughcontact_model::heat::gas::GasProperties,
             Vec<roughcontact_core::diagnostics::Diagnostic>,
         ),
         ParamError,
     > {
-        use roughcontact_model::gas;
+        use roughcontact_model::heat::gas;
         let mut diagnostics = Vec::new();
         let extrapolate =
             self.choice::<gas::DataRange>(Param::GasDataRange) == gas::DataRange::Extrapolate;
@@ -769,9 +769,11 @@ impl CaseSpec {
 
     /// The joint's surroundings (gas in the gaps, radiation), or `None` for the vacuum
     /// model: no gas (or `gas = vacuum`, or a gas pressure of 0) and no emissivities.
-    pub fn environment(&self) -> Result<Option<roughcontact_model::gas::Environment>, ParamError> {
+    pub fn environment(
+        &self,
+    ) -> Result<Option<roughcontact_model::heat::gas::Environment>, ParamError> {
         use roughcontact_core::diagnostics::Diagnostic;
-        use roughcontact_model::gas::{
+        use roughcontact_model::heat::gas::{
             self, AccommodationModel, AccommodationSource, Gas, GasState,
         };
         let gas: Gas = self.choice(Param::Gas);

@@ -12,11 +12,11 @@ use roughcontact_core::diagnostics::Diagnostic;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::Param;
 use roughcontact_core::{Metre, Newton};
-use roughcontact_model::conforming::{Conforming, HardnessMethod};
-use roughcontact_model::gas::Environment;
-use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::surface::EquivalentContact;
-use roughcontact_model::thermal::{ConductanceLaw, Conductivity, MicroResistance};
+use roughcontact_model::heat::gas::Environment;
+use roughcontact_model::heat::thermal::{ConductanceLaw, Conductivity, MicroResistance};
+use roughcontact_model::mechanics::conforming::{Conforming, HardnessMethod};
+use roughcontact_model::mechanics::hardness::Microhardness;
+use roughcontact_model::surfaces::surface::EquivalentContact;
 
 /// The thermal command's inputs for one case.
 #[derive(Debug, Clone)]
@@ -106,7 +106,7 @@ pub struct FlatJointInputs {
     pub model_chosen: bool,
     /// The summits when the joint's mechanics are the law's own (the elastic-plastic
     /// summits); `None`: the plastic mechanics of `joint`.
-    pub summits: Option<std::sync::Arc<dyn roughcontact_model::micro::MicrocontactLaw>>,
+    pub summits: Option<std::sync::Arc<dyn roughcontact_model::mechanics::micro::MicrocontactLaw>>,
 }
 
 impl CaseSpec {

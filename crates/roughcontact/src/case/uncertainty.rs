@@ -7,8 +7,8 @@ use crate::case::CaseSpec;
 use roughcontact_core::choices::Model;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{Command, FrontEnd, Group, Key, Kind, Name, Param};
-use roughcontact_model::gas::Gas;
-use roughcontact_model::uncertainty::{
+use roughcontact_model::heat::gas::Gas;
+use roughcontact_model::studies::uncertainty::{
     self, Distribution, Evaluate, Factor, ModelError, Plan, Sensitivity,
 };
 

@@ -26,15 +26,15 @@ use crate::case::{CaseSpec, Geometry};
 use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
 use roughcontact_core::error::SolveError;
 use roughcontact_core::params::Param;
-use roughcontact_model::conforming::ConformingState;
-use roughcontact_model::correlations::ApproxSolution;
-use roughcontact_model::gas::GasLibrary as _;
-use roughcontact_model::hertz::HertzContact;
-use roughcontact_model::micro::AsperityModel;
-use roughcontact_model::nondim;
-use roughcontact_model::solver::{Problem, Solution, Solver};
-use roughcontact_model::surface::SlopeSource;
-use roughcontact_model::thermal::{self, MicroResistance, ThermalResistance};
+use roughcontact_model::heat::gas::GasLibrary as _;
+use roughcontact_model::heat::thermal::{self, MicroResistance, ThermalResistance};
+use roughcontact_model::mechanics::conforming::ConformingState;
+use roughcontact_model::mechanics::correlations::ApproxSolution;
+use roughcontact_model::mechanics::hertz::HertzContact;
+use roughcontact_model::mechanics::micro::AsperityModel;
+use roughcontact_model::mechanics::nondim;
+use roughcontact_model::mechanics::solver::{Problem, Solution, Solver};
+use roughcontact_model::surfaces::surface::SlopeSource;
 
 pub use types::*;
 
@@ -132,7 +132,7 @@ fn full_report(case: &CaseSpec, problem: &Problem, s: Solution) -> Result<FullRe
         diagnostics.push(Diagnostic::RealAreaRatio { max: max_ratio });
     }
     if let Some(b) = case.body_radius()? {
-        let flatness = roughcontact_model::correlations::FlatnessCriterion::new(
+        let flatness = roughcontact_model::mechanics::correlations::FlatnessCriterion::new(
             b,
             contact.roughness(),
             contact.radius(),
@@ -337,11 +337,12 @@ fn thermal_curved(
     let gas = environment
         .and_then(|e| e.gas.as_ref())
         .map(|g| g.gap_gas());
-    let to_gaps = |g: Option<roughcontact_model::gap::GapConductances>| thermal::GapResistances {
-        microgap: g.map(|g| 1.0 / g.microgap),
-        macrogap: g.and_then(|g| (g.macrogap > 0.0).then(|| 1.0 / g.macrogap)),
-        radiation,
-    };
+    let to_gaps =
+        |g: Option<roughcontact_model::heat::gap::GapConductances>| thermal::GapResistances {
+            microgap: g.map(|g| 1.0 / g.microgap),
+            macrogap: g.and_then(|g| (g.macrogap > 0.0).then(|| 1.0 / g.macrogap)),
+            radiation,
+        };
     Ok(match model {
         Model::Approx => {
             let a = case.approximate()?;
@@ -360,7 +361,7 @@ fn thermal_curved(
             let gaps = match &gas {
                 Some(g) => {
                     let joint = curved.conforming()?;
-                    Some(roughcontact_model::gap::approximate_gaps(
+                    Some(roughcontact_model::heat::gap::approximate_gaps(
                         &a,
                         |p| joint.at_pressure(p, Param::Load).ok().map(|s| s.separation),
                         contact.radius(),
@@ -392,7 +393,7 @@ fn thermal_curved(
                 None => thermal::full(&s, contact, k_s, curved.body_radius, law)?,
             };
             let gaps = gas.map(|g| {
-                roughcontact_model::gap::full_model_gaps(
+                roughcontact_model::heat::gap::full_model_gaps(
                     &s,
                     contact.modulus(),
                     contact.radius(),
@@ -573,7 +574,7 @@ fn conforming_report(
     let surface = flat.surface;
     let (state, regimes, plastic) = match &flat.summits {
         Some(law) => {
-            let j = roughcontact_model::conforming::summit_joint(
+            let j = roughcontact_model::mechanics::conforming::summit_joint(
                 law.as_ref(),
                 surface.roughness,
                 np.pressure,
@@ -605,13 +606,17 @@ fn conforming_report(
     diagnostics.extend(case.law().notes(case, surface.roughness, surface.slope));
     // Mikic's index of the plastic mechanics' microhardness
     let plasticity = surface.modulus.zip(plastic).map(|(e, p)| {
-        roughcontact_model::conforming::plasticity_index(p.microhardness, e, surface.slope)
+        roughcontact_model::mechanics::conforming::plasticity_index(
+            p.microhardness,
+            e,
+            surface.slope,
+        )
     });
     if let Some((gamma, mode)) = plasticity {
-        if mode != roughcontact_model::conforming::Deformation::Plastic {
+        if mode != roughcontact_model::mechanics::conforming::Deformation::Plastic {
             diagnostics.push(Diagnostic::PlasticityIndex {
                 index: gamma,
-                elastic: mode == roughcontact_model::conforming::Deformation::Elastic,
+                elastic: mode == roughcontact_model::mechanics::conforming::Deformation::Elastic,
             });
         }
     }
@@ -853,7 +858,7 @@ pub struct BatchRecord {
 
 impl BatchRecord {
     /// The record of a solution.
-    pub fn of(s: &roughcontact_model::solver::Solution) -> Self {
+    pub fn of(s: &roughcontact_model::mechanics::solver::Solution) -> Self {
         Self {
             contact: Macrocontact::of(s),
             approach: s.approach,

@@ -7,16 +7,16 @@ use serde::Serialize;
 use super::Model;
 use crate::case::FlatSurface;
 use roughcontact_core::diagnostics::Diagnostics;
-use roughcontact_model::conforming::{ConformingState, Deformation, HardnessMethod};
-use roughcontact_model::correlations::{
+use roughcontact_model::heat::thermal::ThermalResistance;
+use roughcontact_model::mechanics::conforming::{ConformingState, Deformation, HardnessMethod};
+use roughcontact_model::mechanics::correlations::{
     ApproxProfile, CorrelationSet, FlatnessCriterion, RadiusCorrelation, Regime,
 };
-use roughcontact_model::hardness::Microhardness;
-use roughcontact_model::hertz::HertzContact;
-use roughcontact_model::micro::AsperityModel;
-use roughcontact_model::solver::{Convergence, Profile};
-use roughcontact_model::surface::EquivalentContact;
-use roughcontact_model::thermal::ThermalResistance;
+use roughcontact_model::mechanics::hardness::Microhardness;
+use roughcontact_model::mechanics::hertz::HertzContact;
+use roughcontact_model::mechanics::micro::AsperityModel;
+use roughcontact_model::mechanics::solver::{Convergence, Profile};
+use roughcontact_model::surfaces::surface::EquivalentContact;
 
 /// The inputs as resolved (SI), echoed in every result.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -110,7 +110,7 @@ pub struct Macrocontact {
 
 impl Macrocontact {
     /// The macrocontact of a full-model solution (gamma by Eq. 19 from its P0' and a_L').
-    pub fn of(s: &roughcontact_model::solver::Solution) -> Self {
+    pub fn of(s: &roughcontact_model::mechanics::solver::Solution) -> Self {
         Self {
             alpha: s.alpha,
             tau: s.tau,
@@ -119,7 +119,7 @@ impl Macrocontact {
             macrocontact_radius: s.macrocontact_radius,
             max_pressure_ratio: s.max_pressure_ratio,
             macrocontact_radius_ratio: s.macrocontact_radius_ratio,
-            gamma: roughcontact_model::correlations::profile_exponent(
+            gamma: roughcontact_model::mechanics::correlations::profile_exponent(
                 s.max_pressure_ratio,
                 s.macrocontact_radius_ratio,
             ),
@@ -172,7 +172,7 @@ pub struct FullReport {
     /// Shares of the microcontacts' number and of the load in each regime (elastic,
     /// elastic-plastic, fully plastic) over the solved domain; null for a law of one
     /// regime (plastic, elastic) and a smooth surface.
-    pub regimes: Option<roughcontact_model::micro::Regimes>,
+    pub regimes: Option<roughcontact_model::mechanics::micro::Regimes>,
     /// Finite-body quantities (approximate model only; null here).
     #[serde(flatten)]
     pub finite_body: FiniteBody,
@@ -220,7 +220,7 @@ pub struct ApproxReport {
     /// Not given by the correlations: null.
     pub microcontact_count: Option<f64>,
     /// Regime shares (the full model with elastic-plastic asperities only; null here).
-    pub regimes: Option<roughcontact_model::micro::Regimes>,
+    pub regimes: Option<roughcontact_model::mechanics::micro::Regimes>,
     /// Uniform (Winkler) part of the pressure above the critical load, Pa (Eq. 27).
     #[schemars(extend("x-unit" = "Pa"))]
     pub uniform_pressure: f64,
@@ -334,7 +334,7 @@ pub struct ConformingReport {
     pub microcontact_count: Option<f64>,
     /// The microcontacts by regime (shares of their number and of the load: elastic,
     /// elastic-plastic, fully plastic) for elastic-plastic summits; `null` otherwise.
-    pub regimes: Option<roughcontact_model::micro::Regimes>,
+    pub regimes: Option<roughcontact_model::mechanics::micro::Regimes>,
     /// Mikic's plasticity index H_mic / (E' m) (of the plastic mechanics' microhardness),
     /// if the modulus is given.
     pub plasticity_index: Option<f64>,
@@ -404,10 +404,10 @@ pub struct ThermalReport {
     pub radiation_conductance: Option<f64>,
     /// The gas in the gaps (absent: a vacuum).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub gas: Option<roughcontact_model::gas::GasState>,
+    pub gas: Option<roughcontact_model::heat::gas::GasState>,
     /// Radiation across the gaps (absent: none).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub radiation: Option<roughcontact_model::gas::Radiation>,
+    pub radiation: Option<roughcontact_model::heat::gas::Radiation>,
     /// The mechanics underneath (a `solve` result).
     pub mechanics: Mechanics,
 }
@@ -615,14 +615,14 @@ pub struct GasReport {
     /// "gas".
     pub command: &'static str,
     /// The gas.
-    pub gas: roughcontact_model::gas::Gas,
+    pub gas: roughcontact_model::heat::gas::Gas,
     /// Temperature, K.
     #[schemars(extend("x-unit" = "K"))]
     pub temperature: f64,
     /// The temperatures the library's data of the gas cover, K (none for a custom gas).
     pub valid_range: Option<[f64; 2]>,
     /// The properties at the temperature.
-    pub properties: roughcontact_model::gas::GasProperties,
+    pub properties: roughcontact_model::heat::gas::GasProperties,
     /// `beta = 2 gamma / ((gamma + 1) Pr)`.
     pub beta: f64,
     /// Gas pressure, Pa, if given.

@@ -12,8 +12,8 @@ use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::Param;
 use roughcontact_model::bem::ensemble;
 use roughcontact_model::bem::surface::CUTOFF_PIXELS;
-use roughcontact_model::hertz::HertzContact;
-use roughcontact_model::solver::Solver;
+use roughcontact_model::mechanics::hertz::HertzContact;
+use roughcontact_model::mechanics::solver::Solver;
 
 pub use crate::case::deterministic::DEFAULT_SEEDS;
 use crate::case::deterministic::{DeterministicGrid, DeterministicInputs};
@@ -178,7 +178,7 @@ const MIN_CONTACT_PIXELS: f64 = 100.0;
 /// slope replace the case's roughness and slope, one surface (no seeds).
 pub fn deterministic_with(
     case: &CaseSpec,
-    map: Option<&roughcontact_model::heightmap::HeightMap>,
+    map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
     solver: &Solver,
 ) -> Result<DeterministicReport, SolveError> {
     deterministic_observed(case, map, solver, &|| {})
@@ -188,7 +188,7 @@ pub fn deterministic_with(
 /// progress bar: the number of seeds is the case's `seeds`, 1 with a map).
 pub fn deterministic_observed(
     case: &CaseSpec,
-    map: Option<&roughcontact_model::heightmap::HeightMap>,
+    map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
     solver: &Solver,
     seed_done: &(dyn Fn() + Sync),
 ) -> Result<DeterministicReport, SolveError> {
@@ -199,7 +199,7 @@ pub fn deterministic_observed(
     approx_case.set_choice(Param::Model, crate::report::Model::Approx)?;
     approx_case.set_choice(
         Param::AsperityModel,
-        roughcontact_model::micro::AsperityModel::Plastic,
+        roughcontact_model::mechanics::micro::AsperityModel::Plastic,
     )?;
     for p in [
         Param::SummitRadius,
@@ -320,7 +320,7 @@ pub fn deterministic_observed(
         );
         let sigma2 = spec.spectrum.roughness.powi(2);
         let (m2, m4) = (r2 * sigma2, r4 * sigma2);
-        let (radius, density) = roughcontact_model::surface::mccool_summits(m2, m4);
+        let (radius, density) = roughcontact_model::surfaces::surface::mccool_summits(m2, m4);
         realised.set(Param::SummitRadius, radius)?;
         realised.set(Param::SummitDensity, density)?;
         diagnostics.push(

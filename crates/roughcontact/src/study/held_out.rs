@@ -34,10 +34,10 @@ use crate::study::validation::Stats;
 use roughcontact_core::choices::{CalibrateOn, CalibrationError, Pooling};
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Name, Param};
-use roughcontact_model::discrepancy::{
+use roughcontact_model::mechanics::solver::Solver;
+use roughcontact_model::studies::discrepancy::{
     interval_score, series_bootstrap, Discrepancy, RandomEffects, Sample,
 };
-use roughcontact_model::solver::Solver;
 
 /// Series shorter than this are not used.
 pub const MIN_SERIES_POINTS: usize = 5;

@@ -1,6 +1,6 @@
 //! `uncertainty`: a case's inputs drawn from distributions, `thermal` or `solve` evaluated
 //! at every sample, statistics of every scalar result and Sobol' indices
-//! ([`roughcontact_model::uncertainty`] does the sampling and the statistics).
+//! ([`roughcontact_model::studies::uncertainty`] does the sampling and the statistics).
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -20,8 +20,8 @@ use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Kind, Name, Param};
 use roughcontact_core::resume::{Mismatch, ResumeError};
-use roughcontact_model::solver::Solver;
-use roughcontact_model::uncertainty::{
+use roughcontact_model::mechanics::solver::Solver;
+use roughcontact_model::studies::uncertainty::{
     self, Distribution, Evaluate, Evaluation, Failure, Failures, IndexRecord, OutputStats, Plan,
     Sample, Sampling,
 };
@@ -135,7 +135,7 @@ pub fn model_error_stats(model: Model) -> Result<ModelErrorStats, SolveError> {
             &rows,
             "shipped",
             &Solver::default(),
-            roughcontact_model::micro::AsperityModel::Plastic,
+            roughcontact_model::mechanics::micro::AsperityModel::Plastic,
             &|| {},
         )
         .map_err(|f| f.error)?;

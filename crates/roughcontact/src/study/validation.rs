@@ -22,8 +22,8 @@ use crate::case::CaseSpec;
 use crate::report::{self, Model, ThermalOutcome};
 use roughcontact_core::error::SolveError;
 use roughcontact_core::params::Param;
-use roughcontact_model::micro::AsperityModel;
-use roughcontact_model::solver::Solver;
+use roughcontact_model::mechanics::micro::AsperityModel;
+use roughcontact_model::mechanics::solver::Solver;
 
 /// A data row the model could not evaluate: its id and why.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,7 +108,7 @@ pub struct ThermalPoint {
     /// Why the full model did not answer.
     pub full_error: Option<String>,
     /// The full model's R_j with the chosen asperity law (its summits from the row's sigma
-    /// and m by [`roughcontact_model::surface::summits_from_roughness`]), K/W; `null` for
+    /// and m by [`roughcontact_model::surfaces::surface::summits_from_roughness`]), K/W; `null` for
     /// the plastic law (the `full` column).
     #[schemars(extend("x-unit" = "K/W"))]
     pub law: Option<f64>,
@@ -160,7 +160,9 @@ pub struct ThermalValidation {
 }
 
 /// The resistances of a one-model thermal result (sphere-flat rows always have them).
-fn resistances(outcome: ThermalOutcome) -> Option<roughcontact_model::thermal::ThermalResistance> {
+fn resistances(
+    outcome: ThermalOutcome,
+) -> Option<roughcontact_model::heat::thermal::ThermalResistance> {
     match outcome {
         ThermalOutcome::One(r) => r.resistance,
         ThermalOutcome::Both(b) => b.full.resistance,
@@ -168,7 +170,7 @@ fn resistances(outcome: ThermalOutcome) -> Option<roughcontact_model::thermal::T
 }
 
 /// The row's case with the asperity law `law` in place of the plastic microcontacts: its
-/// summits from the row's sigma and m ([`roughcontact_model::surface::summits_from_roughness`]),
+/// summits from the row's sigma and m ([`roughcontact_model::surfaces::surface::summits_from_roughness`]),
 /// the yield strength from its microhardness, Poisson's ratio 0.3 (the rows give none).
 /// `None` for the plastic law (the rows' own).
 fn with_law(
@@ -190,7 +192,7 @@ fn with_law(
             (c.roughness(), c.slope())
         }
     };
-    let (beta, eta) = roughcontact_model::surface::summits_from_roughness(sigma, m);
+    let (beta, eta) = roughcontact_model::surfaces::surface::summits_from_roughness(sigma, m);
     case.set(Param::SummitRadius, beta)?;
     case.set(Param::SummitDensity, eta)?;
     case.set_choice(Param::AsperityModel, law)?;
@@ -407,7 +409,7 @@ pub struct ConformingValidation {
     /// The data file as named by the caller.
     pub data: String,
     /// The variant of `overall` and `specimens`: the implicit microhardness (the default).
-    pub hardness_method: roughcontact_model::conforming::HardnessMethod,
+    pub hardness_method: roughcontact_model::mechanics::conforming::HardnessMethod,
     /// All points (implicit microhardness).
     pub overall: Errors,
     /// Per specimen pair (implicit microhardness).
@@ -452,7 +454,7 @@ pub fn validate_conforming(
     law: AsperityModel,
     progress: &(dyn Fn() + Sync),
 ) -> Result<ConformingValidation, RowFailure> {
-    use roughcontact_model::conforming::HardnessMethod;
+    use roughcontact_model::mechanics::conforming::HardnessMethod;
     let points = each_row(
         rows,
         progress,
@@ -526,7 +528,7 @@ pub struct GasPoint {
     /// Point id.
     pub case_id: String,
     /// The gas.
-    pub gas: roughcontact_model::gas::Gas,
+    pub gas: roughcontact_model::heat::gas::Gas,
     /// Gas parameter over mean-plane separation, M/Y.
     pub gas_parameter_over_separation: f64,
     /// Rarefaction regime.
@@ -582,8 +584,8 @@ pub fn validate_gas(
     data: &str,
     progress: &(dyn Fn() + Sync),
 ) -> Result<GasValidation, RowFailure> {
-    use roughcontact_model::conforming::{Conforming, HardnessMethod};
-    use roughcontact_model::gap::GapConductance;
+    use roughcontact_model::heat::gap::GapConductance;
+    use roughcontact_model::mechanics::conforming::{Conforming, HardnessMethod};
     let points = each_row(
         rows,
         progress,

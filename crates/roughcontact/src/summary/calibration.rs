@@ -4,7 +4,7 @@ use crate::study::calibrate::{Band, CalibrationReport};
 use crate::study::held_out::CalibrationValidation;
 use roughcontact_core::diagnostics::Diagnostics;
 
-use super::{pressure, significant, with_unit, Columns, Section, Summarise, Summary, Table};
+use super::sheet::{pressure, significant, with_unit, Columns, Section, Summarise, Summary, Table};
 
 impl Summarise for CalibrationReport {
     fn summary(&self) -> Summary {

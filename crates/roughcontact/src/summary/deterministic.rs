@@ -1,6 +1,6 @@
 //! The `deterministic` check's summary.
 
-use super::{length, pressure, significant, Summarise, Summary, Table};
+use super::sheet::{length, pressure, significant, Summarise, Summary, Table};
 
 fn estimate(e: &crate::study::Estimate, f: fn(f64) -> String) -> String {
     match e.std_error {

@@ -1,9 +1,9 @@
 //! The `sweep --fit` correlations' summary.
 
-use super::{significant, Section, Summary};
+use super::sheet::{significant, Section, Summary};
 
 /// The summary of the correlations' refit to `source`'s solved cases.
-pub fn fit(r: &roughcontact_model::fit::FitReport, source: &str) -> Summary {
+pub fn fit(r: &roughcontact_model::studies::fit::FitReport, source: &str) -> Summary {
     {
         use std::fmt::Write as _;
         let path = source;
@@ -11,7 +11,7 @@ pub fn fit(r: &roughcontact_model::fit::FitReport, source: &str) -> Summary {
         let pct = |x: f64| format!("{:.2} %", 100.0 * x);
         let _ = writeln!(out, "Fits to {} solved cases of {}", r.points, path);
         let _ = writeln!(out, "relative errors (value / full model - 1): RMS, max\n");
-        let pm = |f: &roughcontact_model::fit::FormFit, name: &str| {
+        let pm = |f: &roughcontact_model::studies::fit::FormFit, name: &str| {
             format!(
                 "{name} = {} +- {}",
                 significant(f.coefficients[name], 5),

@@ -2,7 +2,7 @@
 
 use roughcontact_core::diagnostics::Diagnostics;
 
-use super::{length, pressure, significant, Summarise, Summary, Table};
+use super::sheet::{length, pressure, significant, Summarise, Summary, Table};
 
 impl Summarise for crate::report::GasReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {

@@ -4,7 +4,7 @@
 use crate::report::Macrocontact;
 use roughcontact_core::diagnostics::Diagnostics;
 
-use super::{length, pressure, significant, Table};
+use super::sheet::{length, pressure, significant, Table};
 
 /// Where inputs came from: measured surfaces and library values, one row per body each.
 pub(super) fn origin_rows(t: &mut Table, origins: &crate::report::InputOrigins) {
@@ -127,8 +127,8 @@ pub(super) fn macrocontact_rows(t: &mut Table, c: &Macrocontact, p_label: &str, 
 
 /// The readable summary of a flat-flat joint.
 /// The rows of the microcontacts' and the load's shares by regime.
-pub(super) fn regime_rows(t: &mut Table, r: &roughcontact_model::micro::Regimes) {
-    let shares = |x: &roughcontact_model::micro::RegimeShares| {
+pub(super) fn regime_rows(t: &mut Table, r: &roughcontact_model::mechanics::micro::Regimes) {
+    let shares = |x: &roughcontact_model::mechanics::micro::RegimeShares| {
         format!(
             "elastic {:.1} %, elastic-plastic {:.1} %, fully plastic {:.1} %",
             100.0 * x.elastic,

@@ -4,10 +4,10 @@ use crate::report::{
     ApproxReport, BothReport, ConformingReport, FullReport, HertzReport, SolveReport,
 };
 use roughcontact_core::diagnostics::Diagnostics;
-use roughcontact_model::conforming::HardnessMethod;
-use roughcontact_model::correlations::{CorrelationSet, RadiusCorrelation, Regime};
+use roughcontact_model::mechanics::conforming::HardnessMethod;
+use roughcontact_model::mechanics::correlations::{CorrelationSet, RadiusCorrelation, Regime};
 
-use super::{area, force, length, pressure, significant, Summarise, Summary, Table};
+use super::sheet::{area, force, length, pressure, significant, Summarise, Summary, Table};
 
 use super::rows::{
     alpha_tau_row, macrocontact_rows, measured_diagnostics, origin_rows, regime_rows,
@@ -85,7 +85,8 @@ pub(super) fn full_table(s: &FullReport) -> Table {
             s.convergence.load_error
         ),
     );
-    let hertz_limit = s.convergence.grid == roughcontact_model::solver::GridKind::HertzLimit;
+    let hertz_limit =
+        s.convergence.grid == roughcontact_model::mechanics::solver::GridKind::HertzLimit;
     if hertz_limit {
         t.row(
             "solved",

@@ -5,9 +5,9 @@ use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, Key, Param};
 
-use super::{length, pressure, significant, Section, Summarise, Summary, Table};
+use super::sheet::{length, pressure, significant, Section, Summarise, Summary, Table};
 
-impl Summarise for roughcontact_model::trace::SurfaceReport {
+impl Summarise for roughcontact_model::surfaces::trace::SurfaceReport {
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         vec![&self.diagnostics]
     }
@@ -84,7 +84,7 @@ impl Summarise for roughcontact_model::trace::SurfaceReport {
     }
 }
 
-impl Summarise for roughcontact_model::heightmap::MapReport {
+impl Summarise for roughcontact_model::surfaces::heightmap::MapReport {
     fn summary(&self) -> Summary {
         let mut t = Table::new(format!(
             "Height map: {} x {} pixels of {} (plane removed; ISO 25178)",
@@ -120,9 +120,9 @@ impl Summarise for roughcontact_model::heightmap::MapReport {
     }
 }
 
-impl Summarise for roughcontact_model::materials::MaterialsReport {
+impl Summarise for roughcontact_model::data::materials::MaterialsReport {
     fn summary(&self) -> Summary {
-        use roughcontact_model::materials::Conductivity;
+        use roughcontact_model::data::materials::Conductivity;
         let heading = Message::text("Materials library (")
             .n(Key::body(Param::Material, Body::One))
             .t(", ")

@@ -4,7 +4,7 @@
 use crate::report::{CompareReport, Mechanics, Model, ThermalOutcome, ThermalReport};
 use roughcontact_core::diagnostics::Diagnostics;
 
-use super::{area, length, pressure, significant, Section, Summarise, Summary, Table};
+use super::sheet::{area, length, pressure, significant, Section, Summarise, Summary, Table};
 
 use super::rows::measured_diagnostics;
 use super::solve::{approx_table, conforming_table, full_table};

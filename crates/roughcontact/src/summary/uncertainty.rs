@@ -3,7 +3,7 @@
 use roughcontact_core::message::Message;
 use roughcontact_core::params::Name;
 
-use super::{significant, Section, Summary, Table};
+use super::sheet::{significant, Section, Summary, Table};
 
 /// The summary of an uncertainty run, with the sensitivity indices of `result` (the
 /// output a person asked for; all of them are in the JSON).

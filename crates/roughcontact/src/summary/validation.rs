@@ -3,14 +3,17 @@
 use crate::study::validation::{ConformingValidation, Errors, ThermalValidation};
 use roughcontact_core::diagnostics::Diagnostics;
 
-use super::{Columns, Section, Summarise, Summary, Table};
+use super::sheet::{Columns, Section, Summarise, Summary, Table};
 
 /// What a validation's `law` columns are: the law and the rule its summits come by.
-fn validation_law(model: roughcontact_model::micro::AsperityModel, what: &str) -> Section {
+fn validation_law(
+    model: roughcontact_model::mechanics::micro::AsperityModel,
+    what: &str,
+) -> Section {
     Section::text(format!(
         "law = {what}{} summits: beta, eta from sigma and m (eta beta sigma = {}, McCool), S_y = H*/2.8, nu = 0.3 (an assumption: the data have no m4)\n\n",
         crate::case::laws::law(model).capabilities().label,
-        roughcontact_model::surface::SUMMIT_PRODUCT
+        roughcontact_model::surfaces::surface::SUMMIT_PRODUCT
     ))
 }
 

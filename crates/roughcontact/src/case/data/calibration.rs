@@ -12,7 +12,7 @@ use serde::Serialize;
 use roughcontact_core::error::ParamError;
 use roughcontact_core::params::{Key, Name, Param};
 use roughcontact_core::units::{self, Quantity};
-use roughcontact_model::datafile::{read_rows, DataError, FieldError};
+use roughcontact_model::data::datafile::{read_rows, DataError, FieldError};
 
 /// The quantity a calibration's data measure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]

@@ -2,7 +2,7 @@
 //! told apart by their header.
 
 use super::{read_conforming_data, read_thermal_data, ConformingDataRow, ThermalDataRow};
-use roughcontact_model::datafile::DataError;
+use roughcontact_model::data::datafile::DataError;
 
 /// A data file a held-out validation reads: sphere-flat or flat-flat, told apart by its
 /// header (a `force_N` column or a `pressure_MPa` one).

@@ -13,7 +13,7 @@ pub use calibration::{
     read_calibration_data, CalibrationData, CalibrationPoint, Measured, CONDITIONS,
 };
 pub use held_out::{HeldOutData, HeldOutRows};
-pub use roughcontact_model::datafile::DataError;
+pub use roughcontact_model::data::datafile::DataError;
 pub use rows::{
     read_conforming_data, read_gas_data, read_thermal_data, ConformingDataRow, GasDataRow,
     ThermalDataRow, CONFORMING_DATA, GAS_DATA_MICROHARDNESS, THERMAL_DATA,
@@ -21,7 +21,7 @@ pub use rows::{
 
 use crate::case::CaseSpec;
 use roughcontact_core::params::Param;
-use roughcontact_model::datafile::{FieldError, Fields};
+use roughcontact_model::data::datafile::{FieldError, Fields};
 
 /// A case input of a data row in the file's unit (`scale` to SI), checked by the
 /// parameter's rules and set on `case`; returns the value as in the file.

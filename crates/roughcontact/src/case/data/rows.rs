@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use super::{input, resolved};
 use crate::case::CaseSpec;
 use roughcontact_core::params::Param;
-use roughcontact_model::datafile::{read_rows, DataError, FieldError, Fields};
+use roughcontact_model::data::datafile::{read_rows, DataError, FieldError, Fields};
 
 /// The 205 vacuum measurements of Bahrami's thesis shipped in the library
 /// (data/nonconforming-vacuum-bahrami2004.csv, a link to the crate's own copy so that a
@@ -201,7 +201,7 @@ pub struct GasDataRow {
     /// Point id.
     pub case_id: String,
     /// The gas.
-    pub gas: roughcontact_model::gas::Gas,
+    pub gas: roughcontact_model::heat::gas::Gas,
     /// Material of the specimen pair.
     pub material: String,
     /// The flat-flat case: pressure, surface, microhardness, gas, gas pressure,
@@ -215,7 +215,7 @@ pub struct GasDataRow {
 
 impl GasDataRow {
     fn read(row: &mut Fields) -> Result<Self, FieldError> {
-        use roughcontact_model::gas::{AccommodationModel, Gas};
+        use roughcontact_model::heat::gas::{AccommodationModel, Gas};
         let mut case = CaseSpec::new();
         input(row, &mut case, "pressure_MPa", Param::Pressure, 1e6)?;
         input(row, &mut case, "sigma_eff_um", Param::Roughness, 1e-6)?;

@@ -10,7 +10,7 @@ use crate::case::data::CalibrationData;
 use crate::case::CaseSpec;
 use roughcontact_core::error::ParamError;
 use roughcontact_core::params::FrontEnd;
-use roughcontact_model::calibrate::{self as cal, Coordinates};
+use roughcontact_model::studies::calibrate::{self as cal, Coordinates};
 
 /// The sampler's chains in the inputs' own units (and the sampler's coordinates).
 #[derive(Debug, Clone, PartialEq)]

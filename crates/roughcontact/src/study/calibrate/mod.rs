@@ -17,7 +17,7 @@
 //! is the relative variance to first order.
 //!
 //! **Answers**: the MAP with its Laplace covariance, then (unless only the MAP is asked
-//! for) the posterior by the ensemble sampler of [`roughcontact_model::calibrate`],
+//! for) the posterior by the ensemble sampler of [`roughcontact_model::studies::calibrate`],
 //! reported only when its diagnostics say converged; the posterior predictive of the
 //! measured quantity at the data and at `predict`'s conditions (quantiles 5, 25, 50, 75,
 //! 95 % of the model at posterior draws with the error above added).
@@ -42,11 +42,11 @@ use roughcontact_core::diagnostics::{Diagnostic, Diagnostics};
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{FrontEnd, Key, Name, Param};
 
-use roughcontact_model::calibrate::{self as cal, Coordinates, Marginal, SamplerConfig};
+use roughcontact_model::studies::calibrate::{self as cal, Coordinates, Marginal, SamplerConfig};
 
-use roughcontact_model::discrepancy::{Discrepancy, BAND_QUANTILES};
-use roughcontact_model::solver::Solver;
-use roughcontact_model::uncertainty::dist::{Distribution, Truncated};
+use roughcontact_model::mechanics::solver::Solver;
+use roughcontact_model::studies::discrepancy::{Discrepancy, BAND_QUANTILES};
+use roughcontact_model::studies::uncertainty::dist::{Distribution, Truncated};
 
 /// The model's value of `measured` for `case` (`thermal` or `solve`, as the quantity is).
 pub fn evaluate(measured: Measured, case: &CaseSpec, solver: &Solver) -> Result<f64, SolveError> {
@@ -200,10 +200,11 @@ impl LearnedError {
 /// Student-t predictive it stands for by more than 10 % (`t_0.95(nu) / z_0.95 > 1.1`;
 /// 11, computed), and the scatter's MAP collapses towards zero on few points.
 pub fn min_scatter_dof() -> usize {
-    let z = roughcontact_model::uncertainty::dist::normal_quantile(0.95);
+    let z = roughcontact_model::studies::uncertainty::dist::normal_quantile(0.95);
     (1..1000)
         .find(|&nu| {
-            roughcontact_model::uncertainty::dist::student_t_quantile(0.95, nu as f64) / z <= 1.1
+            roughcontact_model::studies::uncertainty::dist::student_t_quantile(0.95, nu as f64) / z
+                <= 1.1
         })
         .unwrap_or(1000)
 }
@@ -432,7 +433,7 @@ fn priors(
         }
         let base = case.get(key);
         let d = Distribution::parse(key, text, base)?;
-        let f = roughcontact_model::uncertainty::Factor::input(key, d)?;
+        let f = roughcontact_model::studies::uncertainty::Factor::input(key, d)?;
         keys.push((key, d, f.distribution));
     }
     if keys.is_empty() {
@@ -960,14 +961,15 @@ pub fn calibrate_with(
                 let sd = (rel * rel + ms2 + s2).sqrt();
                 // eight error draws per posterior draw, at stratified normal scores
                 for m in 0..8 {
-                    let z = roughcontact_model::uncertainty::dist::normal_quantile(
+                    let z = roughcontact_model::studies::uncertainty::dist::normal_quantile(
                         (m as f64 + 0.5) / 8.0,
                     );
                     values.push(f * (sd * z).exp());
                 }
             }
             values.sort_by(f64::total_cmp);
-            let q = |p: f64| roughcontact_model::uncertainty::stats::percentile(&values, p);
+            let q =
+                |p: f64| roughcontact_model::studies::uncertainty::stats::percentile(&values, p);
             (BAND_QUANTILES.map(|p| q(100.0 * p)), None)
         };
         Ok(Band {

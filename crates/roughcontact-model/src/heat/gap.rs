@@ -1,0 +1,331 @@
+//! Heat conduction across the gas-filled gaps of a joint: the local gap conductance
+//! `h_g(Y)` at a mean-plane separation `Y`, and its integrals over the microgap (inside
+//! the macrocontact, `r < a_L`) and the macrogap (`a_L < r < b_L`).
+//!
+//! The local heat flux across a gap of thickness `t` is `k_g dT / (t + M)` from continuum
+//! (`M << t`) to free-molecular (`M >> t`) conduction, `M` the gas parameter
+//! ([`crate::heat::gas::gas_parameter`]). Over a rough surface the gap thickness is Gaussian
+//! about `Y` with the standard deviation `sigma` of the sum surface; the gaps where it would
+//! be negative are the microcontacts. Two forms ([`GapConductance`]):
+//!
+//! * **integral** (default): `h_g = (k_g / sigma) (2 pi)^(-1/2) int_0^inf
+//!   exp(-(Y/sigma - u)^2 / 2) / (u + M/sigma) du` (Yovanovich, DeVaal and Hegazy 1982);
+//! * **lumped**: `h_g = k_g / (Y + M)` (`Y` clamped at 0).
+//!
+//! The integral is the default: it is the conductance the Gaussian gap distribution the
+//! contact model itself assumes implies (the lumped form replaces the mean of `1/(t + M)` by
+//! `1/(mean t + M)`, which Jensen's inequality says is smaller), and it is the one closer to
+//! the measurements (`docs/gas-gap.md`). In the free-molecular limit the lumped form tends
+//! to `k_g / M` and the integral to `(k_g / M)(1 - A_r/A_a)` (the gaps' share of the area);
+//! both tend to `k_g / Y` for `Y >> sigma` in the continuum limit; the integral diverges
+//! logarithmically as `M -> 0` where the gap distribution reaches zero thickness (there the
+//! continuum has no finite conductance), the lumped form does not.
+
+use std::f64::consts::PI;
+
+use crate::mechanics::solver::Solution;
+
+pub use roughcontact_core::choices::GapConductance;
+
+/// The gas in a gap: its conductivity, gas parameter and the form of `h_g`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GapGas {
+    /// k_g, W/(m K).
+    pub conductivity: f64,
+    /// M, m.
+    pub gas_parameter: f64,
+    /// The local form.
+    pub form: GapConductance,
+}
+
+impl GapGas {
+    /// Local conductance at mean-plane separation `y` (m) over a surface of RMS roughness
+    /// `sigma` (m), W/(m^2 K).
+    pub fn local(&self, y: f64, sigma: f64) -> f64 {
+        let (k, m) = (self.conductivity, self.gas_parameter);
+        match self.form {
+            GapConductance::Lumped => k / (y.max(0.0) + m),
+            GapConductance::Integral if sigma <= 0.0 => k / (y.max(0.0) + m),
+            GapConductance::Integral => k / sigma * gaussian_gap_integral(y / sigma, m / sigma),
+        }
+    }
+}
+
+/// `(2 pi)^(-1/2) int_0^inf exp(-(l - u)^2 / 2) / (u + mu) du` for `mu > 0`.
+///
+/// Far from zero thickness (`l` > 12, where the Gaussian weight at `u = 0` is below
+/// `e^-72`) the integral is taken over `l +- 12`; otherwise over `[0, l + 12]`, with the
+/// substitution `u = mu (e^s - 1)` that resolves the `1/(u + mu)` scale near `u = 0` however
+/// small `mu` is. Double-exponential quadrature in both cases.
+pub fn gaussian_gap_integral(l: f64, mu: f64) -> f64 {
+    let phi = |u: f64| (-(l - u) * (l - u) / 2.0).exp() / (2.0 * PI).sqrt();
+    const TOL: f64 = 1e-11;
+    if l > 12.0 {
+        return quadrature::double_exponential::integrate(
+            |u| phi(u) / (u + mu),
+            l - 12.0,
+            l + 12.0,
+            TOL,
+        )
+        .integral;
+    }
+    let top = ((l.max(0.0) + 12.0) / mu).ln_1p();
+    // u = mu (e^s - 1): du / (u + mu) = ds
+    quadrature::double_exponential::integrate(|s| phi(mu * s.exp_m1()), 0.0, top, TOL).integral
+}
+
+/// Conductances (W/K) of the microgap and the macrogap of a full-model solution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GapConductances {
+    /// Microgap, `r < a_L`.
+    pub microgap: f64,
+    /// Macrogap, `a_L < r < b_L`.
+    pub macrogap: f64,
+}
+
+/// The gap conductances of the full model's solution: `int h_g(Y(r)) 2 pi r dr` over the
+/// microgap (`r < a_L`) and the macrogap (`a_L < r < b_L`), with the solver's `Y(r)` on its
+/// rings (midpoint rule, rings split at `a_L`) and, beyond the solver's domain, `Y(r)`
+/// continued by Eq. (8) with the bulk deformation of Eq. (6) evaluated exactly for the
+/// solved pressure (the rings' kernel at any `r`), out to `b_L` by double-exponential
+/// quadrature.
+pub fn full_model_gaps(
+    s: &Solution,
+    modulus: f64,
+    rho: f64,
+    sigma: f64,
+    body_radius: f64,
+    gas: &GapGas,
+) -> GapConductances {
+    let p = &s.profile;
+    let a_l = s.macrocontact_radius.min(body_radius);
+    let n = p.r.len() - 1; // p.r[0] is the centre; rings 1..=n
+    let h = 2.0 * p.r[1];
+    let outer = n as f64 * h;
+    let (mut micro, mut macro_) = (0.0, 0.0);
+    for i in 1..=n {
+        let (lo, hi) = ((i - 1) as f64 * h, i as f64 * h);
+        let g = gas.local(p.separation[i], sigma);
+        let inside = PI * (hi.min(a_l).powi(2) - lo.min(a_l).powi(2));
+        let b = body_radius;
+        let outside = PI * (hi.clamp(a_l, b).powi(2) - lo.clamp(a_l, b).powi(2));
+        micro += g * inside;
+        macro_ += g * outside;
+    }
+    if body_radius > outer {
+        let y = continued_separation(s, modulus, rho);
+        // in ln r: the gap grows as r^2, so the integrand is smooth on a log scale
+        macro_ += quadrature::double_exponential::integrate(
+            |t| {
+                let r = t.exp();
+                gas.local(y(r), sigma) * 2.0 * PI * r * r
+            },
+            outer.ln(),
+            body_radius.ln(),
+            1e-9,
+        )
+        .integral;
+    }
+    GapConductances {
+        microgap: micro,
+        macrogap: macro_,
+    }
+}
+
+/// The gap conductances of the approximate model (W/K). Microgap: `h_g` at the local
+/// separation that the CMY relations give at the general profile's pressure (Eq. 17, or
+/// Eq. 27 above the critical load), `Y(P(r))` from `separation`, integrated over the
+/// macrocontact in `t = 1 - (r/a_L)^2` (`2 pi r dr = pi a_L^2 dt`) by double-exponential
+/// quadrature. Macrogap: the undeformed gap from the separation at the macrocontact's
+/// edge, `Y(r) = Y_e + (r^2 - a_L^2)/(2 rho)`, with `Y_e` the separation at `P = 0.01 P0`
+/// (where the full model puts `a_L`); closed form for the lumped form
+/// ([`lumped_macrogap`]), quadrature for the integral form.
+pub fn approximate_gaps(
+    a: &crate::mechanics::correlations::ApproxSolution,
+    separation: impl Fn(f64) -> Option<f64>,
+    rho: f64,
+    sigma: f64,
+    body_radius: f64,
+    gas: &GapGas,
+) -> GapConductances {
+    let a_l = a.macrocontact_radius.min(body_radius);
+    // below 1e-12 P0 the separation is that of 1e-12 P0 (its conductance is negligible there)
+    let floor = separation(1e-12 * a.max_pressure).unwrap_or(f64::INFINITY);
+    let y_at = |p: f64| {
+        if p > 1e-12 * a.max_pressure {
+            separation(p).unwrap_or(floor)
+        } else {
+            floor
+        }
+    };
+    let micro = PI
+        * a_l
+        * a_l
+        * quadrature::double_exponential::integrate(
+            |t| {
+                let r = a_l * (1.0 - t).max(0.0).sqrt();
+                gas.local(y_at(a.pressure(r)), sigma)
+            },
+            0.0,
+            1.0,
+            1e-10 * gas.conductivity / gas.gas_parameter.max(sigma),
+        )
+        .integral;
+    let y_edge = y_at(0.01 * a.max_pressure);
+    let macro_ = match gas.form {
+        GapConductance::Lumped => lumped_macrogap(gas, y_edge, a_l, body_radius, rho),
+        GapConductance::Integral => {
+            macrogap_by_quadrature(gas, sigma, y_edge, a_l, body_radius, rho)
+        }
+    };
+    GapConductances {
+        microgap: micro,
+        macrogap: macro_,
+    }
+}
+
+/// The full model's mean-plane separation at any radius `r` (m): Eq. (8),
+/// `Y(r) = w_b(r) - u0 + r^2/(2 rho)`, with the bulk deformation `w_b` of Eq. (6) for the
+/// solved ring pressures evaluated exactly at `r` (the same ring kernel the solver uses)
+/// and the constant `-u0` taken from the solver's last ring, so that the continuation
+/// reproduces the solver's own `Y` on its rings.
+pub fn continued_separation(s: &Solution, modulus: f64, rho: f64) -> impl Fn(f64) -> f64 + '_ {
+    let p = &s.profile;
+    let n = p.r.len() - 1;
+    let h = 2.0 * p.r[1];
+    let last = p.r[n];
+    let bulk = move |r: f64| {
+        (1..=n)
+            .map(|j| {
+                p.pressure[j]
+                    * crate::mechanics::halfspace::ring_displacement(
+                        r,
+                        (j - 1) as f64 * h,
+                        j as f64 * h,
+                    )
+            })
+            .sum::<f64>()
+            / modulus
+    };
+    let c = p.separation[n] - p.bulk_deformation[n] - last * last / (2.0 * rho);
+    move |r: f64| c + bulk(r) + r * r / (2.0 * rho)
+}
+
+/// The macrogap conductance (W/K) of an undeformed gap `Y(r) = y_edge + (r^2 - a^2)/(2 rho)`
+/// from `r = a` to `b` with the lumped form, in closed form:
+/// `2 pi rho k_g ln((y_edge + M + (b^2 - a^2)/(2 rho)) / (y_edge + M))` (from
+/// `d(r^2/(2 rho)) = r dr / rho`).
+pub fn lumped_macrogap(gas: &GapGas, y_edge: f64, a: f64, b: f64, rho: f64) -> f64 {
+    if b <= a {
+        return 0.0;
+    }
+    let base = y_edge.max(0.0) + gas.gas_parameter;
+    2.0 * PI * rho * gas.conductivity * ((b * b - a * a) / (2.0 * rho * base)).ln_1p()
+}
+
+/// The macrogap conductance (W/K) of the same undeformed gap with either form, by
+/// quadrature (the check of [`lumped_macrogap`], and the integral form's value).
+pub fn macrogap_by_quadrature(
+    gas: &GapGas,
+    sigma: f64,
+    y_edge: f64,
+    a: f64,
+    b: f64,
+    rho: f64,
+) -> f64 {
+    if b <= a {
+        return 0.0;
+    }
+    // with x = r^2: 2 pi r dr = pi dx; the gap is linear in x
+    let (x0, x1) = (a * a, b * b);
+    quadrature::double_exponential::integrate(
+        |x| PI * gas.local(y_edge + (x - x0) / (2.0 * rho), sigma),
+        x0,
+        x1,
+        1e-10,
+    )
+    .integral
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn gas(form: GapConductance, m: f64) -> GapGas {
+        GapGas {
+            conductivity: 0.026,
+            gas_parameter: m,
+            form,
+        }
+    }
+
+    #[test]
+    fn limits_of_the_local_conductance() {
+        let sigma = 1e-6;
+        // free molecular, M >> Y, sigma: k/M over the gaps' share of the area, 1 - A_r/A_a
+        // = 1 - erfc(Y/(sqrt 2 sigma))/2 for the integral form (Y = 3 sigma: 0.99865)
+        let gaps = 1.0 - 0.5 * libm::erfc(3.0 / 2f64.sqrt());
+        let g = gas(GapConductance::Integral, 10.0);
+        assert_relative_eq!(
+            g.local(3e-6, sigma),
+            0.026 / 10.0 * gaps,
+            max_relative = 1e-6
+        );
+        let g = gas(GapConductance::Lumped, 10.0);
+        assert_relative_eq!(g.local(3e-6, sigma), 0.026 / 10.0, max_relative = 1e-6);
+        for form in [GapConductance::Integral, GapConductance::Lumped] {
+            // continuum, Y >> sigma: k/Y
+            let g = gas(form, 1e-12);
+            assert_relative_eq!(g.local(1e-3, sigma), 0.026 / 1e-3, max_relative = 1e-5);
+        }
+        // the integral form exceeds the lumped one (Jensen), more so for small M
+        let (i, l) = (
+            gas(GapConductance::Integral, 1e-8),
+            gas(GapConductance::Lumped, 1e-8),
+        );
+        assert!(i.local(3e-6, sigma) > l.local(3e-6, sigma));
+        // and diverges like ln(1/M) where the gap reaches zero thickness (Y = 0)
+        let h = |m: f64| gas(GapConductance::Integral, m).local(0.0, sigma);
+        let slope = (h(1e-12) - h(1e-10)) / (100f64).ln();
+        // d h / d ln(1/M) = (k/sigma) phi(0) = (k/sigma) / sqrt(2 pi) for Y = 0
+        assert_relative_eq!(
+            slope,
+            0.026 / sigma / (2.0 * PI).sqrt(),
+            max_relative = 1e-3
+        );
+    }
+
+    #[test]
+    fn gaussian_integral_against_direct_quadrature() {
+        // a moderate case both ways: direct quadrature on [0, 30]
+        for (l, mu) in [
+            (0.5f64, 0.3f64),
+            (2.0, 0.05),
+            (3.0, 1e-4),
+            (20.0, 0.1),
+            (-1.0, 0.2),
+        ] {
+            let direct = quadrature::double_exponential::integrate(
+                |u| (-(l - u) * (l - u) / 2.0f64).exp() / (2.0 * PI).sqrt() / (u + mu),
+                0.0,
+                l.max(0.0) + 30.0,
+                1e-12,
+            )
+            .integral;
+            assert_relative_eq!(gaussian_gap_integral(l, mu), direct, max_relative = 1e-8);
+        }
+    }
+
+    #[test]
+    fn closed_form_macrogap_equals_its_quadrature() {
+        let g = gas(GapConductance::Lumped, 5e-8);
+        for (y, a, b, rho) in [(2e-6, 0.5e-3, 12.5e-3, 25e-3), (0.0, 1e-3, 2e-3, 1.0)] {
+            assert_relative_eq!(
+                lumped_macrogap(&g, y, a, b, rho),
+                macrogap_by_quadrature(&g, 1e-6, y, a, b, rho),
+                max_relative = 1e-9
+            );
+        }
+    }
+}

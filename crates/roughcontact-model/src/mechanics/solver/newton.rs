@@ -1,0 +1,1014 @@
+//! Newton's method with a line search on the discrete governing equations, in
+//! dimensionless form.
+//!
+//! Scales: lengths in the plane by `a_Hz` (`x = r / a_Hz`), separations and displacements
+//! by the Hertz approach `omega_0 = a_Hz^2 / rho` (`y = Y / omega_0`), pressure by `P0_Hz`
+//! (`p = P / P0_Hz`). Since `P0_Hz rho / (E' a_Hz) = 2 / pi`, Eqs. (6), (8), (14), (15)
+//! become, on `n` rings of width `h` with midpoints `x_i`,
+//!
+//! ```text
+//! R_i = y_i - (2h/pi) sum_j G_ij p(y_j) + u - x_i^2 / 2 = 0      (Eqs. 6, 8, 15)
+//! L   = 3 h sum_j p(y_j) x_j - 1 = 0                            (Eq. 14: F = 2 pi a^2 P0_Hz / 3)
+//! ```
+//!
+//! with `G` the unit-width ring influence matrix ([`crate::mechanics::halfspace`]) and `u = u0 / omega_0`.
+//! The unknowns are `y` and `u`. The Jacobian is `J = I - (2h/pi) G diag(p')` bordered by
+//! the load row and the column of ones. Columns whose `p'` is negligible (no contact, or
+//! a saturated plastic zone) are identity columns; they are eliminated, so each step
+//! factorises only the contact part. A backtracking line search on
+//! `phi = (|R / s|^2 + L^2) / 2`, with `s = sqrt(2) alpha` (so `R / s` is in units of
+//! `lambda`), makes the iteration globally convergent in practice; separations are kept
+//! above the law's lower limit (the pressure maximum of the Vickers law).
+
+use std::cell::RefCell;
+use std::f64::consts::PI;
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::{factor as lu_factor, solve as lu_solve};
+use faer::{Mat, Par};
+
+use crate::mechanics::halfspace::InfluenceMatrix;
+use crate::mechanics::micro::MicrocontactLaw;
+
+/// A microcontact law in the solver's scales.
+pub(crate) struct ScaledLaw<'a> {
+    law: &'a dyn MicrocontactLaw,
+    omega0: f64,
+    p_hz: f64,
+    pub y_min: f64,
+    /// The law's largest pressure over `P0_Hz` (infinite for a law without one).
+    pub ceiling: f64,
+}
+
+impl<'a> ScaledLaw<'a> {
+    pub fn new(law: &'a dyn MicrocontactLaw, omega0: f64, p_hz: f64) -> Self {
+        Self {
+            law,
+            omega0,
+            p_hz,
+            y_min: law.min_separation() / omega0,
+            ceiling: law.pressure_ceiling() / p_hz,
+        }
+    }
+
+    /// The separation `y >= y_min` at which the pressure is `target`, by safeguarded Newton
+    /// iteration on `ln P` in `lambda = y / s` (nearly linear in the law's tail, where
+    /// Newton on `P` creeps); `y_min` (or the saturated end) when `target` is at or above
+    /// the law's ceiling.
+    pub fn separation_for(&self, target: f64, s: f64) -> f64 {
+        let lo_limit = if self.y_min.is_finite() {
+            self.y_min / s
+        } else {
+            -40.0
+        };
+        let (lo, hi) = (lo_limit, 40.0);
+        if self.eval(lo * s).0 <= target {
+            return lo * s;
+        }
+        // (max/min, not clamp: bounds from extreme inputs must not panic)
+        let start = 0.0f64.max(lo).min(hi);
+        let l = crate::roots::newton_bracketed(
+            |l| {
+                let (p, dp) = self.eval(l * s);
+                let f = (p / target).ln();
+                crate::roots::NewtonStep {
+                    residual: f,
+                    step: f * p / (dp * s),
+                    root_above: p > target,
+                }
+            },
+            (lo, hi),
+            start,
+            1e-12,
+            crate::roots::Tol::Width(1e-12),
+            100,
+        );
+        l * s
+    }
+
+    /// `(p, dp/dy)` at dimensionless separation `y`.
+    #[inline]
+    pub fn eval(&self, y: f64) -> (f64, f64) {
+        let (p, dp) = self.law.pressure(y * self.omega0);
+        (p / self.p_hz, dp * self.omega0 / self.p_hz)
+    }
+}
+
+/// A grid of `n` rings on `[0, outer]` (units of `a_Hz`): the kernel's shape (edges on
+/// `[0, 1]`) scaled by `outer`.
+pub(crate) struct Grid<'k> {
+    pub kernel: &'k InfluenceMatrix,
+    /// Ring midpoints.
+    pub x: Vec<f64>,
+    /// Ring widths.
+    pub width: Vec<f64>,
+    /// `3 x_j width_j`: the load weight of each ring (Eq. 14 on the rings).
+    pub load_weight: Vec<f64>,
+    /// `2 outer / pi`: the kernel's scale in these units.
+    pub c: f64,
+    outer: f64,
+}
+
+impl<'k> Grid<'k> {
+    pub fn new(kernel: &'k InfluenceMatrix, outer: f64) -> Self {
+        let x: Vec<f64> = kernel.nodes().iter().map(|&t| t * outer).collect();
+        let width: Vec<f64> = kernel
+            .edges()
+            .windows(2)
+            .map(|w| (w[1] - w[0]) * outer)
+            .collect();
+        let load_weight = x.iter().zip(&width).map(|(x, w)| 3.0 * x * w).collect();
+        Self {
+            kernel,
+            x,
+            width,
+            load_weight,
+            c: 2.0 * outer / PI,
+            outer,
+        }
+    }
+
+    pub fn outer(&self) -> f64 {
+        self.outer
+    }
+
+    /// Relative load error `3 sum p_j x_j h_j - 1`.
+    pub fn load_error(&self, p: &[f64]) -> f64 {
+        p.iter()
+            .zip(&self.load_weight)
+            .map(|(p, w)| p * w)
+            .sum::<f64>()
+            - 1.0
+    }
+}
+
+/// Unknowns: separations at the nodes and the approach.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct State {
+    pub y: Vec<f64>,
+    pub u: f64,
+}
+
+/// Everything computed from a state.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Eval {
+    pub p: Vec<f64>,
+    pub dp: Vec<f64>,
+    pub w: Vec<f64>,
+    pub r: Vec<f64>,
+    pub load_error: f64,
+    /// `max |R_i| / s`.
+    pub residual: f64,
+    /// Rounding floor of the residual in the same units.
+    pub floor: f64,
+    pub merit: f64,
+}
+
+pub(crate) fn evaluate(grid: &Grid, law: &ScaledLaw, s: f64, state: &State, ev: &mut Eval) {
+    let n = grid.x.len();
+    // the kernel's product dominates (roughcontact_core::budget); a stop is acted on by the loops
+    let _ = roughcontact_core::budget::spend((n * n) as u64);
+    ev.p.resize(n, 0.0);
+    ev.dp.resize(n, 0.0);
+    ev.w.resize(n, 0.0);
+    ev.r.resize(n, 0.0);
+    for (j, &y) in state.y.iter().enumerate() {
+        let (p, dp) = law.eval(y);
+        ev.p[j] = p;
+        ev.dp[j] = dp;
+    }
+    grid.kernel.apply(&ev.p, grid.c, &mut ev.w);
+    let mut worst = 0.0f64;
+    let mut magnitude = state.u.abs();
+    let mut sum = 0.0;
+    for i in 0..n {
+        let half_x2 = 0.5 * grid.x[i] * grid.x[i];
+        let r = state.y[i] - ev.w[i] + state.u - half_x2;
+        ev.r[i] = r;
+        worst = worst.max(r.abs());
+        magnitude = magnitude.max(state.y[i].abs() + ev.w[i].abs() + half_x2);
+        sum += (r / s) * (r / s);
+    }
+    ev.load_error = grid.load_error(&ev.p);
+    ev.residual = worst / s;
+    ev.floor = 64.0 * f64::EPSILON * magnitude / s;
+    ev.merit = 0.5 * (sum + ev.load_error * ev.load_error);
+    if !ev.merit.is_finite() {
+        ev.merit = f64::INFINITY;
+    }
+}
+
+/// Result of one Newton run.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Outcome {
+    pub iterations: usize,
+    /// LU factorisations of the Jacobian (the rest of the iterations are chord steps).
+    pub factorizations: usize,
+    pub residual: f64,
+    pub load_error: f64,
+    pub converged: bool,
+}
+
+/// Tolerances of a Newton run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Tolerances {
+    pub residual: f64,
+    pub load: f64,
+    pub max_iterations: usize,
+}
+
+fn converged(ev: &Eval, tol: &Tolerances) -> bool {
+    ev.residual <= tol.residual.max(ev.floor) && ev.load_error.abs() <= tol.load
+}
+
+/// A factorised reduced Jacobian, reusable for chord steps at later iterates.
+pub(crate) struct Factorization {
+    /// Active columns (rings whose pressure responds to the separation).
+    active: Vec<usize>,
+    is_active: Vec<bool>,
+    /// `c dp_j` at the factorisation point (zero for inactive columns).
+    weight: Vec<f64>,
+    /// LU factors of the transposed reduced Jacobian, column-major `m x m` in the
+    /// leading block.
+    lu: Mat<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    scratch: MemBuffer,
+    rhs: Mat<f64>,
+    coupled: Vec<f64>,
+}
+
+thread_local! {
+    /// Factorisations' buffers reused across Newton runs on this thread: a batch's
+    /// thousands of solves each allocated and zeroed several (a tenth of a Table 1 solve).
+    /// Every buffer is overwritten before it is read, so reuse changes no result.
+    // boxed: they move between the pool and the Newton steps without being copied
+    #[allow(clippy::vec_box)]
+    static POOL: RefCell<Vec<Box<Factorization>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Buffers kept per thread, and the largest ring count kept (513^2 doubles, 2 MiB).
+const POOL_SIZE: usize = 8;
+const POOL_MAX_RINGS: usize = 512;
+
+/// A factorisation's buffers for `n` rings, from this thread's pool if it has them.
+fn pooled(n: usize) -> Box<Factorization> {
+    POOL.with(|pool| {
+        let mut pool = pool.borrow_mut();
+        match pool.iter().position(|f| f.is_active.len() == n) {
+            Some(i) => pool.swap_remove(i),
+            None => Box::new(Factorization::new(n)),
+        }
+    })
+}
+
+/// Returns a factorisation's buffers to this thread's pool.
+fn recycle(f: Box<Factorization>) {
+    if (1..=POOL_MAX_RINGS).contains(&f.is_active.len()) {
+        POOL.with(|pool| {
+            let mut pool = pool.borrow_mut();
+            if pool.len() >= POOL_SIZE {
+                pool.remove(0);
+            }
+            pool.push(f);
+        });
+    }
+}
+
+impl Factorization {
+    fn new(n: usize) -> Self {
+        let m = n + 1;
+        let par = Par::Seq;
+        let req = lu_factor::lu_in_place_scratch::<usize, f64>(m, m, par, Default::default()).or(
+            lu_solve::solve_transpose_in_place_scratch::<usize, f64>(m, 1, par),
+        );
+        Self {
+            active: Vec::with_capacity(n),
+            is_active: vec![false; n],
+            weight: vec![0.0; n],
+            lu: Mat::zeros(m, m),
+            perm: vec![0; m],
+            perm_inv: vec![0; m],
+            scratch: MemBuffer::new(req),
+            rhs: Mat::zeros(m, 1),
+            coupled: vec![0.0; n],
+        }
+    }
+
+    /// Factorises the reduced Jacobian at the point evaluated in `ev`.
+    fn factor(&mut self, grid: &Grid, ev: &Eval) {
+        let n = grid.x.len();
+        let g = grid.kernel;
+        let c = grid.c;
+        self.active.clear();
+        for j in 0..n {
+            let load_coef = grid.load_weight[j] * ev.dp[j];
+            let on = (c * ev.dp[j] * g.get(j, j)).abs() > ACTIVE_THRESHOLD
+                || load_coef.abs() > ACTIVE_THRESHOLD;
+            self.is_active[j] = on;
+            self.weight[j] = if on { c * ev.dp[j] } else { 0.0 };
+            self.coupled[j] = 0.0;
+            if on {
+                self.active.push(j);
+            }
+        }
+        let na = self.active.len();
+        let m = na + 1;
+        let _ = roughcontact_core::budget::spend((m * m * m / 3) as u64);
+        // the transpose of the reduced Jacobian is factorised (`solve` solves with its
+        // transpose): its columns are the Jacobian's rows, so they are filled from the
+        // rows of the row-major kernel, contiguously
+        let mut a = self.lu.as_mut().submatrix_mut(0, 0, m, m);
+        for (row, &i) in self.active.iter().enumerate() {
+            let g_row = g.row(i);
+            for (col, &j) in self.active.iter().enumerate() {
+                a[(col, row)] = -g_row[j] * self.weight[j];
+            }
+            a[(row, row)] += 1.0;
+            a[(na, row)] = 1.0;
+        }
+        for (col, &j) in self.active.iter().enumerate() {
+            a[(col, na)] = grid.load_weight[j] * ev.dp[j];
+        }
+        a[(na, na)] = 0.0;
+        lu_factor::lu_in_place(
+            a,
+            &mut self.perm[..m],
+            &mut self.perm_inv[..m],
+            Par::Seq,
+            MemStack::new(&mut self.scratch),
+            Default::default(),
+        );
+    }
+
+    /// Solves `J d = -(r, load_error)` with the stored factors; returns the approach step.
+    fn solve(&mut self, grid: &Grid, r: &[f64], load_error: f64, step: &mut [f64]) -> Option<f64> {
+        let n = grid.x.len();
+        let g = grid.kernel;
+        let na = self.active.len();
+        if na == 0 {
+            return None; // no contact at all: the load equation cannot be met
+        }
+        let m = na + 1;
+        for (a, &i) in self.active.iter().enumerate() {
+            self.rhs[(a, 0)] = -r[i];
+        }
+        self.rhs[(na, 0)] = -load_error;
+        let lu = self.lu.as_ref().submatrix(0, 0, m, m);
+        // SAFETY-free: the permutation arrays were filled by `lu_in_place` for size m.
+        let perm = faer::perm::PermRef::new_checked(&self.perm[..m], &self.perm_inv[..m], m);
+        lu_solve::solve_transpose_in_place(
+            lu,
+            lu,
+            perm,
+            self.rhs.as_mut().submatrix_mut(0, 0, m, 1),
+            Par::Seq,
+            MemStack::new(&mut self.scratch),
+        );
+        let du = self.rhs[(na, 0)];
+        if !du.is_finite() {
+            return None;
+        }
+        for (a, &j) in self.active.iter().enumerate() {
+            let d = self.rhs[(a, 0)];
+            if !d.is_finite() {
+                return None;
+            }
+            step[j] = d;
+            self.coupled[j] = self.weight[j] * d;
+        }
+        // Inactive rows: d_i = -r_i + sum_j G_ij c dp_j d_j - du (`coupled` is zero in
+        // the inactive columns, so the sum runs over whole rows, vectorised).
+        for i in 0..n {
+            if !self.is_active[i] {
+                step[i] = -r[i] + g.row_dot(i, &self.coupled) - du;
+            }
+        }
+        Some(du)
+    }
+}
+
+/// The linear solver of the Newton steps: the factorised Jacobian, or GMRES
+/// preconditioned by the Jacobian of the nested grid with half the rings.
+enum Steps<'c> {
+    Direct(Box<Factorization>),
+    TwoGrid(Box<TwoGrid<'c>>),
+}
+
+impl Drop for Steps<'_> {
+    fn drop(&mut self) {
+        let f = match self {
+            Steps::Direct(f) => f,
+            Steps::TwoGrid(t) => &mut t.coarse_fact,
+        };
+        recycle(std::mem::replace(f, Box::new(Factorization::new(0))));
+    }
+}
+
+impl Steps<'_> {
+    /// Prepares the steps at the point `ev`; a Jacobian too stiff for the two grids (its
+    /// diagonal coupling `c G_ii |dp_i|` above [`TWO_GRID_STIFFNESS`]) is factorised.
+    fn factor(&mut self, grid: &Grid, ev: &Eval) {
+        if let Steps::TwoGrid(_) = self {
+            let stiffness = (0..grid.x.len())
+                .map(|i| (grid.c * grid.kernel.get(i, i) * ev.dp[i]).abs())
+                .fold(0.0, f64::max);
+            if stiffness > TWO_GRID_STIFFNESS {
+                *self = Steps::Direct(pooled(grid.x.len()));
+            }
+        }
+        match self {
+            Steps::Direct(f) => f.factor(grid, ev),
+            Steps::TwoGrid(t) => t.factor(grid, ev),
+        }
+    }
+
+    /// The step `J d = -(r, load_error)` at the Jacobian of the last `factor`; the
+    /// approach step. A two-grid solve that does not converge falls back, for the rest of
+    /// the run, to factorising the Jacobian at the current point `ev`.
+    fn solve(&mut self, grid: &Grid, ev: &Eval, step: &mut [f64]) -> Option<f64> {
+        match self {
+            Steps::Direct(f) => f.solve(grid, &ev.r, ev.load_error, step),
+            Steps::TwoGrid(t) => match t.solve(grid, &ev.r, ev.load_error, step) {
+                Some(du) => Some(du),
+                None => {
+                    let mut f = pooled(grid.x.len());
+                    f.factor(grid, ev);
+                    let out = f.solve(grid, &ev.r, ev.load_error, step);
+                    *self = Steps::Direct(f);
+                    out
+                }
+            },
+        }
+    }
+}
+
+/// The largest diagonal coupling `c G_ii |dp_i|` for which the two-grid steps are used.
+/// Where it is small (rough surfaces: 1e-4 to 1e-2 at alpha 10 to 100) the fine Jacobian
+/// is the identity plus a smooth operator and GMRES converges in 2 to 4 iterations; where
+/// it is large (steep laws near the Hertz limit: 8 at alpha = 1e-2, 1e3 at 1e-4) the
+/// kernel's first-kind character shows at the fine scale, GMRES needs 10 to 15
+/// iterations per step, and a factorisation with chord steps is cheaper.
+const TWO_GRID_STIFFNESS: f64 = 1.0;
+
+/// Relative residual at which GMRES stops: the Newton steps are inexact to this, which
+/// leaves their convergence to the tolerance unchanged (each step still cuts the
+/// residual by far more than the chord test's tenfold).
+const GMRES_TOLERANCE: f64 = 1e-6;
+/// Krylov vectors before GMRES gives up (and the direct solve takes over).
+const GMRES_MAX: usize = 5;
+
+/// Newton steps on a grid whose rings `2k, 2k + 1` halve ring `k` of a coarse grid (a
+/// refinement of a nested shape): GMRES on the fine Jacobian, right-preconditioned by
+/// `M = P J_c^-1 R + (I - P R)`, with `R` the mean over the two halves, `P` the copy to
+/// both and `J_c` the coarse Jacobian at the restricted `dp/dy`, factorised (an eighth of
+/// the fine factorisation's cost). The coarse solve takes the smooth part of the error,
+/// the identity the rest (the kernel smooths what the coarse grid cannot represent). Each
+/// iteration costs one product with the fine kernel.
+struct TwoGrid<'c> {
+    coarse: &'c Grid<'c>,
+    coarse_fact: Box<Factorization>,
+    coarse_ev: Eval,
+    /// `dp` of the fine grid at the factorisation point.
+    dp: Vec<f64>,
+    /// `1 / J_ii` there.
+    inv_diag: Vec<f64>,
+    /// Scratch: Krylov basis (n + 1 each), preconditioned vectors, products.
+    basis: Vec<Vec<f64>>,
+    precond: Vec<Vec<f64>>,
+    product: Vec<f64>,
+    pressure: Vec<f64>,
+    coarse_rhs: Vec<f64>,
+    coarse_step: Vec<f64>,
+}
+
+impl<'c> TwoGrid<'c> {
+    fn new(coarse: &'c Grid<'c>, n: usize) -> Self {
+        let m = coarse.x.len();
+        Self {
+            coarse,
+            coarse_fact: pooled(m),
+            coarse_ev: Eval::default(),
+            dp: vec![0.0; n],
+            inv_diag: vec![1.0; n],
+            basis: Vec::new(),
+            precond: Vec::new(),
+            product: vec![0.0; n],
+            pressure: vec![0.0; n],
+            coarse_rhs: vec![0.0; m],
+            coarse_step: vec![0.0; m],
+        }
+    }
+
+    fn factor(&mut self, grid: &Grid, ev: &Eval) {
+        self.dp.copy_from_slice(&ev.dp);
+        self.inv_diag.clear();
+        self.inv_diag.extend(
+            (0..ev.dp.len()).map(|i| 1.0 / (1.0 - grid.c * grid.kernel.get(i, i) * ev.dp[i])),
+        );
+        let m = self.coarse.x.len();
+        self.coarse_ev.dp.clear();
+        self.coarse_ev
+            .dp
+            .extend((0..m).map(|k| 0.5 * (ev.dp[2 * k] + ev.dp[2 * k + 1])));
+        self.coarse_fact.factor(self.coarse, &self.coarse_ev);
+    }
+
+    /// `out = J v` for the augmented vector `v = (d, du)` (length n + 1).
+    fn apply(&mut self, grid: &Grid, v: &[f64], out: &mut [f64]) {
+        let n = grid.x.len();
+        for ((p, dp), vj) in self.pressure.iter_mut().zip(&self.dp).zip(v) {
+            *p = dp * vj;
+        }
+        grid.kernel.apply(&self.pressure, grid.c, &mut self.product);
+        for ((o, vi), w) in out.iter_mut().zip(v).zip(&self.product) {
+            *o = vi - w + v[n];
+        }
+        out[n] = self
+            .pressure
+            .iter()
+            .zip(&grid.load_weight)
+            .map(|(p, w)| p * w)
+            .sum();
+    }
+
+    /// `out = M^-1 v`.
+    fn precondition(&mut self, v: &[f64], out: &mut [f64]) -> Option<()> {
+        let m = self.coarse.x.len();
+        let n = 2 * m;
+        for k in 0..m {
+            // the coarse solve returns d for J_c d = -(r, l): pass -R v
+            self.coarse_rhs[k] = -0.5 * (v[2 * k] + v[2 * k + 1]);
+        }
+        let du =
+            self.coarse_fact
+                .solve(self.coarse, &self.coarse_rhs, -v[n], &mut self.coarse_step)?;
+        for k in 0..m {
+            let mean = -self.coarse_rhs[k];
+            let e = self.coarse_step[k];
+            out[2 * k] = e + (v[2 * k] - mean) * self.inv_diag[2 * k];
+            out[2 * k + 1] = e + (v[2 * k + 1] - mean) * self.inv_diag[2 * k + 1];
+        }
+        out[n] = du;
+        Some(())
+    }
+
+    /// GMRES without restarts (at most `GMRES_MAX` vectors) for `J d = -(r, l)`; `None` if
+    /// it does not reach `GMRES_TOLERANCE`.
+    fn solve(&mut self, grid: &Grid, r: &[f64], load_error: f64, step: &mut [f64]) -> Option<f64> {
+        let n = grid.x.len();
+        let size = n + 1;
+        let rhs: Vec<f64> = r.iter().map(|x| -x).chain([-load_error]).collect();
+        let beta = norm(&rhs);
+        if beta == 0.0 || !beta.is_finite() {
+            step.fill(0.0);
+            return Some(0.0);
+        }
+        while self.basis.len() <= GMRES_MAX {
+            self.basis.push(vec![0.0; size]);
+            self.precond.push(vec![0.0; size]);
+        }
+        for (b, &x) in self.basis[0].iter_mut().zip(&rhs) {
+            *b = x / beta;
+        }
+        // Hessenberg columns, Givens rotations, the rotated right-hand side
+        let mut h: Vec<Vec<f64>> = Vec::with_capacity(GMRES_MAX);
+        let (mut cs, mut sn): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
+        let mut g = vec![beta];
+        let mut w = vec![0.0; size];
+        let mut k = 0;
+        let mut converged = false;
+        while k < GMRES_MAX {
+            // z_k = M^-1 v_k, w = J z_k (the vectors are moved out and back for the borrows)
+            let v_k = std::mem::take(&mut self.basis[k]);
+            let mut z = std::mem::take(&mut self.precond[k]);
+            let ok = self.precondition(&v_k, &mut z);
+            self.basis[k] = v_k;
+            if ok.is_some() {
+                self.apply(grid, &z, &mut w);
+            }
+            self.precond[k] = z;
+            ok?;
+            // modified Gram-Schmidt
+            let mut col = vec![0.0; k + 2];
+            for (i, c) in col.iter_mut().enumerate().take(k + 1) {
+                let hij = dot(&w, &self.basis[i]);
+                *c = hij;
+                for (wv, b) in w.iter_mut().zip(&self.basis[i]) {
+                    *wv -= hij * b;
+                }
+            }
+            let wn = norm(&w);
+            col[k + 1] = wn;
+            for i in 0..k {
+                let t = cs[i] * col[i] + sn[i] * col[i + 1];
+                col[i + 1] = -sn[i] * col[i] + cs[i] * col[i + 1];
+                col[i] = t;
+            }
+            let d = col[k].hypot(col[k + 1]);
+            if d.is_nan() || d <= 0.0 || d.is_infinite() {
+                return None;
+            }
+            cs.push(col[k] / d);
+            sn.push(col[k + 1] / d);
+            col[k] = d;
+            col[k + 1] = 0.0;
+            g.push(-sn[k] * g[k]);
+            g[k] *= cs[k];
+            h.push(col);
+            k += 1;
+            if g[k].abs() <= GMRES_TOLERANCE * beta {
+                converged = true;
+                break;
+            }
+            if wn == 0.0 {
+                break;
+            }
+            for (b, &x) in self.basis[k].iter_mut().zip(&w) {
+                *b = x / wn;
+            }
+        }
+        if !converged {
+            return None;
+        }
+        // back substitution: y = H^-1 g, then d = sum y_i M^-1 v_i
+        let mut y = vec![0.0; k];
+        for i in (0..k).rev() {
+            let mut t = g[i];
+            for (j, yj) in y.iter().enumerate().skip(i + 1) {
+                t -= h[j][i] * yj;
+            }
+            y[i] = t / h[i][i];
+        }
+        let mut du = 0.0;
+        step.fill(0.0);
+        for (yi, z) in y.iter().zip(&self.precond) {
+            for (s, zi) in step.iter_mut().zip(&z[..n]) {
+                *s += yi * zi;
+            }
+            du += yi * z[n];
+        }
+        if step.iter().all(|d| d.is_finite()) && du.is_finite() {
+            Some(du)
+        } else {
+            None
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// A Jacobian column is dropped (treated as an identity column) when its coupling is
+/// below this; the Newton step is then exact to this relative accuracy.
+const ACTIVE_THRESHOLD: f64 = 1e-13;
+
+/// A chord step (old factorisation) is kept if it cuts the merit at least this much;
+/// otherwise the Jacobian is refactorised at the current point.
+const CHORD_REDUCTION: f64 = 0.1;
+
+/// Newton's method from `state`; on return `state` holds the last iterate and `ev` its
+/// evaluation. The first step factorises the Jacobian; later steps reuse the factors
+/// (chord steps, O(n^2)) while they reduce the merit by the factor `CHORD_REDUCTION`, and
+/// refactorise otherwise.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn newton(
+    grid: &Grid,
+    coarse: Option<&Grid>,
+    law: &ScaledLaw,
+    s: f64,
+    state: &mut State,
+    tol: &Tolerances,
+    ev: &mut Eval,
+    mut reuse: Option<&mut FactorCache>,
+) -> Outcome {
+    let n = grid.x.len();
+    evaluate(grid, law, s, state, ev);
+    let mut trial = state.clone();
+    let mut ev_trial = Eval::default();
+    let mut step = vec![0.0; n];
+    let key = (
+        n,
+        grid.outer().to_bits(),
+        grid.kernel as *const InfluenceMatrix as usize,
+    );
+    // a neighbouring case's factorisation on the same dimensionless grid: its first step
+    // is a chord step with it (refactorised at once if it does not contract tenfold)
+    let reused = match (&coarse, reuse.as_deref().map(|r| r.contains_key(&key))) {
+        (None, Some(true)) => reuse.as_deref_mut().and_then(|r| r.remove(&key)),
+        _ => None,
+    };
+    let have_factors = reused.is_some();
+    let mut fact = match (coarse, reused) {
+        (_, Some(f)) => Steps::Direct(f),
+        (Some(c), None) if c.x.len() * 2 == n => Steps::TwoGrid(Box::new(TwoGrid::new(c, n))),
+        _ => Steps::Direct(pooled(n)),
+    };
+    let scratch = (&mut trial, &mut ev_trial, &mut step[..]);
+    let out = newton_loop(
+        grid,
+        law,
+        s,
+        state,
+        tol,
+        ev,
+        &mut fact,
+        have_factors,
+        scratch,
+    );
+    if let (Some(cache), Steps::Direct(f)) = (reuse, &mut fact) {
+        if cache.len() >= FACTOR_CACHE {
+            cache.clear();
+        }
+        cache.insert(key, std::mem::replace(f, Box::new(Factorization::new(0))));
+    }
+    out
+}
+
+/// Factorisations kept for the next case of a run ([`FactorCache`]).
+const FACTOR_CACHE: usize = 16;
+
+/// Factorisations of a run of neighbouring cases, by dimensionless grid (rings, domain,
+/// kernel): the next case's Newton steps start from them.
+pub(crate) type FactorCache = std::collections::HashMap<(usize, u64, usize), Box<Factorization>>;
+
+#[allow(clippy::too_many_arguments)]
+fn newton_loop(
+    grid: &Grid,
+    law: &ScaledLaw,
+    s: f64,
+    state: &mut State,
+    tol: &Tolerances,
+    ev: &mut Eval,
+    fact: &mut Steps,
+    mut have_factors: bool,
+    (trial, ev_trial, step): (&mut State, &mut Eval, &mut [f64]),
+) -> Outcome {
+    let mut fresh = false;
+    let mut iterations = 0;
+    let mut factorizations = 0;
+    let outcome = |it, fa, ev: &Eval, ok| Outcome {
+        iterations: it,
+        factorizations: fa,
+        residual: ev.residual,
+        load_error: ev.load_error,
+        converged: ok,
+    };
+    loop {
+        if converged(ev, tol) {
+            return outcome(iterations, factorizations, ev, true);
+        }
+        if iterations >= tol.max_iterations
+            || !ev.merit.is_finite()
+            || roughcontact_core::budget::stopped().is_some()
+        {
+            return outcome(iterations, factorizations, ev, false);
+        }
+        if !have_factors {
+            fact.factor(grid, ev);
+            factorizations += 1;
+            have_factors = true;
+            fresh = true;
+        }
+        let Some(du) = fact.solve(grid, ev, step) else {
+            return outcome(iterations, factorizations, ev, false);
+        };
+        let phi0 = ev.merit;
+        let try_step = |t: f64, trial: &mut State, ev_trial: &mut Eval| {
+            for ((yt, &y), &d) in trial.y.iter_mut().zip(&state.y).zip(step.iter()) {
+                *yt = (y + t * d).max(law.y_min);
+            }
+            trial.u = state.u + t * du;
+            evaluate(grid, law, s, trial, ev_trial);
+        };
+        if !fresh {
+            // Chord step: full step only, kept if it contracts well.
+            try_step(1.0, trial, ev_trial);
+            if ev_trial.merit <= CHORD_REDUCTION * phi0 {
+                iterations += 1;
+                std::mem::swap(state, trial);
+                std::mem::swap(ev, ev_trial);
+            } else {
+                have_factors = false;
+            }
+            continue;
+        }
+        // Newton step with backtracking line search (Armijo, quadratic interpolation).
+        iterations += 1;
+        let mut t = 1.0;
+        let accepted = loop {
+            try_step(t, trial, ev_trial);
+            if ev_trial.merit <= (1.0 - 1e-4 * t) * phi0 {
+                break true;
+            }
+            if t < 1e-10 {
+                break false;
+            }
+            let curvature = (ev_trial.merit - phi0 + 2.0 * t * phi0) / (t * t);
+            let t_min = if curvature.is_finite() && curvature > 0.0 {
+                phi0 / curvature
+            } else {
+                0.1 * t
+            };
+            t = t_min.clamp(0.1 * t, 0.5 * t);
+        };
+        if !accepted {
+            return outcome(iterations, factorizations, ev, false);
+        }
+        // After a damped step the old Jacobian is a poor model: refactorise next time.
+        have_factors = t >= 1.0;
+        fresh = false;
+        std::mem::swap(state, trial);
+        std::mem::swap(ev, ev_trial);
+    }
+}
+
+/// The approach `u` that balances the load for separations `y_i = base_i - u`, by a
+/// safeguarded secant (Illinois) iteration; `None` if the domain cannot carry the load
+/// even where the law saturates.
+pub(crate) fn balance_approach(grid: &Grid, law: &ScaledLaw, base: &[f64], s: f64) -> Option<f64> {
+    let load = |u: f64| {
+        base.iter()
+            .zip(&grid.load_weight)
+            .map(|(&b, w)| law.eval((b - u).max(law.y_min)).0 * w)
+            .sum::<f64>()
+            - 1.0
+    };
+    let centre = base.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut step = s.max(1e-3);
+    let (mut lo, mut hi) = (centre - step, centre);
+    let (mut f_lo, mut f_hi) = (load(lo), load(hi));
+    let mut guard = 0;
+    while f_lo > 0.0 {
+        step *= 2.0;
+        lo -= step;
+        f_lo = load(lo);
+        guard += 1;
+        if guard > 200 {
+            return None;
+        }
+    }
+    step = s.max(1e-3);
+    guard = 0;
+    while f_hi < 0.0 {
+        let previous = f_hi;
+        hi += step;
+        step *= 2.0;
+        f_hi = load(hi);
+        guard += 1;
+        // Saturated everywhere and still short of the load: the domain is too small.
+        if guard > 200 || (f_hi < 0.0 && (f_hi - previous).abs() < 1e-15 && guard > 60) {
+            return None;
+        }
+    }
+    Some(crate::roots::illinois(
+        load,
+        (lo, f_lo),
+        (hi, f_hi),
+        1e-6,
+        crate::roots::Tol::Mixed(1e-14),
+        200,
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mechanics::hardness::Microhardness;
+    use crate::mechanics::micro::plastic::PlasticLaw;
+    use approx::assert_relative_eq;
+
+    fn law() -> PlasticLaw {
+        PlasticLaw::new(1e-6, 0.1, Microhardness::vickers(6e9, -0.15).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn separation_for_inverts_the_law() {
+        let l = law();
+        let scaled = ScaledLaw::new(&l, 1e-6, 1e9);
+        let s = 1.4;
+        for target in [1e-6, 1e-3, 0.1, 0.5, 1.0] {
+            let y = scaled.separation_for(target, s);
+            assert_relative_eq!(scaled.eval(y).0, target, max_relative = 1e-10);
+        }
+        // At or above the ceiling: the lower limit.
+        let y = scaled.separation_for(1e6, s);
+        assert_relative_eq!(y, scaled.y_min, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn load_error_of_a_uniform_pressure_is_exact() {
+        // p = 2/3 on [0, 1]: 3 h sum p x = 2 sum x h = 1 on the midpoint rule (exact for x).
+        let k = InfluenceMatrix::new(&super::super::grid::GridShape::Uniform(40).edges());
+        let g = Grid::new(&k, 1.0);
+        let p: Vec<f64> = g.x.iter().map(|_| 2.0 / 3.0).collect();
+        assert!(g.load_error(&p).abs() < 1e-14);
+        assert_relative_eq!(g.outer(), 1.0, max_relative = 1e-15);
+    }
+
+    const TIGHT: Tolerances = Tolerances {
+        residual: 1e-10,
+        load: 1e-12,
+        max_iterations: 60,
+    };
+
+    /// The sphere's gap with the approach that balances the load: a start for Newton.
+    fn balanced_start(grid: &Grid, scaled: &ScaledLaw, s: f64) -> State {
+        let base: Vec<f64> = grid.x.iter().map(|x| 0.5 * x * x).collect();
+        let u = balance_approach(grid, scaled, &base, s).expect("an approach balances the load");
+        State {
+            y: base.iter().map(|b| (b - u).max(scaled.y_min)).collect(),
+            u,
+        }
+    }
+
+    #[test]
+    fn newton_converges_quadratically_from_a_nearby_state() {
+        // Solve once, perturb the separations, and solve again: few iterations, same answer.
+        let l = law();
+        let scaled = ScaledLaw::new(&l, 2e-6, 6e8);
+        let k = InfluenceMatrix::new(&super::super::grid::GridShape::Uniform(64).edges());
+        let grid = Grid::new(&k, 3.0);
+        let s = 1.0;
+        let tol = TIGHT;
+        let mut st = balanced_start(&grid, &scaled, s);
+        let mut ev = Eval::default();
+        let first = newton(&grid, None, &scaled, s, &mut st, &tol, &mut ev, None);
+        assert!(first.converged, "{first:?}");
+        assert!(ev.load_error.abs() < 1e-12 && ev.residual < 1e-10);
+        let solved = st.clone();
+        for y in st.y.iter_mut() {
+            *y += 1e-3 * s;
+        }
+        let again = newton(&grid, None, &scaled, s, &mut st, &tol, &mut ev, None);
+        assert!(again.converged && again.iterations <= 6, "{again:?}");
+        for (a, b) in st.y.iter().zip(&solved.y) {
+            assert!((a - b).abs() < 1e-8 * s, "{a} {b}");
+        }
+        // The residual of the solution is that of the equations, recomputed.
+        let mut check = Eval::default();
+        evaluate(&grid, &scaled, s, &st, &mut check);
+        assert!(check.residual < 1e-10);
+    }
+
+    /// Solves one case on `n` rings over `[0, outer]`, directly and with the two-grid
+    /// steps on the nested grid with half the rings; returns both states and outcomes.
+    fn both_ways(
+        law: &PlasticLaw,
+        omega0: f64,
+        p_hz: f64,
+        s: f64,
+        outer: f64,
+        n: usize,
+    ) -> ((State, Outcome), (State, Outcome)) {
+        let scaled = ScaledLaw::new(law, omega0, p_hz);
+        let shape = super::super::grid::GridShape::Uniform(n);
+        let (kf, kc) = (
+            InfluenceMatrix::new(&shape.edges()),
+            InfluenceMatrix::new(&shape.with_len(n / 2).edges()),
+        );
+        let (fine, coarse) = (Grid::new(&kf, outer), Grid::new(&kc, outer));
+        let tol = TIGHT;
+        let start = balanced_start(&fine, &scaled, s);
+        let mut ev = Eval::default();
+        let mut direct = start.clone();
+        let d = newton(&fine, None, &scaled, s, &mut direct, &tol, &mut ev, None);
+        let mut two = start;
+        let t = newton(
+            &fine,
+            Some(&coarse),
+            &scaled,
+            s,
+            &mut two,
+            &tol,
+            &mut ev,
+            None,
+        );
+        ((direct, d), (two, t))
+    }
+
+    #[test]
+    fn two_grid_steps_reach_the_direct_solution() {
+        // a rough case (soft law: GMRES on the two grids) and a near-Hertz one (steep law:
+        // the stiffness test hands it to the factorisation): both converge to the direct
+        // solve's solution within the tolerance 1e-10 (units of s)
+        let rough = PlasticLaw::new(1e-5, 0.1, Microhardness::constant(3e9).unwrap()).unwrap();
+        let steep = law();
+        for (l, omega0, p_hz, s, outer) in [
+            (&rough, 1e-7, 1e8, 100.0, 12.0),
+            (&steep, 2e-6, 6e8, 1.0, 3.0),
+        ] {
+            let ((d, od), (t, ot)) = both_ways(l, omega0, p_hz, s, outer, 128);
+            assert!(od.converged && ot.converged, "{od:?} {ot:?}");
+            for (a, b) in d.y.iter().zip(&t.y) {
+                assert!((a - b).abs() < 1e-8 * s, "{a} {b}");
+            }
+            assert!((d.u - t.u).abs() < 1e-8 * s);
+        }
+    }
+}

@@ -1,0 +1,9 @@
+//! Studies of many evaluations: sampling plans, distributions and statistics, calibration
+//! (MAP, Laplace, the ensemble sampler), the learned model discrepancy, dimensionless
+//! sweeps and the fitted correlations.
+
+pub mod calibrate;
+pub mod discrepancy;
+pub mod fit;
+pub mod sweep;
+pub mod uncertainty;

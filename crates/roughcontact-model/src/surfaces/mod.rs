@@ -1,0 +1,6 @@
+//! Surfaces: the equivalent surface of two rough bodies, and measured traces and height
+//! maps reduced to their parameters.
+
+pub mod heightmap;
+pub mod surface;
+pub mod trace;
