@@ -6,6 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # each stage says when it starts, in seconds since the suite began (the CI budget is 15 min)
 stage() { echo "== $* [${SECONDS} s]"; }
+# Every stage builds with the same release profile, so that they share one build; here
+# without its line tables (Cargo.toml keeps them for profiling): a panic still names its
+# file and line, and the builds and links of CI's 40 test binaries are shorter.
+export CARGO_PROFILE_RELEASE_DEBUG=false
 
 stage "cargo fmt --check"
 cargo fmt --all -- --check
@@ -27,15 +31,17 @@ browser_setup=$!
 (
   python3 -m venv "$tools"
   "$tools/bin/pip" install --quiet --upgrade pip
-  "$tools/bin/pip" install --quiet maturin
+  "$tools/bin/pip" install --quiet --no-compile maturin
   python3 -m venv "$venv"
   "$venv/bin/pip" install --quiet --upgrade pip
   # test-only references: CoolProp (gas properties), SALib (Sobol' indices),
   # dask[distributed] (chunks of uncertainty runs and sweeps on a local cluster), emcee (the
   # calibration sampler's reference), jsonschema (the outputs against their schemas), pandas
   # and matplotlib (to_pandas, plot); the docs' tools (Sphinx, MyST, programoutput). The
-  # package's own wheel is installed into this venv later, alone, with no index.
-  "$venv/bin/pip" install --quiet pytest CoolProp SALib "dask[distributed]" emcee jsonschema \
+  # package's own wheel is installed into this venv later, alone, with no index. No byte
+  # code is compiled now (Python compiles what the tests import, when they import it),
+  # so that the downloads take little of the CPU the builds beside them need.
+  "$venv/bin/pip" install --quiet --no-compile pytest CoolProp SALib "dask[distributed]" emcee jsonschema \
     pandas matplotlib sphinx myst-parser sphinxcontrib-programoutput
 ) >"$setup/python.log" 2>&1 &
 python_setup=$!
