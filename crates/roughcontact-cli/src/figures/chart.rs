@@ -237,3 +237,28 @@ mod tests {
         assert_eq!((w, h), SIZE);
     }
 }
+
+/// Millimetres, micrometres and megapascals per SI unit, for the figures' axes.
+pub(crate) const MM: f64 = 1e3;
+/// Micrometres per metre.
+pub(crate) const UM: f64 = 1e6;
+/// Megapascals per pascal.
+pub(crate) const MPA: f64 = 1e-6;
+
+/// Writes `name.svg`, `name.png` and `name.csv` of a chart into `dir`.
+pub fn write_all(
+    chart: &Chart,
+    dir: &Path,
+    name: &str,
+) -> Result<Vec<std::path::PathBuf>, CliError> {
+    let mut written = Vec::new();
+    for ext in ["svg", "png"] {
+        let path = dir.join(format!("{name}.{ext}"));
+        render(chart, &path)?;
+        written.push(path);
+    }
+    let csv = dir.join(format!("{name}.csv"));
+    write_csv(chart, &csv)?;
+    written.push(csv);
+    Ok(written)
+}

@@ -13,9 +13,9 @@ use roughcontact::thermal::MicroResistance;
 use roughcontact::{CaseSpec, Param};
 use roughcontact::{EquivalentContact, Microhardness};
 
+use super::chart::{write_all, MM, MPA, UM};
 use super::chart::{Chart, Kind, Legend, Series};
 use super::results::{hertz_series, profile_series, solution_chart};
-use super::{write_all, MM, MPA, UM};
 use crate::error::CliError;
 
 /// A named figure: file stem and how to compute it.

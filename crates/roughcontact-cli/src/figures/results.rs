@@ -7,7 +7,7 @@ use roughcontact::solver::{Profile, Solution};
 use roughcontact::HertzContact;
 
 use super::chart::{Chart, Kind, Legend, Series};
-use super::{MM, MPA};
+use super::chart::{MM, MPA};
 
 pub(super) fn profile_series(
     profile: &Profile,

@@ -7,8 +7,8 @@ use roughcontact::study::calibrate::{Band, CalibrationReport};
 use roughcontact::study::{DeterministicReport, UncertaintyReport};
 use roughcontact::uncertainty;
 
+use super::chart::MPA;
 use super::chart::{Chart, Kind, Legend, Series};
-use super::MPA;
 use crate::output;
 
 /// First-order and total indices of `result` as horizontal bars, largest total on top.

@@ -1342,7 +1342,7 @@ class ThermalPoint(Result):
     full_error: Optional[str]
     """Why the full model did not answer."""
     law: Optional[float]
-    """The full model's R_j with the chosen asperity law (its summits from the row's sigma and m by [`roughcontact_model::surface::summits_from_roughness`]), K/W; `null` for the plastic law (the `full` column). [K/W]"""
+    """The full model's R_j with the chosen asperity law (its summits from the row's sigma and m by [`roughcontact_model::surfaces::surface::summits_from_roughness`]), K/W; `null` for the plastic law (the `full` column). [K/W]"""
     law_error: Optional[str]
     """Why the full model with the chosen law did not answer."""
 

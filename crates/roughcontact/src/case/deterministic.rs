@@ -3,7 +3,7 @@
 //! realised surface's square and the boundary-element grid. The report
 //! ([`crate::study::deterministic`]) only runs the models on them.
 
-use crate::case::CaseSpec;
+use crate::case::spec::CaseSpec;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::Param;
 use roughcontact_model::bem::ensemble::EnsembleSpec;
@@ -126,14 +126,14 @@ impl CaseSpec {
             over.set(Param::Slope, p.slope)?;
             over.set_input(
                 roughcontact_core::params::Key::effective(Param::Grid),
-                crate::case::Input::Integer(*side as i64),
-                crate::case::Origin::Program,
+                crate::case::spec::Input::Integer(*side as i64),
+                crate::case::spec::Origin::Program,
             )?;
             over.set(Param::Window, *side as f64 * pixel)?;
             over.set_input(
                 roughcontact_core::params::Key::effective(Param::Seeds),
-                crate::case::Input::Integer(1),
-                crate::case::Origin::Program,
+                crate::case::spec::Input::Integer(1),
+                crate::case::spec::Origin::Program,
             )?;
             case = case.merged_with(&over);
         }

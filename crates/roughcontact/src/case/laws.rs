@@ -8,8 +8,8 @@
 //! library matches on [`AsperityModel`]: adding a law is its module, its value of
 //! `AsperityModel` (`roughcontact-core/src/choices.rs`) and one entry here.
 
-use super::CaseSpec;
-use super::FlatSurface;
+use super::resolve::FlatSurface;
+use super::spec::CaseSpec;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Choice as _, Param};
@@ -556,6 +556,22 @@ pub fn setting(model: AsperityModel) -> Message {
 }
 
 impl CaseSpec {
+    /// The full model's problem for this case and its asperity model. The plastic model
+    /// needs a microhardness and refuses summit parameters; the elastic model needs
+    /// `summit_radius` and `summit_density` and refuses a hardness. A smooth surface
+    /// (roughness 0) needs neither (its answer is Hertz's).
+    pub fn problem(&self) -> Result<Problem, ParamError> {
+        self.problem_with(self.asperity_model())
+    }
+
+    /// [`CaseSpec::problem`] with the given asperity model.
+    pub fn problem_with(&self, asperities: AsperityModel) -> Result<Problem, ParamError> {
+        let contact = self.contact(true)?;
+        let load = self.load()?;
+        self.refuse_other_laws(asperities)?;
+        law(asperities).problem(self, contact, load)
+    }
+
     /// The registered law of the case's `asperity_model`.
     pub fn law(&self) -> &'static dyn Law {
         law(self.asperity_model())

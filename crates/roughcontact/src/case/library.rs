@@ -1,49 +1,10 @@
 //! A body's `material`: the library's values for the keys the case does not give.
 
-use schemars::JsonSchema;
-use serde::Serialize;
-
-use super::{CaseSpec, Entry, Origin, ReadResult, Value};
+use super::origins::{LibraryValue, LibraryValues, ReadResult};
+use super::spec::{CaseSpec, Entry, Origin, Value};
 use roughcontact_core::error::ParamError;
 use roughcontact_core::params::{Body, FrontEnd, Key, Param};
 use roughcontact_model::data::materials::{self, Material};
-
-/// One value taken from the library.
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct LibraryValue {
-    /// The key it was given for (TOML spelling: `body1.modulus`, `vickers_c1`).
-    pub key: String,
-    /// The value, SI.
-    pub value: f64,
-    /// The citation key of its source (docs/references.md).
-    pub source: String,
-}
-
-/// The values a body's material gave the case.
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct LibraryValues {
-    /// The body (1 or 2).
-    pub body: u8,
-    /// The library entry.
-    pub material: String,
-    /// What the entry is.
-    pub title: String,
-    /// Whether the entry is its alloy's default (its specimens' values vary: see
-    /// `alloy_c1_range`) rather than a measured specimen.
-    pub alloy_default: bool,
-    /// The values taken (keys the case gave itself are not).
-    pub values: Vec<LibraryValue>,
-    /// The temperature the conductivity was evaluated at, K (null: the source gives one
-    /// value without its temperature).
-    #[schemars(extend("x-unit" = "K"))]
-    pub conductivity_temperature: Option<f64>,
-    /// The conductivity table's range when the temperature was outside it (its end value
-    /// was used), K.
-    pub conductivity_outside: Option<[f64; 2]>,
-    /// The range of the Vickers coefficient c1 over the alloy's entries, Pa.
-    #[schemars(extend("x-unit" = "Pa"))]
-    pub alloy_c1_range: [f64; 2],
-}
 
 impl CaseSpec {
     /// The library's values of each body's `material` for the keys the case does not

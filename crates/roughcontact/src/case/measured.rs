@@ -4,39 +4,11 @@
 //!
 //! The library reads no files: a front end hands [`CaseSpec::measure_surfaces`] a reader.
 
-use schemars::JsonSchema;
-use serde::Serialize;
-
-use super::{CaseSpec, Entry, Origin, Value};
+use super::origins::{MeasuredSurface, ReadResult};
+use super::spec::{CaseSpec, Entry, Origin, Value};
 use roughcontact_core::error::ParamError;
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, FrontEnd, Key, Name, Param};
-use roughcontact_model::surfaces::heightmap::MapReport;
-use roughcontact_model::surfaces::trace::SurfaceReport;
-
-/// A body's surface measured from a file.
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-pub struct MeasuredSurface {
-    /// The body (1 or 2).
-    pub body: u8,
-    /// The file, as given.
-    pub file: String,
-    /// The body's RMS roughness from the file (its `roughness`), m.
-    #[schemars(extend("x-unit" = "m"))]
-    pub roughness: f64,
-    /// The body's RMS profile slope from the file (its `slope`).
-    #[schemars(extend("x-unit" = "-"))]
-    pub slope: f64,
-    /// The trace's statistics (`surface TRACE.csv`), for a trace.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub trace: Option<SurfaceReport>,
-    /// The height map's statistics (`surface MAP.csv --pixel`), for a height map.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub height_map: Option<Box<MapReport>>,
-}
-
-/// What a front end's reader gives for a path: the text, or why it cannot.
-pub type ReadResult = Result<String, String>;
 
 impl CaseSpec {
     /// Measures every body's `surface` file: reads it with `read(path, origin)` (the origin
@@ -276,7 +248,7 @@ pub fn surface_of(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::case::Input;
+    use crate::case::spec::Input;
 
     /// A sine of amplitude `a` (um) and wavelength `l` (um) over whole periods, 2000 points:
     /// Rq = a / sqrt 2, RMS slope = a (2 pi / l) / sqrt 2.

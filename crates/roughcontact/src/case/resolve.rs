@@ -1,7 +1,7 @@
 //! Resolution of a [`CaseSpec`] into the library's validated types, with the rules of
 //! the module docs. Every error names the key.
 
-use super::CaseSpec;
+use super::spec::CaseSpec;
 use roughcontact_core::check;
 use roughcontact_core::error::ParamError;
 use roughcontact_core::message::Message;
@@ -13,7 +13,7 @@ use roughcontact_model::mechanics::correlations::{
 };
 use roughcontact_model::mechanics::hardness::Microhardness;
 use roughcontact_model::mechanics::micro::AsperityModel;
-use roughcontact_model::mechanics::solver::{Problem, SolverConfig};
+use roughcontact_model::mechanics::solver::SolverConfig;
 use roughcontact_model::surfaces::surface::{self, EquivalentContact};
 
 /// The `gas` command's inputs ([`CaseSpec::gas_inputs`]).
@@ -502,22 +502,6 @@ impl CaseSpec {
     /// The asperity model chosen (`asperity_model`, plastic by default).
     pub fn asperity_model(&self) -> AsperityModel {
         self.choice(Param::AsperityModel)
-    }
-
-    /// The full model's problem for this case and its asperity model. The plastic model
-    /// needs a microhardness and refuses summit parameters; the elastic model needs
-    /// `summit_radius` and `summit_density` and refuses a hardness. A smooth surface
-    /// (roughness 0) needs neither (its answer is Hertz's).
-    pub fn problem(&self) -> Result<Problem, ParamError> {
-        self.problem_with(self.asperity_model())
-    }
-
-    /// [`CaseSpec::problem`] with the given asperity model.
-    pub fn problem_with(&self, asperities: AsperityModel) -> Result<Problem, ParamError> {
-        let contact = self.contact(true)?;
-        let load = self.load()?;
-        self.refuse_other_laws(asperities)?;
-        super::laws::law(asperities).problem(self, contact, load)
     }
 
     /// The nominal pressure of a flat-flat joint: `pressure`, or `load` over the apparent

@@ -6,8 +6,9 @@
 //! The resolvers check in the order the reports used to, so that a case with two faults
 //! names the same one first.
 
+use crate::case::resolve::Geometry;
 use crate::case::resolve::{FlatSurface, NominalPressure};
-use crate::case::{CaseSpec, Geometry};
+use crate::case::spec::CaseSpec;
 use roughcontact_core::diagnostics::Diagnostic;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::Param;

@@ -3,7 +3,7 @@
 //! sampling plan and the model error's choice. The run and its report
 //! (`crate::study::uncertainty`) only evaluate the command on the plan's samples.
 
-use crate::case::CaseSpec;
+use crate::case::spec::CaseSpec;
 use roughcontact_core::choices::Model;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::{Command, FrontEnd, Group, Key, Kind, Name, Param};
@@ -149,7 +149,7 @@ pub fn vary_key(name: &str, evaluate: Evaluate, front_end: FrontEnd) -> Result<K
     match key {
         Some(k) if can_vary(k, evaluate) => Ok(k),
         _ => Err(ParamError::Unreadable {
-            param: Name::Other(crate::case::VARY),
+            param: Name::Other(crate::case::spec::VARY),
             text: name.to_string(),
             why: format!(
                 "not a parameter that can vary in {evaluate}; these can: {}",
@@ -166,7 +166,7 @@ pub fn correlation_keys(
     front_end: FrontEnd,
 ) -> Result<(Key, Key), ParamError> {
     let (a, b) = pair.split_once(',').ok_or_else(|| ParamError::Unreadable {
-        param: Name::Other(crate::case::INPUT_CORRELATION),
+        param: Name::Other(crate::case::spec::INPUT_CORRELATION),
         text: pair.to_string(),
         why: "expected two names, KEY1,KEY2 (e.g. roughness,slope)".into(),
     })?;
@@ -194,10 +194,10 @@ pub fn study_from_toml(
         .parse()
         .map_err(|e: toml::de::Error| unreadable("case file", e.message().to_string()))?;
     let mut vary = Vec::new();
-    if let Some(v) = table.get(crate::case::VARY) {
+    if let Some(v) = table.get(crate::case::spec::VARY) {
         let t = v.as_table().ok_or_else(|| {
             unreadable(
-                crate::case::VARY,
+                crate::case::spec::VARY,
                 "must be a table of KEY = \"DIST\"".into(),
             )
         })?;
@@ -205,7 +205,7 @@ pub fn study_from_toml(
             let key = vary_key(k, evaluate, FrontEnd::Toml)?;
             let d = d.as_str().ok_or_else(|| {
                 unreadable(
-                    crate::case::VARY,
+                    crate::case::spec::VARY,
                     format!("{k}: a distribution is a string, e.g. \"10%\""),
                 )
             })?;
@@ -213,10 +213,10 @@ pub fn study_from_toml(
         }
     }
     let mut correlations = Vec::new();
-    if let Some(c) = table.get(crate::case::INPUT_CORRELATION) {
+    if let Some(c) = table.get(crate::case::spec::INPUT_CORRELATION) {
         let t = c.as_table().ok_or_else(|| {
             unreadable(
-                crate::case::INPUT_CORRELATION,
+                crate::case::spec::INPUT_CORRELATION,
                 "must be a table of \"KEY1,KEY2\" = RHO".into(),
             )
         })?;
@@ -227,7 +227,7 @@ pub fn study_from_toml(
                 .or_else(|| rho.as_integer().map(|i| i as f64))
                 .ok_or_else(|| {
                     unreadable(
-                        crate::case::INPUT_CORRELATION,
+                        crate::case::spec::INPUT_CORRELATION,
                         format!("{pair}: expected a number"),
                     )
                 })?;

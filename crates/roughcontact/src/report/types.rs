@@ -4,8 +4,8 @@
 use schemars::JsonSchema;
 use serde::Serialize;
 
-use super::Model;
 use crate::case::FlatSurface;
+use roughcontact_core::choices::Model;
 use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_model::heat::thermal::ThermalResistance;
 use roughcontact_model::mechanics::conforming::{ConformingState, Deformation, HardnessMethod};

@@ -1,7 +1,7 @@
 //! The files `validate calibration` reads: sphere-flat or flat-flat measurement series,
 //! told apart by their header.
 
-use super::{read_conforming_data, read_thermal_data, ConformingDataRow, ThermalDataRow};
+use super::rows::{read_conforming_data, read_thermal_data, ConformingDataRow, ThermalDataRow};
 use roughcontact_model::data::datafile::DataError;
 
 /// A data file a held-out validation reads: sphere-flat or flat-flat, told apart by its

@@ -6,10 +6,39 @@
 
 use std::collections::BTreeMap;
 
-use super::{input, resolved};
-use crate::case::CaseSpec;
+use crate::case::spec::CaseSpec;
 use roughcontact_core::params::Param;
 use roughcontact_model::data::datafile::{read_rows, DataError, FieldError, Fields};
+
+/// A case input of a data row in the file's unit (`scale` to SI), checked by the
+/// parameter's rules and set on `case`; returns the value as in the file.
+fn input(
+    row: &mut Fields,
+    case: &mut CaseSpec,
+    column: &str,
+    param: Param,
+    scale: f64,
+) -> Result<f64, FieldError> {
+    let value = row.number(column, false, |_| true, "a number")?;
+    case.set(param, value * scale)
+        .map_err(|e| FieldError::new(column, e.to_string()))?;
+    row.note_input(param, column);
+    Ok(value)
+}
+
+/// A step of resolving a row's case; a refused parameter names its column.
+fn resolved<T>(
+    row: &Fields,
+    step: Result<T, roughcontact_core::ParamError>,
+) -> Result<T, FieldError> {
+    step.map_err(|e| {
+        let column = match e.param() {
+            Some(roughcontact_core::params::Name::Key(k)) => row.column_of(k.param),
+            _ => None,
+        };
+        FieldError::new(column.unwrap_or("inputs"), e.to_string())
+    })
+}
 
 /// The 205 vacuum measurements of Bahrami's thesis shipped in the library
 /// (data/nonconforming-vacuum-bahrami2004.csv, a link to the crate's own copy so that a

@@ -5,7 +5,7 @@
 
 use rayon::prelude::*;
 
-use super::{priors, scatter_fitted, CalibrationOptions, ErrorModel, SCATTER};
+use super::setup::{priors, scatter_fitted, CalibrationOptions, ErrorModel, SCATTER};
 use crate::case::data::CalibrationData;
 use crate::case::CaseSpec;
 use roughcontact_core::error::ParamError;
