@@ -213,8 +213,8 @@ pub fn check_validation_law(law: AsperityModel) -> Result<(), roughcontact_core:
     }
     // "a validation takes A or B (or C, ...)": the laws that validate, from the registry
     let mut takes = roughcontact_core::message::Message::text("a validation takes ");
-    let validating = LAWS.iter().filter(|l| l.capabilities().validates);
-    for (i, l) in validating.enumerate() {
+    let validating: Vec<_> = LAWS.iter().filter(|l| l.capabilities().validates).collect();
+    for (i, l) in validating.iter().enumerate() {
         takes = match i {
             0 => takes,
             1 => takes.t(" or "),
@@ -223,7 +223,7 @@ pub fn check_validation_law(law: AsperityModel) -> Result<(), roughcontact_core:
         }
         .then(laws::setting(l.model()));
     }
-    if LAWS.iter().filter(|l| l.capabilities().validates).count() > 2 {
+    if validating.len() > 2 {
         takes = takes.t(")");
     }
     Err(roughcontact_core::ParamError::conflict(takes.t(format!(
