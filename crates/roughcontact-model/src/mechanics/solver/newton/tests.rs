@@ -1,0 +1,133 @@
+use super::*;
+use crate::mechanics::hardness::Microhardness;
+use crate::mechanics::micro::plastic::PlasticLaw;
+use approx::assert_relative_eq;
+
+fn law() -> PlasticLaw {
+    PlasticLaw::new(1e-6, 0.1, Microhardness::vickers(6e9, -0.15).unwrap()).unwrap()
+}
+
+#[test]
+fn separation_for_inverts_the_law() {
+    let l = law();
+    let scaled = ScaledLaw::new(&l, 1e-6, 1e9);
+    let s = 1.4;
+    for target in [1e-6, 1e-3, 0.1, 0.5, 1.0] {
+        let y = scaled.separation_for(target, s);
+        assert_relative_eq!(scaled.eval(y).0, target, max_relative = 1e-10);
+    }
+    // At or above the ceiling: the lower limit.
+    let y = scaled.separation_for(1e6, s);
+    assert_relative_eq!(y, scaled.y_min, max_relative = 1e-12);
+}
+
+#[test]
+fn load_error_of_a_uniform_pressure_is_exact() {
+    // p = 2/3 on [0, 1]: 3 h sum p x = 2 sum x h = 1 on the midpoint rule (exact for x).
+    let k = InfluenceMatrix::new(&super::super::grid::GridShape::Uniform(40).edges());
+    let g = Grid::new(&k, 1.0);
+    let p: Vec<f64> = g.x.iter().map(|_| 2.0 / 3.0).collect();
+    assert!(g.load_error(&p).abs() < 1e-14);
+    assert_relative_eq!(g.outer(), 1.0, max_relative = 1e-15);
+}
+
+const TIGHT: Tolerances = Tolerances {
+    residual: 1e-10,
+    load: 1e-12,
+    max_iterations: 60,
+};
+
+/// The sphere's gap with the approach that balances the load: a start for Newton.
+fn balanced_start(grid: &Grid, scaled: &ScaledLaw, s: f64) -> State {
+    let base: Vec<f64> = grid.x.iter().map(|x| 0.5 * x * x).collect();
+    let u = balance_approach(grid, scaled, &base, s).expect("an approach balances the load");
+    State {
+        y: base.iter().map(|b| (b - u).max(scaled.y_min)).collect(),
+        u,
+    }
+}
+
+#[test]
+fn newton_converges_quadratically_from_a_nearby_state() {
+    // Solve once, perturb the separations, and solve again: few iterations, same answer.
+    let l = law();
+    let scaled = ScaledLaw::new(&l, 2e-6, 6e8);
+    let k = InfluenceMatrix::new(&super::super::grid::GridShape::Uniform(64).edges());
+    let grid = Grid::new(&k, 3.0);
+    let s = 1.0;
+    let tol = TIGHT;
+    let mut st = balanced_start(&grid, &scaled, s);
+    let mut ev = Eval::default();
+    let first = newton(&grid, None, &scaled, s, &mut st, &tol, &mut ev, None);
+    assert!(first.converged, "{first:?}");
+    assert!(ev.load_error.abs() < 1e-12 && ev.residual < 1e-10);
+    let solved = st.clone();
+    for y in st.y.iter_mut() {
+        *y += 1e-3 * s;
+    }
+    let again = newton(&grid, None, &scaled, s, &mut st, &tol, &mut ev, None);
+    assert!(again.converged && again.iterations <= 6, "{again:?}");
+    for (a, b) in st.y.iter().zip(&solved.y) {
+        assert!((a - b).abs() < 1e-8 * s, "{a} {b}");
+    }
+    // The residual of the solution is that of the equations, recomputed.
+    let mut check = Eval::default();
+    evaluate(&grid, &scaled, s, &st, &mut check);
+    assert!(check.residual < 1e-10);
+}
+
+/// Solves one case on `n` rings over `[0, outer]`, directly and with the two-grid
+/// steps on the nested grid with half the rings; returns both states and outcomes.
+fn both_ways(
+    law: &PlasticLaw,
+    omega0: f64,
+    p_hz: f64,
+    s: f64,
+    outer: f64,
+    n: usize,
+) -> ((State, Outcome), (State, Outcome)) {
+    let scaled = ScaledLaw::new(law, omega0, p_hz);
+    let shape = super::super::grid::GridShape::Uniform(n);
+    let (kf, kc) = (
+        InfluenceMatrix::new(&shape.edges()),
+        InfluenceMatrix::new(&shape.with_len(n / 2).edges()),
+    );
+    let (fine, coarse) = (Grid::new(&kf, outer), Grid::new(&kc, outer));
+    let tol = TIGHT;
+    let start = balanced_start(&fine, &scaled, s);
+    let mut ev = Eval::default();
+    let mut direct = start.clone();
+    let d = newton(&fine, None, &scaled, s, &mut direct, &tol, &mut ev, None);
+    let mut two = start;
+    let t = newton(
+        &fine,
+        Some(&coarse),
+        &scaled,
+        s,
+        &mut two,
+        &tol,
+        &mut ev,
+        None,
+    );
+    ((direct, d), (two, t))
+}
+
+#[test]
+fn two_grid_steps_reach_the_direct_solution() {
+    // a rough case (soft law: GMRES on the two grids) and a near-Hertz one (steep law:
+    // the stiffness test hands it to the factorisation): both converge to the direct
+    // solve's solution within the tolerance 1e-10 (units of s)
+    let rough = PlasticLaw::new(1e-5, 0.1, Microhardness::constant(3e9).unwrap()).unwrap();
+    let steep = law();
+    for (l, omega0, p_hz, s, outer) in [
+        (&rough, 1e-7, 1e8, 100.0, 12.0),
+        (&steep, 2e-6, 6e8, 1.0, 3.0),
+    ] {
+        let ((d, od), (t, ot)) = both_ways(l, omega0, p_hz, s, outer, 128);
+        assert!(od.converged && ot.converged, "{od:?} {ot:?}");
+        for (a, b) in d.y.iter().zip(&t.y) {
+            assert!((a - b).abs() < 1e-8 * s, "{a} {b}");
+        }
+        assert!((d.u - t.u).abs() < 1e-8 * s);
+    }
+}
