@@ -192,6 +192,8 @@ pub enum Diagnostic {
     },
     /// A gas at pressure 0: the vacuum model.
     GasAtZeroPressure,
+    /// The `gas` command at pressure 0: the mean free path is unbounded, so none is given.
+    MeanFreePathUnbounded,
     /// A library material's conductivity taken at the end of its table: the temperature
     /// is outside it.
     MaterialConductivityOutside {
@@ -356,6 +358,7 @@ impl Diagnostic {
             Self::AccommodationEstimated { .. } => "accommodation_estimated",
             Self::GasDataExtrapolated { .. } => "gas_data_extrapolated",
             Self::GasAtZeroPressure => "gas_at_zero_pressure",
+            Self::MeanFreePathUnbounded => "mean_free_path_unbounded",
             Self::VacuumIgnoresPressure { .. } => "vacuum_ignores_pressure",
             Self::MaterialConductivityOutside { .. } => "material_conductivity_outside",
             Self::DenseGas { .. } => "dense_gas",
@@ -391,6 +394,7 @@ impl Diagnostic {
             | Self::FlatJointModel
             | Self::AccommodationEstimated { .. }
             | Self::GasAtZeroPressure
+            | Self::MeanFreePathUnbounded
             | Self::SamplesRounded { .. }
             | Self::Truncated { .. }
             | Self::PlasticityIndex { elastic: false, .. } => Level::Note,
@@ -649,6 +653,9 @@ impl Diagnostic {
             Self::GasAtZeroPressure => Message::text("gas pressure 0: the vacuum model (")
                 .n(Param::GasPressure)
                 .t(")"),
+            Self::MeanFreePathUnbounded => Message::text("gas pressure 0 (")
+                .n(Param::GasPressure)
+                .t("): the mean free path is unbounded there (free-molecular), so none is given"),
             Self::MaterialConductivityOutside {
                 body,
                 ref material,

@@ -311,3 +311,49 @@ fn custom_gas_and_overrides() {
     assert!((over.gas.unwrap().properties.conductivity - 0.05).abs() < 1e-15);
     let _ = SolverConfig::default();
 }
+
+/// One rule for the gas pressure, read once ([`CaseSpec::gas_pressure`]): the table's
+/// support (at least 0) for a joint and for the `gas` command alike. At 0 a joint is the
+/// vacuum model; the `gas` command gives the properties and, instead of an unbounded mean
+/// free path, a note.
+#[test]
+fn the_gas_pressure_has_one_rule_for_the_joint_and_the_gas_command() {
+    use roughcontact::params::{Param, Support};
+    assert_eq!(Param::GasPressure.support(), Some(Support::non_negative()));
+    let gas_case = |p: &str| {
+        CaseSpec::from_toml(
+            &format!("gas = \"air\"\ntemperature = 300\ngas_pressure = {p}\n"),
+            "test",
+        )
+        .unwrap()
+    };
+    let joint = |p: &str| {
+        case(&format!(
+            "gas = \"air\"\ntemperature = 300\naccommodation = 0.8\ngas_pressure = {p}\n"
+        ))
+    };
+    // below the support: the same refusal, naming the key, from both
+    let a = report::gas(&gas_case("-1")).unwrap_err().to_string();
+    let b = report::thermal(&joint("-1"), &Solver::default())
+        .unwrap_err()
+        .to_string();
+    assert_eq!(a, b);
+    assert!(a.contains("gas_pressure") && a.contains(">= 0"), "{a}");
+    // at 0: the gas command answers without a mean free path, and says why
+    let r = report::gas(&gas_case("0")).unwrap();
+    assert_eq!(r.pressure, Some(0.0));
+    assert!(r.mean_free_path.is_none());
+    let v = serde_json::to_value(&r).unwrap();
+    let codes: Vec<_> = v["diagnostics"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|d| d["code"].as_str().unwrap_or_default().to_string())
+        .collect();
+    assert!(codes.iter().any(|c| c == "mean_free_path_unbounded"), "{v}");
+    // above 0: the mean free path of the kinetic theory (Lambda = mu/p sqrt(pi R T / 2M))
+    let r = report::gas(&gas_case("1e5")).unwrap();
+    let p = r.properties;
+    let expected = p.viscosity / 1e5 * (PI * 8.314462618 * 300.0 / (2.0 * p.molar_mass)).sqrt();
+    assert!((r.mean_free_path.unwrap() / expected - 1.0).abs() < 1e-9);
+}

@@ -464,6 +464,33 @@ pub struct GasState {
 }
 
 impl GasState {
+    /// The gas `gas` at pressure `p` (Pa, > 0) and temperature `t` (K) with properties
+    /// `properties` there, accommodation coefficients `accommodation` (from `source`) and
+    /// the gap conductance's form: the mean free path and the gas parameter
+    /// ([`gas_parameter`]) follow from them, so a state never holds derived numbers that
+    /// disagree with its inputs.
+    pub fn new(
+        gas: Gas,
+        p: f64,
+        t: f64,
+        properties: GasProperties,
+        accommodation: ([f64; 2], [AccommodationSource; 2]),
+        gap_conductance: crate::heat::gap::GapConductance,
+    ) -> Self {
+        let (tac, source) = accommodation;
+        Self {
+            gas,
+            pressure: p,
+            temperature: t,
+            properties,
+            accommodation: tac,
+            accommodation_source: source,
+            mean_free_path: properties.mean_free_path(t, p),
+            gas_parameter: gas_parameter(&properties, tac, t, p),
+            gap_conductance,
+        }
+    }
+
     /// What the gap conductance needs.
     pub fn gap_gas(&self) -> crate::heat::gap::GapGas {
         crate::heat::gap::GapGas {
@@ -485,6 +512,18 @@ pub struct Radiation {
     /// Radiation conductance h_r, W/(m^2 K).
     #[schemars(extend("x-unit" = "W/(m^2 K)"))]
     pub conductance: f64,
+}
+
+impl Radiation {
+    /// Gray parallel surfaces of emissivities `emissivity` at temperature `t` (K): the
+    /// conductance of [`radiation_conductance`].
+    pub fn new(emissivity: [f64; 2], t: f64) -> Self {
+        Self {
+            emissivity,
+            temperature: t,
+            conductance: radiation_conductance(t, emissivity),
+        }
+    }
 }
 
 /// A joint's surroundings: a gas in the gaps, radiation across them, or both (the vacuum

@@ -29,6 +29,7 @@
 
 pub mod data;
 pub mod deterministic;
+mod gas;
 pub mod laws;
 mod library;
 mod measured;
@@ -41,7 +42,8 @@ pub mod uncertainty;
 pub use measured::{surface, surface_map, surface_of};
 pub use origins::{LibraryValue, LibraryValues, MeasuredSurface, ReadResult};
 
-pub use resolve::{FlatSurface, GasInputs, Geometry, NominalPressure};
+pub use gas::GasInputs;
+pub use resolve::{FlatSurface, Geometry, NominalPressure};
 pub use spec::{
     count_rule, expected, read_value, unknown, CaseSpec, Entry, Input, Origin, Value, BODY,
     DESCRIPTIVE_KEYS, INPUT_CORRELATION, STUDY_TABLES, VARY,

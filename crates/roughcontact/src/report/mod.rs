@@ -666,7 +666,7 @@ fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError>
 }
 
 /// A gas's properties at the case's temperature, and its mean free path at the case's gas
-/// pressure if given.
+/// pressure if given and above 0 (at 0 the path is unbounded: none, with a note).
 ///
 /// Every number of the result is finite (checked before it is returned).
 pub fn gas(case: &CaseSpec) -> Result<GasReport, SolveError> {
@@ -679,6 +679,11 @@ pub fn gas(case: &CaseSpec) -> Result<GasReport, SolveError> {
     } = case.gas_inputs()?;
     let mut diagnostics = Diagnostics::default();
     diagnostics.extend(notes);
+    // at 0 Pa (a vacuum) the mean free path is unbounded: none, and a note that says so
+    let free_path_at = pressure.filter(|p| *p > 0.0);
+    if pressure.is_some() && free_path_at.is_none() {
+        diagnostics.push(roughcontact_core::diagnostics::Diagnostic::MeanFreePathUnbounded);
+    }
     let report = GasReport {
         command: "gas",
         gas,
@@ -687,7 +692,7 @@ pub fn gas(case: &CaseSpec) -> Result<GasReport, SolveError> {
         properties,
         beta: properties.beta(),
         pressure,
-        mean_free_path: pressure.map(|p| properties.mean_free_path(t, p)),
+        mean_free_path: free_path_at.map(|p| properties.mean_free_path(t, p)),
         diagnostics,
     };
     finite::check(&report)?;

@@ -394,8 +394,6 @@ impl Solver {
             s
         })
     }
-
-
 }
 
 #[cfg(test)]

@@ -68,7 +68,11 @@ impl Solver {
 
     /// The error of a solve stopped by its work limit or its cancellation token
     /// ([`roughcontact_core::budget`]), if it was.
-    pub(super) fn check_budget(&self, problem: &Problem, iterations: usize) -> Result<(), SolveError> {
+    pub(super) fn check_budget(
+        &self,
+        problem: &Problem,
+        iterations: usize,
+    ) -> Result<(), SolveError> {
         match roughcontact_core::budget::stopped() {
             None => Ok(()),
             Some(roughcontact_core::budget::Stop::Cancelled) => Err(SolveError::Cancelled),

@@ -4,13 +4,13 @@
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+use super::summit::*;
+use super::table::*;
 use crate::mechanics::micro::{MicrocontactLaw, MicrocontactState, RegimeDensities};
 use roughcontact_core::check;
 use roughcontact_core::error::ParamError;
 use roughcontact_core::params::Param;
 use roughcontact_core::{Metre, Pascal};
-use super::summit::*;
-use super::table::*;
 
 /// Elastic-plastic summits (Jackson and Green's, or Kogut and Etsion's) on
 /// Greenwood-Williamson statistics.
@@ -210,4 +210,3 @@ impl MicrocontactLaw for ElastoplasticLaw {
         )?))
     }
 }
-

@@ -53,7 +53,6 @@
 //! plastic contact; Jackson and Green's fit is continuous there, the boundary only sorts
 //! the spots), elastic-plastic between.
 
-
 mod law;
 mod summit;
 mod table;

@@ -336,4 +336,3 @@ pub(super) fn area_ratio(w: f64, s: &Shape) -> f64 {
         }
     }
 }
-

@@ -235,7 +235,11 @@ pub(super) fn evaluate(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64) -> [f64;
 }
 
 /// Those of the functions that `which` names (the others 0).
-pub(super) fn evaluate_only(coefficients: &[[[f64; DEGREE + 1]; 3]], h: f64, which: [bool; 3]) -> [f64; 3] {
+pub(super) fn evaluate_only(
+    coefficients: &[[[f64; DEGREE + 1]; 3]],
+    h: f64,
+    which: [bool; 3],
+) -> [f64; 3] {
     let width = (H_MAX - H_MIN) / PIECES as f64;
     let piece = (((h - H_MIN) / width) as usize).min(PIECES - 1);
     let lo = H_MIN + piece as f64 * width;
@@ -470,4 +474,3 @@ pub(super) fn table(k: f64, shape: Shape) -> Arc<Table> {
     cache.push((key, t.clone()));
     t
 }
-

@@ -1,8 +1,8 @@
 use super::law::*;
 use super::summit::*;
+use crate::mechanics::micro::elastic::ElasticLaw;
 use crate::mechanics::micro::MicrocontactLaw;
 use std::f64::consts::PI;
-use crate::mechanics::micro::elastic::ElasticLaw;
 
 /// Table 1's modulus and a summit of 20 um; S_y/E' = 0.01.
 fn summit() -> JacksonGreen {
@@ -237,9 +237,8 @@ fn kogut_etsions_tables_agree_with_adaptive_quadrature_and_tend_to_the_elastic_l
         assert!((fd / dp - 1.0).abs() < 1e-6, "{fd} vs {dp} (P {p})");
     }
     // S_y -> infinity: the elastic law
-    let ke =
-        ElastoplasticLaw::with_fit(Fit::KogutEtsion, 1.41e-6, 20e-6, 1e10, 112.1e9, 0.3, 1e12)
-            .unwrap();
+    let ke = ElastoplasticLaw::with_fit(Fit::KogutEtsion, 1.41e-6, 20e-6, 1e10, 112.1e9, 0.3, 1e12)
+        .unwrap();
     let el = ElasticLaw::new(1.41e-6, 20e-6, 1e10, 112.1e9).unwrap();
     for y in [-1e-6, 0.0, 2e-6] {
         assert!((ke.pressure(y).0 / el.pressure(y).0 - 1.0).abs() < 1e-9);

@@ -1,0 +1,130 @@
+//! The commands and the parameter groups they take; the names of an uncertainty study's
+//! tables; the spelling distance used to suggest a name.
+
+use super::kinds::*;
+use super::table::*;
+
+crate::choice::choice! {
+    /// Commands and the parameter groups they take.
+    pub enum Command {
+        /// Smooth (Hertz) contact.
+        Hertz = "hertz",
+        /// Rough contact, full or approximate model.
+        Solve = "solve",
+        /// Thermal joint resistance.
+        Thermal = "thermal",
+        /// Plastic vs elastic asperities vs Hertz.
+        Compare = "compare",
+        /// Parametric study over loads or dimensionless groups.
+        Sweep = "sweep",
+        /// The properties of a gas at a temperature.
+        Gas = "gas",
+        /// Surface parameters from a measured trace.
+        Surface = "surface",
+        /// Uncertainty propagation and sensitivity of solve or thermal.
+        Uncertainty = "uncertainty",
+        /// Deterministic boundary-element simulation of the rough sphere.
+        Deterministic = "deterministic",
+    }
+    default Solve
+}
+
+impl Command {
+    /// The groups of parameters this command takes.
+    pub fn groups(self) -> &'static [Group] {
+        match self {
+            Command::Hertz => &[Group::Contact, Group::Surface, Group::Heights],
+            Command::Solve => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Model,
+                Group::Numerics,
+            ],
+            Command::Thermal => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Thermal,
+                Group::Gas,
+                Group::Model,
+                Group::Numerics,
+            ],
+            Command::Compare => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Numerics,
+            ],
+            Command::Sweep => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Numerics,
+            ],
+            Command::Gas => &[Group::Gas],
+            Command::Surface => &[Group::Surface, Group::Heights],
+            Command::Uncertainty => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Thermal,
+                Group::Gas,
+                Group::Model,
+                Group::Numerics,
+                Group::Uncertainty,
+            ],
+            Command::Deterministic => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Deterministic,
+                Group::Heights,
+                Group::Model,
+            ],
+        }
+    }
+
+    /// Parameters this command takes outside its groups: a load sweep solves the full
+    /// model with the case's asperity law (the rest of the model group, the approximate
+    /// model's choices, has no meaning there).
+    pub fn extra_params(self) -> &'static [Param] {
+        match self {
+            Command::Sweep => &[Param::AsperityModel],
+            _ => &[],
+        }
+    }
+
+    /// Whether this command takes `key`.
+    pub fn takes(self, key: Key) -> bool {
+        self.groups().contains(&key.param.info().group) || self.extra_params().contains(&key.param)
+    }
+
+    /// Every key this command takes, in table order.
+    pub fn keys(self) -> Vec<Key> {
+        all_keys().into_iter().filter(|k| self.takes(*k)).collect()
+    }
+}
+
+/// The name of an uncertainty study's distributions (`[vary]`, `--vary`, `vary=`).
+pub const VARY: &str = "vary";
+
+/// The name of an uncertainty study's input correlations (`[input_correlation]`,
+/// `--input-correlation`, `input_correlation=`).
+pub const INPUT_CORRELATION: &str = "input_correlation";
+
+/// Levenshtein distance on chars (short names only).
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().take(64).collect();
+    let b: Vec<char> = b.chars().take(64).collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != cb))
+                .min(prev[j + 1] + 1)
+                .min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
