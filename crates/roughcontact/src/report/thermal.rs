@@ -1,0 +1,310 @@
+//! One case's thermal joint resistance ([`thermal()`]) and the thermal model over a range
+//! of the load or the gas pressure ([`thermal_range`]).
+
+use super::checks::*;
+use super::conforming::*;
+use super::mechanics::*;
+use super::types::*;
+use crate::case::thermal::{CurvedThermalInputs, FlatJointInputs, ThermalInputs, ThermalJoint};
+use crate::case::{CaseSpec, Geometry};
+use crate::finite;
+use roughcontact_core::choices::Model;
+use roughcontact_core::error::SolveError;
+use roughcontact_core::params::Param;
+use roughcontact_model::heat::thermal::{self, MicroResistance, ThermalResistance};
+use roughcontact_model::mechanics::conforming::ConformingState;
+use roughcontact_model::mechanics::micro::AsperityModel;
+use roughcontact_model::mechanics::solver::Solver;
+
+/// The thermal joint resistance of a curved case with `model`'s mechanics.
+pub(super) fn thermal_curved(
+    case: &CaseSpec,
+    model: Model,
+    solver: &Solver,
+    inputs: &ThermalInputs,
+    curved: &CurvedThermalInputs,
+) -> Result<(ThermalResistance, Mechanics), SolveError> {
+    let environment = inputs.environment.as_ref();
+    let k_s = inputs.conductivity;
+    let law = inputs.conductance_law;
+    let contact = &curved.contact;
+    let gap_body = curved.gap_radius;
+    let radiation = environment
+        .and_then(|e| e.radiation)
+        .map(|r| 1.0 / (r.conductance * std::f64::consts::PI * gap_body * gap_body));
+    let gas = environment
+        .and_then(|e| e.gas.as_ref())
+        .map(|g| g.gap_gas());
+    let to_gaps =
+        |g: Option<roughcontact_model::heat::gap::GapConductances>| thermal::GapResistances {
+            microgap: g.map(|g| 1.0 / g.microgap),
+            macrogap: g.and_then(|g| (g.macrogap > 0.0).then(|| 1.0 / g.macrogap)),
+            radiation,
+        };
+    Ok(match model {
+        Model::Approx => {
+            let a = case.approximate()?;
+            let r = match curved.micro_resistance {
+                MicroResistance::Compact => thermal::compact_from(
+                    &a,
+                    contact,
+                    curved.load,
+                    &curved.required_hardness()?,
+                    k_s,
+                )?,
+                MicroResistance::Integrated => {
+                    thermal::integrated(&a, &curved.conforming()?, k_s, law)?
+                }
+            };
+            let gaps = match &gas {
+                Some(g) => {
+                    let joint = curved.conforming()?;
+                    Some(roughcontact_model::heat::gap::approximate_gaps(
+                        &a,
+                        |p| joint.at_pressure(p, Param::Load).ok().map(|s| s.separation),
+                        contact.radius(),
+                        contact.roughness(),
+                        gap_body,
+                        g,
+                    ))
+                }
+                None => None,
+            };
+            let r = if environment.is_some() {
+                r.with_gaps(to_gaps(gaps))
+            } else {
+                r
+            };
+            (r, Mechanics::Approx(Box::new(approx_report(case, a)?)))
+        }
+        _ => {
+            let problem = case.problem()?;
+            let s = solver_for(case, solver)?.solve(&problem)?;
+            // the law's own spots where it describes them (summits), else the plastic
+            // correlation over the microhardness profile
+            let spots = match problem.law() {
+                Some(l) => thermal::full_spots(&s, l.as_ref(), k_s, curved.body_radius)?,
+                None => None,
+            };
+            let r = match spots {
+                Some(r) => r,
+                None => thermal::full(&s, contact, k_s, curved.body_radius, law)?,
+            };
+            let gaps = gas.map(|g| {
+                roughcontact_model::heat::gap::full_model_gaps(
+                    &s,
+                    contact.modulus(),
+                    contact.radius(),
+                    contact.roughness(),
+                    gap_body,
+                    &g,
+                )
+            });
+            let r = if environment.is_some() {
+                r.with_gaps(to_gaps(gaps))
+            } else {
+                r
+            };
+            (
+                r,
+                Mechanics::Full(Box::new(full_report(case, &problem, s)?)),
+            )
+        }
+    })
+    .and_then(|(r, m)| finite_resistance(&r).map(|_| (r, m)))
+}
+
+/// The thermal resistance of a flat-flat joint: the microcontacts only (no macrocontact
+/// constriction), R_s = 1 / (h_c A_a) when the area is known.
+pub(super) fn thermal_flat(
+    case: &CaseSpec,
+    model: Model,
+    inputs: &ThermalInputs,
+    flat: &FlatJointInputs,
+) -> Result<ThermalReport, SolveError> {
+    let environment = inputs.environment.as_ref();
+    let k_s = inputs.conductivity;
+    let law = inputs.conductance_law;
+    let (mechanics, plastic_state) = conforming_report(case, flat)?;
+    let surface = mechanics.input.surface;
+    let joint = crate::case::laws::FlatJoint {
+        joint: &flat.joint,
+        surface: &flat.surface,
+        summits: flat.summits.as_deref(),
+    };
+    let conductance_of = |m: AsperityModel, state: &ConformingState| {
+        crate::case::laws::law(m).flat_conductance(&joint, state, k_s, law)
+    };
+    // the result reports both laws' conductances (the elastic one needs E')
+    // (the plastic and the elastic ones at the plastic mechanics' state; the chosen law's
+    // at its own)
+    let plastic = match &plastic_state {
+        Some(st) => Some(conductance_of(AsperityModel::Plastic, st)?),
+        None => None,
+    };
+    let elastic = plastic_state
+        .as_ref()
+        .and_then(|st| conductance_of(AsperityModel::Elastic, st).ok());
+    let h = conductance_of(case.asperity_model(), &mechanics.state)?;
+    finite("contact_conductance", h)?;
+    // the microgap and radiation over the apparent area, in parallel with the microcontacts
+    let h_g = environment.and_then(|e| e.gas.as_ref()).map(|g| {
+        let y = mechanics.state.separation;
+        g.gap_gas().local(y, surface.roughness)
+    });
+    let h_r = environment.and_then(|e| e.radiation).map(|r| r.conductance);
+    let resistance = match (mechanics.input.area, mechanics.input.body_radius) {
+        (Some(area), Some(b)) => {
+            let r = ThermalResistance::flat(1.0 / (h * area), b, k_s, law);
+            let r = if environment.is_some() {
+                r.with_gaps(thermal::GapResistances {
+                    microgap: h_g.map(|h| 1.0 / (h * area)),
+                    macrogap: None,
+                    radiation: h_r.map(|h| 1.0 / (h * area)),
+                })
+            } else {
+                r
+            };
+            finite_resistance(&r)?;
+            Some(r)
+        }
+        _ => None,
+    };
+    Ok(ThermalReport {
+        command: "thermal",
+        model,
+        resistance,
+        contact_conductance: Some(h),
+        elastic_contact_conductance: elastic,
+        plastic_contact_conductance: plastic,
+        gap_conductance: h_g,
+        radiation_conductance: h_r,
+        gas: environment.and_then(|e| e.gas.clone()),
+        radiation: environment.and_then(|e| e.radiation),
+        mechanics: Mechanics::Conforming(Box::new(mechanics)),
+    })
+}
+
+/// The thermal joint resistance of a case with `model`'s mechanics (a flat-flat joint:
+/// the conforming model).
+pub(super) fn thermal_with(
+    case: &CaseSpec,
+    model: Model,
+    solver: &Solver,
+) -> Result<ThermalReport, SolveError> {
+    let inputs = case.thermal_inputs()?;
+    let env = inputs.environment.as_ref();
+    let mut report = match &inputs.joint {
+        ThermalJoint::Flat(flat) => thermal_flat(case, model, &inputs, flat)?,
+        ThermalJoint::Curved(curved) => {
+            let (resistance, mechanics) = thermal_curved(case, model, solver, &inputs, curved)?;
+            ThermalReport {
+                command: "thermal",
+                model,
+                resistance: Some(resistance),
+                contact_conductance: None,
+                elastic_contact_conductance: None,
+                plastic_contact_conductance: None,
+                gap_conductance: None,
+                radiation_conductance: None,
+                gas: env.and_then(|e| e.gas.clone()),
+                radiation: env.and_then(|e| e.radiation),
+                mechanics,
+            }
+        }
+    };
+    // the environment's notes and warnings go with the mechanics' own, and so do the
+    // case's (a library conductivity taken at the end of its table)
+    let d = match &mut report.mechanics {
+        Mechanics::Full(m) => &mut m.diagnostics,
+        Mechanics::Approx(m) => &mut m.diagnostics,
+        Mechanics::Conforming(m) => &mut m.diagnostics,
+    };
+    for x in env.iter().flat_map(|e| &e.diagnostics).chain(&inputs.notes) {
+        d.push(x.clone());
+    }
+    Ok(report)
+}
+
+/// The thermal joint resistance of a case (model full, approx or both; a flat-flat joint
+/// is answered by the conforming model whatever the model).
+///
+/// Every number of the result is finite (checked before it is returned).
+pub fn thermal(case: &CaseSpec, solver: &Solver) -> Result<ThermalOutcome, SolveError> {
+    let report = thermal_unchecked(case, solver)?;
+    finite::check(&report)?;
+    Ok(report)
+}
+
+pub(super) fn thermal_unchecked(
+    case: &CaseSpec,
+    solver: &Solver,
+) -> Result<ThermalOutcome, SolveError> {
+    let model = case.choice::<Model>(Param::Model);
+    if model != Model::Both || case.geometry()? == Geometry::Flat {
+        return Ok(ThermalOutcome::One(Box::new(thermal_with(
+            case, model, solver,
+        )?)));
+    }
+    let approx = thermal_with(case, Model::Approx, solver)?;
+    let full = thermal_with(case, Model::Full, solver)?;
+    let (a, f) = match (&approx.resistance, &full.resistance) {
+        (Some(a), Some(f)) => (a, f),
+        _ => unreachable!("a curved contact always has resistances"),
+    };
+    Ok(ThermalOutcome::Both(Box::new(ThermalBoth {
+        command: "thermal",
+        model: Model::Both,
+        relative_difference: ThermalDifferences {
+            joint_resistance: a.joint_resistance / f.joint_resistance - 1.0,
+            micro_resistance: a.micro_resistance / f.micro_resistance - 1.0,
+        },
+        full,
+        approx,
+    })))
+}
+
+/// The inputs a thermal range may run over ([`thermal_range`]; `thermal --load A:B:log:N`,
+/// Python's `thermal_range(over=...)`).
+pub const THERMAL_RANGES: [Param; 2] = [Param::Load, Param::GasPressure];
+
+/// The thermal model over a range of one parameter (`load` or `gas_pressure`): one row
+/// per value, a failed solve as a row with its error (an invalid parameter is an error).
+pub fn thermal_range(
+    case: &CaseSpec,
+    param: Param,
+    values: &[f64],
+    solver: &Solver,
+) -> Result<Vec<ThermalRow>, SolveError> {
+    if !THERMAL_RANGES.contains(&param) {
+        return Err(SolveError::Param(
+            roughcontact_core::error::ParamError::conflict(
+                roughcontact_core::message::Message::text("a thermal range is over ")
+                    .n(THERMAL_RANGES[0])
+                    .t(" or ")
+                    .n(THERMAL_RANGES[1]),
+            ),
+        ));
+    }
+    let model = match case.choice::<Model>(Param::Model) {
+        Model::Both => Model::Full,
+        m => m,
+    };
+    let mut rows = Vec::with_capacity(values.len());
+    for &value in values {
+        let mut c = case.clone();
+        c.set(param, value)?;
+        let load = c.load().map_or(f64::NAN, |l| l);
+        let pressure = c.environment()?.and_then(|e| e.gas).map(|g| g.pressure);
+        let pressure = pressure.or((param == Param::GasPressure).then_some(value));
+        rows.push(match thermal_with(&c, model, solver) {
+            Ok(r) => match &r.resistance {
+                Some(x) => ThermalRow::of(load, pressure, x),
+                None => ThermalRow::failed(load, pressure, "no area to give a resistance".into()),
+            },
+            Err(SolveError::Param(p)) => return Err(SolveError::Param(p)),
+            Err(e) => ThermalRow::failed(load, pressure, e.to_string()),
+        });
+    }
+    Ok(rows)
+}
