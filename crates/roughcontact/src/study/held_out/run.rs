@@ -1,7 +1,6 @@
 //! The entry points: [`validate_calibration`] on a measured file, and the discrepancy a
 //! `calibrate --model-error learned` carries ([`model_error_of`]).
 
-
 use crate::case::data::{CalibrationData, HeldOutRows, Measured};
 use crate::case::CaseSpec;
 use crate::study::calibrate::{ErrorModel, LearnedError};

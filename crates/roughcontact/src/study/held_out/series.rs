@@ -2,7 +2,6 @@
 
 use std::collections::BTreeMap;
 
-
 use crate::case::data::{CalibrationData, CalibrationPoint, HeldOutRows, Measured};
 use crate::case::CaseSpec;
 use crate::study::calibrate::{calibrate, CalibrationOptions, ErrorModel};
