@@ -63,9 +63,13 @@ fn no_library_text_names_a_command_line_flag() {
             files.extend(std::fs::read_dir(&path).unwrap().map(|e| e.unwrap().path()));
             continue;
         }
+        // Unit tests (at the end of a file, or a `#[cfg(test)] mod tests;` beside it in
+        // `tests.rs`) may check the command line's spelling.
+        if path.file_name().is_some_and(|f| f == "tests.rs") {
+            continue;
+        }
         if path.extension().is_some_and(|e| e == "rs") {
             let src = std::fs::read_to_string(&path).unwrap();
-            // Unit tests (at the end of each file) may check the command line's spelling.
             let src = src.split("#[cfg(test)]").next().unwrap_or("");
             for (line, text) in string_literals(src) {
                 scanned += 1;
