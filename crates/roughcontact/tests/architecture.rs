@@ -384,3 +384,60 @@ fn the_layout_names_every_module_and_script() {
         }
     }
 }
+
+/// The recipes of docs/architecture.md name files that exist: every backticked path of the
+/// "Recipes" section that ends in a source file's extension is a file of the tree (a
+/// partial path, `case/laws.rs`, the end of one), so a recipe cannot name a file that
+/// moved. A path with a placeholder (`summary/<command>.rs`) or of a trial's file that
+/// was not merged (said in the text) is left out.
+#[test]
+fn the_recipes_name_files_that_exist() {
+    let doc = std::fs::read_to_string(root().join("docs/architecture.md")).unwrap();
+    let start = doc.find("\n## Recipes").expect("a Recipes section");
+    let end = doc[start + 1..]
+        .find("\n## ")
+        .map_or(doc.len(), |i| start + 1 + i);
+    let recipes = &doc[start..end];
+    let mut files = Vec::new();
+    let mut stack = vec![root()];
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let path = e.unwrap().path();
+            let name = path.file_name().unwrap().to_string_lossy().to_string();
+            if path.is_dir() {
+                if !name.starts_with('.') && name != "target" && name != "node_modules" {
+                    stack.push(path);
+                }
+            } else {
+                files.push(path.strip_prefix(root()).unwrap().display().to_string());
+            }
+        }
+    }
+    let trials = [
+        "micro/trial.rs",
+        "report/groups.rs",
+        "summary/groups.rs",
+        "commands/groups.rs",
+    ];
+    let mut named = 0;
+    for (i, piece) in recipes.split('`').enumerate() {
+        if i % 2 == 0 || piece.contains(['<', ' ', '*']) || trials.contains(&piece) {
+            continue;
+        }
+        let ext = piece.rsplit_once('.').map(|(_, e)| e);
+        if !matches!(ext, Some("rs" | "py" | "toml" | "md" | "sh" | "json"))
+            || !piece.contains('/') && ext != Some("rs")
+        {
+            continue;
+        }
+        named += 1;
+        let found = files
+            .iter()
+            .any(|f| f == piece || f.ends_with(&format!("/{piece}")));
+        assert!(
+            found,
+            "docs/architecture.md's recipes name `{piece}`, which is no file of the tree"
+        );
+    }
+    assert!(named > 40, "the scan found {named} paths in the recipes");
+}
