@@ -162,15 +162,18 @@ fn validate_conforming_reports_per_specimen_and_overall() {
     assert_eq!(v["specimens"].as_array().unwrap().len(), 9);
     for s in v["specimens"].as_array().unwrap() {
         assert!(
-            s["rms"].as_f64().unwrap() > 0.0
-                && s["mean"].is_f64()
+            s["rms_relative_error"].as_f64().unwrap() > 0.0
+                && s["mean_relative_error"].is_f64()
+                && s["geometric_mean_ratio"].as_f64().unwrap() > 0.0
                 && s["points"].as_u64().unwrap() > 0
         );
     }
     // Fractions, not percent: 12.4 % RMS (implicit), 12.7 % (explicit).
     let (rms, rms_x) = (
-        v["overall"]["rms"].as_f64().unwrap(),
-        v["explicit"]["overall"]["rms"].as_f64().unwrap(),
+        v["overall"]["rms_relative_error"].as_f64().unwrap(),
+        v["explicit"]["overall"]["rms_relative_error"]
+            .as_f64()
+            .unwrap(),
     );
     assert!(rms > 0.05 && rms < 0.2 && rms_x > 0.05 && rms_x < 0.2);
     let out = common::bin()

@@ -49,7 +49,14 @@ fn table1_in_air_gives_every_element() {
         assert!(v[key].as_f64().unwrap() > 0.0, "{key}: {v}");
     }
     assert_eq!(v["gas"]["accommodation_source"][0], "correlation");
-    let notes = v["mechanics"]["notes"].to_string();
+    // the gas's notes are the thermal model's own, not the mechanics'
+    let notes = v["notes"].to_string();
+    assert!(
+        !v["mechanics"]["notes"]
+            .to_string()
+            .contains("accommodation"),
+        "{v}"
+    );
     assert!(
         notes.contains("accommodation coefficients estimated"),
         "{notes}"
@@ -179,10 +186,15 @@ fn gas_command_and_validation() {
         "gas",
         &repo("data/gas-gap-conforming-song1989-digitised.csv"),
     ]);
-    assert_eq!(v["overall"]["points"], 113);
+    assert_eq!(v["overall"]["lumped"]["points"], 113);
+    assert_eq!(v["overall"]["integral"]["points"], 113);
     let (l, i) = (
-        v["overall"]["lumped"].as_f64().unwrap(),
-        v["overall"]["integral"].as_f64().unwrap(),
+        v["overall"]["lumped"]["geometric_mean_ratio"]
+            .as_f64()
+            .unwrap(),
+        v["overall"]["integral"]["geometric_mean_ratio"]
+            .as_f64()
+            .unwrap(),
     );
     // the integral form conducts more than the lumped one (Jensen); both near the data
     assert!(i > l && l > 0.8 && i < 1.2, "{l} {i}");

@@ -33,7 +33,7 @@ pub mod units;
 /// document and JSON Lines row the tool writes carries it as `"schema_version"`, its first
 /// key (`roughcontact::schema`). Raised when a field is removed or renamed or changes its
 /// unit or meaning; never for an added field (CHANGELOG.md).
-pub const SCHEMA_VERSION: u32 = 2;
+pub const SCHEMA_VERSION: u32 = 3;
 
 /// The key [`SCHEMA_VERSION`] is written under (the field of `roughcontact::schema::Versioned`,
 /// whose test holds the two together).

@@ -22,8 +22,9 @@ def unversioned(document):
     """The CLI's JSON document without its schema_version (the first key), which a Python
     result does not repeat: the rest is the result's to_dict()."""
     keys = list(document)
-    # 2: roughcontact_core::SCHEMA_VERSION (raised when calibration's outputs changed)
-    assert keys[0] == "schema_version" and document["schema_version"] == 2, keys[:2]
+    # 3: roughcontact_core::SCHEMA_VERSION (raised when the validations' statistics took
+    # one shape and the thermal result its own notes)
+    assert keys[0] == "schema_version" and document["schema_version"] == 3, keys[:2]
     return {k: v for k, v in document.items() if k != "schema_version"}
 
 

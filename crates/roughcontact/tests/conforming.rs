@@ -182,8 +182,11 @@ fn hegazy_statistics(text: &str) -> ((f64, f64), (f64, f64)) {
         100.0 * rms_x,
         100.0 * mean_x
     );
-    assert!((v.overall.rms - rms).abs() < 1e-15 && (v.overall.mean - mean).abs() < 1e-15);
-    assert!((v.explicit.overall.rms - rms_x).abs() < 1e-15);
+    assert!(
+        (v.overall.rms_relative_error - rms).abs() < 1e-15
+            && (v.overall.mean_relative_error - mean).abs() < 1e-15
+    );
+    assert!((v.explicit.overall.rms_relative_error - rms_x).abs() < 1e-15);
     assert_eq!(v.specimens.len(), 9);
     ((rms, mean), (rms_x, mean_x))
 }

@@ -37,9 +37,10 @@ fn vacuum_is_todays_result_exactly() {
             "gas = \"vacuum\"\n",
         ] {
             let mut v = json(&case(&format!("model = \"{model}\"\n{extra}")));
-            // the zero-pressure gas adds its note; every number is the same
-            v["mechanics"]["diagnostics"] = base["mechanics"]["diagnostics"].clone();
-            v["mechanics"]["notes"] = base["mechanics"]["notes"].clone();
+            // the zero-pressure gas adds its note (the thermal model's own, beside the
+            // mechanics'); every number is the same
+            v["diagnostics"] = base["diagnostics"].clone();
+            v["notes"] = base["notes"].clone();
             assert_eq!(v, base, "{model} {extra}");
         }
     }
@@ -285,7 +286,7 @@ fn bad_gas_input_is_refused_naming_the_parameter() {
     let r = thermal(&case(
         "gas = \"co2\"\ngas_pressure = 1e5\ntemperature = 150\naccommodation = 0.8\ngas_data_range = \"extrapolate\"\n",
     ));
-    let warnings = serde_json::to_value(&r).unwrap()["mechanics"]["warnings"].to_string();
+    let warnings = serde_json::to_value(&r).unwrap()["warnings"].to_string();
     assert!(warnings.contains("extrapolated"), "{warnings}");
 }
 

@@ -9,6 +9,7 @@ use crate::case::thermal::{CurvedThermalInputs, FlatJointInputs, ThermalInputs, 
 use crate::case::{CaseSpec, Geometry};
 use crate::finite;
 use roughcontact_core::choices::Model;
+use roughcontact_core::diagnostics::Diagnostics;
 use roughcontact_core::error::SolveError;
 use roughcontact_core::params::Param;
 use roughcontact_model::heat::thermal::{self, MicroResistance, ThermalResistance};
@@ -182,6 +183,7 @@ pub(super) fn thermal_flat(
         gas: environment.and_then(|e| e.gas.clone()),
         radiation: environment.and_then(|e| e.radiation),
         mechanics: Mechanics::Conforming(Box::new(mechanics)),
+        diagnostics: Diagnostics::default(),
     })
 }
 
@@ -210,18 +212,14 @@ pub(super) fn thermal_with(
                 gas: env.and_then(|e| e.gas.clone()),
                 radiation: env.and_then(|e| e.radiation),
                 mechanics,
+                diagnostics: Diagnostics::default(),
             }
         }
     };
-    // the environment's notes and warnings go with the mechanics' own, and so do the
-    // case's (a library conductivity taken at the end of its table)
-    let d = match &mut report.mechanics {
-        Mechanics::Full(m) => &mut m.diagnostics,
-        Mechanics::Approx(m) => &mut m.diagnostics,
-        Mechanics::Conforming(m) => &mut m.diagnostics,
-    };
+    // the environment's notes and warnings are the thermal model's own, with the case's
+    // (a library conductivity taken at the end of its table); the mechanics keep theirs
     for x in env.iter().flat_map(|e| &e.diagnostics).chain(&inputs.notes) {
-        d.push(x.clone());
+        report.diagnostics.push(x.clone());
     }
     Ok(report)
 }

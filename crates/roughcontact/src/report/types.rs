@@ -408,8 +408,12 @@ pub struct ThermalReport {
     /// Radiation across the gaps (absent: none).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub radiation: Option<roughcontact_model::heat::gas::Radiation>,
-    /// The mechanics underneath (a `solve` result).
+    /// The mechanics underneath (a `solve` result), with its own notes and warnings.
     pub mechanics: Mechanics,
+    /// The thermal model's own notes and warnings: the gas in the gaps, the radiation and
+    /// the conductivities (the mechanics' are under `mechanics`).
+    #[serde(flatten)]
+    pub diagnostics: Diagnostics,
 }
 
 /// approx / full - 1 of the thermal results.

@@ -63,7 +63,9 @@ fn each_row<R: Sync, T: Send>(
         .collect()
 }
 
-/// RMS and mean of relative errors.
+/// The statistics every validation reports of a set of points, in one shape: the RMS and
+/// the mean of the relative errors `model / measured - 1` and the geometric mean of
+/// `model / measured`.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Serialize, JsonSchema)]
 pub struct Stats {
     /// Number of points.
@@ -72,6 +74,8 @@ pub struct Stats {
     pub rms_relative_error: f64,
     /// Mean of model / measured - 1.
     pub mean_relative_error: f64,
+    /// Geometric mean of model / measured (1 for no points).
+    pub geometric_mean_ratio: f64,
 }
 
 impl Stats {
@@ -79,12 +83,16 @@ impl Stats {
     pub fn of(errors: &[f64]) -> Self {
         let n = errors.len();
         if n == 0 {
-            return Self::default();
+            return Self {
+                geometric_mean_ratio: 1.0,
+                ..Self::default()
+            };
         }
         Self {
             points: n,
             rms_relative_error: (errors.iter().map(|e| e * e).sum::<f64>() / n as f64).sqrt(),
             mean_relative_error: errors.iter().sum::<f64>() / n as f64,
+            geometric_mean_ratio: (errors.iter().map(|e| e.ln_1p()).sum::<f64>() / n as f64).exp(),
         }
     }
 }
@@ -333,29 +341,6 @@ pub fn validate_thermal(
     })
 }
 
-/// Relative errors `model / measured - 1` of a set of points, as fractions.
-#[derive(Debug, Default, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-pub struct Errors {
-    /// Number of points.
-    pub points: usize,
-    /// RMS.
-    pub rms: f64,
-    /// Mean.
-    pub mean: f64,
-}
-
-impl Errors {
-    /// The statistics of `errors`.
-    pub fn of(errors: &[f64]) -> Self {
-        let s = Stats::of(errors);
-        Self {
-            points: s.points,
-            rms: s.rms_relative_error,
-            mean: s.mean_relative_error,
-        }
-    }
-}
-
 /// Errors of one specimen pair.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct SpecimenErrors {
@@ -363,14 +348,14 @@ pub struct SpecimenErrors {
     pub specimen: String,
     /// Its errors.
     #[serde(flatten)]
-    pub errors: Errors,
+    pub errors: Stats,
 }
 
 /// The errors of one microhardness variant, overall and per specimen.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct VariantErrors {
     /// All points.
-    pub overall: Errors,
+    pub overall: Stats,
     /// Per specimen pair.
     pub specimens: Vec<SpecimenErrors>,
 }
@@ -411,7 +396,7 @@ pub struct ConformingValidation {
     /// The variant of `overall` and `specimens`: the implicit microhardness (the default).
     pub hardness_method: roughcontact_model::mechanics::conforming::HardnessMethod,
     /// All points (implicit microhardness).
-    pub overall: Errors,
+    pub overall: Stats,
     /// Per specimen pair (implicit microhardness).
     pub specimens: Vec<SpecimenErrors>,
     /// With Song and Yovanovich's explicit microhardness.
@@ -433,12 +418,12 @@ fn variant(points: &[ConformingPoint], model: fn(&ConformingPoint) -> f64) -> Va
         by.entry(p.specimen.clone()).or_default().push(err(p));
     }
     VariantErrors {
-        overall: Errors::of(&points.iter().map(|p| err(p)).collect::<Vec<_>>()),
+        overall: Stats::of(&points.iter().map(|p| err(p)).collect::<Vec<_>>()),
         specimens: by
             .into_iter()
             .map(|(specimen, e)| SpecimenErrors {
                 specimen,
-                errors: Errors::of(&e),
+                errors: Stats::of(&e),
             })
             .collect(),
     }
@@ -549,12 +534,10 @@ pub struct GasPoint {
 pub struct GasGroup {
     /// The group (a gas, a regime or "all").
     pub group: String,
-    /// Points.
-    pub points: usize,
-    /// Geometric mean of lumped / measured.
-    pub lumped: f64,
-    /// Geometric mean of integral / measured.
-    pub integral: f64,
+    /// The lumped form of h_g against the measurements.
+    pub lumped: Stats,
+    /// The integral form.
+    pub integral: Stats,
 }
 
 /// `validate gas`: the gap conductance against joints measured in a gas.
@@ -624,14 +607,17 @@ pub fn validate_gas(
         },
     )?;
     let group = |name: &str, pts: &[&GasPoint]| {
-        let gm = |f: fn(&GasPoint) -> f64| {
-            (pts.iter().map(|p| (f(p) / p.measured).ln()).sum::<f64>() / pts.len() as f64).exp()
+        let stats = |f: fn(&GasPoint) -> f64| {
+            Stats::of(
+                &pts.iter()
+                    .map(|p| f(p) / p.measured - 1.0)
+                    .collect::<Vec<_>>(),
+            )
         };
         GasGroup {
             group: name.to_string(),
-            points: pts.len(),
-            lumped: gm(|p| p.lumped),
-            integral: gm(|p| p.integral),
+            lumped: stats(|p| p.lumped),
+            integral: stats(|p| p.integral),
         }
     };
     let by = |key: &dyn Fn(&GasPoint) -> String| {

@@ -195,11 +195,16 @@ impl Summarise for ThermalOutcome {
             Mechanics::Approx(a) => &a.input.origins.surfaces,
             Mechanics::Conforming(c) => &c.input.origins.surfaces,
         };
+        // the thermal model's own (the gas, the radiation, the conductivities), then the
+        // mechanics' (one that several give is printed once)
         let mut own = match self {
-            ThermalOutcome::One(r) => vec![thermal_diagnostics(r)],
-            ThermalOutcome::Both(b) => {
-                vec![thermal_diagnostics(&b.full), thermal_diagnostics(&b.approx)]
-            }
+            ThermalOutcome::One(r) => vec![&r.diagnostics, thermal_diagnostics(r)],
+            ThermalOutcome::Both(b) => vec![
+                &b.full.diagnostics,
+                thermal_diagnostics(&b.full),
+                &b.approx.diagnostics,
+                thermal_diagnostics(&b.approx),
+            ],
         };
         own.extend(measured_diagnostics(surfaces));
         own

@@ -1,6 +1,6 @@
 //! The `validate thermal`, `validate conforming` and `validate gas` summaries.
 
-use crate::study::validation::{ConformingValidation, Errors, ThermalValidation};
+use crate::study::validation::{ConformingValidation, Stats, ThermalValidation};
 use roughcontact_core::diagnostics::Diagnostics;
 
 use super::sheet::{Columns, Section, Summarise, Summary, Table};
@@ -132,17 +132,17 @@ impl Summarise for ConformingValidation {
             widths.extend([14, 14]);
         }
         let mut c = Columns::new(&heads, &widths);
-        let mut line = |name: &str, a: &Errors, b: &Errors, l: Option<&Errors>| {
+        let mut line = |name: &str, a: &Stats, b: &Stats, l: Option<&Stats>| {
             let mut cells = vec![
                 name.to_string(),
                 a.points.to_string(),
-                pct(a.rms),
-                pct(a.mean),
-                pct(b.rms),
-                pct(b.mean),
+                pct(a.rms_relative_error),
+                pct(a.mean_relative_error),
+                pct(b.rms_relative_error),
+                pct(b.mean_relative_error),
             ];
             if let Some(l) = l {
-                cells.extend([pct(l.rms), pct(l.mean)]);
+                cells.extend([pct(l.rms_relative_error), pct(l.mean_relative_error)]);
             }
             c.row(cells);
         };
@@ -173,7 +173,7 @@ impl Summarise for crate::study::validation::GasValidation {
         let head = Section::text(format!(
             "Joints in a gas vs measurements ({} points, {})\n\
              model h_j = measured vacuum h_c + h_g(Y) at the conforming model's separation; geometric mean of model / measured; accommodation: Song and Yovanovich's measured values\n\n",
-            self.overall.points, self.data
+            self.overall.lumped.points, self.data
         ));
         let mut c = Columns::new(&["group", "points", "lumped", "integral"], &[30, 6, 10, 10]);
         for g in self
@@ -184,9 +184,9 @@ impl Summarise for crate::study::validation::GasValidation {
         {
             c.row(vec![
                 g.group.clone(),
-                g.points.to_string(),
-                format!("{:.3}", g.lumped),
-                format!("{:.3}", g.integral),
+                g.lumped.points.to_string(),
+                format!("{:.3}", g.lumped.geometric_mean_ratio),
+                format!("{:.3}", g.integral.geometric_mean_ratio),
             ]);
         }
         Summary::of([head, c.into()])
