@@ -321,7 +321,7 @@ class ConformingValidation(Result):
     """The data file as named by the caller."""
     hardness_method: Literal["implicit", "explicit"]
     """The variant of `overall` and `specimens`: the implicit microhardness (the default)."""
-    overall: Errors
+    overall: Stats
     """All points (implicit microhardness)."""
     specimens: list[SpecimenErrors]
     """Per specimen pair (implicit microhardness)."""
@@ -497,12 +497,10 @@ class ErrorSummary(Result):
     """Largest `|predicted / actual - 1|`."""
 
 class Errors(Result):
-    points: int
-    """Number of points."""
-    rms: float
-    """RMS."""
     mean: float
-    """Mean."""
+    """Of the mean."""
+    std: float
+    """Of the standard deviation."""
 
 class Estimate(Result):
     mean: float
@@ -671,12 +669,10 @@ class FullReport(Result):
 class GasGroup(Result):
     group: str
     """The group (a gas, a regime or "all")."""
-    points: int
-    """Points."""
-    lumped: float
-    """Geometric mean of lumped / measured."""
-    integral: float
-    """Geometric mean of integral / measured."""
+    lumped: Stats
+    """The lumped form of h_g against the measurements."""
+    integral: Stats
+    """The integral form."""
 
 class GasPoint(Result):
     case_id: str
@@ -1199,10 +1195,12 @@ class SpecimenErrors(Result):
     """The specimen pair."""
     points: int
     """Number of points."""
-    rms: float
-    """RMS."""
-    mean: float
-    """Mean."""
+    rms_relative_error: float
+    """RMS of model / measured - 1."""
+    mean_relative_error: float
+    """Mean of model / measured - 1."""
+    geometric_mean_ratio: float
+    """Geometric mean of model / measured (1 for no points)."""
 
 class Stats(Result):
     points: int
@@ -1211,6 +1209,8 @@ class Stats(Result):
     """RMS of model / measured - 1."""
     mean_relative_error: float
     """Mean of model / measured - 1."""
+    geometric_mean_ratio: float
+    """Geometric mean of model / measured (1 for no points)."""
 
 class SurfaceReport(Result):
     command: str
@@ -1400,7 +1400,13 @@ class ThermalReport(Result):
     radiation: Optional[Radiation]
     """Radiation across the gaps (absent: none)."""
     mechanics: Union[FullReport, ApproxReport, ConformingReport]
-    """The mechanics underneath (a `solve` result)."""
+    """The mechanics underneath (a `solve` result), with its own notes and warnings."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
 
 class ThermalValidation(Result):
     command: str
@@ -1463,7 +1469,7 @@ class UncertaintyReport(Result):
     """Every note and warning with its code."""
 
 class VariantErrors(Result):
-    overall: Errors
+    overall: Stats
     """All points."""
     specimens: list[SpecimenErrors]
     """Per specimen pair."""
