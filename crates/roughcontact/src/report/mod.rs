@@ -1,4 +1,4 @@
-//! Commands as library calls: a [`CaseSpec`] in, one result type per command out.
+//! Commands as library calls: a [`CaseSpec`](crate::case::CaseSpec) in, one result type per command out.
 //!
 //! Every front end calls these functions and serialises what they return (the CLI's
 //! `--format json`, Python's `to_dict()` and attributes, the web API), so a result field,

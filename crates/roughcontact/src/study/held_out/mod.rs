@@ -4,11 +4,11 @@
 //! docs/calibration.md's "The procedure, frozen before any held-out result"; in brief:
 //!
 //! 1. every series with at least `max(5, N + 2)` points: `vickers_c1` calibrated on `N`
-//!    of its points chosen by a rule ([`CalibrateOn`], default spread 3), the rest
+//!    of its points chosen by a rule ([`CalibrateOn`](roughcontact_core::choices::CalibrateOn), default spread 3), the rest
 //!    predicted;
 //! 2. each series calibrated first alone (uniform prior, a third to three times the row's
 //!    c1), then with a lognormal prior on `c1 / c1_row` pooled from the other series of
-//!    its material ([`Pooling`], DerSimonian-Laird);
+//!    its material ([`Pooling`](roughcontact_core::choices::Pooling), DerSimonian-Laird);
 //! 3. each point's error in the likelihood: the other series' pooled within-series
 //!    standard deviation of `ln(measured / model)`;
 //! 4. the calibrated prediction's error learned from the other series' held-out points

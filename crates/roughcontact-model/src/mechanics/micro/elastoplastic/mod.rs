@@ -48,7 +48,7 @@
 //! below `h = -10` (interferences of more than ten roughnesses) the sums are evaluated
 //! directly.
 //!
-//! **Regimes** for reporting ([`ElastoplasticLaw::regimes`]): elastic `w <= 1.9` (the
+//! **Regimes** for reporting ([`ElastoplasticLaw::regimes`](crate::mechanics::micro::MicrocontactLaw::regimes)): elastic `w <= 1.9` (the
 //! law's own boundary), fully plastic `w > 110` (Kogut and Etsion's onset of fully
 //! plastic contact; Jackson and Green's fit is continuous there, the boundary only sorts
 //! the spots), elastic-plastic between.
