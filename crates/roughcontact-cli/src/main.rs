@@ -68,6 +68,8 @@ enum Command {
     Figures(commands::figures::FiguresArgs),
     #[command(about = roughcontact::registry::help("thermal", FrontEnd::Cli))]
     Thermal(commands::thermal::ThermalArgs),
+    #[command(about = roughcontact::registry::help("export", FrontEnd::Cli))]
+    Export(commands::export::ExportArgs),
     #[command(about = roughcontact::registry::help("sweep", FrontEnd::Cli))]
     Sweep(commands::sweep::SweepArgs),
     #[command(about = roughcontact::registry::help("gas", FrontEnd::Cli))]
@@ -102,6 +104,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Hertz(args) => commands::hertz::run(&args),
         Command::Solve(args) => commands::solve::run(&args),
         Command::Thermal(args) => commands::thermal::run(&args),
+        Command::Export(args) => commands::export::run(&args),
         Command::Compare(args) => commands::compare::run(&args),
         Command::Figures(args) => commands::figures::run(&args),
         Command::Validate(args) => commands::validate::run(&args),

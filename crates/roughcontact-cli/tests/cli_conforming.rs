@@ -190,3 +190,81 @@ fn validate_conforming_reports_per_specimen_and_overall() {
         "{text}"
     );
 }
+
+/// `export`: the conductance table through the binary: the JSON result, the CalculiX card
+/// to a file (written whole, not over an existing file without --overwrite), and the
+/// refusals with exit 2 naming the flag.
+#[test]
+fn export_writes_the_table_and_refuses_bad_input() {
+    let base = [
+        "export",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.107",
+        "--vickers-c1",
+        "6.27GPa",
+        "--vickers-c2",
+        "-0.15",
+        "--conductivity",
+        "16.6",
+        "--pressure-range",
+        "0.1MPa:100MPa",
+    ];
+    let v = json(&base);
+    assert_eq!(v["command"], "export");
+    let rows = v["rows"].as_array().unwrap();
+    assert!(rows.len() >= 13, "{v}");
+    assert!(v["max_interpolation_error"].as_f64().unwrap() <= 0.005);
+    // the thermal command at a row's pressure gives that row (the same model)
+    let t = json(&[
+        "thermal",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.107",
+        "--vickers-c1",
+        "6.27GPa",
+        "--vickers-c2",
+        "-0.15",
+        "--conductivity",
+        "16.6",
+        "--pressure",
+        "0.1MPa",
+    ]);
+    // the first row is at the range's start exactly
+    let row = &rows[0];
+    assert_eq!(row["pressure"], 1e5);
+    assert_eq!(row["contact_conductance"], t["contact_conductance"]);
+    // the card to a file
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("joint.inp");
+    let p = path.to_str().unwrap();
+    let mut a: Vec<&str> = base.to_vec();
+    a.extend(["--fe", "calculix", "-o", p]);
+    common::bin().args(&a).assert().success();
+    let card = std::fs::read_to_string(&path).unwrap();
+    assert!(card.lines().any(|l| l == "*GAP CONDUCTANCE"), "{card}");
+    refused_with(&a, 2, "--overwrite");
+    // refusals
+    let with = |extra: &[&'static str]| {
+        let mut v: Vec<&str> = base.to_vec();
+        v.extend(extra);
+        v
+    };
+    refused_with(&with(&["--fe", "ansys"]), 2, "--fe");
+    refused_with(&with(&["-o", "x.inp"]), 2, "--fe calculix");
+    refused_with(&with(&["--table-tolerance", "50%"]), 2, "tolerance");
+    refused_with(
+        &with(&["--table-tolerance", "half"]),
+        2,
+        "--table-tolerance",
+    );
+    refused_with(&with(&["--load", "5N"]), 2, "--load");
+    refused_with(&with(&["--radius", "25mm"]), 2, "--radius");
+    let mut crossing = base.to_vec();
+    *crossing.last_mut().unwrap() = "-1MPa:100MPa";
+    refused_with(&crossing, 2, "positive pressure");
+    *crossing.last_mut().unwrap() = "0.1MPa";
+    refused_with(&crossing, 2, "--pressure-range");
+}

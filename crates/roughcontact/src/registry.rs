@@ -16,7 +16,9 @@
 use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::Serialize;
 
-use crate::report::{CompareReport, GasReport, HertzReport, SolveReport, ThermalOutcome};
+use crate::report::{
+    CompareReport, ConductanceTable, GasReport, HertzReport, SolveReport, ThermalOutcome,
+};
 use crate::schema::{json_schema, Versioned};
 use crate::study::{calibrate, held_out, validation, DeterministicReport, UncertaintyReport};
 use roughcontact_core::message::Message;
@@ -181,6 +183,22 @@ pub static COMMANDS: &[Entry] = &[
         summary: true,
         web: Some("/api/thermal"),
         python: &["thermal", "thermal_range"],
+        ..NONE
+    },
+    Entry {
+        name: "export",
+        help: || {
+            Message::text(
+                "A flat-flat joint's conductance against the contact pressure, as a table FE codes read",
+            )
+        },
+        case: Some(Command::Thermal),
+        outputs: &[output::<ConductanceTable>(
+            "export",
+            ("export", false, ""),
+            "ConductanceTable",
+        )],
+        summary: true,
         ..NONE
     },
     Entry {

@@ -4,6 +4,7 @@
 pub mod calibrate;
 pub mod compare;
 pub mod deterministic;
+pub mod export;
 pub mod figures;
 pub mod fit;
 pub mod gas;

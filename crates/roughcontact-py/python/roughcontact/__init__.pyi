@@ -254,6 +254,40 @@ class CompareReport(Result):
     relative_difference: Differences
     """elastic / plastic - 1."""
 
+class ConductanceRow(Result):
+    pressure: float
+    """Contact pressure, Pa. [Pa]"""
+    joint_conductance: float
+    """The joint's conductance h_j = h_c + h_g + h_r, W/(m^2 K): the FE code's value. [W/(m^2 K)]"""
+    contact_conductance: float
+    """The microcontacts' conductance h_c, W/(m^2 K). [W/(m^2 K)]"""
+    gap_conductance: Optional[float]
+    """The gas gap's conductance h_g at this pressure, W/(m^2 K) (with a gas). [W/(m^2 K)]"""
+    radiation_conductance: Optional[float]
+    """The radiation's conductance h_r, W/(m^2 K) (with emissivities). [W/(m^2 K)]"""
+
+class ConductanceTable(Result):
+    command: str
+    """"export"."""
+    asperity_model: Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]
+    """The microcontacts' law."""
+    temperature: Optional[float]
+    """The joint's temperature, K, if the case gives it (the gas's and the radiation's). [K]"""
+    tolerance: float
+    """The largest relative error of linear interpolation between rows that was accepted."""
+    max_interpolation_error: float
+    """The largest relative error of linear interpolation found at the checked pressures (at most `tolerance`), in h_j and h_c alike."""
+    checked_pressures: int
+    """The pressures the interpolation was checked at, besides the rows."""
+    rows: list[ConductanceRow]
+    """The rows, pressure increasing; every conductance increases with it (checked)."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+
 class ConformingPoint(Result):
     case_id: str
     """Point id."""

@@ -19,6 +19,7 @@
 mod checks;
 mod compare;
 mod conforming;
+mod export;
 mod gas;
 mod mechanics;
 mod thermal;
@@ -27,6 +28,7 @@ mod types;
 pub use crate::finite::first_non_finite;
 pub use compare::*;
 pub use conforming::*;
+pub use export::*;
 pub use gas::*;
 pub use mechanics::*;
 pub use thermal::*;

@@ -10,6 +10,7 @@
 
 mod calibration;
 mod deterministic;
+mod export;
 mod fit;
 mod gas;
 mod rows;
