@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it (.ci/run calls this script and nothing else).
 # Needs only cargo (with rustfmt and clippy), python3 and node/npm on the PATH (and root
-# for apt-get when Chromium is missing); everything else it installs itself.
+# for apt-get when Chromium or CalculiX is missing); everything else it installs itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # each stage says when it starts, in seconds since the suite began (the CI budget is 15 min)
@@ -19,11 +19,17 @@ cargo fmt --all -- --check
 # Each writes a log; its stage waits for it and shows the log if it failed.
 setup="$(mktemp -d)"
 tools="$setup/tools" venv="$setup/venv"
+# Debian's packages the suite runs: Chromium (the browser test) and CalculiX (the FE check
+# of the exported conductance table).
 (
-  if [ ! -x /usr/bin/chromium ]; then
+  missing=""
+  [ -x /usr/bin/chromium ] || missing="$missing chromium"
+  [ -x /usr/bin/ccx ] || missing="$missing calculix-ccx"
+  if [ -n "$missing" ]; then
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq
-    apt-get install -y -qq chromium >/dev/null
+    # shellcheck disable=SC2086
+    apt-get install -y -qq $missing >/dev/null
   fi
   cd crates/roughcontact-cli/tests/browser && npm ci --no-audit --no-fund --silent
 ) >"$setup/browser.log" 2>&1 &
@@ -68,6 +74,9 @@ stage "roughcontact serve in headless Chromium (Debian's chromium, playwright-co
 waitfor "$browser_setup" "$setup/browser.log"
 node crates/roughcontact-cli/tests/browser/e2e.mjs "$PWD/target/release/roughcontact" \
   "$PWD/target/serve-screenshot.png"
+
+stage "CalculiX: the exported conductance table in a real FE run (Debian's calculix-ccx)"
+python3 scripts/calculix_check.py "$PWD/target/release/roughcontact" /usr/bin/ccx
 
 stage "lean build: the solver commands alone (cargo --no-default-features)"
 mkdir -p target/lean target/full
