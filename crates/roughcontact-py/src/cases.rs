@@ -303,3 +303,55 @@ pub(crate) fn _improved_macrocontact_radius_ratio<'py>(
         improved::macrocontact_radius_ratio,
     )
 }
+
+/// A pressure of `pressure_range`: a number (Pa) or a text with a unit ("0.1MPa").
+fn range_pressure(v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if let Ok(s) = v.extract::<String>() {
+        return roughcontact::units::parse(s.trim(), roughcontact::units::Quantity::Pressure)
+            .map_err(|e| PyValueError::new_err(format!("pressure_range: {s:?}: {e}")));
+    }
+    if v.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(PyTypeError::new_err(
+            "pressure_range: a pressure, not a bool",
+        ));
+    }
+    v.extract::<f64>().map_err(|_| {
+        PyTypeError::new_err("pressure_range: each end a number (Pa) or a text with a unit")
+    })
+}
+
+/// `export`: a flat-flat joint's conductance table against the contact pressure, as a
+/// dict; with `fe` ("calculix" or "csv") the text an FE code reads.
+#[pyfunction]
+#[pyo3(signature = (pressure_range, tolerance=None, fe=None, **kwargs))]
+pub(crate) fn _export<'py>(
+    py: Python<'py>,
+    pressure_range: (Bound<'py, PyAny>, Bound<'py, PyAny>),
+    tolerance: Option<f64>,
+    fe: Option<String>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (from, to) = (
+        range_pressure(&pressure_range.0)?,
+        range_pressure(&pressure_range.1)?,
+    );
+    let tolerance = tolerance.unwrap_or(report::DEFAULT_TOLERANCE);
+    let write: Option<fn(&report::ConductanceTable) -> String> = match fe.as_deref() {
+        None => None,
+        Some("calculix") => Some(report::calculix),
+        Some("csv") => Some(report::csv),
+        Some(other) => {
+            return Err(PyValueError::new_err(format!(
+                "fe = {other:?}: \"calculix\" (*GAP CONDUCTANCE) or \"csv\""
+            )))
+        }
+    };
+    let case = case_from(Command::Thermal, kwargs)?;
+    let table = py
+        .detach(|| report::conductance_table(&case, from, to, tolerance))
+        .map_err(solve_error)?;
+    match write {
+        Some(w) => Ok(pyo3::types::PyString::new(py, &w(&table)).into_any()),
+        None => with_summary(py, &table),
+    }
+}

@@ -27,6 +27,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cases::_solve, m)?)?;
     m.add_function(wrap_pyfunction!(cases::_thermal, m)?)?;
     m.add_function(wrap_pyfunction!(cases::_thermal_range, m)?)?;
+    m.add_function(wrap_pyfunction!(cases::_export, m)?)?;
     m.add_function(wrap_pyfunction!(cases::_compare, m)?)?;
     m.add_function(wrap_pyfunction!(cases::_solve_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(studies::_sweep, m)?)?;

@@ -199,6 +199,7 @@ pub static COMMANDS: &[Entry] = &[
             "ConductanceTable",
         )],
         summary: true,
+        python: &["export_table"],
         ..NONE
     },
     Entry {

@@ -41,6 +41,7 @@ __all__ = [
     "solve",
     "thermal",
     "thermal_range",
+    "export_table",
     "compare",
     "gas",
     "sweep",
@@ -250,6 +251,24 @@ def _flat(**arrays):
         shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(arrays, real))
         raise ValueError(f"the arrays do not broadcast against each other: {shapes}") from None
     return b[0].shape, [np.require(x, requirements=["C", "A"]).ravel() for x in b]
+
+
+def export_table(pressure_range, tolerance=None, fe=None, **case):
+    """A flat-flat joint's conductance against the contact pressure, as a table an FE code
+    reads (``roughcontact export``): ``pressure_range=("0.1MPa", "100MPa")`` (Pa or texts
+    with units), rows chosen so that linear interpolation between them is within
+    ``tolerance`` (relative, default 0.005) of the model; the case a ``thermal`` case of a
+    flat-flat joint without a load or a pressure. Returns a :class:`Result` whose
+    ``to_pandas()`` is the table (``pressure``, ``joint_conductance`` = h_c + h_g + h_r,
+    ``contact_conductance``, ``gap_conductance``, ``radiation_conductance``; SI), or with
+    ``fe="calculix"`` the ``*GAP CONDUCTANCE`` card and with ``fe="csv"`` the CSV, as text."""
+    out = _roughcontact._export(tuple(pressure_range), tolerance, fe, **case)
+    if isinstance(out, str):
+        return out
+    data, text, sections = out
+    for message in dict.fromkeys(_warnings(data)):
+        warnings.warn(message, RangeWarning, stacklevel=2)
+    return Result(data, (text, sections))
 
 
 def thermal_range(over="load", values=None, **case):

@@ -95,6 +95,9 @@ def result_frame(result, table=None):
         if table is not None and table != name:
             raise ValueError(f"table = {table!r}: {command or 'this result'} has one table, {name!r}")
 
+    if command == "export":
+        only("rows")
+        return pd.DataFrame([{k: (np.nan if v is None else v) for k, v in r.items()} for r in data["rows"]])
     if command == "uncertainty":
         only("samples")
         return pd.DataFrame(_columns(data["sample_data"]))
@@ -111,7 +114,8 @@ def result_frame(result, table=None):
         only("profile")
         return pd.DataFrame({k: v for k, v in profile.items() if isinstance(v, np.ndarray)})
     raise TypeError(f"{command or 'this result'}: no table to give (results with one: solve and "
-                    "deterministic (the profile), uncertainty (the samples), calibrate, materials)")
+                    "deterministic (the profile), uncertainty (the samples), calibrate, materials, "
+                    "export_table (the rows))")
 
 
 def result_plot(result, ax=None, output=None, bins=40):
