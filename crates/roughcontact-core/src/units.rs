@@ -272,6 +272,14 @@ fn split_number(text: &str) -> (&str, &str) {
     (&text[..end], &text[end..])
 }
 
+/// Parses `text` as a fraction: a dimensionless number, or a percentage (`0.5%` = 0.005).
+pub fn parse_fraction(text: &str) -> Result<f64, UnitError> {
+    match text.trim().strip_suffix('%') {
+        Some(p) => parse(p.trim(), Quantity::Dimensionless).map(|v| v * 0.01),
+        None => parse(text, Quantity::Dimensionless),
+    }
+}
+
 /// Parses `text` as a quantity of kind `kind` and returns its SI value.
 ///
 /// A bare number is taken as SI. Whitespace between number and unit is allowed. Units are

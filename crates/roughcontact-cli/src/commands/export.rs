@@ -47,17 +47,9 @@ pub struct ExportArgs {
 
 /// A fraction written as `0.5%` or `0.005`.
 fn fraction(flag: &str, text: &str) -> Result<f64, CliError> {
-    let t = text.trim();
-    let (number, scale) = match t.strip_suffix('%') {
-        Some(n) => (n, 0.01),
-        None => (t, 1.0),
-    };
-    number
-        .trim()
-        .parse::<f64>()
+    units::parse_fraction(text)
         .ok()
         .filter(|v| v.is_finite())
-        .map(|v| v * scale)
         .ok_or_else(|| {
             CliError::Input(format!(
                 "{flag}: {text:?} is not a fraction (0.5% or 0.005)"
@@ -87,16 +79,7 @@ pub fn run(args: &ExportArgs) -> Result<(), CliError> {
             "--output: writes an FE code's table: give its form (--fe calculix or --fe csv)".into(),
         ));
     }
-    if let Some(path) = args
-        .output
-        .as_ref()
-        .filter(|p| output::file::is_regular(p) && !args.overwrite)
-    {
-        return Err(CliError::Input(format!(
-            "{} exists: pass --overwrite to replace it",
-            path.display()
-        )));
-    }
+    output::file::refuse_existing(args.output.as_deref(), args.overwrite)?;
     let (from, to) = pressure_range(&args.pressure_range)?;
     let tolerance = fraction("--table-tolerance", &args.table_tolerance)?;
     let case = args.case.spec()?;

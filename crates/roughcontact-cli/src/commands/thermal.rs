@@ -65,16 +65,7 @@ pub fn run(args: &ThermalArgs) -> Result<(), CliError> {
         }
     };
     // A range: one CSV row per value.
-    if let Some(path) = args
-        .output
-        .as_ref()
-        .filter(|p| output::file::is_regular(p) && !args.overwrite)
-    {
-        return Err(CliError::Input(format!(
-            "{} exists: pass --overwrite to replace it",
-            path.display()
-        )));
-    }
+    output::file::refuse_existing(args.output.as_deref(), args.overwrite)?;
     let flag = key.spelled(roughcontact::FrontEnd::Cli);
     let values = ranges::parse(&flag, Some(key), text)?;
     let base = args.case.spec_without(&[key])?;

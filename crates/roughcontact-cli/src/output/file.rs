@@ -107,6 +107,17 @@ pub fn check_writable(path: &Path) -> Result<(), CliError> {
     }
 }
 
+/// The refusal to replace an existing regular file at `path` without `--overwrite`.
+pub fn refuse_existing(path: Option<&Path>, overwrite: bool) -> Result<(), CliError> {
+    match path.filter(|p| is_regular(p) && !overwrite) {
+        Some(p) => Err(CliError::Input(format!(
+            "{} exists: pass --overwrite to replace it",
+            p.display()
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// Writes `bytes` to `path`: a regular file (or a new one, or a link's target) whole or
 /// not at all; a device, FIFO or terminal streamed (see the module). Errors name `path`.
 pub fn write_whole(path: &Path, bytes: &[u8]) -> Result<(), CliError> {

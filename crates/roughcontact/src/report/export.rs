@@ -236,12 +236,12 @@ fn table_unchecked(
     }
     let first = first.expect("at least two rows were evaluated");
     let mut diagnostics = Diagnostics::default();
-    let mechanics = match &first.mechanics {
-        Mechanics::Full(m) => &m.diagnostics,
-        Mechanics::Approx(m) => &m.diagnostics,
-        Mechanics::Conforming(m) => &m.diagnostics,
-    };
-    for d in first.diagnostics.typed().iter().chain(mechanics.typed()) {
+    for d in first
+        .diagnostics
+        .typed()
+        .iter()
+        .chain(first.mechanics.diagnostics().typed())
+    {
         diagnostics.push(d.clone());
     }
     Ok(ConductanceTable {

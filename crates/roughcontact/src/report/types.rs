@@ -371,6 +371,17 @@ pub enum Mechanics {
     Conforming(Box<ConformingReport>),
 }
 
+impl Mechanics {
+    /// The mechanics' own notes and warnings.
+    pub fn diagnostics(&self) -> &Diagnostics {
+        match self {
+            Mechanics::Full(m) => &m.diagnostics,
+            Mechanics::Approx(m) => &m.diagnostics,
+            Mechanics::Conforming(m) => &m.diagnostics,
+        }
+    }
+}
+
 /// `thermal`: the joint resistance with one model's mechanics.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 pub struct ThermalReport {

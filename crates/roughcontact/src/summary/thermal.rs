@@ -163,14 +163,6 @@ fn thermal_difference_table(b: &crate::report::ThermalBoth) -> Table {
     t
 }
 
-fn thermal_diagnostics(r: &ThermalReport) -> &Diagnostics {
-    match &r.mechanics {
-        Mechanics::Full(f) => &f.diagnostics,
-        Mechanics::Approx(a) => &a.diagnostics,
-        Mechanics::Conforming(c) => &c.diagnostics,
-    }
-}
-
 impl Summarise for ThermalOutcome {
     fn summary(&self) -> Summary {
         match self {
@@ -198,12 +190,12 @@ impl Summarise for ThermalOutcome {
         // the thermal model's own (the gas, the radiation, the conductivities), then the
         // mechanics' (one that several give is printed once)
         let mut own = match self {
-            ThermalOutcome::One(r) => vec![&r.diagnostics, thermal_diagnostics(r)],
+            ThermalOutcome::One(r) => vec![&r.diagnostics, r.mechanics.diagnostics()],
             ThermalOutcome::Both(b) => vec![
                 &b.full.diagnostics,
-                thermal_diagnostics(&b.full),
+                b.full.mechanics.diagnostics(),
                 &b.approx.diagnostics,
-                thermal_diagnostics(&b.approx),
+                b.approx.mechanics.diagnostics(),
             ],
         };
         own.extend(measured_diagnostics(surfaces));

@@ -234,15 +234,7 @@ impl Distribution {
         let number = |t: &str| -> Result<f64, ParamError> {
             match quantity {
                 Some(q) => units::parse(t, q).map_err(|e| unreadable(e.reason().to_string())),
-                None => {
-                    let (digits, scale) = match t.strip_suffix('%') {
-                        Some(p) => (p.trim(), 0.01),
-                        None => (t, 1.0),
-                    };
-                    units::parse(digits, Quantity::Dimensionless)
-                        .map(|v| v * scale)
-                        .map_err(|e| unreadable(e.reason().to_string()))
-                }
+                None => units::parse_fraction(t).map_err(|e| unreadable(e.reason().to_string())),
             }
         };
         let percent = |t: &str| -> Option<Result<f64, ParamError>> {
