@@ -285,3 +285,17 @@ crate::choice::choice! {
     }
     default Compact
 }
+
+// from mechanics/persson.rs
+crate::choice::choice! {
+    /// The form of Persson's theory of contact on a spectrum.
+    pub enum PerssonCorrection {
+        /// Yang and Persson (2008): S = gamma + (1 - gamma) P^2, gamma 0.45 by default (the closest to the boundary elements on docs/persson.md's surfaces).
+        YangPersson2008 = "yang_persson",
+        /// Persson (2001), uncorrected: S = 1.
+        Persson2001 = "persson",
+        /// Wang and Mueser (2017): S = gamma - (2/9) P^2 + (11/9 - gamma) P^4, gamma 5/9 by default.
+        WangMuser2017 = "wang_muser",
+    }
+    default YangPersson2008
+}

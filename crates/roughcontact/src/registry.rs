@@ -17,7 +17,8 @@ use schemars::{JsonSchema, Schema, SchemaGenerator};
 use serde::Serialize;
 
 use crate::report::{
-    CompareReport, ConductanceTable, GasReport, HertzReport, SolveReport, ThermalOutcome,
+    CompareReport, ConductanceTable, GasReport, HertzReport, PerssonReport, SolveReport,
+    ThermalOutcome,
 };
 use crate::schema::{json_schema, Versioned};
 use crate::study::{calibrate, held_out, validation, DeterministicReport, UncertaintyReport};
@@ -307,6 +308,24 @@ pub static COMMANDS: &[Entry] = &[
         )],
         summary: true,
         python: &["deterministic"],
+        ..NONE
+    },
+    Entry {
+        name: "persson",
+        help: || {
+            Message::text(
+                "Persson's theory on a surface's spectrum: A/A0, mean separation, stiffness, \
+               conductance against the pressure",
+            )
+        },
+        case: Some(Command::Persson),
+        outputs: &[output::<PerssonReport>(
+            "persson",
+            ("persson", false, ""),
+            "PerssonReport",
+        )],
+        summary: true,
+        python: &["persson"],
         ..NONE
     },
     Entry {

@@ -25,6 +25,8 @@ crate::choice::choice! {
         Uncertainty = "uncertainty",
         /// Deterministic boundary-element simulation of the rough sphere.
         Deterministic = "deterministic",
+        /// Persson's theory on a surface's spectrum.
+        Persson = "persson",
     }
     default Solve
 }
@@ -81,6 +83,14 @@ impl Command {
                 Group::Heights,
                 Group::Model,
             ],
+            Command::Persson => &[
+                Group::Contact,
+                Group::Surface,
+                Group::Heights,
+                Group::Spectrum,
+                Group::Thermal,
+                Group::Gas,
+            ],
         }
     }
 
@@ -90,6 +100,8 @@ impl Command {
     pub fn extra_params(self) -> &'static [Param] {
         match self {
             Command::Sweep => &[Param::AsperityModel],
+            // the self-affine spectrum's shape, shared with the deterministic surfaces
+            Command::Persson => &[Param::Hurst, Param::Rolloff],
             _ => &[],
         }
     }

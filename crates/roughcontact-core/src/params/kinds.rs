@@ -61,6 +61,8 @@ pub enum Group {
     Deterministic,
     /// Units and pixels of measured heights (traces and height maps).
     Heights,
+    /// A surface's spectrum and Persson's theory on it.
+    Spectrum,
 }
 
 impl Group {
@@ -76,6 +78,7 @@ impl Group {
             Group::Uncertainty => "Uncertainty",
             Group::Deterministic => "Deterministic simulation",
             Group::Heights => "Measured heights",
+            Group::Spectrum => "Spectrum (Persson)",
         }
     }
 }

@@ -245,7 +245,19 @@ params! {
         "0.8", "Hurst exponent of the self-affine range of the surface's spectrum, in {range} (default {default})", "";
     /// Roll-off wavelength of the surface spectrum.
     Rolloff = "rolloff", Q(Quantity::Length), Effective, Deterministic, None,
-        "250um", "Roll-off wavelength of the surface's spectrum, e.g. 250um (default: the window / 8); the short cutoff follows from sigma and m", "";
+        "250um", "Roll-off wavelength of the surface's spectrum, e.g. 250um (deterministic: default the window / 8; persson: required for a self-affine spectrum); the short cutoff follows from sigma and m", "";
+    /// The short-wavelength cutoff of a self-affine spectrum.
+    ShortCutoff = "short_cutoff", Q(Quantity::Length), Effective, Spectrum, None,
+        "4um", "Shortest wavelength 2 pi/q_s of the self-affine spectrum, e.g. 4um (instead of the slope: without it, the cutoff follows from sigma and m)", "";
+    /// The long-wavelength cutoff of a self-affine spectrum.
+    LongCutoff = "long_cutoff", Q(Quantity::Length), Effective, Spectrum, None,
+        "2mm", "Longest wavelength 2 pi/q_L of the self-affine spectrum, at least the roll-off's, e.g. 2mm (default: the roll-off wavelength, no plateau)", "";
+    /// The form of Persson's theory.
+    Correction = "correction", Kind::Choice(&<crate::choices::PerssonCorrection as Choice>::INFO),
+        Effective, Spectrum, None, "yang_persson", "Form of Persson's theory: its correction at small contact", "";
+    /// The correction's gamma.
+    Gamma = "gamma", Q(Quantity::Dimensionless), Effective, Spectrum, None,
+        "0.45", "The correction's gamma, in {range} (default: 0.45 for yang_persson, 5/9 for wang_muser)", "";
     /// Newton iteration limit.
     MaxIterations = "max_iterations", Kind::Count { min: 1, max: 10_000 }, Effective, Numerics, None,
         "60", "Maximum Newton iterations per pass (default {default})", "";
@@ -268,7 +280,9 @@ impl Param {
             P::Roughness | P::Slope | P::GasPressure => Support::non_negative(),
             P::Poisson => Support::between(-1.0, false, 0.5, true),
             P::VickersC2 => Support::between(-1.0, false, 0.0, true),
-            P::Accommodation | P::Emissivity | P::Hurst => Support::between(0.0, false, 1.0, true),
+            P::Accommodation | P::Emissivity | P::Hurst | P::Gamma => {
+                Support::between(0.0, false, 1.0, true)
+            }
             P::GasHeatCapacityRatio => Support::between(1.0, false, 5.0 / 3.0, true),
             P::Accuracy => Support::between(1e-8, true, 0.1, true),
             P::WorkLimit => Support::between(1e6, true, 1e15, true),

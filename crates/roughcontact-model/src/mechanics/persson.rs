@@ -33,27 +33,16 @@ use crate::surfaces::spectrum::Spectrum;
 use crate::surfaces::trace::TraceError;
 use roughcontact_core::message::Message;
 
-/// Which form of the theory.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum Correction {
-    /// Persson (2001): `S = 1`.
-    Persson2001,
-    /// Yang and Persson (2008): `S = gamma + (1 - gamma) P^2`.
-    YangPersson2008,
-    /// Wang and Müser (2017): `S = gamma - (2/9) P^2 + (11/9 - gamma) P^4`.
-    WangMuser2017,
-}
+/// Which form of the theory (the choice `correction`, defined with the parameter table).
+pub use roughcontact_core::choices::PerssonCorrection as Correction;
 
-impl Correction {
-    /// The default gamma: 0.45 for Yang and Persson (their value), 5/9 for Wang and
-    /// Müser (theirs); unused by Persson (2001).
-    pub fn default_gamma(self) -> f64 {
-        match self {
-            Correction::Persson2001 => 1.0,
-            Correction::YangPersson2008 => 0.45,
-            Correction::WangMuser2017 => 5.0 / 9.0,
-        }
+/// The default gamma of a correction: 0.45 for Yang and Persson (their value), 5/9 for
+/// Wang and Müser (theirs); unused by Persson (2001).
+pub fn default_gamma(correction: Correction) -> f64 {
+    match correction {
+        Correction::Persson2001 => 1.0,
+        Correction::YangPersson2008 => 0.45,
+        Correction::WangMuser2017 => 5.0 / 9.0,
     }
 }
 
@@ -120,7 +109,7 @@ impl PerssonTheory {
                 "modulus: the contact modulus E* must be positive, got {modulus}"
             ));
         }
-        let gamma = gamma.unwrap_or(correction.default_gamma());
+        let gamma = gamma.unwrap_or(default_gamma(correction));
         if !(gamma.is_finite() && gamma > 0.0 && gamma <= 1.0) {
             return fail(format!(
                 "gamma: the correction's gamma must be in (0, 1], got {gamma}"

@@ -171,6 +171,65 @@ impl SelfAffine {
         Ok(())
     }
 
+    /// The self-affine spectrum of RMS height `height_rms` and RMS gradient
+    /// `gradient_rms` between `long_cutoff` and `rolloff` (rad/m): its short cutoff `q_s`
+    /// is the one whose `M_2 / M_0` is `(gradient_rms / height_rms)^2` (the ratio grows
+    /// with `q_s`, found by bisection in `ln q_s` to 1e-12). Refused, naming the fault:
+    /// a gradient the plateau alone exceeds (the roll-off too short for the slope), or one
+    /// that needs a cutoff beyond 1e12 roll-offs.
+    pub fn from_height_and_gradient(
+        hurst: f64,
+        long_cutoff: f64,
+        rolloff: f64,
+        height_rms: f64,
+        gradient_rms: f64,
+    ) -> Result<SelfAffine, TraceError> {
+        let with = |qs: f64| SelfAffine {
+            hurst,
+            long_cutoff,
+            rolloff,
+            short_cutoff: qs,
+            level: Level::HeightRms(height_rms),
+        };
+        with(2.0 * rolloff).check()?;
+        if !(gradient_rms.is_finite() && gradient_rms > 0.0) {
+            return fail(format!(
+                "slope: the RMS gradient must be positive, got {gradient_rms}"
+            ));
+        }
+        let target = (gradient_rms / height_rms).powi(2);
+        let ratio = |qs: f64| {
+            let m = with(qs);
+            m.moment_per_plateau(2.0) / m.moment_per_plateau(0.0)
+        };
+        let (mut lo, mut hi) = (rolloff * (1.0 + 1e-9), rolloff * 1e12);
+        if ratio(lo) >= target {
+            return fail(format!(
+                "slope: a RMS gradient of {gradient_rms} on a RMS height of {height_rms} m is \
+                 less than the plateau below the roll-off gives ({}): give a longer rolloff \
+                 (or a smaller long_cutoff)",
+                height_rms * ratio(lo).sqrt()
+            ));
+        }
+        if ratio(hi) < target {
+            return fail(format!(
+                "slope: a RMS gradient of {gradient_rms} on a RMS height of {height_rms} m \
+                 needs a short cutoff beyond 1e12 roll-offs"
+            ));
+        }
+        while hi / lo - 1.0 > 1e-12 {
+            let mid = (lo * hi).sqrt();
+            if ratio(mid) < target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let model = with((lo * hi).sqrt());
+        model.check()?;
+        Ok(model)
+    }
+
     /// The model sampled at `per_decade` log-spaced wavenumbers a decade from `q_L` to
     /// `q_s`, with the roll-off a sample (so the sampled spectrum integrates exactly).
     pub fn sampled(&self, per_decade: usize) -> Result<Spectrum, TraceError> {

@@ -34,6 +34,7 @@ pub mod laws;
 mod library;
 mod measured;
 mod origins;
+pub mod persson;
 mod resolve;
 mod spec;
 pub mod thermal;

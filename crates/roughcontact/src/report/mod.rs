@@ -12,6 +12,7 @@
 //! * [`compare`] -> [`CompareReport`] (plastic vs elastic asperities vs Hertz)
 //! * [`thermal_range`] -> [`ThermalRow`]s (a load or gas-pressure range)
 //! * [`gas`] -> [`GasReport`] (a gas's properties)
+//! * [`persson`] -> [`PerssonReport`] (Persson's theory on a spectrum)
 //!
 //! One case in, one result out: the many-case work (uncertainty, validation, calibration,
 //! deterministic ensembles) is in [`crate::study`].
@@ -22,6 +23,7 @@ mod conforming;
 mod export;
 mod gas;
 mod mechanics;
+mod persson;
 mod thermal;
 mod types;
 
@@ -31,6 +33,7 @@ pub use conforming::*;
 pub use export::*;
 pub use gas::*;
 pub use mechanics::*;
+pub use persson::*;
 pub use thermal::*;
 pub use types::*;
 

@@ -13,6 +13,7 @@ mod deterministic;
 mod export;
 mod fit;
 mod gas;
+mod persson;
 mod rows;
 mod sheet;
 mod solve;

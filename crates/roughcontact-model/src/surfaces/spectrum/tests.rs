@@ -189,3 +189,29 @@ fn bad_spectra_are_refused_naming_the_fault() {
     let s = model(Level::HeightRms(1e-6)).sampled(10).unwrap();
     assert!(s.fit_hurst(1.0, 2.0).is_err());
 }
+
+#[test]
+fn a_self_affine_spectrum_from_height_and_gradient_has_both() {
+    // sigma 1.41 um and m 0.107 (Table 1's) with h'_rms = sqrt 2 m, roll-off 100 um
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let (h, g) = (1.41e-6, 0.107 * 2f64.sqrt());
+    for (hurst, ql) in [(0.3, two_pi / 1e-3), (0.8, two_pi / 1e-4)] {
+        let m = SelfAffine::from_height_and_gradient(hurst, ql, two_pi / 1e-4, h, g).unwrap();
+        // the closed-form moments of the model found (the bisection's 1e-12 in q_s moves
+        // M_2 by (2 - 2H) 1e-12 relative)
+        assert!((m.moment(0).sqrt() / h - 1.0).abs() < 1e-12);
+        assert!((m.moment(2).sqrt() / g - 1.0).abs() < 1e-10, "{m:?}");
+        // and the sampled spectrum's, which integrates the power law exactly
+        let s = m.sampled(20).unwrap();
+        assert!((s.gradient_rms() / g - 1.0).abs() < 1e-9);
+    }
+    // a slope the plateau alone exceeds is refused, naming the slope and the roll-off
+    let e = SelfAffine::from_height_and_gradient(0.8, two_pi / 1e-3, two_pi / 1e-3, h, 1e-4)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("slope") && e.contains("rolloff"), "{e}");
+    let e = SelfAffine::from_height_and_gradient(1.0, two_pi / 1e-3, two_pi / 1e-4, h, g)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("hurst"), "{e}");
+}

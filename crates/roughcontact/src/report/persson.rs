@@ -1,0 +1,267 @@
+//! Persson's theory on a case's spectrum ([`persson`]): A/A0, the mean interfacial
+//! separation, the normal contact stiffness and, with a conductivity, the conductance of
+//! the contact spots from the stiffness (Barber 2003), the gas gap's across the mean
+//! separation and the radiation (docs/persson.md).
+
+use schemars::JsonSchema;
+use serde::Serialize;
+
+use crate::case::persson::{PerssonInputs, SpectrumSource};
+use crate::case::CaseSpec;
+use crate::finite;
+use roughcontact_core::diagnostics::Diagnostics;
+use roughcontact_core::error::{ParamError, SolveError};
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Name, Param};
+use roughcontact_model::heat::gas::GasState;
+use roughcontact_model::mechanics::persson::{Correction, PerssonTheory};
+use roughcontact_model::surfaces::heightmap::HeightMap;
+use roughcontact_model::surfaces::spectrum::{HurstFit, SelfAffine, Spectrum};
+
+/// Most pressures one run takes.
+pub const MAX_PRESSURES: usize = 10_000;
+
+/// Most work one run may do, in samples of the spectrum times points of the pressure grid
+/// (each an `erf`: about 5e8 is ten seconds of one core). A run that needs more is refused
+/// before it starts, naming the spectrum's samples and the pressures.
+pub const MAX_WORK: f64 = 5e8;
+
+/// The spectrum a run used, and its statistics.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SpectrumSummary {
+    /// Where it came from.
+    pub source: SpectrumSource,
+    /// Its samples.
+    pub samples: usize,
+    /// Its wavenumbers, first and last, rad/m.
+    #[schemars(extend("x-unit" = "rad/m"))]
+    pub wavenumbers: [f64; 2],
+    /// The magnification of the last sample, q_max / q_min (the theory's results are at it).
+    pub magnification: f64,
+    /// RMS height h_rms = sqrt(M_0), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub height_rms: f64,
+    /// RMS gradient h'_rms = sqrt(M_2).
+    pub gradient_rms: f64,
+    /// The RMS profile slope of the isotropic surface, h'_rms / sqrt 2 (the models' m).
+    pub slope: f64,
+    /// McCool's profile moments m0 (m^2), m2 (-), m4 (m^-2).
+    pub profile_moments: [f64; 3],
+    /// The self-affine model (its short cutoff found from the slope if not given).
+    pub model: Option<SelfAffine>,
+    /// For a measured spectrum: the Hurst exponent fitted between twice its first
+    /// wavenumber and half its last (none with fewer than three samples there).
+    pub hurst_fit: Option<HurstFit>,
+}
+
+/// Persson's theory at one nominal pressure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct PerssonRow {
+    /// Nominal pressure p, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub pressure: f64,
+    /// Relative contact area A/A0.
+    pub area_fraction: f64,
+    /// Mean interfacial separation u, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub separation: f64,
+    /// Normal contact stiffness per unit area K = -dp/du, Pa/m.
+    #[schemars(extend("x-unit" = "Pa/m"))]
+    pub stiffness: f64,
+    /// Elastic energy per unit area U, J/m^2.
+    #[schemars(extend("x-unit" = "J/m^2"))]
+    pub elastic_energy: f64,
+    /// The contact spots' conductance h_c = k_s K / E* (Barber's analogy), W/(m^2 K), with
+    /// a conductivity.
+    #[schemars(extend("x-unit" = "W/(m^2 K)"))]
+    pub contact_conductance: Option<f64>,
+    /// The gas gap's conductance across the mean separation u, W/(m^2 K), with a gas.
+    #[schemars(extend("x-unit" = "W/(m^2 K)"))]
+    pub gap_conductance: Option<f64>,
+    /// h_j = h_c + h_g + h_r, W/(m^2 K), with a conductivity.
+    #[schemars(extend("x-unit" = "W/(m^2 K)"))]
+    pub joint_conductance: Option<f64>,
+}
+
+/// `persson`: Persson's theory of the elastic contact of the case's rough surface on a
+/// flat, on its spectrum.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct PerssonReport {
+    /// "persson".
+    pub command: &'static str,
+    /// The form of the theory.
+    pub correction: Correction,
+    /// Its gamma (1 for Persson 2001).
+    pub gamma: f64,
+    /// The contact modulus E* (the case's E'), Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub modulus: f64,
+    /// The spectrum.
+    pub spectrum: SpectrumSummary,
+    /// The effective conductivity k_s, W/(m K), if given.
+    #[schemars(extend("x-unit" = "W/(m K)"))]
+    pub conductivity: Option<f64>,
+    /// The gas in the gaps, if any.
+    pub gas: Option<GasState>,
+    /// The radiation conductance h_r, W/(m^2 K), with emissivities.
+    #[schemars(extend("x-unit" = "W/(m^2 K)"))]
+    pub radiation_conductance: Option<f64>,
+    /// One row per pressure, in the order asked.
+    pub rows: Vec<PerssonRow>,
+    /// Notes and warnings.
+    #[serde(flatten)]
+    pub diagnostics: Diagnostics,
+}
+
+/// The spectrum's statistics.
+fn summary(inputs: &PerssonInputs) -> SpectrumSummary {
+    let s = &inputs.spectrum;
+    let (q0, q1) = (s.q[0], s.q[s.q.len() - 1]);
+    let hurst_fit = match inputs.source {
+        SpectrumSource::SelfAffine => None,
+        _ => s.fit_hurst(2.0 * q0, q1 / 2.0).ok(),
+    };
+    let gradient = s.gradient_rms();
+    SpectrumSummary {
+        source: inputs.source,
+        samples: s.q.len(),
+        wavenumbers: [q0, q1],
+        magnification: q1 / q0,
+        height_rms: s.height_rms(),
+        gradient_rms: gradient,
+        slope: gradient / std::f64::consts::SQRT_2,
+        profile_moments: s.profile_moments(),
+        model: inputs.model,
+        hurst_fit,
+    }
+}
+
+/// Persson's theory on the case's spectrum at `pressures` (Pa; `None`: the case's
+/// `pressure`): the spectrum of `samples` if given, else of the `maps` (one, or the two
+/// bodies' summed), else the case's self-affine model ([`CaseSpec::persson_inputs`]).
+///
+/// With a conductivity (`conductivity` or the bodies'), each row has the contact spots'
+/// conductance `h_c = k_s K / E*` (Barber 2003: the conductance of a set of spots between
+/// half-spaces is `k_s / E*` times their incremental normal stiffness), the gas gap's
+/// `h_g` across the mean separation `u` (the case's gap form over the spectrum's RMS
+/// height with `u` as the mean-plane separation) and the radiation's; in a vacuum
+/// without emissivities `h_j = h_c` exactly.
+///
+/// Every number of the result is finite (checked before it is returned).
+pub fn persson(
+    case: &CaseSpec,
+    pressures: Option<&[f64]>,
+    maps: &[&HeightMap],
+    samples: Option<Spectrum>,
+) -> Result<PerssonReport, SolveError> {
+    let own;
+    let pressures = match pressures {
+        Some(p) => p,
+        None => {
+            let p = case.number(Param::Pressure).ok_or_else(|| {
+                ParamError::missing(
+                    Param::Pressure,
+                    "Persson's theory runs at nominal pressures: give one or a range \
+                     (e.g. 1kPa:10MPa:log:31)",
+                )
+            })?;
+            own = [p];
+            &own[..]
+        }
+    };
+    if pressures.is_empty() || pressures.len() > MAX_PRESSURES {
+        return Err(ParamError::conflict(Message::text(format!(
+            "Persson's theory takes 1 to {MAX_PRESSURES} pressures, got {}",
+            pressures.len()
+        )))
+        .into());
+    }
+    if let Some(p) = pressures.iter().find(|p| !(p.is_finite() && **p > 0.0)) {
+        return Err(ParamError::invalid(
+            Param::Pressure,
+            *p,
+            "must be positive and finite (a nominal contact pressure)",
+        )
+        .into());
+    }
+    let inputs = case.persson_inputs(maps, samples)?;
+    let n = inputs.spectrum.q.len() as f64;
+    // the pressure grid of the separation's integral: the asked ones and 24 a decade from
+    // the smallest to where the contact is full, about 300 points in all
+    let work = n * (pressures.len() as f64 + 300.0);
+    if work > MAX_WORK {
+        return Err(ParamError::conflict(Message::text(format!(
+            "{} samples of the spectrum at {} pressures is {work:.1e} steps of the theory's \
+             march, more than {MAX_WORK:.0e}: give fewer pressures or a coarser spectrum",
+            inputs.spectrum.q.len(),
+            pressures.len()
+        )))
+        .into());
+    }
+    let theory = PerssonTheory::new(
+        &inputs.spectrum,
+        inputs.modulus,
+        inputs.correction,
+        Some(inputs.gamma),
+    )
+    .map_err(|e| ParamError::Unreadable {
+        param: Name::Other("spectrum"),
+        text: String::new(),
+        why: e.to_string(),
+    })?;
+    let points = theory
+        .curve(pressures)
+        .map_err(|e| ParamError::Unreadable {
+            param: Name::Other("spectrum"),
+            text: String::new(),
+            why: e.to_string(),
+        })?;
+    let spectrum = summary(&inputs);
+    let gas = inputs.environment.as_ref().and_then(|e| e.gas.clone());
+    let radiation = inputs
+        .environment
+        .as_ref()
+        .and_then(|e| e.radiation)
+        .map(|r| r.conductance);
+    let rows = points
+        .iter()
+        .map(|p| {
+            let contact = inputs
+                .conductivity
+                .map(|k| k * p.stiffness / inputs.modulus);
+            let gap = gas
+                .as_ref()
+                .map(|g| g.gap_gas().local(p.separation, spectrum.height_rms));
+            PerssonRow {
+                pressure: p.pressure,
+                area_fraction: p.area_fraction,
+                separation: p.separation,
+                stiffness: p.stiffness,
+                elastic_energy: p.elastic_energy,
+                contact_conductance: contact,
+                gap_conductance: gap,
+                joint_conductance: contact
+                    .map(|h| h + gap.unwrap_or(0.0) + radiation.unwrap_or(0.0)),
+            }
+        })
+        .collect();
+    let mut diagnostics = Diagnostics::default();
+    diagnostics.extend(inputs.notes.iter().cloned());
+    if let Some(e) = &inputs.environment {
+        diagnostics.extend(e.diagnostics.iter().cloned());
+    }
+    let report = PerssonReport {
+        command: "persson",
+        correction: inputs.correction,
+        gamma: inputs.gamma,
+        modulus: inputs.modulus,
+        spectrum,
+        conductivity: inputs.conductivity,
+        gas,
+        radiation_conductance: radiation,
+        rows,
+        diagnostics,
+    };
+    finite::check(&report)?;
+    Ok(report)
+}
