@@ -47,7 +47,8 @@ class Table(dict[str, Any]):
 
 FUNCTIONS = [("hertz", "HertzReport"), ("solve", "SolveReport"), ("thermal", "ThermalOutcome"),
              ("compare", "CompareReport"), ("gas", "GasReport"), ("uncertainty", "UncertaintyReport"),
-             ("deterministic", "DeterministicReport"), ("calibrate", "CalibrationReport")]
+             ("deterministic", "DeterministicReport"), ("calibrate", "CalibrationReport"),
+             ("persson", "PerssonReport")]
 
 # The parameter table's command whose keywords a function takes, where it is not its own.
 PARAMS_OF = {"calibrate": "thermal"}
@@ -55,6 +56,9 @@ PARAMS_OF = {"calibrate": "thermal"}
 # Keywords a function takes before the case's (not parameters of the table).
 LEADING = {
     "deterministic": "height_map: Optional[ArrayLike] = ..., ",
+    "persson": "pressures: Optional[ArrayLike] = ..., height_map: Optional[ArrayLike] = ..., "
+               "height_map2: Optional[ArrayLike] = ..., q: Optional[ArrayLike] = ..., "
+               "c: Optional[ArrayLike] = ..., ",
     "uncertainty": "vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., "
                    "percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., "
                    "chunks: Optional[list[str]] = ..., ",

@@ -301,3 +301,35 @@ case_args!(
     DeterministicCase,
     Command::Deterministic
 );
+case_args!(
+    /// The case of `persson`.
+    PerssonCase,
+    Command::Persson
+);
+
+/// A measured height map (a matrix of heights, one row per line) on the case's `pixel`
+/// in units of its `z_unit`, streamed and counted as it is read: a map beyond the limits
+/// is refused before it is held. `flag` names the option in messages.
+pub fn read_height_map(
+    path: &Path,
+    case: &CaseSpec,
+    flag: &str,
+) -> Result<roughcontact::heightmap::HeightMap, CliError> {
+    let pixel = case
+        .number(roughcontact::Param::Pixel)
+        .ok_or_else(|| CliError::Input(format!("{flag} needs --pixel (the map's pixel size)")))?;
+    let unit = case.number(roughcontact::Param::ZUnit).unwrap_or(1.0);
+    let file = roughcontact::limits::open_bounded(path, roughcontact::limits::MAX_MAP_FILE)
+        .map_err(|e| CliError::Other(format!("cannot read height map {}: {e}", path.display())))?;
+    use roughcontact::heightmap::{HeightMap, MapReadError};
+    HeightMap::from_reader(file, pixel, unit).map_err(|e| match e {
+        MapReadError::Map(e) => CliError::Input(format!(
+            "{}: {}",
+            path.display(),
+            e.render(roughcontact::FrontEnd::Cli)
+        )),
+        MapReadError::Io(e) => {
+            CliError::Other(format!("cannot read height map {}: {e}", path.display()))
+        }
+    })
+}

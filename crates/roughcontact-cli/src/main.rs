@@ -82,6 +82,8 @@ enum Command {
     Uncertainty(commands::uncertainty::UncertaintyArgs),
     #[command(about = roughcontact::registry::help("deterministic", FrontEnd::Cli))]
     Deterministic(commands::deterministic::DeterministicArgs),
+    #[command(about = roughcontact::registry::help("persson", FrontEnd::Cli))]
+    Persson(commands::persson::PerssonArgs),
     #[command(about = roughcontact::registry::help("calibrate", FrontEnd::Cli))]
     Calibrate(commands::calibrate::CalibrateArgs),
     #[command(about = roughcontact::registry::help("fit", FrontEnd::Cli))]
@@ -116,6 +118,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Materials(args) => commands::materials::run(&args),
         Command::Uncertainty(args) => commands::uncertainty::run(&args),
         Command::Deterministic(args) => commands::deterministic::run(&args),
+        Command::Persson(args) => commands::persson::run(&args),
         #[cfg(feature = "serve")]
         Command::Serve(args) => serve::run(&args),
         Command::Schema(args) => commands::schema::run(&args),

@@ -225,3 +225,160 @@ fn measured_surfaces_feed_any_command_and_say_where_they_came_from() {
     let e = String::from_utf8_lossy(&out.get_output().stderr).to_string();
     assert!(e.contains("--surface2") && !e.contains("panicked"), "{e}");
 }
+
+/// `persson` on Table 1's sum surface with a 1 mm roll-off.
+const PERSSON: [&str; 11] = [
+    "persson",
+    "--roughness",
+    "1.41um",
+    "--slope",
+    "0.107",
+    "--modulus",
+    "112.1GPa",
+    "--conductivity",
+    "16.6W/mK",
+    "--rolloff",
+    "1mm",
+];
+
+#[test]
+fn persson_runs_a_pressure_range_and_plots_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("p.svg");
+    let mut args: Vec<&str> = PERSSON.to_vec();
+    args.extend(["--pressure", "0.1MPa:100MPa:log:7"]);
+    args.extend(["--plot", plot.to_str().unwrap()]);
+    let v = common::json(&args);
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 7);
+    assert!((rows[0]["pressure"].as_f64().unwrap() / 1e5 - 1.0).abs() < 1e-12);
+    // Barber's analogy row by row: h_c = k_s K / E*
+    for r in rows {
+        let (k, h) = (
+            r["stiffness"].as_f64().unwrap(),
+            r["contact_conductance"].as_f64().unwrap(),
+        );
+        assert!(common::rel(h, 16.6 * k / 112.1e9) < 1e-14);
+    }
+    assert!(std::fs::read_to_string(&plot).unwrap().contains("A/A0"));
+    // the readable summary carries the units
+    let mut args: Vec<&str> = PERSSON.to_vec();
+    args.extend(["--format", "table", "--pressure", "1MPa"]);
+    let out = bin().args(&args).assert().success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    for unit in ["[MPa]", "[um]", "[Pa/m]", "W/(m^2 K)", "GPa"] {
+        assert!(text.contains(unit), "{unit}: {text}");
+    }
+}
+
+#[test]
+fn persson_reads_a_spectrum_file_and_gives_the_uncorrected_closed_form() {
+    // C = C0 (q/q0)^-3.6 (Hurst 0.8) from 1 mm to 1 um; M_2 in closed form
+    let (q0, q1, c0, hurst) = (
+        2.0 * std::f64::consts::PI / 1e-3,
+        2.0 * std::f64::consts::PI / 1e-6,
+        1e-20,
+        0.8,
+    );
+    let mut s = String::from("q [rad/m],C [m^4]\n");
+    for i in 0..=300 {
+        let q = q0 * (q1 / q0).powf(i as f64 / 300.0);
+        s.push_str(&format!(
+            "{q:e},{:e}\n",
+            c0 * (q / q0).powf(-2.0 * (1.0 + hurst))
+        ));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("psd.csv");
+    std::fs::write(&path, s).unwrap();
+    let v = common::json(&[
+        "persson",
+        "--spectrum",
+        path.to_str().unwrap(),
+        "--modulus",
+        "100GPa",
+        "--correction",
+        "persson",
+        "--pressure",
+        "1MPa",
+    ]);
+    let e = 2.0 - 2.0 * hurst;
+    let m2 =
+        2.0 * std::f64::consts::PI * c0 * q0.powf(2.0 + 2.0 * hurst) * (q1.powf(e) - q0.powf(e))
+            / e;
+    let area = v["rows"][0]["area_fraction"].as_f64().unwrap();
+    let x = std::f64::consts::SQRT_2 * 1e6 / (100e9 * m2.sqrt());
+    // erf of a small argument by its series to x^7 (x is ~1e-3 here: exact to 1e-15)
+    let erf = 2.0 / std::f64::consts::PI.sqrt()
+        * (x - x.powi(3) / 3.0 + x.powi(5) / 10.0 - x.powi(7) / 42.0);
+    assert!(common::rel(area, erf) < 1e-9, "{area} {erf}");
+    assert_eq!(v["spectrum"]["source"], "samples");
+    // a negative value in the file is refused naming the sample; so is a line of text
+    std::fs::write(&path, "q,C\n1e3,1e-20\n1e4,-1e-22\n").unwrap();
+    common::refused_with(
+        &[
+            "persson",
+            "--spectrum",
+            path.to_str().unwrap(),
+            "--modulus",
+            "100GPa",
+            "--pressure",
+            "1MPa",
+        ],
+        2,
+        "not negative",
+    );
+    std::fs::write(&path, "q,C\n1e3,1e-20\nfoo,bar\n").unwrap();
+    common::refused_with(
+        &[
+            "persson",
+            "--spectrum",
+            path.to_str().unwrap(),
+            "--modulus",
+            "100GPa",
+            "--pressure",
+            "1MPa",
+        ],
+        2,
+        "line 3",
+    );
+}
+
+#[test]
+fn persson_refuses_bad_input_naming_it() {
+    let with = |extra: &[&str], needle: &str| {
+        let mut args: Vec<&str> = PERSSON.to_vec();
+        args.extend(extra);
+        common::refused_with(&args, 2, needle);
+    };
+    with(&["--pressure", "1MPa", "--hurst", "1"], "hurst");
+    with(&["--pressure", "1MPa", "--gamma", "0"], "gamma");
+    with(
+        &["--pressure", "1MPa", "--long-cutoff", "0.1mm"],
+        "long-cutoff",
+    );
+    with(
+        &["--pressure", "1MPa", "--short-cutoff", "1um"],
+        "short-cutoff",
+    );
+    with(&["--pressure", "-1MPa:1MPa:lin:3"], "pressure");
+    with(&[], "pressure");
+    // a load, a radius or a hardness is not Persson's: no such flag
+    with(&["--pressure", "1MPa", "--load", "50N"], "--load");
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("m.csv");
+    std::fs::write(&map, "0 1e-6\n2e-6 0\n").unwrap();
+    common::refused_with(
+        &[
+            "persson",
+            "--height-map",
+            map.to_str().unwrap(),
+            "--modulus",
+            "1GPa",
+            "--pressure",
+            "1MPa",
+        ],
+        2,
+        "--pixel",
+    );
+}

@@ -416,3 +416,66 @@ pub(crate) fn _export<'py>(
         None => with_summary(py, &table),
     }
 }
+
+/// A height map from a 2-D array of heights (m) on the case's `pixel`; `name` names the
+/// argument in errors.
+fn height_map_of(
+    name: &str,
+    a: &numpy::PyReadonlyArray2<'_, f64>,
+    case: &roughcontact::case::CaseSpec,
+) -> PyResult<roughcontact::heightmap::HeightMap> {
+    let pixel = case.number(roughcontact::Param::Pixel).ok_or_else(|| {
+        PyValueError::new_err(format!("{name} needs pixel (the map's pixel size)"))
+    })?;
+    let view = a.as_array();
+    let (rows, columns) = view.dim();
+    let z = view.iter().copied().collect::<Vec<f64>>();
+    roughcontact::heightmap::HeightMap::new(rows, columns, z, pixel)
+        .map_err(|e| PyValueError::new_err(format!("{name}: {}", e.render(FrontEnd::Python))))
+}
+
+/// Persson's theory on a spectrum: the `persson` command's result at `pressures` (Pa; the
+/// case's `pressure` without), on the spectrum of `q`, `c` (rad/m, m^4) if given, else of
+/// `height_map` (and `height_map2`: the sum surface), else the case's self-affine model.
+#[pyfunction]
+#[pyo3(signature = (pressures=None, height_map=None, height_map2=None, q=None, c=None, **kwargs))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn _persson<'py>(
+    py: Python<'py>,
+    pressures: Option<PyReadonlyArray1<'py, f64>>,
+    height_map: Option<numpy::PyReadonlyArray2<'py, f64>>,
+    height_map2: Option<numpy::PyReadonlyArray2<'py, f64>>,
+    q: Option<PyReadonlyArray1<'py, f64>>,
+    c: Option<PyReadonlyArray1<'py, f64>>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let case = case_from(Command::Persson, kwargs)?;
+    let pressures = pressures
+        .map(|p| p.as_slice().map(<[f64]>::to_vec))
+        .transpose()?;
+    if height_map2.is_some() && height_map.is_none() {
+        return Err(PyValueError::new_err(
+            "height_map2: the second body's map goes with the first's (height_map)",
+        ));
+    }
+    let maps = [("height_map", &height_map), ("height_map2", &height_map2)]
+        .into_iter()
+        .filter_map(|(n, a)| a.as_ref().map(|a| height_map_of(n, a, &case)))
+        .collect::<PyResult<Vec<_>>>()?;
+    let samples = match (q, c) {
+        (None, None) => None,
+        (Some(q), Some(c)) => Some(
+            roughcontact::spectrum::Spectrum::new(q.as_slice()?.to_vec(), c.as_slice()?.to_vec())
+                .map_err(|e| PyValueError::new_err(e.render(FrontEnd::Python)))?,
+        ),
+        _ => {
+            return Err(PyValueError::new_err(
+                "q and c: a spectrum needs both, its wavenumbers (rad/m) and C(q) (m^4)",
+            ))
+        }
+    };
+    command(py, Command::Persson, kwargs, move |case, _| {
+        let refs: Vec<&roughcontact::heightmap::HeightMap> = maps.iter().collect();
+        report::persson(case, pressures.as_deref(), &refs, samples)
+    })
+}

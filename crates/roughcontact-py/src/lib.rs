@@ -31,6 +31,7 @@ fn _roughcontact(m: &Bound<'_, PyModule>) -> PyResult<()> {
     // the FE forms `export_table(fe=...)` takes, for the stubs: the library's list
     m.add("_FE_FORMS", roughcontact::report::FeForm::NAMES.to_vec())?;
     m.add_function(wrap_pyfunction!(cases::_compare, m)?)?;
+    m.add_function(wrap_pyfunction!(cases::_persson, m)?)?;
     m.add_function(wrap_pyfunction!(cases::_solve_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(studies::_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(studies::_solve_batch, m)?)?;

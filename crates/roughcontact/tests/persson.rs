@@ -61,7 +61,7 @@ fn the_self_affine_spectrum_has_the_cases_sigma_and_m_and_the_area_its_closed_fo
     assert!(r.rows.windows(2).all(|w| w[1].stiffness > w[0].stiffness));
     // the default correction is Yang and Persson's with gamma 0.45: more area
     let d = report::persson(&case(""), Some(&pressures()), &[], None).unwrap();
-    assert_eq!(d.gamma, 0.45);
+    assert_eq!(d.gamma.to_bits(), 0.45f64.to_bits());
     // in the linear regime by 1/sqrt(gamma) = 1.49, less where the spectrum's start
     // keeps P near 1 and S above gamma (docs/persson.md: within 5 %)
     let ratio = d.rows[0].area_fraction / r.rows[0].area_fraction;

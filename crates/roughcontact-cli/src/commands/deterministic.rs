@@ -38,34 +38,11 @@ pub struct DeterministicArgs {
 /// Runs the command.
 pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
     let case = args.case.spec()?;
-    let map = match &args.height_map {
-        None => None,
-        Some(path) => {
-            let pixel = case.number(roughcontact::Param::Pixel).ok_or_else(|| {
-                CliError::Input("--height-map needs --pixel (the map's pixel size)".into())
-            })?;
-            let unit = case.number(roughcontact::Param::ZUnit).unwrap_or(1.0);
-            // streamed and counted as it is read: a map beyond the limits is refused
-            // before it is held
-            let file = roughcontact::limits::open_bounded(path, roughcontact::limits::MAX_MAP_FILE)
-                .map_err(|e| {
-                    CliError::Other(format!("cannot read height map {}: {e}", path.display()))
-                })?;
-            use roughcontact::heightmap::{HeightMap, MapReadError};
-            Some(
-                HeightMap::from_reader(file, pixel, unit).map_err(|e| match e {
-                    MapReadError::Map(e) => CliError::Input(format!(
-                        "{}: {}",
-                        path.display(),
-                        e.render(roughcontact::FrontEnd::Cli)
-                    )),
-                    MapReadError::Io(e) => {
-                        CliError::Other(format!("cannot read height map {}: {e}", path.display()))
-                    }
-                })?,
-            )
-        }
-    };
+    let map = args
+        .height_map
+        .as_deref()
+        .map(|p| crate::case_input::read_height_map(p, &case, "--height-map"))
+        .transpose()?;
     // a bar over the seeds that ticks (elapsed time) while a large grid's seed solves
     let seeds = if map.is_some() {
         1

@@ -10,6 +10,7 @@ pub mod fit;
 pub mod gas;
 pub mod hertz;
 pub mod materials;
+pub mod persson;
 pub mod schema;
 pub mod shell;
 pub mod solve;

@@ -192,3 +192,53 @@ pub fn solve_chart(r: &SolveReport) -> Option<Chart> {
 pub(super) fn solution_chart(s: &Solution, title: &str) -> Chart {
     pressure_chart(&s.profile, &s.hertz, s.macrocontact_radius, title)
 }
+
+/// `persson --plot`: A/A0 and u/h_rms against the nominal pressure, log-log (and the
+/// joint's conductance per k_s/h_rms with a conductivity); `None` for fewer than two
+/// pressures.
+pub fn persson_chart(r: &roughcontact::report::PerssonReport) -> Option<Chart> {
+    if r.rows.len() < 2 {
+        return None;
+    }
+    let h = r.spectrum.height_rms;
+    let x: Vec<f64> = r.rows.iter().map(|row| row.pressure / 1e6).collect();
+    let mut series = vec![
+        Series::new(
+            "A/A0",
+            x.clone(),
+            r.rows.iter().map(|row| row.area_fraction).collect(),
+            Kind::Line,
+            0,
+        ),
+        Series::new(
+            "u / h_rms",
+            x.clone(),
+            r.rows.iter().map(|row| row.separation / h).collect(),
+            Kind::Line,
+            1,
+        ),
+    ];
+    if let Some(k) = r.conductivity {
+        let (x, y): (Vec<f64>, Vec<f64>) = r
+            .rows
+            .iter()
+            .zip(&x)
+            .filter_map(|(row, x)| Some((*x, row.joint_conductance? * h / k)))
+            .filter(|(_, y)| *y > 0.0)
+            .unzip();
+        series.push(Series::new("h_j h_rms / k_s", x, y, Kind::Dashed, 2));
+    }
+    Some(Chart {
+        title: format!(
+            "Persson's theory ({}) on a spectrum of h_rms {:.3} um",
+            roughcontact::params::Choice::name(r.correction),
+            h * 1e6
+        ),
+        x_label: "nominal pressure p (MPa)".into(),
+        y_label: "A/A0, u/h_rms, h_j h_rms/k_s (-)".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        ..Default::default()
+    })
+}

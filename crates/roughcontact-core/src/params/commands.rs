@@ -106,9 +106,35 @@ impl Command {
         }
     }
 
+    /// Parameters of its groups this command does not take: Persson's theory is the
+    /// elastic contact of a nominally flat surface (no curvature, load, apparent area or
+    /// hardness), and its conductance is the stiffness's (no microcontact law).
+    pub fn excluded_params(self) -> &'static [Param] {
+        match self {
+            Command::Persson => &[
+                Param::Load,
+                Param::Radius,
+                Param::OutOfFlatness,
+                Param::BodyRadius,
+                Param::Hardness,
+                Param::VickersC1,
+                Param::VickersC2,
+                Param::SummitRadius,
+                Param::SummitDensity,
+                Param::YieldStrength,
+                Param::ConformingHardness,
+                Param::MicroResistance,
+                Param::ConductanceLaw,
+            ],
+            _ => &[],
+        }
+    }
+
     /// Whether this command takes `key`.
     pub fn takes(self, key: Key) -> bool {
-        self.groups().contains(&key.param.info().group) || self.extra_params().contains(&key.param)
+        (self.groups().contains(&key.param.info().group)
+            || self.extra_params().contains(&key.param))
+            && !self.excluded_params().contains(&key.param)
     }
 
     /// Every key this command takes, in table order.

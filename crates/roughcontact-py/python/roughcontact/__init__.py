@@ -53,6 +53,7 @@ __all__ = [
     "uncertainty",
     "uncertainty_plan",
     "deterministic",
+    "persson",
     "sobol_indices",
     "max_pressure_ratio",
     "macrocontact_radius_ratio",
@@ -222,6 +223,45 @@ deterministic = _command(
     "over ``window``; the spectrum's ``hurst`` and ``rolloff``. With ``height_map`` (a 2-D array "
     "of heights, m) and ``pixel``, that measured surface instead. Releases the GIL; seeds in parallel.",
     "deterministic",
+)
+
+
+def _persson_native(pressures=None, height_map=None, height_map2=None, q=None, c=None, **case):
+    def vector(name, a):
+        if a is None:
+            return None
+        a = _real(name, a)
+        if a.ndim == 0:
+            a = a.reshape(1)
+        if a.ndim != 1:
+            raise ValueError(f"{name}: expected a 1-D array, got {a.ndim} dimensions")
+        return np.require(a, requirements=["C", "A"])
+
+    def grid(name, a):
+        if a is None:
+            return None
+        a = _real(name, a)
+        if a.ndim != 2:
+            raise ValueError(f"{name}: expected a 2-D array of heights, got {a.ndim} dimensions")
+        return a
+
+    return _roughcontact._persson(vector("pressures", pressures), grid("height_map", height_map),
+                                  grid("height_map2", height_map2), vector("q", q), vector("c", c), **case)
+
+
+persson = _command(
+    _persson_native,
+    "Persson's theory of a rough surface on a flat, on its spectrum (``roughcontact persson``): at "
+    "``pressures`` (an array, Pa; or the case's ``pressure``) the ``rows`` of ``area_fraction`` "
+    "(A/A0), ``separation`` (u, m), ``stiffness`` (K = -dp/du, Pa/m), ``elastic_energy`` and, with a "
+    "``conductivity``, ``contact_conductance`` (k_s K/E*), ``gap_conductance`` (with a gas) and "
+    "``joint_conductance`` (W/(m^2 K)); ``spectrum`` (its moments, the model or the fitted Hurst "
+    "exponent). The spectrum: ``q`` and ``c`` (rad/m, m^4) if given, else ``height_map`` (a 2-D "
+    "array of heights, m, on ``pixel``; with ``height_map2`` the two bodies' sum surface), else the "
+    "self-affine model of ``roughness``, ``slope`` (or ``short_cutoff``), ``hurst``, ``rolloff`` and "
+    "``long_cutoff``. ``correction``: ``'yang_persson'`` (default, gamma 0.45), ``'persson'``, "
+    "``'wang_muser'``. ``to_pandas()`` gives the rows; ``plot()`` draws them.",
+    "persson",
 )
 
 

@@ -922,6 +922,18 @@ class HertzReport(Result):
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
 
+class HurstFit(Result):
+    hurst: float
+    """The Hurst exponent H = -slope / 2 - 1."""
+    slope: float
+    """The log-log slope fitted."""
+    range: FloatArray
+    """The fit's wavenumbers, from and to, rad/m. [rad/m]"""
+    points: int
+    """Samples in the fit."""
+    residual_rms: float
+    """The RMS of the fit's residuals in ln C."""
+
 class ImprovedFit(Result):
     coefficients: FloatArray
     """Refitted coefficients."""
@@ -1150,6 +1162,50 @@ class PaperFit(Result):
     max_relative_error: float
     """Largest |predicted / actual - 1|."""
 
+class PerssonReport(Result):
+    command: str
+    """"persson"."""
+    correction: Literal["yang_persson", "persson", "wang_muser"]
+    """The form of the theory."""
+    gamma: float
+    """Its gamma (1 for Persson 2001)."""
+    modulus: float
+    """The contact modulus E* (the case's E'), Pa. [Pa]"""
+    spectrum: SpectrumSummary
+    """The spectrum."""
+    conductivity: Optional[float]
+    """The effective conductivity k_s, W/(m K), if given. [W/(m K)]"""
+    gas: Optional[GasState]
+    """The gas in the gaps, if any."""
+    radiation_conductance: Optional[float]
+    """The radiation conductance h_r, W/(m^2 K), with emissivities. [W/(m^2 K)]"""
+    rows: list[PerssonRow]
+    """One row per pressure, in the order asked."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+
+class PerssonRow(Result):
+    pressure: float
+    """Nominal pressure p, Pa. [Pa]"""
+    area_fraction: float
+    """Relative contact area A/A0."""
+    separation: float
+    """Mean interfacial separation u, m. [m]"""
+    stiffness: float
+    """Normal contact stiffness per unit area K = -dp/du, Pa/m. [Pa/m]"""
+    elastic_energy: float
+    """Elastic energy per unit area U, J/m^2. [J/m^2]"""
+    contact_conductance: Optional[float]
+    """The contact spots' conductance h_c = k_s K / E* (Barber's analogy), W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
+    gap_conductance: Optional[float]
+    """The gas gap's conductance across the mean separation u, W/(m^2 K), with a gas. [W/(m^2 K)]"""
+    joint_conductance: Optional[float]
+    """h_j = h_c + h_g + h_r, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
+
 class Profile(Result):
     r: FloatArray
     """Radial position, m. [m]"""
@@ -1232,6 +1288,18 @@ class Resistances(Result):
     radiation_resistance: Optional[float]
     """Radiation."""
 
+class SelfAffine(Result):
+    hurst: float
+    """Hurst exponent H, in (0, 1)."""
+    long_cutoff: float
+    """The long-wavelength cutoff q_L, rad/m."""
+    rolloff: float
+    """The roll-off q_r (q_L <= q_r), rad/m."""
+    short_cutoff: float
+    """The short-wavelength cutoff q_s (> q_r), rad/m."""
+    level: Literal["note", "warning"]
+    """Its level."""
+
 class Sources(Result):
     pair_modulus: str
     """Of `pair_modulus`."""
@@ -1253,6 +1321,28 @@ class SpecimenErrors(Result):
     """Mean of model / measured - 1."""
     geometric_mean_ratio: float
     """Geometric mean of model / measured (1 for no points)."""
+
+class SpectrumSummary(Result):
+    source: Literal["self_affine", "height_map", "height_maps", "samples"]
+    """Where it came from."""
+    samples: int
+    """Its samples."""
+    wavenumbers: FloatArray
+    """Its wavenumbers, first and last, rad/m. [rad/m]"""
+    magnification: float
+    """The magnification of the last sample, q_max / q_min (the theory's results are at it)."""
+    height_rms: float
+    """RMS height h_rms = sqrt(M_0), m. [m]"""
+    gradient_rms: float
+    """RMS gradient h'_rms = sqrt(M_2)."""
+    slope: float
+    """The RMS profile slope of the isotropic surface, h'_rms / sqrt 2 (the models' m)."""
+    profile_moments: FloatArray
+    """McCool's profile moments m0 (m^2), m2 (-), m4 (m^-2)."""
+    model: Optional[SelfAffine]
+    """The self-affine model (its short cutoff found from the slope if not given)."""
+    hurst_fit: Optional[HurstFit]
+    """For a measured spectrum: the Hurst exponent fitted between twice its first wavenumber and half its last (none with fewer than three samples there)."""
 
 class Stats(Result):
     points: int
@@ -1554,6 +1644,7 @@ def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon",
 def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
 def deterministic(*, height_map: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
 def calibrate(case: Optional[dict[str, Any]] = ..., *, condition: str, values: ArrayLike, measured: str, data: ArrayLike, fit: dict[str, str], std: Optional[ArrayLike] = ..., predict: Optional[ArrayLike] = ..., model_error: Optional[str] = ..., map_only: bool = ..., walkers: Optional[int] = ..., max_steps: int = ..., seed: int = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CalibrationReport: ...
+def persson(*, pressures: Optional[ArrayLike] = ..., height_map: Optional[ArrayLike] = ..., height_map2: Optional[ArrayLike] = ..., q: Optional[ArrayLike] = ..., c: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ..., short_cutoff: Optional[Number] = ..., long_cutoff: Optional[Number] = ..., correction: Optional[Literal["yang_persson", "persson", "wang_muser"]] = ..., gamma: Optional[Number] = ...) -> PerssonReport: ...
 
 def uncertainty_plan(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., **keywords: Any) -> dict[str, Any]: ...
 def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...

@@ -95,6 +95,9 @@ def result_frame(result, table=None):
         if table is not None and table != name:
             raise ValueError(f"table = {table!r}: {command or 'this result'} has one table, {name!r}")
 
+    if command == "persson":
+        only("rows")
+        return pd.DataFrame([{k: (np.nan if v is None else v) for k, v in r.items()} for r in data["rows"]])
     if command == "export":
         only("rows")
         rows = data["rows"] or data["gap_rows"]
@@ -116,7 +119,7 @@ def result_frame(result, table=None):
         return pd.DataFrame({k: v for k, v in profile.items() if isinstance(v, np.ndarray)})
     raise TypeError(f"{command or 'this result'}: no table to give (results with one: solve and "
                     "deterministic (the profile), uncertainty (the samples), calibrate, materials, "
-                    "export_table (the rows))")
+                    "export_table and persson (the rows))")
 
 
 def result_plot(result, ax=None, output=None, bins=40):
@@ -144,6 +147,24 @@ def result_plot(result, ax=None, output=None, bins=40):
         ax.set_xlabel(f"{output} ({unit})" if unit else output)
         ax.set_ylabel("samples per bin")
         ax.set_title(f"{output}: {values.size} samples")
+        return ax
+    if command == "persson":
+        ax = _axes(ax)
+        rows = data["rows"]
+        p = np.array([r["pressure"] for r in rows]) * 1e-6
+        h = data["spectrum"]["height_rms"]
+        ax.plot(p, [r["area_fraction"] for r in rows], "-", color="#005ab5", label="A/A0")
+        ax.plot(p, [r["separation"] / h for r in rows], "-", color="#dc3220", label="u / h_rms")
+        if data.get("conductivity"):
+            k = data["conductivity"]
+            ax.plot(p, [r["joint_conductance"] * h / k for r in rows], "--", color="#008c46",
+                    label="h_j h_rms / k_s")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("nominal pressure p (MPa)")
+        ax.set_ylabel("A/A0, u/h_rms, h_j h_rms/k_s (-)")
+        ax.set_title(f"Persson's theory ({data['correction']})")
+        ax.legend()
         return ax
     if command == "calibrate":
         ax = _axes(ax)
@@ -184,5 +205,5 @@ def result_plot(result, ax=None, output=None, bins=40):
         ax.legend()
         return ax
     raise TypeError(f"{command or 'this result'}: no picture to draw (results with one: solve and "
-                    "deterministic (pressure profile), uncertainty (histogram), calibrate (fit and bands); "
+                    "deterministic (pressure profile), uncertainty (histogram), calibrate (fit and bands), persson (A/A0, u, h against p); "
                     "thermal_range(...).plot() draws R_j against load)")

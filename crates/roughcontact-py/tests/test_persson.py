@@ -1,0 +1,111 @@
+"""persson: Persson's theory from Python on the case's self-affine model, numpy spectra
+and height maps; the same rows as the CLI's; bad input refused naming it."""
+
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import roughcontact as rc
+
+REPO = pathlib.Path(__file__).resolve().parents[3]
+BIN = pathlib.Path(os.environ.get("ROUGHCONTACT_BIN", REPO / "target" / "release" / "roughcontact"))
+CASE = dict(roughness="1.41um", slope=0.107, modulus="112.1GPa", conductivity="16.6W/mK",
+            rolloff="1mm", hurst=0.8)
+PRESSURES = np.logspace(5, 8, 7)
+
+
+def test_the_self_affine_case_its_frame_plot_and_the_clis_rows():
+    r = rc.persson(pressures=PRESSURES, **CASE)
+    assert r.command == "persson" and r.correction == "yang_persson" and r.gamma == 0.45
+    assert abs(r.spectrum.height_rms / 1.41e-6 - 1) < 1e-12
+    assert abs(r.spectrum.slope / 0.107 - 1) < 1e-9
+    frame = r.to_pandas()
+    assert list(frame.columns) == ["pressure", "area_fraction", "separation", "stiffness",
+                                   "elastic_energy", "contact_conductance", "gap_conductance",
+                                   "joint_conductance"]
+    assert np.all(np.diff(frame["area_fraction"]) > 0) and np.all(np.diff(frame["separation"]) < 0)
+    # Barber's analogy, and a vacuum's joint is the spots'
+    k_over_e = 16.6 / 112.1e9
+    assert np.allclose(frame["contact_conductance"], k_over_e * frame["stiffness"], rtol=1e-14)
+    assert np.array_equal(frame["joint_conductance"], frame["contact_conductance"])
+    assert frame["gap_conductance"].isna().all()
+    import matplotlib
+    matplotlib.use("Agg")
+    ax = r.plot()
+    assert len(ax.get_lines()) == 3
+    # the CLI's JSON at the same pressures (its range grammar) has the same rows
+    out = subprocess.run([str(BIN), "persson", "--format", "json", "--pressure", "0.1MPa:100MPa:log:7",
+                          "--roughness", "1.41um", "--slope", "0.107", "--modulus", "112.1GPa",
+                          "--conductivity", "16.6W/mK", "--rolloff", "1mm", "--hurst", "0.8"],
+                         check=True, capture_output=True, text=True).stdout
+    cli = json.loads(out)
+    for a, b in zip(cli["rows"], r.rows):
+        for key in ("pressure", "area_fraction", "separation", "stiffness", "joint_conductance"):
+            assert a[key] == pytest.approx(b[key], rel=1e-12), key
+
+
+def power_law(q0, q1, hurst, c0, n=400):
+    q = np.geomspace(q0, q1, n)
+    return q, c0 * (q / q0) ** (-2 * (1 + hurst))
+
+
+def test_a_numpy_spectrum_gives_the_closed_form_area_of_the_uncorrected_theory():
+    q0, q1, hurst, c0 = 2 * np.pi / 1e-3, 2 * np.pi / 1e-6, 0.7, 1e-20
+    q, c = power_law(q0, q1, hurst, c0)
+    r = rc.persson(pressures=PRESSURES, q=q, c=c, modulus="100GPa", correction="persson")
+    assert r.spectrum.source == "samples" and r.spectrum.samples == q.size
+    # M_2 = 2 pi \int q^3 C dq of the power law, in closed form (independent of the library)
+    e = 2 - 2 * hurst
+    m2 = 2 * np.pi * c0 * q0 ** (2 + 2 * hurst) * (q1 ** e - q0 ** e) / e
+    assert r.spectrum.gradient_rms == pytest.approx(math.sqrt(m2), rel=1e-12)
+    for row in r.rows:
+        exact = math.erf(math.sqrt(2) * row["pressure"] / (100e9 * math.sqrt(m2)))
+        assert row["area_fraction"] == pytest.approx(exact, rel=1e-9)
+    # no conductivity, no conductances
+    assert all(row["contact_conductance"] is None for row in r.rows)
+
+
+def test_height_maps_give_their_spectra_and_two_the_sum_surface():
+    rng = np.random.default_rng(3)
+    a, b = rng.normal(0, 0.5e-6, (64, 64)), rng.normal(0, 0.3e-6, (64, 64))
+    one = rc.persson(pressures=PRESSURES, height_map=a, pixel="1um", modulus="100GPa")
+    two = rc.persson(pressures=PRESSURES, height_map=a, height_map2=b, pixel="1um", modulus="100GPa")
+    assert one.spectrum.source == "height_map" and two.spectrum.source == "height_maps"
+    assert one.spectrum.hurst_fit is not None
+    assert all(t["area_fraction"] < o["area_fraction"] for t, o in zip(two.rows, one.rows))
+
+
+def test_bad_input_is_refused_naming_it():
+    with pytest.raises(ValueError, match="hurst"):
+        rc.persson(pressures=PRESSURES, **dict(CASE, hurst=1.0))
+    with pytest.raises(ValueError, match="rolloff"):
+        rc.persson(pressures=PRESSURES, **{k: v for k, v in CASE.items() if k != "rolloff"})
+    with pytest.raises(ValueError, match="gamma"):
+        rc.persson(pressures=PRESSURES, gamma=1.5, **CASE)
+    with pytest.raises(ValueError, match="pressure"):
+        rc.persson(pressures=[1e5, -1.0], **CASE)
+    with pytest.raises(ValueError, match="pressure"):
+        rc.persson(**CASE)
+    q, c = power_law(1e3, 1e6, 0.8, 1e-20)
+    c[5] = np.nan
+    with pytest.raises(ValueError, match="PSD|value"):
+        rc.persson(pressures=PRESSURES, q=q, c=c, modulus="100GPa")
+    c[5] = -1.0
+    with pytest.raises(ValueError, match="negative"):
+        rc.persson(pressures=PRESSURES, q=q, c=c, modulus="100GPa")
+    with pytest.raises(ValueError, match="q and c"):
+        rc.persson(pressures=PRESSURES, q=q, modulus="100GPa")
+    with pytest.raises(ValueError, match="pixel"):
+        rc.persson(pressures=PRESSURES, height_map=np.zeros((8, 8)) + 1e-6, modulus="100GPa")
+    with pytest.raises(ValueError, match="2-D"):
+        rc.persson(pressures=PRESSURES, height_map=np.zeros((2, 2, 2)), pixel="1um", modulus="100GPa")
+    with pytest.raises(TypeError, match="pressures"):
+        rc.persson(pressures=np.array([1e5 + 1j]), **CASE)
+    with pytest.raises(ValueError, match="hurst"):
+        rc.persson(pressures=PRESSURES, height_map=np.random.default_rng(0).normal(size=(32, 32)),
+                   pixel="1um", modulus="100GPa", hurst=0.5)
