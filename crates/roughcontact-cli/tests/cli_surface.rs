@@ -382,3 +382,84 @@ fn persson_refuses_bad_input_naming_it() {
         "--pixel",
     );
 }
+
+/// A 128 x 128 height map in um: a realised self-affine surface (Hurst 0.8, sigma
+/// 0.5 um, roll-off 16 um, the library's generator) with a tilt, as a profilometer would
+/// give it.
+fn map_text() -> String {
+    use roughcontact::bem::surface::{generate, spectrum_for, SpectrumSpec};
+    let (n, d) = (128, 1e-6);
+    let spec = SpectrumSpec {
+        roughness: 0.5e-6,
+        slope: 0.15,
+        hurst: 0.8,
+        rolloff: Some(16e-6),
+    };
+    let q = spectrum_for(&spec, n, d).unwrap();
+    let z = generate(&spec, q, n, d, &roughcontact::bem::fft2::Fft2::new(n), 5).heights;
+    let mut s = String::new();
+    for i in 0..n {
+        let row: Vec<String> = (0..n)
+            .map(|j| format!("{}", z[i * n + j] * 1e6 + 0.002 * j as f64))
+            .collect();
+        s.push_str(&row.join(" "));
+        s.push('\n');
+    }
+    s
+}
+
+#[test]
+fn a_height_maps_spectrum_is_reported_written_plotted_and_read_back_by_persson() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, psd, plot) = (
+        dir.path().join("m.csv"),
+        dir.path().join("psd.csv"),
+        dir.path().join("psd.svg"),
+    );
+    std::fs::write(&map, map_text()).unwrap();
+    let (m, p, g) = (
+        map.to_str().unwrap(),
+        psd.to_str().unwrap(),
+        plot.to_str().unwrap(),
+    );
+    let v = common::json(&[
+        "surface", m, "--pixel", "1um", "--z-unit", "1um", "--psd", p, "--plot", g,
+    ]);
+    let s = &v["spectrum"];
+    // the periodogram keeps the map's power (Hann window, normalised by its mean square):
+    // its h_rms within 5 % of the plane-levelled Sq (+1.4 % here: the window weights the
+    // map's middle, the rings beyond N/2 are left out; with the roll-off at the window's
+    // size instead, the first rings' power is under-counted, 15 % low: docs/persson.md)
+    let (h, sq) = (
+        s["height_rms"].as_f64().unwrap(),
+        v["roughness"].as_f64().unwrap(),
+    );
+    assert!(common::rel(h, sq) < 0.05, "{h} {sq}");
+    assert_eq!(s["samples"].as_u64().unwrap(), 64);
+    assert!(std::fs::read_to_string(&plot).unwrap().contains("C(q)"));
+    // the file is what persson --spectrum reads: the same rows as from the map itself
+    let args = ["--modulus", "10GPa", "--pressure", "1MPa:30MPa:log:4"];
+    let mut a = vec!["persson", "--spectrum", p];
+    a.extend(args);
+    let from_file = common::json(&a);
+    let mut b = vec![
+        "persson",
+        "--height-map",
+        m,
+        "--pixel",
+        "1um",
+        "--z-unit",
+        "1um",
+    ];
+    b.extend(args);
+    let from_map = common::json(&b);
+    assert_eq!(from_file["rows"], from_map["rows"]);
+    // a trace has no spectrum yet: --psd is refused, saying why
+    let trace = dir.path().join("t.csv");
+    std::fs::write(&trace, sine_csv(4001, "x [mm],z [um]")).unwrap();
+    common::refused_with(
+        &["surface", trace.to_str().unwrap(), "--psd", p],
+        2,
+        "1-D spectrum",
+    );
+}

@@ -148,7 +148,9 @@ pub(crate) fn _surface<'py>(
     if let (Some(t), None, None) = (&text, &x, &z) {
         // a pixel size: the file is a height map
         if case.contains(roughcontact::Param::Pixel) {
-            let r = py.detach(|| report::surface_map(&case, t)).map_err(to_py)?;
+            let r = py
+                .detach(|| report::surface_map_report(&case, t))
+                .map_err(to_py)?;
             return to_python(py, &r);
         }
     }

@@ -109,3 +109,18 @@ def test_bad_input_is_refused_naming_it():
     with pytest.raises(ValueError, match="hurst"):
         rc.persson(pressures=PRESSURES, height_map=np.random.default_rng(0).normal(size=(32, 32)),
                    pixel="1um", modulus="100GPa", hurst=0.5)
+
+
+def test_a_height_maps_surface_report_has_its_spectrum_for_persson(tmp_path):
+    rng = np.random.default_rng(4)
+    z = rng.normal(0, 0.4, (64, 64))
+    path = tmp_path / "map.csv"
+    np.savetxt(path, z)
+    s = rc.surface(str(path), pixel="1um", z_unit="1um")
+    assert s.spectrum.samples == 32 and len(s.psd.q) == 32
+    # white noise: the rings up to N/2 hold the disc's share pi/4 of the flat spectrum's
+    # power (the square's corners are left out), within 5 %
+    assert s.spectrum.height_rms == pytest.approx(s.roughness * math.sqrt(math.pi / 4), rel=0.05)
+    a = rc.persson(pressures=PRESSURES, q=np.array(s.psd.q), c=np.array(s.psd.c), modulus="100GPa")
+    b = rc.persson(pressures=PRESSURES, height_map=z * 1e-6, pixel="1um", modulus="100GPa")
+    assert a.rows == b.rows

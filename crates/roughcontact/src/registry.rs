@@ -24,9 +24,7 @@ use crate::schema::{json_schema, Versioned};
 use crate::study::{calibrate, held_out, validation, DeterministicReport, UncertaintyReport};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, Command, FrontEnd, Key, Param};
-use roughcontact_model::{
-    data::materials, studies::fit, studies::sweep, surfaces::heightmap, surfaces::trace,
-};
+use roughcontact_model::{data::materials, studies::fit, studies::sweep, surfaces::trace};
 
 /// One JSON output of a command: a result type and its schemas.
 #[derive(Debug, Clone, Copy)]
@@ -264,10 +262,10 @@ pub static COMMANDS: &[Entry] = &[
                 ("surface", false, "a profile"),
                 "SurfaceReport",
             ),
-            output::<heightmap::MapReport>(
+            output::<crate::case::SurfaceMapReport>(
                 "surface-map",
                 ("surface", false, "a height map"),
-                "MapReport",
+                "SurfaceMapReport",
             ),
         ],
         summary: true,

@@ -37,11 +37,11 @@ fn error(case: &CaseSpec) -> String {
 fn the_self_affine_spectrum_has_the_cases_sigma_and_m_and_the_area_its_closed_form() {
     let c = case("correction = \"persson\"");
     let r = report::persson(&c, Some(&pressures()), &[], None).unwrap();
-    let s = &r.spectrum;
+    let s = &r.spectrum.statistics;
     // the short cutoff is found to 1e-12 in q_s: the slope to ~1e-11
     assert!((s.height_rms / 1.41e-6 - 1.0).abs() < 1e-12, "{s:?}");
     assert!((s.slope / 0.107 - 1.0).abs() < 1e-9, "{s:?}");
-    assert!(s.model.is_some() && s.hurst_fit.is_none());
+    assert!(r.spectrum.model.is_some() && s.hurst_fit.is_none());
     // Persson (2001): A/A0 = erf(sqrt 2 p / (E* h'_rms)) = erf(p / (E* m)), whatever the
     // march (S = 1 integrates exactly)
     for row in &r.rows {
@@ -86,7 +86,7 @@ fn a_short_cutoff_sets_the_spectrum_instead_of_the_slope() {
     let m = r.spectrum.model.unwrap();
     let two_pi = 2.0 * std::f64::consts::PI;
     assert!((two_pi / m.short_cutoff / 20e-6 - 1.0).abs() < 1e-12);
-    assert!((r.spectrum.height_rms / 1.41e-6 - 1.0).abs() < 1e-12);
+    assert!((r.spectrum.statistics.height_rms / 1.41e-6 - 1.0).abs() < 1e-12);
     // both: refused, naming both
     let e = error(&case("short_cutoff = \"20um\""));
     assert!(e.contains("short_cutoff") && e.contains("slope"), "{e}");
@@ -143,11 +143,11 @@ fn measured_maps_give_their_periodograms_and_two_the_sum_surfaces() {
     let (a, b) = (realised(1, 0.5e-6), realised(2, 0.3e-6));
     let one = report::persson(&c, Some(&pressures()), &[&a], None).unwrap();
     let own = Spectrum::from_map(&a, roughcontact_model::surfaces::spectrum::Window::Hann).unwrap();
-    assert_eq!(one.spectrum.samples, own.q.len());
-    assert!((one.spectrum.height_rms / own.height_rms() - 1.0).abs() < 1e-15);
+    assert_eq!(one.spectrum.statistics.samples, own.q.len());
+    assert!((one.spectrum.statistics.height_rms / own.height_rms() - 1.0).abs() < 1e-15);
     // a map's Hurst exponent is fitted and reported (the generator's 0.8, within the
     // periodogram's bias near the cutoffs on one 128^2 realisation)
-    let fit = one.spectrum.hurst_fit.unwrap();
+    let fit = one.spectrum.statistics.hurst_fit.unwrap();
     assert!((fit.hurst - 0.8).abs() < 0.15, "{fit:?}");
     let two = report::persson(&c, Some(&pressures()), &[&a, &b], None).unwrap();
     let own_b =
@@ -155,7 +155,7 @@ fn measured_maps_give_their_periodograms_and_two_the_sum_surfaces() {
     let m0 = own.moment(0) + own_b.moment(0);
     // C_1 + C_2 at the rings; between them the sum's own power law, not the sum of the
     // two (0.6 % here, where neighbouring rings are far apart at the longest waves)
-    assert!((two.spectrum.profile_moments[0] / m0 - 1.0).abs() < 1e-2);
+    assert!((two.spectrum.statistics.profile_moments[0] / m0 - 1.0).abs() < 1e-2);
     // the sum surface is rougher: less area at every pressure
     assert!(two
         .rows

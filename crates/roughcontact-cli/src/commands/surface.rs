@@ -65,6 +65,14 @@ pub struct SurfaceArgs {
     trace: PathBuf,
     #[command(flatten)]
     flags: SurfaceFlags,
+    /// With a height map: write its spectrum (the radially averaged periodogram, q in
+    /// rad/m and C in m^4, Persson's convention) as CSV, what `persson --spectrum` reads.
+    #[arg(long, value_name = "FILE.csv")]
+    psd: Option<PathBuf>,
+    /// With a height map: plot its spectrum, log-log, with the fitted power law (.svg,
+    /// .png, or .csv for the data).
+    #[arg(long, value_name = "FILE")]
+    plot: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
 }
@@ -84,8 +92,29 @@ pub fn run(args: &SurfaceArgs) -> Result<(), CliError> {
     };
     // a pixel size: the file is a height map
     if case.contains(roughcontact::Param::Pixel) {
-        let r = report::surface_map(&case, &text).map_err(fail)?;
+        let r = report::surface_map_report(&case, &text).map_err(fail)?;
+        if let Some(path) = &args.psd {
+            let mut csv = String::from("q [rad/m],C [m^4]\n");
+            for (q, c) in r.psd.q.iter().zip(&r.psd.c) {
+                csv.push_str(&format!("{q:e},{c:e}\n"));
+            }
+            output::file::write_whole(path, csv.as_bytes())?;
+        }
+        if let Some(path) = &args.plot {
+            let c = crate::figures::spectrum_chart(&r);
+            match path.extension().and_then(|e| e.to_str()) {
+                Some("csv") => crate::figures::chart::write_csv(&c, path)?,
+                _ => crate::figures::chart::render(&c, path)?,
+            }
+        }
         return output::emit(&r, args.format.format);
+    }
+    if args.psd.is_some() || args.plot.is_some() {
+        return Err(CliError::Input(
+            "--psd and --plot: a height map's spectrum (give --pixel); a trace's 1-D spectrum \
+             is not the surface's 2-D one, and its conversion is not built yet"
+                .into(),
+        ));
     }
     let r = report::surface(&case, &text).map_err(fail)?;
     output::emit(&r, args.format.format)

@@ -14,5 +14,5 @@ mod results;
 mod studies;
 
 pub use paper::{write_figures, FIGURES};
-pub use results::{persson_chart, resistance_chart, solve_chart};
+pub use results::{persson_chart, resistance_chart, solve_chart, spectrum_chart};
 pub use studies::{calibration_chart, deterministic_chart, histogram, tornado};

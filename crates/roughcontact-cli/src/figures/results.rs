@@ -200,7 +200,7 @@ pub fn persson_chart(r: &roughcontact::report::PerssonReport) -> Option<Chart> {
     if r.rows.len() < 2 {
         return None;
     }
-    let h = r.spectrum.height_rms;
+    let h = r.spectrum.statistics.height_rms;
     let x: Vec<f64> = r.rows.iter().map(|row| row.pressure / 1e6).collect();
     let mut series = vec![
         Series::new(
@@ -241,4 +241,52 @@ pub fn persson_chart(r: &roughcontact::report::PerssonReport) -> Option<Chart> {
         series,
         ..Default::default()
     })
+}
+
+/// `surface MAP --plot`: the map's spectrum C(q) against q, log-log, with the power law
+/// fitted to it (over the fit's range).
+pub fn spectrum_chart(r: &roughcontact::report::SurfaceMapReport) -> Chart {
+    let keep: Vec<usize> = (0..r.psd.q.len()).filter(|&i| r.psd.c[i] > 0.0).collect();
+    let mut series = vec![Series::new(
+        "periodogram (Hann)",
+        keep.iter().map(|&i| r.psd.q[i]).collect(),
+        keep.iter().map(|&i| r.psd.c[i]).collect(),
+        Kind::Line,
+        0,
+    )];
+    if let Some(f) = &r.spectrum.hurst_fit {
+        // the fitted line through the fit's geometric-mean wavenumber
+        let in_fit: Vec<usize> = keep
+            .iter()
+            .copied()
+            .filter(|&i| r.psd.q[i] >= f.range[0] && r.psd.q[i] <= f.range[1])
+            .collect();
+        if !in_fit.is_empty() {
+            let n = in_fit.len() as f64;
+            let lq = in_fit.iter().map(|&i| r.psd.q[i].ln()).sum::<f64>() / n;
+            let lc = in_fit.iter().map(|&i| r.psd.c[i].ln()).sum::<f64>() / n;
+            let line = |q: f64| (lc + f.slope * (q.ln() - lq)).exp();
+            series.push(Series::new(
+                &format!("fit: H = {:.3}", f.hurst),
+                vec![f.range[0], f.range[1]],
+                vec![line(f.range[0]), line(f.range[1])],
+                Kind::Dashed,
+                1,
+            ));
+        }
+    }
+    Chart {
+        title: format!(
+            "Spectrum of a {} x {} height map (h_rms {:.4} um)",
+            r.map.rows,
+            r.map.columns,
+            r.spectrum.height_rms * 1e6
+        ),
+        x_label: "wavenumber q (rad/m)".into(),
+        y_label: "C(q) (m^4)".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        ..Default::default()
+    }
 }

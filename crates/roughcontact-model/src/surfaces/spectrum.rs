@@ -101,7 +101,33 @@ pub struct HurstFit {
     pub residual_rms: f64,
 }
 
+/// A spectrum's statistics: its range, its moments and (for a measured one) the Hurst
+/// exponent fitted between twice its first wavenumber and half its last.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct SpectrumStatistics {
+    /// Its samples.
+    pub samples: usize,
+    /// Its wavenumbers, first and last, rad/m.
+    #[schemars(extend("x-unit" = "rad/m"))]
+    pub wavenumbers: [f64; 2],
+    /// The magnification of the last sample, q_max / q_min.
+    pub magnification: f64,
+    /// RMS height h_rms = sqrt(M_0), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub height_rms: f64,
+    /// RMS gradient h'_rms = sqrt(M_2).
+    pub gradient_rms: f64,
+    /// The RMS profile slope of the isotropic surface, h'_rms / sqrt 2 (the models' m).
+    pub slope: f64,
+    /// McCool's profile moments m0 (m^2), m2 (-), m4 (m^-2).
+    pub profile_moments: [f64; 3],
+    /// The Hurst exponent fitted between twice the first wavenumber and half the last
+    /// (none without three samples there, or when not asked for).
+    pub hurst_fit: Option<HurstFit>,
+}
+
 impl SelfAffine {
+    /// The plateau's multiple of `M_k`: `M_k / C0`.impl SelfAffine {
     /// The plateau's multiple of `M_k`: `M_k / C0`.
     fn moment_per_plateau(&self, k: f64) -> f64 {
         let (ql, qr, qs, h) = (
@@ -380,6 +406,28 @@ impl Spectrum {
             self.moment(2) / 2.0,
             3.0 * self.moment(4) / 8.0,
         ]
+    }
+
+    /// Its statistics ([`SpectrumStatistics`]); with `fit`, the Hurst exponent fitted
+    /// between twice the first wavenumber and half the last (`None` without three
+    /// samples there).
+    pub fn statistics(&self, fit: bool) -> SpectrumStatistics {
+        let (q0, q1) = (self.q[0], self.q[self.q.len() - 1]);
+        let gradient = self.gradient_rms();
+        SpectrumStatistics {
+            samples: self.q.len(),
+            wavenumbers: [q0, q1],
+            magnification: q1 / q0,
+            height_rms: self.height_rms(),
+            gradient_rms: gradient,
+            slope: gradient / std::f64::consts::SQRT_2,
+            profile_moments: self.profile_moments(),
+            hurst_fit: if fit {
+                self.fit_hurst(2.0 * q0, q1 / 2.0).ok()
+            } else {
+                None
+            },
+        }
     }
 
     /// The sum surface's spectrum of two independent rough surfaces: `C_1 + C_2` on the

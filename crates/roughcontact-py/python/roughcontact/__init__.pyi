@@ -1322,15 +1322,19 @@ class SpecimenErrors(Result):
     geometric_mean_ratio: float
     """Geometric mean of model / measured (1 for no points)."""
 
-class SpectrumSummary(Result):
-    source: Literal["self_affine", "height_map", "height_maps", "samples"]
-    """Where it came from."""
+class Spectrum(Result):
+    q: FloatArray
+    """Wavenumbers q, rad/m, increasing. [rad/m]"""
+    c: FloatArray
+    """C(q), m^4. [m^4]"""
+
+class SpectrumStatistics(Result):
     samples: int
     """Its samples."""
     wavenumbers: FloatArray
     """Its wavenumbers, first and last, rad/m. [rad/m]"""
     magnification: float
-    """The magnification of the last sample, q_max / q_min (the theory's results are at it)."""
+    """The magnification of the last sample, q_max / q_min."""
     height_rms: float
     """RMS height h_rms = sqrt(M_0), m. [m]"""
     gradient_rms: float
@@ -1339,10 +1343,30 @@ class SpectrumSummary(Result):
     """The RMS profile slope of the isotropic surface, h'_rms / sqrt 2 (the models' m)."""
     profile_moments: FloatArray
     """McCool's profile moments m0 (m^2), m2 (-), m4 (m^-2)."""
+    hurst_fit: Optional[HurstFit]
+    """The Hurst exponent fitted between twice the first wavenumber and half the last (none without three samples there, or when not asked for)."""
+
+class SpectrumSummary(Result):
+    source: Literal["self_affine", "height_map", "height_maps", "samples"]
+    """Where it came from."""
     model: Optional[SelfAffine]
     """The self-affine model (its short cutoff found from the slope if not given)."""
+    samples: int
+    """Its samples."""
+    wavenumbers: FloatArray
+    """Its wavenumbers, first and last, rad/m. [rad/m]"""
+    magnification: float
+    """The magnification of the last sample, q_max / q_min."""
+    height_rms: float
+    """RMS height h_rms = sqrt(M_0), m. [m]"""
+    gradient_rms: float
+    """RMS gradient h'_rms = sqrt(M_2)."""
+    slope: float
+    """The RMS profile slope of the isotropic surface, h'_rms / sqrt 2 (the models' m)."""
+    profile_moments: FloatArray
+    """McCool's profile moments m0 (m^2), m2 (-), m4 (m^-2)."""
     hurst_fit: Optional[HurstFit]
-    """For a measured spectrum: the Hurst exponent fitted between twice its first wavenumber and half its last (none with fewer than three samples there)."""
+    """The Hurst exponent fitted between twice the first wavenumber and half the last (none without three samples there, or when not asked for)."""
 
 class Stats(Result):
     points: int
@@ -1353,6 +1377,48 @@ class Stats(Result):
     """Mean of model / measured - 1."""
     geometric_mean_ratio: float
     """Geometric mean of model / measured (1 for no points)."""
+
+class SurfaceMapReport(Result):
+    command: str
+    """"surface"."""
+    kind: str
+    """"height_map"."""
+    roughness: float
+    """Sq: RMS height after removing the least-squares plane, m (the model's sigma). [m]"""
+    slope: float
+    """The RMS profile slope m = sqrt((m_x^2 + m_y^2)/2) (the model's slope)."""
+    gradient: float
+    """Sdq: the RMS gradient (sqrt 2 m for an isotropic surface)."""
+    gradient_to_slope: float
+    """Sdq / m: sqrt 2, the factor between the areal gradient and the profile slope (m is defined from Sdq as the isotropic surface's; the two directions' slopes say how isotropic the map is)."""
+    slope_x: float
+    """RMS slope along the rows (x)."""
+    slope_y: float
+    """RMS slope along the columns (y)."""
+    ra: float
+    """Sa: mean absolute height, m. [m]"""
+    skewness: float
+    """Ssk."""
+    kurtosis: float
+    """Sku."""
+    pixel: float
+    """Pixel, m. [m]"""
+    rows: int
+    """Rows."""
+    columns: int
+    """Columns."""
+    points: int
+    """Heights."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+    spectrum: SpectrumStatistics
+    """The radially averaged periodogram's statistics (Hann window, plane removed; the Hurst exponent fitted between twice its first wavenumber and half its last)."""
+    psd: Spectrum
+    """The periodogram itself: C(q) in Persson's convention (m^4) at the rings' q (rad/m), what `persson --spectrum` reads."""
 
 class SurfaceReport(Result):
     command: str
@@ -1644,7 +1710,7 @@ def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon",
 def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
 def deterministic(*, height_map: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
 def calibrate(case: Optional[dict[str, Any]] = ..., *, condition: str, values: ArrayLike, measured: str, data: ArrayLike, fit: dict[str, str], std: Optional[ArrayLike] = ..., predict: Optional[ArrayLike] = ..., model_error: Optional[str] = ..., map_only: bool = ..., walkers: Optional[int] = ..., max_steps: int = ..., seed: int = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CalibrationReport: ...
-def persson(*, pressures: Optional[ArrayLike] = ..., height_map: Optional[ArrayLike] = ..., height_map2: Optional[ArrayLike] = ..., q: Optional[ArrayLike] = ..., c: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ..., short_cutoff: Optional[Number] = ..., long_cutoff: Optional[Number] = ..., correction: Optional[Literal["yang_persson", "persson", "wang_muser"]] = ..., gamma: Optional[Number] = ...) -> PerssonReport: ...
+def persson(*, pressures: Optional[ArrayLike] = ..., height_map: Optional[ArrayLike] = ..., height_map2: Optional[ArrayLike] = ..., q: Optional[ArrayLike] = ..., c: Optional[ArrayLike] = ..., pressure: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ..., short_cutoff: Optional[Number] = ..., long_cutoff: Optional[Number] = ..., correction: Optional[Literal["yang_persson", "persson", "wang_muser"]] = ..., gamma: Optional[Number] = ...) -> PerssonReport: ...
 
 def uncertainty_plan(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., **keywords: Any) -> dict[str, Any]: ...
 def sobol_indices(y: ArrayLike, inputs: int, seed: int = 0) -> dict[str, FloatArray]: ...

@@ -224,6 +224,45 @@ pub fn surface_map(
     Ok(report)
 }
 
+/// `surface` of a height map: its parameters ([`surface_map`]) and its spectrum.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
+pub struct SurfaceMapReport {
+    /// The map's parameters.
+    #[serde(flatten)]
+    pub map: roughcontact_model::surfaces::heightmap::MapReport,
+    /// The radially averaged periodogram's statistics (Hann window, plane removed; the
+    /// Hurst exponent fitted between twice its first wavenumber and half its last).
+    pub spectrum: roughcontact_model::surfaces::spectrum::SpectrumStatistics,
+    /// The periodogram itself: C(q) in Persson's convention (m^4) at the rings' q (rad/m),
+    /// what `persson --spectrum` reads.
+    pub psd: roughcontact_model::surfaces::spectrum::Spectrum,
+}
+
+/// The `surface` command on a height map: [`surface_map`]'s parameters and the map's
+/// spectrum ([`roughcontact_model::surfaces::spectrum::Spectrum::from_map`] with a Hann
+/// window: a measured map is not periodic).
+pub fn surface_map_report(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<
+    SurfaceMapReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
+> {
+    use roughcontact_model::surfaces::spectrum::{Spectrum, Window};
+    let map = surface_map(case, text)?;
+    let pixel = map.pixel;
+    let z_unit = case.number(Param::ZUnit).unwrap_or(1.0);
+    let heights =
+        roughcontact_model::surfaces::heightmap::HeightMap::from_text(text, pixel, z_unit)
+            .map_err(Err)?;
+    let psd = Spectrum::from_map(&heights, Window::Hann).map_err(Err)?;
+    Ok(SurfaceMapReport {
+        map,
+        spectrum: psd.statistics(true),
+        psd,
+    })
+}
+
 /// `surface` on a trace already read (positions and heights in m): the case's `form`,
 /// `form_degree` and `cutoff`.
 pub fn surface_of(

@@ -40,7 +40,7 @@ mod spec;
 pub mod thermal;
 pub mod uncertainty;
 
-pub use measured::{surface, surface_map, surface_of};
+pub use measured::{surface, surface_map, surface_map_report, surface_of, SurfaceMapReport};
 pub use origins::{LibraryValue, LibraryValues, MeasuredSurface, ReadResult};
 
 pub use gas::GasInputs;

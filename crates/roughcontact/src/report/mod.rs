@@ -39,4 +39,4 @@ pub use types::*;
 
 pub use roughcontact_core::choices::Model;
 
-pub use crate::case::{surface, surface_map, surface_of};
+pub use crate::case::{surface, surface_map, surface_map_report, surface_of, SurfaceMapReport};

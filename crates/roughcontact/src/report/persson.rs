@@ -16,7 +16,7 @@ use roughcontact_core::params::{Name, Param};
 use roughcontact_model::heat::gas::GasState;
 use roughcontact_model::mechanics::persson::{Correction, PerssonTheory};
 use roughcontact_model::surfaces::heightmap::HeightMap;
-use roughcontact_model::surfaces::spectrum::{HurstFit, SelfAffine, Spectrum};
+use roughcontact_model::surfaces::spectrum::{SelfAffine, Spectrum, SpectrumStatistics};
 
 /// Most pressures one run takes.
 pub const MAX_PRESSURES: usize = 10_000;
@@ -31,27 +31,11 @@ pub const MAX_WORK: f64 = 5e8;
 pub struct SpectrumSummary {
     /// Where it came from.
     pub source: SpectrumSource,
-    /// Its samples.
-    pub samples: usize,
-    /// Its wavenumbers, first and last, rad/m.
-    #[schemars(extend("x-unit" = "rad/m"))]
-    pub wavenumbers: [f64; 2],
-    /// The magnification of the last sample, q_max / q_min (the theory's results are at it).
-    pub magnification: f64,
-    /// RMS height h_rms = sqrt(M_0), m.
-    #[schemars(extend("x-unit" = "m"))]
-    pub height_rms: f64,
-    /// RMS gradient h'_rms = sqrt(M_2).
-    pub gradient_rms: f64,
-    /// The RMS profile slope of the isotropic surface, h'_rms / sqrt 2 (the models' m).
-    pub slope: f64,
-    /// McCool's profile moments m0 (m^2), m2 (-), m4 (m^-2).
-    pub profile_moments: [f64; 3],
     /// The self-affine model (its short cutoff found from the slope if not given).
     pub model: Option<SelfAffine>,
-    /// For a measured spectrum: the Hurst exponent fitted between twice its first
-    /// wavenumber and half its last (none with fewer than three samples there).
-    pub hurst_fit: Option<HurstFit>,
+    /// Its range, moments and, for a measured one, the fitted Hurst exponent.
+    #[serde(flatten)]
+    pub statistics: SpectrumStatistics,
 }
 
 /// Persson's theory at one nominal pressure.
@@ -115,24 +99,12 @@ pub struct PerssonReport {
 
 /// The spectrum's statistics.
 fn summary(inputs: &PerssonInputs) -> SpectrumSummary {
-    let s = &inputs.spectrum;
-    let (q0, q1) = (s.q[0], s.q[s.q.len() - 1]);
-    let hurst_fit = match inputs.source {
-        SpectrumSource::SelfAffine => None,
-        _ => s.fit_hurst(2.0 * q0, q1 / 2.0).ok(),
-    };
-    let gradient = s.gradient_rms();
     SpectrumSummary {
         source: inputs.source,
-        samples: s.q.len(),
-        wavenumbers: [q0, q1],
-        magnification: q1 / q0,
-        height_rms: s.height_rms(),
-        gradient_rms: gradient,
-        slope: gradient / std::f64::consts::SQRT_2,
-        profile_moments: s.profile_moments(),
         model: inputs.model,
-        hurst_fit,
+        statistics: inputs
+            .spectrum
+            .statistics(inputs.source != SpectrumSource::SelfAffine),
     }
 }
 
@@ -229,9 +201,10 @@ pub fn persson(
             let contact = inputs
                 .conductivity
                 .map(|k| k * p.stiffness / inputs.modulus);
-            let gap = gas
-                .as_ref()
-                .map(|g| g.gap_gas().local(p.separation, spectrum.height_rms));
+            let gap = gas.as_ref().map(|g| {
+                g.gap_gas()
+                    .local(p.separation, spectrum.statistics.height_rms)
+            });
             PerssonRow {
                 pressure: p.pressure,
                 area_fraction: p.area_fraction,

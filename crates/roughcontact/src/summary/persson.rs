@@ -27,35 +27,8 @@ impl Summarise for crate::report::PerssonReport {
         t.row(
             "contact modulus E*",
             format!("{} GPa", significant(self.modulus / 1e9, 5)),
-        )
-        .row(
-            "wavelengths",
-            format!(
-                "{} to {} ({} samples, magnification {})",
-                length(two_pi / s.wavenumbers[1]),
-                length(two_pi / s.wavenumbers[0]),
-                s.samples,
-                significant(s.magnification, 4)
-            ),
-        )
-        .row("RMS height h_rms", length(s.height_rms))
-        .row(
-            "RMS gradient h'_rms, profile slope m",
-            format!(
-                "{}, {}",
-                significant(s.gradient_rms, 5),
-                significant(s.slope, 5)
-            ),
-        )
-        .row(
-            "profile moments m0, m2, m4",
-            format!(
-                "{} m^2, {}, {} m^-2",
-                significant(s.profile_moments[0], 5),
-                significant(s.profile_moments[1], 5),
-                significant(s.profile_moments[2], 5)
-            ),
         );
+        super::surface::spectrum_rows(&mut t, &s.statistics);
         if let Some(m) = &s.model {
             t.row(
                 "Hurst, roll-off, short cutoff",
@@ -64,19 +37,6 @@ impl Summarise for crate::report::PerssonReport {
                     significant(m.hurst, 4),
                     length(two_pi / m.rolloff),
                     length(two_pi / m.short_cutoff)
-                ),
-            );
-        }
-        if let Some(f) = &s.hurst_fit {
-            t.row(
-                "Hurst exponent fitted",
-                format!(
-                    "{} ({} samples, {} to {}, residual RMS {} in ln C)",
-                    significant(f.hurst, 4),
-                    f.points,
-                    length(two_pi / f.range[1]),
-                    length(two_pi / f.range[0]),
-                    significant(f.residual_rms, 3)
                 ),
             );
         }

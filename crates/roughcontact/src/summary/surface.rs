@@ -120,6 +120,21 @@ impl Summarise for roughcontact_model::surfaces::heightmap::MapReport {
     }
 }
 
+impl Summarise for crate::case::SurfaceMapReport {
+    fn summary(&self) -> Summary {
+        let mut sections = self.map.summary().sections;
+        let mut t =
+            Table::new("Its spectrum (radially averaged periodogram, Hann window, plane removed)");
+        spectrum_rows(&mut t, &self.spectrum);
+        sections.push(Section::text("\n"));
+        sections.push(t.into());
+        Summary::of(sections)
+    }
+    fn diagnostics(&self) -> Vec<&Diagnostics> {
+        vec![&self.map.diagnostics]
+    }
+}
+
 impl Summarise for roughcontact_model::data::materials::MaterialsReport {
     fn summary(&self) -> Summary {
         use roughcontact_model::data::materials::Conductivity;
@@ -166,5 +181,54 @@ impl Summarise for roughcontact_model::data::materials::MaterialsReport {
     }
     fn diagnostics(&self) -> Vec<&Diagnostics> {
         Vec::new()
+    }
+}
+
+/// A spectrum's statistics as rows of `t`, with their units.
+pub(super) fn spectrum_rows(
+    t: &mut Table,
+    s: &roughcontact_model::surfaces::spectrum::SpectrumStatistics,
+) {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    t.row(
+        "wavelengths",
+        format!(
+            "{} to {} ({} samples, magnification {})",
+            length(two_pi / s.wavenumbers[1]),
+            length(two_pi / s.wavenumbers[0]),
+            s.samples,
+            significant(s.magnification, 4)
+        ),
+    )
+    .row("RMS height h_rms", length(s.height_rms))
+    .row(
+        "RMS gradient h'_rms, profile slope m",
+        format!(
+            "{}, {}",
+            significant(s.gradient_rms, 5),
+            significant(s.slope, 5)
+        ),
+    )
+    .row(
+        "profile moments m0, m2, m4",
+        format!(
+            "{} m^2, {}, {} m^-2",
+            significant(s.profile_moments[0], 5),
+            significant(s.profile_moments[1], 5),
+            significant(s.profile_moments[2], 5)
+        ),
+    );
+    if let Some(f) = &s.hurst_fit {
+        t.row(
+            "Hurst exponent fitted",
+            format!(
+                "{} ({} samples, {} to {}, residual RMS {} in ln C)",
+                significant(f.hurst, 4),
+                f.points,
+                length(two_pi / f.range[1]),
+                length(two_pi / f.range[0]),
+                significant(f.residual_rms, 3)
+            ),
+        );
     }
 }
