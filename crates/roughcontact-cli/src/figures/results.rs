@@ -267,7 +267,7 @@ pub fn spectrum_chart(r: &roughcontact::report::SurfaceMapReport) -> Chart {
             let lc = in_fit.iter().map(|&i| r.psd.c[i].ln()).sum::<f64>() / n;
             let line = |q: f64| (lc + f.slope * (q.ln() - lq)).exp();
             series.push(Series::new(
-                &format!("fit: H = {:.3}", f.hurst),
+                format!("fit: H = {:.3}", f.hurst),
                 vec![f.range[0], f.range[1]],
                 vec![line(f.range[0]), line(f.range[1])],
                 Kind::Dashed,
