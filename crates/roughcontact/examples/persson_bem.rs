@@ -9,6 +9,13 @@
 //! Barber's analogy `k_s K / E*`, Persson's and Mikic's elastic correlation.
 //!
 //!     cargo run --release -p roughcontact --example persson_bem [-- N SEEDS]
+//!
+//! With `curve` first (`-- curve [N SEEDS]`): one surface family (Hurst 0.8, q_s/q_r 16)
+//! over 10 pressures from p/E* = 1e-4 to 3e-2, as CSV on stdout: the boundary elements'
+//! A/A0, u/h_rms and spots' conductance, Yang and Persson's and the uncorrected theory's
+//! A/A0 and u/h_rms, Yang and Persson's k_s K / E*, Mikic's elastic correlation on the
+//! realisation's sigma and m (the Greenwood-Williamson family's route); the means over the
+//! seeds (`scripts/persson_figure.py` draws docs/figures/persson-routes.svg from it).
 
 use rayon::prelude::*;
 use roughcontact_model::bem::elastic::HalfSpace;
@@ -44,10 +51,18 @@ const FORMS: [(Correction, &str); 3] = [
 ];
 
 fn main() {
+    let curve_mode = std::env::args().nth(1).as_deref() == Some("curve");
     let args: Vec<usize> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())
         .collect();
+    if curve_mode {
+        curve(
+            args.first().copied().unwrap_or(512),
+            args.get(1).copied().unwrap_or(8) as u64,
+        );
+        return;
+    }
     let n = args.first().copied().unwrap_or(512);
     let seeds = args.get(1).copied().unwrap_or(8) as u64;
     let d = 1e-6;
@@ -184,4 +199,92 @@ fn main() {
         "\n{n}^2 pixels, {seeds} seeds a surface, {:.0} s",
         started.elapsed().as_secs_f64()
     );
+}
+
+/// The `curve` mode: one surface family over a range of pressures, as CSV.
+fn curve(n: usize, seeds: u64) {
+    let d = 1e-6;
+    let qs = 2.0 * PI / (4.0 * d);
+    let (hurst, magnification) = (0.8, 16.0);
+    let qr = qs / magnification;
+    let fft = Fft2::new(n);
+    let hs = HalfSpace::periodic(n, d, E);
+    let thermal = HalfSpace::periodic(n, d, K_S);
+    let model = SelfAffine {
+        hurst,
+        long_cutoff: 2.0 * PI / (n as f64 * d),
+        rolloff: qr,
+        short_cutoff: qs,
+        level: Level::GradientRms(0.1),
+    };
+    let spec = SpectrumSpec {
+        roughness: model.moment(0).sqrt(),
+        slope: 0.1 / 2f64.sqrt(),
+        hurst,
+        rolloff: Some(2.0 * PI / qr),
+    };
+    let q = Wavenumbers {
+        rolloff: qr,
+        cutoff: qs,
+    };
+    let levels: Vec<f64> = (0..10)
+        .map(|i| 1e-4 * 300f64.powf(i as f64 / 9.0))
+        .collect();
+    let pressures: Vec<f64> = levels.iter().flat_map(|l| [l * E, 1.2 * l * E]).collect();
+    let runs: Vec<Run> = (0..seeds)
+        .into_par_iter()
+        .map(|seed| {
+            let surface = generate(&spec, q, n, d, &fft, 1000 + seed);
+            let solved = flat_contact_masks(&hs, &surface.heights, &pressures).unwrap();
+            let spots: Vec<f64> = solved
+                .iter()
+                .map(|(_, mask)| mask_stiffness(&thermal, mask).unwrap())
+                .collect();
+            let bem: Vec<_> = solved.into_iter().map(|(p, _)| p).collect();
+            let map = HeightMap::new(n, n, surface.heights.clone(), d).unwrap();
+            let psd = Spectrum::from_map(&map, Window::None).unwrap();
+            let theory: Vec<_> = FORMS
+                .iter()
+                .map(|(c, _)| {
+                    PerssonTheory::new(&psd, E, *c, None)
+                        .unwrap()
+                        .curve(&pressures)
+                        .unwrap()
+                })
+                .collect();
+            (
+                bem,
+                theory,
+                psd.height_rms(),
+                psd.gradient_rms() / 2f64.sqrt(),
+                spots,
+            )
+        })
+        .collect();
+    let s = seeds as f64;
+    println!(
+        "p_over_E,bem_area,bem_gap_over_hrms,bem_spots_h,yp_area,yp_gap_over_hrms,yp_h,\
+         persson_area,persson_gap_over_hrms,mikic_h"
+    );
+    for (li, level) in levels.iter().enumerate() {
+        let (i, j) = (2 * li, 2 * li + 1);
+        let mean = |f: &dyn Fn(&Run) -> f64| runs.iter().map(f).sum::<f64>() / s;
+        let h_rms = mean(&|r| r.2);
+        let secant = |r: &Run, fi: usize| {
+            (r.1[fi][j].pressure - r.1[fi][i].pressure)
+                / (r.1[fi][i].separation - r.1[fi][j].separation)
+        };
+        println!(
+            "{level:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
+            mean(&|r| r.0[i].area_fraction),
+            mean(&|r| r.0[i].mean_gap) / h_rms,
+            mean(&|r| (r.4[i] * r.4[j]).sqrt()),
+            mean(&|r| r.1[1][i].area_fraction),
+            mean(&|r| r.1[1][i].separation) / h_rms,
+            K_S / E * mean(&|r| secant(r, 1)),
+            mean(&|r| r.1[0][i].area_fraction),
+            mean(&|r| r.1[0][i].separation) / h_rms,
+            mean(&|r| mikic_elastic_conductance(K_S, r.2, r.3, 1.1 * level * E, E)),
+        );
+    }
 }
