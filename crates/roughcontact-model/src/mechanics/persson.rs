@@ -312,5 +312,190 @@ impl PerssonTheory {
     }
 }
 
+/// Persson's theory as the full model's local law (`asperity_model = "persson"`): the
+/// mean interfacial separation `u(p)` of the spectrum, inverted, is the pressure `P(Y)` of
+/// a surface element at the local separation `Y` (decision, docs/persson.md: the full
+/// model's mean-plane separation is taken as Persson's mean interfacial separation; at
+/// large separations they agree).
+///
+/// Built once from a table of the theory at [`LAW_PER_DECADE`] pressures a decade from
+/// `1e-7 E* h'_rms` to `1e-2 E* h'_rms` and three times as many from there to
+/// `10 E* h'_rms` (A/A0 is `erf(14)`, 1, there): `ln p` against `u`
+/// by the cubic Hermite rule with the exact slopes `d ln p / du = -K / p`; beyond the
+/// smallest pressure `ln p` goes on straight with its slope there (Persson's exponential
+/// regime, `p ~ exp(-u / u_0)`), beyond the largest `p` linearly with the stiffness there
+/// (the contact is full: a spring). The contact area is `ln A`
+/// linear in `u` between the nodes; the spots' conductance is Barber's `k_s K / E*`.
+///
+/// The theory is homogeneous in the heights: the spectrum scaled by `s^2` has
+/// `u_s(p) = s u(p / s)`, so the law at another roughness (the solver's continuation) is
+/// the same table scaled, `P_s(Y) = s P(Y / s)`, exactly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PerssonLaw {
+    /// Separations of the nodes at scale 1, increasing, m.
+    u: Vec<f64>,
+    /// `ln p` at the nodes (decreasing).
+    lnp: Vec<f64>,
+    /// `d ln p / du = -K / p` at the nodes, 1/m.
+    slope: Vec<f64>,
+    /// `ln (A/A0)` at the nodes.
+    ln_area: Vec<f64>,
+    /// The RMS height of the spectrum the table is of, m.
+    roughness: f64,
+    /// The scale `s` of the heights (the law's roughness over the table's).
+    scale: f64,
+    modulus: f64,
+}
+
+/// Table points a decade of pressure of [`PerssonLaw`] below `1e-2 E* h'_rms` (three
+/// times as many above): off the nodes the law gives back the theory's `p` within 1e-6
+/// and `K` within 1e-5 below `0.1 E* h'_rms`, within 2e-3 up to `0.9 E* h'_rms` (tested).
+pub const LAW_PER_DECADE: usize = 16;
+
+impl PerssonTheory {
+    /// The theory as a local law of the full model ([`PerssonLaw`]), for a spectrum of
+    /// RMS height `roughness` (m) and RMS gradient `gradient` (the spectrum's).
+    pub fn law(&self, roughness: f64, gradient: f64) -> Result<PerssonLaw, TraceError> {
+        if !(roughness.is_finite() && roughness > 0.0 && gradient.is_finite() && gradient > 0.0) {
+            return fail(format!(
+                "the spectrum's h_rms ({roughness} m) and h'_rms ({gradient}) must be positive"
+            ));
+        }
+        let scale = self.modulus * gradient;
+        // LAW_PER_DECADE up to 1e-2 E* h'_rms, three times as many above, where the
+        // contact fills and u falls to zero
+        let range = |lo: f64, hi: f64, per_decade: usize| {
+            let n = ((hi / lo).log10() * per_decade as f64).round() as usize;
+            (0..n).map(move |i| lo * (hi / lo).powf(i as f64 / n as f64))
+        };
+        let mut pressures: Vec<f64> = range(1e-7 * scale, 1e-2 * scale, LAW_PER_DECADE)
+            .chain(range(1e-2 * scale, 10.0 * scale, 3 * LAW_PER_DECADE))
+            .collect();
+        pressures.push(10.0 * scale);
+        let points = self.curve(&pressures)?;
+        // increasing u: decreasing p
+        let mut rows: Vec<&PerssonPoint> = points
+            .iter()
+            .filter(|p| p.separation > 0.0 && p.stiffness.is_finite() && p.area_fraction > 0.0)
+            .collect();
+        rows.reverse();
+        if rows.len() < 4 || rows.windows(2).any(|w| w[1].separation <= w[0].separation) {
+            return fail(
+                "the spectrum's separation is not monotone over the law's pressures: refine \
+                 its sampling"
+                    .into(),
+            );
+        }
+        Ok(PerssonLaw {
+            u: rows.iter().map(|p| p.separation).collect(),
+            lnp: rows.iter().map(|p| p.pressure.ln()).collect(),
+            slope: rows.iter().map(|p| -p.stiffness / p.pressure).collect(),
+            ln_area: rows.iter().map(|p| p.area_fraction.ln()).collect(),
+            roughness,
+            scale: 1.0,
+            modulus: self.modulus,
+        })
+    }
+}
+
+impl PerssonLaw {
+    /// `ln p`, `d ln p / du` and `ln (A/A0)` at separation `u` of the table (scale 1).
+    fn at(&self, u: f64) -> (f64, f64, f64) {
+        let n = self.u.len();
+        if u <= self.u[0] {
+            // past full contact: a spring of the top's stiffness K (linear in p, so it
+            // stays finite however far the solver's trial separations go)
+            let p0 = self.lnp[0].exp();
+            let k = -self.slope[0] * p0;
+            let p = p0 + k * (self.u[0] - u);
+            return (p.ln(), -k / p, self.ln_area[0].min(0.0));
+        }
+        if u >= self.u[n - 1] {
+            let d = u - self.u[n - 1];
+            // the area falls with the pressure in the linear regime (A ~ p)
+            return (
+                self.lnp[n - 1] + self.slope[n - 1] * d,
+                self.slope[n - 1],
+                self.ln_area[n - 1] + self.slope[n - 1] * d,
+            );
+        }
+        let i = self.u.partition_point(|v| *v <= u).clamp(1, n - 1) - 1;
+        let (u0, u1) = (self.u[i], self.u[i + 1]);
+        let h = u1 - u0;
+        let t = (u - u0) / h;
+        let (y0, y1, m0, m1) = (
+            self.lnp[i],
+            self.lnp[i + 1],
+            self.slope[i],
+            self.slope[i + 1],
+        );
+        let (t2, t3) = (t * t, t * t * t);
+        let value = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+            + (t3 - 2.0 * t2 + t) * h * m0
+            + (-2.0 * t3 + 3.0 * t2) * y1
+            + (t3 - t2) * h * m1;
+        let derivative = ((6.0 * t2 - 6.0 * t) * y0
+            + (3.0 * t2 - 4.0 * t + 1.0) * h * m0
+            + (-6.0 * t2 + 6.0 * t) * y1
+            + (3.0 * t2 - 2.0 * t) * h * m1)
+            / h;
+        let area = self.ln_area[i] + t * (self.ln_area[i + 1] - self.ln_area[i]);
+        (value, derivative, area)
+    }
+
+    /// The law's RMS height, m.
+    pub fn roughness(&self) -> f64 {
+        self.roughness * self.scale
+    }
+}
+
+impl crate::mechanics::micro::MicrocontactLaw for PerssonLaw {
+    fn pressure(&self, separation: f64) -> (f64, f64) {
+        let s = self.scale;
+        let (lnp, slope, _) = self.at(separation / s);
+        let p = lnp.exp();
+        // P_s(Y) = s P(Y / s): dP_s/dY = P'(Y / s) = P slope
+        (s * p, p * slope)
+    }
+
+    fn microcontacts(&self, separation: f64) -> crate::mechanics::micro::MicrocontactState {
+        let (_, _, ln_area) = self.at(separation / self.scale);
+        // Persson's theory gives the area, not the spots: no count, no radius
+        crate::mechanics::micro::MicrocontactState {
+            real_area_ratio: ln_area.exp().min(1.0),
+            density: 0.0,
+            mean_radius: None,
+            microhardness: None,
+        }
+    }
+
+    fn pressure_ceiling(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    fn at_roughness(
+        &self,
+        roughness: f64,
+    ) -> Result<
+        std::sync::Arc<dyn crate::mechanics::micro::MicrocontactLaw>,
+        roughcontact_core::ParamError,
+    > {
+        let roughness = roughcontact_core::check::positive(
+            roughcontact_core::params::Param::Roughness,
+            roughness,
+        )?;
+        Ok(std::sync::Arc::new(Self {
+            scale: roughness / self.roughness,
+            ..self.clone()
+        }))
+    }
+
+    /// Barber's analogy: `k_s K / E*`, `K = -dP/dY`.
+    fn spot_conductance(&self, separation: f64, conductivity: f64) -> Option<f64> {
+        let (_, dp) = self.pressure(separation);
+        Some(conductivity * (-dp) / self.modulus)
+    }
+}
+
 #[cfg(test)]
 mod tests;

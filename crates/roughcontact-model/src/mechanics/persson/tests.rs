@@ -241,3 +241,57 @@ fn bad_input_is_refused_naming_it() {
     assert!(text(t.curve(&[1e6, -1.0]).unwrap_err()).contains("pressure"));
     assert!(text(t.curve(&[f64::NAN]).unwrap_err()).contains("pressure"));
 }
+
+#[test]
+fn the_law_inverts_the_theorys_separation_and_scales_with_the_heights() {
+    use crate::mechanics::micro::MicrocontactLaw;
+    let model = SelfAffine {
+        hurst: 0.8,
+        long_cutoff: 2.0 * PI / 1e-3,
+        rolloff: 2.0 * PI / 1e-4,
+        short_cutoff: 2.0 * PI / 1e-7,
+        level: Level::HeightRms(1e-6),
+    };
+    let s = model.sampled(60).unwrap();
+    let t = PerssonTheory::new(&s, E, Correction::YangPersson2008, None).unwrap();
+    let law = t.law(s.height_rms(), s.gradient_rms()).unwrap();
+    // off the table's nodes (a factor 10^(1/32) between them), the theory's own u(p) and
+    // K(p): the law gives back p and -K (the Hermite rule with exact slopes)
+    let scale = E * s.gradient_rms();
+    let pressures: Vec<f64> = (0..40)
+        .map(|i| 2e-7 * scale * 10f64.powf(i as f64 * 0.17 + 1.0 / 32.0))
+        .filter(|p| *p < 5.0 * scale)
+        .collect();
+    let points = t.curve(&pressures).unwrap();
+    let (mut worst_p, mut worst_k) = (0.0f64, 0.0f64);
+    for pt in &points {
+        let (p, dp) = law.pressure(pt.separation);
+        worst_p = worst_p.max((p / pt.pressure - 1.0).abs());
+        worst_k = worst_k.max((-dp / pt.stiffness - 1.0).abs());
+        let a = law.microcontacts(pt.separation).real_area_ratio;
+        assert!((a / pt.area_fraction - 1.0).abs() < 2e-2, "{a} {pt:?}");
+        let h = law.spot_conductance(pt.separation, 16.6).unwrap();
+        assert!((h / (16.6 * -dp / E) - 1.0).abs() < 1e-15);
+    }
+    // measured: within 1.3e-6 in p everywhere, K within 1e-5 below p = 0.1 E* h'_rms and
+    // 1.3e-3 at 0.92 (where A/A0 is 0.8 and u falls to zero); held at 1e-5 and 2e-3
+    assert!(worst_p < 1e-5, "{worst_p}");
+    assert!(worst_k < 2e-3, "{worst_k}");
+    // monotone, and beyond the table's ends continued with their slopes
+    let mut last = f64::INFINITY;
+    for i in 0..400 {
+        let y = -1e-6 + i as f64 * 2.5e-8;
+        let (p, dp) = law.pressure(y);
+        assert!(p < last && dp < 0.0 && p.is_finite(), "{y} {p} {dp}");
+        last = p;
+    }
+    // the heights scaled by 2: P_2(Y) = 2 P(Y / 2)
+    let twice = law.at_roughness(2e-6).unwrap();
+    for y in [1e-7, 1e-6, 3e-6] {
+        let (a, da) = twice.pressure(2.0 * y);
+        let (b, db) = law.pressure(y);
+        // (the scale is 2e-6 over the sampled spectrum's h_rms, 1e-6 to 1e-12)
+        assert!((a / (2.0 * b) - 1.0).abs() < 1e-10 && (da / db - 1.0).abs() < 1e-10);
+    }
+    assert!(law.at_roughness(0.0).is_err());
+}
