@@ -258,6 +258,8 @@ crate::choice::choice! {
         Elastoplastic = "elastoplastic",
         /// Elastic-plastic summits, Kogut and Etsion's piecewise fit (2002) on the same statistics.
         KogutEtsion = "kogut_etsion",
+        /// Persson's theory on the case's self-affine spectrum: its mean separation u(p) as the local law, elastic; the spots' conductance k_s K/E*.
+        Persson = "persson",
     }
     default Plastic
 }

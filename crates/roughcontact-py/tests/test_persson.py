@@ -124,3 +124,15 @@ def test_a_height_maps_surface_report_has_its_spectrum_for_persson(tmp_path):
     a = rc.persson(pressures=PRESSURES, q=np.array(s.psd.q), c=np.array(s.psd.c), modulus="100GPa")
     b = rc.persson(pressures=PRESSURES, height_map=z * 1e-6, pixel="1um", modulus="100GPa")
     assert a.rows == b.rows
+
+
+def test_the_sphere_under_persson_law_from_python():
+    case = dict(load="50N", radius="25mm", roughness="1.41um", slope=0.107, modulus="112.1GPa",
+                rolloff="1mm", asperity_model="persson")
+    s = rc.solve(**case)
+    assert s.asperity_model == "persson" and s.microcontact_count is None
+    assert 0 < s.max_pressure_ratio < 1 < s.macrocontact_radius_ratio
+    t = rc.thermal(conductivity="16.6W/mK", **case)
+    assert t.joint_resistance > t.micro_resistance > 0
+    with pytest.raises(ValueError, match="hardness"):
+        rc.solve(hardness="3GPa", **case)

@@ -45,6 +45,25 @@ fn solve(c: &mut Criterion) {
             default.solve(black_box(&p)).unwrap()
         })
     });
+    // Persson's law on Table 1's self-affine spectrum (roll-off 1 mm, Hurst 0.8, the short
+    // cutoff from sigma and m): the solve with the law built, and the law's building
+    // (the theory's table) with the solve, as a case from scratch
+    let persson_case = || {
+        roughcontact::CaseSpec::from_toml(
+            "load = \"50N\"\nradius = \"25mm\"\nroughness = \"1.41um\"\nslope = 0.107\n\
+             modulus = \"112.1GPa\"\nasperity_model = \"persson\"\nrolloff = \"1mm\"",
+            "bench",
+        )
+        .unwrap()
+    };
+    let persson = persson_case().problem().unwrap();
+    group.bench_function("default_accuracy_persson", |b| {
+        b.iter(|| default.solve(black_box(&persson)).unwrap())
+    });
+    let case = persson_case();
+    group.bench_function("default_accuracy_persson_with_its_table", |b| {
+        b.iter(|| default.solve(&black_box(&case).problem().unwrap()).unwrap())
+    });
     for n in [100, 200, 400, 800] {
         let solver = Solver::new(SolverConfig::default().grid_points(n).unwrap());
         group.bench_with_input(BenchmarkId::new("grid", n), &n, |b, _| {

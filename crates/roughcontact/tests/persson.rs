@@ -207,3 +207,76 @@ fn bad_input_is_refused_naming_it() {
     let e = error(&case("gamma = 1.5"));
     assert!(e.contains("gamma"), "{e}");
 }
+
+/// A rough sphere (Table 1's radius, load, sigma, m and E') under Persson's law, the
+/// spectrum's heights scaled by `s` (sigma and m together: the same shape).
+fn sphere(s: f64, load: f64) -> CaseSpec {
+    CaseSpec::from_toml(
+        &format!(
+            "load = {load}\nradius = \"25mm\"\nroughness = {}\nslope = {}\n\
+             modulus = \"112.1GPa\"\nasperity_model = \"persson\"\nrolloff = \"1mm\"\n\
+             conductivity = \"16.6W/mK\"",
+            1.41e-6 * s,
+            0.107 * s
+        ),
+        "sphere",
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_persson_law_solves_the_rough_sphere_and_tends_to_hertz() {
+    let solver = roughcontact::Solver::default();
+    let s = solver.solve(&sphere(1.0, 50.0).problem().unwrap()).unwrap();
+    // force balance (the solver's residual) and the rough sphere's spread
+    assert!(common_rel(s.load, 50.0) < 1e-8, "{}", s.load);
+    assert!(
+        s.max_pressure_ratio < 1.0 && s.macrocontact_radius_ratio > 1.0,
+        "{s:?}"
+    );
+    // a law of the area alone: no spots to count, the real area reported
+    assert!(s.microcontact_count.is_none() && s.real_contact_area > 0.0);
+    // the heights scaled towards zero (the spectrum's shape kept): Hertz
+    let smooth = solver
+        .solve(&sphere(1e-3, 50.0).problem().unwrap())
+        .unwrap();
+    assert!((smooth.max_pressure_ratio - 1.0).abs() < 1e-2, "{smooth:?}");
+    assert!(
+        (smooth.macrocontact_radius_ratio - 1.0).abs() < 1e-2,
+        "{smooth:?}"
+    );
+    // roughness 0: Hertz exactly
+    let mut zero = sphere(1.0, 50.0);
+    zero.set(roughcontact::Param::Roughness, 0.0).unwrap();
+    let z = solver.solve(&zero.problem().unwrap()).unwrap();
+    assert!((z.max_pressure_ratio - 1.0).abs() < 1e-12);
+    // the thermal model takes the spots' conductance k_s K / E*: the joint's resistance
+    // falls with the load
+    let r: Vec<f64> = [10.0, 50.0, 250.0]
+        .iter()
+        .map(
+            |f| match report::thermal(&sphere(1.0, *f), &solver).unwrap() {
+                report::ThermalOutcome::One(r) => r.resistance.unwrap().joint_resistance,
+                report::ThermalOutcome::Both(b) => b.full.resistance.unwrap().joint_resistance,
+            },
+        )
+        .collect();
+    assert!(r[0] > r[1] && r[1] > r[2] && r[2] > 0.0, "{r:?}");
+    // a hardness is refused (the law is elastic), naming it
+    let mut hard = sphere(1.0, 50.0);
+    hard.set(roughcontact::Param::Hardness, 3e9).unwrap();
+    let e = hard.problem().unwrap_err().to_string();
+    assert!(e.contains("hardness") || e.contains("microhardness"), "{e}");
+    // a flat joint under the law is the persson command's
+    let mut flat = sphere(1.0, 50.0);
+    flat.remove(roughcontact::Param::Load);
+    flat.set(roughcontact::Param::Radius, f64::INFINITY)
+        .unwrap();
+    flat.set(roughcontact::Param::Pressure, 1e6).unwrap();
+    let e = report::thermal(&flat, &solver).unwrap_err().to_string();
+    assert!(e.contains("persson command"), "{e}");
+}
+
+fn common_rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}

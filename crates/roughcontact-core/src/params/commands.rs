@@ -41,6 +41,7 @@ impl Command {
                 Group::Surface,
                 Group::Heights,
                 Group::Model,
+                Group::Spectrum,
                 Group::Numerics,
             ],
             Command::Thermal => &[
@@ -50,6 +51,7 @@ impl Command {
                 Group::Thermal,
                 Group::Gas,
                 Group::Model,
+                Group::Spectrum,
                 Group::Numerics,
             ],
             Command::Compare => &[
@@ -101,7 +103,8 @@ impl Command {
         match self {
             Command::Sweep => &[Param::AsperityModel],
             // the self-affine spectrum's shape, shared with the deterministic surfaces
-            Command::Persson => &[Param::Hurst, Param::Rolloff],
+            // (solve and thermal: for asperity_model = "persson")
+            Command::Persson | Command::Solve | Command::Thermal => &[Param::Hurst, Param::Rolloff],
             _ => &[],
         }
     }

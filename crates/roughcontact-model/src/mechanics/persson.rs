@@ -473,6 +473,10 @@ impl crate::mechanics::micro::MicrocontactLaw for PerssonLaw {
         f64::INFINITY
     }
 
+    fn counts_spots(&self) -> bool {
+        false
+    }
+
     fn at_roughness(
         &self,
         roughness: f64,

@@ -71,6 +71,9 @@ pub struct Capabilities {
     /// Whether the validations can run it on the shipped measurements, whose rows give
     /// sigma, m and the microhardness but no summits (its summits then from sigma and m).
     pub validates: bool,
+    /// The command that answers a flat-flat joint under this law instead of `thermal`
+    /// and `solve` (`None`: they do).
+    pub flat_joint_command: Option<&'static str>,
 }
 
 /// A law that can do nothing beyond the full model (the fields a law's constant leaves).
@@ -87,6 +90,7 @@ const NOTHING: Capabilities = Capabilities {
     has_flat_mechanics: false,
     has_flat_summits: false,
     validates: false,
+    flat_joint_command: None,
 };
 
 /// What the library knows of one microcontact law: its capabilities as data, its inputs
@@ -529,12 +533,92 @@ impl Law for Elastoplastic {
     }
 }
 
+/// Persson's theory on the case's self-affine spectrum (docs/persson.md): its mean
+/// separation `u(p)`, inverted, is the local law; elastic (no hardness); the spots'
+/// conductance `k_s K / E*` for the curved thermal model.
+struct Persson;
+
+const PERSSON: Capabilities = Capabilities {
+    model: AsperityModel::Persson,
+    label: "Persson's theory (its mean separation as the local law)",
+    inputs_plural: true,
+    has_curved_thermal: true,
+    flat_joint_command: Some("persson"),
+    ..NOTHING
+};
+
+/// The keys only Persson's law takes.
+const PERSSON_KEYS: [Param; 4] = [
+    Param::ShortCutoff,
+    Param::LongCutoff,
+    Param::Correction,
+    Param::Gamma,
+];
+
+impl Law for Persson {
+    fn capabilities(&self) -> &'static Capabilities {
+        &PERSSON
+    }
+    fn given(&self, case: &CaseSpec) -> Result<bool, ParamError> {
+        Ok(PERSSON_KEYS.iter().any(|p| case.contains(*p)))
+    }
+    fn inputs(&self) -> Message {
+        Message::default()
+            .n(Param::Rolloff)
+            .t(", ")
+            .n(Param::Hurst)
+            .t(", ")
+            .n(Param::ShortCutoff)
+            .t(", ")
+            .n(Param::LongCutoff)
+            .t(", ")
+            .n(Param::Correction)
+            .t(" and ")
+            .n(Param::Gamma)
+    }
+    fn problem(
+        &self,
+        case: &CaseSpec,
+        contact: EquivalentContact,
+        load: f64,
+    ) -> Result<Problem, ParamError> {
+        if contact.roughness() == 0.0 {
+            return Problem::smooth(contact, load);
+        }
+        if case.microhardness()?.is_some() {
+            return Err(ParamError::conflict(
+                Message::text("Persson's theory is elastic: leave out the microhardness (")
+                    .n(Param::Hardness)
+                    .t(" or the Vickers coefficients) under ")
+                    .set(Param::AsperityModel, AsperityModel::Persson.name())
+                    .t(" (a material's are not used)"),
+            ));
+        }
+        let law = case.persson_law(contact.modulus())?;
+        Problem::with_law(contact, load, Some(Arc::new(law)))
+    }
+    fn flat_conductance(
+        &self,
+        _flat: &FlatJoint<'_>,
+        _state: &ConformingState,
+        _k_s: f64,
+        _law: ConductanceLaw,
+    ) -> Result<f64, SolveError> {
+        Err(SolveError::Param(ParamError::conflict(
+            Message::text("a flat-flat joint under ")
+                .set(Param::AsperityModel, AsperityModel::Persson.name())
+                .t(" is the persson command's (roughcontact persson): its conductance against the pressure, from the same spectrum"),
+        )))
+    }
+}
+
 /// Every law, one entry each.
-pub static LAWS: [&dyn Law; 4] = [
+pub static LAWS: [&dyn Law; 5] = [
     &Plastic,
     &Elastic,
     &Elastoplastic(Fit::JacksonGreen),
     &Elastoplastic(Fit::KogutEtsion),
+    &Persson,
 ];
 
 /// The registered law of `model`.

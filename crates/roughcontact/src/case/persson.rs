@@ -148,21 +148,7 @@ impl CaseSpec {
             (spectrum, SpectrumSource::SelfAffine, Some(model))
         };
         let modulus = self.effective_modulus()?;
-        let correction: Correction = self.choice(Param::Correction);
-        let gamma = match self.number(Param::Gamma) {
-            Some(g) if correction == Correction::Persson2001 => {
-                return Err(ParamError::invalid(
-                    Param::Gamma,
-                    g,
-                    Message::text("is a correction's: give ")
-                        .n(Param::Correction)
-                        .t(" yang_persson or wang_muser (persson has none)"),
-                )
-                .into())
-            }
-            Some(g) => roughcontact_core::check::by_rule(Param::Gamma, g)?,
-            None => default_gamma(correction),
-        };
+        let (correction, gamma) = self.persson_correction()?;
         let conductivity = match self.effective_conductivity() {
             Ok(k) => Some(k),
             Err(ParamError::Missing { param, .. })
@@ -191,6 +177,53 @@ impl CaseSpec {
             environment,
             notes,
         })
+    }
+
+    /// Persson's theory on the case's self-affine spectrum as the full model's local law,
+    /// with contact modulus `modulus` (Pa) and the case's `correction` and `gamma`.
+    pub fn persson_law(
+        &self,
+        modulus: f64,
+    ) -> Result<roughcontact_model::mechanics::persson::PerssonLaw, ParamError> {
+        let (model, _) = self.self_affine()?;
+        let unusable =
+            |e: roughcontact_model::surfaces::trace::TraceError| ParamError::Unreadable {
+                param: Name::Other("spectrum"),
+                text: String::new(),
+                why: e.to_string(),
+            };
+        let spectrum = model.sampled(SELF_AFFINE_PER_DECADE).map_err(unusable)?;
+        let (correction, gamma) = self.persson_correction()?;
+        let theory = roughcontact_model::mechanics::persson::PerssonTheory::new(
+            &spectrum,
+            modulus,
+            correction,
+            Some(gamma),
+        )
+        .map_err(unusable)?;
+        theory
+            .law(spectrum.height_rms(), spectrum.gradient_rms())
+            .map_err(unusable)
+    }
+
+    /// The case's form of the theory and its gamma (the form's default if not given;
+    /// refused with the uncorrected form).
+    fn persson_correction(&self) -> Result<(Correction, f64), ParamError> {
+        let correction: Correction = self.choice(Param::Correction);
+        let gamma = match self.number(Param::Gamma) {
+            Some(g) if correction == Correction::Persson2001 => {
+                return Err(ParamError::invalid(
+                    Param::Gamma,
+                    g,
+                    Message::text("is a correction's: give ")
+                        .n(Param::Correction)
+                        .t(" yang_persson or wang_muser (persson has none)"),
+                ))
+            }
+            Some(g) => roughcontact_core::check::by_rule(Param::Gamma, g)?,
+            None => default_gamma(correction),
+        };
+        Ok((correction, gamma))
     }
 
     /// The case's self-affine spectrum: the RMS height sigma of the sum surface (Eq. 1),

@@ -11,7 +11,8 @@ use crate::case::resolve::{FlatSurface, NominalPressure};
 use crate::case::spec::CaseSpec;
 use roughcontact_core::diagnostics::Diagnostic;
 use roughcontact_core::error::{ParamError, SolveError};
-use roughcontact_core::params::Param;
+use roughcontact_core::message::Message;
+use roughcontact_core::params::{Choice as _, Param};
 use roughcontact_core::{Metre, Newton};
 use roughcontact_model::heat::gas::Environment;
 use roughcontact_model::heat::thermal::{ConductanceLaw, Conductivity, MicroResistance};
@@ -198,6 +199,14 @@ impl CaseSpec {
 
     /// A flat-flat joint's mechanical inputs ([`FlatJointInputs`]).
     pub fn flat_joint_inputs(&self) -> Result<FlatJointInputs, SolveError> {
+        if let Some(command) = self.law().capabilities().flat_joint_command {
+            return Err(ParamError::conflict(
+                Message::text("a flat-flat joint under ")
+                    .set(Param::AsperityModel, self.asperity_model().name())
+                    .t(format!(" is the {command} command's (roughcontact {command}): its conductance against the pressure")),
+            )
+            .into());
+        }
         let pressure = self.nominal_pressure()?;
         let surface = self.flat_surface()?;
         let hardness = self.required_microhardness()?;

@@ -103,6 +103,10 @@ pub fn solve_flat(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
 }
 
 pub(super) fn solve_flat_unchecked(case: &CaseSpec) -> Result<ConformingReport, SolveError> {
+    if case.law().capabilities().flat_joint_command.is_some() {
+        // the law's flat joint is another command's: flat_joint_inputs says which
+        case.flat_joint_inputs()?;
+    }
     if !case.law().capabilities().has_flat_mechanics {
         return Err(SolveError::Param(roughcontact_core::ParamError::conflict(
             roughcontact_core::message::Message::text("the mechanics of a flat-flat joint are those of plastic microcontacts (CMY); for elastic asperities ")

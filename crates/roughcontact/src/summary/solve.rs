@@ -70,9 +70,16 @@ pub(super) fn full_table(s: &FullReport) -> Table {
             length(s.contact.hertz.contact_radius)
         ),
     );
-    if let Some(count) = s.microcontact_count {
-        t.row("real contact area", area(s.real_contact_area))
-            .row("microcontacts", significant(count, 4));
+    match s.microcontact_count {
+        Some(count) => {
+            t.row("real contact area", area(s.real_contact_area))
+                .row("microcontacts", significant(count, 4));
+        }
+        // a law of the area alone (Persson's): no spots to count
+        None if s.real_contact_area > 0.0 => {
+            t.row("real contact area", area(s.real_contact_area));
+        }
+        None => {}
     }
     if let Some(r) = &s.regimes {
         regime_rows(&mut t, r);

@@ -142,6 +142,13 @@ pub trait MicrocontactLaw: Sync + Send + std::fmt::Debug {
         None
     }
 
+    /// Whether the law's microcontacts are spots it counts (its [`MicrocontactState`]'s
+    /// density); `false` for a law of the area alone (Persson's theory), whose solution
+    /// then has no microcontact count.
+    fn counts_spots(&self) -> bool {
+        true
+    }
+
     /// A constant microhardness that stands for the law (Pa), for plastic laws: the value
     /// the correlations' `E'/H_mic` uses. `None` for laws without a hardness.
     fn representative_hardness(&self) -> Option<Pascal> {

@@ -259,7 +259,7 @@ impl Solver {
             approach: st.u * omega0,
             load: problem.load() * (1.0 + ev.load_error),
             real_contact_area: real_area,
-            microcontact_count: Some(count),
+            microcontact_count: law.is_none_or(|l| l.counts_spots()).then_some(count),
             regimes,
             max_pressure_ratio: p0,
             macrocontact_radius_ratio: a_l,
