@@ -454,12 +454,58 @@ fn a_height_maps_spectrum_is_reported_written_plotted_and_read_back_by_persson()
     b.extend(args);
     let from_map = common::json(&b);
     assert_eq!(from_file["rows"], from_map["rows"]);
-    // a trace has no spectrum yet: --psd is refused, saying why
-    let trace = dir.path().join("t.csv");
-    std::fs::write(&trace, sine_csv(4001, "x [mm],z [um]")).unwrap();
-    common::refused_with(
-        &["surface", trace.to_str().unwrap(), "--psd", p],
-        2,
-        "1-D spectrum",
+}
+
+#[test]
+fn a_traces_spectrum_is_the_isotropic_surfaces_and_persson_reads_it() {
+    // a self-affine profile: 2048 points of 0.5 um, sines of power-law amplitude
+    // (Hurst 0.8 above a 64 um roll-off) with phases from a fixed LCG
+    let (n, dx) = (2048usize, 0.5e-6);
+    let length = n as f64 * dx;
+    let mut state = 12345u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut z = vec![0.0; n];
+    for k in 1..n / 4 {
+        let q = 2.0 * std::f64::consts::PI * k as f64 / length;
+        let qr = 2.0 * std::f64::consts::PI / 64e-6;
+        let amp = if q < qr { 1.0 } else { (q / qr).powf(-1.3) };
+        let phase = 2.0 * std::f64::consts::PI * next();
+        for (i, v) in z.iter_mut().enumerate() {
+            *v += amp * (q * i as f64 * dx + phase).sin();
+        }
+    }
+    let mut s = String::from("x [um],z [um]\n");
+    for (i, v) in z.iter().enumerate() {
+        s.push_str(&format!("{},{}\n", i as f64 * 0.5, v * 0.05));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (trace, psd) = (dir.path().join("t.csv"), dir.path().join("psd.csv"));
+    std::fs::write(&trace, s).unwrap();
+    let (t, p) = (trace.to_str().unwrap(), psd.to_str().unwrap());
+    let v = common::json(&["surface", t, "--psd", p]);
+    // the 2-D spectrum's M_0 is the profile's variance (the inversion keeps it: the
+    // profile's spectrum is the 2-D one integrated across); within the window's and the
+    // bins' 10 % here
+    let (h, rq) = (
+        v["spectrum"]["height_rms"].as_f64().unwrap(),
+        v["roughness"].as_f64().unwrap(),
     );
+    assert!(common::rel(h, rq) < 0.1, "{h} {rq}");
+    assert!(v["spectrum"]["hurst_fit"]["hurst"].as_f64().is_some());
+    assert!(v["profile_psd"]["q"].as_array().unwrap().len() > 10);
+    let r = common::json(&[
+        "persson",
+        "--spectrum",
+        p,
+        "--modulus",
+        "100GPa",
+        "--pressure",
+        "10MPa",
+    ]);
+    assert!(r["rows"][0]["area_fraction"].as_f64().unwrap() > 0.0);
 }

@@ -155,7 +155,9 @@ pub(crate) fn _surface<'py>(
         }
     }
     let r = match (text, x, z) {
-        (Some(t), None, None) => py.detach(|| report::surface(&case, &t)).map_err(to_py)?,
+        (Some(t), None, None) => py
+            .detach(|| report::surface_trace_report(&case, &t))
+            .map_err(to_py)?,
         (None, Some(x), Some(z)) => {
             // the arrays are a trace in metres: a file's options would be ignored, so say so
             for p in [
@@ -183,7 +185,7 @@ pub(crate) fn _surface<'py>(
             let trace =
                 roughcontact::trace::Trace::new(x.as_slice()?.to_vec(), z.as_slice()?.to_vec())
                     .map_err(|e| PyValueError::new_err(e.to_string()))?;
-            py.detach(|| report::surface_of(&case, &trace))
+            py.detach(|| report::surface_trace_report_of(&case, &trace))
                 .map_err(to_py)?
         }
         _ => {

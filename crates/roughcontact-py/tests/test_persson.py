@@ -136,3 +136,19 @@ def test_the_sphere_under_persson_law_from_python():
     assert t.joint_resistance > t.micro_resistance > 0
     with pytest.raises(ValueError, match="hardness"):
         rc.solve(hardness="3GPa", **case)
+
+
+def test_a_traces_surface_report_has_the_isotropic_surfaces_spectrum():
+    rng = np.random.default_rng(7)
+    x = np.arange(1024) * 0.5e-6
+    # a random walk, high-passed by the line form: a rough profile (H 0.5)
+    z = np.cumsum(rng.normal(0, 2e-8, x.size))
+    s = rc.surface(x=x, z=z)
+    assert len(s.psd.q) == s.spectrum.samples <= len(s.profile_psd.q)
+    assert all(c > 0 for c in s.psd.c)
+    assert s.spectrum.hurst_fit is not None
+    r = rc.persson(pressures=PRESSURES[:4], q=np.array(s.psd.q), c=np.array(s.psd.c), modulus="100GPa")
+    assert all(0 < row["area_fraction"] < 1 for row in r.rows)
+    # past full contact the stiffness is infinite: refused, naming the pressure
+    with pytest.raises(ValueError, match="full contact"):
+        rc.persson(pressures=[1e12], q=np.array(s.psd.q), c=np.array(s.psd.c), modulus="100GPa")

@@ -16,6 +16,12 @@
 //! A/A0 and u/h_rms, Yang and Persson's k_s K / E*, Mikic's elastic correlation on the
 //! realisation's sigma and m (the Greenwood-Williamson family's route); the means over the
 //! seeds (`scripts/persson_figure.py` draws docs/figures/persson-routes.svg from it).
+//!
+//! With `converge` first (`-- converge [SEEDS]`): the grid's convergence, one surface
+//! family (Hurst 0.8, q_s/q_r 16) on the same 256 um window at 256^2 pixels (the short
+//! cutoff at 4 pixels) and 512^2 (8 pixels): the boundary elements' A/A0, u/h_rms and
+//! K h_rms / E* at p/E* 1e-4, 1e-3, 1e-2 on each, and Yang and Persson's on each
+//! realisation's periodogram.
 
 use rayon::prelude::*;
 use roughcontact_model::bem::elastic::HalfSpace;
@@ -56,6 +62,10 @@ fn main() {
         .skip(1)
         .filter_map(|a| a.parse().ok())
         .collect();
+    if std::env::args().nth(1).as_deref() == Some("converge") {
+        converge(args.first().copied().unwrap_or(8) as u64);
+        return;
+    }
     if curve_mode {
         curve(
             args.first().copied().unwrap_or(512),
@@ -286,5 +296,76 @@ fn curve(n: usize, seeds: u64) {
             mean(&|r| r.1[0][i].separation) / h_rms,
             mean(&|r| mikic_elastic_conductance(K_S, r.2, r.3, 1.1 * level * E, E)),
         );
+    }
+}
+
+/// The `converge` mode: the same physical surfaces on two grids.
+fn converge(seeds: u64) {
+    let window = 256e-6;
+    let (hurst, magnification) = (0.8, 16.0);
+    println!("| pixels | cutoff (pixels) | p/E* | BEM A/A0 | BEM u/h_rms | BEM K h_rms/E* | Yang-Persson A/A0 | u/h_rms | K h_rms/E* |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for (n, cutoff_px) in [(256usize, 4.0), (512, 8.0)] {
+        let d = window / n as f64;
+        let qs = 2.0 * PI / (cutoff_px * d);
+        let qr = qs / magnification;
+        let fft = Fft2::new(n);
+        let hs = HalfSpace::periodic(n, d, E);
+        let model = SelfAffine {
+            hurst,
+            long_cutoff: 2.0 * PI / window,
+            rolloff: qr,
+            short_cutoff: qs,
+            level: Level::GradientRms(0.1),
+        };
+        let spec = SpectrumSpec {
+            roughness: model.moment(0).sqrt(),
+            slope: 0.1 / 2f64.sqrt(),
+            hurst,
+            rolloff: Some(2.0 * PI / qr),
+        };
+        let q = Wavenumbers {
+            rolloff: qr,
+            cutoff: qs,
+        };
+        let pressures: Vec<f64> = LEVELS.iter().flat_map(|l| [l * E, 1.2 * l * E]).collect();
+        type One = (
+            Vec<roughcontact_model::bem::flat::FlatPoint>,
+            Vec<roughcontact_model::mechanics::persson::PerssonPoint>,
+            f64,
+        );
+        let runs: Vec<One> = (0..seeds)
+            .into_par_iter()
+            .map(|seed| {
+                let surface = generate(&spec, q, n, d, &fft, 3000 + seed);
+                let bem: Vec<_> = flat_contact_masks(&hs, &surface.heights, &pressures)
+                    .unwrap()
+                    .into_iter()
+                    .map(|(p, _)| p)
+                    .collect();
+                let map = HeightMap::new(n, n, surface.heights.clone(), d).unwrap();
+                let psd = Spectrum::from_map(&map, Window::None).unwrap();
+                let theory = PerssonTheory::new(&psd, E, Correction::YangPersson2008, None)
+                    .unwrap()
+                    .curve(&pressures)
+                    .unwrap();
+                (bem, theory, psd.height_rms())
+            })
+            .collect();
+        let s = seeds as f64;
+        for (li, level) in LEVELS.iter().enumerate() {
+            let (i, j) = (2 * li, 2 * li + 1);
+            let mean = |f: &dyn Fn(&One) -> f64| runs.iter().map(f).sum::<f64>() / s;
+            let h = mean(&|r| r.2);
+            println!(
+                "| {n}^2 | {cutoff_px} | {level:.0e} | {:.4} | {:.3} | {:.4e} | {:.4} | {:.3} | {:.4e} |",
+                mean(&|r| r.0[i].area_fraction),
+                mean(&|r| r.0[i].mean_gap) / h,
+                mean(&|r| (r.0[j].pressure - r.0[i].pressure) / (r.0[i].mean_gap - r.0[j].mean_gap)) * h / E,
+                mean(&|r| r.1[i].area_fraction),
+                mean(&|r| r.1[i].separation) / h,
+                mean(&|r| (r.1[j].pressure - r.1[i].pressure) / (r.1[i].separation - r.1[j].separation)) * h / E,
+            );
+        }
     }
 }

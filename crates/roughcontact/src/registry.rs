@@ -24,7 +24,7 @@ use crate::schema::{json_schema, Versioned};
 use crate::study::{calibrate, held_out, validation, DeterministicReport, UncertaintyReport};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Body, Command, FrontEnd, Key, Param};
-use roughcontact_model::{data::materials, studies::fit, studies::sweep, surfaces::trace};
+use roughcontact_model::{data::materials, studies::fit, studies::sweep};
 
 /// One JSON output of a command: a result type and its schemas.
 #[derive(Debug, Clone, Copy)]
@@ -257,10 +257,10 @@ pub static COMMANDS: &[Entry] = &[
         },
         case: Some(Command::Surface),
         outputs: &[
-            output::<trace::SurfaceReport>(
+            output::<crate::case::SurfaceTraceReport>(
                 "surface",
                 ("surface", false, "a profile"),
-                "SurfaceReport",
+                "SurfaceTraceReport",
             ),
             output::<crate::case::SurfaceMapReport>(
                 "surface-map",

@@ -280,3 +280,12 @@ fn the_persson_law_solves_the_rough_sphere_and_tends_to_hertz() {
 fn common_rel(a: f64, b: f64) -> f64 {
     (a / b - 1.0).abs()
 }
+
+#[test]
+fn a_pressure_past_full_contact_is_refused_naming_it() {
+    // Table 1's spectrum on E' 112.1 GPa: full contact near E* h'_rms = 17 GPa
+    let e = report::persson(&case(""), Some(&[1e6, 1e12]), &[], None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("pressure") && e.contains("full contact"), "{e}");
+}

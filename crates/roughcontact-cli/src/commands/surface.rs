@@ -65,12 +65,13 @@ pub struct SurfaceArgs {
     trace: PathBuf,
     #[command(flatten)]
     flags: SurfaceFlags,
-    /// With a height map: write its spectrum (the radially averaged periodogram, q in
-    /// rad/m and C in m^4, Persson's convention) as CSV, what `persson --spectrum` reads.
+    /// Write the surface's spectrum (a height map's radially averaged periodogram, or a
+    /// trace's by Abel's inversion of its own; q in rad/m, C in m^4, Persson's
+    /// convention) as CSV, what `persson --spectrum` reads.
     #[arg(long, value_name = "FILE.csv")]
     psd: Option<PathBuf>,
-    /// With a height map: plot its spectrum, log-log, with the fitted power law (.svg,
-    /// .png, or .csv for the data).
+    /// Plot the surface's spectrum, log-log, with the fitted power law (.svg, .png, or .csv
+    /// for the data).
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
     #[command(flatten)]
@@ -93,29 +94,45 @@ pub fn run(args: &SurfaceArgs) -> Result<(), CliError> {
     // a pixel size: the file is a height map
     if case.contains(roughcontact::Param::Pixel) {
         let r = report::surface_map_report(&case, &text).map_err(fail)?;
-        if let Some(path) = &args.psd {
-            let mut csv = String::from("q [rad/m],C [m^4]\n");
-            for (q, c) in r.psd.q.iter().zip(&r.psd.c) {
-                csv.push_str(&format!("{q:e},{c:e}\n"));
-            }
-            output::file::write_whole(path, csv.as_bytes())?;
-        }
-        if let Some(path) = &args.plot {
-            let c = crate::figures::spectrum_chart(&r);
-            match path.extension().and_then(|e| e.to_str()) {
-                Some("csv") => crate::figures::chart::write_csv(&c, path)?,
-                _ => crate::figures::chart::render(&c, path)?,
-            }
-        }
+        let title = format!(
+            "Spectrum of a {} x {} height map (h_rms {:.4} um)",
+            r.map.rows,
+            r.map.columns,
+            r.spectrum.height_rms * 1e6
+        );
+        spectrum_files(args, &r.psd, &r.spectrum, &title)?;
         return output::emit(&r, args.format.format);
     }
-    if args.psd.is_some() || args.plot.is_some() {
-        return Err(CliError::Input(
-            "--psd and --plot: a height map's spectrum (give --pixel); a trace's 1-D spectrum \
-             is not the surface's 2-D one, and its conversion is not built yet"
-                .into(),
-        ));
-    }
-    let r = report::surface(&case, &text).map_err(fail)?;
+    let r = report::surface_trace_report(&case, &text).map_err(fail)?;
+    let title = format!(
+        "The surface's spectrum from a trace of {} points (Abel's inversion; h_rms {:.4} um)",
+        r.trace.points,
+        r.spectrum.height_rms * 1e6
+    );
+    spectrum_files(args, &r.psd, &r.spectrum, &title)?;
     output::emit(&r, args.format.format)
+}
+
+/// `--psd` (the 2-D spectrum as CSV, what `persson --spectrum` reads) and `--plot`.
+fn spectrum_files(
+    args: &SurfaceArgs,
+    psd: &roughcontact::spectrum::Spectrum,
+    statistics: &roughcontact::spectrum::SpectrumStatistics,
+    title: &str,
+) -> Result<(), CliError> {
+    if let Some(path) = &args.psd {
+        let mut csv = String::from("q [rad/m],C [m^4]\n");
+        for (q, c) in psd.q.iter().zip(&psd.c) {
+            csv.push_str(&format!("{q:e},{c:e}\n"));
+        }
+        output::file::write_whole(path, csv.as_bytes())?;
+    }
+    if let Some(path) = &args.plot {
+        let c = crate::figures::spectrum_chart(psd, statistics, title);
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("csv") => crate::figures::chart::write_csv(&c, path)?,
+            _ => crate::figures::chart::render(&c, path)?,
+        }
+    }
+    Ok(())
 }

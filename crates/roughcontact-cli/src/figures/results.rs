@@ -243,28 +243,32 @@ pub fn persson_chart(r: &roughcontact::report::PerssonReport) -> Option<Chart> {
     })
 }
 
-/// `surface MAP --plot`: the map's spectrum C(q) against q, log-log, with the power law
+/// `surface --plot`: a surface's spectrum C(q) against q, log-log, with the power law
 /// fitted to it (over the fit's range).
-pub fn spectrum_chart(r: &roughcontact::report::SurfaceMapReport) -> Chart {
-    let keep: Vec<usize> = (0..r.psd.q.len()).filter(|&i| r.psd.c[i] > 0.0).collect();
+pub fn spectrum_chart(
+    psd: &roughcontact::spectrum::Spectrum,
+    statistics: &roughcontact::spectrum::SpectrumStatistics,
+    title: &str,
+) -> Chart {
+    let keep: Vec<usize> = (0..psd.q.len()).filter(|&i| psd.c[i] > 0.0).collect();
     let mut series = vec![Series::new(
-        "periodogram (Hann)",
-        keep.iter().map(|&i| r.psd.q[i]).collect(),
-        keep.iter().map(|&i| r.psd.c[i]).collect(),
+        "C(q)",
+        keep.iter().map(|&i| psd.q[i]).collect(),
+        keep.iter().map(|&i| psd.c[i]).collect(),
         Kind::Line,
         0,
     )];
-    if let Some(f) = &r.spectrum.hurst_fit {
-        // the fitted line through the fit's geometric-mean wavenumber
+    if let Some(f) = &statistics.hurst_fit {
+        // the fitted line through the fit's samples' means (the least-squares line)
         let in_fit: Vec<usize> = keep
             .iter()
             .copied()
-            .filter(|&i| r.psd.q[i] >= f.range[0] && r.psd.q[i] <= f.range[1])
+            .filter(|&i| psd.q[i] >= f.range[0] && psd.q[i] <= f.range[1])
             .collect();
         if !in_fit.is_empty() {
             let n = in_fit.len() as f64;
-            let lq = in_fit.iter().map(|&i| r.psd.q[i].ln()).sum::<f64>() / n;
-            let lc = in_fit.iter().map(|&i| r.psd.c[i].ln()).sum::<f64>() / n;
+            let lq = in_fit.iter().map(|&i| psd.q[i].ln()).sum::<f64>() / n;
+            let lc = in_fit.iter().map(|&i| psd.c[i].ln()).sum::<f64>() / n;
             let line = |q: f64| (lc + f.slope * (q.ln() - lq)).exp();
             series.push(Series::new(
                 format!("fit: H = {:.3}", f.hurst),
@@ -276,12 +280,7 @@ pub fn spectrum_chart(r: &roughcontact::report::SurfaceMapReport) -> Chart {
         }
     }
     Chart {
-        title: format!(
-            "Spectrum of a {} x {} height map (h_rms {:.4} um)",
-            r.map.rows,
-            r.map.columns,
-            r.spectrum.height_rms * 1e6
-        ),
+        title: title.to_string(),
         x_label: "wavenumber q (rad/m)".into(),
         y_label: "C(q) (m^4)".into(),
         x_log: true,

@@ -199,8 +199,11 @@ impl PerssonTheory {
                         let (s0, ds0) = (self.s(area), self.s_prime(area) * darea);
                         let (mut sm, mut dsm) = (s0, ds0);
                         if let Some((s1, ds1, dvc1)) = before {
-                            let r = 0.5 * dvc / dvc1;
-                            sm = (s0 + (s0 - s1) * r).max(0.0);
+                            // at most one interval before's change: a measured spectrum's
+                            // increments jump (a tiny one before a large one would fling
+                            // the extrapolation); a smooth one's ratio is near 1/2
+                            let r = (0.5 * dvc / dvc1).min(1.0);
+                            sm = (s0 + (s0 - s1) * r).clamp(0.0, 1.0);
                             dsm = ds0 + (ds0 - ds1) * r;
                         }
                         before = Some((s0, ds0, dvc));

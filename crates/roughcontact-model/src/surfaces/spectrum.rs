@@ -126,7 +126,42 @@ pub struct SpectrumStatistics {
     pub hurst_fit: Option<HurstFit>,
 }
 
+/// A profile's spectrum and the isotropic surface's it implies
+/// ([`Spectrum::from_profile`]).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct ProfileSpectrum {
+    /// The profile's 1-D spectrum's wavenumbers (the bins' geometric means), rad/m.
+    #[schemars(extend("x-unit" = "rad/m"))]
+    pub q: Vec<f64>,
+    /// The profile's 1-D spectrum `C_1D(q)` (m^3, two-sided: `h_rms^2 = 2 \int C_1D dq`),
+    /// the periodogram averaged over each bin.
+    #[schemars(extend("x-unit" = "m^3"))]
+    pub c: Vec<f64>,
+    /// The isotropic surface's 2-D spectrum at the same wavenumbers, by Abel's inversion
+    /// of `C_1D` (what Persson's theory takes), without the wavenumbers where it comes
+    /// out zero (the bins' scatter, floored).
+    pub surface: Spectrum,
+}
+
+/// A profile's own 1-D spectrum (the part of [`ProfileSpectrum`] a report echoes).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct ProfileSpectrum1d {
+    /// Wavenumbers (the bins' geometric means), rad/m.
+    #[schemars(extend("x-unit" = "rad/m"))]
+    pub q: Vec<f64>,
+    /// `C_1D(q)`, m^3 (two-sided: `h_rms^2 = 2 \int C_1D dq`).
+    #[schemars(extend("x-unit" = "m^3"))]
+    pub c: Vec<f64>,
+}
+
+/// Bins a decade of a profile's periodogram.
+pub const PROFILE_BINS_PER_DECADE: f64 = 20.0;
+
+/// The fewest points of a profile whose spectrum is taken.
+pub const MIN_PROFILE_POINTS: usize = 64;
+
 impl SelfAffine {
+    /// The plateau's multiple of `M_k`: `M_k / C0`.impl SelfAffine {
     /// The plateau's multiple of `M_k`: `M_k / C0`.impl SelfAffine {
     /// The plateau's multiple of `M_k`: `M_k / C0`.
     fn moment_per_plateau(&self, k: f64) -> f64 {
@@ -430,6 +465,53 @@ impl Spectrum {
         }
     }
 
+    /// The spectrum of a profile `z` (heights at spacing `dx`, m; its form already
+    /// removed, as [`crate::surfaces::trace::roughness_profile`] gives it) and the
+    /// isotropic surface's it implies.
+    ///
+    /// The periodogram under a Hann window (divided by the window's mean square, so the
+    /// power is kept), `C_1D(q_k) = (L / 2 pi) |Z_k / n|^2` at `q_k = 2 pi k / L`,
+    /// `k = 1 .. n/2`, averaged over [`PROFILE_BINS_PER_DECADE`] log-spaced bins a decade;
+    /// then the 2-D spectrum of the isotropic surface whose profiles have that spectrum,
+    /// by Abel's inversion of `C_1D(q) = \int C_2D(sqrt(q^2 + k_y^2)) dk_y`:
+    /// `C_2D(q) = -(1/pi) \int_q^inf C_1D'(k) / sqrt(k^2 - q^2) dk`
+    /// `= -(1/pi) \int_0^inf C_1D'(q cosh t) dt`, with `C_1D` a power law between the
+    /// bins and beyond the last one the power law fitted to the last decade of bins
+    /// (**decision**: a profile says nothing of the wavenumbers past its sampling, and the
+    /// surface's continue its trend rather than stop; stopping would add a spike
+    /// `C_1D(q_max) / (pi sqrt(q_max^2 - q^2))` at the end). For a power law
+    /// `C_1D = B q^-(1 + 2H)` this gives `C_2D = B q^-(2 + 2H) Gamma(1 + H) /
+    /// (sqrt(pi) Gamma(H + 1/2))` (tested).
+    ///
+    /// Refused, naming the fault: fewer than [`MIN_PROFILE_POINTS`] heights, a spacing not
+    /// positive, a value not finite, a profile without roughness.
+    pub fn from_profile(z: &[f64], dx: f64) -> Result<ProfileSpectrum, TraceError> {
+        let n = z.len();
+        if n < MIN_PROFILE_POINTS {
+            return fail(format!(
+                "a trace of {n} points is too short for a spectrum: at least {MIN_PROFILE_POINTS}"
+            ));
+        }
+        if !(dx.is_finite() && dx > 0.0) {
+            return fail(format!("the trace's spacing must be positive, got {dx} m"));
+        }
+        if let Some(i) = z.iter().position(|v| !v.is_finite()) {
+            return fail(format!("the trace's height {} is {}", i + 1, z[i]));
+        }
+        let (q, c) = binned_periodogram(z, dx)?;
+        // where the inversion comes out zero (the bins' scatter, floored) the surface's
+        // spectrum has no sample: a zero inside a spectrum's range is no power law
+        let c2 = abel_inversion(&q, &c);
+        let (sq, sc): (Vec<f64>, Vec<f64>) = q
+            .iter()
+            .zip(&c2)
+            .filter(|(_, c)| **c > 0.0)
+            .map(|(q, c)| (*q, *c))
+            .unzip();
+        let surface = Spectrum::new(sq, sc)?;
+        Ok(ProfileSpectrum { q, c, surface })
+    }
+
     /// The sum surface's spectrum of two independent rough surfaces: `C_1 + C_2` on the
     /// union of their wavenumbers (each zero outside its own range).
     pub fn sum(a: &Spectrum, b: &Spectrum) -> Result<Spectrum, TraceError> {
@@ -540,6 +622,130 @@ impl Spectrum {
             residual_rms,
         })
     }
+}
+
+/// A profile's Hann-windowed periodogram averaged over bins of equal width in `ln q`
+/// ([`Spectrum::from_profile`]): the bins' wavenumbers and `C_1D` (zero bins left out).
+fn binned_periodogram(z: &[f64], dx: f64) -> Result<(Vec<f64>, Vec<f64>), TraceError> {
+    let n = z.len();
+    let mean = z.iter().sum::<f64>() / n as f64;
+    let w: Vec<f64> = (0..n)
+        .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / n as f64).cos())
+        .collect();
+    let mean_square = w.iter().map(|v| v * v).sum::<f64>() / n as f64;
+    let mut buffer: Vec<Complex64> = z
+        .iter()
+        .zip(&w)
+        .map(|(v, w)| Complex64::new((v - mean) * w, 0.0))
+        .collect();
+    rustfft::FftPlanner::new()
+        .plan_fft_forward(n)
+        .process(&mut buffer);
+    let length = n as f64 * dx;
+    let norm = length / (2.0 * PI) / (n as f64 * n as f64) / mean_square;
+    let dq = 2.0 * PI / length;
+    // bins of equal width in ln k
+    let mut q = Vec::new();
+    let mut c = Vec::new();
+    let (mut k, top) = (1usize, n / 2);
+    while k <= top {
+        let end = ((k as f64 * 10f64.powf(1.0 / PROFILE_BINS_PER_DECADE)).ceil() as usize)
+            .max(k + 1)
+            .min(top + 1);
+        let power: f64 = (k..end).map(|j| buffer[j].norm_sqr()).sum::<f64>() * norm;
+        let count = (end - k) as f64;
+        let lnq: f64 = (k..end).map(|j| (j as f64 * dq).ln()).sum::<f64>() / count;
+        q.push(lnq.exp());
+        c.push(power / count);
+        k = end;
+    }
+    if c.iter().all(|v| *v <= 0.0) {
+        return fail("the trace is flat: no roughness, no spectrum".into());
+    }
+    // zero bins (an exactly periodic sine's neighbours) are left out: a power law
+    // needs positive values
+    let keep: Vec<usize> = (0..q.len()).filter(|&i| c[i] > 0.0).collect();
+    let (q, c): (Vec<f64>, Vec<f64>) = keep.iter().map(|&i| (q[i], c[i])).unzip();
+    if q.len() < 3 {
+        return fail(format!(
+            "the trace's spectrum has {} positive bins: at least 3 are needed",
+            q.len()
+        ));
+    }
+    Ok((q, c))
+}
+
+/// The power law `C = c_i (q / q_i)^s` through samples `i` and `i + 1`: its exponent.
+fn exponent(q: &[f64], c: &[f64], i: usize) -> f64 {
+    (c[i + 1] / c[i]).ln() / (q[i + 1] / q[i]).ln()
+}
+
+/// The 2-D spectrum at each `q` of the isotropic surface whose profiles have the 1-D
+/// spectrum `c1` at `q` (a power law between samples, its log-log slope the five
+/// neighbouring samples' least squares, the last decade's fitted power law beyond): `C_2D(q) = -(1/pi) \int_0^inf C_1D'(q cosh t) dt`, the trapezoidal rule in `t`
+/// (steps of 1/400) out to `k = 1e4 q_max` (the tail's integrand there is below 1e-8 of
+/// its start for any exponent below 0; for a flatter tail the rest is left out).
+fn abel_inversion(q: &[f64], c1: &[f64]) -> Vec<f64> {
+    let m = q.len();
+    let last = q[m - 1];
+    // the tail: least squares of ln C on ln q over the last decade (at least 3 samples)
+    let from = q.partition_point(|v| *v < last / 10.0).min(m - 3);
+    let (xs, ys): (Vec<f64>, Vec<f64>) = (from..m).map(|i| (q[i].ln(), c1[i].ln())).unzip();
+    let (mx, my) = (
+        xs.iter().sum::<f64>() / xs.len() as f64,
+        ys.iter().sum::<f64>() / ys.len() as f64,
+    );
+    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx).powi(2)).sum();
+    let tail = if sxx > 0.0 { sxy / sxx } else { -3.0 };
+    let tail_at = (my + tail * (last.ln() - mx)).exp();
+    // the local log-log slope at each sample, least squares over five neighbouring
+    // samples (a periodogram's bins scatter: their pairwise exponents would carry the
+    // scatter into the derivative the inversion takes); linear in ln q between samples
+    let local: Vec<f64> = (0..m)
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(1), (i + 2).min(m));
+            let (a, b) = if b - a < 3 {
+                (b.saturating_sub(3), b)
+            } else {
+                (a, b)
+            };
+            let pts: Vec<(f64, f64)> = (a..b).map(|j| (q[j].ln(), c1[j].ln())).collect();
+            let n = pts.len() as f64;
+            let (mx, my) = (
+                pts.iter().map(|p| p.0).sum::<f64>() / n,
+                pts.iter().map(|p| p.1).sum::<f64>() / n,
+            );
+            let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+            let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+            sxy / sxx
+        })
+        .collect();
+    // dC/dk at k
+    let slope = |k: f64| -> f64 {
+        if k >= last {
+            return tail * tail_at * (k / last).powf(tail) / k;
+        }
+        let i = q.partition_point(|v| *v <= k).clamp(1, m - 1) - 1;
+        let s = exponent(q, c1, i);
+        let f = (k / q[i]).ln() / (q[i + 1] / q[i]).ln();
+        let local_slope = local[i] + f * (local[i + 1] - local[i]);
+        local_slope * c1[i] * (k / q[i]).powf(s) / k
+    };
+    let dt = 1.0 / 400.0;
+    q.iter()
+        .map(|&qq| {
+            let t_end = (1e4 * last / qq).acosh();
+            let steps = (t_end / dt).ceil() as usize;
+            let h = t_end / steps as f64;
+            let mut sum = 0.5 * (slope(qq) + slope(qq * t_end.cosh()));
+            for j in 1..steps {
+                sum += slope(qq * (j as f64 * h).cosh());
+            }
+            // a negative value (noise where C_1D rises) is floored at zero
+            (-sum * h / PI).max(0.0)
+        })
+        .collect()
 }
 
 #[cfg(test)]

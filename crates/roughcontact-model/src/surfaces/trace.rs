@@ -583,14 +583,16 @@ fn rms_error_and_correlation(v: &[f64]) -> (f64, f64) {
 /// Lags of the autocorrelation summed directly before the rest come from one FFT.
 const DIRECT_LAGS: usize = 64;
 
-/// The parameters of `trace` after removing `form` (polynomial `degree`) and, with a
-/// cutoff, the Gaussian filter's waviness.
-pub fn analyse(
+/// The roughness profile of `trace`: its heights after removing `form` (polynomial
+/// `degree`) and, with a cutoff, the Gaussian filter's waviness (its ends trimmed), the
+/// mean removed; what [`analyse`] takes its parameters of and the spectrum of a trace is
+/// of.
+pub fn roughness_profile(
     trace: &Trace,
     form: Form,
     degree: usize,
     cutoff: Option<f64>,
-) -> Result<SurfaceReport, TraceError> {
+) -> Result<Vec<f64>, TraceError> {
     let dx = trace.spacing();
     let length = trace.x[trace.x.len() - 1] - trace.x[0];
     let mut z = remove_form(trace, form, degree)?;
@@ -636,6 +638,20 @@ pub fn analyse(
     for v in z.iter_mut() {
         *v -= mean;
     }
+    Ok(z)
+}
+
+/// The parameters of `trace` after removing `form` (polynomial `degree`) and, with a
+/// cutoff, the Gaussian filter's waviness.
+pub fn analyse(
+    trace: &Trace,
+    form: Form,
+    degree: usize,
+    cutoff: Option<f64>,
+) -> Result<SurfaceReport, TraceError> {
+    let dx = trace.spacing();
+    let z = roughness_profile(trace, form, degree, cutoff)?;
+    let n = z.len();
     let moment = |p: i32| z.iter().map(|v| v.powi(p)).sum::<f64>() / n as f64;
     let rq = moment(2).sqrt();
     let scale = trace.z.iter().map(|v| v.abs()).fold(0.0, f64::max);

@@ -1226,6 +1226,12 @@ class Profile(Result):
     real_area_ratio: FloatArray
     """Real over apparent area A_r/A_a(r) (Eq. 9). [-]"""
 
+class ProfileSpectrum1d(Result):
+    q: FloatArray
+    """Wavenumbers (the bins' geometric means), rad/m. [rad/m]"""
+    c: FloatArray
+    """`C_1D(q)`, m^3 (two-sided: `h_rms^2 = 2 \int C_1D dq`). [m^3]"""
+
 class Quantiles(Result):
     p05: float
     """5 %."""
@@ -1471,6 +1477,64 @@ class SurfaceReport(Result):
     """Where the answer is outside a model's range (messages)."""
     diagnostics: list[DiagnosticRecord]
     """Every note and warning with its code."""
+
+class SurfaceTraceReport(Result):
+    command: str
+    """"surface"."""
+    roughness: float
+    """RMS roughness Rq (sigma of Eq. 1), m. [m]"""
+    roughness_standard_error: float
+    """Standard error of Rq from the trace's length and autocorrelation, m. [m]"""
+    slope: float
+    """RMS profile slope Delta q (m of Eq. 1). [-]"""
+    slope_standard_error: float
+    """Standard error of Delta q. [-]"""
+    ra: float
+    """Arithmetic mean roughness Ra, m. [m]"""
+    skewness: float
+    """Skewness Rsk (0 for Gaussian heights). [-]"""
+    kurtosis: float
+    """Kurtosis Rku (3 for Gaussian heights). [-]"""
+    sampling_interval: float
+    """Sampling interval, m. [m]"""
+    points: int
+    """Points of the trace."""
+    evaluated_points: int
+    """Points evaluated (after the filter's ends are trimmed)."""
+    evaluation_length: float
+    """Length evaluated, m. [m]"""
+    correlation_length: Optional[float]
+    """Correlation length of the heights (where the autocorrelation falls to 1/e), m; null when it does not fall that far within a quarter of the trace (waviness left in). [m]"""
+    form: Literal["line", "circle", "polynomial"]
+    """The form removed."""
+    form_degree: Optional[int]
+    """Degree of the polynomial form (null for a line or a circle)."""
+    cutoff: Optional[float]
+    """Waviness cutoff lambda_c of the Gaussian filter, m (null: not filtered). [m]"""
+    curvature: float
+    """RMS profile curvature (the square root of the fourth spectral moment `m4`), 1/m. [1/m]"""
+    bandwidth: float
+    """Nayak's bandwidth `alpha = m0 m4 / m2^2` (`m0 = Rq^2`, `m2 = Delta q^2`). [-]"""
+    summit_density: float
+    """Summit density of an isotropic Gaussian surface with these profile moments, `eta = m4 / (6 pi sqrt(3) m2)` (Nayak 1971; McCool 1986), 1/m^2. [1/m^2]"""
+    summit_radius: float
+    """Mean summit radius `beta = 0.375 sqrt(pi / m4)` (McCool 1986), m. [m]"""
+    summit_roughness: Optional[float]
+    """Standard deviation of the summit heights `sigma sqrt(1 - 0.8968 / alpha)` (McCool 1986), m; null for a bandwidth below 0.8968 (the formula has no value there). [m]"""
+    lambert_slope: float
+    """Lambert's correlation (Eq. 20) at this Rq, for comparison only. [-]"""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+    spectrum: SpectrumStatistics
+    """The isotropic surface's spectrum from the profile's (Abel's inversion): its statistics, the Hurst exponent fitted between twice its first wavenumber and half its last."""
+    psd: Spectrum
+    """That 2-D spectrum: C(q) in Persson's convention (m^4), what `persson --spectrum` reads."""
+    profile_psd: ProfileSpectrum1d
+    """The profile's own 1-D spectrum (binned periodogram, Hann window), m^3."""
 
 class SweepRow(Result):
     case: int

@@ -224,6 +224,75 @@ pub fn surface_map(
     Ok(report)
 }
 
+/// `surface` of a trace: its parameters ([`surface`]) and its spectrum.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
+pub struct SurfaceTraceReport {
+    /// The trace's parameters.
+    #[serde(flatten)]
+    pub trace: roughcontact_model::surfaces::trace::SurfaceReport,
+    /// The isotropic surface's spectrum from the profile's (Abel's inversion): its
+    /// statistics, the Hurst exponent fitted between twice its first wavenumber and half
+    /// its last.
+    pub spectrum: roughcontact_model::surfaces::spectrum::SpectrumStatistics,
+    /// That 2-D spectrum: C(q) in Persson's convention (m^4), what `persson --spectrum`
+    /// reads.
+    pub psd: roughcontact_model::surfaces::spectrum::Spectrum,
+    /// The profile's own 1-D spectrum (binned periodogram, Hann window), m^3.
+    pub profile_psd: roughcontact_model::surfaces::spectrum::ProfileSpectrum1d,
+}
+
+/// The `surface` command on a trace read from `text`: [`surface`]'s parameters and the
+/// spectrum of its roughness profile (the form removed and the waviness filtered as for
+/// the parameters).
+pub fn surface_trace_report(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<
+    SurfaceTraceReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
+> {
+    let positive = |p: Param| {
+        case.number(p)
+            .map(|v| roughcontact_core::check::positive(p, v))
+            .transpose()
+            .map_err(Ok)
+    };
+    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
+    let trace =
+        roughcontact_model::surfaces::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
+    surface_trace_report_of(case, &trace)
+}
+
+/// [`surface_trace_report`] on a trace already read (positions and heights in m).
+pub fn surface_trace_report_of(
+    case: &CaseSpec,
+    trace: &roughcontact_model::surfaces::trace::Trace,
+) -> Result<
+    SurfaceTraceReport,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
+> {
+    let report = surface_of(case, trace)?;
+    let cutoff = case.number(Param::Cutoff);
+    let form: roughcontact_model::surfaces::trace::Form = case.choice(Param::Form);
+    let degree = case
+        .count(Param::FormDegree)
+        .unwrap_or(Param::FormDegree.table_default() as u64) as usize;
+    let z = roughcontact_model::surfaces::trace::roughness_profile(trace, form, degree, cutoff)
+        .map_err(Err)?;
+    let spectrum =
+        roughcontact_model::surfaces::spectrum::Spectrum::from_profile(&z, trace.spacing())
+            .map_err(Err)?;
+    Ok(SurfaceTraceReport {
+        trace: report,
+        spectrum: spectrum.surface.statistics(true),
+        psd: spectrum.surface,
+        profile_psd: roughcontact_model::surfaces::spectrum::ProfileSpectrum1d {
+            q: spectrum.q,
+            c: spectrum.c,
+        },
+    })
+}
+
 /// `surface` of a height map: its parameters ([`surface_map`]) and its spectrum.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct SurfaceMapReport {

@@ -40,7 +40,10 @@ mod spec;
 pub mod thermal;
 pub mod uncertainty;
 
-pub use measured::{surface, surface_map, surface_map_report, surface_of, SurfaceMapReport};
+pub use measured::{
+    surface, surface_map, surface_map_report, surface_of, surface_trace_report,
+    surface_trace_report_of, SurfaceMapReport, SurfaceTraceReport,
+};
 pub use origins::{LibraryValue, LibraryValues, MeasuredSurface, ReadResult};
 
 pub use gas::GasInputs;

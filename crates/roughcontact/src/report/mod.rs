@@ -39,4 +39,7 @@ pub use types::*;
 
 pub use roughcontact_core::choices::Model;
 
-pub use crate::case::{surface, surface_map, surface_map_report, surface_of, SurfaceMapReport};
+pub use crate::case::{
+    surface, surface_map, surface_map_report, surface_of, surface_trace_report,
+    surface_trace_report_of, SurfaceMapReport, SurfaceTraceReport,
+};

@@ -188,6 +188,26 @@ pub fn persson(
             text: String::new(),
             why: e.to_string(),
         })?;
+    // past full contact (A/A0 = 1 to double precision) dU/dp is 0 and the stiffness
+    // infinite; short of it, a dU/dp that does not grow is the spectrum's (zero samples
+    // inside its range): say which, naming the pressure
+    if let Some(p) = points.iter().find(|p| !p.stiffness.is_finite()) {
+        let why = if p.area_fraction > 0.999 {
+            format!(
+                "is past full contact on this spectrum (A/A0 = 1 to double precision, the \
+                 theory's stiffness infinite): full contact comes at about E* h'_rms = {:.3e} Pa",
+                inputs.modulus * inputs.spectrum.gradient_rms()
+            )
+        } else {
+            format!(
+                "gives no stiffness on this spectrum (the elastic energy does not grow with \
+                 the pressure there, at A/A0 = {:.3e}): a spectrum with zero samples inside \
+                 its range does this; give C > 0 wherever the surface has roughness",
+                p.area_fraction
+            )
+        };
+        return Err(ParamError::invalid(Param::Pressure, p.pressure, why).into());
+    }
     let spectrum = summary(&inputs);
     let gas = inputs.environment.as_ref().and_then(|e| e.gas.clone());
     let radiation = inputs

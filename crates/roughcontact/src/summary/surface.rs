@@ -120,6 +120,22 @@ impl Summarise for roughcontact_model::surfaces::heightmap::MapReport {
     }
 }
 
+impl Summarise for crate::case::SurfaceTraceReport {
+    fn summary(&self) -> Summary {
+        let mut sections = self.trace.summary().sections;
+        let mut t = Table::new(
+            "The isotropic surface's spectrum from the profile's (Hann window, Abel's inversion)",
+        );
+        spectrum_rows(&mut t, &self.spectrum);
+        sections.push(Section::text("\n"));
+        sections.push(t.into());
+        Summary::of(sections)
+    }
+    fn diagnostics(&self) -> Vec<&Diagnostics> {
+        vec![&self.trace.diagnostics]
+    }
+}
+
 impl Summarise for crate::case::SurfaceMapReport {
     fn summary(&self) -> Summary {
         let mut sections = self.map.summary().sections;

@@ -295,3 +295,96 @@ fn the_law_inverts_the_theorys_separation_and_scales_with_the_heights() {
     }
     assert!(law.at_roughness(0.0).is_err());
 }
+
+#[test]
+fn a_jagged_measured_spectrum_keeps_a_finite_positive_stiffness() {
+    // the inverted spectrum of a random-walk profile (1024 points of 0.5 um, steps of
+    // 20 nm RMS; `surface` of numpy's default_rng(7)), whose increments jump from sample
+    // to sample: before the corrections' extrapolated S was limited, Yang and Persson's K
+    // came out infinite at 100 MPa (A/A0 0.057) on E* = 100 GPa
+    #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+    const Q: [f64; 33] = [
+        12271.846303085124,
+        24543.69260617025,
+        36815.53890925542,
+        49087.3852123405,
+        61359.23151542568,
+        190114.62543626304,
+        220665.7428378947,
+        257513.8337333906,
+        294353.77023343724,
+        337196.6045045264,
+        386319.49445814063,
+        441445.26608811936,
+        502846.171136895,
+        649944.3526371693,
+        735901.4321736717,
+        827872.0395151253,
+        932121.685086401,
+        1048650.3693109292,
+        1183474.8274451047,
+        1336842.5488869848,
+        1508505.156394989,
+        1698708.606743515,
+        1907209.2217109418,
+        2146286.4831316858,
+        2416182.253762222,
+        2716654.576533555,
+        3053963.5061372397,
+        3434128.601187518,
+        3863409.307004105,
+        4341805.192163203,
+        4875336.286453749,
+        5476281.652990111,
+        6042223.586313303,
+    ];
+    #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+    const C: [f64; 33] = [
+        8.303694875928646e-24,
+        8.2815166095081e-24,
+        8.540782428738695e-24,
+        3.574482550544932e-24,
+        9.761079431011176e-26,
+        4.365915992422645e-27,
+        6.1530150444447215e-27,
+        3.336967211456071e-27,
+        9.235113721535394e-28,
+        3.4595405221229544e-27,
+        2.092061769205569e-27,
+        8.262022567065552e-28,
+        1.8739756245202634e-28,
+        2.2935092200409935e-29,
+        2.050952946873849e-28,
+        6.537214758693839e-29,
+        5.80834248251108e-29,
+        2.9748593189682447e-29,
+        1.2572603704250608e-29,
+        2.5678132165990516e-29,
+        1.745276296339645e-29,
+        1.2110302346262977e-29,
+        1.507418837932978e-29,
+        4.920822744356375e-30,
+        3.5797624190099376e-30,
+        4.574234866196702e-30,
+        1.541079640333348e-30,
+        1.3373152533056029e-30,
+        1.1166356991584114e-30,
+        4.119836426341984e-31,
+        1.0258851835724953e-31,
+        3.85066022665349e-32,
+        3.962912022465758e-31,
+    ];
+    let s = Spectrum::new(Q.to_vec(), C.to_vec()).unwrap();
+    let pressures: Vec<f64> = (0..30).map(|i| 1e6 * 10f64.powf(i as f64 / 10.0)).collect();
+    for correction in [Correction::YangPersson2008, Correction::WangMuser2017] {
+        let t = PerssonTheory::new(&s, E, correction, None).unwrap();
+        for p in t.curve(&pressures).unwrap() {
+            if p.area_fraction < 0.99 {
+                assert!(
+                    p.stiffness.is_finite() && p.stiffness > 0.0,
+                    "{correction:?} {p:?}"
+                );
+            }
+        }
+    }
+}

@@ -215,3 +215,81 @@ fn a_self_affine_spectrum_from_height_and_gradient_has_both() {
         .to_string();
     assert!(e.contains("hurst"), "{e}");
 }
+
+#[test]
+fn abels_inversion_of_a_power_law_profile_spectrum_is_the_closed_form() {
+    // C_1D = B q^-(1 + 2H) -> C_2D = B q^-(2 + 2H) Gamma(1 + H) / (sqrt(pi) Gamma(H + 1/2))
+    for hurst in [0.3f64, 0.8] {
+        let q: Vec<f64> = (0..=80)
+            .map(|i| 1e3 * 10f64.powf(i as f64 / 20.0))
+            .collect();
+        let b = 1e-20;
+        let c1: Vec<f64> = q.iter().map(|q| b * q.powf(-(1.0 + 2.0 * hurst))).collect();
+        let c2 = super::abel_inversion(&q, &c1);
+        let factor = libm::tgamma(1.0 + hurst) / (PI.sqrt() * libm::tgamma(hurst + 0.5));
+        for (i, (&q, &c)) in q.iter().zip(&c2).enumerate() {
+            let exact = b * q.powf(-(2.0 + 2.0 * hurst)) * factor;
+            // the trapezoidal rule in t at steps of 1/400: 1e-5
+            assert!(
+                (c / exact - 1.0).abs() < 1e-4,
+                "H {hurst} sample {i}: {c} {exact}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_surfaces_profiles_give_back_its_2d_spectrum() {
+    // a realised isotropic self-affine surface (256^2 pixels of 1 um, Hurst 0.8, roll-off
+    // at 32 pixels, the cutoff at 4): each row a profile; the 2-D spectrum from the rows'
+    // 1-D spectra (Abel's inversion), averaged over the rows, against the map's rings
+    let (n, d) = (256, 1e-6);
+    let spec = SpectrumSpec {
+        roughness: 0.5e-6,
+        slope: 0.12,
+        hurst: 0.8,
+        rolloff: Some(32e-6),
+    };
+    let q = spectrum_for(&spec, n, d).unwrap();
+    let fft = Fft2::new(n);
+    // the rows' binned 1-D periodograms averaged (the bins are the same for every row),
+    // inverted once; the maps' rings at the bins' wavenumbers
+    let (mut c1, mut rings, mut qs) = (Vec::new(), Vec::new(), Vec::new());
+    let seeds = 4;
+    for seed in 0..seeds {
+        let surface = generate(&spec, q, n, d, &fft, 20 + seed);
+        let map = HeightMap::new(n, n, surface.heights.clone(), d).unwrap();
+        let psd = Spectrum::from_map(&map, Window::None).unwrap();
+        for r in 0..n {
+            let (bq, bc) =
+                super::binned_periodogram(&surface.heights[r * n..(r + 1) * n], d).unwrap();
+            if c1.is_empty() {
+                c1 = vec![0.0; bq.len()];
+                rings = vec![0.0; bq.len()];
+                qs = bq;
+            }
+            for (s, c) in c1.iter_mut().zip(&bc) {
+                *s += c / (seeds as usize * n) as f64;
+            }
+        }
+        for (r, q) in rings.iter_mut().zip(&qs) {
+            *r += psd.at(*q) / seeds as f64;
+        }
+    }
+    let c2 = super::abel_inversion(&qs, &c1);
+    let mut worst = 0.0f64;
+    for ((c, r), q_) in c2.iter().zip(&rings).zip(&qs) {
+        if *q_ > 2.0 * q.rolloff && *q_ < q.cutoff / 2.0 {
+            worst = worst.max((c / r - 1.0).abs());
+        }
+    }
+    // measured: within 24 % (the bins' scatter carried into the derivative the inversion
+    // takes, and the cutoff's sharp drop felt below it), the rings and the rows each
+    // within a few per cent of their expectations
+    assert!(worst < 0.3, "{worst}");
+    // a profile too short is refused, naming its length
+    let e = Spectrum::from_profile(&[1.0; 10], d)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("too short"), "{e}");
+}
