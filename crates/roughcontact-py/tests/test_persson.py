@@ -144,8 +144,8 @@ def test_a_traces_surface_report_has_the_isotropic_surfaces_spectrum():
     # a random walk, high-passed by the line form: a rough profile (H 0.5)
     z = np.cumsum(rng.normal(0, 2e-8, x.size))
     s = rc.surface(x=x, z=z)
-    assert len(s.psd.q) == s.spectrum.samples <= len(s.profile_psd.q)
-    assert all(c > 0 for c in s.psd.c)
+    assert len(s.psd.q) == s.spectrum.samples == len(s.profile_psd.q)
+    assert all(c >= 0 for c in s.psd.c)
     assert s.spectrum.hurst_fit is not None
     r = rc.persson(pressures=PRESSURES[:4], q=np.array(s.psd.q), c=np.array(s.psd.c), modulus="100GPa")
     assert all(0 < row["area_fraction"] < 1 for row in r.rows)

@@ -138,8 +138,8 @@ pub struct ProfileSpectrum {
     #[schemars(extend("x-unit" = "m^3"))]
     pub c: Vec<f64>,
     /// The isotropic surface's 2-D spectrum at the same wavenumbers, by Abel's inversion
-    /// of `C_1D` (what Persson's theory takes), without the wavenumbers where it comes
-    /// out zero (the bins' scatter, floored).
+    /// of `C_1D` (what Persson's theory takes; floored at zero where the bins' scatter
+    /// takes it below).
     pub surface: Spectrum,
 }
 
@@ -499,16 +499,10 @@ impl Spectrum {
             return fail(format!("the trace's height {} is {}", i + 1, z[i]));
         }
         let (q, c) = binned_periodogram(z, dx)?;
-        // where the inversion comes out zero (the bins' scatter, floored) the surface's
-        // spectrum has no sample: a zero inside a spectrum's range is no power law
-        let c2 = abel_inversion(&q, &c);
-        let (sq, sc): (Vec<f64>, Vec<f64>) = q
-            .iter()
-            .zip(&c2)
-            .filter(|(_, c)| **c > 0.0)
-            .map(|(q, c)| (*q, *c))
-            .unzip();
-        let surface = Spectrum::new(sq, sc)?;
+        // where the inversion comes out below zero (the bins' scatter) it is floored at
+        // zero and kept: leaving the sample out would bridge its neighbours' power law
+        // over it (a trace's M_0 26 % high in the tests)
+        let surface = Spectrum::new(q.clone(), abel_inversion(&q, &c))?;
         Ok(ProfileSpectrum { q, c, surface })
     }
 

@@ -201,8 +201,7 @@ pub fn persson(
         } else {
             format!(
                 "gives no stiffness on this spectrum (the elastic energy does not grow with \
-                 the pressure there, at A/A0 = {:.3e}): a spectrum with zero samples inside \
-                 its range does this; give C > 0 wherever the surface has roughness",
+                 the pressure there, at A/A0 = {:.3e}): check the spectrum's samples",
                 p.area_fraction
             )
         };
