@@ -1,5 +1,9 @@
 //! The thermal model against the thesis' own tabulated model and the 205 measurements
-//! (data/nonconforming-vacuum-bahrami2004.csv), and its limits.
+//! (data/nonconforming-vacuum-bahrami2004.csv), and its limits; Persson's theory's
+//! command and law (`models/persson.rs`, in this binary: one test binary fewer to link).
+
+#[path = "models/persson.rs"]
+mod persson;
 
 use roughcontact::correlations::RadiusCorrelation;
 use roughcontact::solver::{Problem, Solver};

@@ -1,4 +1,4 @@
-//! The `persson` command's library call (`report::persson`): the case's self-affine
+//! (A module of the `thermal` test binary.) The `persson` command's library call (`report::persson`): the case's self-affine
 //! spectrum has the case's sigma and m, the uncorrected theory's area is its closed form,
 //! the conductance is Barber's `k_s K / E*` (and in a vacuum the joint's exactly), the gas
 //! gap's is the gap model's at the mean separation with the `gas` command's k_g and M,
