@@ -87,6 +87,9 @@ struct March {
 
 /// Log-spaced points a decade of pressure on which `U` is integrated for `u`.
 const PER_DECADE: f64 = 24.0;
+/// Most decades of pressure between the smallest asked and full contact (the
+/// separation's grid has [`PER_DECADE`] points a decade).
+pub const MAX_DECADES: f64 = 40.0;
 /// `u` is integrated up to where `p / sqrt(2 V_c)` is this (erf is 1 to 1e-300 there; the
 /// rest of the integral is `U / p` at that end).
 const TOP: f64 = 30.0;
@@ -260,9 +263,22 @@ impl PerssonTheory {
             ));
         }
         let top = TOP * (2.0 * self.full_contact_variance()).sqrt();
+        if !(top.is_finite() && top > 0.0) {
+            return fail(format!(
+                "the spectrum's contact pressure scale E* h'_rms is not finite ({top:e} Pa): \
+                 check its values and the modulus"
+            ));
+        }
         let low = pressures.iter().copied().fold(top, f64::min);
+        // the separation's grid runs from the smallest pressure to full contact: bounded
+        let decades = (top / low).log10().max(0.0);
+        if !(decades <= MAX_DECADES) {
+            return fail(format!(
+                "pressure: {low:e} Pa is more than {MAX_DECADES} decades below full contact \
+                 ({top:e} Pa): give pressures the theory can resolve"
+            ));
+        }
         let mut grid: Vec<f64> = {
-            let decades = (top / low).log10().max(0.0);
             let n = (decades * PER_DECADE).ceil().max(1.0) as usize;
             (0..=n)
                 .map(|i| low * (top / low).powf(i as f64 / n as f64))

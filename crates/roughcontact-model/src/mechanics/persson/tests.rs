@@ -388,3 +388,17 @@ fn a_jagged_measured_spectrum_keeps_a_finite_positive_stiffness() {
         }
     }
 }
+
+#[test]
+fn pressures_too_small_and_spectra_too_large_are_refused_not_a_panic() {
+    let s = spectrum(20);
+    let t = PerssonTheory::new(&s, E, Correction::YangPersson2008, None).unwrap();
+    let e = t.curve(&[1e-320]).unwrap_err().to_string();
+    assert!(e.contains("pressure") && e.contains("decades"), "{e}");
+    let huge = Spectrum::new(vec![1e3, 1e4], vec![1e308, 1e308]).unwrap();
+    let e = PerssonTheory::new(&huge, E, Correction::Persson2001, None)
+        .and_then(|t| t.curve(&[1e6]))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not finite") || e.contains("slope"), "{e}");
+}
