@@ -272,7 +272,7 @@ impl PerssonTheory {
         let low = pressures.iter().copied().fold(top, f64::min);
         // the separation's grid runs from the smallest pressure to full contact: bounded
         let decades = (top / low).log10().max(0.0);
-        if !(decades <= MAX_DECADES) {
+        if decades > MAX_DECADES {
             return fail(format!(
                 "pressure: {low:e} Pa is more than {MAX_DECADES} decades below full contact \
                  ({top:e} Pa): give pressures the theory can resolve"
