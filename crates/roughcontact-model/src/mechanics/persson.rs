@@ -88,7 +88,7 @@ struct March {
 /// Log-spaced points a decade of pressure on which `U` is integrated for `u`.
 const PER_DECADE: f64 = 24.0;
 /// Most decades of pressure between the smallest asked and full contact (the
-/// separation's grid has [`PER_DECADE`] points a decade).
+/// separation's grid has 24 points a decade).
 pub const MAX_DECADES: f64 = 40.0;
 /// `u` is integrated up to where `p / sqrt(2 V_c)` is this (erf is 1 to 1e-300 there; the
 /// rest of the integral is `U / p` at that end).
