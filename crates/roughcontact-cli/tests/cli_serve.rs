@@ -248,11 +248,75 @@ fn every_endpoint_answers_table1_exactly_as_the_cli() {
     assert_eq!(status, 200);
     let doc: Value = serde_json::from_str(&doc).unwrap();
     assert_eq!(doc["openapi"], "3.1.0");
-    for path in ["/api/hertz", "/api/solve", "/api/thermal", "/api/view"] {
+    for path in [
+        "/api/hertz",
+        "/api/solve",
+        "/api/thermal",
+        "/api/persson",
+        "/api/view",
+    ] {
         assert!(doc["paths"][path]["post"].is_object(), "{path}");
     }
     let (status, _) = s.get("/api/nothing");
     assert_eq!(status, 404);
+}
+
+#[test]
+fn persson_is_served_as_the_cli_answers_it_and_a_file_is_refused() {
+    let s = Server::start(&[]);
+    let case = json!({"roughness": "1.41um", "slope": 0.107, "modulus": "112.1GPa",
+        "conductivity": "16.6W/mK", "rolloff": "1mm", "hurst": 0.8, "pressure": "1MPa"});
+    let args = [
+        "persson",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.107",
+        "--modulus",
+        "112.1GPa",
+        "--conductivity",
+        "16.6W/mK",
+        "--rolloff",
+        "1mm",
+        "--hurst",
+        "0.8",
+        "--pressure",
+        "1MPa",
+    ];
+    let (status, _, text) = s.post("/api/persson", case.to_string().as_bytes());
+    assert_eq!(status, 200, "{text}");
+    assert_eq!(text, cli_json(&args));
+    // with a gas the distribution of separations is about 50 times the work: more than the
+    // light lane's, answered on the heavy one, the same as the CLI's
+    let mut gas = case.clone();
+    gas["gas"] = json!("air");
+    gas["gas_pressure"] = json!("1atm");
+    gas["temperature"] = json!("300K");
+    gas["accommodation"] = json!(0.8);
+    let (status, _, text) = s.post("/api/persson", gas.to_string().as_bytes());
+    assert_eq!(status, 200, "{text}");
+    let mut with_gas = args.to_vec();
+    with_gas.extend([
+        "--gas",
+        "air",
+        "--gas-pressure",
+        "1atm",
+        "--temperature",
+        "300K",
+        "--accommodation",
+        "0.8",
+    ]);
+    assert_eq!(text, cli_json(&with_gas));
+    // the server reads no spectrum file
+    let mut file = case.clone();
+    file["spectrum"] = json!("/etc/passwd");
+    let (status, body) = s.post_json("/api/persson", &file);
+    assert_eq!(status, 400, "{body}");
+    // more work than the server's limit: refused, not computed
+    let small = Server::start(&["--max-work", "1e7"]);
+    let (status, body) = small.post_json("/api/persson", &gas);
+    assert_eq!(status, 422, "{body}");
+    assert_eq!(body["error"]["code"], "work_limit", "{body}");
 }
 
 /// Posts `case` to solve and expects a 400 naming `parameter`, its message containing

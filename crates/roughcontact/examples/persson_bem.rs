@@ -25,9 +25,10 @@
 
 use rayon::prelude::*;
 use roughcontact_model::bem::elastic::HalfSpace;
-use roughcontact_model::bem::flat::{flat_contact_masks, mask_stiffness};
+use roughcontact_model::bem::flat::{flat_contact_fields, flat_contact_masks, mask_stiffness};
 use roughcontact_model::bem::surface::{generate, SpectrumSpec, Wavenumbers};
 use roughcontact_model::fft2::Fft2;
+use roughcontact_model::heat::gap::{GapConductance, GapGas};
 use roughcontact_model::mechanics::conforming::mikic_elastic_conductance;
 use roughcontact_model::mechanics::persson::{Correction, PerssonTheory};
 use roughcontact_model::surfaces::heightmap::HeightMap;
@@ -56,12 +57,51 @@ const FORMS: [(Correction, &str); 3] = [
     (Correction::WangMuser2017, "Wang-Müser 2017"),
 ];
 
+/// A surface family on `n^2` pixels of `d`: Hurst `hurst`, the short cutoff `qs`, the
+/// roll-off `qs / magnification`, the long cutoff the window's, h'_rms 0.1.
+fn family(
+    n: usize,
+    d: f64,
+    hurst: f64,
+    qs: f64,
+    magnification: f64,
+) -> (SpectrumSpec, Wavenumbers) {
+    let qr = qs / magnification;
+    let model = SelfAffine {
+        hurst,
+        long_cutoff: 2.0 * PI / (n as f64 * d),
+        rolloff: qr,
+        short_cutoff: qs,
+        level: Level::GradientRms(0.1),
+    };
+    let spec = SpectrumSpec {
+        roughness: model.moment(0).sqrt(),
+        slope: 0.1 / 2f64.sqrt(),
+        hurst,
+        rolloff: Some(2.0 * PI / qr),
+    };
+    (
+        spec,
+        Wavenumbers {
+            rolloff: qr,
+            cutoff: qs,
+        },
+    )
+}
+
 fn main() {
     let curve_mode = std::env::args().nth(1).as_deref() == Some("curve");
     let args: Vec<usize> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())
         .collect();
+    if std::env::args().nth(1).as_deref() == Some("gas") {
+        gas(
+            args.first().copied().unwrap_or(512),
+            args.get(1).copied().unwrap_or(8) as u64,
+        );
+        return;
+    }
     if std::env::args().nth(1).as_deref() == Some("converge") {
         converge(args.first().copied().unwrap_or(8) as u64);
         return;
@@ -87,24 +127,7 @@ fn main() {
     let mut worst = [[0.0f64; 3]; 3];
     for hurst in [0.3, 0.5, 0.8] {
         for magnification in [16.0, 64.0] {
-            let qr = qs / magnification;
-            let model = SelfAffine {
-                hurst,
-                long_cutoff: 2.0 * PI / (n as f64 * d),
-                rolloff: qr,
-                short_cutoff: qs,
-                level: Level::GradientRms(0.1),
-            };
-            let spec = SpectrumSpec {
-                roughness: model.moment(0).sqrt(),
-                slope: 0.1 / 2f64.sqrt(),
-                hurst,
-                rolloff: Some(2.0 * PI / qr),
-            };
-            let q = Wavenumbers {
-                rolloff: qr,
-                cutoff: qs,
-            };
+            let (spec, q) = family(n, d, hurst, qs, magnification);
             let pressures: Vec<f64> = LEVELS.iter().flat_map(|l| [l * E, 1.2 * l * E]).collect();
             // per seed: (BEM rows, each form's rows, h_rms of the realisation)
             let runs: Vec<Run> = (0..seeds)
@@ -216,27 +239,10 @@ fn curve(n: usize, seeds: u64) {
     let d = 1e-6;
     let qs = 2.0 * PI / (4.0 * d);
     let (hurst, magnification) = (0.8, 16.0);
-    let qr = qs / magnification;
     let fft = Fft2::new(n);
     let hs = HalfSpace::periodic(n, d, E);
     let thermal = HalfSpace::periodic(n, d, K_S);
-    let model = SelfAffine {
-        hurst,
-        long_cutoff: 2.0 * PI / (n as f64 * d),
-        rolloff: qr,
-        short_cutoff: qs,
-        level: Level::GradientRms(0.1),
-    };
-    let spec = SpectrumSpec {
-        roughness: model.moment(0).sqrt(),
-        slope: 0.1 / 2f64.sqrt(),
-        hurst,
-        rolloff: Some(2.0 * PI / qr),
-    };
-    let q = Wavenumbers {
-        rolloff: qr,
-        cutoff: qs,
-    };
+    let (spec, q) = family(n, d, hurst, qs, magnification);
     let levels: Vec<f64> = (0..10)
         .map(|i| 1e-4 * 300f64.powf(i as f64 / 9.0))
         .collect();
@@ -308,26 +314,9 @@ fn converge(seeds: u64) {
     for (n, cutoff_px) in [(256usize, 4.0), (512, 8.0)] {
         let d = window / n as f64;
         let qs = 2.0 * PI / (cutoff_px * d);
-        let qr = qs / magnification;
         let fft = Fft2::new(n);
         let hs = HalfSpace::periodic(n, d, E);
-        let model = SelfAffine {
-            hurst,
-            long_cutoff: 2.0 * PI / window,
-            rolloff: qr,
-            short_cutoff: qs,
-            level: Level::GradientRms(0.1),
-        };
-        let spec = SpectrumSpec {
-            roughness: model.moment(0).sqrt(),
-            slope: 0.1 / 2f64.sqrt(),
-            hurst,
-            rolloff: Some(2.0 * PI / qr),
-        };
-        let q = Wavenumbers {
-            rolloff: qr,
-            cutoff: qs,
-        };
+        let (spec, q) = family(n, d, hurst, qs, magnification);
         let pressures: Vec<f64> = LEVELS.iter().flat_map(|l| [l * E, 1.2 * l * E]).collect();
         type One = (
             Vec<roughcontact_model::bem::flat::FlatPoint>,
@@ -368,4 +357,101 @@ fn converge(seeds: u64) {
             );
         }
     }
+}
+
+/// The `gas` mode: the gas gap's conductance over the boundary elements' own gap field,
+/// `(1/N^2) sum k_g / (g + M)` over the pixels out of contact, against Persson's routes
+/// on each realisation's periodogram (Yang and Persson): the integral form over the
+/// theory's distribution of separations, the Gaussian of the whole h_rms about the mean
+/// separation, and the lumped `k_g / (u + M)`; at M/h_rms 0.01, 0.1 and 1 (continuum to
+/// free-molecular), as a Markdown table of the means over the seeds.
+fn gas(n: usize, seeds: u64) {
+    let d = 1e-6;
+    let qs = 2.0 * PI / (4.0 * d);
+    let fft = Fft2::new(n);
+    let hs = HalfSpace::periodic(n, d, E);
+    const RATIOS: [f64; 3] = [0.01, 0.1, 1.0];
+    let started = std::time::Instant::now();
+    println!(
+        "| H | q_s/q_r | p/E* | M/h_rms | BEM h_g h_rms/k_g | P(u) | Gaussian at u | lumped at u |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut worst = [0.0f64; 3];
+    for hurst in [0.3, 0.5, 0.8] {
+        for magnification in [16.0, 64.0] {
+            let (spec, q) = family(n, d, hurst, qs, magnification);
+            let pressures: Vec<f64> = LEVELS.iter().map(|l| l * E).collect();
+            // per seed, per pressure, per ratio: [BEM, P(u), Gaussian at u, lumped], each
+            // times h_rms / k_g
+            let runs: Vec<Vec<[[f64; 4]; 3]>> = (0..seeds)
+                .into_par_iter()
+                .map(|seed| {
+                    let surface = generate(&spec, q, n, d, &fft, 1000 + seed);
+                    let solved =
+                        flat_contact_fields(&hs, &surface.heights, &pressures, true).unwrap();
+                    let map = HeightMap::new(n, n, surface.heights.clone(), d).unwrap();
+                    let psd = Spectrum::from_map(&map, Window::None).unwrap();
+                    let h = psd.height_rms();
+                    let theory =
+                        PerssonTheory::new(&psd, E, Correction::YangPersson2008, None).unwrap();
+                    let dists = theory.separation_distributions(&pressures).unwrap();
+                    solved
+                        .iter()
+                        .zip(&dists)
+                        .map(|(f, dist)| {
+                            RATIOS.map(|ratio| {
+                                let m = ratio * h;
+                                let gas = |form| GapGas {
+                                    conductivity: 1.0,
+                                    gas_parameter: m,
+                                    form,
+                                };
+                                let bem = f
+                                    .gaps
+                                    .iter()
+                                    .zip(&f.mask)
+                                    .filter(|(_, on)| !**on)
+                                    .map(|(g, _)| 1.0 / (g + m))
+                                    .sum::<f64>()
+                                    / (n * n) as f64;
+                                [
+                                    bem * h,
+                                    gas(GapConductance::Integral).over_separations(dist) * h,
+                                    gas(GapConductance::Integral).local(dist.separation, h) * h,
+                                    gas(GapConductance::Lumped).local(dist.separation, h) * h,
+                                ]
+                            })
+                        })
+                        .collect()
+                })
+                .collect();
+            let s = seeds as f64;
+            for (li, level) in LEVELS.iter().enumerate() {
+                for (ri, ratio) in RATIOS.iter().enumerate() {
+                    let mean = |k: usize| runs.iter().map(|r| r[li][ri][k]).sum::<f64>() / s;
+                    let bem = mean(0);
+                    let e: Vec<f64> = (1..4).map(|k| mean(k) / bem - 1.0).collect();
+                    for (w, e) in worst.iter_mut().zip(&e) {
+                        *w = w.max(e.abs());
+                    }
+                    println!(
+                        "| {hurst} | {magnification} | {level:.0e} | {ratio} | {bem:.4} | {:+.1} % | {:+.1} % | {:+.1} % |",
+                        100.0 * e[0],
+                        100.0 * e[1],
+                        100.0 * e[2]
+                    );
+                }
+            }
+        }
+    }
+    println!(
+        "\nlargest |error|: P(u) {:.1} %, Gaussian at u {:.1} %, lumped {:.1} %",
+        100.0 * worst[0],
+        100.0 * worst[1],
+        100.0 * worst[2]
+    );
+    println!(
+        "\n{n}^2 pixels, {seeds} seeds a surface, {:.0} s",
+        started.elapsed().as_secs_f64()
+    );
 }

@@ -323,6 +323,7 @@ pub static COMMANDS: &[Entry] = &[
             "PerssonReport",
         )],
         summary: true,
+        web: Some("/api/persson"),
         python: &["persson"],
         ..NONE
     },

@@ -469,6 +469,7 @@ fn handler(command: Command) -> Option<MethodRouter<Arc<State>>> {
         Command::Hertz => Some(post(hertz)),
         Command::Solve => Some(post(solve)),
         Command::Thermal => Some(post(thermal)),
+        Command::Persson => Some(post(persson)),
         _ => None,
     }
 }
@@ -483,6 +484,15 @@ async fn solve(axum::extract::State(s): Shared, request: Request) -> Response {
 
 async fn thermal(axum::extract::State(s): Shared, request: Request) -> Response {
     endpoint(s, request, roughcontact::report::thermal).await
+}
+
+/// Persson's theory at the case's `pressure` (one; the CLI's range is its own grammar) on
+/// its self-affine spectrum (the API takes no files: no map, no PSD).
+async fn persson(axum::extract::State(s): Shared, request: Request) -> Response {
+    endpoint(s, request, |c, _| {
+        roughcontact::report::persson(c, None, &[], None)
+    })
+    .await
 }
 
 async fn view(axum::extract::State(s): Shared, request: Request) -> Response {

@@ -43,6 +43,32 @@ pub fn flat_contact_masks(
     z: &[f64],
     pressures: &[f64],
 ) -> Result<Vec<(FlatPoint, Vec<bool>)>, SolveError> {
+    Ok(flat_contact_fields(half_space, z, pressures, false)?
+        .into_iter()
+        .map(|f| (f.point, f.mask))
+        .collect())
+}
+
+/// One solve of [`flat_contact_fields`]: its answer, contact mask and gap field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlatFields {
+    /// The answer.
+    pub point: FlatPoint,
+    /// `p > 0`, row-major.
+    pub mask: Vec<bool>,
+    /// The gap between the deformed surface and the flat, m, row-major (0 on the mask);
+    /// empty unless asked for.
+    pub gaps: Vec<f64>,
+}
+
+/// [`flat_contact_masks`] with, if `gaps`, each solve's gap field
+/// `g = h + u(p) - d` (clamped at 0: the solve's tolerance leaves rounding there).
+pub fn flat_contact_fields(
+    half_space: &HalfSpace,
+    z: &[f64],
+    pressures: &[f64],
+    gaps: bool,
+) -> Result<Vec<FlatFields>, SolveError> {
     let n = half_space.n();
     let d = half_space.pixel();
     // the flat's initial separation: zero at the highest point
@@ -51,12 +77,25 @@ pub fn flat_contact_masks(
     let mean_h = h.iter().sum::<f64>() / h.len() as f64;
     let area = (n as f64 * d).powi(2);
     let mut out = Vec::with_capacity(pressures.len());
+    let mut scratch = half_space.scratch();
     for &p in pressures {
         let c = contact::solve(half_space, &h, p * area, None)?;
         // periodic: the mean displacement is zero, so the mean gap is mean(h) - d
-        let mask = c.pressure.iter().map(|v| *v > 0.0).collect();
-        out.push((
-            FlatPoint {
+        let mask: Vec<bool> = c.pressure.iter().map(|v| *v > 0.0).collect();
+        let mut field = Vec::new();
+        if gaps {
+            field = vec![0.0; n * n];
+            half_space.displacement(&c.pressure, &mut field, &mut scratch);
+            for ((g, hi), on) in field.iter_mut().zip(&h).zip(&mask) {
+                *g = if *on {
+                    0.0
+                } else {
+                    (hi + *g - c.approach).max(0.0)
+                };
+            }
+        }
+        out.push(FlatFields {
+            point: FlatPoint {
                 pressure: p,
                 area_fraction: c.contact_pixels as f64 / (n * n) as f64,
                 mean_gap: mean_h - c.approach,
@@ -64,7 +103,8 @@ pub fn flat_contact_masks(
                 gap_residual: c.gap_residual,
             },
             mask,
-        ));
+            gaps: field,
+        });
     }
     Ok(out)
 }
@@ -180,6 +220,21 @@ mod tests {
         let r = flat_contact(&hs, &z, &[2.0 * full]).unwrap()[0];
         assert!((r.area_fraction - 1.0).abs() < 1e-12, "{r:?}");
         assert!(r.mean_gap.abs() < 1e-3 * a, "{r:?}");
+        // the gap field's mean is the mean gap (the periodic displacement's mean is 0);
+        // they differ by the solve's gap on the contact, which the field sets to 0 (its
+        // RMS is the gap residual, 1e-4 of the heights' RMS or less)
+        let f = flat_contact_fields(&hs, &z, &[0.3 * full], true).unwrap();
+        let mean = f[0].gaps.iter().sum::<f64>() / (n * n) as f64;
+        assert!(
+            (mean - f[0].point.mean_gap).abs() < 1e-4 * a,
+            "{mean:e} vs {:e}",
+            f[0].point.mean_gap
+        );
+        assert!(f[0]
+            .gaps
+            .iter()
+            .zip(&f[0].mask)
+            .all(|(g, on)| *g >= 0.0 && (!on || g.to_bits() == 0)));
         for f in [0.1, 0.3, 0.6] {
             let r = flat_contact(&hs, &z, &[f * full]).unwrap()[0];
             let exact = 2.0 / std::f64::consts::PI * f64::sqrt(f).asin();

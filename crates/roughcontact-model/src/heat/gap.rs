@@ -23,6 +23,7 @@
 
 use std::f64::consts::PI;
 
+use crate::mechanics::persson::SeparationDistribution;
 use crate::mechanics::solver::Solution;
 
 pub use roughcontact_core::choices::GapConductance;
@@ -47,6 +48,29 @@ impl GapGas {
             GapConductance::Lumped => k / (y.max(0.0) + m),
             GapConductance::Integral if sigma <= 0.0 => k / (y.max(0.0) + m),
             GapConductance::Integral => k / sigma * gaussian_gap_integral(y / sigma, m / sigma),
+        }
+    }
+}
+
+impl GapGas {
+    /// The gas gap's conductance over Persson's distribution of interfacial separations
+    /// ([`SeparationDistribution`]), W/(m^2 K): the integral form averages
+    /// `k_g / (u + M)` over each band's folded Gaussian (`k_g / h` times the Gaussian gap
+    /// integral at `m / h` and at `-m / h`, the fold), the contact's share carrying none;
+    /// the lumped form is `k_g / (u + M)` at the mean separation `u`, as [`Self::local`].
+    pub fn over_separations(&self, d: &SeparationDistribution) -> f64 {
+        let (k, m) = (self.conductivity, self.gas_parameter);
+        match self.form {
+            GapConductance::Lumped => k / (d.separation.max(0.0) + m),
+            GapConductance::Integral => d.over_bands(|mean, width| {
+                // a band with no unresolved roughness is a gap of one thickness
+                if width <= 0.0 {
+                    return k / (mean + m);
+                }
+                k / width
+                    * (gaussian_gap_integral(mean / width, m / width)
+                        + gaussian_gap_integral(-mean / width, m / width))
+            }),
         }
     }
 }
@@ -294,6 +318,55 @@ mod tests {
             0.026 / sigma / (2.0 * PI).sqrt(),
             max_relative = 1e-3
         );
+    }
+
+    #[test]
+    fn the_gap_over_persson_separations_has_the_gas_limits() {
+        use crate::mechanics::persson::{SeparationBand, SeparationDistribution};
+        // a hand-made distribution: 30 % in contact, three bands
+        let d = SeparationDistribution {
+            pressure: 1e6,
+            contact: 0.3,
+            separation: 0.4 * 1e-6 + 0.2 * 2e-6 + 0.1 * 5e-6,
+            bands: vec![
+                SeparationBand {
+                    share: 0.4,
+                    mean: 1e-6,
+                    width: 1e-6,
+                },
+                SeparationBand {
+                    share: 0.2,
+                    mean: 2e-6,
+                    width: 0.5e-6,
+                },
+                SeparationBand {
+                    share: 0.1,
+                    mean: 5e-6,
+                    width: 0.0,
+                },
+            ],
+        };
+        // free molecular, M >> u: k/M times the share out of contact, 0.7 (to u/M)
+        let h = gas(GapConductance::Integral, 1.0).over_separations(&d);
+        assert_relative_eq!(h, 0.026 / 1.0 * 0.7, max_relative = 1e-5);
+        // each band is the Gaussian gap integral at +m and at -m (the fold): against a
+        // direct quadrature of the folded density over [0, m + 12 h]
+        let m = 1e-7;
+        let g = gas(GapConductance::Integral, m);
+        let folded = |mean: f64, width: f64| {
+            let f = |u: f64| {
+                let a = (-(u - mean).powi(2) / (2.0 * width * width)).exp();
+                let b = (-(u + mean).powi(2) / (2.0 * width * width)).exp();
+                (a + b) / (width * (2.0 * PI).sqrt()) * 0.026 / (u + m)
+            };
+            quadrature::double_exponential::integrate(f, 0.0, mean + 12.0 * width, 1e-12).integral
+        };
+        let direct =
+            0.4 * folded(1e-6, 1e-6) + 0.2 * folded(2e-6, 0.5e-6) + 0.1 * 0.026 / (5e-6 + m);
+        assert_relative_eq!(g.over_separations(&d), direct, max_relative = 1e-8);
+        // the lumped form is k/(u + M) at the mean separation
+        let l = gas(GapConductance::Lumped, m).over_separations(&d);
+        assert_relative_eq!(l, 0.026 / (d.separation + m), max_relative = 1e-15);
     }
 
     #[test]

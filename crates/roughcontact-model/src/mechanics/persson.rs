@@ -49,6 +49,8 @@ pub fn default_gamma(correction: Correction) -> f64 {
 /// The theory on one spectrum.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PerssonTheory {
+    /// Running `M_0 = 2 pi \int q C dq` at each sample, m^2.
+    m0: Vec<f64>,
     /// Running `V_c` at each sample, Pa^2.
     vc: Vec<f64>,
     /// `\int q^2 C dq` over each interval (the i-th from sample i-1 to i; the first 0).
@@ -130,6 +132,7 @@ impl PerssonTheory {
                 .map(|w| (w[1] - w[0]) / (2.0 * std::f64::consts::PI)),
         );
         Ok(Self {
+            m0: spectrum.cumulative(0),
             vc,
             i2,
             modulus,
@@ -174,8 +177,21 @@ impl PerssonTheory {
     /// sample), the trapezoidal rule for `U`'s integrand `P S`, with the derivatives of `P`, `V` and `U` in `p` carried along
     /// (forward mode: the exact derivatives of the discrete scheme).
     fn march_with_slope(&self, p: f64) -> March {
+        self.march_recording(p, None)
+    }
+
+    /// [`Self::march_with_slope`], pushing A/A0 at every sample onto `areas` if given.
+    fn march_recording(&self, p: f64, mut areas: Option<&mut Vec<f64>>) -> March {
         if p <= 0.0 {
+            if let Some(a) = areas {
+                a.clear();
+                a.resize(self.vc.len(), 0.0);
+            }
             return March::default();
+        }
+        if let Some(a) = areas.as_deref_mut() {
+            a.clear();
+            a.push(1.0);
         }
         let two_over_root_pi = 2.0 / std::f64::consts::PI.sqrt();
         let (mut v, mut dv) = (0.0, 0.0);
@@ -220,6 +236,9 @@ impl PerssonTheory {
                         dv = dw;
                     }
                 }
+            }
+            if let Some(a) = areas.as_deref_mut() {
+                a.push(area);
             }
             let s = self.s(area);
             let next = area * s;
@@ -328,6 +347,198 @@ impl PerssonTheory {
     /// The elastic energy per unit area of the flattened surface, `(pi E* / 2) \int q^2 C dq`.
     pub fn full_energy(&self) -> f64 {
         0.5 * std::f64::consts::PI * self.modulus * self.i2.iter().sum::<f64>()
+    }
+
+    /// The theory of the spectrum's part from sample `j` on (the wavelengths not yet
+    /// resolved at magnification `q_j / q_0`), with the same modulus and correction.
+    fn above(&self, j: usize) -> Self {
+        let shift = |v: &[f64]| v[j..].iter().map(|x| x - v[j]).collect::<Vec<f64>>();
+        let mut i2 = vec![0.0];
+        i2.extend_from_slice(&self.i2[j + 1..]);
+        Self {
+            m0: shift(&self.m0),
+            vc: shift(&self.vc),
+            i2,
+            modulus: self.modulus,
+            correction: self.correction,
+            gamma: self.gamma,
+        }
+    }
+
+    /// Persson's distribution of the interfacial separations at each of `pressures` (Pa,
+    /// each positive and finite; refused otherwise, naming the pressure), after Yang and
+    /// Persson (2008) and Almqvist et al. (2011); derivation and decisions in
+    /// docs/persson.md.
+    ///
+    /// On nodes `zeta_k` of the magnification (every sample, or every few for more than
+    /// [`SEPARATION_NODES`]): the apparent contact area `A_k` (the march's `P` at `q_k`)
+    /// and the mean separation inside it, `u1_k`, the theory on the spectrum's part above
+    /// `q_k` at the local pressure `p A0 / A_k` (`u1_0 = u(p)`; 0 at the last node). The
+    /// area leaving contact between two nodes, `A_k - A_(k+1)`, takes the volume
+    /// `A_k u1_k - A_(k+1) u1_(k+1)` with it: that is its mean separation, and the bands'
+    /// volumes sum to `u(p)` exactly. Within a band the separation is the folded Gaussian
+    /// of the roughness the band does not resolve, RMS `h_k` with
+    /// `h_k^2 = M_0 - (M_0(q_k) + M_0(q_(k+1))) / 2`.
+    pub fn separation_distributions(
+        &self,
+        pressures: &[f64],
+    ) -> Result<Vec<SeparationDistribution>, TraceError> {
+        use rayon::prelude::*;
+        let full = self.curve(pressures)?;
+        let last = self.vc.len() - 1;
+        let stride = last.div_ceil(SEPARATION_NODES).max(1);
+        let mut nodes: Vec<usize> = (0..last).step_by(stride).collect();
+        nodes.push(last);
+        // A/A0 at every node, each pressure
+        let areas: Vec<Vec<f64>> = pressures
+            .par_iter()
+            .map(|&p| {
+                let mut a = Vec::with_capacity(self.vc.len());
+                self.march_recording(p, Some(&mut a));
+                nodes.iter().map(|&j| a[j]).collect()
+            })
+            .collect();
+        // u1 at every inner node, each pressure: the theory above the node at p / A
+        let inner: Vec<Vec<f64>> = nodes[1..nodes.len() - 1]
+            .par_iter()
+            .enumerate()
+            .map(|(k, &j)| {
+                let theory = self.above(j);
+                let k = k + 1;
+                let (asked, local): (Vec<usize>, Vec<f64>) = pressures
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| areas[*i][k] > 0.0)
+                    .map(|(i, p)| (i, p / areas[i][k]))
+                    .filter(|(_, p)| p.is_finite())
+                    .unzip();
+                let mut u1 = vec![0.0; pressures.len()];
+                if theory.full_contact_variance() > 0.0 && !local.is_empty() {
+                    let points = theory.curve(&local)?;
+                    for (i, point) in asked.iter().zip(points) {
+                        u1[*i] = point.separation;
+                    }
+                }
+                Ok(u1)
+            })
+            .collect::<Result<_, TraceError>>()?;
+        let total = *self.m0.last().unwrap_or(&0.0);
+        let out = pressures
+            .iter()
+            .enumerate()
+            .map(|(i, &p)| {
+                let a = &areas[i];
+                let u1 = |k: usize| {
+                    if k == 0 {
+                        full[i].separation
+                    } else if k == nodes.len() - 1 {
+                        0.0
+                    } else {
+                        inner[k - 1][i]
+                    }
+                };
+                // bands from node to node, each widened until the apparent contact has
+                // fallen by MIN_BAND_DROP of itself: the fresh start of the theory above a
+                // node is an approximation whose volume differs from the one before by
+                // ~1e-4 of u, which a band of a tiny share would turn into a huge mean
+                let mut bands = Vec::new();
+                let mut start = 0;
+                let (mut share_width, mut share_sum) = (0.0, 0.0);
+                for k in 0..nodes.len() - 1 {
+                    let part = (a[k] - a[k + 1]).max(0.0);
+                    let unresolved = total - 0.5 * (self.m0[nodes[k]] + self.m0[nodes[k + 1]]);
+                    share_width += part * unresolved.max(0.0);
+                    share_sum += part;
+                    let last_band = k + 1 == nodes.len() - 1;
+                    if a[start] - a[k + 1] < MIN_BAND_DROP * a[start] && !last_band {
+                        continue;
+                    }
+                    let share = a[start] - a[k + 1];
+                    if share > 0.0 {
+                        let volume = a[start] * u1(start) - a[k + 1] * u1(k + 1);
+                        bands.push(SeparationBand {
+                            share,
+                            mean: (volume / share).max(0.0),
+                            width: (share_width / share_sum.max(f64::MIN_POSITIVE)).sqrt(),
+                        });
+                    }
+                    start = k + 1;
+                    share_width = 0.0;
+                    share_sum = 0.0;
+                }
+                SeparationDistribution {
+                    pressure: p,
+                    contact: a[nodes.len() - 1],
+                    separation: full[i].separation,
+                    bands,
+                }
+            })
+            .collect();
+        Ok(out)
+    }
+}
+
+/// Most nodes of the magnification in [`PerssonTheory::separation_distributions`] (a
+/// spectrum of more samples takes every few).
+pub const SEPARATION_NODES: usize = 96;
+
+/// A band of [`PerssonTheory::separation_distributions`] spans nodes until the apparent
+/// contact has fallen by this share of itself (or the spectrum ends).
+pub const MIN_BAND_DROP: f64 = 0.01;
+
+/// One band of Persson's distribution of interfacial separations: the area that comes
+/// out of contact between two nodes of the magnification.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+pub struct SeparationBand {
+    /// Its share of the nominal area.
+    pub share: f64,
+    /// The mean separation over it, m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub mean: f64,
+    /// The RMS height of the roughness it does not resolve (its separations' spread
+    /// before folding at zero), m.
+    #[schemars(extend("x-unit" = "m"))]
+    pub width: f64,
+}
+
+/// Persson's distribution of the interfacial separations at one nominal pressure:
+/// `P(u) = (A/A0) delta(u) + sum_k s_k [phi((u - m_k) / h_k) + phi((u + m_k) / h_k)] / h_k`
+/// for `u >= 0` (`phi` the standard normal density; `s_k`, `m_k`, `h_k` a band's share,
+/// mean and width). Its shares and `A/A0` sum to 1.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SeparationDistribution {
+    /// Nominal pressure p, Pa.
+    #[schemars(extend("x-unit" = "Pa"))]
+    pub pressure: f64,
+    /// A/A0: the share at zero separation.
+    pub contact: f64,
+    /// The theory's mean interfacial separation u(p), m (the bands' volumes sum to it).
+    #[schemars(extend("x-unit" = "m"))]
+    pub separation: f64,
+    /// The bands out of contact.
+    pub bands: Vec<SeparationBand>,
+}
+
+impl SeparationDistribution {
+    /// The mean of `f(u)` over the separations out of contact, `\int_0^inf f(u) P(u) du`
+    /// without the contact's share, each band's folded Gaussian by `band(mean, width)`.
+    pub fn over_bands(&self, band: impl Fn(f64, f64) -> f64) -> f64 {
+        self.bands
+            .iter()
+            .map(|b| b.share * band(b.mean, b.width))
+            .sum()
+    }
+
+    /// The mean separation of the folded distribution, m (at least `separation`: folding
+    /// at zero moves the bands' negative tails up).
+    pub fn folded_mean(&self) -> f64 {
+        self.over_bands(|m, h| {
+            if h <= 0.0 {
+                return m;
+            }
+            let x = m / (h * std::f64::consts::SQRT_2);
+            h * (2.0 / std::f64::consts::PI).sqrt() * (-x * x).exp() + m * libm::erf(x)
+        })
     }
 }
 

@@ -14,7 +14,7 @@ use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::message::Message;
 use roughcontact_core::params::{Name, Param};
 use roughcontact_model::heat::gas::GasState;
-use roughcontact_model::mechanics::persson::{Correction, PerssonTheory};
+use roughcontact_model::mechanics::persson::{Correction, PerssonTheory, SEPARATION_NODES};
 use roughcontact_model::surfaces::heightmap::HeightMap;
 use roughcontact_model::surfaces::spectrum::{SelfAffine, Spectrum, SpectrumStatistics};
 
@@ -25,6 +25,11 @@ pub const MAX_PRESSURES: usize = 10_000;
 /// (each an `erf`: about 5e8 is ten seconds of one core). A run that needs more is refused
 /// before it starts, naming the spectrum's samples and the pressures.
 pub const MAX_WORK: f64 = 5e8;
+
+/// A step of the theory's march (an `erf` and its bookkeeping, about 20 ns) in the
+/// multiply-adds of the project's work meter ([`roughcontact_core::budget`], about 1e9 a
+/// second): what a run charges a server's meter.
+pub const STEP_WORK: f64 = 20.0;
 
 /// The spectrum a run used, and its statistics.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
@@ -59,7 +64,9 @@ pub struct PerssonRow {
     /// a conductivity.
     #[schemars(extend("x-unit" = "W/(m^2 K)"))]
     pub contact_conductance: Option<f64>,
-    /// The gas gap's conductance across the mean separation u, W/(m^2 K), with a gas.
+    /// The gas gap's conductance, W/(m^2 K), with a gas: over Persson's distribution of
+    /// the interfacial separations (the integral form) or across the mean separation u
+    /// (the lumped form).
     #[schemars(extend("x-unit" = "W/(m^2 K)"))]
     pub gap_conductance: Option<f64>,
     /// h_j = h_c + h_g + h_r, W/(m^2 K), with a conductivity.
@@ -115,8 +122,9 @@ fn summary(inputs: &PerssonInputs) -> SpectrumSummary {
 /// With a conductivity (`conductivity` or the bodies'), each row has the contact spots'
 /// conductance `h_c = k_s K / E*` (Barber 2003: the conductance of a set of spots between
 /// half-spaces is `k_s / E*` times their incremental normal stiffness), the gas gap's
-/// `h_g` across the mean separation `u` (the case's gap form over the spectrum's RMS
-/// height with `u` as the mean-plane separation) and the radiation's; in a vacuum
+/// `h_g` (the integral form: `k_g / (u + M)` averaged over the theory's distribution of
+/// interfacial separations, [`PerssonTheory::separation_distributions`]; the lumped form:
+/// across the mean separation `u`) and the radiation's; in a vacuum
 /// without emissivities `h_j = h_c` exactly.
 ///
 /// Every number of the result is finite (checked before it is returned).
@@ -160,15 +168,48 @@ pub fn persson(
     let n = inputs.spectrum.q.len() as f64;
     // the pressure grid of the separation's integral: the asked ones and 24 a decade from
     // the smallest to where the contact is full, about 300 points in all
-    let work = n * (pressures.len() as f64 + 300.0);
+    // with a gas, the distribution of separations runs the theory again above each of up
+    // to SEPARATION_NODES nodes (on half the samples, on average)
+    let gas = inputs.environment.as_ref().and_then(|e| e.gas.clone());
+    let reruns = match gas {
+        Some(_) => (n - 1.0).min(SEPARATION_NODES as f64) / 2.0,
+        None => 0.0,
+    };
+    let work = n * (pressures.len() as f64 + 300.0) * (1.0 + reruns);
     if work > MAX_WORK {
+        let with_gas = if gas.is_some() {
+            " (with a gas, the distribution of separations is the theory again above each of \
+             its nodes)"
+        } else {
+            ""
+        };
         return Err(ParamError::conflict(Message::text(format!(
             "{} samples of the spectrum at {} pressures is {work:.1e} steps of the theory's \
-             march, more than {MAX_WORK:.0e}: give fewer pressures or a coarser spectrum",
+             march{with_gas}, more than {MAX_WORK:.0e}: give fewer pressures or a coarser \
+             spectrum",
             inputs.spectrum.q.len(),
             pressures.len()
         )))
         .into());
+    }
+    // counted before it is done, on a server's meter (serve's lanes and --max-work;
+    // nothing without one): a step of the march, an erf, is about STEP_WORK multiply-adds'
+    // time
+    if let Err(stop) = roughcontact_core::budget::spend((work * STEP_WORK) as u64) {
+        return Err(match stop {
+            roughcontact_core::budget::Stop::Cancelled => SolveError::Cancelled,
+            roughcontact_core::budget::Stop::Exhausted { limit, .. } => {
+                ParamError::conflict(Message::text(format!(
+                    "{} samples of the spectrum at {} pressures is {work:.1e} steps of the \
+                     theory's march, {:.1e} multiply-adds of work, more than the limit of \
+                     {limit:.1e}",
+                    inputs.spectrum.q.len(),
+                    pressures.len(),
+                    work * STEP_WORK
+                )))
+                .into()
+            }
+        });
     }
     let theory = PerssonTheory::new(
         &inputs.spectrum,
@@ -208,22 +249,33 @@ pub fn persson(
         return Err(ParamError::invalid(Param::Pressure, p.pressure, why).into());
     }
     let spectrum = summary(&inputs);
-    let gas = inputs.environment.as_ref().and_then(|e| e.gas.clone());
     let radiation = inputs
         .environment
         .as_ref()
         .and_then(|e| e.radiation)
         .map(|r| r.conductance);
+    // the gas gap over the theory's distribution of separations (one per pressure)
+    let separations = match &gas {
+        Some(_) => Some(theory.separation_distributions(pressures).map_err(|e| {
+            ParamError::Unreadable {
+                param: Name::Other("spectrum"),
+                text: String::new(),
+                why: e.to_string(),
+            }
+        })?),
+        None => None,
+    };
     let rows = points
         .iter()
-        .map(|p| {
+        .enumerate()
+        .map(|(i, p)| {
             let contact = inputs
                 .conductivity
                 .map(|k| k * p.stiffness / inputs.modulus);
-            let gap = gas.as_ref().map(|g| {
-                g.gap_gas()
-                    .local(p.separation, spectrum.statistics.height_rms)
-            });
+            let gap = gas
+                .as_ref()
+                .zip(separations.as_ref())
+                .map(|(g, d)| g.gap_gas().over_separations(&d[i]));
             PerssonRow {
                 pressure: p.pressure,
                 area_fraction: p.area_fraction,

@@ -402,3 +402,101 @@ fn pressures_too_small_and_spectra_too_large_are_refused_not_a_panic() {
         .to_string();
     assert!(e.contains("not finite") || e.contains("slope"), "{e}");
 }
+
+#[test]
+fn the_separation_distribution_keeps_the_area_and_the_volume() {
+    let s = spectrum(20);
+    let g = s.gradient_rms();
+    let h = s.height_rms();
+    for c in [Correction::Persson2001, Correction::YangPersson2008] {
+        let t = PerssonTheory::new(&s, E, c, None).unwrap();
+        let pressures: Vec<f64> = [1e-4, 1e-3, 1e-2, 0.1].iter().map(|l| l * E * g).collect();
+        let curve = t.curve(&pressures).unwrap();
+        let d = t.separation_distributions(&pressures).unwrap();
+        for (point, d) in curve.iter().zip(&d) {
+            // the bands and the contact are the whole area (a telescoping sum of the
+            // march's areas: rounding only)
+            let shares: f64 = d.bands.iter().map(|b| b.share).sum::<f64>() + d.contact;
+            assert!((shares - 1.0).abs() < 1e-12, "{c:?} {shares}");
+            assert_eq!(d.contact.to_bits(), point.area_fraction.to_bits());
+            // the bands' volumes are u(p) (telescoping, unless a band's mean was clipped
+            // at zero: none is here)
+            let volume = d.over_bands(|m, _| m);
+            assert!(
+                (volume / point.separation - 1.0).abs() < 1e-9,
+                "{c:?} p {:e}: {volume:e} vs u {:e}",
+                point.pressure,
+                point.separation
+            );
+            // folding at zero only adds; each band's width is within the spectrum's h_rms
+            assert!(d.folded_mean() >= point.separation * (1.0 - 1e-12));
+            assert!(d.bands.iter().all(|b| b.width <= h && b.mean >= 0.0));
+        }
+        // at small pressure nearly all the area leaves contact at the first magnifications,
+        // with nearly the whole roughness unresolved: the distribution is about the
+        // Gaussian of h_rms there
+        let share: f64 = d[0]
+            .bands
+            .iter()
+            .filter(|b| b.width > 0.9 * h)
+            .map(|b| b.share)
+            .sum();
+        assert!(share > 0.9, "{c:?}: {share}");
+    }
+}
+
+#[test]
+fn a_single_wavelength_in_full_contact_is_johnson_greenwood_and_higginsons() {
+    // z = D cos(q x) cos(q y), wavelength l = 2 pi / q (Johnson, Greenwood and Higginson
+    // 1985): the contact is whole above p* = sqrt(2) pi E* D / l = E* q D / sqrt 2, and
+    // there the pressure is p + p* cos(q x) cos(q y), of variance p*^2 / 4, the elastic
+    // energy (E*/4) sum |k| |z_k|^2 = sqrt(2) E* q D^2 / 16 (four waves of |k| = sqrt 2 q
+    // and amplitude D/4). Linear elasticity in full contact depends on the spectrum
+    // alone: its isotropic equivalent is a ring at sqrt(2) q of h_rms^2 = D^2 / 4; here a
+    // band 2e-3 wide, which moves M_1 and M_2 by 1e-6 of themselves (eps^2).
+    let (l, d) = (100e-6, 1e-6);
+    let q = 2.0 * PI / l;
+    let ring = 2f64.sqrt() * q;
+    let eps = 1e-3;
+    let qs: Vec<f64> = (0..11)
+        .map(|i| ring * (1.0 - eps + 2.0 * eps * i as f64 / 10.0))
+        .collect();
+    // 2 pi C0 \int q dq over the band = D^2 / 4
+    let c0 = d * d / 4.0 / (PI * (qs[10].powi(2) - qs[0].powi(2)));
+    let s = Spectrum::new(qs, vec![c0; 11]).unwrap();
+    assert!((s.height_rms() / (d / 2.0) - 1.0).abs() < 1e-12);
+    let full = E * q * d / 2f64.sqrt();
+    let t = PerssonTheory::new(&s, E, Correction::Persson2001, None).unwrap();
+    let v = t.full_contact_variance();
+    assert!(
+        (v / (full * full / 4.0) - 1.0).abs() < 2e-6,
+        "{v} vs {}",
+        full * full / 4.0
+    );
+    let u_el = 2f64.sqrt() * E * q * d * d / 16.0;
+    assert!(
+        (t.full_energy() / u_el - 1.0).abs() < 2e-6,
+        "{}",
+        t.full_energy()
+    );
+    // at p* the exact contact is whole; the theory's Gaussian pressure leaves
+    // 1 - erf(sqrt 2) = 4.6 % of the area at negative pressure, out of contact
+    let at = t.curve(&[full]).unwrap()[0];
+    assert!(
+        (at.area_fraction - libm::erf(2f64.sqrt())).abs() < 1e-6,
+        "{at:?}"
+    );
+    // beyond, the theory closes on the exact answer: A/A0 -> 1, u -> 0, U -> the
+    // flattened energy (erf(3 sqrt 2) = 1 - 2e-9; u ~ (h_rms / 4) e^-18)
+    let far = t.curve(&[3.0 * full]).unwrap()[0];
+    assert!(far.area_fraction > 1.0 - 1e-8, "{far:?}");
+    assert!(far.separation < 1e-6 * d, "{far:?}");
+    assert!((far.elastic_energy / u_el - 1.0).abs() < 1e-6, "{far:?}");
+    // and the corrections (S(1) = 1) agree with it there
+    for c in [Correction::YangPersson2008, Correction::WangMuser2017] {
+        let other = PerssonTheory::new(&s, E, c, None).unwrap();
+        let a = other.curve(&[2.0 * full]).unwrap()[0].area_fraction;
+        let b = t.curve(&[2.0 * full]).unwrap()[0].area_fraction;
+        assert!((a - b).abs() < 1e-5, "{c:?}: {a} vs {b}");
+    }
+}
