@@ -51,4 +51,4 @@ done
 if [ -n "${SKIP_PROPTEST:-}" ]; then exit 0; fi
 echo "== property tests, ${ROUGHCONTACT_PROPTEST_SCALE:-40}x the CI cases"
 ROUGHCONTACT_PROPTEST_SCALE="${ROUGHCONTACT_PROPTEST_SCALE:-40}" \
-    cargo test --release -p roughcontact --test properties
+    cargo test --release -p roughcontact --test library -- properties::

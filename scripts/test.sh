@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 stage() { echo "== $* [${SECONDS} s]"; }
 # Every stage builds with the same release profile, so that they share one build; here
 # without its line tables (Cargo.toml keeps them for profiling): a panic still names its
-# file and line, and the builds and links of CI's 40 test binaries are shorter.
+# file and line, and the builds and links of the test binaries are shorter.
 export CARGO_PROFILE_RELEASE_DEBUG=false
 
 stage "cargo fmt --check"

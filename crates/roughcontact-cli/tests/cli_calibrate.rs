@@ -1,7 +1,7 @@
 //! `roughcontact calibrate` through the real binary: a MAP fit on data the model made, and
 //! every kind of bad input refused with exit code 2 and a message naming it.
 
-mod common;
+use crate::common;
 use common::{bin, repo};
 
 use std::io::Write;

@@ -1,6 +1,6 @@
 //! Elastic asperities (Greenwood-Tripp) and `roughcontact compare` through the binary.
 
-mod common;
+use crate::common;
 use common::bin;
 
 use serde_json::Value;

@@ -1,6 +1,6 @@
 //! Flat-flat (conforming) joints through the real binary.
 
-mod common;
+use crate::common;
 use common::{json, refused_with, repo};
 
 const SURFACE: [&str; 14] = [

@@ -2,7 +2,7 @@
 //! from the same definitions as the flags, every JSON output begins with its schema
 //! version and `roughcontact schema` writes the outputs' JSON Schemas.
 
-mod common;
+use crate::common;
 
 use common::{bin, refused_with, table1};
 use serde_json::Value;

@@ -1,7 +1,7 @@
 //! `roughcontact deterministic` through the real binary: the JSON keys the issue names,
 //! the comparison plot, bad input (exit 2).
 
-mod common;
+use crate::common;
 
 use common::bin;
 

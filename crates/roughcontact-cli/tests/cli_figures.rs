@@ -1,6 +1,6 @@
 //! Every figure renders to valid SVG and PNG of sensible size, with its CSV beside it.
 
-mod common;
+use crate::common;
 use common::{bin, repo};
 
 /// Width and height from a PNG's IHDR chunk, after checking the signature.

@@ -1,6 +1,6 @@
 //! The foundation through the real binary: Hertz values, case files, refusals.
 
-mod common;
+use crate::common;
 use common::{bin, json, rel};
 
 fn examples() -> std::path::PathBuf {

@@ -1,7 +1,7 @@
 //! Joints in a gas through the binary: one case, a gas-pressure range, the gas command,
 //! the validation, and the refusals.
 
-mod common;
+use crate::common;
 use common::{bin, json, refused_with, repo, table1};
 
 fn in_gas<'a>(t1: &'a str, extra: &[&'a str]) -> Vec<&'a str> {

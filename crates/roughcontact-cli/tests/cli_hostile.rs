@@ -6,7 +6,7 @@
 //! (`validate` rows) and `cli_sweep.rs` (`resume_refuses_...`, the kill -9 test); kind 14
 //! is Python's (`crates/roughcontact-py/tests/test_hostile.py`).
 
-mod common;
+use crate::common;
 use common::{bin, json, refused_with, table1};
 
 use std::io::Write;

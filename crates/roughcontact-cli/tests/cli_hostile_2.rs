@@ -3,7 +3,7 @@
 //! output files' (`cli_output_safety.rs`) or the server's (`cli_serve.rs`), each the exact
 //! command of the finding (or its shape) and the clean answer or refusal it now gets.
 
-mod common;
+use crate::common;
 use common::{bin, json, refused_with, table1};
 
 use std::time::{Duration, Instant};

@@ -8,7 +8,7 @@
 //! old writer's rename turn `/dev/full` into a regular file); as another user the same
 //! assertions hold trivially for the devices and fully for the rest.
 
-mod common;
+use crate::common;
 
 use std::os::unix::fs::FileTypeExt as _;
 use std::path::Path;

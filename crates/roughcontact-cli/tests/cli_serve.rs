@@ -3,7 +3,7 @@
 //! naming its parameter, oversize bodies as 413, a load the model cannot carry as 422, a
 //! timeout as 503, and the server still answering afterwards.
 
-mod common;
+use crate::common;
 use common::{bin, table1};
 
 use std::io::{BufRead, BufReader};

@@ -1,6 +1,6 @@
 //! `roughcontact solve` through the real binary.
 
-mod common;
+use crate::common;
 use common::{bin, refused_with as refused, table1};
 
 use serde_json::Value;

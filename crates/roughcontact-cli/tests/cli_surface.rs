@@ -1,6 +1,6 @@
 //! `roughcontact surface`: a trace file in, sigma and m out; bad traces exit with code 2.
 
-mod common;
+use crate::common;
 
 use common::bin;
 

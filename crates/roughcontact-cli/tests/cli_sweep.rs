@@ -1,7 +1,7 @@
 //! `roughcontact sweep` and `roughcontact fit` through the real binary, including a sweep
 //! killed with SIGKILL and resumed.
 
-mod common;
+use crate::common;
 use common::bin;
 
 use std::io::Write;

@@ -1,6 +1,6 @@
 //! `roughcontact thermal` and `roughcontact validate thermal` through the real binary.
 
-mod common;
+use crate::common;
 use common::{bin, json, repo};
 
 #[test]

@@ -1,7 +1,7 @@
 //! `roughcontact uncertainty` through the real binary: the JSON keys the issue names, the
 //! charts, an interrupted run resumed to the same answer, and bad requests (exit 2).
 
-mod common;
+use crate::common;
 
 use common::bin;
 

@@ -5,13 +5,13 @@
 //! behaviour regenerates them on purpose:
 //!
 //! ```sh
-//! ROUGHCONTACT_BLESS=1 cargo test --release -p roughcontact-cli --test golden
+//! ROUGHCONTACT_BLESS=1 cargo test --release -p roughcontact-cli --test cli -- golden::
 //! ```
 //!
 //! and the diff of `tests/golden/` shows what changed. Runs are single-threaded
 //! (`RAYON_NUM_THREADS=1`) so that rows written in completion order come in one order.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

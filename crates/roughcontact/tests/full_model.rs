@@ -10,7 +10,7 @@ use roughcontact::micro::MicrocontactLaw;
 use roughcontact::solver::{Problem, Solution, Solver, SolverConfig};
 use roughcontact::{EquivalentContact, Microhardness, SolveError};
 
-mod common;
+use crate::common;
 use common::{case, table1, E};
 
 fn solve(p: &Problem) -> Solution {

@@ -6,7 +6,7 @@ use roughcontact::halfspace::InfluenceMatrix;
 use roughcontact::hertz::hertz_displacement;
 use roughcontact::solver::{GridKind, GridShape, Problem, Solution, Solver, SolverConfig};
 
-mod common;
+use crate::common;
 use common::{table1, E};
 
 /// A dimensionless case with constant hardness H = E'/eh.

@@ -1,0 +1,25 @@
+//! The library's integration tests, one test binary: each file of this directory is a
+//! module of it (`cargo test -p roughcontact --test library -- thermal::` runs one file's).
+
+mod common;
+
+mod approximate;
+mod architecture;
+mod bounded;
+mod calibrate;
+mod conforming;
+mod deterministic;
+mod elastoplastic;
+mod export;
+mod full_model;
+mod fuzz_regressions;
+mod gas;
+mod graded_grid;
+mod greenwood_tripp;
+mod improved_correlation;
+mod materials;
+mod properties;
+mod thermal;
+mod trace;
+mod uncertainty;
+mod vocabulary;
