@@ -1202,7 +1202,7 @@ class PerssonRow(Result):
     contact_conductance: Optional[float]
     """The contact spots' conductance h_c = k_s K / E* (Barber's analogy), W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
     gap_conductance: Optional[float]
-    """The gas gap's conductance across the mean separation u, W/(m^2 K), with a gas. [W/(m^2 K)]"""
+    """The gas gap's conductance, W/(m^2 K), with a gas: over Persson's distribution of the interfacial separations (the integral form) or across the mean separation u (the lumped form). [W/(m^2 K)]"""
     joint_conductance: Optional[float]
     """h_j = h_c + h_g + h_r, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
 
