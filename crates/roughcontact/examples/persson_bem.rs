@@ -17,6 +17,12 @@
 //! realisation's sigma and m (the Greenwood-Williamson family's route); the means over the
 //! seeds (`scripts/persson_figure.py` draws docs/figures/persson-routes.svg from it).
 //!
+//! With `sphere` first (`-- sphere [N SEEDS]`): the rough sphere, the `deterministic`
+//! command's boundary elements on realised self-affine surfaces, elastic (the hardness
+//! 1e13 Pa, beyond every contact pressure), against the full model with Persson's law and
+//! with Greenwood and Williamson's elastic summits (McCool's from the realised spectrum)
+//! on the same case: P0 (the central disk's mean), a_L and the real area, Markdown.
+//!
 //! With `converge` first (`-- converge [SEEDS]`): the grid's convergence, one surface
 //! family (Hurst 0.8, q_s/q_r 16) on the same 256 um window at 256^2 pixels (the short
 //! cutoff at 4 pixels) and 512^2 (8 pixels): the boundary elements' A/A0, u/h_rms and
@@ -95,6 +101,13 @@ fn main() {
         .skip(1)
         .filter_map(|a| a.parse().ok())
         .collect();
+    if std::env::args().nth(1).as_deref() == Some("sphere") {
+        sphere(
+            args.first().copied().unwrap_or(512),
+            args.get(1).copied().unwrap_or(4) as u64,
+        );
+        return;
+    }
     if std::env::args().nth(1).as_deref() == Some("gas") {
         gas(
             args.first().copied().unwrap_or(512),
@@ -452,6 +465,54 @@ fn gas(n: usize, seeds: u64) {
     );
     println!(
         "\n{n}^2 pixels, {seeds} seeds a surface, {:.0} s",
+        started.elapsed().as_secs_f64()
+    );
+}
+
+/// The `sphere` mode: the rough sphere by the boundary elements against the full model's
+/// elastic laws (Persson's and the elastic summits') on the same realised surfaces.
+fn sphere(n: usize, seeds: u64) {
+    use roughcontact::{CaseSpec, Solver};
+    let solver = Solver::default();
+    let started = std::time::Instant::now();
+    println!("| roughness | roll-off | load | BEM P0 | BEM a_L | BEM A_r | law | P0 error | a_L error | A_r error |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (sigma, rolloff) in [("0.5um", "40um"), ("1um", "40um"), ("0.5um", "20um")] {
+        for load in ["20N", "50N", "200N"] {
+            let toml = |law: &str| {
+                format!(
+                    "load = \"{load}\"\nradius = \"25mm\"\nroughness = \"{sigma}\"\nslope = 0.03\n\
+                     modulus = \"112.1GPa\"\nhurst = 0.8\nrolloff = \"{rolloff}\"\n\
+                     hardness = \"1e13Pa\"\nasperity_model = \"{law}\"\ngrid = {n}\nseeds = {seeds}\n"
+                )
+            };
+            for law in ["persson", "elastic"] {
+                let case = CaseSpec::from_toml(&toml(law), "sphere").unwrap();
+                let r = match roughcontact::study::deterministic(&case, &solver) {
+                    Ok(r) => r,
+                    Err(e) => {
+                        println!("| {sigma} | {rolloff} | {load} | - | - | - | {law} | {e} | | |");
+                        continue;
+                    }
+                };
+                let f = &r.full_model;
+                println!(
+                    "| {sigma} | {rolloff} | {load} | {:.4} GPa | {:.1} um | {:.4e} m^2 | {law} | {:+.1} % | {:+.1} % | {:+.1} % |",
+                    r.max_pressure.mean / 1e9,
+                    r.macrocontact_radius.mean * 1e6,
+                    r.real_contact_area.mean,
+                    100.0 * (f.max_pressure / r.max_pressure.mean - 1.0),
+                    100.0 * (f.macrocontact_radius / r.macrocontact_radius.mean - 1.0),
+                    100.0 * (f.real_contact_area / r.real_contact_area.mean - 1.0),
+                );
+                for d in r.diagnostics.typed() {
+                    eprintln!("{sigma} {rolloff} {load} {law}: {d:?}");
+                }
+            }
+        }
+    }
+    println!(
+        "\n{n}^2 pixels, {seeds} seeds a case, {:.0} s",
         started.elapsed().as_secs_f64()
     );
 }

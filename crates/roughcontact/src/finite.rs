@@ -49,9 +49,33 @@ fn leak(path: String) -> &'static str {
     Box::leak(path.into_boxed_str())
 }
 
+/// One step of the path: kept unformatted, so that the walk of a finite report (every
+/// report, and a calibration's model evaluations by the hundred thousand) formats nothing.
+enum Seg {
+    /// A struct's field, or a variant.
+    Field(&'static str),
+    /// A map's string key.
+    Key(String),
+    /// A sequence's element.
+    Index(usize),
+    /// A map's key that is not a string.
+    Unknown,
+}
+
+impl Seg {
+    /// The name of a field or a key.
+    fn name(&self) -> Option<&str> {
+        match self {
+            Seg::Field(f) => Some(f),
+            Seg::Key(k) => Some(k),
+            Seg::Index(_) | Seg::Unknown => None,
+        }
+    }
+}
+
 #[derive(Default)]
 struct Finder {
-    path: Vec<String>,
+    path: Vec<Seg>,
     found: Option<(String, f64)>,
 }
 
@@ -78,27 +102,28 @@ impl Finder {
         if v.is_finite() {
             return Ok(());
         }
-        let field = self
-            .path
-            .iter()
-            .rev()
-            .find(|p| !p.starts_with('['))
-            .map(String::as_str);
+        let field = self.path.iter().rev().find_map(Seg::name);
         if v == f64::INFINITY && field.is_some_and(|f| MAY_BE_INFINITE.contains(&f)) {
             return Ok(());
         }
         let mut path = String::new();
         for p in &self.path {
-            if !path.is_empty() && !p.starts_with('[') {
-                path.push('.');
+            match p {
+                Seg::Index(i) => path.push_str(&format!("[{i}]")),
+                Seg::Unknown => path.push_str("[?]"),
+                Seg::Field(_) | Seg::Key(_) => {
+                    if !path.is_empty() {
+                        path.push('.');
+                    }
+                    path.push_str(p.name().unwrap_or_default());
+                }
             }
-            path.push_str(p);
         }
         self.found = Some((path, v));
         Err(Stop)
     }
 
-    fn enter<T: Serialize + ?Sized>(&mut self, name: String, value: &T) -> Result<(), Stop> {
+    fn enter<T: Serialize + ?Sized>(&mut self, name: Seg, value: &T) -> Result<(), Stop> {
         self.path.push(name);
         let r = value.serialize(&mut *self);
         self.path.pop();
@@ -171,7 +196,7 @@ impl<'a> ser::Serializer for &'a mut Finder {
         variant: &'static str,
         v: &T,
     ) -> Result<(), Stop> {
-        self.enter(variant.to_string(), v)
+        self.enter(Seg::Field(variant), v)
     }
     fn serialize_seq(self, _: Option<usize>) -> Result<Seq<'a>, Stop> {
         Ok(Seq { f: self, i: 0 })
@@ -194,7 +219,7 @@ impl<'a> ser::Serializer for &'a mut Finder {
     fn serialize_map(self, _: Option<usize>) -> Result<Map<'a>, Stop> {
         Ok(Map {
             f: self,
-            key: String::new(),
+            key: Seg::Unknown,
         })
     }
     fn serialize_struct(self, _: &'static str, _: usize) -> Result<&'a mut Finder, Stop> {
@@ -219,7 +244,7 @@ struct Seq<'a> {
 
 impl Seq<'_> {
     fn element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
-        let name = format!("[{}]", self.i);
+        let name = Seg::Index(self.i);
         self.i += 1;
         self.f.enter(name, v)
     }
@@ -250,7 +275,7 @@ seq_impl!(
 /// A map: string keys name the path; other keys are `[?]`.
 struct Map<'a> {
     f: &'a mut Finder,
-    key: String,
+    key: Seg,
 }
 
 impl ser::SerializeMap for Map<'_> {
@@ -259,12 +284,12 @@ impl ser::SerializeMap for Map<'_> {
     fn serialize_key<T: Serialize + ?Sized>(&mut self, k: &T) -> Result<(), Stop> {
         self.key = serde_json::to_value(k)
             .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_else(|| "[?]".into());
+            .and_then(|v| v.as_str().map(|k| Seg::Key(k.to_string())))
+            .unwrap_or(Seg::Unknown);
         Ok(())
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
-        let key = std::mem::take(&mut self.key);
+        let key = std::mem::replace(&mut self.key, Seg::Unknown);
         self.f.enter(key, v)
     }
     fn end(self) -> Result<(), Stop> {
@@ -282,7 +307,7 @@ macro_rules! struct_impl {
                 name: &'static str,
                 v: &T,
             ) -> Result<(), Stop> {
-                self.enter(name.to_string(), v)
+                self.enter(Seg::Field(name), v)
             }
             fn end(self) -> Result<(), Stop> {
                 Ok(())
