@@ -475,13 +475,13 @@ fn sphere(n: usize, seeds: u64) {
     use roughcontact::{CaseSpec, Solver};
     let solver = Solver::default();
     let started = std::time::Instant::now();
-    println!("| roughness | roll-off | load | BEM P0 | BEM a_L | BEM A_r | law | P0 error | a_L error | A_r error |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    for (sigma, rolloff) in [("0.5um", "40um"), ("1um", "40um"), ("0.5um", "20um")] {
+    println!("| roughness | roll-off | slope | load | BEM P0 | BEM a_L | BEM A_r | law | P0 error | a_L error | A_r error |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for (sigma, rolloff, slope) in [("0.5um", "40um", 0.06), ("1um", "40um", 0.1), ("0.5um", "20um", 0.1)] {
         for load in ["20N", "50N", "200N"] {
             let toml = |law: &str| {
                 format!(
-                    "load = \"{load}\"\nradius = \"25mm\"\nroughness = \"{sigma}\"\nslope = 0.03\n\
+                    "load = \"{load}\"\nradius = \"25mm\"\nroughness = \"{sigma}\"\nslope = {slope}\n\
                      modulus = \"112.1GPa\"\nhurst = 0.8\nrolloff = \"{rolloff}\"\n\
                      hardness = \"1e13Pa\"\nasperity_model = \"{law}\"\ngrid = {n}\nseeds = {seeds}\n"
                 )
@@ -491,13 +491,13 @@ fn sphere(n: usize, seeds: u64) {
                 let r = match roughcontact::study::deterministic(&case, &solver) {
                     Ok(r) => r,
                     Err(e) => {
-                        println!("| {sigma} | {rolloff} | {load} | - | - | - | {law} | {e} | | |");
+                        println!("| {sigma} | {rolloff} | {slope} | {load} | - | - | - | {law} | {e} | | |");
                         continue;
                     }
                 };
                 let f = &r.full_model;
                 println!(
-                    "| {sigma} | {rolloff} | {load} | {:.4} GPa | {:.1} um | {:.4e} m^2 | {law} | {:+.1} % | {:+.1} % | {:+.1} % |",
+                    "| {sigma} | {rolloff} | {slope} | {load} | {:.4} GPa | {:.1} um | {:.4e} m^2 | {law} | {:+.1} % | {:+.1} % | {:+.1} % |",
                     r.max_pressure.mean / 1e9,
                     r.macrocontact_radius.mean * 1e6,
                     r.real_contact_area.mean,

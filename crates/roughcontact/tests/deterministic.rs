@@ -270,3 +270,28 @@ fn the_model_column_takes_the_cases_law_and_the_spectrums_summits() {
         assert!(d.abs() > 1e-3, "{law}: {d}");
     }
 }
+
+#[test]
+fn a_law_on_the_spectrum_gets_the_realised_surfaces_window_as_its_long_cutoff() {
+    // without the window as its long cutoff Persson's law has no plateau below the
+    // roll-off and refuses the realised slope on this surface (h_rms q_r = 0.157 > sqrt 2
+    // m): the comparison ran only with it
+    let case = CaseSpec::from_toml(
+        "load = \"50N\"\nradius = \"25mm\"\nroughness = \"0.5um\"\nslope = 0.1\n\
+         modulus = \"112.1GPa\"\nhurst = 0.8\nrolloff = \"20um\"\nhardness = \"1e13Pa\"\n\
+         asperity_model = \"persson\"\ngrid = 256\nseeds = 1\n",
+        "t",
+    )
+    .unwrap();
+    let r = study::deterministic(&case, &Solver::default()).unwrap();
+    // the campaign (docs/persson.md, 512^2 x 4 seeds) has this case at P0 -7.5 % and a_L
+    // +14.3 %; on one 256^2 seed the scatter is a few times larger: within 30 and 40 %
+    let p0 = r.full_model.max_pressure / r.max_pressure.mean - 1.0;
+    let a = r.full_model.macrocontact_radius / r.macrocontact_radius.mean - 1.0;
+    assert!(p0.abs() < 0.3 && a.abs() < 0.4, "P0 {p0:+.3}, a_L {a:+.3}");
+    // a given long cutoff is the case's (here one the law refuses: below the roll-off)
+    let mut given = case.clone();
+    given.set(roughcontact::Param::LongCutoff, 10e-6).unwrap();
+    let e = study::deterministic(&given, &Solver::default()).unwrap_err().to_string();
+    assert!(e.contains("long_cutoff"), "{e}");
+}

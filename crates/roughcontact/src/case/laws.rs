@@ -74,6 +74,9 @@ pub struct Capabilities {
     /// The command that answers a flat-flat joint under this law instead of `thermal`
     /// and `solve` (`None`: they do).
     pub flat_joint_command: Option<&'static str>,
+    /// Whether the law is built on the case's self-affine spectrum (its long cutoff among
+    /// its inputs: the realised surfaces' window when a check realises them).
+    pub takes_spectrum: bool,
 }
 
 /// A law that can do nothing beyond the full model (the fields a law's constant leaves).
@@ -91,6 +94,7 @@ const NOTHING: Capabilities = Capabilities {
     has_flat_summits: false,
     validates: false,
     flat_joint_command: None,
+    takes_spectrum: false,
 };
 
 /// What the library knows of one microcontact law: its capabilities as data, its inputs
@@ -544,6 +548,7 @@ const PERSSON: Capabilities = Capabilities {
     inputs_plural: true,
     has_curved_thermal: true,
     flat_joint_command: Some("persson"),
+    takes_spectrum: true,
     ..NOTHING
 };
 

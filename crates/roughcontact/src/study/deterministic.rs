@@ -309,6 +309,11 @@ pub fn deterministic_observed(
     }
     let mut realised = CaseSpec::new();
     realised.set(Param::Slope, slope_est.mean)?;
+    // a law on the spectrum has the realised surfaces' own: its longest wavelength the
+    // window (their plateau runs from it to the roll-off), unless the case gives one
+    if law.capabilities().takes_spectrum && case.number(Param::LongCutoff).is_none() {
+        realised.set(Param::LongCutoff, window)?;
+    }
     let summits_given =
         case.number(Param::SummitRadius).is_some() || case.number(Param::SummitDensity).is_some();
     if let (true, false, Some(q)) = (law.capabilities().takes_summits, summits_given, spectrum) {
