@@ -49,6 +49,24 @@ def test_the_self_affine_case_its_frame_plot_and_the_clis_rows():
             assert a[key] == pytest.approx(b[key], rel=1e-12), key
 
 
+def test_a_gas_in_the_gaps_is_the_clis_distribution_of_separations():
+    gas = dict(gas="air", gas_pressure="1atm", temperature="300K", accommodation=0.8)
+    r = rc.persson(pressures=PRESSURES, **CASE, **gas)
+    frame = r.to_pandas()
+    assert (frame["gap_conductance"] > 0).all()
+    # the joint is the spots', the gap's and nothing else without emissivities
+    assert np.allclose(frame["joint_conductance"], frame["contact_conductance"] + frame["gap_conductance"],
+                       rtol=1e-15)
+    out = subprocess.run([str(BIN), "persson", "--format", "json", "--pressure", "0.1MPa:100MPa:log:7",
+                          "--roughness", "1.41um", "--slope", "0.107", "--modulus", "112.1GPa",
+                          "--conductivity", "16.6W/mK", "--rolloff", "1mm", "--hurst", "0.8",
+                          "--gas", "air", "--gas-pressure", "1atm", "--temperature", "300K",
+                          "--accommodation", "0.8"],
+                         check=True, capture_output=True, text=True).stdout
+    for a, b in zip(json.loads(out)["rows"], r.rows):
+        assert a["gap_conductance"] == pytest.approx(b["gap_conductance"], rel=1e-12)
+
+
 def power_law(q0, q1, hurst, c0, n=400):
     q = np.geomspace(q0, q1, n)
     return q, c0 * (q / q0) ** (-2 * (1 + hurst))
