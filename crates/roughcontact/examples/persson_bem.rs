@@ -477,7 +477,11 @@ fn sphere(n: usize, seeds: u64) {
     let started = std::time::Instant::now();
     println!("| roughness | roll-off | slope | load | BEM P0 | BEM a_L | BEM A_r | law | P0 error | a_L error | A_r error |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
-    for (sigma, rolloff, slope) in [("0.5um", "40um", 0.06), ("1um", "40um", 0.1), ("0.5um", "20um", 0.1)] {
+    for (sigma, rolloff, slope) in [
+        ("0.5um", "40um", 0.06),
+        ("1um", "40um", 0.1),
+        ("0.5um", "20um", 0.1),
+    ] {
         for load in ["20N", "50N", "200N"] {
             let toml = |law: &str| {
                 format!(

@@ -292,6 +292,8 @@ fn a_law_on_the_spectrum_gets_the_realised_surfaces_window_as_its_long_cutoff() 
     // a given long cutoff is the case's (here one the law refuses: below the roll-off)
     let mut given = case.clone();
     given.set(roughcontact::Param::LongCutoff, 10e-6).unwrap();
-    let e = study::deterministic(&given, &Solver::default()).unwrap_err().to_string();
+    let e = study::deterministic(&given, &Solver::default())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("long_cutoff"), "{e}");
 }

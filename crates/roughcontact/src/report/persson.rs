@@ -104,6 +104,16 @@ pub struct PerssonReport {
     pub diagnostics: Diagnostics,
 }
 
+/// The theory's refusal of the spectrum (its message names what is wrong), as the
+/// spectrum's parameter error.
+fn theory_error(e: roughcontact_model::surfaces::trace::TraceError) -> ParamError {
+    ParamError::Unreadable {
+        param: Name::Other("spectrum"),
+        text: String::new(),
+        why: e.to_string(),
+    }
+}
+
 /// The spectrum's statistics.
 fn summary(inputs: &PerssonInputs) -> SpectrumSummary {
     SpectrumSummary {
@@ -217,18 +227,8 @@ pub fn persson(
         inputs.correction,
         Some(inputs.gamma),
     )
-    .map_err(|e| ParamError::Unreadable {
-        param: Name::Other("spectrum"),
-        text: String::new(),
-        why: e.to_string(),
-    })?;
-    let points = theory
-        .curve(pressures)
-        .map_err(|e| ParamError::Unreadable {
-            param: Name::Other("spectrum"),
-            text: String::new(),
-            why: e.to_string(),
-        })?;
+    .map_err(theory_error)?;
+    let points = theory.curve(pressures).map_err(theory_error)?;
     // past full contact (A/A0 = 1 to double precision) dU/dp is 0 and the stiffness
     // infinite; short of it, a dU/dp that does not grow is the spectrum's (zero samples
     // inside its range): say which, naming the pressure
@@ -256,13 +256,11 @@ pub fn persson(
         .map(|r| r.conductance);
     // the gas gap over the theory's distribution of separations (one per pressure)
     let separations = match &gas {
-        Some(_) => Some(theory.separation_distributions(pressures).map_err(|e| {
-            ParamError::Unreadable {
-                param: Name::Other("spectrum"),
-                text: String::new(),
-                why: e.to_string(),
-            }
-        })?),
+        Some(_) => Some(
+            theory
+                .separation_distributions(pressures)
+                .map_err(theory_error)?,
+        ),
         None => None,
     };
     let rows = points
