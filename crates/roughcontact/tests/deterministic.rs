@@ -289,6 +289,14 @@ fn a_law_on_the_spectrum_gets_the_realised_surfaces_window_as_its_long_cutoff() 
     let p0 = r.full_model.max_pressure / r.max_pressure.mean - 1.0;
     let a = r.full_model.macrocontact_radius / r.macrocontact_radius.mean - 1.0;
     assert!(p0.abs() < 0.3 && a.abs() < 0.4, "P0 {p0:+.3}, a_L {a:+.3}");
+    // without a roll-off the law takes the one the realisations were given (found from
+    // the grid): it answers, as the other laws do (before: refused, naming rolloff)
+    // (a gentler slope: the grid resolves at most m = 0.075 with the roll-off it finds)
+    let mut found = case.clone();
+    found.remove(roughcontact::Param::Rolloff);
+    found.set(roughcontact::Param::Slope, 0.05).unwrap();
+    let r = study::deterministic(&found, &Solver::default()).unwrap();
+    assert!(r.surface.rolloff.is_some() && r.full_model.max_pressure > 0.0);
     // a given long cutoff is the case's (here one the law refuses: below the roll-off)
     let mut given = case.clone();
     given.set(roughcontact::Param::LongCutoff, 10e-6).unwrap();

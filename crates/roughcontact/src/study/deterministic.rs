@@ -310,9 +310,16 @@ pub fn deterministic_observed(
     let mut realised = CaseSpec::new();
     realised.set(Param::Slope, slope_est.mean)?;
     // a law on the spectrum has the realised surfaces' own: its longest wavelength the
-    // window (their plateau runs from it to the roll-off), unless the case gives one
-    if law.capabilities().takes_spectrum && case.number(Param::LongCutoff).is_none() {
-        realised.set(Param::LongCutoff, window)?;
+    // window (their plateau runs from it to the roll-off), unless the case gives one,
+    if law.capabilities().takes_spectrum {
+        if case.number(Param::LongCutoff).is_none() {
+            realised.set(Param::LongCutoff, window)?;
+        }
+        // and the roll-off the realisations were given (found from the grid when the case
+        // has none)
+        if let (None, Some(q)) = (case.number(Param::Rolloff), spectrum) {
+            realised.set(Param::Rolloff, 2.0 * std::f64::consts::PI / q.rolloff)?;
+        }
     }
     let summits_given =
         case.number(Param::SummitRadius).is_some() || case.number(Param::SummitDensity).is_some();
