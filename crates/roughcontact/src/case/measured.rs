@@ -163,6 +163,26 @@ impl CaseSpec {
     }
 }
 
+/// A trace from its CSV `text` in the case's `x_unit` and `z_unit` (default metres): a
+/// unit that is not positive is the parameter's error, a text that is no trace the
+/// trace's.
+fn read_trace(
+    case: &CaseSpec,
+    text: &str,
+) -> Result<
+    roughcontact_model::surfaces::trace::Trace,
+    Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
+> {
+    let positive = |p: Param| {
+        case.number(p)
+            .map(|v| roughcontact_core::check::positive(p, v))
+            .transpose()
+            .map_err(Ok)
+    };
+    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
+    roughcontact_model::surfaces::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)
+}
+
 /// `surface`: the parameters of the measured trace `text` (CSV, `x, z`) with the case's
 /// `form`, `form_degree`, `cutoff`, `x_unit` and `z_unit`. A trace that cannot be used is
 /// the [`roughcontact_model::surfaces::trace::TraceError`] in `Err(Err(..))`; a parameter breaking its rule is
@@ -174,16 +194,7 @@ pub fn surface(
     roughcontact_model::surfaces::trace::SurfaceReport,
     Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
 > {
-    let positive = |p: Param| {
-        case.number(p)
-            .map(|v| roughcontact_core::check::positive(p, v))
-            .transpose()
-            .map_err(Ok)
-    };
-    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
-    let trace =
-        roughcontact_model::surfaces::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
-    surface_of(case, &trace)
+    surface_of(case, &read_trace(case, text)?)
 }
 
 /// `surface` of a height map: the matrix of heights `text` on the case's `pixel`, in units
@@ -251,16 +262,7 @@ pub fn surface_trace_report(
     SurfaceTraceReport,
     Result<roughcontact_core::ParamError, roughcontact_model::surfaces::trace::TraceError>,
 > {
-    let positive = |p: Param| {
-        case.number(p)
-            .map(|v| roughcontact_core::check::positive(p, v))
-            .transpose()
-            .map_err(Ok)
-    };
-    let (x_unit, z_unit) = (positive(Param::XUnit)?, positive(Param::ZUnit)?);
-    let trace =
-        roughcontact_model::surfaces::trace::Trace::from_csv(text, x_unit, z_unit).map_err(Err)?;
-    surface_trace_report_of(case, &trace)
+    surface_trace_report_of(case, &read_trace(case, text)?)
 }
 
 /// [`surface_trace_report`] on a trace already read (positions and heights in m).
