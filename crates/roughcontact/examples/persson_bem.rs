@@ -407,7 +407,8 @@ fn gas(n: usize, seeds: u64) {
                     let h = psd.height_rms();
                     let theory =
                         PerssonTheory::new(&psd, E, Correction::YangPersson2008, None).unwrap();
-                    let dists = theory.separation_distributions(&pressures).unwrap();
+                    let curve = theory.curve(&pressures).unwrap();
+                    let dists = theory.separation_distributions(&curve).unwrap();
                     solved
                         .iter()
                         .zip(&dists)

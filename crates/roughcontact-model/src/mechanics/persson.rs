@@ -365,10 +365,10 @@ impl PerssonTheory {
         }
     }
 
-    /// Persson's distribution of the interfacial separations at each of `pressures` (Pa,
-    /// each positive and finite; refused otherwise, naming the pressure), after Yang and
-    /// Persson (2008) and Almqvist et al. (2011); derivation and decisions in
-    /// docs/persson.md.
+    /// Persson's distribution of the interfacial separations at each point of `points`
+    /// (this theory's [`Self::curve`], whose separations it takes rather than computing
+    /// them again), after Yang and Persson (2008) and Almqvist et al. (2011); derivation
+    /// and decisions in docs/persson.md.
     ///
     /// On nodes `zeta_k` of the magnification (every sample, or every few for more than
     /// [`SEPARATION_NODES`]): the apparent contact area `A_k` (the march's `P` at `q_k`)
@@ -381,10 +381,12 @@ impl PerssonTheory {
     /// `h_k^2 = M_0 - (M_0(q_k) + M_0(q_(k+1))) / 2`.
     pub fn separation_distributions(
         &self,
-        pressures: &[f64],
+        points: &[PerssonPoint],
     ) -> Result<Vec<SeparationDistribution>, TraceError> {
         use rayon::prelude::*;
-        let full = self.curve(pressures)?;
+        let full = points;
+        let pressures: Vec<f64> = points.iter().map(|p| p.pressure).collect();
+        let pressures = &pressures[..];
         let last = self.vc.len() - 1;
         let stride = last.div_ceil(SEPARATION_NODES).max(1);
         let mut nodes: Vec<usize> = (0..last).step_by(stride).collect();

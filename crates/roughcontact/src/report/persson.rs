@@ -258,7 +258,7 @@ pub fn persson(
     let separations = match &gas {
         Some(_) => Some(
             theory
-                .separation_distributions(pressures)
+                .separation_distributions(&points)
                 .map_err(theory_error)?,
         ),
         None => None,

@@ -412,7 +412,7 @@ fn the_separation_distribution_keeps_the_area_and_the_volume() {
         let t = PerssonTheory::new(&s, E, c, None).unwrap();
         let pressures: Vec<f64> = [1e-4, 1e-3, 1e-2, 0.1].iter().map(|l| l * E * g).collect();
         let curve = t.curve(&pressures).unwrap();
-        let d = t.separation_distributions(&pressures).unwrap();
+        let d = t.separation_distributions(&curve).unwrap();
         for (point, d) in curve.iter().zip(&d) {
             // the bands and the contact are the whole area (a telescoping sum of the
             // march's areas: rounding only)
