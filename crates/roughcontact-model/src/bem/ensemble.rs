@@ -33,6 +33,8 @@ pub struct EnsembleSpec {
     pub central_radius: f64,
     /// Checked each iteration of each seed's contact solve ([`roughcontact_core::budget`]).
     pub cancel: Option<roughcontact_core::budget::Cancel>,
+    /// The effective conductivity k_s, W/(m K), for the spots' conductance.
+    pub conductivity: Option<f64>,
 }
 
 /// One seed's answer.
@@ -59,6 +61,11 @@ pub struct SeedResult {
     pub central_spots: usize,
     /// Pixels in contact.
     pub contact_pixels: usize,
+    /// The isothermal spots' conductance of the contact mask, W/K, with a conductivity:
+    /// [`super::flat::mask_stiffness`] on the half-space built with k_s for the modulus,
+    /// over the window (the micro- and the macroscopic constriction together: the spots
+    /// interact through the half-space).
+    pub spots_conductance: Option<f64>,
 }
 
 /// The radii of the annuli (their mid-radii, m): width one pixel, out to the half window.
@@ -84,6 +91,7 @@ fn sphere(spec: &EnsembleSpec) -> (Vec<f64>, Vec<f64>) {
 fn solve_surface(
     spec: &EnsembleSpec,
     half_space: &HalfSpace,
+    thermal: Option<&HalfSpace>,
     sphere: &(Vec<f64>, Vec<f64>),
     heights: &[f64],
     slope: f64,
@@ -117,7 +125,15 @@ fn solve_surface(
     let central_spots = spots_in(&solved.pressure, spec.grid, |i| {
         sphere.1[i] < spec.central_radius
     });
+    let spots_conductance = match thermal {
+        Some(t) if solved.contact_pixels > 0 => {
+            let mask: Vec<bool> = solved.pressure.iter().map(|v| *v > 0.0).collect();
+            Some(super::flat::mask_stiffness(t, &mask)? * spec.window * spec.window)
+        }
+        _ => None,
+    };
     Ok(SeedResult {
+        spots_conductance,
         slope,
         gradient,
         central_pressure: central,
@@ -187,6 +203,7 @@ pub fn run_with(
     let d = spec.window / n as f64;
     let q = wavenumbers(spec)?;
     let half_space = HalfSpace::new(n, d, spec.modulus);
+    let thermal = spec.conductivity.map(|k| HalfSpace::new(n, d, k));
     let fft = crate::fft2::Fft2::new(n);
     let shape = sphere(spec);
     (0..spec.seeds)
@@ -194,7 +211,15 @@ pub fn run_with(
         .map(|seed| {
             let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
             let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
-            let out = solve_surface(spec, &half_space, &shape, &s.heights, s.slope(), s.gradient);
+            let out = solve_surface(
+                spec,
+                &half_space,
+                thermal.as_ref(),
+                &shape,
+                &s.heights,
+                s.slope(),
+                s.gradient,
+            );
             seed_done();
             out
         })
@@ -209,9 +234,19 @@ pub fn run_measured(
     slope: f64,
     gradient: f64,
 ) -> Result<SeedResult, SolveError> {
-    let half_space = HalfSpace::new(spec.grid, spec.window / spec.grid as f64, spec.modulus);
+    let d = spec.window / spec.grid as f64;
+    let half_space = HalfSpace::new(spec.grid, d, spec.modulus);
+    let thermal = spec.conductivity.map(|k| HalfSpace::new(spec.grid, d, k));
     let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
-    solve_surface(spec, &half_space, &sphere(spec), heights, slope, gradient)
+    solve_surface(
+        spec,
+        &half_space,
+        thermal.as_ref(),
+        &sphere(spec),
+        heights,
+        slope,
+        gradient,
+    )
 }
 
 /// The outermost radius where `p(r)` falls through `level` (linear between points); the
@@ -260,5 +295,52 @@ mod tests {
         // falls through 1 between r = 3 and 4 (the outermost crossing)
         assert!((edge(&r, &p, 1.0) - 3.5).abs() < 1e-12);
         assert!((edge(&r, &[10.0, 5.0, 0.0, 0.0, 0.0], 2.5) - 1.5).abs() < 1e-12);
+    }
+}
+
+#[cfg(test)]
+mod conductance_tests {
+    use super::*;
+    use crate::mechanics::hertz::HertzContact;
+
+    #[test]
+    fn a_smooth_spheres_spot_conducts_as_an_isothermal_disk() {
+        // a smooth sphere on the half-space (no roughness): the contact is Hertz's disk,
+        // and an isothermal disk of radius a between two half-spaces of k_1 and k_2 has
+        // the conductance 2 k_s a, k_s = 2 k_1 k_2 / (k_1 + k_2) (Holm; 1 / (4 k a) each
+        // side). The mask's edge is resolved to a pixel, 1/32 of a here; the pixelated
+        // disk's area matches the circle's on average, so its effective radius errs at
+        // second order: 1 % allowed (measured: 6e-4)
+        let (e, rho, f, ks) = (112.1e9, 25e-3, 50.0, 16.6);
+        let hz = HertzContact::new(e, rho, f).unwrap();
+        let a = hz.contact_radius;
+        let n = 160;
+        let window = 2.5 * a;
+        let spec = EnsembleSpec {
+            modulus: e,
+            radius: rho,
+            load: f,
+            hardness: None,
+            spectrum: crate::bem::surface::SpectrumSpec {
+                roughness: 0.0,
+                slope: 0.0,
+                hurst: 0.8,
+                rolloff: None,
+            },
+            grid: n,
+            window,
+            seeds: 1,
+            central_radius: 0.25 * a,
+            cancel: None,
+            conductivity: Some(ks),
+        };
+        let r = run_measured(&spec, &vec![0.0; n * n], 0.0, 0.0).unwrap();
+        let c = r.spots_conductance.unwrap();
+        let exact = 2.0 * ks * a;
+        println!("BEM {c:.5e} W/K, 2 k_s a_Hz {exact:.5e} W/K");
+        assert!((c / exact - 1.0).abs() < 0.01, "{c} vs {exact}");
+        // and the real area is Hertz's disk to the same pixel
+        let area = std::f64::consts::PI * a * a;
+        assert!((r.real_contact_area / area - 1.0).abs() < 0.06);
     }
 }

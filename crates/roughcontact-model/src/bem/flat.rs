@@ -8,6 +8,7 @@ use roughcontact_core::error::SolveError;
 
 use super::contact;
 use super::elastic::HalfSpace;
+use super::surface::SpectrumSpec;
 
 /// The boundary elements' answer at one nominal pressure.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -169,6 +170,208 @@ pub fn mask_stiffness(half_space: &HalfSpace, mask: &[bool]) -> Result<f64, Solv
     Ok(x.iter().sum::<f64>() / cells as f64)
 }
 
+/// The relative step of the flat's load-approach finite difference: the stiffness at `p`
+/// is `2 s p / (u((1 - s) p) - u((1 + s) p))`. For Persson's exponential regime
+/// (`u = u0 ln(p0 / p)`, `K = p / u0`) the central difference is `K s / artanh(s)`,
+/// `K (1 - s^2 / 3)`: 0.08 % low at 5 %; the contact masks of the two solves differ by
+/// their edges' pixels, which a smaller step would resolve worse.
+pub const STIFFNESS_STEP: f64 = 0.05;
+
+/// The flat contact of one surface at one nominal pressure, the boundary elements'
+/// answer in full.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlatRow {
+    /// The answer at the pressure (area, mean gap, iterations, residual).
+    pub point: FlatPoint,
+    /// `-dp/du` by the central difference of the two solves at `(1 -+ STIFFNESS_STEP) p`,
+    /// Pa/m.
+    pub stiffness: f64,
+    /// The isothermal spots' conductance of the contact mask per unit area
+    /// ([`mask_stiffness`] on the half-space with the conductivity), W/(m^2 K), with a
+    /// conductivity: Barber's analogy makes it `k_s / E'` times the mask's incremental
+    /// stiffness, which the finite difference approximates.
+    pub spots_conductance: Option<f64>,
+    /// Pixels at the hardness over pixels in contact (0 elastic).
+    pub plastic_fraction: f64,
+}
+
+/// One solve of the flat contact: the answer, the contact mask and the pixels at the
+/// hardness. With pixels at the hardness (their gaps negative: the plastic flattening)
+/// the mean gap is that of the gap field clamped at zero.
+fn flat_solve(
+    half_space: &HalfSpace,
+    h: &[f64],
+    mean_h: f64,
+    p: f64,
+    hardness: Option<f64>,
+    scratch: &mut super::elastic::Scratch,
+) -> Result<(FlatPoint, Vec<bool>, usize), SolveError> {
+    let n = half_space.n();
+    let area = (n as f64 * half_space.pixel()).powi(2);
+    let c = contact::solve(half_space, h, p * area, hardness)?;
+    let mask: Vec<bool> = c.pressure.iter().map(|v| *v > 0.0).collect();
+    let mean_gap = if c.plastic_pixels == 0 {
+        // periodic: the mean displacement is zero, so the mean gap is mean(h) - d
+        mean_h - c.approach
+    } else {
+        let mut u = vec![0.0; n * n];
+        half_space.displacement(&c.pressure, &mut u, scratch);
+        u.iter()
+            .zip(h)
+            .zip(&mask)
+            .map(|((u, hi), on)| if *on { 0.0 } else { (hi + u - c.approach).max(0.0) })
+            .sum::<f64>()
+            / (n * n) as f64
+    };
+    Ok((
+        FlatPoint {
+            pressure: p,
+            area_fraction: c.contact_pixels as f64 / (n * n) as f64,
+            mean_gap,
+            iterations: c.iterations,
+            gap_residual: c.gap_residual,
+        },
+        mask,
+        c.plastic_pixels,
+    ))
+}
+
+/// The flat contact of the heights `z` (m, `n x n`, periodic) at each nominal pressure of
+/// `pressures` (Pa) on the periodic half-space `elastic`, the pressure capped at
+/// `hardness` (`None`: elastic): each row's area, mean gap, the stiffness by the central
+/// difference of its own load-approach curve ([`STIFFNESS_STEP`]) and with `thermal` (the periodic half-space built with the conductivity k_s in
+/// place of the modulus) the spots' conductance of the mask.
+pub fn flat_rows(
+    elastic: &HalfSpace,
+    thermal: Option<&HalfSpace>,
+    z: &[f64],
+    pressures: &[f64],
+    hardness: Option<f64>,
+) -> Result<Vec<FlatRow>, SolveError> {
+    let top = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let h: Vec<f64> = z.iter().map(|v| top - v).collect();
+    let mean_h = h.iter().sum::<f64>() / h.len() as f64;
+    let mut scratch = elastic.scratch();
+    let s = STIFFNESS_STEP;
+    pressures
+        .iter()
+        .map(|&p| {
+            let (point, mask, plastic) = flat_solve(elastic, &h, mean_h, p, hardness, &mut scratch)?;
+            let (below, ..) =
+                flat_solve(elastic, &h, mean_h, (1.0 - s) * p, hardness, &mut scratch)?;
+            let (above, ..) =
+                flat_solve(elastic, &h, mean_h, (1.0 + s) * p, hardness, &mut scratch)?;
+            let stiffness = 2.0 * s * p / (below.mean_gap - above.mean_gap);
+            let spots_conductance = thermal.map(|t| mask_stiffness(t, &mask)).transpose()?;
+            let contact = mask.iter().filter(|v| **v).count();
+            Ok(FlatRow {
+                point,
+                stiffness,
+                spots_conductance,
+                plastic_fraction: plastic as f64 / contact.max(1) as f64,
+            })
+        })
+        .collect()
+}
+
+/// An ensemble of nominally flat contacts: realised periodic surfaces pressed by a flat.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlatEnsembleSpec {
+    /// Effective modulus E', Pa.
+    pub modulus: f64,
+    /// Constant hardness, Pa (`None`: elastic).
+    pub hardness: Option<f64>,
+    /// The effective conductivity k_s, W/(m K), for the spots' conductance.
+    pub conductivity: Option<f64>,
+    /// The surface's spectrum.
+    pub spectrum: SpectrumSpec,
+    /// Pixels per side.
+    pub grid: usize,
+    /// Side of the periodic window, m.
+    pub window: f64,
+    /// Seeds 0 .. seeds.
+    pub seeds: usize,
+    /// Nominal pressures, Pa.
+    pub pressures: Vec<f64>,
+    /// Checked each iteration of each seed's contact solves ([`roughcontact_core::budget`]).
+    pub cancel: Option<roughcontact_core::budget::Cancel>,
+}
+
+/// One realisation's flat contact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlatSeed<T> {
+    /// Realised RMS profile slope.
+    pub slope: f64,
+    /// Realised RMS gradient.
+    pub gradient: f64,
+    /// One row a pressure, in the spec's order.
+    pub rows: Vec<FlatRow>,
+    /// What the caller computed on the realisation's heights.
+    pub extra: T,
+}
+
+/// The two half-spaces of a spec: the elastic one and, with a conductivity, the thermal.
+fn half_spaces(spec: &FlatEnsembleSpec) -> (HalfSpace, Option<HalfSpace>) {
+    let d = spec.window / spec.grid as f64;
+    (
+        HalfSpace::periodic(spec.grid, d, spec.modulus),
+        spec.conductivity
+            .map(|k| HalfSpace::periodic(spec.grid, d, k)),
+    )
+}
+
+/// Every seed of `spec` (in parallel, in seed order): its surface generated, its rows
+/// solved and `extra` computed on its heights (m, `grid x grid`, periodic); `seed_done`
+/// is called as each seed ends (a progress bar).
+pub fn run_flat<T: Send>(
+    spec: &FlatEnsembleSpec,
+    seed_done: &(dyn Fn() + Sync),
+    extra: &(dyn Fn(&[f64]) -> Result<T, SolveError> + Sync),
+) -> Result<Vec<FlatSeed<T>>, SolveError> {
+    use rayon::prelude::*;
+    let n = spec.grid;
+    let d = spec.window / n as f64;
+    let q = super::surface::spectrum_for(&spec.spectrum, n, d)?;
+    let (elastic, thermal) = half_spaces(spec);
+    let fft = crate::fft2::Fft2::new(n);
+    (0..spec.seeds)
+        .into_par_iter()
+        .map(|seed| {
+            let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
+            let s = super::surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
+            let rows = flat_rows(&elastic, thermal.as_ref(), &s.heights, &spec.pressures, spec.hardness)?;
+            let out = FlatSeed {
+                slope: s.slope(),
+                gradient: s.gradient,
+                rows,
+                extra: extra(&s.heights)?,
+            };
+            seed_done();
+            Ok(out)
+        })
+        .collect()
+}
+
+/// The measured surface `heights` (m, `grid x grid`, levelled; taken as periodic: its
+/// opposite edges meet) with its RMS profile slope and gradient, as one seed of
+/// [`run_flat`] (the spec's spectrum and seeds are not used).
+pub fn run_flat_measured<T>(
+    spec: &FlatEnsembleSpec,
+    heights: &[f64],
+    slope: f64,
+    gradient: f64,
+    extra: &dyn Fn(&[f64]) -> Result<T, SolveError>,
+) -> Result<FlatSeed<T>, SolveError> {
+    let (elastic, thermal) = half_spaces(spec);
+    let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
+    Ok(FlatSeed {
+        slope,
+        gradient,
+        rows: flat_rows(&elastic, thermal.as_ref(), heights, &spec.pressures, spec.hardness)?,
+        extra: extra(heights)?,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,6 +404,62 @@ mod tests {
             "{h} vs {}",
             ks * k / e
         );
+    }
+
+    #[test]
+    fn the_rows_stiffness_is_the_load_approach_curves_and_the_spots_the_analogys() {
+        // the wavy surface in partial contact at 0.3 p*: the central difference of the
+        // load-approach curve against the mask's incremental stiffness (the masks of
+        // 0.95 p and 1.05 p differ from p's by their edges' pixels: to a few per cent),
+        // and the spots' conductance of the mask against k_s / E' times the mask's
+        // stiffness (the same solve on the operator scaled by E' / k_s: to the two CG
+        // solves' residuals, 1e-5 of the right-hand side each)
+        let (n, d, e, ks) = (256, 1e-6, 1e9, 16.0);
+        let q = 2.0 * std::f64::consts::PI * 2.0 / (n as f64 * d);
+        let a = 1e-8;
+        let z: Vec<f64> = (0..n * n)
+            .map(|k| a * (q * (k % n) as f64 * d).cos())
+            .collect();
+        let hs = HalfSpace::periodic(n, d, e);
+        let thermal = HalfSpace::periodic(n, d, ks);
+        let p = 0.3 * e * a * q / 2.0;
+        let rows = flat_rows(&hs, Some(&thermal), &z, &[p], None).unwrap();
+        let mask = &flat_contact_masks(&hs, &z, &[p]).unwrap()[0].1;
+        let k = mask_stiffness(&hs, mask).unwrap();
+        assert!((rows[0].stiffness / k - 1.0).abs() < 0.05, "{rows:?} vs {k}");
+        let h = rows[0].spots_conductance.unwrap();
+        assert!((h / (ks * k / e) - 1.0).abs() < 1e-6, "{h} vs {}", ks * k / e);
+        assert!(rows[0].plastic_fraction.to_bits() == 0);
+        // the same surface elastic through flat_rows and flat_contact: one answer
+        let plain = flat_contact(&hs, &z, &[p]).unwrap()[0];
+        assert_eq!(rows[0].point, plain);
+    }
+
+    #[test]
+    fn a_flat_capped_at_the_hardness_flattens_its_crests() {
+        // the crests' elastic pressure at 0.3 p* reaches sqrt(p p*)-ish, above a cap of
+        // 0.8 p*: pixels reach the cap, the contact is wider than the elastic one, never
+        // below p / H (no pixel carries more than H), and the mean gap of the clamped
+        // field is below the elastic one (the crests are flattened, not lifted)
+        let (n, d, e) = (128, 1e-6, 1e9);
+        let q = 2.0 * std::f64::consts::PI * 2.0 / (n as f64 * d);
+        let a = 1e-8;
+        let z: Vec<f64> = (0..n * n)
+            .map(|k| a * (q * (k % n) as f64 * d).cos())
+            .collect();
+        let hs = HalfSpace::periodic(n, d, e);
+        let full = e * a * q / 2.0;
+        let (p, cap) = (0.3 * full, 0.8 * full);
+        let elastic = flat_rows(&hs, None, &z, &[p], None).unwrap()[0];
+        let capped = flat_rows(&hs, None, &z, &[p], Some(cap)).unwrap()[0];
+        assert!(capped.plastic_fraction > 0.0, "{capped:?}");
+        assert!(capped.point.area_fraction > elastic.point.area_fraction);
+        assert!(capped.point.area_fraction >= p / cap);
+        assert!(capped.point.mean_gap < elastic.point.mean_gap);
+        assert!(capped.point.mean_gap > 0.0 && capped.stiffness > 0.0);
+        // a pressure above the cap cannot be carried: refused, naming the hardness
+        let e = flat_rows(&hs, None, &z, &[1.1 * cap], Some(cap)).unwrap_err();
+        assert!(e.to_string().contains("hardness"), "{e}");
     }
 
     #[test]
