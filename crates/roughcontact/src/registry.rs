@@ -294,16 +294,23 @@ pub static COMMANDS: &[Entry] = &[
         name: "deterministic",
         help: || {
             Message::text(
-                "The rough sphere on realised surfaces (boundary elements) beside the full \
-               model",
+                "The rough sphere (or, with radius flat and pressures, the flat contact) on \
+               realised surfaces by boundary elements, beside the models",
             )
         },
         case: Some(Command::Deterministic),
-        outputs: &[output::<DeterministicReport>(
-            "deterministic",
-            ("deterministic", false, ""),
-            "DeterministicReport",
-        )],
+        outputs: &[
+            output::<DeterministicReport>(
+                "deterministic",
+                ("deterministic", false, "a sphere"),
+                "DeterministicReport",
+            ),
+            output::<crate::study::DeterministicFlatReport>(
+                "deterministic_flat",
+                ("deterministic", false, "a flat: radius flat and pressures"),
+                "DeterministicFlatReport",
+            ),
+        ],
         summary: true,
         python: &["deterministic"],
         ..NONE

@@ -8,11 +8,13 @@ use std::io::IsTerminal as _;
 use clap::Args;
 use roughcontact::study;
 use roughcontact::Solver;
+use roughcontact::{Key, Param};
 
 use crate::case_input::DeterministicCase;
 use crate::error::{AtCase, CliError};
 use crate::figures::chart::{self};
 use crate::output::{self, csv, FormatArgs};
+use crate::ranges;
 
 /// Arguments of `roughcontact deterministic`.
 #[derive(Debug, Args)]
@@ -37,7 +39,16 @@ pub struct DeterministicArgs {
 
 /// Runs the command.
 pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
-    let case = args.case.spec()?;
+    // a range of nominal pressures (the flat contact's) is read here, not by the case
+    let key = Key::effective(Param::Pressure);
+    let (case, pressures) = match args.case.given(key).filter(|t| ranges::is_range(t)) {
+        Some(text) => {
+            let flag = key.spelled(roughcontact::FrontEnd::Cli);
+            let values = ranges::parse(&flag, Some(key), text)?;
+            (args.case.spec_without(&[key])?, Some(values))
+        }
+        None => (args.case.spec()?, None),
+    };
     let map = args
         .height_map
         .as_deref()
@@ -66,11 +77,30 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
             bar.inc(1);
         }
     };
-    let r = study::deterministic_observed(&case, map.as_ref(), &Solver::default(), &tick);
+    let r = study::deterministic_run(
+        &case,
+        map.as_ref(),
+        pressures.as_deref(),
+        &Solver::default(),
+        &tick,
+    );
     if let Some(bar) = &progress {
         bar.finish_and_clear();
     }
-    let r = r.at(&case)?;
+    let r = match r.at(&case)? {
+        study::DeterministicOutcome::Sphere(r) => *r,
+        study::DeterministicOutcome::Flat(f) => {
+            for (given, flag) in [(args.plot.is_some(), "--plot"), (args.profile.is_some(), "--profile")] {
+                if given {
+                    return Err(CliError::Input(format!(
+                        "{flag}: the sphere's radial profiles; the flat contact has none \
+                         (its rows are the table and the JSON)"
+                    )));
+                }
+            }
+            return output::emit(&*f, args.format.format);
+        }
+    };
     if let Some(path) = &args.plot {
         let c = crate::figures::deterministic_chart(&r);
         match path.extension().and_then(|e| e.to_str()) {

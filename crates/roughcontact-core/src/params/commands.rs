@@ -105,6 +105,9 @@ impl Command {
             // the self-affine spectrum's shape, shared with the deterministic surfaces
             // (solve and thermal: for asperity_model = "persson")
             Command::Persson | Command::Solve | Command::Thermal => &[Param::Hurst, Param::Rolloff],
+            // the spots' conductance and the sphere's thermal model take the conductivity;
+            // the flat contact's Persson comparison its form
+            Command::Deterministic => &[Param::Conductivity, Param::Correction, Param::Gamma],
             _ => &[],
         }
     }

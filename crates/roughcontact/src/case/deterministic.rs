@@ -7,6 +7,7 @@ use crate::case::spec::CaseSpec;
 use roughcontact_core::error::{ParamError, SolveError};
 use roughcontact_core::params::Param;
 use roughcontact_model::bem::ensemble::EnsembleSpec;
+use roughcontact_model::bem::flat::FlatEnsembleSpec;
 use roughcontact_model::bem::surface::SpectrumSpec;
 use roughcontact_model::mechanics::hardness::Microhardness;
 use roughcontact_model::mechanics::hertz::HertzContact;
@@ -82,6 +83,211 @@ impl CaseSpec {
         &self,
         map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
     ) -> Result<DeterministicInputs, SolveError> {
+        let (case, measured) = self.measured_square(map)?;
+        let contact = case.contact(true)?;
+        let load = case.load()?;
+        let hardness = case.constant_hardness()?;
+        if !contact.radius().is_finite() {
+            return Err(ParamError::invalid(
+                Param::Radius,
+                contact.radius(),
+                "must be finite: the deterministic simulation is of a sphere",
+            )
+            .into());
+        }
+        let smooth = contact.roughness() == 0.0;
+        // a smooth sphere (the usual flags with roughness 0) has no slope to realise
+        let slope = if smooth { 0.0 } else { contact.slope() };
+        let hz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
+        Ok(DeterministicInputs {
+            case,
+            measured,
+            contact,
+            load,
+            hardness,
+            smooth,
+            slope,
+            hertz: hz,
+        })
+    }
+
+    /// The constant hardness the boundary elements cap the pressure at, Pa (the Vickers
+    /// law is refused: it is not defined pixel by pixel).
+    fn constant_hardness(&self) -> Result<f64, SolveError> {
+        match self.required_microhardness()? {
+            Microhardness::Constant(h) => Ok(h),
+            _ => Err(ParamError::invalid(
+                Param::VickersC1,
+                self.number(Param::VickersC1).unwrap_or(f64::NAN),
+                "the deterministic simulation takes a constant hardness (give hardness): the \
+                 size-dependent Vickers law is not defined pixel by pixel",
+            )
+            .into()),
+        }
+    }
+
+    /// The grid, seeds, Hurst exponent and roll-off of the realised surfaces.
+    fn realisations(&self) -> Result<Realisations, ParamError> {
+        let grid = self.count(Param::Grid).unwrap_or(DEFAULT_GRID) as usize;
+        if grid % 2 != 0 {
+            return Err(ParamError::invalid(Param::Grid, grid as f64, "must be even"));
+        }
+        let seeds = self.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
+        let hurst = match self.number(Param::Hurst) {
+            Some(h) => roughcontact_core::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
+            None => DEFAULT_HURST,
+        };
+        let rolloff = self
+            .number(Param::Rolloff)
+            .map(|r| roughcontact_core::check::positive(Param::Rolloff, r))
+            .transpose()?;
+        Ok(Realisations {
+            grid,
+            seeds,
+            hurst,
+            rolloff,
+        })
+    }
+
+    /// The flat contact's inputs ([`DeterministicFlatInputs`]) at `pressures` (Pa; `None`:
+    /// the case's `pressure`); with `map`, its central square (levelled, taken as
+    /// periodic) is the one surface, as for the sphere.
+    pub fn deterministic_flat_inputs(
+        &self,
+        map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
+        pressures: Option<&[f64]>,
+        cancel: Option<roughcontact_core::budget::Cancel>,
+    ) -> Result<DeterministicFlatInputs, SolveError> {
+        let (case, measured) = self.measured_square(map)?;
+        let pressures = match pressures {
+            Some(p) => p.to_vec(),
+            None => vec![case.number(Param::Pressure).ok_or_else(|| {
+                ParamError::missing(
+                    Param::Pressure,
+                    "the flat contact runs at nominal pressures: give one or a range \
+                     (e.g. 10MPa:100MPa:log:3)",
+                )
+            })?],
+        };
+        if pressures.is_empty() || pressures.len() > MAX_FLAT_PRESSURES {
+            return Err(ParamError::conflict(roughcontact_core::message::Message::text(format!(
+                "the flat contact takes 1 to {MAX_FLAT_PRESSURES} pressures (three contact \
+                 solves each), got {}",
+                pressures.len()
+            )))
+            .into());
+        }
+        if let Some(p) = pressures.iter().find(|p| !(p.is_finite() && **p > 0.0)) {
+            return Err(ParamError::invalid(
+                Param::Pressure,
+                *p,
+                "must be positive and finite (a nominal contact pressure)",
+            )
+            .into());
+        }
+        if case.number(Param::Load).is_some() {
+            return Err(ParamError::conflict(
+                roughcontact_core::message::Message::text("the flat contact takes nominal pressures (")
+                    .n(Param::Pressure)
+                    .t("), the sphere the load (")
+                    .n(Param::Load)
+                    .t("): give one"),
+            )
+            .into());
+        }
+        if case.geometry()? != crate::case::Geometry::Flat {
+            return Err(ParamError::invalid(
+                Param::Radius,
+                case.number(Param::Radius).unwrap_or(f64::NAN),
+                roughcontact_core::message::Message::text(
+                    "is a sphere's: the contact at nominal pressures is a flat's (give ",
+                )
+                .set(Param::Radius, "flat")
+                .t("), a sphere's takes the load"),
+            )
+            .into());
+        }
+        let surface = case.flat_surface()?;
+        let modulus = case.effective_modulus()?;
+        let hardness = case.constant_hardness()?;
+        if let Some(p) = pressures.iter().find(|p| **p >= hardness) {
+            return Err(ParamError::invalid(
+                Param::Pressure,
+                *p,
+                format!(
+                    "is at or above the hardness ({hardness:e} Pa): the whole window would be \
+                     in contact at the hardness"
+                ),
+            )
+            .into());
+        }
+        if surface.roughness == 0.0 {
+            return Err(ParamError::invalid(
+                Param::Roughness,
+                0.0,
+                "must be positive: a smooth flat on a flat is in full contact at any pressure",
+            )
+            .into());
+        }
+        let Realisations {
+            grid,
+            seeds,
+            hurst,
+            rolloff,
+        } = case.realisations()?;
+        let window = match (case.number(Param::Window), rolloff) {
+            (Some(w), _) => roughcontact_core::check::positive(Param::Window, w)?,
+            (None, Some(r)) => FLAT_WINDOW_IN_ROLLOFFS * r,
+            (None, None) => {
+                return Err(ParamError::missing(
+                    Param::Window,
+                    roughcontact_core::message::Message::text(
+                        "the flat contact's periodic window has no size of its own: give \
+                         its side (e.g. 256um) or the roll-off wavelength ",
+                    )
+                    .n(Param::Rolloff)
+                    .t(format!(" (the window is then {FLAT_WINDOW_IN_ROLLOFFS} of them)")),
+                )
+                .into())
+            }
+        };
+        let (correction, gamma) = case.persson_correction()?;
+        let spec = FlatEnsembleSpec {
+            modulus,
+            hardness: Some(hardness),
+            conductivity: case.optional_conductivity()?,
+            spectrum: SpectrumSpec {
+                roughness: surface.roughness,
+                slope: surface.slope,
+                hurst,
+                rolloff,
+            },
+            grid,
+            window,
+            seeds,
+            pressures,
+            cancel,
+        };
+        Ok(DeterministicFlatInputs {
+            case,
+            measured,
+            surface,
+            hardness,
+            correction,
+            gamma,
+            hurst,
+            pixel: window / grid as f64,
+            spec,
+        })
+    }
+
+    /// The measured map's central square and the case with its roughness, slope, grid,
+    /// window and one seed set (the map sets them: a case that gives them is refused);
+    /// without a map, the case as it is.
+    fn measured_square(
+        &self,
+        map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
+    ) -> Result<(CaseSpec, Option<MeasuredSquare>), SolveError> {
         let measured = match map {
             None => None,
             Some(m) => {
@@ -137,42 +343,48 @@ impl CaseSpec {
             )?;
             case = case.merged_with(&over);
         }
-        let contact = case.contact(true)?;
-        let load = case.load()?;
-        let hardness =
-            match case.required_microhardness()? {
-                Microhardness::Constant(h) => h,
-                _ => return Err(ParamError::invalid(
-                    Param::VickersC1,
-                    case.number(Param::VickersC1).unwrap_or(f64::NAN),
-                    "the deterministic simulation takes a constant hardness (give hardness): the \
-                 size-dependent Vickers law is not defined pixel by pixel",
-                )
-                .into()),
-            };
-        if !contact.radius().is_finite() {
-            return Err(ParamError::invalid(
-                Param::Radius,
-                contact.radius(),
-                "must be finite: the deterministic simulation is of a sphere",
-            )
-            .into());
-        }
-        let smooth = contact.roughness() == 0.0;
-        // a smooth sphere (the usual flags with roughness 0) has no slope to realise
-        let slope = if smooth { 0.0 } else { contact.slope() };
-        let hz = HertzContact::new(contact.modulus(), contact.radius(), load)?;
-        Ok(DeterministicInputs {
-            case,
-            measured,
-            contact,
-            load,
-            hardness,
-            smooth,
-            slope,
-            hertz: hz,
-        })
+        Ok((case, measured))
     }
+}
+
+/// The grid, seeds, Hurst exponent and roll-off of the realised surfaces.
+struct Realisations {
+    grid: usize,
+    seeds: usize,
+    hurst: f64,
+    rolloff: Option<f64>,
+}
+
+/// Most nominal pressures of one flat contact run (three contact solves each).
+pub const MAX_FLAT_PRESSURES: usize = 100;
+
+/// The flat contact's window when none is given, in roll-off wavelengths: the spectrum's
+/// plateau then spans three octaves below the roll-off, and each realisation holds 64
+/// roll-off patches.
+pub const FLAT_WINDOW_IN_ROLLOFFS: f64 = 8.0;
+
+/// The inputs of the flat contact on realised surfaces (the `deterministic` command with
+/// a flat: `radius = "flat"` and nominal pressures).
+#[derive(Debug, Clone)]
+pub struct DeterministicFlatInputs {
+    /// The case, with a height map's roughness, slope, grid, window and seeds set.
+    pub case: CaseSpec,
+    /// The measured square, with a height map.
+    pub measured: Option<MeasuredSquare>,
+    /// The sum surface (sigma, m and where m came from).
+    pub surface: crate::case::FlatSurface,
+    /// The constant hardness, Pa.
+    pub hardness: f64,
+    /// Persson's form for the comparison.
+    pub correction: roughcontact_model::mechanics::persson::Correction,
+    /// Its gamma.
+    pub gamma: f64,
+    /// Hurst exponent of the generated surfaces.
+    pub hurst: f64,
+    /// Pixel size, m.
+    pub pixel: f64,
+    /// What the ensemble solves.
+    pub spec: FlatEnsembleSpec,
 }
 
 impl DeterministicInputs {
@@ -266,19 +478,12 @@ impl DeterministicInputs {
             )
             .into());
         }
-        let grid = case.count(Param::Grid).unwrap_or(DEFAULT_GRID) as usize;
-        if grid % 2 != 0 {
-            return Err(ParamError::invalid(Param::Grid, grid as f64, "must be even").into());
-        }
-        let seeds = case.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
-        let hurst = match case.number(Param::Hurst) {
-            Some(h) => roughcontact_core::check::in_open_closed(Param::Hurst, h, 0.0, 1.0)?,
-            None => DEFAULT_HURST,
-        };
-        let rolloff = case
-            .number(Param::Rolloff)
-            .map(|r| roughcontact_core::check::positive(Param::Rolloff, r))
-            .transpose()?;
+        let Realisations {
+            grid,
+            seeds,
+            hurst,
+            rolloff,
+        } = case.realisations()?;
         let spec = EnsembleSpec {
             modulus: contact.modulus(),
             radius: contact.radius(),
@@ -295,6 +500,7 @@ impl DeterministicInputs {
             seeds,
             central_radius: CENTRAL_FRACTION * hz.contact_radius,
             cancel,
+            conductivity: case.optional_conductivity()?,
         };
         let pixel = window / grid as f64;
         Ok(DeterministicGrid {

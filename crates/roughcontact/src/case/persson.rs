@@ -149,15 +149,7 @@ impl CaseSpec {
         };
         let modulus = self.effective_modulus()?;
         let (correction, gamma) = self.persson_correction()?;
-        let conductivity = match self.effective_conductivity() {
-            Ok(k) => Some(k),
-            Err(ParamError::Missing { param, .. })
-                if param == Name::Key(Key::effective(Param::Conductivity)) =>
-            {
-                None
-            }
-            Err(e) => return Err(e.into()),
-        };
+        let conductivity = self.optional_conductivity()?;
         let environment = self.environment()?;
         if environment.as_ref().is_some_and(|e| e.gas.is_some()) && conductivity.is_none() {
             return Err(ParamError::missing(
@@ -206,9 +198,23 @@ impl CaseSpec {
             .map_err(unusable)
     }
 
+    /// The effective conductivity k_s, W/(m K), if the case gives one (effective or both
+    /// bodies'; one body's alone is refused, naming the other).
+    pub(crate) fn optional_conductivity(&self) -> Result<Option<f64>, ParamError> {
+        match self.effective_conductivity() {
+            Ok(k) => Ok(Some(k)),
+            Err(ParamError::Missing { param, .. })
+                if param == Name::Key(Key::effective(Param::Conductivity)) =>
+            {
+                Ok(None)
+            }
+            Err(e) => Err(e),
+        }
+    }
+
     /// The case's form of the theory and its gamma (the form's default if not given;
     /// refused with the uncorrected form).
-    fn persson_correction(&self) -> Result<(Correction, f64), ParamError> {
+    pub(crate) fn persson_correction(&self) -> Result<(Correction, f64), ParamError> {
         let correction: Correction = self.choice(Param::Correction);
         let gamma = match self.number(Param::Gamma) {
             Some(g) if correction == Correction::Persson2001 => {

@@ -28,7 +28,7 @@ pub struct Estimate {
 }
 
 impl Estimate {
-    fn of(values: impl Iterator<Item = f64>) -> Self {
+    pub(crate) fn of(values: impl Iterator<Item = f64>) -> Self {
         let v: Vec<f64> = values.collect();
         let n = v.len() as f64;
         let mean = v.iter().sum::<f64>() / n;
@@ -77,6 +77,11 @@ pub struct FullModelValues {
     pub real_contact_area: f64,
     /// A_r H / F.
     pub real_area_hardness_to_load: f64,
+    /// 1 / R_j of the full thermal model in a vacuum between half-spaces (R_s + R_L, no
+    /// flux tube: the boundary elements' problem), W/K, with a conductivity and a law that
+    /// has the curved contact's thermal model.
+    #[schemars(extend("x-unit" = "W/K"))]
+    pub joint_conductance: Option<f64>,
 }
 
 /// Radial profiles: the simulation's annulus averages over the seeds, the full model and
@@ -143,6 +148,16 @@ pub struct DeterministicReport {
     pub contact_pixels: Estimate,
     /// Most iterations of a seed's contact solve.
     pub iterations: usize,
+    /// The effective conductivity k_s, W/(m K), if given.
+    #[schemars(extend("x-unit" = "W/(m K)"))]
+    pub conductivity: Option<f64>,
+    /// The isothermal spots' conductance of each seed's contact mask between half-spaces,
+    /// W/K (the half-space's operator with k_s for the modulus: micro- and macroscopic
+    /// constriction together), with a conductivity.
+    #[schemars(extend("x-unit" = "W/K"))]
+    pub spots_conductance: Option<Estimate>,
+    /// The spots' conductance over the full model's joint conductance.
+    pub joint_conductance_ratio: Option<f64>,
     /// The full model for the same case (the realised mean sigma and slope).
     pub full_model: FullModelValues,
     /// The simulation's central pressure over the full model's (same disk).
@@ -294,52 +309,14 @@ pub fn deterministic_observed(
             .push(roughcontact_core::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
     }
     let slope_est = est(&|s| s.slope);
-    // the full model for the same case with the case's law: constant hardness (for a law
-    // that takes one), the realised mean slope, and summits from the realised spectrum's
-    // moments when the law has summits and none are given
-    let law = case.law();
-    let mut full_case = case.clone();
-    full_case.set_choice(Param::Model, crate::report::Model::Full)?;
-    full_case.remove(Param::VickersC1);
-    full_case.remove(Param::VickersC2);
-    if law.capabilities().takes_hardness {
-        full_case.set(Param::Hardness, hardness)?;
-    } else {
-        full_case.remove(Param::Hardness);
-    }
-    let mut realised = CaseSpec::new();
-    realised.set(Param::Slope, slope_est.mean)?;
-    // a law on the spectrum has the realised surfaces' own: its longest wavelength the
-    // window (their plateau runs from it to the roll-off), unless the case gives one,
-    if law.capabilities().takes_spectrum {
-        if case.number(Param::LongCutoff).is_none() {
-            realised.set(Param::LongCutoff, window)?;
-        }
-        // and the roll-off the realisations were given (found from the grid when the case
-        // has none)
-        if let (None, Some(q)) = (case.number(Param::Rolloff), spectrum) {
-            realised.set(Param::Rolloff, 2.0 * std::f64::consts::PI / q.rolloff)?;
-        }
-    }
-    let summits_given =
-        case.number(Param::SummitRadius).is_some() || case.number(Param::SummitDensity).is_some();
-    if let (true, false, Some(q)) = (law.capabilities().takes_summits, summits_given, spectrum) {
-        let (r2, r4) = roughcontact_model::bem::surface::profile_moment_ratios(
-            spec.grid,
-            pixel,
-            q,
-            spec.spectrum.hurst,
-        );
-        let sigma2 = spec.spectrum.roughness.powi(2);
-        let (m2, m4) = (r2 * sigma2, r4 * sigma2);
-        let (radius, density) = roughcontact_model::surfaces::surface::mccool_summits(m2, m4);
-        realised.set(Param::SummitRadius, radius)?;
-        realised.set(Param::SummitDensity, density)?;
-        diagnostics.push(
-            roughcontact_core::diagnostics::Diagnostic::SummitsFromSpectrum { radius, density },
-        );
-    }
-    let full_case = full_case.merged_with(&realised);
+    let full_case = realised_case(
+        case,
+        hardness,
+        slope_est.mean,
+        window,
+        spectrum.map(|q| (q, &spec.spectrum, spec.grid)),
+        &mut diagnostics,
+    )?;
     let full = match crate::report::solve(&full_case, solver)? {
         crate::report::SolveReport::Full(f) => f,
         _ => {
@@ -372,7 +349,33 @@ pub fn deterministic_observed(
         })
         .sum::<f64>()
         / (rc * rc);
+    // the full thermal model between half-spaces (no flux tube), in a vacuum, when a
+    // conductivity is given and the law has the curved contact's thermal model
+    let conductivity = spec.conductivity;
+    let joint_conductance = match conductivity {
+        Some(_) if case.law().capabilities().has_curved_thermal => {
+            let mut thermal_case = full_case.clone();
+            thermal_case.remove(Param::BodyRadius);
+            match crate::report::thermal(&thermal_case, solver)? {
+                crate::report::ThermalOutcome::One(t) => {
+                    t.resistance.map(|r| 1.0 / r.joint_resistance)
+                }
+                crate::report::ThermalOutcome::Both(b) => {
+                    b.full.resistance.map(|r| 1.0 / r.joint_resistance)
+                }
+            }
+        }
+        _ => None,
+    };
+    let spots_conductance = conductivity.map(|_| {
+        Estimate::of(
+            results
+                .iter()
+                .map(|s| s.spots_conductance.unwrap_or(f64::NAN)),
+        )
+    });
     let full_values = FullModelValues {
+        joint_conductance,
         max_pressure: disk,
         central_pressure: full.contact.max_pressure,
         macrocontact_radius: full.contact.macrocontact_radius,
@@ -470,6 +473,11 @@ pub fn deterministic_observed(
         central_spots: est(&|s| s.central_spots as f64),
         contact_pixels: est(&|s| s.contact_pixels as f64),
         iterations: results.iter().map(|s| s.iterations).max().unwrap_or(0),
+        conductivity,
+        joint_conductance_ratio: spots_conductance
+            .zip(joint_conductance)
+            .map(|(s, j)| s.mean / j),
+        spots_conductance,
         full_model: full_values,
         hertz: hz,
         profile: DeterministicProfile {
@@ -483,4 +491,76 @@ pub fn deterministic_observed(
     };
     crate::finite::check(&report)?;
     Ok(report)
+}
+
+/// The case the statistical models answer beside the boundary elements: the case's law
+/// (the full model for a sphere), the constant hardness for a law that takes one, the
+/// realised mean `slope`; a law on the spectrum gets the realised surfaces' own (the
+/// window its long cutoff, the roll-off the realisations had) unless the case gives them,
+/// and a law with summits gets McCool's from the realised spectrum's moments (with a note)
+/// when the case gives none. `generated`: the generated surfaces' wavenumbers, spectrum
+/// and grid (`None` for a measured map).
+pub(crate) fn realised_case(
+    case: &CaseSpec,
+    hardness: f64,
+    slope: f64,
+    window: f64,
+    generated: Option<(
+        roughcontact_model::bem::surface::Wavenumbers,
+        &roughcontact_model::bem::surface::SpectrumSpec,
+        usize,
+    )>,
+    diagnostics: &mut Diagnostics,
+) -> Result<CaseSpec, SolveError> {
+    let spectrum = generated.map(|g| g.0);
+    let pixel = window / generated.map_or(1, |g| g.2) as f64;
+    // the full model for the same case with the case's law: constant hardness (for a law
+    // that takes one), the realised mean slope, and summits from the realised spectrum's
+    // moments when the law has summits and none are given
+    let law = case.law();
+    let mut full_case = case.clone();
+    full_case.set_choice(Param::Model, crate::report::Model::Full)?;
+    full_case.remove(Param::VickersC1);
+    full_case.remove(Param::VickersC2);
+    if law.capabilities().takes_hardness {
+        full_case.set(Param::Hardness, hardness)?;
+    } else {
+        full_case.remove(Param::Hardness);
+    }
+    let mut realised = CaseSpec::new();
+    realised.set(Param::Slope, slope)?;
+    // a law on the spectrum has the realised surfaces' own: its longest wavelength the
+    // window (their plateau runs from it to the roll-off), unless the case gives one,
+    if law.capabilities().takes_spectrum {
+        if case.number(Param::LongCutoff).is_none() {
+            realised.set(Param::LongCutoff, window)?;
+        }
+        // and the roll-off the realisations were given (found from the grid when the case
+        // has none)
+        if let (None, Some(q)) = (case.number(Param::Rolloff), spectrum) {
+            realised.set(Param::Rolloff, 2.0 * std::f64::consts::PI / q.rolloff)?;
+        }
+    }
+    let summits_given =
+        case.number(Param::SummitRadius).is_some() || case.number(Param::SummitDensity).is_some();
+    if let (true, false, Some((q, spectrum, grid))) =
+        (law.capabilities().takes_summits, summits_given, generated)
+    {
+        let (r2, r4) = roughcontact_model::bem::surface::profile_moment_ratios(
+            grid,
+            pixel,
+            q,
+            spectrum.hurst,
+        );
+        let sigma2 = spectrum.roughness.powi(2);
+        let (m2, m4) = (r2 * sigma2, r4 * sigma2);
+        let (radius, density) = roughcontact_model::surfaces::surface::mccool_summits(m2, m4);
+        realised.set(Param::SummitRadius, radius)?;
+        realised.set(Param::SummitDensity, density)?;
+        diagnostics.push(
+            roughcontact_core::diagnostics::Diagnostic::SummitsFromSpectrum { radius, density },
+        );
+    }
+    let full_case = full_case.merged_with(&realised);
+    Ok(full_case)
 }
