@@ -272,6 +272,14 @@ pub enum Diagnostic {
         /// The pixel, m.
         pixel: f64,
     },
+    /// A measured map taken as periodic (the flat contact) whose opposite edges do not
+    /// meet: the step across its seam is steeper than its own slopes.
+    PeriodicSeam {
+        /// RMS height step across the seam (the edges' rows and columns), m.
+        step: f64,
+        /// RMS step between neighbouring pixels inside the map, m.
+        typical: f64,
+    },
     /// A height map's RMS slopes differ between its two directions.
     Anisotropic {
         /// Along the rows.
@@ -368,6 +376,7 @@ impl Diagnostic {
             Self::CoarseGrid { .. } => "coarse_grid",
             Self::FewCentralSpots { .. } => "few_central_spots",
             Self::UnresolvedContact { .. } => "unresolved_contact",
+            Self::PeriodicSeam { .. } => "periodic_seam",
             Self::Anisotropic { .. } => "anisotropic",
             Self::SamplesRounded { .. } => "samples_rounded",
             Self::Truncated { .. } => "truncated_distribution",
@@ -715,6 +724,17 @@ impl Diagnostic {
                  pressure and contact area depend on the grid; refine the grid",
                 cutoff * 1e6,
                 pixel * 1e6
+            )
+            .into(),
+            Self::PeriodicSeam { step, typical } => format!(
+                "the flat contact takes the map as periodic, but its opposite edges do not \
+                 meet: the step across the seam ({:.4} um RMS) is {:.1} times the map's own \
+                 between neighbouring pixels ({:.4} um), so the seam is a ridge the solve \
+                 presses on; a map whose edges match (or a larger one, whose seam is a smaller \
+                 share) answers for the surface alone",
+                step * 1e6,
+                step / typical,
+                typical * 1e6
             )
             .into(),
             Self::Anisotropic { slope_x, slope_y } => format!(

@@ -9,6 +9,7 @@ mod bounded;
 mod calibrate;
 mod conforming;
 mod deterministic;
+mod deterministic_flat;
 mod elastoplastic;
 mod export;
 mod full_model;

@@ -350,10 +350,11 @@ pub fn deterministic_observed(
         .sum::<f64>()
         / (rc * rc);
     // the full thermal model between half-spaces (no flux tube), in a vacuum, when a
-    // conductivity is given and the law has the curved contact's thermal model
+    // conductivity is given and the law has the curved contact's thermal model (a smooth
+    // sphere has none: its spot is Hertz's disk, 2 k_s a_Hz)
     let conductivity = spec.conductivity;
     let joint_conductance = match conductivity {
-        Some(_) if case.law().capabilities().has_curved_thermal => {
+        Some(_) if !smooth && case.law().capabilities().has_curved_thermal => {
             let mut thermal_case = full_case.clone();
             thermal_case.remove(Param::BodyRadius);
             match crate::report::thermal(&thermal_case, solver)? {

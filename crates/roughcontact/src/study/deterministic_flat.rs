@@ -179,8 +179,12 @@ pub fn deterministic_flat(
         });
     }
     let (seeds, generated): (Vec<FlatSeed<SeedTheory>>, _) = match &inputs.measured {
-        Some((p, heights, _, _)) => {
+        Some((p, heights, side, _)) => {
             diagnostics.extend(p.diagnostics.typed().iter().cloned());
+            let (step, typical) = seam(heights, *side);
+            if step > SEAM_RATIO * typical {
+                diagnostics.push(Diagnostic::PeriodicSeam { step, typical });
+            }
             let one = flat::run_flat_measured(spec, heights, p.slope, p.gradient, &theory)?;
             seed_done();
             (vec![one], None)
@@ -339,4 +343,62 @@ fn internal() -> SolveError {
         "internal: the flat-flat model did not answer for a flat case",
     ))
     .into()
+}
+
+/// A seam steeper than this many times the map's own RMS step between neighbouring pixels
+/// is warned of: a surface whose edges meet has a seam step like any other (ratio 1), and
+/// at 3 the seam is a ridge of steps the surface itself has in well under 1 % of its pixels
+/// (for Gaussian steps).
+pub const SEAM_RATIO: f64 = 3.0;
+
+/// The RMS height step across the periodic seam of an `n x n` map (its last column to its
+/// first, its last row to its first) and the RMS step between neighbouring pixels inside
+/// it, m.
+fn seam(z: &[f64], n: usize) -> (f64, f64) {
+    let (mut across, mut inside) = (0.0, 0.0);
+    for i in 0..n {
+        for j in 0..n {
+            let right = z[i * n + (j + 1) % n] - z[i * n + j];
+            let down = z[((i + 1) % n) * n + j] - z[i * n + j];
+            let at_seam = |k: usize| k + 1 == n;
+            for (d, edge) in [(right, at_seam(j)), (down, at_seam(i))] {
+                if edge {
+                    across += d * d;
+                } else {
+                    inside += d * d;
+                }
+            }
+        }
+    }
+    let edges = (2 * n) as f64;
+    let rest = (2 * n * (n - 1)) as f64;
+    ((across / edges).sqrt(), (inside / rest).sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::seam;
+
+    #[test]
+    fn a_periodic_maps_seam_is_like_its_inside_and_a_tilted_ones_is_not() {
+        let n = 64;
+        let two_pi = 2.0 * std::f64::consts::PI;
+        // two periods each way: the edges meet, the seam's step is an inside one
+        let wave: Vec<f64> = (0..n * n)
+            .map(|k| {
+                let (i, j) = ((k / n) as f64, (k % n) as f64);
+                (two_pi * 2.0 * j / n as f64).cos() + (two_pi * 3.0 * i / n as f64).sin()
+            })
+            .collect();
+        let (step, typical) = seam(&wave, n);
+        assert!(step < 1.5 * typical, "{step} vs {typical}");
+        // the same with a tilt of one wave height over the map: the seam jumps by it
+        let tilted: Vec<f64> = wave
+            .iter()
+            .enumerate()
+            .map(|(k, z)| z + (k % n) as f64 / n as f64)
+            .collect();
+        let (step, typical) = seam(&tilted, n);
+        assert!(step > super::SEAM_RATIO * typical, "{step} vs {typical}");
+    }
 }
