@@ -155,3 +155,67 @@ fn a_height_map_file_through_surface_and_deterministic() {
         .code(2);
     assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("--pixel"));
 }
+
+/// The flat contact through the binary: a range of pressures, the JSON's rows with the
+/// boundary elements', Persson's and the flat-flat model's numbers, the table's units, and
+/// what the flat refuses (exit 2).
+#[test]
+fn the_flat_contact_over_a_pressure_range() {
+    let base = [
+        "deterministic",
+        "--roughness",
+        "1um",
+        "--slope",
+        "0.2",
+        "--modulus",
+        "112.1GPa",
+        "--hardness",
+        "3GPa",
+        "--conductivity",
+        "16.6W/mK",
+        "--window",
+        "64um",
+        "--grid",
+        "64",
+        "--seeds",
+        "2",
+    ];
+    let flat: Vec<&str> = base
+        .iter()
+        .copied()
+        .chain(["--radius", "flat", "--pressure", "10MPa:100MPa:log:3"])
+        .collect();
+    let out = bin()
+        .args(&flat)
+        .args(["--format", "json"])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!((v["command"].as_str(), v["geometry"].as_str()), (Some("deterministic"), Some("flat")));
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    for r in rows {
+        for k in ["area_fraction", "mean_gap", "stiffness", "spots_conductance", "analogy_conductance"] {
+            assert!(r[k]["mean"].as_f64().unwrap() > 0.0, "{k}: {r}");
+        }
+        for k in ["area_fraction", "separation", "stiffness", "contact_conductance"] {
+            assert!(r["persson"][k]["mean"].as_f64().unwrap() > 0.0, "persson {k}");
+        }
+        assert!(r["model"]["plastic_conductance"].as_f64().unwrap() > 0.0);
+    }
+    let out = bin().args(&flat).assert().success();
+    let table = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(table.contains("p [MPa]") && table.contains("W/(m^2 K)"), "{table}");
+    // the sphere's plots are not the flat's; a sphere's radius with pressures is refused
+    for (extra, want) in [
+        (&["--radius", "flat", "--pressure", "10MPa", "--plot", "x.svg"][..], "--plot"),
+        (&["--radius", "25mm", "--pressure", "1MPa:10MPa:log:2"][..], "--radius"),
+        (&["--radius", "flat", "--pressure", "3GPa"][..], "hardness"),
+        (&["--radius", "flat", "--pressure", "1MPa:10MPa:log:101"][..], "1 to 100"),
+        (&["--radius", "flat"][..], "--pressure"),
+    ] {
+        let out = bin().args(base).args(extra).assert().code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+        assert!(err.contains(want) && !err.contains("panicked"), "{extra:?}: {err}");
+    }
+}

@@ -119,6 +119,8 @@ fn cases() -> Vec<(&'static str, Vec<String>)> {
         ("uncertainty_sobol_table", "uncertainty T1T --vary roughness=10% --vary slope=10% --samples 16 --sensitivity sobol"),
         ("deterministic", "deterministic T1 --hardness 3GPa --slope 0.03 --grid 64 --seeds 2 --format json"),
         ("deterministic_steep", "deterministic T1 --hardness 3GPa --grid 64 --seeds 2"),
+        ("deterministic_flat", "deterministic --radius flat --roughness 1um --slope 0.2 --modulus 112.1GPa --hardness 3GPa --conductivity 16.6W/mK --window 64um --grid 64 --seeds 2 --pressure 10MPa:100MPa:log:3 --format json"),
+        ("deterministic_flat_table", "deterministic --radius flat --roughness 1um --slope 0.2 --modulus 112.1GPa --hardness 3GPa --conductivity 16.6W/mK --window 64um --grid 64 --seeds 2 --pressure 10MPa:100MPa:log:3"),
         ("validate_thermal_table", "validate thermal data/nonconforming-vacuum-bahrami2004.csv"),
         ("validate_conforming_table", "validate conforming data/conforming-vacuum-hegazy1985.csv"),
         ("validate_conforming_elastoplastic", "validate conforming data/conforming-vacuum-hegazy1985.csv --asperity-model elastoplastic"),

@@ -51,9 +51,9 @@ pub fn deterministic_run(
     case: &crate::case::CaseSpec,
     map: Option<&roughcontact_model::surfaces::heightmap::HeightMap>,
     pressures: Option<&[f64]>,
-    solver: &crate::Solver,
+    solver: &roughcontact_model::mechanics::solver::Solver,
     seed_done: &(dyn Fn() + Sync),
-) -> Result<DeterministicOutcome, crate::SolveError> {
+) -> Result<DeterministicOutcome, roughcontact_core::error::SolveError> {
     let flat = pressures.is_some()
         || case
             .geometry()
