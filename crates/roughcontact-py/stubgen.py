@@ -47,7 +47,7 @@ class Table(dict[str, Any]):
 
 FUNCTIONS = [("hertz", "HertzReport"), ("solve", "SolveReport"), ("thermal", "ThermalOutcome"),
              ("compare", "CompareReport"), ("gas", "GasReport"), ("uncertainty", "UncertaintyReport"),
-             ("deterministic", "DeterministicReport"), ("calibrate", "CalibrationReport"),
+             ("deterministic", "Union[DeterministicReport, DeterministicFlatReport]"), ("calibrate", "CalibrationReport"),
              ("persson", "PerssonReport")]
 
 # The parameter table's command whose keywords a function takes, where it is not its own.
@@ -55,7 +55,7 @@ PARAMS_OF = {"calibrate": "thermal"}
 
 # Keywords a function takes before the case's (not parameters of the table).
 LEADING = {
-    "deterministic": "height_map: Optional[ArrayLike] = ..., ",
+    "deterministic": "height_map: Optional[ArrayLike] = ..., pressures: Optional[ArrayLike] = ..., ",
     "persson": "pressures: Optional[ArrayLike] = ..., height_map: Optional[ArrayLike] = ..., "
                "height_map2: Optional[ArrayLike] = ..., q: Optional[ArrayLike] = ..., "
                "c: Optional[ArrayLike] = ..., ",

@@ -18,14 +18,19 @@ use roughcontact::ParamError;
 
 /// The rough sphere on realised surfaces (boundary elements) beside the full model: the
 /// `deterministic` command's result; with `height_map` (a 2-D array of heights, m, on
-/// `pixel`) that surface instead.
+/// `pixel`) that surface instead; with a flat case (`radius = "flat"`) and `pressures`
+/// (Pa) or `pressure`, the flat contact.
 #[pyfunction]
-#[pyo3(signature = (height_map=None, **kwargs))]
+#[pyo3(signature = (height_map=None, pressures=None, **kwargs))]
 pub(crate) fn _deterministic<'py>(
     py: Python<'py>,
     height_map: Option<numpy::PyReadonlyArray2<'py, f64>>,
+    pressures: Option<PyReadonlyArray1<'py, f64>>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let pressures = pressures
+        .map(|p| p.as_slice().map(<[f64]>::to_vec))
+        .transpose()?;
     let map = match height_map {
         None => None,
         Some(a) => {
@@ -42,8 +47,8 @@ pub(crate) fn _deterministic<'py>(
             )
         }
     };
-    command(py, Command::Deterministic, kwargs, |c, s| {
-        study::deterministic_with(c, map.as_ref(), s)
+    command(py, Command::Deterministic, kwargs, move |c, s| {
+        study::deterministic_run(c, map.as_ref(), pressures.as_deref(), s, &|| {})
     })
 }
 

@@ -55,3 +55,41 @@ def test_a_height_map_array_and_file():
     with pytest.raises(ValueError, match="2-D"):
         rc.deterministic(height_map=z.ravel(), pixel="8um", load="0.05N", radius="25mm",
                          modulus="112.1GPa", hardness="3GPa")
+
+
+FLAT = dict(radius="flat", roughness="1um", slope=0.2, modulus="112.1GPa", hardness="3GPa",
+            conductivity="16.6W/mK", window="64um", grid=64, seeds=2)
+
+
+def test_the_flat_contact_is_the_clis_and_has_a_frame_and_a_plot():
+    r = rc.deterministic(pressures=np.array([1e7, 1e8]), **FLAT)
+    args = [str(BIN), "deterministic", "--format", "json", "--pressure", "10MPa:100MPa:log:2"]
+    for k, v in FLAT.items():
+        args += [f"--{k}", str(v)]
+    cli = json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+    mine = r.to_dict()
+    assert [row["pressure"] for row in mine["rows"]] == [row["pressure"] for row in cli["rows"]]
+    for a, b in zip(mine["rows"], cli["rows"]):
+        assert a["area_fraction"] == b["area_fraction"] and a["stiffness"] == b["stiffness"]
+        assert a["persson"] == b["persson"] and a["model"] == b["model"]
+    assert r.geometry == "flat" and len(r.rows) == 2
+    frame = r.to_pandas()
+    assert list(frame["pressure"]) == [row["pressure"] for row in cli["rows"]]
+    for column in ("area_fraction", "area_fraction_std_error", "persson.area_fraction", "model.stiffness",
+                   "spots_conductance", "analogy_conductance"):
+        assert column in frame.columns, column
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    ax = r.plot()
+    assert ax.get_xscale() == "log" and len(ax.lines) >= 4
+
+
+def test_the_flat_contact_refuses_bad_pressures():
+    with pytest.raises(ValueError, match="pressure"):
+        rc.deterministic(pressures=[-1e6], **FLAT)
+    with pytest.raises(ValueError, match="pressures"):
+        rc.deterministic(pressures=np.ones((2, 2)), **FLAT)
+    with pytest.raises(ValueError, match="hardness"):
+        rc.deterministic(pressures=[5e9], **FLAT)
+    with pytest.raises(ValueError, match="1 to 100"):
+        rc.deterministic(pressures=np.full(101, 1e6), **FLAT)

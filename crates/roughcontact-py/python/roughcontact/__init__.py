@@ -206,12 +206,19 @@ compare = _command(
     "compare",
 )
 
-def _deterministic_native(height_map=None, **case):
+def _deterministic_native(height_map=None, pressures=None, **case):
     if height_map is not None:
         height_map = np.require(_real("height_map", height_map), requirements=["C", "A"])
         if height_map.ndim != 2:
             raise ValueError(f"height_map: expected a 2-D array of heights, got {height_map.ndim} dimensions")
-    return _roughcontact._deterministic(height_map, **case)
+    if pressures is not None:
+        pressures = _real("pressures", pressures)
+        if pressures.ndim == 0:
+            pressures = pressures.reshape(1)
+        if pressures.ndim != 1:
+            raise ValueError(f"pressures: expected a 1-D array, got {pressures.ndim} dimensions")
+        pressures = np.require(pressures, requirements=["C", "A"])
+    return _roughcontact._deterministic(height_map, pressures, **case)
 
 
 deterministic = _command(
@@ -221,7 +228,11 @@ deterministic = _command(
     "``macrocontact_radius``, ``real_contact_area`` (means and ``std_error``), ``surface`` "
     "(realised slope and gradient), ``full_model``, ``profile`` arrays. ``grid`` pixels per side "
     "over ``window``; the spectrum's ``hurst`` and ``rolloff``. With ``height_map`` (a 2-D array "
-    "of heights, m) and ``pixel``, that measured surface instead. Releases the GIL; seeds in parallel.",
+    "of heights, m) and ``pixel``, that measured surface instead. With ``radius=\"flat\"`` and "
+    "``pressures`` (Pa, an array) or ``pressure``: the flat contact of realised periodic surfaces, "
+    "``rows`` of the boundary elements' A/A0, mean gap, stiffness and spots' conductance beside "
+    "Persson's theory and the flat-flat model (``to_pandas()``: one row a pressure; ``plot()``). "
+    "Releases the GIL; seeds in parallel.",
     "deterministic",
 )
 

@@ -406,6 +406,42 @@ class CorrelationRecord(Result):
     value: float
     """The correlation coefficient."""
 
+class DeterministicFlatReport(Result):
+    command: str
+    """"deterministic"."""
+    geometry: str
+    """"flat"."""
+    grid: int
+    """Pixels per side."""
+    window: float
+    """Side of the periodic window, m. [m]"""
+    pixel: float
+    """Side of a pixel, m. [m]"""
+    seeds: int
+    """Seeds simulated."""
+    modulus: float
+    """The contact modulus E', Pa. [Pa]"""
+    hardness: float
+    """Constant hardness, Pa. [Pa]"""
+    conductivity: Optional[float]
+    """The effective conductivity k_s, W/(m K), if given. [W/(m K)]"""
+    surface: RealisedSurface
+    """The realised surfaces' statistics."""
+    correction: Literal["yang_persson", "persson", "wang_muser"]
+    """Persson's form."""
+    gamma: float
+    """Its gamma."""
+    stiffness_step: float
+    """The relative step of the finite differences."""
+    rows: list[FlatContactRow]
+    """One row per pressure, in the order asked."""
+    notes: list[str]
+    """How the answer was obtained (messages)."""
+    warnings: list[str]
+    """Where the answer is outside a model's range (messages)."""
+    diagnostics: list[DiagnosticRecord]
+    """Every note and warning with its code."""
+
 class DeterministicProfile(Result):
     r: FloatArray
     """Mid-radius of each annulus (one pixel wide), m. [m]"""
@@ -453,6 +489,12 @@ class DeterministicReport(Result):
     """Pixels in contact, per seed."""
     iterations: int
     """Most iterations of a seed's contact solve."""
+    conductivity: Optional[float]
+    """The effective conductivity k_s, W/(m K), if given. [W/(m K)]"""
+    spots_conductance: Optional[Estimate]
+    """The isothermal spots' conductance of each seed's contact mask between half-spaces, W/K (the half-space's operator with k_s for the modulus: micro- and macroscopic constriction together), with a conductivity. [W/K]"""
+    joint_conductance_ratio: Optional[float]
+    """The spots' conductance over the full model's joint conductance."""
     full_model: FullModelValues
     """The full model for the same case (the realised mean sigma and slope)."""
     max_pressure_ratio: float
@@ -590,6 +632,28 @@ class FittedInput(Result):
     posterior: Optional[Marginal]
     """The posterior (none without sampling, or when the chains did not converge)."""
 
+class FlatContactRow(Result):
+    pressure: float
+    """Nominal pressure p, Pa. [Pa]"""
+    area_fraction: Estimate
+    """The boundary elements' A/A0 (pixels in contact over all)."""
+    mean_gap: Estimate
+    """The boundary elements' mean gap (Persson's u), m. [m]"""
+    stiffness: Estimate
+    """-dp/du by the central difference of each seed's own load-approach curve, Pa/m. [Pa/m]"""
+    spots_conductance: Optional[Estimate]
+    """The isothermal spots' conductance of each seed's contact mask, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
+    analogy_conductance: Optional[Estimate]
+    """The stiffness analogy k_s K / E' on each seed's finite-difference K, W/(m^2 K), with a conductivity (Barber: the spots' conductance, to the discretisation's error). [W/(m^2 K)]"""
+    plastic_fraction: Estimate
+    """Fraction of the contact pixels at the hardness (0: the contact is elastic)."""
+    iterations: int
+    """Most iterations of a seed's contact solve at this pressure."""
+    persson: PerssonValues
+    """Persson's theory on the realisations' periodograms."""
+    model: Optional[FlatModelValues]
+    """The flat-flat joint model of the case's law (`None` for a law on the spectrum: Persson's is above)."""
+
 class FlatInput(Result):
     pressure: float
     """Nominal contact pressure P, Pa. [Pa]"""
@@ -611,6 +675,20 @@ class FlatInput(Result):
     """The bodies' surfaces measured from files (`body1.surface`, `body2.surface`): where their roughness and slope came from (absent when none was given)."""
     materials: list[LibraryValues]
     """The values taken from the materials library for the bodies' `material` keys, with their sources (absent when no material was named)."""
+
+class FlatModelValues(Result):
+    area_fraction: float
+    """A_r/A_a."""
+    separation: float
+    """The separation Y of the mean planes, m. [m]"""
+    stiffness: float
+    """-dp/dY by the central difference of the model's own Y at `(1 -+ 0.05) p`, Pa/m. [Pa/m]"""
+    contact_conductance: Optional[float]
+    """The law's contact conductance h_c, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
+    elastic_conductance: Optional[float]
+    """Mikic's elastic correlation, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
+    plastic_conductance: Optional[float]
+    """CMY's plastic correlation, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
 
 class FlatnessCriterion(Result):
     body_radius_squared_over_sigma_rho: float
@@ -645,6 +723,8 @@ class FullModelValues(Result):
     """Real contact area, m^2. [m^2]"""
     real_area_hardness_to_load: float
     """A_r H / F."""
+    joint_conductance: Optional[float]
+    """1 / R_j of the full thermal model in a vacuum between half-spaces (R_s + R_L, no flux tube: the boundary elements' problem), W/K, with a conductivity and a law that has the curved contact's thermal model. [W/K]"""
 
 class FullReport(Result):
     command: str
@@ -1205,6 +1285,16 @@ class PerssonRow(Result):
     """The gas gap's conductance, W/(m^2 K), with a gas: over Persson's distribution of the interfacial separations (the integral form) or across the mean separation u (the lumped form). [W/(m^2 K)]"""
     joint_conductance: Optional[float]
     """h_j = h_c + h_g + h_r, W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
+
+class PerssonValues(Result):
+    area_fraction: Estimate
+    """A/A0."""
+    separation: Estimate
+    """Mean interfacial separation u, m. [m]"""
+    stiffness: Estimate
+    """K = -dp/du, Pa/m. [Pa/m]"""
+    contact_conductance: Optional[Estimate]
+    """k_s K / E', W/(m^2 K), with a conductivity. [W/(m^2 K)]"""
 
 class Profile(Result):
     r: FloatArray
@@ -1772,7 +1862,7 @@ def thermal(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., r
 def compare(*, load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CompareReport: ...
 def gas(*, gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ...) -> GasReport: ...
 def uncertainty(case: Optional[dict[str, Any]] = ..., *, vary: dict[str, str], input_correlation: Optional[dict[Any, float]] = ..., percentiles: Any = ..., rows: Optional[tuple[int, int]] = ..., chunks: Optional[list[str]] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion", "persson"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., evaluate: Optional[Literal["thermal", "solve"]] = ..., samples: Optional[int] = ..., sampling: Optional[Literal["sobol", "random"]] = ..., seed: Optional[int] = ..., sensitivity: Optional[Literal["none", "sobol"]] = ..., model_error: Optional[Literal["none", "validation"]] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> Union[UncertaintyReport, str]: ...
-def deterministic(*, height_map: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion", "persson"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ...) -> DeterministicReport: ...
+def deterministic(*, height_map: Optional[ArrayLike] = ..., pressures: Optional[ArrayLike] = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion", "persson"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., grid: Optional[int] = ..., window: Optional[Number] = ..., seeds: Optional[int] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ..., correction: Optional[Literal["yang_persson", "persson", "wang_muser"]] = ..., gamma: Optional[Number] = ...) -> Union[DeterministicReport, DeterministicFlatReport]: ...
 def calibrate(case: Optional[dict[str, Any]] = ..., *, condition: str, values: ArrayLike, measured: str, data: ArrayLike, fit: dict[str, str], std: Optional[ArrayLike] = ..., predict: Optional[ArrayLike] = ..., model_error: Optional[str] = ..., map_only: bool = ..., walkers: Optional[int] = ..., max_steps: int = ..., seed: int = ..., load: Optional[Number] = ..., pressure: Optional[Number] = ..., radius: Optional[Number] = ..., radius1: Optional[Number] = ..., radius2: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., hardness: Optional[Number] = ..., vickers_c1: Optional[Number] = ..., vickers_c2: Optional[Number] = ..., body_radius: Optional[Number] = ..., out_of_flatness: Optional[Number] = ..., summit_radius: Optional[Number] = ..., summit_density: Optional[Number] = ..., yield_strength: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., conforming_hardness: Optional[Literal["implicit", "explicit"]] = ..., micro_resistance: Optional[Literal["compact", "integrated"]] = ..., conductance_law: Optional[Literal["correlation", "exact"]] = ..., model: Optional[Literal["full", "approx", "both"]] = ..., asperity_model: Optional[Literal["plastic", "elastic", "elastoplastic", "kogut_etsion", "persson"]] = ..., radius_correlation: Optional[Literal["eq26", "eq25"]] = ..., correlation: Optional[Literal["paper", "improved"]] = ..., grid_points: Optional[int] = ..., accuracy: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ..., short_cutoff: Optional[Number] = ..., long_cutoff: Optional[Number] = ..., correction: Optional[Literal["yang_persson", "persson", "wang_muser"]] = ..., gamma: Optional[Number] = ..., max_iterations: Optional[int] = ..., work_limit: Optional[Number] = ..., tolerance: Optional[Number] = ..., edge_pressure: Optional[Number] = ...) -> CalibrationReport: ...
 def persson(*, pressures: Optional[ArrayLike] = ..., height_map: Optional[ArrayLike] = ..., height_map2: Optional[ArrayLike] = ..., q: Optional[ArrayLike] = ..., c: Optional[ArrayLike] = ..., pressure: Optional[Number] = ..., roughness: Optional[Number] = ..., roughness1: Optional[Number] = ..., roughness2: Optional[Number] = ..., slope: Optional[Number] = ..., slope1: Optional[Number] = ..., slope2: Optional[Number] = ..., modulus: Optional[Number] = ..., modulus1: Optional[Number] = ..., modulus2: Optional[Number] = ..., poisson1: Optional[Number] = ..., poisson2: Optional[Number] = ..., material1: Optional[Number] = ..., material2: Optional[Number] = ..., surface1: Optional[Number] = ..., surface2: Optional[Number] = ..., conductivity: Optional[Number] = ..., conductivity1: Optional[Number] = ..., conductivity2: Optional[Number] = ..., gas: Optional[Literal["vacuum", "air", "nitrogen", "helium", "argon", "hydrogen", "co2", "custom"]] = ..., gas_pressure: Optional[Number] = ..., temperature: Optional[Number] = ..., accommodation: Optional[Number] = ..., accommodation1: Optional[Number] = ..., accommodation2: Optional[Number] = ..., accommodation_model: Optional[Literal["correlation", "measured"]] = ..., solid_molar_mass: Optional[Number] = ..., solid_molar_mass1: Optional[Number] = ..., solid_molar_mass2: Optional[Number] = ..., emissivity1: Optional[Number] = ..., emissivity2: Optional[Number] = ..., gap_conductance: Optional[Literal["integral", "lumped"]] = ..., gas_data_range: Optional[Literal["refuse", "extrapolate"]] = ..., gas_conductivity: Optional[Number] = ..., gas_viscosity: Optional[Number] = ..., gas_heat_capacity_ratio: Optional[Number] = ..., gas_prandtl: Optional[Number] = ..., gas_molar_mass: Optional[Number] = ..., form: Optional[Literal["line", "circle", "polynomial"]] = ..., form_degree: Optional[int] = ..., cutoff: Optional[Number] = ..., x_unit: Optional[Number] = ..., z_unit: Optional[Number] = ..., pixel: Optional[Number] = ..., hurst: Optional[Number] = ..., rolloff: Optional[Number] = ..., short_cutoff: Optional[Number] = ..., long_cutoff: Optional[Number] = ..., correction: Optional[Literal["yang_persson", "persson", "wang_muser"]] = ..., gamma: Optional[Number] = ...) -> PerssonReport: ...
 

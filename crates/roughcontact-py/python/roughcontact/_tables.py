@@ -84,6 +84,23 @@ def _columns(data):
     return out
 
 
+def _flat_row(row, prefix=""):
+    """One row of the flat contact, flattened: ``area_fraction`` (the boundary elements'
+    mean), ``area_fraction_std_error``, ``persson.area_fraction``, ``model.stiffness``, ...;
+    NaN where a value is absent."""
+    out = {}
+    for k, v in row.items():
+        name = prefix + k
+        if isinstance(v, dict) and "mean" in v:
+            out[name] = v["mean"]
+            out[name + "_std_error"] = np.nan if v["std_error"] is None else v["std_error"]
+        elif isinstance(v, dict):
+            out.update(_flat_row(v, name + "."))
+        else:
+            out[name] = np.nan if v is None else v
+    return out
+
+
 def result_frame(result, table=None):
     """``Result.to_pandas``: see its docstring."""
     pd = _pandas()
@@ -98,6 +115,9 @@ def result_frame(result, table=None):
     if command == "persson":
         only("rows")
         return pd.DataFrame([{k: (np.nan if v is None else v) for k, v in r.items()} for r in data["rows"]])
+    if command == "deterministic" and data.get("geometry") == "flat":
+        only("rows")
+        return pd.DataFrame([_flat_row(r) for r in data["rows"]])
     if command == "export":
         only("rows")
         rows = data["rows"] or data["gap_rows"]
@@ -118,7 +138,7 @@ def result_frame(result, table=None):
         only("profile")
         return pd.DataFrame({k: v for k, v in profile.items() if isinstance(v, np.ndarray)})
     raise TypeError(f"{command or 'this result'}: no table to give (results with one: solve and "
-                    "deterministic (the profile), uncertainty (the samples), calibrate, materials, "
+                    "deterministic (the profile; the flat: its rows), uncertainty (the samples), calibrate, materials, "
                     "export_table and persson (the rows))")
 
 
@@ -166,6 +186,31 @@ def result_plot(result, ax=None, output=None, bins=40):
         ax.set_title(f"Persson's theory ({data['correction']})")
         ax.legend()
         return ax
+    if command == "deterministic" and data.get("geometry") == "flat":
+        ax = _axes(ax)
+        rows = data["rows"]
+        p = np.array([r["pressure"] for r in rows]) * 1e-6
+        h = data["surface"]["roughness"]
+        mean = lambda rs, f: np.array([f(r)["mean"] for r in rs])
+        for key, scale, color, label in (("area_fraction", 1.0, "#005ab5", "A/A0"),
+                                          ("mean_gap", 1.0 / h, "#dc3220", "u / h_rms")):
+            bem = mean(rows, lambda r: r[key]) * scale
+            se = np.array([(r[key]["std_error"] or 0.0) for r in rows]) * scale
+            ax.errorbar(p, bem, yerr=se, fmt="o", ms=4, color=color, label=f"{label}, boundary elements")
+            theory = "area_fraction" if key == "area_fraction" else "separation"
+            ax.plot(p, mean(rows, lambda r: r["persson"][theory]) * scale, "-", color=color,
+                    label=f"{label}, Persson")
+            if all(r.get("model") for r in rows):
+                model = "area_fraction" if key == "area_fraction" else "separation"
+                ax.plot(p, np.array([r["model"][model] for r in rows]) * scale, ":", color=color,
+                        label=f"{label}, flat-flat model")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("nominal pressure p (MPa)")
+        ax.set_ylabel("A/A0, u/h_rms (-)")
+        ax.set_title(f"Flat contact on realised surfaces ({data['seeds']} seeds, {data['grid']}^2)")
+        ax.legend(fontsize=8)
+        return ax
     if command == "calibrate":
         ax = _axes(ax)
         fit = data["fit"] or []
@@ -205,5 +250,5 @@ def result_plot(result, ax=None, output=None, bins=40):
         ax.legend()
         return ax
     raise TypeError(f"{command or 'this result'}: no picture to draw (results with one: solve and "
-                    "deterministic (pressure profile), uncertainty (histogram), calibrate (fit and bands), persson (A/A0, u, h against p); "
+                    "deterministic (pressure profile; the flat: A/A0 and u against p), uncertainty (histogram), calibrate (fit and bands), persson (A/A0, u, h against p); "
                     "thermal_range(...).plot() draws R_j against load)")
