@@ -661,3 +661,51 @@ fn a_timed_out_request_frees_its_worker() {
     assert_eq!(status, 400, "{body}");
     assert_eq!(body["error"]["parameter"], "work_limit");
 }
+
+/// The page with Persson's law: the sphere's view has the law's curve over the local
+/// pressures it sees (P0/1000 to P0), the persson command's own numbers; a flat case under
+/// the law is the persson command's answer at its pressure, with the curve around it.
+#[test]
+fn the_page_draws_persson_on_the_cases_spectrum() {
+    let s = Server::start(&[]);
+    let mut case = table1_case();
+    for k in ["vickers_c1", "vickers_c2"] {
+        case.as_object_mut().unwrap().remove(k);
+    }
+    case["asperity_model"] = json!("persson");
+    case["rolloff"] = json!("1mm");
+    let (status, view) = s.post_json("/api/view", &case);
+    assert_eq!(status, 200, "{view}");
+    assert!(view["spectrum_svg"].as_str().unwrap().starts_with("<svg"), "{view}");
+    assert!(view["pressure_svg"].as_str().unwrap().starts_with("<svg"));
+    // without the law: no spectrum figure
+    let (status, plain) = s.post_json("/api/view", &table1_case());
+    assert_eq!(status, 200);
+    assert!(plain["spectrum_svg"].is_null());
+    // a flat joint under the law: the persson command's JSON at its pressure
+    let flat = json!({"radius": "flat", "pressure": "10MPa", "roughness": "1.41um",
+        "slope": 0.107, "modulus": "112.1GPa", "rolloff": "1mm", "asperity_model": "persson",
+        "conductivity": "16.6W/mK"});
+    let (status, view) = s.post_json("/api/view", &flat);
+    assert_eq!(status, 200, "{view}");
+    assert!(view["spectrum_svg"].as_str().unwrap().starts_with("<svg"));
+    assert!(view["pressure_svg"].is_null() && view["profile_csv"].is_null());
+    let cli = cli_json(&[
+        "persson",
+        "--pressure",
+        "10MPa",
+        "--roughness",
+        "1.41um",
+        "--slope",
+        "0.107",
+        "--modulus",
+        "112.1GPa",
+        "--rolloff",
+        "1mm",
+        "--conductivity",
+        "16.6W/mK",
+    ]);
+    assert_eq!(view["result"], embedded(&cli));
+    let (_, page) = s.get("/");
+    assert!(page.contains("spectrum-figure"));
+}

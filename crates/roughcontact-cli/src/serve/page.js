@@ -81,6 +81,8 @@ function showView(v) {
   $("pressure-svg").innerHTML = v.pressure_svg || "";
   $("resistance-figure").hidden = !v.resistance_svg;
   $("resistance-svg").innerHTML = v.resistance_svg || "";
+  $("spectrum-figure").hidden = !v.spectrum_svg;
+  $("spectrum-svg").innerHTML = v.spectrum_svg || "";
   $("downloads").hidden = false;
   $("dl-csv").disabled = !v.profile_csv;
 }
@@ -113,6 +115,7 @@ async function compute() {
     $("summary").innerHTML = "";
     $("pressure-figure").hidden = true;
     $("resistance-figure").hidden = true;
+    $("spectrum-figure").hidden = true;
     $("downloads").hidden = true;
     showError(body.error, "error");
     last = null;

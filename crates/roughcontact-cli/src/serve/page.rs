@@ -48,6 +48,11 @@ pub struct View {
     /// R_j, R_s and R_L against the load from a tenth to ten times the case's (the figure
     /// of `thermal --load A:B --plot`), SVG; null without the thermal inputs.
     pub resistance_svg: Option<String>,
+    /// Persson's A/A0, u/h_rms and (with a conductivity) h_j h_rms/k_s against the
+    /// pressure on the case's spectrum (the figure of `persson --plot`), SVG, when the
+    /// case's law takes the spectrum (`asperity_model = "persson"`): over the pressures the
+    /// law sees (P0/1000 to P0 of a sphere; p/100 to 100 p of a flat).
+    pub spectrum_svg: Option<String>,
     /// Why there are no thermal results (the mechanics are shown without them).
     pub thermal_error: Option<ErrorDetail>,
     /// The result as the CLI's `--format json` prints it: `thermal`'s, or `solve`'s when
@@ -83,9 +88,57 @@ fn svg(chart: Option<figures::chart::Chart>) -> Result<Option<String>, ApiError>
         .transpose()
 }
 
+/// Pressures of the spectrum figure, evenly in log.
+pub const SPECTRUM_POINTS: usize = 31;
+
+/// Persson's theory on the case's spectrum at [`SPECTRUM_POINTS`] pressures from `lo` to
+/// `hi` (Pa): the case's keys that `persson` takes.
+fn spectrum_report(case: &CaseSpec, lo: f64, hi: f64) -> Result<report::PerssonReport, ApiError> {
+    let pressures: Vec<f64> = (0..SPECTRUM_POINTS)
+        .map(|i| lo * (hi / lo).powf(i as f64 / (SPECTRUM_POINTS - 1) as f64))
+        .collect();
+    report::persson(&case.for_command(Command::Persson), Some(&pressures), &[], None)
+        .map_err(|e| ApiError::solve(&e))
+}
+
+/// A flat-flat joint under Persson's law: the `persson` command's answer at the case's
+/// pressure, with its figure around it (the flat-flat model has no such law).
+fn persson_view(case: &CaseSpec, pressure: f64) -> Result<View, ApiError> {
+    let one = report::persson(&case.for_command(Command::Persson), Some(&[pressure]), &[], None)
+        .map_err(|e| ApiError::solve(&e))?;
+    let range = spectrum_report(case, pressure / 100.0, pressure * 100.0)?;
+    let (warnings, notes) = rendered(&one);
+    Ok(View {
+        summary: sections(&one.summary()),
+        warnings,
+        notes,
+        pressure_svg: None,
+        resistance_svg: None,
+        spectrum_svg: svg(figures::persson_chart(&range))?,
+        thermal_error: None,
+        result: to_value(&one)?,
+        case_toml: case.to_toml(),
+        profile_csv: None,
+    })
+}
+
 /// What the page shows of `case`.
 pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
+    let spectral = case.law().capabilities().takes_spectrum;
+    if let (true, Some(p), Ok(roughcontact::case::Geometry::Flat)) =
+        (spectral, case.number(Param::Pressure), case.geometry())
+    {
+        return persson_view(case, p);
+    }
     let solved = report::solve(case, solver).map_err(|e| ApiError::solve(&e))?;
+    // the law's own curve over the local pressures it sees, P0/1000 to P0
+    let spectrum_svg = match (&solved, spectral) {
+        (report::SolveReport::Full(f), true) => {
+            let p0 = f.contact.max_pressure;
+            svg(figures::persson_chart(&spectrum_report(case, p0 / 1000.0, p0)?))?
+        }
+        _ => None,
+    };
     let profile_csv = crate::output::csv::profile_csv(&solved)
         .map(|r| r.map(|b| String::from_utf8_lossy(&b).into_owned()))
         .transpose()
@@ -112,6 +165,7 @@ pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
         notes,
         pressure_svg,
         resistance_svg,
+        spectrum_svg,
         thermal_error,
         result,
         case_toml: case.to_toml(),

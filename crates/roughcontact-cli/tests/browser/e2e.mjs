@@ -6,7 +6,7 @@
 // the CLI's own JSON for the same case: P0 and a_L as shown (5 significant digits), the
 // joint resistance, the two figures; the case downloaded as TOML, run through the CLI,
 // gives the same answer; a link with the case reproduces it; a bad value shows the
-// library's message beside its field.
+// library's message beside its field; with Persson's law the spectrum's figure.
 import { spawn, execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -127,6 +127,20 @@ try {
   const m1 = page.locator('.msg[data-for="body1.modulus"]');
   await m1.filter({ hasText: /\S/ }).waitFor();
   check((await m1.innerText()).includes("body1.modulus"), `per-body field: "${await m1.innerText()}"`);
+
+  // Persson's law on the case's spectrum: its curve drawn beside the pressure profile
+  await page.fill('[name="body1.modulus"]', "");
+  await type("vickers_c1", "");
+  await type("vickers_c2", "");
+  await type("rolloff", "1mm");
+  const law = page.locator('[name="asperity_model"]');
+  const lawSection = page.locator("details", { has: law });
+  if (!(await lawSection.evaluate((d) => d.open))) await lawSection.locator("summary").click();
+  await law.selectOption("persson");
+  await page.click("#submit");
+  await page.locator("#spectrum-svg svg").waitFor();
+  check(await page.locator("#spectrum-figure").isVisible(), "Persson's curve on the case's spectrum drawn as SVG");
+  check(await page.locator("#pressure-svg svg").count() === 1, "the Persson law's pressure profile drawn too");
 } catch (e) {
   check(false, `browser test: ${e.message}`);
 } finally {

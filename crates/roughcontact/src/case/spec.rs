@@ -183,6 +183,13 @@ impl CaseSpec {
         self.entries.remove(&key.into());
     }
 
+    /// The case with only the keys `command` takes (a form's case for another command).
+    pub fn for_command(&self, command: roughcontact_core::params::Command) -> CaseSpec {
+        let mut out = self.clone();
+        out.entries.retain(|key, _| command.takes(*key));
+        out
+    }
+
     /// Whether `key` has a value.
     pub fn contains(&self, key: impl Into<Key>) -> bool {
         self.entries.contains_key(&key.into())
