@@ -203,12 +203,26 @@ fn the_flat_contact_over_a_pressure_range() {
         }
         assert!(r["model"]["plastic_conductance"].as_f64().unwrap() > 0.0);
     }
+    // the plot: A/A0 and u/h_rms by the three routes, and its data as CSV
+    let dir = tempfile::tempdir().unwrap();
+    let (svg, csv) = (dir.path().join("flat.svg"), dir.path().join("flat.csv"));
+    for f in [&svg, &csv] {
+        bin()
+            .args(&flat)
+            .args(["--plot", f.to_str().unwrap()])
+            .assert()
+            .success();
+    }
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let data = std::fs::read_to_string(&csv).unwrap();
+    assert!(data.contains("Persson") && data.contains("flat-flat model"), "{data}");
     let out = bin().args(&flat).assert().success();
     let table = String::from_utf8_lossy(&out.get_output().stdout).to_string();
     assert!(table.contains("p [MPa]") && table.contains("W/(m^2 K)"), "{table}");
     // the sphere's plots are not the flat's; a sphere's radius with pressures is refused
     for (extra, want) in [
         (&["--radius", "flat", "--pressure", "10MPa", "--plot", "x.svg"][..], "--plot"),
+        (&["--radius", "flat", "--pressure", "1MPa:10MPa:log:2", "--profile", "x.csv"][..], "--profile"),
         (&["--radius", "25mm", "--pressure", "1MPa:10MPa:log:2"][..], "--radius"),
         (&["--radius", "flat", "--pressure", "3GPa"][..], "hardness"),
         (&["--radius", "flat", "--pressure", "1MPa:10MPa:log:101"][..], "1 to 100"),

@@ -23,9 +23,10 @@
 //! with Greenwood and Williamson's elastic summits (McCool's from the realised spectrum)
 //! on the same case: P0 (the central disk's mean), a_L and the real area, Markdown.
 //!
-//! With `converge` first (`-- converge [SEEDS]`): the grid's convergence, one surface
-//! family (Hurst 0.8, q_s/q_r 16) on the same 256 um window at 256^2 pixels (the short
-//! cutoff at 4 pixels) and 512^2 (8 pixels): the boundary elements' A/A0, u/h_rms and
+//! With `converge` first (`-- converge [SEEDS [LARGEST]]`): the grid's convergence, one
+//! surface family (Hurst 0.8, q_s/q_r 16) on the same 256 um window at 256^2 pixels (the
+//! short cutoff at 4 pixels), 512^2 (8 pixels) and, with LARGEST 1024, 1024^2 (16
+//! pixels): the boundary elements' A/A0, u/h_rms and
 //! K h_rms / E* at p/E* 1e-4, 1e-3, 1e-2 on each, and Yang and Persson's on each
 //! realisation's periodogram.
 
@@ -116,7 +117,10 @@ fn main() {
         return;
     }
     if std::env::args().nth(1).as_deref() == Some("converge") {
-        converge(args.first().copied().unwrap_or(8) as u64);
+        converge(
+            args.first().copied().unwrap_or(8) as u64,
+            args.get(1).copied().unwrap_or(512),
+        );
         return;
     }
     if curve_mode {
@@ -319,12 +323,15 @@ fn curve(n: usize, seeds: u64) {
 }
 
 /// The `converge` mode: the same physical surfaces on two grids.
-fn converge(seeds: u64) {
+fn converge(seeds: u64, largest: usize) {
     let window = 256e-6;
     let (hurst, magnification) = (0.8, 16.0);
     println!("| pixels | cutoff (pixels) | p/E* | BEM A/A0 | BEM u/h_rms | BEM K h_rms/E* | Yang-Persson A/A0 | u/h_rms | K h_rms/E* |");
     println!("|---|---|---|---|---|---|---|---|---|");
-    for (n, cutoff_px) in [(256usize, 4.0), (512, 8.0)] {
+    for (n, cutoff_px) in [(256usize, 4.0), (512, 8.0), (1024, 16.0)]
+        .into_iter()
+        .filter(|(n, _)| *n <= largest)
+    {
         let d = window / n as f64;
         let qs = 2.0 * PI / (cutoff_px * d);
         let fft = Fft2::new(n);

@@ -22,7 +22,8 @@ pub struct DeterministicArgs {
     #[command(flatten)]
     case: DeterministicCase,
     /// Plot the averaged pressure (with its standard error) against the full model and
-    /// Hertz (.svg, .png, or .csv for the data).
+    /// Hertz; the flat contact: A/A0 and u/h_rms against the pressure by the three routes
+    /// (.svg, .png, or .csv for the data).
     #[arg(long, value_name = "FILE")]
     plot: Option<PathBuf>,
     /// Write the radial profiles as CSV.
@@ -90,12 +91,24 @@ pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
     let r = match r.at(&case)? {
         study::DeterministicOutcome::Sphere(r) => *r,
         study::DeterministicOutcome::Flat(f) => {
-            for (given, flag) in [(args.plot.is_some(), "--plot"), (args.profile.is_some(), "--profile")] {
-                if given {
-                    return Err(CliError::Input(format!(
-                        "{flag}: the sphere's radial profiles; the flat contact has none \
-                         (its rows are the table and the JSON)"
-                    )));
+            if args.profile.is_some() {
+                return Err(CliError::Input(
+                    "--profile: the sphere's radial profiles; the flat contact has none (its \
+                     rows are the table and the JSON)"
+                        .into(),
+                ));
+            }
+            if let Some(path) = &args.plot {
+                let c = crate::figures::deterministic_flat_chart(&f).ok_or_else(|| {
+                    CliError::Input(
+                        "--plot: the flat contact plots a range of pressures \
+                         (--pressure 1MPa:100MPa:log:5)"
+                            .into(),
+                    )
+                })?;
+                match path.extension().and_then(|e| e.to_str()) {
+                    Some("csv") => chart::write_csv(&c, path)?,
+                    _ => chart::render(&c, path)?,
                 }
             }
             return output::emit(&*f, args.format.format);

@@ -15,4 +15,6 @@ mod studies;
 
 pub use paper::{write_figures, FIGURES};
 pub use results::{persson_chart, resistance_chart, solve_chart, spectrum_chart};
-pub use studies::{calibration_chart, deterministic_chart, histogram, tornado};
+pub use studies::{
+    calibration_chart, deterministic_chart, deterministic_flat_chart, histogram, tornado,
+};

@@ -4,7 +4,7 @@
 
 use roughcontact::case::data::Measured;
 use roughcontact::study::calibrate::{Band, CalibrationReport};
-use roughcontact::study::{DeterministicReport, UncertaintyReport};
+use roughcontact::study::{DeterministicFlatReport, DeterministicReport, UncertaintyReport};
 use roughcontact::uncertainty;
 
 use super::chart::MPA;
@@ -178,6 +178,83 @@ pub fn deterministic_chart(r: &DeterministicReport) -> Chart {
         ],
         ..Default::default()
     }
+}
+
+/// The flat contact's chart (`deterministic --radius flat --plot`): A/A0 and u/h_rms
+/// against the nominal pressure, log-log, by the boundary elements (the seeds' means, as
+/// points), Persson's theory on the same realisations and the flat-flat model.
+pub fn deterministic_flat_chart(r: &DeterministicFlatReport) -> Option<Chart> {
+    if r.rows.len() < 2 {
+        return None;
+    }
+    let x: Vec<f64> = r.rows.iter().map(|row| row.pressure * 1e-6).collect();
+    let h = r.surface.roughness;
+    let column = |f: &dyn Fn(&roughcontact::study::FlatContactRow) -> f64| -> Vec<f64> {
+        r.rows.iter().map(f).collect()
+    };
+    let mut series = vec![
+        Series::new(
+            "A/A0, boundary elements",
+            x.clone(),
+            column(&|row| row.area_fraction.mean),
+            Kind::Points,
+            0,
+        ),
+        Series::new(
+            "A/A0, Persson",
+            x.clone(),
+            column(&|row| row.persson.area_fraction.mean),
+            Kind::Line,
+            0,
+        ),
+        Series::new(
+            "u / h_rms, boundary elements",
+            x.clone(),
+            column(&|row| row.mean_gap.mean / h),
+            Kind::Points,
+            1,
+        ),
+        Series::new(
+            "u / h_rms, Persson",
+            x.clone(),
+            column(&|row| row.persson.separation.mean / h),
+            Kind::Line,
+            1,
+        ),
+    ];
+    if r.rows.iter().all(|row| row.model.is_some()) {
+        let model = |f: &dyn Fn(&roughcontact::study::FlatModelValues) -> f64| -> Vec<f64> {
+            r.rows.iter().filter_map(|row| row.model.as_ref().map(f)).collect()
+        };
+        series.push(Series::new(
+            "A/A0, flat-flat model",
+            x.clone(),
+            model(&|m| m.area_fraction),
+            Kind::Dashed,
+            0,
+        ));
+        series.push(Series::new(
+            "Y / h_rms, flat-flat model",
+            x.clone(),
+            model(&|m| m.separation / h),
+            Kind::Dashed,
+            1,
+        ));
+    }
+    Some(Chart {
+        title: format!(
+            "Flat contact on realised surfaces ({} seeds, {}^2 pixels of {:.2} um)",
+            r.seeds,
+            r.grid,
+            r.pixel * 1e6
+        ),
+        x_label: "nominal pressure p (MPa)".into(),
+        y_label: "A/A0, u/h_rms (-)".into(),
+        x_log: true,
+        y_log: true,
+        series,
+        ..Default::default()
+    })
 }
 
 /// The chart of `calibrate --plot`: the measurements, the model at the MAP and the 50 %
