@@ -143,6 +143,19 @@ impl CaseInput {
             .map(|(_, t)| t.as_str())
     }
 
+    /// The case and, when the flag of `key` is a range (`1MPa:100MPa:log:3`), its values:
+    /// the case then without that key (the command runs over the range itself).
+    pub fn spec_with_range(&self, key: Key) -> Result<(CaseSpec, Option<Vec<f64>>), CliError> {
+        match self.given(key).filter(|t| crate::ranges::is_range(t)) {
+            Some(text) => {
+                let flag = key.spelled(FrontEnd::Cli);
+                let values = crate::ranges::parse(&flag, Some(key), text)?;
+                Ok((self.spec_without(&[key])?, Some(values)))
+            }
+            None => Ok((self.spec()?, None)),
+        }
+    }
+
     /// The case: the file (if any) with the flags on top; `skip` keys are left out (a
     /// command reads them itself, e.g. a load range).
     pub fn spec_without(&self, skip: &[Key]) -> Result<CaseSpec, CliError> {

@@ -191,15 +191,32 @@ fn the_flat_contact_over_a_pressure_range() {
         .assert()
         .success();
     let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
-    assert_eq!((v["command"].as_str(), v["geometry"].as_str()), (Some("deterministic"), Some("flat")));
+    assert_eq!(
+        (v["command"].as_str(), v["geometry"].as_str()),
+        (Some("deterministic"), Some("flat"))
+    );
     let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 3);
     for r in rows {
-        for k in ["area_fraction", "mean_gap", "stiffness", "spots_conductance", "analogy_conductance"] {
+        for k in [
+            "area_fraction",
+            "mean_gap",
+            "stiffness",
+            "spots_conductance",
+            "analogy_conductance",
+        ] {
             assert!(r[k]["mean"].as_f64().unwrap() > 0.0, "{k}: {r}");
         }
-        for k in ["area_fraction", "separation", "stiffness", "contact_conductance"] {
-            assert!(r["persson"][k]["mean"].as_f64().unwrap() > 0.0, "persson {k}");
+        for k in [
+            "area_fraction",
+            "separation",
+            "stiffness",
+            "contact_conductance",
+        ] {
+            assert!(
+                r["persson"][k]["mean"].as_f64().unwrap() > 0.0,
+                "persson {k}"
+            );
         }
         assert!(r["model"]["plastic_conductance"].as_f64().unwrap() > 0.0);
     }
@@ -215,21 +232,49 @@ fn the_flat_contact_over_a_pressure_range() {
     }
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     let data = std::fs::read_to_string(&csv).unwrap();
-    assert!(data.contains("Persson") && data.contains("flat-flat model"), "{data}");
+    assert!(
+        data.contains("Persson") && data.contains("flat-flat model"),
+        "{data}"
+    );
     let out = bin().args(&flat).assert().success();
     let table = String::from_utf8_lossy(&out.get_output().stdout).to_string();
-    assert!(table.contains("p [MPa]") && table.contains("W/(m^2 K)"), "{table}");
+    assert!(
+        table.contains("p [MPa]") && table.contains("W/(m^2 K)"),
+        "{table}"
+    );
     // the sphere's plots are not the flat's; a sphere's radius with pressures is refused
     for (extra, want) in [
-        (&["--radius", "flat", "--pressure", "10MPa", "--plot", "x.svg"][..], "--plot"),
-        (&["--radius", "flat", "--pressure", "1MPa:10MPa:log:2", "--profile", "x.csv"][..], "--profile"),
-        (&["--radius", "25mm", "--pressure", "1MPa:10MPa:log:2"][..], "--radius"),
+        (
+            &["--radius", "flat", "--pressure", "10MPa", "--plot", "x.svg"][..],
+            "--plot",
+        ),
+        (
+            &[
+                "--radius",
+                "flat",
+                "--pressure",
+                "1MPa:10MPa:log:2",
+                "--profile",
+                "x.csv",
+            ][..],
+            "--profile",
+        ),
+        (
+            &["--radius", "25mm", "--pressure", "1MPa:10MPa:log:2"][..],
+            "--radius",
+        ),
         (&["--radius", "flat", "--pressure", "3GPa"][..], "hardness"),
-        (&["--radius", "flat", "--pressure", "1MPa:10MPa:log:101"][..], "1 to 100"),
+        (
+            &["--radius", "flat", "--pressure", "1MPa:10MPa:log:101"][..],
+            "1 to 100",
+        ),
         (&["--radius", "flat"][..], "--pressure"),
     ] {
         let out = bin().args(base).args(extra).assert().code(2);
         let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
-        assert!(err.contains(want) && !err.contains("panicked"), "{extra:?}: {err}");
+        assert!(
+            err.contains(want) && !err.contains("panicked"),
+            "{extra:?}: {err}"
+        );
     }
 }

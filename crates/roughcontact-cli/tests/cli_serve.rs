@@ -676,7 +676,10 @@ fn the_page_draws_persson_on_the_cases_spectrum() {
     case["rolloff"] = json!("1mm");
     let (status, view) = s.post_json("/api/view", &case);
     assert_eq!(status, 200, "{view}");
-    assert!(view["spectrum_svg"].as_str().unwrap().starts_with("<svg"), "{view}");
+    assert!(
+        view["spectrum_svg"].as_str().unwrap().starts_with("<svg"),
+        "{view}"
+    );
     assert!(view["pressure_svg"].as_str().unwrap().starts_with("<svg"));
     // without the law: no spectrum figure
     let (status, plain) = s.post_json("/api/view", &table1_case());

@@ -59,7 +59,10 @@ fn one_seed_is_the_boundary_elements_solve_of_that_realisation() {
     )
     .unwrap();
     for (a, b) in r.rows.iter().zip(&rows) {
-        assert_eq!(a.area_fraction.mean.to_bits(), b.point.area_fraction.to_bits());
+        assert_eq!(
+            a.area_fraction.mean.to_bits(),
+            b.point.area_fraction.to_bits()
+        );
         assert_eq!(a.mean_gap.mean.to_bits(), b.point.mean_gap.to_bits());
         assert_eq!(a.stiffness.mean.to_bits(), b.stiffness.to_bits());
         assert!(a.area_fraction.std_error.is_none());
@@ -113,7 +116,10 @@ fn the_plastic_model_column_and_a_capped_contact() {
     );
     for row in &r.rows {
         let m = row.model.unwrap();
-        assert!((m.area_fraction / (row.pressure / 3e9) - 1.0).abs() < 1e-9, "{m:?}");
+        assert!(
+            (m.area_fraction / (row.pressure / 3e9) - 1.0).abs() < 1e-9,
+            "{m:?}"
+        );
         assert!(m.stiffness > 0.0 && m.separation > 0.0);
         assert_eq!(
             m.contact_conductance.map(f64::to_bits),
@@ -178,7 +184,10 @@ fn a_height_map_is_its_levelled_square_solved_as_periodic() {
     )
     .unwrap();
     let (a, b) = (&measured.rows[0], &generated.rows[0]);
-    assert_eq!(a.area_fraction.mean.to_bits(), rows[0].point.area_fraction.to_bits());
+    assert_eq!(
+        a.area_fraction.mean.to_bits(),
+        rows[0].point.area_fraction.to_bits()
+    );
     assert_eq!(a.stiffness.mean.to_bits(), rows[0].stiffness.to_bits());
     // against the generated surface unlevelled: the area and the gap within 15 %
     // (measured: 7 %, 6 %); the stiffness of one seed's 0.4 % contact is set by its few
@@ -188,7 +197,12 @@ fn a_height_map_is_its_levelled_square_solved_as_periodic() {
         "stiffness: measured {:.5e} generated {:.5e}",
         a.stiffness.mean, b.stiffness.mean
     );
-    let codes: Vec<&str> = measured.diagnostics.typed().iter().map(|d| d.code()).collect();
+    let codes: Vec<&str> = measured
+        .diagnostics
+        .typed()
+        .iter()
+        .map(|d| d.code())
+        .collect();
     // the plane removed from a periodic realisation leaves a seam: warned
     assert!(codes.contains(&"periodic_seam"), "{codes:?}");
     for (x, y) in [
@@ -221,9 +235,8 @@ fn bad_input_is_refused_naming_the_parameter() {
     assert!(e.contains("window") && e.contains("rolloff"), "{e}");
     // the window from the roll-off: 8 of them
     let r = flat(
-        &no_window.merged_with(
-            &CaseSpec::from_toml("rolloff = \"32um\"\nseeds = 1", "extra").unwrap(),
-        ),
+        &no_window
+            .merged_with(&CaseSpec::from_toml("rolloff = \"32um\"\nseeds = 1", "extra").unwrap()),
         &[1e7],
     );
     assert!((r.window - 256e-6).abs() < 1e-15);
@@ -285,7 +298,8 @@ fn table1s_spots_beside_the_full_thermal_model() {
     let ratio = r.joint_conductance_ratio.unwrap();
     assert!(ratio > 0.5 && ratio < 1.2, "{ratio}");
     let mut t = c.clone();
-    t.set(roughcontact::Param::Slope, r.surface.slope.mean).unwrap();
+    t.set(roughcontact::Param::Slope, r.surface.slope.mean)
+        .unwrap();
     for p in [
         roughcontact::Param::Grid,
         roughcontact::Param::Window,

@@ -14,7 +14,6 @@ use crate::case_input::DeterministicCase;
 use crate::error::{AtCase, CliError};
 use crate::figures::chart::{self};
 use crate::output::{self, csv, FormatArgs};
-use crate::ranges;
 
 /// Arguments of `roughcontact deterministic`.
 #[derive(Debug, Args)]
@@ -40,16 +39,8 @@ pub struct DeterministicArgs {
 
 /// Runs the command.
 pub fn run(args: &DeterministicArgs) -> Result<(), CliError> {
-    // a range of nominal pressures (the flat contact's) is read here, not by the case
-    let key = Key::effective(Param::Pressure);
-    let (case, pressures) = match args.case.given(key).filter(|t| ranges::is_range(t)) {
-        Some(text) => {
-            let flag = key.spelled(roughcontact::FrontEnd::Cli);
-            let values = ranges::parse(&flag, Some(key), text)?;
-            (args.case.spec_without(&[key])?, Some(values))
-        }
-        None => (args.case.spec()?, None),
-    };
+    // a range of nominal pressures is run here, not read by the case
+    let (case, pressures) = args.case.spec_with_range(Key::effective(Param::Pressure))?;
     let map = args
         .height_map
         .as_deref()

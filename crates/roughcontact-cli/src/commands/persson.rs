@@ -13,7 +13,6 @@ use crate::case_input::{self, PerssonCase};
 use crate::error::{AtCase, CliError};
 use crate::figures;
 use crate::output::{self, FormatArgs};
-use crate::ranges;
 
 /// Arguments of `roughcontact persson`.
 #[derive(Debug, Args)]
@@ -81,15 +80,8 @@ fn read_spectrum(path: &std::path::Path) -> Result<roughcontact::spectrum::Spect
 
 /// Runs the command.
 pub fn run(args: &PerssonArgs) -> Result<(), CliError> {
-    let key = Key::effective(Param::Pressure);
-    let (case, pressures) = match args.case.given(key).filter(|t| ranges::is_range(t)) {
-        Some(text) => {
-            let flag = key.spelled(roughcontact::FrontEnd::Cli);
-            let values = ranges::parse(&flag, Some(key), text)?;
-            (args.case.spec_without(&[key])?, Some(values))
-        }
-        None => (args.case.spec()?, None),
-    };
+    // a range of nominal pressures is run here, not read by the case
+    let (case, pressures) = args.case.spec_with_range(Key::effective(Param::Pressure))?;
     let maps = args
         .height_map
         .iter()

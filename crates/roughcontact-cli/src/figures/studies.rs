@@ -224,7 +224,10 @@ pub fn deterministic_flat_chart(r: &DeterministicFlatReport) -> Option<Chart> {
     ];
     if r.rows.iter().all(|row| row.model.is_some()) {
         let model = |f: &dyn Fn(&roughcontact::study::FlatModelValues) -> f64| -> Vec<f64> {
-            r.rows.iter().filter_map(|row| row.model.as_ref().map(f)).collect()
+            r.rows
+                .iter()
+                .filter_map(|row| row.model.as_ref().map(f))
+                .collect()
         };
         series.push(Series::new(
             "A/A0, flat-flat model",

@@ -97,15 +97,25 @@ fn spectrum_report(case: &CaseSpec, lo: f64, hi: f64) -> Result<report::PerssonR
     let pressures: Vec<f64> = (0..SPECTRUM_POINTS)
         .map(|i| lo * (hi / lo).powf(i as f64 / (SPECTRUM_POINTS - 1) as f64))
         .collect();
-    report::persson(&case.for_command(Command::Persson), Some(&pressures), &[], None)
-        .map_err(|e| ApiError::solve(&e))
+    report::persson(
+        &case.for_command(Command::Persson),
+        Some(&pressures),
+        &[],
+        None,
+    )
+    .map_err(|e| ApiError::solve(&e))
 }
 
 /// A flat-flat joint under Persson's law: the `persson` command's answer at the case's
 /// pressure, with its figure around it (the flat-flat model has no such law).
 fn persson_view(case: &CaseSpec, pressure: f64) -> Result<View, ApiError> {
-    let one = report::persson(&case.for_command(Command::Persson), Some(&[pressure]), &[], None)
-        .map_err(|e| ApiError::solve(&e))?;
+    let one = report::persson(
+        &case.for_command(Command::Persson),
+        Some(&[pressure]),
+        &[],
+        None,
+    )
+    .map_err(|e| ApiError::solve(&e))?;
     let range = spectrum_report(case, pressure / 100.0, pressure * 100.0)?;
     let (warnings, notes) = rendered(&one);
     Ok(View {
@@ -135,7 +145,11 @@ pub fn view(case: &CaseSpec, solver: &Solver) -> Result<View, ApiError> {
     let spectrum_svg = match (&solved, spectral) {
         (report::SolveReport::Full(f), true) => {
             let p0 = f.contact.max_pressure;
-            svg(figures::persson_chart(&spectrum_report(case, p0 / 1000.0, p0)?))?
+            svg(figures::persson_chart(&spectrum_report(
+                case,
+                p0 / 1000.0,
+                p0,
+            )?))?
         }
         _ => None,
     };

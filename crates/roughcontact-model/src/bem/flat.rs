@@ -219,7 +219,13 @@ fn flat_solve(
         u.iter()
             .zip(h)
             .zip(&mask)
-            .map(|((u, hi), on)| if *on { 0.0 } else { (hi + u - c.approach).max(0.0) })
+            .map(|((u, hi), on)| {
+                if *on {
+                    0.0
+                } else {
+                    (hi + u - c.approach).max(0.0)
+                }
+            })
             .sum::<f64>()
             / (n * n) as f64
     };
@@ -256,7 +262,8 @@ pub fn flat_rows(
     pressures
         .iter()
         .map(|&p| {
-            let (point, mask, plastic) = flat_solve(elastic, &h, mean_h, p, hardness, &mut scratch)?;
+            let (point, mask, plastic) =
+                flat_solve(elastic, &h, mean_h, p, hardness, &mut scratch)?;
             let (below, ..) =
                 flat_solve(elastic, &h, mean_h, (1.0 - s) * p, hardness, &mut scratch)?;
             let (above, ..) =
@@ -339,7 +346,13 @@ pub fn run_flat<T: Send>(
         .map(|seed| {
             let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
             let s = super::surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
-            let rows = flat_rows(&elastic, thermal.as_ref(), &s.heights, &spec.pressures, spec.hardness)?;
+            let rows = flat_rows(
+                &elastic,
+                thermal.as_ref(),
+                &s.heights,
+                &spec.pressures,
+                spec.hardness,
+            )?;
             let out = FlatSeed {
                 slope: s.slope(),
                 gradient: s.gradient,
@@ -367,7 +380,13 @@ pub fn run_flat_measured<T>(
     Ok(FlatSeed {
         slope,
         gradient,
-        rows: flat_rows(&elastic, thermal.as_ref(), heights, &spec.pressures, spec.hardness)?,
+        rows: flat_rows(
+            &elastic,
+            thermal.as_ref(),
+            heights,
+            &spec.pressures,
+            spec.hardness,
+        )?,
         extra: extra(heights)?,
     })
 }
@@ -426,9 +445,16 @@ mod tests {
         let rows = flat_rows(&hs, Some(&thermal), &z, &[p], None).unwrap();
         let mask = &flat_contact_masks(&hs, &z, &[p]).unwrap()[0].1;
         let k = mask_stiffness(&hs, mask).unwrap();
-        assert!((rows[0].stiffness / k - 1.0).abs() < 0.05, "{rows:?} vs {k}");
+        assert!(
+            (rows[0].stiffness / k - 1.0).abs() < 0.05,
+            "{rows:?} vs {k}"
+        );
         let h = rows[0].spots_conductance.unwrap();
-        assert!((h / (ks * k / e) - 1.0).abs() < 1e-6, "{h} vs {}", ks * k / e);
+        assert!(
+            (h / (ks * k / e) - 1.0).abs() < 1e-6,
+            "{h} vs {}",
+            ks * k / e
+        );
         assert!(rows[0].plastic_fraction.to_bits() == 0);
         // the same surface elastic through flat_rows and flat_contact: one answer
         let plain = flat_contact(&hs, &z, &[p]).unwrap()[0];

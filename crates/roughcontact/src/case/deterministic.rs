@@ -130,7 +130,11 @@ impl CaseSpec {
     fn realisations(&self) -> Result<Realisations, ParamError> {
         let grid = self.count(Param::Grid).unwrap_or(DEFAULT_GRID) as usize;
         if grid % 2 != 0 {
-            return Err(ParamError::invalid(Param::Grid, grid as f64, "must be even"));
+            return Err(ParamError::invalid(
+                Param::Grid,
+                grid as f64,
+                "must be even",
+            ));
         }
         let seeds = self.count(Param::Seeds).unwrap_or(DEFAULT_SEEDS) as usize;
         let hurst = match self.number(Param::Hurst) {
@@ -159,39 +163,20 @@ impl CaseSpec {
         cancel: Option<roughcontact_core::budget::Cancel>,
     ) -> Result<DeterministicFlatInputs, SolveError> {
         let (case, measured) = self.measured_square(map)?;
-        let pressures = match pressures {
-            Some(p) => p.to_vec(),
-            None => vec![case.number(Param::Pressure).ok_or_else(|| {
-                ParamError::missing(
-                    Param::Pressure,
-                    "the flat contact runs at nominal pressures: give one or a range \
-                     (e.g. 10MPa:100MPa:log:3)",
-                )
-            })?],
-        };
-        if pressures.is_empty() || pressures.len() > MAX_FLAT_PRESSURES {
-            return Err(ParamError::conflict(roughcontact_core::message::Message::text(format!(
-                "the flat contact takes 1 to {MAX_FLAT_PRESSURES} pressures (three contact \
-                 solves each), got {}",
-                pressures.len()
-            )))
-            .into());
-        }
-        if let Some(p) = pressures.iter().find(|p| !(p.is_finite() && **p > 0.0)) {
-            return Err(ParamError::invalid(
-                Param::Pressure,
-                *p,
-                "must be positive and finite (a nominal contact pressure)",
-            )
-            .into());
-        }
+        let pressures = case.nominal_pressures(
+            pressures,
+            MAX_FLAT_PRESSURES,
+            "the flat contact (three contact solves each)",
+        )?;
         if case.number(Param::Load).is_some() {
             return Err(ParamError::conflict(
-                roughcontact_core::message::Message::text("the flat contact takes nominal pressures (")
-                    .n(Param::Pressure)
-                    .t("), the sphere the load (")
-                    .n(Param::Load)
-                    .t("): give one"),
+                roughcontact_core::message::Message::text(
+                    "the flat contact takes nominal pressures (",
+                )
+                .n(Param::Pressure)
+                .t("), the sphere the load (")
+                .n(Param::Load)
+                .t("): give one"),
             )
             .into());
         }
@@ -246,7 +231,9 @@ impl CaseSpec {
                          its side (e.g. 256um) or the roll-off wavelength ",
                     )
                     .n(Param::Rolloff)
-                    .t(format!(" (the window is then {FLAT_WINDOW_IN_ROLLOFFS} of them)")),
+                    .t(format!(
+                        " (the window is then {FLAT_WINDOW_IN_ROLLOFFS} of them)"
+                    )),
                 )
                 .into())
             }

@@ -158,6 +158,43 @@ impl CaseSpec {
         self.get(key).map(|v| rule(Name::Key(key), v)).transpose()
     }
 
+    /// The nominal pressures a flat contact runs at: `given` (a range's values), else the
+    /// case's one `pressure`; 1 to `max` of them, each positive and finite. `who` names the
+    /// command in the messages ("Persson's theory").
+    pub fn nominal_pressures(
+        &self,
+        given: Option<&[f64]>,
+        max: usize,
+        who: &str,
+    ) -> Result<Vec<f64>, ParamError> {
+        let pressures = match given {
+            Some(p) => p.to_vec(),
+            None => vec![self.number(Param::Pressure).ok_or_else(|| {
+                ParamError::missing(
+                    Param::Pressure,
+                    format!(
+                        "{who} runs at nominal pressures: give one or a range (e.g. \
+                         1MPa:100MPa:log:3)"
+                    ),
+                )
+            })?],
+        };
+        if pressures.is_empty() || pressures.len() > max {
+            return Err(ParamError::conflict(Message::text(format!(
+                "{who} takes 1 to {max} pressures, got {}",
+                pressures.len()
+            ))));
+        }
+        if let Some(p) = pressures.iter().find(|p| !(p.is_finite() && **p > 0.0)) {
+            return Err(ParamError::invalid(
+                Param::Pressure,
+                *p,
+                "must be positive and finite (a nominal contact pressure)",
+            ));
+        }
+        Ok(pressures)
+    }
+
     /// The load F, N (required, > 0) of a curved contact.
     pub fn load(&self) -> Result<Newton, ParamError> {
         self.check_family(Family::Load)?;

@@ -144,36 +144,7 @@ pub fn persson(
     maps: &[&HeightMap],
     samples: Option<Spectrum>,
 ) -> Result<PerssonReport, SolveError> {
-    let own;
-    let pressures = match pressures {
-        Some(p) => p,
-        None => {
-            let p = case.number(Param::Pressure).ok_or_else(|| {
-                ParamError::missing(
-                    Param::Pressure,
-                    "Persson's theory runs at nominal pressures: give one or a range \
-                     (e.g. 1kPa:10MPa:log:31)",
-                )
-            })?;
-            own = [p];
-            &own[..]
-        }
-    };
-    if pressures.is_empty() || pressures.len() > MAX_PRESSURES {
-        return Err(ParamError::conflict(Message::text(format!(
-            "Persson's theory takes 1 to {MAX_PRESSURES} pressures, got {}",
-            pressures.len()
-        )))
-        .into());
-    }
-    if let Some(p) = pressures.iter().find(|p| !(p.is_finite() && **p > 0.0)) {
-        return Err(ParamError::invalid(
-            Param::Pressure,
-            *p,
-            "must be positive and finite (a nominal contact pressure)",
-        )
-        .into());
-    }
+    let pressures = &case.nominal_pressures(pressures, MAX_PRESSURES, "Persson's theory")?[..];
     let inputs = case.persson_inputs(maps, samples)?;
     let n = inputs.spectrum.q.len() as f64;
     // the pressure grid of the separation's integral: the asked ones and 24 a decade from

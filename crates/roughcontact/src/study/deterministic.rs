@@ -547,12 +547,8 @@ pub(crate) fn realised_case(
     if let (true, false, Some((q, spectrum, grid))) =
         (law.capabilities().takes_summits, summits_given, generated)
     {
-        let (r2, r4) = roughcontact_model::bem::surface::profile_moment_ratios(
-            grid,
-            pixel,
-            q,
-            spectrum.hurst,
-        );
+        let (r2, r4) =
+            roughcontact_model::bem::surface::profile_moment_ratios(grid, pixel, q, spectrum.hurst);
         let sigma2 = spectrum.roughness.powi(2);
         let (m2, m4) = (r2 * sigma2, r4 * sigma2);
         let (radius, density) = roughcontact_model::surfaces::surface::mccool_summits(m2, m4);

@@ -164,16 +164,15 @@ pub fn deterministic_flat(
     };
     let theory = |heights: &[f64]| -> Result<SeedTheory, SolveError> {
         let n = spec.grid;
-        let map = HeightMap::new(n, n, heights.to_vec(), spec.window / n as f64)
-            .map_err(unusable)?;
+        let map =
+            HeightMap::new(n, n, heights.to_vec(), spec.window / n as f64).map_err(unusable)?;
         let psd = Spectrum::from_map(&map, Window::None).map_err(unusable)?;
         PerssonTheory::new(&psd, modulus, correction, Some(gamma))
             .and_then(|t| t.curve(&pressures))
             .map_err(unusable)
     };
     let mut diagnostics = Diagnostics::default();
-    if inputs.surface.slope_source == roughcontact_model::surfaces::surface::SlopeSource::Lambert
-    {
+    if inputs.surface.slope_source == roughcontact_model::surfaces::surface::SlopeSource::Lambert {
         diagnostics.push(Diagnostic::LambertSlope {
             slope: inputs.surface.slope,
         });
@@ -232,10 +231,12 @@ pub fn deterministic_flat(
     };
     let model_at = |p: f64| -> Result<FlatModelValues, SolveError> {
         let Some(base) = &model_case else {
-            return Err(ParamError::conflict(roughcontact_core::message::Message::text(
-                "internal: no flat-flat model for this law",
-            ))
-            .into());
+            return Err(
+                ParamError::conflict(roughcontact_core::message::Message::text(
+                    "internal: no flat-flat model for this law",
+                ))
+                .into(),
+            );
         };
         let separation_at = |p: f64| -> Result<(f64, f64, Option<[Option<f64>; 3]>), SolveError> {
             let mut c = base.clone();
