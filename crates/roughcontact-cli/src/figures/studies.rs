@@ -244,6 +244,13 @@ pub fn deterministic_flat_chart(r: &DeterministicFlatReport) -> Option<Chart> {
             1,
         ));
     }
+    let values = series
+        .iter()
+        .flat_map(|s| s.y.iter().copied())
+        .filter(|v| *v > 0.0);
+    let (lowest, highest) = values.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
     Some(Chart {
         title: format!(
             "Flat contact on realised surfaces ({} seeds, {}^2 pixels of {:.2} um)",
@@ -256,6 +263,9 @@ pub fn deterministic_flat_chart(r: &DeterministicFlatReport) -> Option<Chart> {
         x_log: true,
         y_log: true,
         series,
+        // A/A0 rises across the lower half and u/h_rms runs along the top, both over the
+        // whole width: two decades above the gap hold the legend
+        y_range: Some((0.5 * lowest, 200.0 * highest)),
         ..Default::default()
     })
 }
