@@ -238,7 +238,7 @@ pub fn deterministic_flat(
                 .into(),
             );
         };
-        let separation_at = |p: f64| -> Result<(f64, f64, Option<[Option<f64>; 3]>), SolveError> {
+        let separation_at = |p: f64| -> Result<ModelAt, SolveError> {
             let mut c = base.clone();
             c.set(Param::Pressure, p)?;
             if k_s.is_some() {
@@ -338,6 +338,10 @@ pub fn deterministic_flat(
     crate::finite::check(&report)?;
     Ok(report)
 }
+
+/// The flat-flat model at one pressure: A_r/A_a, Y and, with a conductivity, the law's,
+/// Mikic's and CMY's conductances.
+type ModelAt = (f64, f64, Option<[Option<f64>; 3]>);
 
 fn internal() -> SolveError {
     ParamError::conflict(roughcontact_core::message::Message::text(
