@@ -278,6 +278,17 @@ fn the_smooth_spheres_spot_is_hertzs_isothermal_disk() {
     assert!((got / exact - 1.0).abs() < 0.01, "{got} vs {exact}");
     // no thermal model of a smooth sphere to compare with
     assert!(r.full_model.joint_conductance.is_none() && r.joint_conductance_ratio.is_none());
+    // its stiffness is Hertz's 2 E' a (F ~ delta^(3/2): the central difference's
+    // truncation 1e-4), the full model's too, and Barber's analogy on it is the spot's
+    // conductance (elastic: the same operator; the masks at (1 -+ 0.05) F differ by their
+    // rims): 1 % each
+    let hertz = 2.0 * 112.1e9 * r.hertz.contact_radius;
+    let k = r.stiffness.unwrap().mean;
+    assert!((k / hertz - 1.0).abs() < 0.01, "{k} vs {hertz}");
+    let model = r.full_model.stiffness.unwrap();
+    assert!((model / hertz - 1.0).abs() < 0.01, "{model} vs {hertz}");
+    let analogy = r.analogy_conductance.unwrap().mean;
+    assert!((analogy / got - 1.0).abs() < 0.01, "{analogy} vs {got}");
 }
 
 /// Table 1 (H = 3 GPa) with a conductivity: the full model's joint conductance is the

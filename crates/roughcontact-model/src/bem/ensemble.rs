@@ -35,6 +35,9 @@ pub struct EnsembleSpec {
     pub cancel: Option<roughcontact_core::budget::Cancel>,
     /// The effective conductivity k_s, W/(m K), for the spots' conductance.
     pub conductivity: Option<f64>,
+    /// Whether to find each seed's normal stiffness dF/dd by the central difference of its
+    /// load-approach curve (two more solves a seed, at `(1 -+ STIFFNESS_STEP) F`).
+    pub stiffness: bool,
 }
 
 /// One seed's answer.
@@ -66,6 +69,9 @@ pub struct SeedResult {
     /// over the window (the micro- and the macroscopic constriction together: the spots
     /// interact through the half-space).
     pub spots_conductance: Option<f64>,
+    /// The normal stiffness dF/dd, N/m, by the central difference of the seed's own
+    /// load-approach curve ([`super::flat::STIFFNESS_STEP`]), when asked for.
+    pub stiffness: Option<f64>,
 }
 
 /// The radii of the annuli (their mid-radii, m): width one pixel, out to the half window.
@@ -132,7 +138,16 @@ fn solve_surface(
         }
         _ => None,
     };
+    let stiffness = if spec.stiffness {
+        let s = super::flat::STIFFNESS_STEP;
+        let below = contact::solve(half_space, &h, (1.0 - s) * spec.load, spec.hardness)?;
+        let above = contact::solve(half_space, &h, (1.0 + s) * spec.load, spec.hardness)?;
+        Some(2.0 * s * spec.load / (above.approach - below.approach))
+    } else {
+        None
+    };
     Ok(SeedResult {
+        stiffness,
         spots_conductance,
         slope,
         gradient,
@@ -333,12 +348,22 @@ mod conductance_tests {
             central_radius: 0.25 * a,
             cancel: None,
             conductivity: Some(ks),
+            stiffness: true,
         };
         let r = run_measured(&spec, &vec![0.0; n * n], 0.0, 0.0).unwrap();
         let c = r.spots_conductance.unwrap();
         let exact = 2.0 * ks * a;
         println!("BEM {c:.5e} W/K, 2 k_s a_Hz {exact:.5e} W/K");
         assert!((c / exact - 1.0).abs() < 0.01, "{c} vs {exact}");
+        // Hertz's stiffness dF/d delta = 2 E' a (the same disk's elastic analogue) by the
+        // central difference of the load-approach curve: the truncation of 5 % steps on
+        // F ~ delta^(3/2) is 1e-4, the disk's pixels as above: 1 %
+        let k = r.stiffness.unwrap();
+        assert!(
+            (k / (2.0 * e * a) - 1.0).abs() < 0.01,
+            "{k} vs {}",
+            2.0 * e * a
+        );
         // and the real area is Hertz's disk to the same pixel
         let area = std::f64::consts::PI * a * a;
         assert!((r.real_contact_area / area - 1.0).abs() < 0.06);

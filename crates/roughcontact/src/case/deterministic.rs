@@ -488,6 +488,9 @@ impl DeterministicInputs {
             central_radius: CENTRAL_FRACTION * hz.contact_radius,
             cancel,
             conductivity: case.optional_conductivity()?,
+            // the stiffness is the thermal judge's (Barber's analogy beside the spots'
+            // conductance): found when a conductivity is given
+            stiffness: case.optional_conductivity()?.is_some(),
         };
         let pixel = window / grid as f64;
         Ok(DeterministicGrid {

@@ -82,6 +82,10 @@ pub struct FullModelValues {
     /// has the curved contact's thermal model.
     #[schemars(extend("x-unit" = "W/K"))]
     pub joint_conductance: Option<f64>,
+    /// dF/du0 of the full model by the central difference of its approach at
+    /// `(1 -+ 0.05) F`, N/m, with a conductivity.
+    #[schemars(extend("x-unit" = "N/m"))]
+    pub stiffness: Option<f64>,
 }
 
 /// Radial profiles: the simulation's annulus averages over the seeds, the full model and
@@ -158,6 +162,14 @@ pub struct DeterministicReport {
     pub spots_conductance: Option<Estimate>,
     /// The spots' conductance over the full model's joint conductance.
     pub joint_conductance_ratio: Option<f64>,
+    /// The normal stiffness dF/dd of each seed by the central difference of its own
+    /// load-approach curve (two more solves at `(1 -+ 0.05) F`), N/m, with a conductivity.
+    #[schemars(extend("x-unit" = "N/m"))]
+    pub stiffness: Option<Estimate>,
+    /// Barber's analogy on it, `k_s K / E'`, W/K: the spots' conductance where the contact
+    /// is elastic (to the discretisation's error), apart where pixels are at the hardness.
+    #[schemars(extend("x-unit" = "W/K"))]
+    pub analogy_conductance: Option<Estimate>,
     /// The full model for the same case (the realised mean sigma and slope).
     pub full_model: FullModelValues,
     /// The simulation's central pressure over the full model's (same disk).
@@ -375,7 +387,30 @@ pub fn deterministic_observed(
                 .map(|s| s.spots_conductance.unwrap_or(f64::NAN)),
         )
     });
+    // the full model's dF/du0 beside the seeds' (its approach at (1 -+ s) F)
+    let model_stiffness = match conductivity {
+        Some(_) => {
+            let s = roughcontact_model::bem::flat::STIFFNESS_STEP;
+            let approach = |f: f64| -> Result<f64, SolveError> {
+                let mut c = full_case.clone();
+                c.set(Param::Load, f)?;
+                match crate::report::solve(&c, solver)? {
+                    crate::report::SolveReport::Full(r) => Ok(r.approach),
+                    _ => Err(ParamError::invalid(
+                        Param::Model,
+                        f64::NAN,
+                        "internal: the full model did not answer",
+                    )
+                    .into()),
+                }
+            };
+            let (below, above) = (approach((1.0 - s) * load)?, approach((1.0 + s) * load)?);
+            Some(2.0 * s * load / (below - above).abs())
+        }
+        None => None,
+    };
     let full_values = FullModelValues {
+        stiffness: model_stiffness,
         joint_conductance,
         max_pressure: disk,
         central_pressure: full.contact.max_pressure,
@@ -479,6 +514,15 @@ pub fn deterministic_observed(
             .zip(joint_conductance)
             .map(|(s, j)| s.mean / j),
         spots_conductance,
+        stiffness: conductivity
+            .map(|_| Estimate::of(results.iter().map(|s| s.stiffness.unwrap_or(f64::NAN)))),
+        analogy_conductance: conductivity.map(|k| {
+            Estimate::of(
+                results
+                    .iter()
+                    .map(|s| k * s.stiffness.unwrap_or(f64::NAN) / spec.modulus),
+            )
+        }),
         full_model: full_values,
         hertz: hz,
         profile: DeterministicProfile {

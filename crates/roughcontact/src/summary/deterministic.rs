@@ -83,6 +83,24 @@ impl Summarise for crate::study::DeterministicReport {
             "contact pixels at the hardness",
             estimate(&self.plastic_fraction, |x| significant(x, 3)),
         );
+        if let Some(k) = &self.stiffness {
+            t.row(
+                "stiffness dF/dd (load-approach)",
+                format!(
+                    "{} N/m   full model {}",
+                    estimate(k, |x| significant(x, 4)),
+                    self.full_model
+                        .stiffness
+                        .map_or("-".into(), |j| format!("{} N/m", significant(j, 4)))
+                ),
+            );
+        }
+        if let Some(a) = &self.analogy_conductance {
+            t.row(
+                "k_s K / E' (Barber)",
+                format!("{} W/K", estimate(a, |x| significant(x, 4))),
+            );
+        }
         if let Some(c) = &self.spots_conductance {
             t.row(
                 "spots' conductance (BEM)",
