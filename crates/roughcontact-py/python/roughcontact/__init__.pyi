@@ -495,6 +495,10 @@ class DeterministicReport(Result):
     """The isothermal spots' conductance of each seed's contact mask between half-spaces, W/K (the half-space's operator with k_s for the modulus: micro- and macroscopic constriction together), with a conductivity. [W/K]"""
     joint_conductance_ratio: Optional[float]
     """The spots' conductance over the full model's joint conductance."""
+    stiffness: Optional[Estimate]
+    """The normal stiffness dF/dd of each seed by the central difference of its own load-approach curve (two more solves at `(1 -+ 0.05) F`), N/m, with a conductivity. [N/m]"""
+    analogy_conductance: Optional[Estimate]
+    """Barber's analogy on it, `k_s K / E'`, W/K: the spots' conductance where the contact is elastic (to the discretisation's error), apart where pixels are at the hardness. [W/K]"""
     full_model: FullModelValues
     """The full model for the same case (the realised mean sigma and slope)."""
     max_pressure_ratio: float
@@ -725,6 +729,8 @@ class FullModelValues(Result):
     """A_r H / F."""
     joint_conductance: Optional[float]
     """1 / R_j of the full thermal model in a vacuum between half-spaces (R_s + R_L, no flux tube: the boundary elements' problem), W/K, with a conductivity and a law that has the curved contact's thermal model. [W/K]"""
+    stiffness: Optional[float]
+    """dF/du0 of the full model by the central difference of its approach at `(1 -+ 0.05) F`, N/m, with a conductivity. [N/m]"""
 
 class FullReport(Result):
     command: str
