@@ -139,11 +139,12 @@ impl HalfSpace {
         for r in 0..n {
             s.real[r * m..r * m + n].copy_from_slice(&p[r * n..r * n + n]);
         }
-        self.fft.forward(&mut s.real, &mut s.spectrum);
+        // the padding's rows are zero in and not wanted out: their row transforms skipped
+        self.fft.forward_rows(&mut s.real, &mut s.spectrum, n);
         for (a, k) in s.spectrum.iter_mut().zip(&self.kernel) {
             *a *= k;
         }
-        self.fft.inverse(&mut s.spectrum, &mut s.real);
+        self.fft.inverse_rows(&mut s.spectrum, &mut s.real, n);
         for r in 0..n {
             u[r * n..r * n + n].copy_from_slice(&s.real[r * m..r * m + n]);
         }
