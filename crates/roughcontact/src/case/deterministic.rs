@@ -471,6 +471,7 @@ impl DeterministicInputs {
             hurst,
             rolloff,
         } = case.realisations()?;
+        let conductivity = case.optional_conductivity()?;
         let spec = EnsembleSpec {
             modulus: contact.modulus(),
             radius: contact.radius(),
@@ -487,10 +488,10 @@ impl DeterministicInputs {
             seeds,
             central_radius: CENTRAL_FRACTION * hz.contact_radius,
             cancel,
-            conductivity: case.optional_conductivity()?,
+            conductivity,
             // the stiffness is the thermal judge's (Barber's analogy beside the spots'
             // conductance): found when a conductivity is given
-            stiffness: case.optional_conductivity()?.is_some(),
+            stiffness: conductivity.is_some(),
         };
         let pixel = window / grid as f64;
         Ok(DeterministicGrid {

@@ -238,10 +238,11 @@ pub fn deterministic_flat(
                 .into(),
             );
         };
-        let separation_at = |p: f64| -> Result<ModelAt, SolveError> {
+        // the conductances at p only: the neighbours give the stiffness's separations
+        let separation_at = |p: f64, thermal: bool| -> Result<ModelAt, SolveError> {
             let mut c = base.clone();
             c.set(Param::Pressure, p)?;
-            if k_s.is_some() {
+            if thermal {
                 let t = match crate::report::thermal(&c, solver)? {
                     crate::report::ThermalOutcome::One(t) => t,
                     crate::report::ThermalOutcome::Both(b) => Box::new(b.full),
@@ -267,9 +268,9 @@ pub fn deterministic_flat(
                 }
             }
         };
-        let (area, y, h) = separation_at(p)?;
-        let (_, below, _) = separation_at((1.0 - STIFFNESS_STEP) * p)?;
-        let (_, above, _) = separation_at((1.0 + STIFFNESS_STEP) * p)?;
+        let (area, y, h) = separation_at(p, k_s.is_some())?;
+        let (_, below, _) = separation_at((1.0 - STIFFNESS_STEP) * p, false)?;
+        let (_, above, _) = separation_at((1.0 + STIFFNESS_STEP) * p, false)?;
         let [contact, elastic, plastic] = h.unwrap_or([None; 3]);
         Ok(FlatModelValues {
             area_fraction: area,
