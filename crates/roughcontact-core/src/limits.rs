@@ -66,7 +66,7 @@ pub fn grid_points_rule() -> String {
 }
 
 /// Most pixels per side of the deterministic grid (the padded grid is twice as large).
-pub const MAX_GRID: u64 = 2048;
+pub const MAX_GRID: u64 = 4096;
 
 /// Fewest samples of an uncertainty run.
 pub const MIN_SAMPLES: u64 = 16;

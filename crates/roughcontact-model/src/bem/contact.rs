@@ -43,32 +43,68 @@ pub struct Contact {
 /// Solves the contact of the initial separation `h` (m, `n x n`, the rigid approach not
 /// included) under `load` (N), the pressure capped at `hardness` (Pa; `None`: elastic).
 ///
-/// The elastic problem first (Polonsky and Keer's constrained conjugate gradient); if its
-/// pressure exceeds the hardness anywhere, the capped problem, a convex quadratic program
-/// (`min p.K p / 2 + h.p` over `0 <= p <= H`, `sum p dx^2 = F`, whose optimality
-/// conditions are the contact conditions above), by spectral projected gradients (Birgin,
-/// Martinez and Raydan 2000) from the elastic answer clipped to the hardness.
+/// Elastic: Polonsky and Keer's constrained conjugate gradient to [`TOLERANCE`]. Capped:
+/// the same iteration to [`START_TOLERANCE`] first; if that pressure exceeds the hardness
+/// anywhere, the capped problem, a convex quadratic program (`min p.K p / 2 + h.p` over
+/// `0 <= p <= H`, `sum p dx^2 = F`, whose optimality conditions are the contact conditions
+/// above), by spectral projected gradients (Birgin, Martinez and Raydan 2000) from it
+/// clipped to the hardness; if not, the elastic iteration carried on from it to
+/// [`TOLERANCE`] (and the capped problem after all if its answer exceeds the hardness).
+/// The capped problem's answer is unique (the kernel is positive definite), so where it
+/// starts changes only the path to it; `iterations` counts both stages.
 pub fn solve(
     half_space: &HalfSpace,
     h: &[f64],
     load: f64,
     hardness: Option<f64>,
 ) -> Result<Contact, SolveError> {
-    let elastic = polonsky_keer(half_space, h, load, hardness)?;
-    match hardness {
-        Some(cap) if elastic.pressure.iter().any(|v| *v > cap) => {
-            capped(half_space, h, load, cap, elastic.pressure)
+    let Some(cap) = hardness else {
+        return polonsky_keer(half_space, h, load, None, None, TOLERANCE);
+    };
+    let exceeds = |c: &Contact| c.pressure.iter().any(|v| *v > cap);
+    let first = polonsky_keer(half_space, h, load, hardness, None, START_TOLERANCE)?;
+    let before = first.iterations;
+    let mut solved = if exceeds(&first) {
+        capped(half_space, h, load, cap, first.pressure)?
+    } else {
+        let elastic = polonsky_keer(
+            half_space,
+            h,
+            load,
+            hardness,
+            Some(first.pressure),
+            TOLERANCE,
+        )?;
+        if exceeds(&elastic) {
+            let more = elastic.iterations;
+            let mut c = capped(half_space, h, load, cap, elastic.pressure)?;
+            c.iterations += more;
+            c
+        } else {
+            elastic
         }
-        _ => Ok(elastic),
-    }
+    };
+    solved.iterations += before;
+    Ok(solved)
 }
 
-/// Polonsky and Keer's iteration (elastic: `hardness` only checks the load can be carried).
+/// Relative change of the pressure field at which the elastic iteration hands a capped
+/// problem its start. The start changes only the path to the capped answer (unique):
+/// measured on Table 1 with a hardness of 3 GPa at 1024^2 (slope 0.03), the elastic
+/// iteration to 1e-6 took 106 iterations and the capped one 46 after it; to 1e-2, 22 and
+/// 38 (to 1e-1, 8 and 51). A rougher start leaves the capped answer nearer its tolerance's
+/// edge, which [`GAP_TOLERANCE`] takes back.
+pub const START_TOLERANCE: f64 = 1e-2;
+
+/// Polonsky and Keer's iteration to `tolerance` (elastic: `hardness` only checks the load
+/// can be carried), from `start` (pressures, Pa, scaled to the load) or its own start.
 fn polonsky_keer(
     half_space: &HalfSpace,
     h: &[f64],
     load: f64,
     hardness: Option<f64>,
+    start: Option<Vec<f64>>,
+    tolerance: f64,
 ) -> Result<Contact, SolveError> {
     let n = half_space.n();
     let area = half_space.pixel().powi(2);
@@ -89,16 +125,20 @@ fn polonsky_keer(
     let cap = f64::INFINITY;
     let mut scratch = half_space.scratch();
     let cells = n * n;
-    // start: the load spread over the lower half of the separation, at most the cap
-    let mut sorted: Vec<f64> = h.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    let threshold = sorted[cells / 8];
-    let touching = h.iter().filter(|v| **v <= threshold).count().max(1);
-    let start = (load / (area * touching as f64)).min(0.5 * cap);
-    let mut p: Vec<f64> = h
-        .iter()
-        .map(|v| if *v <= threshold { start } else { 0.0 })
-        .collect();
+    let mut p = match start {
+        Some(p) => p,
+        None => {
+            // the load spread over the lowest eighth of the separation
+            let mut sorted: Vec<f64> = h.to_vec();
+            sorted.sort_by(f64::total_cmp);
+            let threshold = sorted[cells / 8];
+            let touching = h.iter().filter(|v| **v <= threshold).count().max(1);
+            let start = (load / (area * touching as f64)).min(0.5 * cap);
+            h.iter()
+                .map(|v| if *v <= threshold { start } else { 0.0 })
+                .collect()
+        }
+    };
     rescale(&mut p, load / area, cap);
     let mut u = vec![0.0; cells];
     let mut g = vec![0.0; cells];
@@ -189,7 +229,7 @@ fn polonsky_keer(
         if !change.is_finite() {
             break;
         }
-        if change < TOLERANCE && iteration > 1 {
+        if change < tolerance && iteration > 1 {
             let (mut g2, mut gc) = (0.0, 0usize);
             for i in 0..cells {
                 if p[i] > 0.0 && p[i] < cap {
@@ -213,7 +253,7 @@ fn polonsky_keer(
     Err(SolveError::NotConverged {
         iterations: MAX_ITERATIONS,
         residual: change,
-        tolerance: TOLERANCE,
+        tolerance,
         load_error: 0.0,
         hint: roughcontact_core::message::Message::text(format!(
             "the boundary-element contact solve (relative pressure change {change:.2e} after \
@@ -266,27 +306,68 @@ fn rescale(p: &mut [f64], total: f64, cap: f64) {
     }
 }
 
-/// The projection onto `{0 <= p <= cap, sum p = total}`: `clamp(x - mu, 0, cap)` with
-/// `mu` found by bisection (the sum falls monotonically in `mu`).
-fn project(x: &[f64], total: f64, cap: f64, out: &mut [f64]) {
-    let sum_at = |mu: f64| x.iter().map(|v| (v - mu).clamp(0.0, cap)).sum::<f64>();
+/// The projection onto `{0 <= p <= cap, sum p = total}`: `clamp(x - mu, 0, cap)` with the
+/// `mu` at which the sum is `total`, returned. The sum is piecewise linear and falls in
+/// `mu` (its slope is minus the number of points strictly between 0 and `cap`): Newton's
+/// steps from `guess` (the last projection's `mu`: it changes little from one iteration to
+/// the next) land on the root as soon as they are on its linear piece; a step that leaves
+/// the bracket is replaced by bisection, so it ends as bisection would, in at most ~100
+/// passes (measured at 1024^2: 2-4 passes, the first projection's 15, against bisection's
+/// 50).
+fn project(x: &[f64], total: f64, cap: f64, out: &mut [f64], guess: f64) -> f64 {
+    let sum_at = |mu: f64| {
+        x.iter().fold((0.0, 0usize), |(s, k), v| {
+            let y = v - mu;
+            if y <= 0.0 {
+                (s, k)
+            } else if y >= cap {
+                (s + cap, k)
+            } else {
+                (s + y, k + 1)
+            }
+        })
+    };
     let (lo_x, hi_x) = x
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
             (l.min(v), h.max(v))
         });
     // mu = hi_x gives 0; mu = lo_x - cap gives n cap >= total
-    let mu = crate::roots::midpoint(crate::roots::bisect(
-        lo_x - cap,
-        hi_x,
-        |mid| sum_at(mid) > total,
-        crate::roots::Tol::Span(1e-15, cap),
-        100,
-    ));
+    let (mut lo, mut hi) = (lo_x - cap, hi_x);
+    let mut mu = if guess.is_finite() {
+        guess.clamp(lo, hi)
+    } else {
+        0.5 * (lo + hi)
+    };
+    for _ in 0..200 {
+        let (sum, free) = sum_at(mu);
+        let f = sum - total;
+        if f.abs() <= 1e-14 * total {
+            break;
+        }
+        if f > 0.0 {
+            lo = mu;
+        } else {
+            hi = mu;
+        }
+        if hi - lo <= 1e-15 * cap.max(hi.abs()) {
+            break;
+        }
+        let newton = if free > 0 {
+            mu + f / free as f64
+        } else {
+            f64::NAN
+        };
+        mu = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+    }
     for (o, v) in out.iter_mut().zip(x) {
         *o = (v - mu).clamp(0.0, cap);
     }
-    // the bisection leaves the sum off by rounding: put it on the free points
+    // the root is found to rounding: put what the sum is off by on the free points
     let sum: f64 = out.iter().sum();
     let free: f64 = out.iter().filter(|v| **v > 0.0 && **v < cap).sum();
     if free > 0.0 {
@@ -297,6 +378,7 @@ fn project(x: &[f64], total: f64, cap: f64, out: &mut [f64]) {
             }
         }
     }
+    mu
 }
 
 /// The capped problem by spectral projected gradients with exact steps (the objective is
@@ -316,7 +398,7 @@ fn capped(
     let mut scratch = half_space.scratch();
     let h_rms = rms(h);
     let mut p = vec![0.0; cells];
-    project(&start, total, cap, &mut p);
+    project(&start, total, cap, &mut p, f64::NAN);
     let mut ku = vec![0.0; cells];
     half_space.displacement(&p, &mut ku, &mut scratch);
     let mut grad: Vec<f64> = ku.iter().zip(h).map(|(u, h)| u + h).collect();
@@ -328,6 +410,7 @@ fn capped(
         1.0 / (4.0 * k0)
     };
     let mut trial = vec![0.0; cells];
+    let mut step_to = vec![0.0; cells];
     let mut dir = vec![0.0; cells];
     let mut kd = vec![0.0; cells];
     let mut residual = f64::INFINITY;
@@ -380,9 +463,9 @@ fn capped(
             });
         }
         for i in 0..cells {
-            trial[i] = p[i] - alpha * grad[i];
+            step_to[i] = p[i] - alpha * grad[i];
         }
-        project(&trial.clone(), total, cap, &mut trial);
+        project(&step_to, total, cap, &mut trial, -alpha * approach);
         let mut moved = 0.0;
         for i in 0..cells {
             dir[i] = trial[i] - p[i];
@@ -430,8 +513,13 @@ fn capped(
 }
 
 /// The contact conditions of the capped problem hold to this fraction of the RMS
-/// separation (RMS over the points in contact or violating).
-pub const GAP_TOLERANCE: f64 = 1e-5;
+/// separation (RMS over the points in contact or violating). Chosen with
+/// [`START_TOLERANCE`] so that the answer is no further from the converged one (solved to
+/// 1e-8) than the elastic start to 1e-6 with 1e-5 here gave, measured on Table 1 with a
+/// hardness of 3 GPa and slope 0.03 (the radial pressure profile's largest difference
+/// over its maximum): at 64^2 (two seeds) 3.2e-5 then, 2.0e-5 now (8.0e-5 at 1e-5 here);
+/// at 1024^2 3.9e-4 then, 1.2e-4 now, in 69 iterations instead of 152.
+pub const GAP_TOLERANCE: f64 = 3e-6;
 
 #[cfg(test)]
 mod tests {

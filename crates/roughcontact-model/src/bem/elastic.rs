@@ -49,11 +49,13 @@ impl HalfSpace {
         };
         let scale = 1.0 / (std::f64::consts::PI * modulus);
         let mut k = vec![0.0; m * m];
-        for i in 0..m {
-            for j in 0..m {
-                k[i * m + j] = scale * pixel_influence(offset(i) * pixel, offset(j) * pixel, pixel);
+        // rows on the pool's threads (each value is computed alone: the same on any number)
+        use rayon::prelude::*;
+        k.par_chunks_mut(m).enumerate().for_each(|(i, row)| {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = scale * pixel_influence(offset(i) * pixel, offset(j) * pixel, pixel);
             }
-        }
+        });
         let mut kernel = vec![Complex64::new(0.0, 0.0); m * fft.half()];
         fft.forward(&mut k, &mut kernel);
         Self {
@@ -135,9 +137,13 @@ impl HalfSpace {
             return;
         }
         let (n, m) = (self.n, 2 * self.n);
-        s.real.iter_mut().for_each(|v| *v = 0.0);
+        // the padding's rows n.. are zero from the scratch's making and never written (the
+        // transforms below skip them); its columns n.. of the first n rows are the last
+        // call's scratch: zeroed
         for r in 0..n {
-            s.real[r * m..r * m + n].copy_from_slice(&p[r * n..r * n + n]);
+            let row = &mut s.real[r * m..(r + 1) * m];
+            row[..n].copy_from_slice(&p[r * n..r * n + n]);
+            row[n..].fill(0.0);
         }
         // the padding's rows are zero in and not wanted out: their row transforms skipped
         self.fft.forward_rows(&mut s.real, &mut s.spectrum, n);
@@ -216,7 +222,14 @@ mod tests {
         let p: Vec<f64> = (0..n * n).map(|i| ((i * 31) % 17) as f64 * 1e6).collect();
         let mut u = vec![0.0; n * n];
         let mut s = hs.scratch();
+        // the scratch used before (its padding's columns hold the last call's values): the
+        // answer is a fresh scratch's
+        let other: Vec<f64> = (0..n * n).map(|i| ((i * 7) % 5) as f64 * 3e6).collect();
+        hs.displacement(&other, &mut u, &mut s);
         hs.displacement(&p, &mut u, &mut s);
+        let mut fresh = vec![0.0; n * n];
+        hs.displacement(&p, &mut fresh, &mut hs.scratch());
+        assert_eq!(u, fresh);
         let scale = 1.0 / (std::f64::consts::PI * e);
         for &(i, j) in &[(0usize, 0usize), (5, 7), (11, 11), (3, 10)] {
             let mut direct = 0.0;

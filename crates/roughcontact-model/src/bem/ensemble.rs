@@ -2,7 +2,6 @@
 //! its contact solved, its pressure averaged over annuli about the sphere's axis; the
 //! seeds in parallel (rayon), one half-space (kernel spectrum and FFT plans) shared.
 
-use rayon::prelude::*;
 
 use roughcontact_core::error::SolveError;
 
@@ -204,7 +203,8 @@ pub fn spots_in(pressure: &[f64], n: usize, inside: impl Fn(usize) -> bool) -> u
     spots
 }
 
-/// Simulates every seed of `spec` (in parallel), in seed order.
+/// Simulates every seed of `spec` (in parallel as memory allows, [`super::map_seeds`]), in
+/// seed order.
 pub fn run(spec: &EnsembleSpec) -> Result<Vec<SeedResult>, SolveError> {
     run_with(spec, &|| {})
 }
@@ -221,24 +221,21 @@ pub fn run_with(
     let thermal = spec.conductivity.map(|k| HalfSpace::new(n, d, k));
     let fft = crate::fft2::Fft2::new(n);
     let shape = sphere(spec);
-    (0..spec.seeds)
-        .into_par_iter()
-        .map(|seed| {
-            let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
-            let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
-            let out = solve_surface(
-                spec,
-                &half_space,
-                thermal.as_ref(),
-                &shape,
-                &s.heights,
-                s.slope(),
-                s.gradient,
-            );
-            seed_done();
-            out
-        })
-        .collect()
+    super::map_seeds(spec.seeds, n, &|seed| {
+        let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
+        let s = surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
+        let out = solve_surface(
+            spec,
+            &half_space,
+            thermal.as_ref(),
+            &shape,
+            &s.heights,
+            s.slope(),
+            s.gradient,
+        );
+        seed_done();
+        out
+    })
 }
 
 /// Simulates the measured surface `heights` (m, `grid x grid`, levelled) with its RMS

@@ -327,7 +327,7 @@ fn half_spaces(spec: &FlatEnsembleSpec) -> (HalfSpace, Option<HalfSpace>) {
     )
 }
 
-/// Every seed of `spec` (in parallel, in seed order): its surface generated, its rows
+/// Every seed of `spec` (in parallel as memory allows, [`super::map_seeds`]; in seed order): its surface generated, its rows
 /// solved and `extra` computed on its heights (m, `grid x grid`, periodic); `seed_done`
 /// is called as each seed ends (a progress bar).
 pub fn run_flat<T: Send>(
@@ -335,34 +335,30 @@ pub fn run_flat<T: Send>(
     seed_done: &(dyn Fn() + Sync),
     extra: &(dyn Fn(&[f64]) -> Result<T, SolveError> + Sync),
 ) -> Result<Vec<FlatSeed<T>>, SolveError> {
-    use rayon::prelude::*;
     let n = spec.grid;
     let d = spec.window / n as f64;
     let q = super::surface::spectrum_for(&spec.spectrum, n, d)?;
     let (elastic, thermal) = half_spaces(spec);
     let fft = crate::fft2::Fft2::new(n);
-    (0..spec.seeds)
-        .into_par_iter()
-        .map(|seed| {
-            let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
-            let s = super::surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
-            let rows = flat_rows(
-                &elastic,
-                thermal.as_ref(),
-                &s.heights,
-                &spec.pressures,
-                spec.hardness,
-            )?;
-            let out = FlatSeed {
-                slope: s.slope(),
-                gradient: s.gradient,
-                rows,
-                extra: extra(&s.heights)?,
-            };
-            seed_done();
-            Ok(out)
-        })
-        .collect()
+    super::map_seeds(spec.seeds, n, &|seed| {
+        let _meter = roughcontact_core::budget::Meter::install(u64::MAX, spec.cancel.as_ref());
+        let s = super::surface::generate(&spec.spectrum, q, n, d, &fft, seed as u64);
+        let rows = flat_rows(
+            &elastic,
+            thermal.as_ref(),
+            &s.heights,
+            &spec.pressures,
+            spec.hardness,
+        )?;
+        let out = FlatSeed {
+            slope: s.slope(),
+            gradient: s.gradient,
+            rows,
+            extra: extra(&s.heights)?,
+        };
+        seed_done();
+        Ok(out)
+    })
 }
 
 /// The measured surface `heights` (m, `grid x grid`, levelled; taken as periodic: its

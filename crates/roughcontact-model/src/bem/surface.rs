@@ -79,44 +79,85 @@ fn amplitude(q: f64, qr: f64, qs: f64, hurst: f64) -> f64 {
     }
 }
 
-/// The expected (RMS slope / RMS height)^2 along x for cutoff `qs` on the grid.
-fn slope_ratio(n: usize, d: f64, qr: f64, qs: f64, hurst: f64) -> f64 {
-    let (mut m0, mut m2) = (0.0, 0.0);
-    for r in 0..n {
-        let qy = wavenumber(r, n, d);
-        for c in 0..n {
-            let qx = wavenumber(c, n, d);
-            let a2 = amplitude(qx.hypot(qy), qr, qs, hurst).powi(2);
-            m0 += a2;
-            m2 += a2 * qx * qx;
+/// The bins of an `n x n` transform grouped by wavenumber magnitude: every bin `(i, j)`
+/// with the same `i^2 + j^2` has the same amplitude, so a sum over the grid of a function
+/// of `|q|` times a power of `q_x` is a sum over these shells, in increasing `|q|` (at
+/// 1024^2 about 80 000 shells for the million bins, built from the quarter `i, j >= 0`
+/// with each bin's multiplicity; the weights are integer sums, exact).
+struct Shells {
+    /// `|q|`, rad/m.
+    q: Vec<f64>,
+    /// Bins in the shell.
+    w0: Vec<f64>,
+    /// Their sum of `q_x^2`, 1/m^2.
+    w2: Vec<f64>,
+    /// Their sum of `q_x^4`, 1/m^4.
+    w4: Vec<f64>,
+}
+
+impl Shells {
+    fn new(n: usize, d: f64) -> Self {
+        let half = n / 2;
+        // the signed bins of an even n: 0 and n/2 once, the others twice (k and -k)
+        let times = |k: usize| if k == 0 || 2 * k == n { 1u64 } else { 2 };
+        let mut bins: Vec<(u64, u64, u64)> = Vec::with_capacity((half + 1) * (half + 1));
+        for i in 0..=half.min(n - 1) {
+            for j in 0..=half.min(n - 1) {
+                let (i2, j2) = ((i * i) as u64, (j * j) as u64);
+                bins.push((i2 + j2, j2, times(i) * times(j)));
+            }
         }
+        bins.sort_unstable();
+        let unit = 2.0 * std::f64::consts::PI / (n as f64 * d);
+        let mut shells = Shells {
+            q: Vec::new(),
+            w0: Vec::new(),
+            w2: Vec::new(),
+            w4: Vec::new(),
+        };
+        let mut k = 0;
+        while k < bins.len() {
+            let key = bins[k].0;
+            let (mut c, mut s2, mut s4) = (0u64, 0u128, 0u128);
+            while k < bins.len() && bins[k].0 == key {
+                let (_, j2, m) = bins[k];
+                c += m;
+                s2 += (m * j2) as u128;
+                s4 += m as u128 * (j2 as u128 * j2 as u128);
+                k += 1;
+            }
+            shells.q.push(unit * (key as f64).sqrt());
+            shells.w0.push(c as f64);
+            shells.w2.push(unit.powi(2) * s2 as f64);
+            shells.w4.push(unit.powi(4) * s4 as f64);
+        }
+        shells
     }
-    if m0 > 0.0 {
-        m2 / m0
-    } else {
-        0.0
+
+    /// The spectrum's profile moment ratios along x, `(m2/m0, m4/m0)`.
+    fn ratios(&self, qr: f64, qs: f64, hurst: f64) -> (f64, f64) {
+        let (mut m0, mut m2, mut m4) = (0.0, 0.0, 0.0);
+        for (k, q) in self.q.iter().enumerate() {
+            if *q > qs {
+                break;
+            }
+            let a2 = amplitude(*q, qr, qs, hurst).powi(2);
+            m0 += a2 * self.w0[k];
+            m2 += a2 * self.w2[k];
+            m4 += a2 * self.w4[k];
+        }
+        if m0 > 0.0 {
+            (m2 / m0, m4 / m0)
+        } else {
+            (0.0, 0.0)
+        }
     }
 }
 
 /// The expected profile moments along x of the spectrum `q` on a grid of `n` pixels of
 /// side `d` (m): `(m2/m0, m4/m0)`, 1/m^2 and 1/m^4 (the summits' statistics, McCool).
 pub fn profile_moment_ratios(n: usize, d: f64, q: Wavenumbers, hurst: f64) -> (f64, f64) {
-    let (mut m0, mut m2, mut m4) = (0.0, 0.0, 0.0);
-    for r in 0..n {
-        let qy = wavenumber(r, n, d);
-        for c in 0..n {
-            let qx = wavenumber(c, n, d);
-            let a2 = amplitude(qx.hypot(qy), q.rolloff, q.cutoff, hurst).powi(2);
-            m0 += a2;
-            m2 += a2 * qx * qx;
-            m4 += a2 * qx.powi(4);
-        }
-    }
-    if m0 > 0.0 {
-        (m2 / m0, m4 / m0)
-    } else {
-        (0.0, 0.0)
-    }
+    Shells::new(n, d).ratios(q.rolloff, q.cutoff, hurst)
 }
 
 /// The spectrum's wavenumbers on a grid of `n` pixels of side `d`: with a roll-off given,
@@ -126,6 +167,7 @@ pub fn profile_moment_ratios(n: usize, d: f64, q: Wavenumbers, hurst: f64) -> (f
 pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers, ParamError> {
     let two_pi = 2.0 * std::f64::consts::PI;
     let window = n as f64 * d;
+    let shells = Shells::new(n, d);
     let target = (spec.slope / spec.roughness).powi(2);
     let slope_key = Name::Key(roughcontact_core::params::Key::effective(Param::Slope));
     let bisect = |lo: f64, hi: f64, rising: bool, f: &dyn Fn(f64) -> f64| {
@@ -153,7 +195,7 @@ pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers
                     ),
                 ));
             }
-            let at = |qs: f64| slope_ratio(n, d, qr, qs, spec.hurst);
+            let at = |qs: f64| shells.ratios(qr, qs, spec.hurst).0;
             let top = nyquist * std::f64::consts::SQRT_2;
             let (least, most) = (at(qr), at(top));
             if target > most {
@@ -190,7 +232,7 @@ pub fn spectrum_for(spec: &SpectrumSpec, n: usize, d: f64) -> Result<Wavenumbers
         }
         None => {
             let qs = two_pi / (CUTOFF_PIXELS * d);
-            let at = |qr: f64| slope_ratio(n, d, qr, qs, spec.hurst);
+            let at = |qr: f64| shells.ratios(qr, qs, spec.hurst).0;
             let longest = two_pi / window;
             let (least, most) = (at(longest), at(qs));
             if target > most {
@@ -299,6 +341,38 @@ pub fn generate(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The shells' moments are the sums over every bin of the grid (even and odd sides).
+    #[test]
+    fn shells_sum_what_the_grid_sums() {
+        for n in [16usize, 17, 64] {
+            let (d, qr, hurst) = (1e-6, 2.0e5, 0.7);
+            let qs = 0.8 * std::f64::consts::PI / d;
+            let (mut m0, mut m2, mut m4) = (0.0, 0.0, 0.0);
+            for r in 0..n {
+                let qy = wavenumber(r, n, d);
+                for c in 0..n {
+                    let qx = wavenumber(c, n, d);
+                    let a2 = amplitude(qx.hypot(qy), qr, qs, hurst).powi(2);
+                    m0 += a2;
+                    m2 += a2 * qx * qx;
+                    m4 += a2 * qx.powi(4);
+                }
+            }
+            let (r2, r4) = Shells::new(n, d).ratios(qr, qs, hurst);
+            // rounding only (the two sum in different orders)
+            assert!(
+                (r2 / (m2 / m0) - 1.0).abs() < 1e-12,
+                "{n}: {r2} {}",
+                m2 / m0
+            );
+            assert!(
+                (r4 / (m4 / m0) - 1.0).abs() < 1e-12,
+                "{n}: {r4} {}",
+                m4 / m0
+            );
+        }
+    }
 
     #[test]
     fn realised_statistics_are_the_ones_asked_for() {
