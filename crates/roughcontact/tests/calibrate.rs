@@ -104,6 +104,69 @@ fn a_known_microhardness_is_recovered_by_the_map_and_the_posterior() {
     }
 }
 
+/// The sampler on the Chebyshev surrogate gives the posterior the model itself gives,
+/// within the Monte Carlo error of both (different seeds: independent chains); the
+/// surrogate's checked error is within its tolerance, and the runs on the surrogate
+/// evaluate the model far fewer times.
+#[test]
+fn the_surrogates_posterior_is_the_models_within_monte_carlo_error() {
+    let data = synthetic(6.27e9, &LOADS, 0.03, 3);
+    let fits: Vec<(String, String)> = [
+        ("vickers_c1", "uniform:2GPa:12GPa"),
+        ("slope", "lognormal:0.107:0.015"),
+    ]
+    .iter()
+    .map(|(k, p)| (k.to_string(), p.to_string()))
+    .collect();
+    let run = |surrogate: bool, seed: u64| {
+        let options = CalibrationOptions {
+            surrogate,
+            seed,
+            ..CalibrationOptions::default()
+        };
+        calibrate(
+            &case(),
+            &data,
+            &fits,
+            FrontEnd::Toml,
+            &options,
+            &Solver::default(),
+        )
+        .unwrap()
+    };
+    let fast = run(true, 1);
+    let exact = run(false, 2);
+    assert!(exact.surrogate.is_none());
+    let s = fast.surrogate.as_ref().expect("a surrogate");
+    let b = s.build.as_ref().unwrap_or_else(|| panic!("built: {s:?}"));
+    assert!(b.max_error <= b.tolerance && b.tolerance <= 1e-4, "{b:?}");
+    // most of the sampler's evaluations inside its box
+    assert!(s.outside * 4 < s.sampler_evaluations, "{s:?}");
+    for (f, e) in fast.inputs.iter().zip(&exact.inputs) {
+        let (pf, pe) = (f.posterior.unwrap(), e.posterior.unwrap());
+        let ess = |r: &roughcontact::study::calibrate::CalibrationReport, i: usize| {
+            r.sampler.as_ref().unwrap().effective_samples[i]
+        };
+        let i = fast.inputs.iter().position(|x| x.key == f.key).unwrap();
+        // the standard error of each mean from its effective samples; 4 of them apart at
+        // most (a chance of 6e-5 for independent estimates)
+        let se = (pf.std.powi(2) / ess(&fast, i) + pe.std.powi(2) / ess(&exact, i)).sqrt();
+        assert!(
+            (pf.mean - pe.mean).abs() < 4.0 * se,
+            "{}: {pf:?} vs {pe:?}",
+            f.key
+        );
+        // the spreads within their own sampling error (a std's relative error is about
+        // 1 / sqrt(2 ESS)), 4 of them
+        let rel = (1.0 / (2.0 * ess(&fast, i)) + 1.0 / (2.0 * ess(&exact, i))).sqrt();
+        assert!(
+            (pf.std / pe.std - 1.0).abs() < 4.0 * rel,
+            "{}: {pf:?} vs {pe:?}",
+            f.key
+        );
+    }
+}
+
 #[test]
 #[ignore]
 fn time_one_evaluation() {

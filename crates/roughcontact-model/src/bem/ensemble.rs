@@ -2,7 +2,6 @@
 //! its contact solved, its pressure averaged over annuli about the sphere's axis; the
 //! seeds in parallel (rayon), one half-space (kernel spectrum and FFT plans) shared.
 
-
 use roughcontact_core::error::SolveError;
 
 use super::contact;

@@ -52,6 +52,7 @@ use roughcontact_model::studies::calibrate::{self as cal, Coordinates, Marginal,
 
 use roughcontact_model::mechanics::solver::Solver;
 use roughcontact_model::studies::discrepancy::BAND_QUANTILES;
+use roughcontact_model::studies::surrogate::{Build, Failed, Interpolant};
 use roughcontact_model::studies::uncertainty::dist::{Distribution, Truncated};
 
 /// The model's value of `measured` for `case` (`thermal` or `solve`, as the quantity is).
@@ -151,6 +152,9 @@ pub struct CalibrationReport {
     pub laplace_correlation: Option<Vec<Vec<f64>>>,
     /// The sampler's diagnostics (none without sampling).
     pub sampler: Option<cal::Diagnostics>,
+    /// The Chebyshev surrogate the sampler evaluated instead of the model (none without
+    /// sampling or with `surrogate` off).
+    pub surrogate: Option<SurrogateReport>,
     /// The posterior correlation matrix (converged chains only).
     pub correlation: Option<Vec<Vec<f64>>>,
     /// The model's scatter added to each point's error (ln), if asked for.
@@ -171,6 +175,46 @@ pub struct CalibrationReport {
     #[schemars(skip)]
     pub chains: Option<ChainTable>,
 }
+
+/// The sampler's surrogate of the model, as reported (`docs/calibration.md`, "The
+/// surrogate").
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct SurrogateReport {
+    /// How it was built and its error against the model (ln of the measured quantity at
+    /// every data point); none when it could not be built (`reason` says why).
+    pub build: Option<Build>,
+    /// Why the sampler used the model itself, if it did, or why the box was narrowed.
+    pub reason: Option<String>,
+    /// The box's half-width in the coordinates of the Laplace normal of the fitted model
+    /// inputs (the MAP +- this many standard deviations along each of its Cholesky
+    /// directions; one of [`SURROGATE_BOX_STDS`]).
+    pub half_width: f64,
+    /// Each input's lowest value over the box, SI.
+    pub lower: Vec<f64>,
+    /// Each input's highest value over it, SI.
+    pub upper: Vec<f64>,
+    /// Model evaluations (one point of the data each) of the build kept (a narrower box
+    /// tried after a failed one counts its own only).
+    pub model_evaluations: usize,
+    /// The sampler's evaluations of the likelihood.
+    pub sampler_evaluations: usize,
+    /// Of them, those outside the box (the model itself there).
+    pub outside: usize,
+}
+
+/// Laplace standard deviations on each side of the MAP the surrogate's box spans, along
+/// each Cholesky direction of the Laplace normal: the first of these in which the model
+/// answers at every node (a Gaussian posterior's draws fall outside 5 with a chance of
+/// 6e-7 a direction, outside 2.5 of 1.2 %; those outside get the model itself).
+pub const SURROGATE_BOX_STDS: [f64; 3] = [5.0, 3.5, 2.5];
+/// The surrogate's error (ln of the measured quantity) is held to this share of the
+/// narrowest 5-95 % band a point can have (its own std, the model's scatter and the
+/// fitted scatter's lowest prior value), and to at most [`SURROGATE_MAX_ERROR`].
+pub const SURROGATE_BAND_SHARE: f64 = 0.1;
+/// The most error (ln) the surrogate may have, whatever the bands.
+pub const SURROGATE_MAX_ERROR: f64 = 1e-4;
+/// Most nodes of a surrogate's grid (its build is that many evaluations of the data set).
+pub const SURROGATE_MAX_NODES: usize = 5000;
 
 /// The case at inputs `x` (the fitted keys' values in order) and condition `c`.
 fn case_at(
@@ -472,25 +516,37 @@ pub fn calibrate_with(
         .collect();
     let ms2 = model_scatter.map_or(0.0, |s| s * s);
     let n_keys = key_list.len();
-    let log_likelihood = |x: &[f64]| -> f64 {
+    // the log-likelihood of the model's ln values at the points (none: no answer)
+    let likelihood_of = |x: &[f64], ln_f: &[Option<f64>]| -> f64 {
         let s2 = if scatter.is_some() {
             x[n_keys] * x[n_keys]
         } else {
             0.0
         };
-        // the points in parallel (the MAP's simplex is sequential); the sum in order
-        let terms: Vec<f64> = (0..points.len())
-            .into_par_iter()
-            .map(|i| match probe(x, i) {
-                Ok(f) if f > 0.0 && f.is_finite() => {
+        let mut sum = 0.0;
+        for (i, l) in ln_f.iter().enumerate() {
+            match l {
+                Some(l) if l.is_finite() => {
                     let var = rel_std[i] * rel_std[i] + ms2 + s2;
-                    let r = points[i].measured.ln() - f.ln();
-                    -0.5 * r * r / var - 0.5 * var.ln()
+                    let r = points[i].measured.ln() - l;
+                    sum += -0.5 * r * r / var - 0.5 * var.ln();
                 }
-                _ => f64::NEG_INFINITY,
-            })
+                _ => return f64::NEG_INFINITY,
+            }
+        }
+        sum - 0.5 * points.len() as f64 * (2.0 * std::f64::consts::PI).ln()
+    };
+    let model_ln = |x: &[f64], i: usize| match probe(x, i) {
+        Ok(f) if f > 0.0 && f.is_finite() => Some(f.ln()),
+        _ => None,
+    };
+    let log_likelihood = |x: &[f64]| -> f64 {
+        // the points in parallel (the MAP's simplex is sequential); the sum in order
+        let ln_f: Vec<Option<f64>> = (0..points.len())
+            .into_par_iter()
+            .map(|i| model_ln(x, i))
             .collect();
-        terms.iter().sum::<f64>() - 0.5 * points.len() as f64 * (2.0 * std::f64::consts::PI).ln()
+        likelihood_of(x, &ln_f)
     };
     let mut diagnostics = Diagnostics::default();
     let optimum = cal::map_point(&coords, &log_likelihood, MAP_EVALUATIONS);
@@ -524,6 +580,7 @@ pub fn calibrate_with(
     let columns = names.clone();
     // the posterior
     let mut sampler = None;
+    let mut surrogate = None;
     let mut posterior_samples: Option<Vec<Vec<f64>>> = None;
     let mut chain_rows = None;
     let mut chain_shape = (0, 0);
@@ -545,9 +602,44 @@ pub fn calibrate_with(
             }
             None => cal::ball(&optimum.z, &vec![1e-2; d], walkers, options.seed),
         };
+        let built = surrogate_for(SurrogateInputs {
+            on: options.surrogate,
+            laplace: laplace.as_ref(),
+            map: &map,
+            n_keys,
+            points: points.len(),
+            narrowest: {
+                let rel2 = rel_std.iter().map(|r| r * r).fold(f64::INFINITY, f64::min);
+                let s_lo = if scatter.is_some() {
+                    coords.priors()[n_keys].value(0.0)
+                } else {
+                    0.0
+                };
+                (rel2 + ms2 + s_lo * s_lo).sqrt()
+            },
+            model_ln: &model_ln,
+        });
+        let (interpolant, mut surrogate_report) = built;
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let outside = std::sync::atomic::AtomicUsize::new(0);
+        let sampler_likelihood = |x: &[f64]| -> f64 {
+            use std::sync::atomic::Ordering::Relaxed;
+            calls.fetch_add(1, Relaxed);
+            match interpolant.as_ref().map(|p| p.ln_values(&x[..n_keys])) {
+                Some(Some(v)) => {
+                    let ln_f: Vec<Option<f64>> = v.into_iter().map(Some).collect();
+                    likelihood_of(x, &ln_f)
+                }
+                Some(None) => {
+                    outside.fetch_add(1, Relaxed);
+                    log_likelihood(x)
+                }
+                None => log_likelihood(x),
+            }
+        };
         let log_p = |z: &[f64]| {
             let x = coords.values(z);
-            let l = log_likelihood(&x);
+            let l = sampler_likelihood(&x);
             if l == f64::NEG_INFINITY {
                 return l;
             }
@@ -576,6 +668,11 @@ pub fn calibrate_with(
             cal::sample_from(&log_p, &start, previous, &config, &stop, &mut |c, from| {
                 batch_done(&columns, &rows_of(c, &coords, from))
             });
+        if let Some(r) = surrogate_report.as_mut() {
+            r.sampler_evaluations = calls.load(std::sync::atomic::Ordering::Relaxed);
+            r.outside = outside.load(std::sync::atomic::Ordering::Relaxed);
+        }
+        surrogate = surrogate_report;
         chain_rows = Some(rows_of(&chains, &coords, 0));
         chain_shape = (chains.walkers, diag.warmup);
         if diag.converged {
@@ -775,6 +872,7 @@ pub fn calibrate_with(
         map_evaluations: optimum.evaluations,
         laplace_correlation,
         sampler,
+        surrogate,
         correlation,
         model_scatter,
         learned_error: learned.map(|(l, _)| l.clone()),
@@ -788,4 +886,163 @@ pub fn calibrate_with(
             rows,
         }),
     })
+}
+
+/// What [`surrogate_for`] needs of a calibration.
+struct SurrogateInputs<'a> {
+    on: bool,
+    laplace: Option<&'a Vec<Vec<f64>>>,
+    map: &'a [f64],
+    n_keys: usize,
+    points: usize,
+    /// The narrowest error std (ln) a point can have.
+    narrowest: f64,
+    model_ln: &'a (dyn Fn(&[f64], usize) -> Option<f64> + Sync),
+}
+
+/// The sampler's Chebyshev surrogate of the model's ln values at the data points over the
+/// MAP's box (`docs/calibration.md`, "The surrogate"), with its report; none with the
+/// surrogate off, and the model itself (a report saying why) where it cannot be built.
+fn surrogate_for(s: SurrogateInputs<'_>) -> (Option<Whitened>, Option<SurrogateReport>) {
+    if !s.on || s.n_keys == 0 {
+        return (None, None);
+    }
+    let mut report = SurrogateReport {
+        build: None,
+        reason: None,
+        half_width: 0.0,
+        lower: Vec::new(),
+        upper: Vec::new(),
+        model_evaluations: 0,
+        sampler_evaluations: 0,
+        outside: 0,
+    };
+    let k = s.n_keys;
+    let factor = s.laplace.and_then(|cov| {
+        let block: Vec<Vec<f64>> = cov[..k].iter().map(|r| r[..k].to_vec()).collect();
+        cal::cholesky(&block)
+    });
+    let Some(l) = factor else {
+        report.reason = Some(
+            "no Laplace covariance to place its box (the model itself was sampled)".to_string(),
+        );
+        return (None, Some(report));
+    };
+    let band = 2.0 * roughcontact_model::studies::uncertainty::dist::normal_quantile(0.95);
+    let tolerance = (SURROGATE_BAND_SHARE * band * s.narrowest).min(SURROGATE_MAX_ERROR);
+    let frame = Whitened {
+        centre: s.map[..k].to_vec(),
+        l,
+        half_width: 0.0,
+        interpolant: None,
+    };
+    let f = |w: &[f64]| -> Option<Vec<f64>> {
+        let x = frame.x(w);
+        (0..s.points).map(|i| (s.model_ln)(&x, i)).collect()
+    };
+    // the widest box in which the model answers everywhere: a box the model cannot fill
+    // (a corner past its range, where the posterior is zero) is narrowed
+    for half_width in SURROGATE_BOX_STDS {
+        let hi = vec![half_width; k];
+        let lo: Vec<f64> = hi.iter().map(|h| -h).collect();
+        report.half_width = half_width;
+        report.lower.clear();
+        report.upper.clear();
+        for (j, row) in frame.l.iter().enumerate() {
+            let reach = half_width * row.iter().map(|v| v.abs()).sum::<f64>();
+            report.lower.push(s.map[j] - reach);
+            report.upper.push(s.map[j] + reach);
+        }
+        let built = Interpolant::build(
+            &lo,
+            &hi,
+            s.points,
+            &f,
+            tolerance,
+            4,
+            64,
+            SURROGATE_MAX_NODES,
+        );
+        match built {
+            Ok((p, b)) => {
+                report.model_evaluations = b.evaluations * s.points;
+                report.build = Some(b);
+                return (
+                    Some(Whitened {
+                        half_width,
+                        interpolant: Some(p),
+                        ..frame
+                    }),
+                    Some(report),
+                );
+            }
+            Err(Failed::NoValue(w)) => {
+                if report.reason.is_none() {
+                    report.reason = Some(format!(
+                        "the model has no answer at {:?} in the box of {half_width} standard \
+                         deviations",
+                        frame.x(&w)
+                    ));
+                }
+            }
+            Err(e) => {
+                report.reason = Some(match e {
+                    Failed::NotConverged { degree, error } => format!(
+                        "degree {degree} was {error:.2e} from the model, above the tolerance \
+                         {tolerance:.2e} (the model itself was sampled)"
+                    ),
+                    Failed::TooManyNodes(n) => format!(
+                        "its first grid would take {n} evaluations of the data set, more than \
+                         {SURROGATE_MAX_NODES} (the model itself was sampled)"
+                    ),
+                    Failed::NoValue(_) => unreachable!("matched above"),
+                });
+                break;
+            }
+        }
+    }
+    if let Some(r) = report.reason.as_mut() {
+        if report.build.is_none() && !r.ends_with(')') {
+            r.push_str(", and in the narrower ones (the model itself was sampled)");
+        }
+    }
+    (None, Some(report))
+}
+
+/// The surrogate's frame: the model inputs `x = centre + L w` with `L` the lower Cholesky
+/// factor of their Laplace covariance, the box `|w_j| <= SURROGATE_BOX_STDS` (aligned
+/// with the posterior's correlations, so a ridge fills it), and the interpolant over it.
+struct Whitened {
+    centre: Vec<f64>,
+    l: Vec<Vec<f64>>,
+    /// The box's half-width in each `w`.
+    #[allow(dead_code)]
+    half_width: f64,
+    interpolant: Option<Interpolant>,
+}
+
+impl Whitened {
+    fn x(&self, w: &[f64]) -> Vec<f64> {
+        self.l
+            .iter()
+            .zip(&self.centre)
+            .map(|(row, c)| c + row.iter().zip(w).map(|(a, b)| a * b).sum::<f64>())
+            .collect()
+    }
+
+    fn w(&self, x: &[f64]) -> Vec<f64> {
+        let mut w = vec![0.0; self.centre.len()];
+        for i in 0..w.len() {
+            let s: f64 = (0..i).map(|j| self.l[i][j] * w[j]).sum();
+            w[i] = (x[i] - self.centre[i] - s) / self.l[i][i];
+        }
+        w
+    }
+
+    /// The surrogate's ln values at the model inputs `x`, if `x` is in its box.
+    fn ln_values(&self, x: &[f64]) -> Option<Vec<f64>> {
+        let p = self.interpolant.as_ref()?;
+        let w = self.w(x);
+        p.contains(&w).then(|| p.eval(&w))
+    }
 }

@@ -34,6 +34,9 @@ pub struct CalibrationOptions {
     /// Compute the bands at the data and at `predict` (a held-out study needs the MAP
     /// alone).
     pub bands: bool,
+    /// Let the sampler evaluate a Chebyshev surrogate of the model, its error checked
+    /// against the model (off: the model itself at every step).
+    pub surrogate: bool,
 }
 
 impl Default for CalibrationOptions {
@@ -47,6 +50,7 @@ impl Default for CalibrationOptions {
             predict: Vec::new(),
             draws: 200,
             bands: true,
+            surrogate: true,
         }
     }
 }
