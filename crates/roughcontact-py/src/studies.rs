@@ -352,7 +352,7 @@ pub(crate) fn _uncertainty<'py>(
 /// A calibration (see the Python wrapper): the report of `roughcontact calibrate --format
 /// json` from arrays of conditions, measurements and (optionally) their uncertainties.
 #[pyfunction]
-#[pyo3(signature = (condition, values, measured, data, std, fit, predict, model_error, map_only, walkers, max_steps, seed, **kwargs))]
+#[pyo3(signature = (condition, values, measured, data, std, fit, predict, model_error, map_only, walkers, max_steps, seed, surrogate, **kwargs))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn _calibrate<'py>(
     py: Python<'py>,
@@ -368,6 +368,7 @@ pub(crate) fn _calibrate<'py>(
     walkers: Option<usize>,
     max_steps: usize,
     seed: u64,
+    surrogate: bool,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     use roughcontact::case::data::{CalibrationData, CalibrationPoint};
@@ -449,6 +450,7 @@ pub(crate) fn _calibrate<'py>(
         max_steps,
         seed,
         predict,
+        surrogate,
         ..CalibrationOptions::default()
     };
     let r = py

@@ -63,6 +63,10 @@ pub struct CalibrateArgs {
         help_heading = "Calibration"
     )]
     max_steps: usize,
+    /// Sample with the model itself at every step instead of its Chebyshev surrogate
+    /// (whose error is checked against the model and reported).
+    #[arg(long, help_heading = "Calibration")]
+    no_surrogate: bool,
     /// Walkers of the sampler (default: the larger of 16 and four per parameter).
     #[arg(long, value_name = "N", help_heading = "Calibration")]
     walkers: Option<usize>,
@@ -163,6 +167,7 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         max_steps: args.max_steps,
         seed: args.seed,
         predict,
+        surrogate: !args.no_surrogate,
         ..CalibrationOptions::default()
     };
     // the chains file: continued (--resume), or started; rows written batch by batch

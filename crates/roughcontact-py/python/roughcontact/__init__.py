@@ -515,7 +515,8 @@ def uncertainty(case=None, *, vary, input_correlation=None, percentiles=(5, 50, 
 
 
 def calibrate(case=None, *, condition, values, measured, data, fit, std=None, predict=None,
-              model_error=None, map_only=False, walkers=None, max_steps=20000, seed=0, **keywords):
+              model_error=None, map_only=False, walkers=None, max_steps=20000, seed=0,
+              surrogate=True, **keywords):
     """Inputs inferred from your own measurements, and predictions with bands.
 
     ``condition`` names what the measurements vary (``"load"``, ``"pressure"``,
@@ -539,8 +540,12 @@ def calibrate(case=None, *, condition, values, measured, data, fit, std=None, pr
     bands, ``learned_error`` in the result; each band's ``calibration_helps`` says whether
     calibrating is expected to help there); ``"validation"`` adds the scatter against the
     205 sphere-flat measurements. ``map_only=True`` gives the MAP and its Laplace covariance
-    alone (seconds; refused with a fitted scatter on too few points). Seeded:
-    the same ``seed`` gives the same chains. Releases the GIL and uses all cores.
+    alone (seconds; refused with a fitted scatter on too few points). The sampler
+    evaluates a Chebyshev surrogate of the model over the Laplace normal's box, its error
+    checked against the model (``surrogate`` in the result: its degree, error, tolerance,
+    box and the evaluations outside it, which get the model itself); ``surrogate=False``
+    samples the model itself at every step. Seeded: the same ``seed`` gives the same
+    chains. Releases the GIL and uses all cores.
     """
     if case is not None and not isinstance(case, dict):
         raise TypeError("case: expected a dict of keywords (or give them as keywords)")
@@ -572,11 +577,13 @@ def calibrate(case=None, *, condition, values, measured, data, fit, std=None, pr
             raise TypeError(f"{name}: expected an integer, got {arg!r}")
         if arg is not None and not 0 <= arg < 2**64:
             raise ValueError(f"{name} = {arg}: must be >= 0 and below 2**64")
-    if not isinstance(map_only, (bool, np.bool_)):
-        raise TypeError(f"map_only: expected True or False, got {map_only!r}")
+    for name, arg in (("map_only", map_only), ("surrogate", surrogate)):
+        if not isinstance(arg, (bool, np.bool_)):
+            raise TypeError(f"{name}: expected True or False, got {arg!r}")
     result = _roughcontact._calibrate(
         condition, flat["values"], measured, flat["data"], flat.get("std"), fit, predict,
-        model_error, bool(map_only), walkers, int(max_steps), int(seed), **case,
+        model_error, bool(map_only), walkers, int(max_steps), int(seed), bool(surrogate),
+        **case,
     )
     for message in dict.fromkeys(_warnings(result)):
         warnings.warn(message, RangeWarning, stacklevel=2)

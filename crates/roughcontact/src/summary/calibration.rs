@@ -74,6 +74,29 @@ impl Summarise for CalibrationReport {
             )
             .row("acceptance", format!("{:.2}", s.acceptance))
             .row("converged", if s.converged { "yes" } else { "no" });
+            if let Some(g) = &self.surrogate {
+                t.row(
+                    "model evaluated as",
+                    match &g.build {
+                        Some(b) => format!(
+                            "a Chebyshev surrogate of degree {} (error {:.1e} in ln, tolerance \
+                             {:.1e}; {} model evaluations) over +-{} sd of the Laplace normal (or of the priors' range without it); {} of the chains' {} \
+                             positions outside it, on the model",
+                            b.degree,
+                            b.max_error,
+                            b.tolerance,
+                            g.model_evaluations,
+                            g.half_width,
+                            g.outside,
+                            g.sampler_evaluations
+                        ),
+                        None => format!(
+                            "the model itself: {}",
+                            g.reason.as_deref().unwrap_or("no surrogate")
+                        ),
+                    },
+                );
+            }
             sections.push(t.into());
         }
         if let Some(m) = self.model_scatter {

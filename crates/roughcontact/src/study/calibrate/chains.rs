@@ -82,6 +82,11 @@ pub fn chains_fingerprint(
         options.seed,
         options.walkers
     ));
+    // the sampler on the model itself moves its walkers otherwise (a surrogate's chains
+    // are not continued by the model's, nor the other way)
+    if !options.surrogate {
+        text.push_str(" exact");
+    }
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in text.bytes() {
         h ^= u64::from(b);

@@ -187,7 +187,9 @@ pub struct SurrogateReport {
     pub reason: Option<String>,
     /// The box's half-width in the coordinates of the Laplace normal of the fitted model
     /// inputs (the MAP +- this many standard deviations along each of its Cholesky
-    /// directions; one of [`SURROGATE_BOX_STDS`]).
+    /// directions; one of [`SURROGATE_BOX_STDS`]). Without a Laplace covariance, in units
+    /// of a fifth of the farther distance from the MAP to each prior's 1e-6 or 1 - 1e-6
+    /// quantile.
     pub half_width: f64,
     /// Each input's lowest value over the box, SI.
     pub lower: Vec<f64>,
@@ -196,9 +198,9 @@ pub struct SurrogateReport {
     /// Model evaluations (one point of the data each) of the build kept (a narrower box
     /// tried after a failed one counts its own only).
     pub model_evaluations: usize,
-    /// The sampler's evaluations of the likelihood.
+    /// Positions of the chains (every walker at every step, warm-up included).
     pub sampler_evaluations: usize,
-    /// Of them, those outside the box (the model itself there).
+    /// Of them, those outside the box (where the sampler evaluated the model itself).
     pub outside: usize,
 }
 
@@ -606,6 +608,7 @@ pub fn calibrate_with(
             on: options.surrogate,
             laplace: laplace.as_ref(),
             map: &map,
+            coords: &coords,
             n_keys,
             points: points.len(),
             narrowest: {
@@ -620,21 +623,13 @@ pub fn calibrate_with(
             model_ln: &model_ln,
         });
         let (interpolant, mut surrogate_report) = built;
-        let calls = std::sync::atomic::AtomicUsize::new(0);
-        let outside = std::sync::atomic::AtomicUsize::new(0);
         let sampler_likelihood = |x: &[f64]| -> f64 {
-            use std::sync::atomic::Ordering::Relaxed;
-            calls.fetch_add(1, Relaxed);
             match interpolant.as_ref().map(|p| p.ln_values(&x[..n_keys])) {
                 Some(Some(v)) => {
                     let ln_f: Vec<Option<f64>> = v.into_iter().map(Some).collect();
                     likelihood_of(x, &ln_f)
                 }
-                Some(None) => {
-                    outside.fetch_add(1, Relaxed);
-                    log_likelihood(x)
-                }
-                None => log_likelihood(x),
+                _ => log_likelihood(x),
             }
         };
         let log_p = |z: &[f64]| {
@@ -669,8 +664,17 @@ pub fn calibrate_with(
                 batch_done(&columns, &rows_of(c, &coords, from))
             });
         if let Some(r) = surrogate_report.as_mut() {
-            r.sampler_evaluations = calls.load(std::sync::atomic::Ordering::Relaxed);
-            r.outside = outside.load(std::sync::atomic::Ordering::Relaxed);
+            // counted on the chains (the same for a resumed run as for one that was not)
+            let positions: Vec<Vec<f64>> = chains
+                .z
+                .chunks(chains.dim.max(1))
+                .map(|z| coords.values(z))
+                .collect();
+            r.sampler_evaluations = positions.len();
+            r.outside = match &interpolant {
+                Some(p) => positions.iter().filter(|x| !p.inside(&x[..n_keys])).count(),
+                None => 0,
+            };
         }
         surrogate = surrogate_report;
         chain_rows = Some(rows_of(&chains, &coords, 0));
@@ -893,6 +897,7 @@ struct SurrogateInputs<'a> {
     on: bool,
     laplace: Option<&'a Vec<Vec<f64>>>,
     map: &'a [f64],
+    coords: &'a Coordinates,
     n_keys: usize,
     points: usize,
     /// The narrowest error std (ln) a point can have.
@@ -922,12 +927,29 @@ fn surrogate_for(s: SurrogateInputs<'_>) -> (Option<Whitened>, Option<SurrogateR
         let block: Vec<Vec<f64>> = cov[..k].iter().map(|r| r[..k].to_vec()).collect();
         cal::cholesky(&block)
     });
-    let Some(l) = factor else {
-        report.reason = Some(
-            "no Laplace covariance to place its box (the model itself was sampled)".to_string(),
-        );
-        return (None, Some(report));
+    // without a Laplace covariance (a scatter's MAP on its bound, say), the priors' range:
+    // about the MAP, reaching the farther of the priors' 1e-6 and 1 - 1e-6 quantiles at
+    // the widest box
+    let widest = SURROGATE_BOX_STDS[0];
+    let l = match factor {
+        Some(l) => l,
+        None => (0..k)
+            .map(|j| {
+                let p = &s.coords.priors()[j];
+                let reach = (s.map[j] - p.value(1e-6)).max(p.value(1.0 - 1e-6) - s.map[j]);
+                let mut row = vec![0.0; k];
+                row[j] = reach / widest;
+                row
+            })
+            .collect(),
     };
+    if l.iter()
+        .enumerate()
+        .any(|(j, r)| !(r[j] > 0.0 && r[j].is_finite()))
+    {
+        report.reason = Some("no box to place it in (the model itself was sampled)".to_string());
+        return (None, Some(report));
+    }
     let band = 2.0 * roughcontact_model::studies::uncertainty::dist::normal_quantile(0.95);
     let tolerance = (SURROGATE_BAND_SHARE * band * s.narrowest).min(SURROGATE_MAX_ERROR);
     let frame = Whitened {
@@ -977,20 +999,22 @@ fn surrogate_for(s: SurrogateInputs<'_>) -> (Option<Whitened>, Option<SurrogateR
                 );
             }
             Err(Failed::NoValue(w)) => {
-                if report.reason.is_none() {
-                    report.reason = Some(format!(
-                        "the model has no answer at {:?} in the box of {half_width} standard \
+                report.reason = Some(format!(
+                    "the model has no answer at {:?} in the box of {half_width} standard \
                          deviations",
-                        frame.x(&w)
-                    ));
-                }
+                    frame.x(&w)
+                ));
+            }
+            Err(Failed::NotConverged { degree, error }) => {
+                // a narrower box asks less of the interpolant
+                report.reason = Some(format!(
+                    "in the box of {half_width} standard deviations degree {degree} was \
+                     {error:.2e} from the model, above the tolerance {tolerance:.2e}"
+                ));
             }
             Err(e) => {
                 report.reason = Some(match e {
-                    Failed::NotConverged { degree, error } => format!(
-                        "degree {degree} was {error:.2e} from the model, above the tolerance \
-                         {tolerance:.2e} (the model itself was sampled)"
-                    ),
+                    Failed::NotConverged { .. } => unreachable!("matched above"),
                     Failed::TooManyNodes(n) => format!(
                         "its first grid would take {n} evaluations of the data set, more than \
                          {SURROGATE_MAX_NODES} (the model itself was sampled)"
@@ -1037,6 +1061,13 @@ impl Whitened {
             w[i] = (x[i] - self.centre[i] - s) / self.l[i][i];
         }
         w
+    }
+
+    /// Whether the model inputs `x` are in its box.
+    fn inside(&self, x: &[f64]) -> bool {
+        self.interpolant
+            .as_ref()
+            .is_some_and(|p| p.contains(&self.w(x)))
     }
 
     /// The surrogate's ln values at the model inputs `x`, if `x` is in its box.
