@@ -65,7 +65,7 @@ LEADING = {
     "calibrate": "condition: str, values: ArrayLike, measured: str, data: ArrayLike, "
                  "fit: dict[str, str], std: Optional[ArrayLike] = ..., predict: Optional[ArrayLike] = ..., "
                  "model_error: Optional[str] = ..., map_only: bool = ..., walkers: Optional[int] = ..., "
-                 "max_steps: int = ..., seed: int = ..., ",
+                 "max_steps: int = ..., seed: int = ..., surrogate: bool = ..., ",
 }
 
 TAIL = '''
