@@ -265,6 +265,20 @@ pub enum Diagnostic {
         /// The spectrum's roll-off wavelength, m (none for a measured map).
         rolloff: Option<f64>,
     },
+    /// The realised contact reaches the edge of the boundary elements' window: the
+    /// load it would carry beyond it is carried inside instead (nothing outside the
+    /// window touches).
+    ContactAtWindowEdge {
+        /// Seeds whose contact has a pixel within two pixels of the window's inscribed
+        /// circle or beyond it.
+        seeds: usize,
+        /// Seeds in all.
+        of: usize,
+        /// Their pixels in contact there, mean over those seeds.
+        pixels: f64,
+        /// The window's side, m.
+        window: f64,
+    },
     /// The contact covers too few pixels for the grid to resolve it.
     UnresolvedContact {
         /// Pixels in contact, mean over the seeds.
@@ -376,6 +390,7 @@ impl Diagnostic {
             Self::CoarseGrid { .. } => "coarse_grid",
             Self::FewCentralSpots { .. } => "few_central_spots",
             Self::UnresolvedContact { .. } => "unresolved_contact",
+            Self::ContactAtWindowEdge { .. } => "contact_at_window_edge",
             Self::PeriodicSeam { .. } => "periodic_seam",
             Self::Anisotropic { .. } => "anisotropic",
             Self::SamplesRounded { .. } => "samples_rounded",
@@ -705,6 +720,20 @@ impl Diagnostic {
                      contact)",
                     r * 1e6
                 ))
+            )
+            .into(),
+            Self::ContactAtWindowEdge {
+                seeds,
+                of,
+                pixels,
+                window,
+            } => format!(
+                "the realised contact reaches the edge of the {:.4} mm window in {seeds} of \
+                 {of} seeds ({pixels:.0} pixels within two of its inscribed circle or beyond \
+                 it): nothing outside the window \
+                 touches, so the load the surfaces would carry beyond it is pressed into it \
+                 and the realised contact radius is the window's; give a larger window",
+                window * 1e3
             )
             .into(),
             Self::UnresolvedContact { pixels, pixel } => format!(

@@ -101,6 +101,28 @@ fn elastic_rough_contact_equals_a_dense_projected_gauss_seidel() {
     assert!((fft.approach / (0.5 * (lo + hi)) - 1.0).abs() < 1e-5);
 }
 
+/// A realised contact that reaches the window's edge is said to (the guard on the window,
+/// 2.5 a_L of the approximate model, cannot see a rough surface of long waves spread the
+/// contact); Table 1's own case over the default window is not.
+#[test]
+fn a_contact_at_the_windows_edge_is_warned_of() {
+    let solver = Solver::default();
+    let code = |r: &study::DeterministicReport| {
+        r.diagnostics
+            .diagnostics
+            .iter()
+            .any(|d| d.code == "contact_at_window_edge")
+    };
+    let mut spread = case("grid = 256\nwindow = \"1.5mm\"\nseeds = 2\nrolloff = \"1.5mm\"");
+    spread.set(roughcontact::Param::Roughness, 5e-6).unwrap();
+    spread.set(roughcontact::Param::Slope, 0.05).unwrap();
+    let wide = study::deterministic(&spread, &solver).unwrap();
+    assert!(code(&wide), "{:?}", wide.diagnostics);
+    let table1 =
+        study::deterministic(&case("grid = 256\nwindow = \"2mm\"\nseeds = 2"), &solver).unwrap();
+    assert!(!code(&table1), "{:?}", table1.diagnostics);
+}
+
 #[test]
 fn table1_on_realised_surfaces_agrees_with_the_full_model() {
     let solver = Solver::default();

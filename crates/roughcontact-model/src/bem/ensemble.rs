@@ -62,6 +62,11 @@ pub struct SeedResult {
     pub central_spots: usize,
     /// Pixels in contact.
     pub contact_pixels: usize,
+    /// Pixels in contact within two pixels of the window's inscribed circle or beyond it
+    /// (its corners): the contact reaches the window's edge, beyond which nothing touches
+    /// (a window the guard accepts, 2.5 a_L at least, has the model's contact within 0.8 of
+    /// its half-width).
+    pub edge_pixels: usize,
     /// The isothermal spots' conductance of the contact mask, W/K, with a conductivity:
     /// [`super::flat::mask_stiffness`] on the half-space built with k_s for the modulus,
     /// over the window (the micro- and the macroscopic constriction together: the spots
@@ -157,7 +162,22 @@ fn solve_surface(
         profile,
         central_spots,
         contact_pixels: solved.contact_pixels,
+        edge_pixels: contacts_beyond(
+            &solved.pressure,
+            &sphere.1,
+            (0.5 * spec.grid as f64 - 2.0) * d,
+        ),
     })
+}
+
+/// Pixels with pressure at least `limit` from the window's centre (`radii`, m, of each
+/// pixel; row-major).
+pub fn contacts_beyond(pressure: &[f64], radii: &[f64], limit: f64) -> usize {
+    pressure
+        .iter()
+        .zip(radii)
+        .filter(|(p, r)| **p > 0.0 && **r >= limit)
+        .count()
 }
 
 /// The contact spots (4-connected clusters of pixels with pressure) of an `n x n` field
@@ -298,6 +318,19 @@ mod spot_tests {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn contacts_beyond_count_the_pixels_with_pressure_past_the_limit() {
+        let n = 8;
+        let r = crate::bem::pixel_radii(n, 1.0);
+        let mut p = vec![0.0; n * n];
+        // the centre, a corner and a mid-edge pixel
+        p[3 * n + 3] = 1.0;
+        p[0] = 2.0;
+        p[3 * n] = 3.0;
+        assert_eq!(contacts_beyond(&p, &r, 2.0), 2);
+        assert_eq!(contacts_beyond(&p, &r, 4.0), 1);
+    }
 
     #[test]
     fn edge_finds_the_outermost_crossing() {

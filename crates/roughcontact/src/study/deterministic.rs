@@ -316,6 +316,21 @@ pub fn deterministic_observed(
         )
         .into());
     }
+    let at_edge: Vec<f64> = results
+        .iter()
+        .filter(|s| s.edge_pixels > 0)
+        .map(|s| s.edge_pixels as f64)
+        .collect();
+    if !at_edge.is_empty() {
+        diagnostics.push(
+            roughcontact_core::diagnostics::Diagnostic::ContactAtWindowEdge {
+                seeds: at_edge.len(),
+                of: results.len(),
+                pixels: at_edge.iter().sum::<f64>() / at_edge.len() as f64,
+                window: spec.window,
+            },
+        );
+    }
     if pixels < MIN_CONTACT_PIXELS {
         diagnostics
             .push(roughcontact_core::diagnostics::Diagnostic::UnresolvedContact { pixels, pixel });
