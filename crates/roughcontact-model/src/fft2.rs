@@ -209,13 +209,18 @@ impl Fft2 {
 mod tests {
     use super::*;
 
+    /// A deterministic, irregular `n x n` field.
+    fn sample(n: usize) -> Vec<f64> {
+        (0..n * n)
+            .map(|i| ((i * 7919) % 97) as f64 / 97.0 - 0.3)
+            .collect()
+    }
+
     #[test]
     fn round_trip_and_a_known_transform() {
         let n = 16;
         let f = Fft2::new(n);
-        let x: Vec<f64> = (0..n * n)
-            .map(|i| ((i * 7919) % 97) as f64 / 97.0 - 0.3)
-            .collect();
+        let x = sample(n);
         let mut work = x.clone();
         let mut s = vec![Complex64::new(0.0, 0.0); n * f.half()];
         f.forward(&mut work, &mut s);
@@ -245,9 +250,7 @@ mod tests {
         // serial loops (one column at a time, as below the threshold) gives the same bits
         let n = PARALLEL_FROM;
         let f = Fft2::new(n);
-        let x: Vec<f64> = (0..n * n)
-            .map(|i| ((i * 7919) % 97) as f64 / 97.0 - 0.3)
-            .collect();
+        let x = sample(n);
         let mut work = x.clone();
         let mut s = vec![Complex64::new(0.0, 0.0); n * f.half()];
         f.forward(&mut work, &mut s);

@@ -249,11 +249,7 @@ impl Interpolant {
                 .collect();
             let fresh_values = evaluate(&fresh_points)?;
             evaluations += fresh_values.len();
-            let error = fresh_points
-                .iter()
-                .zip(&fresh_values)
-                .map(|(x, v)| max_difference(&p.eval(x), v))
-                .fold(0.0, f64::max);
+            let error = p.worst(&fresh_points, &fresh_values);
             let mut next: Vec<Option<Vec<f64>>> = vec![None; grid(m)];
             for (k, v) in fresh.iter().zip(fresh_values) {
                 next[*k] = Some(v);
@@ -269,7 +265,7 @@ impl Interpolant {
             if error <= tolerance {
                 let q = Self::through(lo, hi, n, outputs, &values);
                 // the kept interpolant against the function between the nodes
-                let checks = roberts(d, 8 * d.max(1) + 8)
+                let checks = roberts(d, check_points(d))
                     .into_iter()
                     .map(|u| {
                         u.iter()
@@ -280,11 +276,7 @@ impl Interpolant {
                     .collect::<Vec<_>>();
                 let check_values = evaluate(&checks)?;
                 evaluations += check_values.len();
-                let kept = checks
-                    .iter()
-                    .zip(&check_values)
-                    .map(|(x, v)| max_difference(&q.eval(x), v))
-                    .fold(0.0, f64::max);
+                let kept = q.worst(&checks, &check_values);
                 let max_error = error.max(kept);
                 if kept > tolerance {
                     return Err(Failed::NotConverged {
@@ -306,11 +298,28 @@ impl Interpolant {
     }
 }
 
+impl Interpolant {
+    /// The largest difference from `values` (the function's, at `points`) over every
+    /// output.
+    fn worst(&self, points: &[Vec<f64>], values: &[Vec<f64>]) -> f64 {
+        points
+            .iter()
+            .zip(values)
+            .map(|(x, v)| max_difference(&self.eval(x), v))
+            .fold(0.0, f64::max)
+    }
+}
+
 fn max_difference(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
+}
+
+/// The low-discrepancy checks of a kept interpolant in `d` dimensions.
+pub fn check_points(d: usize) -> usize {
+    8 * d.max(1) + 8
 }
 
 /// `count` points of Roberts' `R_d` sequence in the unit cube (`frac(0.5 + i alpha)`,

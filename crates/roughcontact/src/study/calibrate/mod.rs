@@ -955,7 +955,6 @@ fn surrogate_for(s: SurrogateInputs<'_>) -> (Option<Whitened>, Option<SurrogateR
     let frame = Whitened {
         centre: s.map[..k].to_vec(),
         l,
-        half_width: 0.0,
         interpolant: None,
     };
     let f = |w: &[f64]| -> Option<Vec<f64>> {
@@ -991,7 +990,6 @@ fn surrogate_for(s: SurrogateInputs<'_>) -> (Option<Whitened>, Option<SurrogateR
                 report.build = Some(b);
                 return (
                     Some(Whitened {
-                        half_width,
                         interpolant: Some(p),
                         ..frame
                     }),
@@ -1039,9 +1037,6 @@ fn surrogate_for(s: SurrogateInputs<'_>) -> (Option<Whitened>, Option<SurrogateR
 struct Whitened {
     centre: Vec<f64>,
     l: Vec<Vec<f64>>,
-    /// The box's half-width in each `w`.
-    #[allow(dead_code)]
-    half_width: f64,
     interpolant: Option<Interpolant>,
 }
 

@@ -196,7 +196,15 @@ pub fn calibration_solves(points: usize, dim: usize, options: &CalibrationOption
     } else {
         0.0
     };
-    let per_point = (MAP_EVALUATIONS + laplace) as f64 + sampler;
+    // the sampler's surrogate: each of its boxes at most its node limit and the checks
+    let surrogate = if options.mcmc && options.surrogate {
+        (super::SURROGATE_BOX_STDS.len()
+            * (super::SURROGATE_MAX_NODES
+                + roughcontact_model::studies::surrogate::check_points(dim))) as f64
+    } else {
+        0.0
+    };
+    let per_point = (MAP_EVALUATIONS + laplace) as f64 + sampler + surrogate;
     let bands = if options.bands {
         (options.draws as f64 + 1.0) * (points + options.predict.len()) as f64
     } else {
