@@ -30,7 +30,7 @@ fn hertz(alpha: f64) -> Problem {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: repeat_solve table1|table1-elastoplastic|hertz-1e-4|hertz-1e-6|study|thermal|thermal-air|thermal-grease|thermal-silver|thermal-unloaded N";
+    let usage = "usage: repeat_solve table1|table1-elastoplastic|hertz-1e-4|hertz-1e-6|study|thermal|thermal-air|thermal-grease|thermal-silver|thermal-unloaded|thermal-unloaded-air N";
     let (Some(name), Some(n)) = (
         args.get(1),
         args.get(2).and_then(|n| n.parse::<usize>().ok()),
@@ -45,6 +45,9 @@ fn main() {
         }
         "thermal-grease" => Some("gap_fill = \"grease\"\nfill_conductivity = 0.2\n"),
         "thermal-unloaded" => Some("unload_from = \"500N\"\n"),
+        "thermal-unloaded-air" => Some(
+            "unload_from = \"500N\"\ngas = \"air\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n",
+        ),
         _ => None,
     };
     let coated = include_str!("../../../examples/table1-thermal-coated.toml");

@@ -191,6 +191,55 @@ fn gap_integrals_converge_with_the_grid_and_the_domain() {
     }
 }
 
+/// Table 1 with a 0.02 um surface: near the Hertz limit, where the full model's rings are
+/// graded towards the macrocontact's edge.
+fn near_hertz(extra: &str) -> CaseSpec {
+    CaseSpec::from_toml(
+        &format!("{}{extra}", TABLE1.replace("1.41um", "0.02um")),
+        "test",
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_gaps_of_graded_rings_are_integrated_over_their_own_widths() {
+    // the rings' edges are each ring's midpoint less and plus half its width: taken as
+    // uniform (from the first ring's width), the continuation missed the solver's own
+    // separations and the gap integrals moved with the grid (R_j 19.67 against 21.54 K/W)
+    let c = near_hertz("");
+    let p = c.problem().unwrap();
+    let s = Solver::default().solve(&p).unwrap();
+    assert_eq!(s.convergence.grid, roughcontact::solver::GridKind::Graded);
+    let y = gap::continued_separation(&s, p.contact().modulus(), p.contact().radius());
+    let prof = &s.profile;
+    let scale = prof.separation.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for i in 1..prof.r.len() {
+        assert!(
+            (y(prof.r[i]) - prof.separation[i]).abs() < 1e-9 * scale,
+            "ring {i}: {} vs {}",
+            y(prof.r[i]),
+            prof.separation[i]
+        );
+    }
+    // and the gap integrals converge with the grid: the default against accuracy 1e-6
+    // (1024 graded rings), to the grids' own difference in a_L (3e-5) and the microgap's
+    // midpoint rule at the edge
+    let gas =
+        "gas = \"nitrogen\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
+    let at = |extra: &str| {
+        let r = thermal(&near_hertz(&format!("{gas}{extra}")))
+            .resistance
+            .unwrap();
+        (
+            r.microgap_resistance.unwrap(),
+            r.macrogap_resistance.unwrap(),
+        )
+    };
+    let (base, fine) = (at(""), at("accuracy = 1e-6\n"));
+    assert!((fine.0 / base.0 - 1.0).abs() < 1e-3, "{base:?} {fine:?}");
+    assert!((fine.1 / base.1 - 1.0).abs() < 1e-4, "{base:?} {fine:?}");
+}
+
 #[test]
 fn approximate_model_against_the_full_model() {
     let gas = "gas = \"air\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";

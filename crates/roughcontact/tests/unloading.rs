@@ -113,18 +113,10 @@ fn bad_unloading_is_refused_by_name() {
             "unload_from = \"500N\"\nasperity_model = \"elastic\"\nsummit_radius = \"20um\"\nsummit_density = 2e9\n",
             "is not available with unload_from",
         ),
-        (
-            "unload_from = \"500N\"\ngas = \"air\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n",
-            "a gas, a fill or radiation is not available with unload_from",
-        ),
-        (
-            "unload_from = \"500N\"\ngap_fill = \"grease\"\nfill_conductivity = 0.2\n",
-            "is not available with unload_from",
-        ),
     ] {
         refused_by_thermal(&format!("{TABLE1_THERMAL}{extra}"), needle);
     }
-    // (a coated body unloads: tests/coating.rs)
+    // (a coated body unloads: tests/coating.rs; a gas, a fill and radiation: below)
     // a flat-flat joint given by its pressure has no area to make the largest load a
     // pressure; without a modulus the spots' recovery is unknown
     let flat = "pressure = \"1MPa\"\nradius = \"flat\"\nroughness = \"1.41um\"\nslope = 0.107\n\
@@ -212,4 +204,186 @@ fn a_joint_unloaded_nearly_to_nothing_answers() {
         .collect();
     assert!(r_j.iter().all(|r| r.is_finite() && *r > 0.0), "{r_j:?}");
     assert!(r_j[0] > 10.0 * r_j[1], "{r_j:?}");
+}
+
+/// Nitrogen at 1 atm and 300 K.
+const NITROGEN: &str =
+    "gas = \"nitrogen\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
+
+#[test]
+fn unloaded_in_a_gas_a_fill_or_with_radiation_from_its_own_load_is_the_loading_result() {
+    let grease = "gap_fill = \"grease\"\nfill_conductivity = 0.2\n";
+    let radiation = "temperature = 300\n[body1]\nemissivity = 0.3\n[body2]\nemissivity = 0.3\n";
+    for env in [NITROGEN, grease, radiation] {
+        let loading = thermal(&case(env)).resistance.unwrap();
+        let same = thermal(&case(&format!("unload_from = \"50N\"\n{env}")))
+            .resistance
+            .unwrap();
+        assert_eq!(same, loading, "{env}");
+    }
+}
+
+#[test]
+fn a_joint_unloaded_in_a_gas_conducts_through_its_reopened_plateaus() {
+    let loading = thermal(&case(NITROGEN)).resistance.unwrap();
+    let vacuum = thermal(&case("unload_from = \"500N\"\n"))
+        .resistance
+        .unwrap();
+    let un = thermal(&case(&format!("{NITROGEN}unload_from = \"500N\"\n")))
+        .resistance
+        .unwrap();
+    // the microcontacts and the macrocontact are the vacuum unloading's, bit for bit
+    assert_eq!(
+        un.micro_resistance.to_bits(),
+        vacuum.micro_resistance.to_bits()
+    );
+    assert_eq!(
+        un.macro_resistance.to_bits(),
+        vacuum.macro_resistance.to_bits()
+    );
+    // the gas in parallel: the joint conducts better than in a vacuum; the macrogap
+    // better than on loading (the plateaus flattened at 500 N out to its larger contact
+    // are open by a fraction of sigma), the microgap (over the smaller a_L) less
+    let (g_mic, g_mac) = (
+        un.microgap_resistance.unwrap(),
+        un.macrogap_resistance.unwrap(),
+    );
+    assert!(un.joint_resistance < 0.3 * vacuum.joint_resistance);
+    assert!(g_mac < loading.macrogap_resistance.unwrap());
+    assert!(g_mic > loading.microgap_resistance.unwrap());
+    // a hair (1e-7) below the largest load: the loading result within the unloading's
+    // own difference from it in a vacuum (3e-4, the unloading's limits table)
+    let at = |load: &str, extra: &str| {
+        let toml = format!("{TABLE1_THERMAL}{NITROGEN}{extra}").replace("load = \"50N\"", load);
+        thermal(&roughcontact::CaseSpec::from_toml(&toml, "test").unwrap())
+            .resistance
+            .unwrap()
+    };
+    let max = at("load = \"500N\"", "");
+    let hair = at("load = \"499.99995N\"", "unload_from = \"500N\"\n");
+    for (a, b) in [
+        (hair.microgap_resistance, max.microgap_resistance),
+        (hair.macrogap_resistance, max.macrogap_resistance),
+        (Some(hair.joint_resistance), Some(max.joint_resistance)),
+    ] {
+        let (a, b) = (a.unwrap(), b.unwrap());
+        assert!((a / b - 1.0).abs() < 3e-4, "{a} {b}");
+    }
+}
+
+#[test]
+fn an_unloaded_joints_microgap_in_the_free_molecular_limit_is_its_open_area() {
+    // M of metres (0.01 Pa): every gap conducts k_g / M over the area not in contact,
+    // so the microgap is (k_g / M) sum over the rings inside a_L of (1 - A_r/A_a); the
+    // unloaded spots' share A_max xi, not the loading's A_max nor the Gaussian's at the
+    // unloaded separation (those differ by 10 % at the centre); to Y / M, 1e-6
+    let c = case(
+        "gas = \"nitrogen\"\ngas_pressure = \"0.01Pa\"\ntemperature = 300\n\
+         accommodation = 0.8\nunload_from = \"500N\"\n",
+    );
+    let v = serde_json::to_value(thermal(&c)).unwrap();
+    let k = v["gas"]["properties"]["conductivity"].as_f64().unwrap();
+    let m = v["gas"]["gas_parameter"].as_f64().unwrap();
+    assert!(m > 1.0, "{m}");
+    let a_l = v["macrocontact_radius"].as_f64().unwrap();
+    let prof = &v["mechanics"]["profile"];
+    let col = |name: &str| -> Vec<f64> {
+        prof[name]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let (r, w, ratio) = (col("r"), col("ring_width"), col("real_area_ratio"));
+    let open: f64 = (1..r.len())
+        .map(|i| {
+            let (lo, hi) = ((r[i] - 0.5 * w[i]).min(a_l), (r[i] + 0.5 * w[i]).min(a_l));
+            (1.0 - ratio[i]) * std::f64::consts::PI * (hi * hi - lo * lo)
+        })
+        .sum();
+    let microgap = 1.0 / v["microgap_resistance"].as_f64().unwrap();
+    assert!(
+        (microgap / (k / m * open) - 1.0).abs() < 1e-5,
+        "{microgap} {}",
+        k / m * open
+    );
+    // the unloaded spots took part: the centre's share is the loading's shrunk by xi
+    assert!(ratio[1] > 0.0 && ratio[1] < 0.5);
+}
+
+#[test]
+fn the_unloaded_gaps_converge_with_the_grid() {
+    // the default against accuracy 1e-6 (both solves tighten): the graded rings' own
+    // difference in a_L and the microgap's midpoint rule at the edge
+    let at = |extra: &str| {
+        let r = thermal(&case(&format!("{NITROGEN}unload_from = \"500N\"\n{extra}")))
+            .resistance
+            .unwrap();
+        (
+            r.microgap_resistance.unwrap(),
+            r.macrogap_resistance.unwrap(),
+        )
+    };
+    let (base, fine) = (at(""), at("accuracy = 1e-6\n"));
+    assert!((fine.0 / base.0 - 1.0).abs() < 2e-3, "{base:?} {fine:?}");
+    assert!((fine.1 / base.1 - 1.0).abs() < 1e-3, "{base:?} {fine:?}");
+}
+
+#[test]
+fn a_flat_joint_unloaded_in_a_gas_against_the_heights_directly() {
+    // the one element: its Gaussian heights below Y_max at gap Y - z and its plateaus
+    // open by the recovered spots' gap, computed here from the report's numbers by a
+    // direct quadrature over z (not the shifted gap integral of the library)
+    let r = flat(&format!("{NITROGEN}unload_from = \"5kN\"\n"));
+    let v = serde_json::to_value(&r).unwrap();
+    let k = v["gas"]["properties"]["conductivity"].as_f64().unwrap();
+    let m = v["gas"]["gas_parameter"].as_f64().unwrap();
+    let at_max = roughcontact::CaseSpec::from_toml(
+        &format!("{FLAT}{NITROGEN}").replace("500N", "5kN"),
+        "test",
+    )
+    .unwrap();
+    let y_max = state(&thermal(&at_max)).separation;
+    let y = state(&r).separation;
+    let sigma = 1.41e-6;
+    let phi = |z: f64| {
+        (-(z * z) / (2.0 * sigma * sigma)).exp() / (sigma * (2.0 * std::f64::consts::PI).sqrt())
+    };
+    let heights = quadrature::double_exponential::integrate(
+        |z| phi(z) * k / (y - z + m),
+        -12.0 * sigma,
+        y_max,
+        1e-14,
+    )
+    .integral;
+    // the plateaus, A_max = erfc(lambda_max)/2 of the area, each the recovered spot's
+    // Hertz contact keeping xi = (1/10)^(2/3) of its interference delta_e: the mean of
+    // 1/(h + M) over the open part by a plain midpoint sum in rho = r / a_s
+    let st_max = state(&thermal(&at_max));
+    let lambda_max = y_max / (std::f64::consts::SQRT_2 * sigma);
+    let a_max = roughcontact_model::mechanics::micro::plastic::real_area_ratio(lambda_max);
+    let unl = roughcontact_model::mechanics::micro::unloading::recovery;
+    let d = unl(lambda_max, st_max.microhardness, sigma, 0.107, 112.1e9);
+    let xi = 0.1f64.powf(2.0 / 3.0);
+    assert!(((y - y_max) / (d * (1.0 - xi)) - 1.0).abs() < 1e-9);
+    let n = 200_000;
+    let mean: f64 = (0..n)
+        .map(|i| {
+            let rho = (i as f64 + 0.5) / n as f64;
+            let h =
+                d * roughcontact_model::mechanics::micro::unloading::recovered_gap(rho, xi, 0.0);
+            if rho * rho <= xi {
+                0.0
+            } else {
+                2.0 * rho / n as f64 / (h + m)
+            }
+        })
+        .sum();
+    let direct = heights + k * a_max * mean;
+    let h_g = r.gap_conductance.unwrap();
+    // the midpoint sum's error where the gap opens as (r - a)^(3/2): 1e-5
+    assert!((h_g / direct - 1.0).abs() < 1e-5, "{h_g} {direct}");
+    // the plateaus count: without them the gap conducts a few per cent less
+    assert!(heights < 0.99 * h_g, "{heights} {h_g}");
 }

@@ -23,6 +23,7 @@
 
 use std::f64::consts::PI;
 
+use crate::mechanics::micro::unloading::LoadedSpots;
 use crate::mechanics::persson::SeparationDistribution;
 use crate::mechanics::solver::Solution;
 
@@ -53,6 +54,43 @@ impl GapGas {
 }
 
 impl GapGas {
+    /// Local conductance on unloading (W/(m^2 K)) at mean-plane separation `y` (m) of a
+    /// surface element whose spots were formed at the separation `Y_max` of `loaded`, over
+    /// a surface of RMS roughness `sigma` (m).
+    ///
+    /// The loading flattened the heights above `Y_max` to plateaus touching the
+    /// counterface (the plastic spots, area fraction `A_max`). Raised by `Delta = Y - Y_max`,
+    /// the heights below `Y_max` keep their Gaussian gaps, each wider by `Delta` (the
+    /// surface around the spots is not deformed, as on loading); each plateau is the
+    /// recovered spot's own Hertz contact, closed over the share `xi` its spot keeps and
+    /// open outside it by the Hertz gap of that spot
+    /// ([`crate::mechanics::micro::unloading::recovered_gap`]; a spot that has let go, the
+    /// sphere lifted off). The integral form is then
+    ///
+    /// ```text
+    /// h_g = (k_g / sigma) G(Y_max / sigma, (M + Delta) / sigma) + k_g A_max J,
+    /// J = int_0^1 2 rho drho / (h(rho) + M)   (over the plateau's open part)
+    /// ```
+    ///
+    /// with `G` the Gaussian gap integral ([`gaussian_gap_integral`]: the shift `u -> u +
+    /// Delta / sigma` of its variable is the wider gaps) and `J` the plateau's mean of
+    /// `1 / (h + M)` ([`plateau_mean`]). At `Delta = 0` it is the loading's `h_g(Y_max)`;
+    /// in the free-molecular limit it tends to `(k_g / M)(1 - A_max xi)` (the gaps' share of
+    /// the area). The lumped form (and a fill) stays `k_g / (Y + M)` at the mean-plane
+    /// separation, as on loading. At or below `Y_max` (the element loaded again): the
+    /// loading form, [`Self::local`].
+    pub fn unloaded(&self, y: f64, loaded: &LoadedSpots, sigma: f64) -> f64 {
+        let rise = y - loaded.separation;
+        match self.form {
+            GapConductance::Integral if sigma > 0.0 && rise > 0.0 => {
+                let (k, m) = (self.conductivity, self.gas_parameter);
+                k / sigma * gaussian_gap_integral(loaded.separation / sigma, (m + rise) / sigma)
+                    + k * loaded.real_area_ratio * plateau_mean(loaded, rise, m)
+            }
+            _ => self.local(y, sigma),
+        }
+    }
+
     /// The gas gap's conductance over Persson's distribution of interfacial separations
     /// ([`SeparationDistribution`]), W/(m^2 K): the integral form averages
     /// `k_g / (u + M)` over each band's folded Gaussian (`k_g / h` times the Gaussian gap
@@ -73,6 +111,45 @@ impl GapGas {
             }),
         }
     }
+}
+
+/// The mean of `1 / (h + M)` (1/m) over a plateau of `loaded`'s spots raised by `rise`
+/// (`Delta`, m), `h` the recovered spot's gap
+/// ([`crate::mechanics::micro::unloading::recovered_gap`]), closed where the spot still
+/// touches: `int 2 rho drho / (h(rho) + M)` over `rho = r / a_s` in `[0, 1]`. A spot that
+/// has let go has it in closed form, `(2 / delta_e) ln(1 + delta_e / (2 (Delta - delta_e +
+/// M)))`; a touching one by double-exponential quadrature in `t`, `rho = s + (1 - s) t^2`,
+/// which makes the `(rho - s)^(3/2)` opening at the contact's edge smooth. 0 for a spot
+/// that keeps all of its interference (and merged spots, which never let go); between
+/// `(1 - xi) / (Delta + M)` (the plateau open by `Delta` everywhere) and `(1 - xi) / M`.
+pub fn plateau_mean(loaded: &LoadedSpots, rise: f64, gas_parameter: f64) -> f64 {
+    let xi = loaded.remaining(loaded.separation + rise);
+    let (d, m) = (loaded.recovery, gas_parameter);
+    if xi >= 1.0 || d.is_nan() || d <= 0.0 || !d.is_finite() {
+        return 0.0;
+    }
+    if xi <= 0.0 {
+        let lifted = (rise - d).max(0.0) + m;
+        if d < 1e-12 * lifted {
+            return 1.0 / lifted;
+        }
+        return 2.0 / d * (0.5 * d / lifted).ln_1p();
+    }
+    let s = xi.sqrt();
+    let open = 1.0 - xi;
+    // J lies above open / (rise + m): a tolerance of 1e-10 of that is relative
+    let tol = 1e-10 * open / (rise + m);
+    quadrature::double_exponential::integrate(
+        |t| {
+            let rho = s + (1.0 - s) * t * t;
+            let h = d * crate::mechanics::micro::unloading::recovered_gap(rho, xi, 0.0);
+            2.0 * rho * 2.0 * (1.0 - s) * t / (h + m)
+        },
+        0.0,
+        1.0,
+        tol,
+    )
+    .integral
 }
 
 pub use roughcontact_core::choices::GapFill;
@@ -115,19 +192,22 @@ impl Fill {
 /// small `mu` is. Double-exponential quadrature in both cases.
 pub fn gaussian_gap_integral(l: f64, mu: f64) -> f64 {
     let phi = |u: f64| (-(l - u) * (l - u) / 2.0).exp() / (2.0 * PI).sqrt();
-    const TOL: f64 = 1e-11;
+    // the quadrature's tolerance is absolute and the integral is below 1 / mu: for a
+    // rarefied gas (mu > 1) it is taken relative to that, else (at 1e-11 absolute) the
+    // rule stopped early, 1.5e-3 off at mu = 2e6, l = 0.61 (25 evaluations)
+    let tol = 1e-11 * (1.0 / mu).min(1.0);
     if l > 12.0 {
         return quadrature::double_exponential::integrate(
             |u| phi(u) / (u + mu),
             l - 12.0,
             l + 12.0,
-            TOL,
+            tol,
         )
         .integral;
     }
     let top = ((l.max(0.0) + 12.0) / mu).ln_1p();
     // u = mu (e^s - 1): du / (u + mu) = ds
-    quadrature::double_exponential::integrate(|s| phi(mu * s.exp_m1()), 0.0, top, TOL).integral
+    quadrature::double_exponential::integrate(|s| phi(mu * s.exp_m1()), 0.0, top, tol).integral
 }
 
 /// Conductances (W/K) of the microgap and the macrogap of a full-model solution.
@@ -141,10 +221,16 @@ pub struct GapConductances {
 
 /// The gap conductances of the full model's solution: `int h_g(Y(r)) 2 pi r dr` over the
 /// microgap (`r < a_L`) and the macrogap (`a_L < r < b_L`), with the solver's `Y(r)` on its
-/// rings (midpoint rule, rings split at `a_L`) and, beyond the solver's domain, `Y(r)`
-/// continued by Eq. (8) with the bulk deformation of Eq. (6) evaluated exactly for the
-/// solved pressure (the rings' kernel at any `r`), out to `b_L` by double-exponential
-/// quadrature.
+/// rings (midpoint rule over each ring, uniform or graded, rings split at `a_L`) and,
+/// beyond the solver's domain, `Y(r)` continued by Eq. (8) with the bulk deformation of
+/// Eq. (6) evaluated exactly for the solved pressure (the rings' kernel at any `r`), out
+/// to `b_L` by double-exponential quadrature.
+///
+/// An unloaded solution's gaps are those of the surface its loading flattened
+/// ([`GapGas::unloaded`]): on its rings each point's loaded spots; beyond them (the
+/// unloaded rings cover the shrunk contact only) the loading solution's rings (midpoint
+/// rule, with the unloaded `Y` continued to their midpoints), and beyond the loading's
+/// domain both separations continued, the loading's last microhardness.
 pub fn full_model_gaps(
     s: &Solution,
     modulus: f64,
@@ -155,13 +241,16 @@ pub fn full_model_gaps(
 ) -> GapConductances {
     let p = &s.profile;
     let a_l = s.macrocontact_radius.min(body_radius);
-    let n = p.r.len() - 1; // p.r[0] is the centre; rings 1..=n
-    let h = 2.0 * p.r[1];
-    let outer = n as f64 * h;
+    let edges = p.ring_edges();
+    let outer = edges.last().map_or(0.0, |e| e.1);
+    let unloaded = s.unloading.as_ref();
     let (mut micro, mut macro_) = (0.0, 0.0);
-    for i in 1..=n {
-        let (lo, hi) = ((i - 1) as f64 * h, i as f64 * h);
-        let g = gas.local(p.separation[i], sigma);
+    for (i, &(lo, hi)) in (1..).zip(&edges) {
+        let y = p.separation[i];
+        let g = match unloaded.and_then(|u| u.points.get(i).copied().flatten()) {
+            Some(point) => gas.unloaded(y, &point.loaded, sigma),
+            None => gas.local(y, sigma),
+        };
         let inside = PI * (hi.min(a_l).powi(2) - lo.min(a_l).powi(2));
         let b = body_radius;
         let outside = PI * (hi.clamp(a_l, b).powi(2) - lo.clamp(a_l, b).powi(2));
@@ -171,16 +260,57 @@ pub fn full_model_gaps(
     if body_radius > outer {
         let y = continued_separation(s, modulus, rho);
         // in ln r: the gap grows as r^2, so the integrand is smooth on a log scale
-        macro_ += quadrature::double_exponential::integrate(
-            |t| {
-                let r = t.exp();
-                gas.local(y(r), sigma) * 2.0 * PI * r * r
-            },
-            outer.ln(),
-            body_radius.ln(),
-            1e-9,
-        )
-        .integral;
+        let over = |f: &dyn Fn(f64) -> f64, from: f64, to: f64| {
+            quadrature::double_exponential::integrate(
+                |t| {
+                    let r = t.exp();
+                    f(r) * 2.0 * PI * r * r
+                },
+                from.ln(),
+                to.ln(),
+                1e-9,
+            )
+            .integral
+        };
+        macro_ += match unloaded {
+            None => over(&|r| gas.local(y(r), sigma), outer, body_radius),
+            Some(u) => {
+                // out to the loading's domain, on its rings (midpoint rule: its
+                // separations there are its kernel's sums, whose slope is singular at
+                // every ring's edge), the unloaded separation continued to their
+                // midpoints; beyond it, both continued, by quadrature
+                let lp = &u.loaded.profile;
+                let c = &u.contact;
+                let hardness = lp.microhardness.as_deref().unwrap_or_default();
+                let spots = |j: usize, y_max: f64| {
+                    let h = hardness.get(j).or(hardness.last()).copied();
+                    let h = h.unwrap_or(f64::NAN);
+                    let lambda = y_max / (std::f64::consts::SQRT_2 * c.roughness());
+                    // (the CMY law's pressure, P = H_mic A_r/A_a)
+                    let pressure = h * crate::mechanics::micro::plastic::real_area_ratio(lambda);
+                    LoadedSpots::new(y_max, pressure, h, c.roughness(), c.slope(), c.modulus())
+                };
+                let loaded_edges = lp.ring_edges();
+                let mut near = 0.0;
+                for (j, &(lo, hi)) in (1..).zip(&loaded_edges) {
+                    let (lo, hi) = (lo.max(outer), hi.min(body_radius));
+                    if hi > lo {
+                        let at = spots(j, lp.separation[j]);
+                        near += gas.unloaded(y(lp.r[j]), &at, sigma) * PI * (hi * hi - lo * lo);
+                    }
+                }
+                let loaded_outer = loaded_edges.last().map_or(0.0, |e| e.1);
+                let from = loaded_outer.clamp(outer, body_radius);
+                let y_max = continued_separation(&u.loaded, c.modulus(), rho);
+                let far = if body_radius > from {
+                    let f = |r: f64| gas.unloaded(y(r), &spots(usize::MAX, y_max(r)), sigma);
+                    over(&f, from, body_radius)
+                } else {
+                    0.0
+                };
+                near + far
+            }
+        };
     }
     GapConductances {
         microgap: micro,
@@ -253,17 +383,13 @@ pub fn approximate_gaps(
 pub fn continued_separation(s: &Solution, modulus: f64, rho: f64) -> impl Fn(f64) -> f64 + '_ {
     let p = &s.profile;
     let n = p.r.len() - 1;
-    let h = 2.0 * p.r[1];
     let last = p.r[n];
+    let edges = p.ring_edges();
     let bulk = move |r: f64| {
         (1..=n)
-            .map(|j| {
-                p.pressure[j]
-                    * crate::mechanics::halfspace::ring_displacement(
-                        r,
-                        (j - 1) as f64 * h,
-                        j as f64 * h,
-                    )
+            .zip(&edges)
+            .map(|(j, &(lo, hi))| {
+                p.pressure[j] * crate::mechanics::halfspace::ring_displacement(r, lo, hi)
             })
             .sum::<f64>()
             / modulus
@@ -357,6 +483,119 @@ mod tests {
         );
     }
 
+    /// Loaded spots of Table 1's surface at lambda = 1.5 (A_max 1.7e-2), H_mic 4 GPa.
+    fn spots() -> (LoadedSpots, f64) {
+        let sigma = 1.41e-6;
+        let y = 1.5 * std::f64::consts::SQRT_2 * sigma;
+        let a = 0.5 * libm::erfc(1.5);
+        (
+            LoadedSpots::new(y, 4e9 * a, 4e9, sigma, 0.107, 112.1e9),
+            sigma,
+        )
+    }
+
+    #[test]
+    fn unloaded_gaps_have_the_loading_and_free_molecular_limits() {
+        let (l, sigma) = spots();
+        for m in [1e-8, 3e-7, 1e-5] {
+            let g = gas(GapConductance::Integral, m);
+            // at (and below) the loaded separation: the loading form, bit for bit
+            assert_eq!(
+                g.unloaded(l.separation, &l, sigma).to_bits(),
+                g.local(l.separation, sigma).to_bits()
+            );
+            let below = l.separation - 0.1 * sigma;
+            assert_eq!(
+                g.unloaded(below, &l, sigma).to_bits(),
+                g.local(below, sigma).to_bits()
+            );
+            // continuous as the surface rises off it (1e-9 of the recovery: the change is
+            // of that order, times h_g's slope)
+            let just = g.unloaded(l.separation + 1e-9 * l.recovery, &l, sigma);
+            assert!(
+                (just / g.local(l.separation, sigma) - 1.0).abs() < 1e-6,
+                "{m}"
+            );
+        }
+        // free molecular (M >> every gap): k/M over the gaps' share of the area, the
+        // unloaded spots A_max xi excluded, at every share xi left (1e-5: gap / M)
+        let m = 10.0;
+        let g = gas(GapConductance::Integral, m);
+        for xi in [1.0, 0.7, 0.2, 0.0] {
+            let y =
+                l.separation + (1.0 - xi) * l.recovery + if xi == 0.0 { 0.5 * sigma } else { 0.0 };
+            let share = 1.0 - l.real_area_ratio * l.remaining(y);
+            assert_relative_eq!(
+                g.unloaded(y, &l, sigma) * m / 0.026,
+                share,
+                max_relative = 1e-5
+            );
+        }
+        // the lumped form is the loading one's at the unloaded separation
+        let lumped = gas(GapConductance::Lumped, 1e-7);
+        let y = l.separation + 0.5 * l.recovery;
+        assert_eq!(
+            lumped.unloaded(y, &l, sigma).to_bits(),
+            lumped.local(y, sigma).to_bits()
+        );
+    }
+
+    #[test]
+    fn unloaded_gaps_against_a_direct_integral_over_the_heights() {
+        // the heights below Y_max at gap Y - z (a direct quadrature of the Gaussian over
+        // z, not the shifted gap integral), plus the plateaus' mean of 1/(h + M) over
+        // their open part by a plain midpoint sum in rho of the recovered spot's gap
+        let (l, sigma) = spots();
+        for (share_left, m) in [(0.6, 3e-7), (0.05, 3e-8), (0.0, 1e-7)] {
+            let rise = (1.0 - share_left) * l.recovery
+                + if share_left == 0.0 {
+                    0.2 * l.recovery
+                } else {
+                    0.0
+                };
+            let y = l.separation + rise;
+            let xi = l.remaining(y);
+            let phi =
+                |z: f64| (-(z * z) / (2.0 * sigma * sigma)).exp() / (sigma * (2.0 * PI).sqrt());
+            let heights = quadrature::double_exponential::integrate(
+                |z| phi(z) * 0.026 / (y - z + m),
+                -12.0 * sigma,
+                l.separation,
+                1e-14,
+            )
+            .integral;
+            let n = 200_000;
+            let lift = (rise - l.recovery).max(0.0) / l.recovery;
+            let plateau: f64 = (0..n)
+                .map(|k| {
+                    let rho = (k as f64 + 0.5) / n as f64;
+                    let h = l.recovery
+                        * crate::mechanics::micro::unloading::recovered_gap(rho, xi, lift);
+                    if rho * rho <= xi {
+                        0.0
+                    } else {
+                        2.0 * rho / n as f64 / (h + m)
+                    }
+                })
+                .sum();
+            let direct = heights + 0.026 * l.real_area_ratio * plateau;
+            let g = gas(GapConductance::Integral, m);
+            // the midpoint sum's error at the contact's edge, where the gap opens as
+            // (r - a)^(3/2): 1e-5 of the plateaus' share
+            assert_relative_eq!(g.unloaded(y, &l, sigma), direct, max_relative = 1e-5);
+            // and the plateaus' mean lies between the bounds of a gap of Delta and of 0
+            let j = plateau_mean(&l, rise, m);
+            assert!(j > (1.0 - xi) / (rise + m) && j < (1.0 - xi) / m, "{j}");
+        }
+        // a spot that has just let go: the touching spot's quadrature meets the closed form
+        let m = 1e-7;
+        let touching = plateau_mean(&l, (1.0 - 1e-12) * l.recovery, m);
+        let released = plateau_mean(&l, l.recovery, m);
+        assert_relative_eq!(touching, released, max_relative = 1e-5);
+        // one that keeps all of its interference has no open plateau
+        assert_eq!(plateau_mean(&l, 0.0, m).to_bits(), 0.0_f64.to_bits());
+    }
+
     #[test]
     fn the_gap_over_persson_separations_has_the_gas_limits() {
         use crate::mechanics::persson::{SeparationBand, SeparationDistribution};
@@ -425,6 +664,15 @@ mod tests {
             .integral;
             assert_relative_eq!(gaussian_gap_integral(l, mu), direct, max_relative = 1e-8);
         }
+        // a rarefied gas, mu >> 1: the integral is 1 / mu over the gaps' share to l / mu
+        // (the tolerance relative: at 1e-11 absolute the rule stopped 1.5e-3 off here)
+        let (l, mu) = (0.6139402206578567, 2.13e6);
+        let share = 1.0 - 0.5 * libm::erfc(l / std::f64::consts::SQRT_2);
+        assert_relative_eq!(
+            gaussian_gap_integral(l, mu) * mu,
+            share,
+            max_relative = 1e-6
+        );
     }
 
     #[test]

@@ -146,7 +146,7 @@ impl CaseSpec {
             conductivity,
             conductance_law: self.choice(Param::ConductanceLaw),
             layers: self.layers()?,
-            unload_from: self.unloading(&joint, environment.as_ref())?,
+            unload_from: self.unloading(&joint)?,
             joint,
             environment,
             notes,
@@ -281,16 +281,16 @@ impl CaseSpec {
     }
 
     /// The largest load before the joint was unloaded to its load (`unload_from`), `None`
-    /// when not given. Unloading is built for plastic microcontacts in a vacuum, bare or
-    /// coated (a curved contact's full model, or a flat-flat joint of known area and
-    /// modulus): the unloaded spots are the loaded CMY spots recovering elastically
-    /// ([`roughcontact_model::mechanics::micro::unloading`]), a coating's factor that of the
-    /// shrunk spots in the loaded ones' flux tubes; the flattened surface's gaps are not
-    /// built.
+    /// when not given. Unloading is built for plastic microcontacts, bare or coated, in a
+    /// vacuum, a gas or a fill and with radiation (a curved contact's full model, or a
+    /// flat-flat joint of known area and modulus): the unloaded spots are the loaded CMY
+    /// spots recovering elastically ([`roughcontact_model::mechanics::micro::unloading`]), a
+    /// coating's factor that of the shrunk spots in the loaded ones' flux tubes, the gaps
+    /// those of the surface the loading flattened
+    /// ([`roughcontact_model::heat::gap::GapGas::unloaded`]).
     pub fn unloading(
         &self,
         joint: &ThermalJoint,
-        environment: Option<&Environment>,
     ) -> Result<Option<roughcontact_core::Newton>, ParamError> {
         let Some(max_load) = self.number(Param::UnloadFrom) else {
             return Ok(None);
@@ -301,13 +301,6 @@ impl CaseSpec {
                 what.t(" is not available with ").n(Param::UnloadFrom),
             ))
         };
-        if environment.is_some() {
-            return refuse(Message::text(
-                "the gaps of an unloaded joint are not built (its flattened surface's gaps \
-                 are not the Gaussian ones the gap model integrates): a gas, a fill or \
-                 radiation",
-            ));
-        }
         let below = |load: f64| {
             Err(ParamError::invalid(
                 Param::UnloadFrom,

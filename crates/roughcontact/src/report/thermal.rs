@@ -181,10 +181,19 @@ pub(super) fn thermal_flat(
             };
             mechanics.real_contact_area = Some(area * mechanics.state.real_area_ratio);
             mechanics.microcontact_count = Some(area * mechanics.state.microcontact_density);
+            let spots = unloading::LoadedSpots::new(
+                at_max.separation,
+                max_pressure,
+                at_max.microhardness,
+                surface.roughness,
+                surface.slope,
+                modulus,
+            );
             Some((
                 at_max,
                 unloading::conductance_ratio(xi, at_max.real_area_ratio),
                 xi,
+                spots,
             ))
         }
         _ => None,
@@ -202,7 +211,7 @@ pub(super) fn thermal_flat(
     // (the plastic and the elastic ones at the plastic mechanics' state; the chosen law's
     // at its own)
     let plastic = match (&unloaded, &plastic_state) {
-        (Some((at_max, ratio, _)), _) => {
+        (Some((at_max, ratio, _, _)), _) => {
             Some(conductance_of(AsperityModel::Plastic, at_max)? * ratio)
         }
         (None, Some(st)) => Some(conductance_of(AsperityModel::Plastic, st)?),
@@ -220,7 +229,7 @@ pub(super) fn thermal_flat(
         inputs.layers.as_ref().map_or(h, |l| {
             let (sigma, m) = (surface.roughness, surface.slope);
             h * match &unloaded {
-                Some((at_max, _, xi)) => l.unloaded_micro_factor(at_max.lambda, *xi, sigma, m),
+                Some((at_max, _, xi, _)) => l.unloaded_micro_factor(at_max.lambda, *xi, sigma, m),
                 None => l.micro_factor(mechanics.state.lambda, sigma, m),
             }
         })
@@ -232,9 +241,11 @@ pub(super) fn thermal_flat(
     };
     finite("contact_conductance", h)?;
     // the microgap and radiation over the apparent area, in parallel with the microcontacts
-    let h_g = environment
-        .and_then(|e| e.gap())
-        .map(|g| g.local(mechanics.state.separation, surface.roughness));
+    // (on unloading, the gaps of the surface the largest pressure flattened)
+    let h_g = environment.and_then(|e| e.gap()).map(|g| match &unloaded {
+        Some((_, _, _, spots)) => g.unloaded(mechanics.state.separation, spots, surface.roughness),
+        None => g.local(mechanics.state.separation, surface.roughness),
+    });
     let h_r = environment.and_then(|e| e.radiation).map(|r| r.conductance);
     let resistance = match (mechanics.input.area, mechanics.input.body_radius) {
         (Some(area), Some(b)) => {

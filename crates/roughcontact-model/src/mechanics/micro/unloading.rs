@@ -121,6 +121,31 @@ impl LoadedSpots {
     }
 }
 
+/// The gap (in units of the recovery `delta_e`) at `rho = r / a_s` from the centre of a
+/// recovered spot that keeps `xi` of its interference: the Hertz contact of the module docs
+/// (curvature `R' = a_s^2 / delta_e`, interference `xi delta_e`, contact radius
+/// `a = a_s sqrt(xi)`), whose gap outside its contact is (Johnson 1985, Eq. 3.42b for the
+/// displacement, both bodies in `E'`)
+///
+/// ```text
+/// h / delta_e = rho^2/2 - s^2 + ((2 s^2 - rho^2) asin(s/rho) + s sqrt(rho^2 - s^2)) / pi,  s = sqrt(xi)
+/// ```
+///
+/// (0 at `rho = s`); a spot that has let go (`xi = 0`) is the sphere lifted by
+/// `lift = (Delta - delta_e) / delta_e >= 0`: `lift + rho^2 / 2`. Inside the contact, 0.
+pub fn recovered_gap(rho: f64, xi: f64, lift: f64) -> f64 {
+    if xi <= 0.0 {
+        return lift.max(0.0) + 0.5 * rho * rho;
+    }
+    let s = xi.min(1.0).sqrt();
+    if rho <= s {
+        return 0.0;
+    }
+    let elastic =
+        ((2.0 * s * s - rho * rho) * (s / rho).asin() + s * ((rho - s) * (rho + s)).sqrt()) / PI;
+    (0.5 * rho * rho - s * s + elastic).max(0.0)
+}
+
 /// The share `xi = (P / P_max)^(2/3)` of its elastic interference a uniformly loaded
 /// element keeps when its pressure falls from `P_max` to `P` (`P = P_max xi^(3/2)`), in
 /// `[0, 1]`: a flat-flat joint's unloading, whose one element carries the nominal pressure.
@@ -218,6 +243,39 @@ mod tests {
         // crowded spots lose less (their constriction eases as they shrink)
         assert!(conductance_ratio(0.25, 0.3) > conductance_ratio(0.25, 1e-3));
         assert_eq!(conductance_ratio(0.5, 1.0), 1.0);
+    }
+
+    #[test]
+    fn the_recovered_gap_is_hertz_outside_the_contact() {
+        for xi in [0.01, 0.3, 0.9] {
+            let s = f64::sqrt(xi);
+            // closed at the contact's edge, open and widening outside it
+            assert_eq!(recovered_gap(s, xi, 0.0), 0.0);
+            assert_eq!(recovered_gap(0.5 * s, xi, 0.0), 0.0);
+            let g: Vec<f64> = (1..=20)
+                .map(|k| recovered_gap(s + k as f64 * 0.05, xi, 0.0))
+                .collect();
+            assert!(g[0] > 0.0 && g.windows(2).all(|w| w[1] > w[0]), "{g:?}");
+            // near the edge the gap opens as (r - a)^(3/2) (Hertz): the ratio at two
+            // distances e and 4e is 8, to O(e)
+            let e = 1e-6 * s;
+            let ratio = recovered_gap(s + 4.0 * e, xi, 0.0) / recovered_gap(s + e, xi, 0.0);
+            assert!((ratio / 8.0 - 1.0).abs() < 1e-4, "{ratio}");
+            // far away the elastic displacement is Boussinesq's F / (pi E' r) for the
+            // Hertz load F = 4 E' a^3 / (3 R'): (4/3) s^3 / (pi rho) in units of delta_e,
+            // and the next term of the series of asin and the root, (2/15) s^5 /
+            // (pi rho^3) (the rest is O((s/rho)^4) of it, below 1e-6 at rho = 20)
+            let rho = 20.0;
+            let far = recovered_gap(rho, xi, 0.0) - (0.5 * rho * rho - s * s);
+            let series = (4.0 / 3.0 * s.powi(3) / rho + 2.0 / 15.0 * s.powi(5) / rho.powi(3)) / PI;
+            assert!((far / series - 1.0).abs() < 1e-6, "{far} {series}");
+        }
+        // a spot that has just let go is the unloaded sphere (continuous in xi)
+        for rho in [0.1, 0.5, 1.0] {
+            let just = recovered_gap(rho, 1e-14, 0.0);
+            assert!((just - 0.5 * rho * rho).abs() < 1e-6, "{just}");
+            assert_eq!(recovered_gap(rho, 0.0, 0.25), 0.25 + 0.5 * rho * rho);
+        }
     }
 
     #[test]

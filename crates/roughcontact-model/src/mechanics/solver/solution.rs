@@ -65,6 +65,17 @@ impl Profile {
             .map(|(&r, &h)| 2.0 * std::f64::consts::PI * r * h)
             .collect()
     }
+
+    /// The inner and outer edges (m) of the rings, point 1 on (the centre point has
+    /// none): each ring's midpoint less and plus half its width, uniform or graded.
+    pub fn ring_edges(&self) -> Vec<(Metre, Metre)> {
+        self.r
+            .iter()
+            .zip(&self.ring_width)
+            .skip(1)
+            .map(|(&r, &h)| (r - 0.5 * h, r + 0.5 * h))
+            .collect()
+    }
 }
 
 pub use roughcontact_core::choices::GridKind;

@@ -54,6 +54,13 @@ pub struct Unloaded {
     /// Each profile point's unloading state; `None` where the point is at or below its
     /// loaded separation (loaded plastically again, by the law).
     pub points: Vec<Option<UnloadedPoint>>,
+    /// The loading solution at the largest load: its separations and microhardness beyond
+    /// the unloaded rings, where the spots it formed have let go but the surface it
+    /// flattened is still open to the gap (the gap conductance on unloading).
+    pub loaded: Box<Solution>,
+    /// The contact it was loaded on (the spots' elastic recovery takes its modulus,
+    /// roughness and slope).
+    pub contact: crate::surfaces::surface::EquivalentContact,
 }
 
 use roughcontact_core::error::ParamError;
@@ -251,16 +258,8 @@ impl Solver {
         };
         let mut all = vec![centre];
         all.extend_from_slice(&on.spots);
-        let mut out = self.unloaded_solution(
-            problem,
-            &scaled,
-            &grid,
-            &st,
-            &ev,
-            convergence,
-            &all,
-            max_load,
-        );
+        let mut out =
+            self.unloaded_solution(problem, &scaled, &grid, &st, &ev, convergence, &all, loaded);
         if let Some((estimate, rings)) = not_reached {
             out.notes.push(Diagnostic::AccuracyNotReached {
                 estimate,
@@ -345,7 +344,7 @@ impl Solver {
         ev: &Eval,
         convergence: Convergence,
         spots: &[LoadedSpots],
-        max_load: Newton,
+        loaded: &Solution,
     ) -> Solution {
         let mut s = self.build_solution(problem, scaled, grid, st, ev, convergence);
         let hz = problem.hertz();
@@ -411,7 +410,12 @@ impl Solver {
         s.macrocontact_radius_ratio = a_l;
         s.real_contact_area = real_area;
         s.microcontact_count = Some(count);
-        s.unloading = Some(Unloaded { max_load, points });
+        s.unloading = Some(Unloaded {
+            max_load: loaded.load,
+            points,
+            loaded: Box::new(loaded.clone()),
+            contact: problem.contact().clone(),
+        });
         s
     }
 }
