@@ -165,9 +165,15 @@ def cli_campaign(timeout):
                           (["--unload-from", "inf"], "--unload-from"),
                           (["--unload-from", "1e-320"], "is below the --load"),
                           (["--unload-from", "500N", "--model", "approx"], "--model approx"),
-                          (["--unload-from", "500N", "--asperity-model", "elastic", *SUMMITS], "plastic microcontacts"),
-                          (["--unload-from", "500N", "--gap-fill", "grease", "--fill-conductivity", "0.2"], "not available with --unload-from")]:
+                          (["--unload-from", "500N", "--asperity-model", "elastic", *SUMMITS], "plastic microcontacts")]:
         cli(["thermal", T1T, *extra], "refuse", needle, timeout)
+    # unloaded beside a fill, a gas at its extremes of pressure, and radiation: answered
+    for extra in (["--gap-fill", "grease", "--fill-conductivity", "0.2"],
+                  ["--gap-fill", "grease", "--fill-conductivity", "1e4"],
+                  ["--gas", "nitrogen", "--gas-pressure", "1e-9Pa", "--accommodation", "0.8", "--temperature", "300K"],
+                  ["--gas", "helium", "--gas-pressure", "1e8Pa", "--accommodation", "0.8", "--temperature", "300K"],
+                  ["--gas", "nitrogen", "--gas-pressure", "1atm", "--accommodation", "0.8", "--temperature", "400K", "--emissivity1", "1", "--emissivity2", "1"]):
+        cli(["thermal", T1T, "--unload-from", "500N", *extra, "--format", "json"], "answer", None, timeout)
     # coated bodies unload (the extremes of the layer answered, the layer's faults named)
     for t, k in (("5um", "420"), ("1nm", "0.01"), ("10mm", "1e4"), ("10mm", "0.01")):
         cli(["thermal", T1T, "--unload-from", "500N", *per_body, "--coating-thickness1", t,

@@ -15,7 +15,7 @@ count() {
     valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" 2>&1 |
         sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
-for case in table1 table1-elastoplastic hertz-1e-4 hertz-1e-6 study thermal thermal-air thermal-grease thermal-silver thermal-unloaded; do
+for case in table1 table1-elastoplastic hertz-1e-4 hertz-1e-6 study thermal thermal-air thermal-grease thermal-silver thermal-unloaded thermal-unloaded-air; do
     with=$(count "$case" "$n")
     without=$(count "$case" 0)
     echo "$case: $(( (with - without) / n )) instructions a solve (a study for 'study')"

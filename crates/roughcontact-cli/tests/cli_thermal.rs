@@ -555,6 +555,58 @@ fn a_coated_joint_unloads_and_its_summary_names_the_layers_and_the_branch() {
 }
 
 #[test]
+fn a_joint_unloaded_in_a_gas_answers_and_its_summary_names_the_gas_and_the_branch() {
+    let thermal = repo("examples/table1-thermal.toml");
+    let gas = [
+        "--gas",
+        "nitrogen",
+        "--gas-pressure",
+        "1atm",
+        "--accommodation",
+        "0.8",
+        "--temperature",
+        "300K",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<&str> {
+        let mut args = vec!["thermal", thermal.as_str()];
+        args.extend_from_slice(extra);
+        args
+    };
+    let un = json(&[with(&gas), vec!["--unload-from", "500N"]].concat());
+    let loaded = json(&with(&gas));
+    let vacuum_un = json(&with(&["--unload-from", "500N"]));
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+    // the contacts are the vacuum unloading's; the gas in parallel lowers R_j below the
+    // vacuum's and, with the unloaded spots' smaller R_s, below the loading's in the gas
+    assert_eq!(
+        f(&un, "micro_resistance").to_bits(),
+        f(&vacuum_un, "micro_resistance").to_bits()
+    );
+    assert!(f(&un, "joint_resistance") < f(&loaded, "joint_resistance"));
+    assert!(f(&un, "joint_resistance") < 0.3 * f(&vacuum_un, "joint_resistance"));
+    assert!(un["microgap_resistance"].as_f64().is_some());
+    let out = bin()
+        .args(with(&gas))
+        .args(["--unload-from", "500N"])
+        .assert()
+        .success();
+    let summary = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(
+        summary.contains("(nitrogen; unloaded from 500 N)"),
+        "{summary}"
+    );
+    // a fill unloads too
+    let filled = json(
+        &[
+            with(&["--gap-fill", "grease", "--fill-conductivity", "0.2"]),
+            vec!["--unload-from", "500N"],
+        ]
+        .concat(),
+    );
+    assert!(f(&filled, "joint_resistance") < f(&un, "joint_resistance"));
+}
+
+#[test]
 fn an_unloading_whose_finest_allowed_grid_misses_the_target_says_so() {
     // the limits allow 100 rings: the unloading's refinement stops at its first graded grid
     // (64 rings), whose difference from the load steps' uniform rings is its estimate, far

@@ -22,6 +22,19 @@ def test_an_unloaded_joint_is_the_cli_s():
     assert r.micro_resistance < 0.3 * rc.thermal(**THERMAL).micro_resistance
 
 
+def test_an_unloaded_joint_in_a_gas_is_the_cli_s():
+    gas = dict(gas="nitrogen", gas_pressure="1atm", accommodation=0.8, temperature="300K")
+    r = rc.thermal(**THERMAL, **gas, unload_from="500N")
+    args = ["thermal"]
+    for k, v in {**THERMAL, **gas}.items():
+        args += ["--" + k.replace("_", "-"), str(v)]
+    same(r.to_dict(), cli(*args, "--unload-from", "500N"), "thermal")
+    # the contacts are the vacuum unloading's; the gas conducts in parallel
+    vacuum = rc.thermal(**THERMAL, unload_from="500N")
+    assert r.micro_resistance == vacuum.micro_resistance
+    assert r.joint_resistance < 0.3 * vacuum.joint_resistance
+
+
 def test_unloaded_from_its_own_load_it_is_the_loading_result():
     assert rc.thermal(**THERMAL, unload_from="50N").joint_resistance == rc.thermal(**THERMAL).joint_resistance
 

@@ -143,12 +143,13 @@ fn smooth_sphere_macrogap_against_the_undeformed_gap() {
     assert!(errors[2] < 5e-3, "{errors:?}");
 }
 
-#[test]
-fn the_continuation_reproduces_the_solver_and_is_smooth_at_the_domain_edge() {
-    let c = case("");
-    let p = c.problem().unwrap();
-    let s = Solver::default().solve(&p).unwrap();
-    let y = gap::continued_separation(&s, p.contact().modulus(), p.contact().radius());
+/// The continuation of `s`'s separation, checked to reproduce the solver's own at every
+/// ring's midpoint to 1e-9 of the largest (the rings' kernel summed at the same points).
+fn reproduces_the_rings<'a>(
+    s: &'a roughcontact::solver::Solution,
+    p: &Problem,
+) -> impl Fn(f64) -> f64 + 'a {
+    let y = gap::continued_separation(s, p.contact().modulus(), p.contact().radius());
     let prof = &s.profile;
     let scale = prof.separation.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     for i in 1..prof.r.len() {
@@ -159,6 +160,16 @@ fn the_continuation_reproduces_the_solver_and_is_smooth_at_the_domain_edge() {
             prof.separation[i]
         );
     }
+    y
+}
+
+#[test]
+fn the_continuation_reproduces_the_solver_and_is_smooth_at_the_domain_edge() {
+    let c = case("");
+    let p = c.problem().unwrap();
+    let s = Solver::default().solve(&p).unwrap();
+    let y = reproduces_the_rings(&s, &p);
+    let prof = &s.profile;
     // beyond the domain: increasing, and approaching the undeformed gap plus the far field
     let outer = prof.r[prof.r.len() - 1];
     let (y1, y2, y3) = (y(1.1 * outer), y(2.0 * outer), y(20.0 * outer));
@@ -210,17 +221,7 @@ fn the_gaps_of_graded_rings_are_integrated_over_their_own_widths() {
     let p = c.problem().unwrap();
     let s = Solver::default().solve(&p).unwrap();
     assert_eq!(s.convergence.grid, roughcontact::solver::GridKind::Graded);
-    let y = gap::continued_separation(&s, p.contact().modulus(), p.contact().radius());
-    let prof = &s.profile;
-    let scale = prof.separation.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    for i in 1..prof.r.len() {
-        assert!(
-            (y(prof.r[i]) - prof.separation[i]).abs() < 1e-9 * scale,
-            "ring {i}: {} vs {}",
-            y(prof.r[i]),
-            prof.separation[i]
-        );
-    }
+    reproduces_the_rings(&s, &p);
     // and the gap integrals converge with the grid: the default against accuracy 1e-6
     // (1024 graded rings), to the grids' own difference in a_L (3e-5) and the microgap's
     // midpoint rule at the edge
