@@ -221,7 +221,7 @@ fn the_gaps_of_graded_rings_are_integrated_over_their_own_widths() {
     let p = c.problem().unwrap();
     let s = Solver::default().solve(&p).unwrap();
     assert_eq!(s.convergence.grid, roughcontact::solver::GridKind::Graded);
-    reproduces_the_rings(&s, &p);
+    let _ = reproduces_the_rings(&s, &p);
     // and the gap integrals converge with the grid: the default against accuracy 1e-6
     // (1024 graded rings), to the grids' own difference in a_L (3e-5) and the microgap's
     // midpoint rule at the edge
