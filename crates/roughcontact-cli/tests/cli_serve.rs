@@ -238,6 +238,34 @@ fn every_endpoint_answers_table1_exactly_as_the_cli() {
         &[&thermal_flags[..], &unload_flags].concat(),
         "unloaded",
     );
+    // unloaded in a gas and with a fill: the gaps of the flattened surface
+    let mut in_gas = unloaded.clone();
+    in_gas["gas"] = json!("nitrogen");
+    in_gas["gas_pressure"] = json!("1atm");
+    in_gas["temperature"] = json!("300K");
+    in_gas["accommodation"] = json!(0.8);
+    let gas_flags = [
+        "--gas",
+        "nitrogen",
+        "--gas-pressure",
+        "1atm",
+        "--temperature",
+        "300K",
+        "--accommodation",
+        "0.8",
+    ];
+    answers_as_the_cli(
+        &in_gas,
+        &[&thermal_flags[..], &unload_flags, &gas_flags].concat(),
+        "unloaded in a gas",
+    );
+    let mut filled_unloaded = filled.clone();
+    filled_unloaded["unload_from"] = json!("500N");
+    answers_as_the_cli(
+        &filled_unloaded,
+        &[&thermal_flags[..], &fill_flags, &unload_flags].concat(),
+        "a fill unloaded",
+    );
     let (status, view) = s.post_json("/api/view", &unloaded);
     assert_eq!(status, 200, "{view}");
     assert!(
