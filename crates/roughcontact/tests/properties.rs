@@ -607,3 +607,78 @@ mod calibration_and_flat_joints {
         }
     }
 }
+
+mod unloading_in_a_gas {
+    use super::cases;
+    use proptest::prelude::*;
+
+    /// The thermal report of `toml`; a largest load the microhardness law cannot carry (or
+    /// a parameter refused) is no case, any other failure (an unloading that does not
+    /// converge) fails.
+    fn one(toml: &str) -> Result<serde_json::Value, TestCaseError> {
+        let case = roughcontact::CaseSpec::from_toml(toml, "p")
+            .map_err(|e| TestCaseError::fail(format!("{toml}: {e}")))?;
+        match roughcontact::report::thermal(&case, &roughcontact::Solver::default()) {
+            Ok(roughcontact::report::ThermalOutcome::One(r)) => {
+                Ok(serde_json::to_value(&*r).unwrap())
+            }
+            Ok(_) => Err(TestCaseError::fail("one model")),
+            Err(
+                e @ (roughcontact::SolveError::HardnessLawExceeded { .. }
+                | roughcontact::SolveError::Param(_)),
+            ) => Err(TestCaseError::reject(format!("{e}"))),
+            Err(e) => Err(TestCaseError::fail(format!("{toml}: {e}"))),
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+
+        /// A sphere unloaded in a gas over loads, largest loads, roughness, slopes, gases
+        /// and pressures: it answers; its contacts are the vacuum unloading's bit for bit;
+        /// each gap conducts no more than the free-molecular `k_g / M` over its area (every
+        /// local `h_g` is below it: `1 / (t + M) <= 1 / M`; 1e-9 for the macrogap's
+        /// quadrature beyond the rings, whose tolerance is 1e-9 of the integrand's scale at
+        /// most); and the gas in parallel lowers `R_j`.
+        #[test]
+        fn a_sphere_unloaded_in_a_gas_answers_within_the_free_molecular_bound(
+            load in 5.0f64..100.0,
+            ratio in 1.5f64..30.0,
+            sigma_um in 0.2f64..5.0,
+            slope in 0.05f64..0.3,
+            log_pressure in 0.0f64..6.0,
+            gas in prop::sample::select(vec!["nitrogen", "helium", "argon"]),
+        ) {
+            let vacuum = format!(
+                "load = {load}\nradius = \"25mm\"\nroughness = {}\nslope = {slope}\n\
+                 modulus = \"112.1GPa\"\nvickers_c1 = \"6.27GPa\"\nvickers_c2 = -0.15\n\
+                 conductivity = 16.6\nbody_radius = \"12.5mm\"\nunload_from = {}\n",
+                sigma_um * 1e-6,
+                load * ratio,
+            );
+            let in_gas = format!(
+                "{vacuum}gas = \"{gas}\"\ngas_pressure = {}\ntemperature = 300\naccommodation = 0.8\n",
+                10f64.powf(log_pressure),
+            );
+            let (v, g) = (one(&vacuum)?, one(&in_gas)?);
+            let f = |r: &serde_json::Value, k: &str| r[k].as_f64().unwrap();
+            for k in ["micro_resistance", "macro_resistance"] {
+                prop_assert_eq!(f(&g, k).to_bits(), f(&v, k).to_bits(), "{}: {}", in_gas, k);
+            }
+            let (k_g, m) = (
+                g["gas"]["properties"]["conductivity"].as_f64().unwrap(),
+                g["gas"]["gas_parameter"].as_f64().unwrap(),
+            );
+            let (a, b) = (f(&g, "macrocontact_radius"), f(&g, "body_radius"));
+            let a = a.min(b);
+            let pi = std::f64::consts::PI;
+            let (g_mic, g_mac) = (1.0 / f(&g, "microgap_resistance"), 1.0 / f(&g, "macrogap_resistance"));
+            prop_assert!(g_mic > 0.0 && g_mic <= k_g / m * pi * a * a, "{}: G_mic {}", in_gas, g_mic);
+            prop_assert!(
+                g_mac > 0.0 && g_mac <= k_g / m * pi * (b * b - a * a) * (1.0 + 1e-9),
+                "{}: G_mac {} against {}", in_gas, g_mac, k_g / m * pi * (b * b - a * a)
+            );
+            prop_assert!(f(&g, "joint_resistance") < f(&v, "joint_resistance"), "{}", in_gas);
+        }
+    }
+}

@@ -387,3 +387,49 @@ fn a_flat_joint_unloaded_in_a_gas_against_the_heights_directly() {
     // the plateaus count: without them the gap conducts a few per cent less
     assert!(heights < 0.99 * h_g, "{heights} {h_g}");
 }
+
+/// Table 1's sphere with its own roughness, slope and loads (the thermal inputs of
+/// [`TABLE1_THERMAL`] otherwise).
+fn sphere(load: f64, sigma: f64, slope: f64, extra: &str) -> roughcontact::CaseSpec {
+    let toml = TABLE1_THERMAL
+        .replace("load = \"50N\"", &format!("load = {load}"))
+        .replace("roughness = \"1.41um\"", &format!("roughness = {sigma}"))
+        .replace("slope = 0.107", &format!("slope = {slope}"));
+    roughcontact::CaseSpec::from_toml(&format!("{toml}{extra}"), "test").unwrap()
+}
+
+#[test]
+fn unloadings_whose_first_step_fails_are_stepped_in_smaller_steps() {
+    // found by the property test of unloading in a gas: (1) a rough, steep surface from
+    // 197 N to 5 N, whose first Newton step let every spot go (no load, no Jacobian to
+    // come back by); (2) a nearly Hertzian contact (alpha = 0.012 at the largest load) from
+    // 1556 N to 64.9 N, whose decade steps did not converge in 60 iterations. Both now
+    // answer, with P0 and a_L within 3e-4 of the solve at accuracy 1e-6 (both solves: the
+    // differences measured, 6.4e-5 and 3.3e-6, and the default accuracy's error estimates,
+    // 5.6e-5 and 7.4e-5; the tolerance is the unloading guide's grid-convergence one)
+    for (load, from, sigma, slope) in [
+        (5.0, 197.0, 3.0651316297481795e-6, 0.19111921866291237),
+        (64.87359467175165, 1556.0, 0.2e-6, 0.2352888139633239),
+    ] {
+        let at = |extra: &str| {
+            let c = sphere(
+                load,
+                sigma,
+                slope,
+                &format!("unload_from = {from}\n{extra}"),
+            );
+            thermal(&c).resistance.unwrap()
+        };
+        let (base, fine) = (at(""), at("accuracy = 1e-6\n"));
+        for (what, a, b) in [
+            ("a_L", base.macrocontact_radius, fine.macrocontact_radius),
+            ("R_L", base.macro_resistance, fine.macro_resistance),
+        ] {
+            assert!(
+                (a / b - 1.0).abs() < 3e-4,
+                "{load} N from {from} N: {what} {a} {b}"
+            );
+        }
+        assert!(base.joint_resistance.is_finite() && base.micro_resistance > 0.0);
+    }
+}

@@ -224,6 +224,15 @@ pub(crate) fn evaluate(grid: &Grid, law: &ScaledLaw, s: f64, state: &State, ev: 
     }
 }
 
+/// Whether no ring carries any pressure: on unloading every spot has let go (the loading
+/// laws' pressures never vanish). Its Jacobian has no load row and no pressure column, so
+/// no Newton step leads back from it: a trial step that lands there is not taken (the line
+/// search backtracks), though it lowers the merit (a load error of -1 against the largest
+/// load's +F_max/F - 1 it starts from).
+fn released(ev: &Eval) -> bool {
+    ev.p.iter().all(|&p| p == 0.0)
+}
+
 /// Result of one Newton run.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Outcome {
@@ -836,7 +845,7 @@ fn newton_loop(
         if !fresh {
             // Chord step: full step only, kept if it contracts well.
             try_step(1.0, trial, ev_trial);
-            if ev_trial.merit <= CHORD_REDUCTION * phi0 {
+            if ev_trial.merit <= CHORD_REDUCTION * phi0 && !released(ev_trial) {
                 iterations += 1;
                 std::mem::swap(state, trial);
                 std::mem::swap(ev, ev_trial);
@@ -850,7 +859,7 @@ fn newton_loop(
         let mut t = 1.0;
         let accepted = loop {
             try_step(t, trial, ev_trial);
-            if ev_trial.merit <= (1.0 - 1e-4 * t) * phi0 {
+            if ev_trial.merit <= (1.0 - 1e-4 * t) * phi0 && !released(ev_trial) {
                 break true;
             }
             if t < 1e-10 {

@@ -10,7 +10,8 @@
 //! unloading is solved by the same Newton iteration with each node's law the unloading one
 //! above its loaded separation: first on uniform rings over the loaded domain (the contact
 //! only shrinks on unloading), stepped down from `F_max` to `F` in load ratios of at most
-//! [`UNLOAD_STEP`] (each solve from the last); then again at `F` on rings graded towards the
+//! [`UNLOAD_STEP`] (each solve from the last; a step that does not converge is halved in
+//! log load, at most six times in all); then again at `F` on rings graded towards the
 //! unloaded `a_L` over the band in which its pressure falls to nothing (the spots let go: the
 //! pressure has a finite support), on a domain 1.2 times that support, from 64 rings doubled
 //! until two grids agree on `P0` and `a_L` to the accuracy target (a grid whose `a_L` lies
@@ -141,15 +142,29 @@ impl Solver {
         let kernel = self.kernel(GridShape::Uniform(steps_rings));
         let mut on = regrid(None, kernel, loaded.convergence.domain_radius);
         let mut last = None;
-        for k in 1..=steps {
-            let f = if k == steps {
+        // the steps' ends at `(k + 1) / of` of the way down in log load; a step that does
+        // not converge is halved (the state it started from kept), at most
+        // MAX_STEP_HALVINGS times in all: near Hertz's limit the spots' recovery is small
+        // against the bulk's and a decade at once can release the contact in one Newton step
+        let (mut k, mut of, mut halvings) = (0usize, steps, 0);
+        while k < of {
+            let f = if k + 1 == of {
                 load
             } else {
-                max_load * (load / max_load).powf(k as f64 / steps as f64)
+                max_load * (load / max_load).powf((k + 1) as f64 / of as f64)
             };
             let step = Problem::with_law(contact.clone(), f, Some(Arc::clone(law)))?;
-            let (gx, e) = self.unload_on(&step, &mut on, None, &mut work, max_load)?;
-            if k < steps && self.config.fixed_grid_points().is_none() {
+            let (gx, e) = match self.unload_on(&step, &mut on, None, &mut work, max_load) {
+                Ok(done) => done,
+                Err(SolveError::NotConverged { .. }) if halvings < MAX_STEP_HALVINGS => {
+                    halvings += 1;
+                    (k, of) = (2 * k, 2 * of);
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
+            k += 1;
+            if k < of && self.config.fixed_grid_points().is_none() {
                 // the contact only shrinks on unloading: the next step on the same rings
                 // over this one's support (many decades down, the loaded domain's rings
                 // would leave the contact a ring or two)
@@ -432,6 +447,10 @@ fn load_steps(max_load: Newton, load: Newton) -> usize {
 /// take that many: the loaded load is its target within the load tolerance (1e-8 at most),
 /// so that an exact decade is one step.
 const STEP_SLACK: f64 = 1e-6;
+
+/// Halvings of the load steps (all together) before an unloading that does not converge
+/// is given up: at most `2^6` steps a decade.
+const MAX_STEP_HALVINGS: usize = 6;
 
 /// The refined grids' domain over the unloaded contact's support (its last loaded ring).
 const UNLOAD_DOMAIN: f64 = 1.2;
