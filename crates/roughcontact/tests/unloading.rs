@@ -399,17 +399,23 @@ fn sphere(load: f64, sigma: f64, slope: f64, extra: &str) -> roughcontact::CaseS
 }
 
 #[test]
-fn unloadings_whose_first_step_fails_are_stepped_in_smaller_steps() {
+fn unloadings_that_did_not_converge_answer() {
     // found by the property test of unloading in a gas: (1) a rough, steep surface from
     // 197 N to 5 N, whose first Newton step let every spot go (no load, no Jacobian to
     // come back by); (2) a nearly Hertzian contact (alpha = 0.012 at the largest load) from
     // 1556 N to 64.9 N, whose decade steps did not converge in 60 iterations. Both now
-    // answer, with P0 and a_L within 3e-4 of the solve at accuracy 1e-6 (both solves: the
-    // differences measured, 6.4e-5 and 3.3e-6, and the default accuracy's error estimates,
+    // answer, a_L and R_L within 3e-4 of the solve at accuracy 1e-6 (both solves; P0
+    // differed by 6.4e-5 and 3.3e-6 when measured, the default accuracy's error estimates
     // 5.6e-5 and 7.4e-5; the tolerance is the unloading guide's grid-convergence one)
+    // (3, 4) Table 1's sphere nearly smooth (sigma 0.02 um, alpha 0.011 and 0.0076 at the
+    // largest load) from 60 N and 100 N: the first Newton step, with the reloading law's
+    // slope at the loaded separation, was no descent direction (the line search failed at
+    // its first step); measured against accuracy 1e-6, a_L within 6e-6 and R_L 6e-6
     for (load, from, sigma, slope) in [
         (5.0, 197.0, 3.0651316297481795e-6, 0.19111921866291237),
         (64.87359467175165, 1556.0, 0.2e-6, 0.2352888139633239),
+        (50.0, 60.0, 0.02e-6, 0.107),
+        (50.0, 100.0, 0.02e-6, 0.107),
     ] {
         let at = |extra: &str| {
             let c = sphere(

@@ -101,11 +101,17 @@ impl<'a> ScaledLaw<'a> {
     }
 
     /// `(p, dp/dy)` of node `j` at dimensionless separation `y`: the law's, or on
-    /// unloading, above the node's loaded separation, its spots' elastic recovery.
+    /// unloading, at or above the node's loaded separation, its spots' elastic recovery.
+    /// At the loaded separation itself both branches give the loaded pressure; the slope is
+    /// the unloading one's, the side an unloading moves to: with the reloading law's slope
+    /// there (every node starts at its loaded separation) the first Newton step was no
+    /// descent direction of the merit near Hertz's limit, where the bulk's coupling turns
+    /// the two slopes' different ratios on each ring into a step the line search cannot
+    /// shorten to a decrease (Table 1's sphere with sigma 0.02 um from 60 N to 50 N).
     #[inline]
     pub fn at(&self, j: usize, y: f64) -> (f64, f64) {
         if let Some(m) = self.unloading.and_then(|u| u.get(j)) {
-            if y > m.separation {
+            if y >= m.separation {
                 return m.pressure_at(y);
             }
         }
