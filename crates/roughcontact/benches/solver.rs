@@ -118,7 +118,8 @@ fn kernel(c: &mut Criterion) {
 
 /// The whole thermal model of `examples/table1-thermal.toml` from its case: the vacuum
 /// joint, the gaps filled with a 0.2 W/(m K) grease, air at 1 atm (the gas's integral
-/// form) for scale, and both bodies coated with 5 um of silver.
+/// form) for scale, both bodies coated with 5 um of silver, and unloaded from 500 N in a
+/// vacuum and in air.
 fn thermal(c: &mut Criterion) {
     let mut group = c.benchmark_group("thermal");
     let base = include_str!("../../../examples/table1-thermal.toml");
@@ -150,6 +151,12 @@ fn thermal(c: &mut Criterion) {
     let unloaded = format!("{base}\nunload_from = \"500N\"\n");
     let case = roughcontact::CaseSpec::from_toml(&unloaded, "bench").unwrap();
     group.bench_function("table1_unloaded", |b| {
+        b.iter(|| roughcontact::report::thermal(black_box(&case), &solver).unwrap())
+    });
+    // the same unloading in air at 1 atm (the flattened surface's gaps), beside table1_air
+    let air = "gas = \"air\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
+    let case = roughcontact::CaseSpec::from_toml(&format!("{unloaded}{air}"), "bench").unwrap();
+    group.bench_function("table1_unloaded_air", |b| {
         b.iter(|| roughcontact::report::thermal(black_box(&case), &solver).unwrap())
     });
     group.finish();
