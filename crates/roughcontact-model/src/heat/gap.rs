@@ -125,7 +125,7 @@ impl GapGas {
 pub fn plateau_mean(loaded: &LoadedSpots, rise: f64, gas_parameter: f64) -> f64 {
     let xi = loaded.remaining(loaded.separation + rise);
     let (d, m) = (loaded.recovery, gas_parameter);
-    if xi >= 1.0 || d.is_nan() || d <= 0.0 || !d.is_finite() {
+    if xi >= 1.0 || !d.is_finite() || d <= 0.0 {
         return 0.0;
     }
     if xi <= 0.0 {
@@ -282,9 +282,10 @@ pub fn full_model_gaps(
                 let lp = &u.loaded.profile;
                 let c = &u.contact;
                 let hardness = lp.microhardness.as_deref().unwrap_or_default();
-                let spots = |j: usize, y_max: f64| {
-                    let h = hardness.get(j).or(hardness.last()).copied();
-                    let h = h.unwrap_or(f64::NAN);
+                // ring j's microhardness, the last ring's beyond them
+                let last = hardness.last().copied().unwrap_or(f64::NAN);
+                let hardness_at = |j: usize| hardness.get(j).copied().unwrap_or(last);
+                let spots = |h: f64, y_max: f64| {
                     let lambda = y_max / (std::f64::consts::SQRT_2 * c.roughness());
                     // (the CMY law's pressure, P = H_mic A_r/A_a)
                     let pressure = h * crate::mechanics::micro::plastic::real_area_ratio(lambda);
@@ -295,7 +296,7 @@ pub fn full_model_gaps(
                 for (j, &(lo, hi)) in (1..).zip(&loaded_edges) {
                     let (lo, hi) = (lo.max(outer), hi.min(body_radius));
                     if hi > lo {
-                        let at = spots(j, lp.separation[j]);
+                        let at = spots(hardness_at(j), lp.separation[j]);
                         near += gas.unloaded(y(lp.r[j]), &at, sigma) * PI * (hi * hi - lo * lo);
                     }
                 }
@@ -303,7 +304,7 @@ pub fn full_model_gaps(
                 let from = loaded_outer.clamp(outer, body_radius);
                 let y_max = continued_separation(&u.loaded, c.modulus(), rho);
                 let far = if body_radius > from {
-                    let f = |r: f64| gas.unloaded(y(r), &spots(usize::MAX, y_max(r)), sigma);
+                    let f = |r: f64| gas.unloaded(y(r), &spots(last, y_max(r)), sigma);
                     over(&f, from, body_radius)
                 } else {
                     0.0
