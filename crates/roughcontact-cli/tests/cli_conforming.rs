@@ -279,18 +279,8 @@ fn export_writes_the_table_and_refuses_bad_input() {
     refused_with(&crossing, 2, "--pressure-range");
     // the open gap in air: the clearance table, every FE form of it but CalculiX's
     let mut gap: Vec<&str> = base[..base.len() - 2].to_vec();
-    gap.extend([
-        "--gas",
-        "air",
-        "--gas-pressure",
-        "1atm",
-        "--temperature",
-        "300K",
-        "--accommodation",
-        "0.8",
-        "--clearance-range",
-        "5um:1mm",
-    ]);
+    gap.extend(common::gas_at_1atm("air"));
+    gap.extend(["--clearance-range", "5um:1mm"]);
     let v = json(&gap);
     let gap_rows = v["gap_rows"].as_array().unwrap();
     assert_eq!(v["variable"], "clearance");

@@ -244,16 +244,7 @@ fn every_endpoint_answers_table1_exactly_as_the_cli() {
     in_gas["gas_pressure"] = json!("1atm");
     in_gas["temperature"] = json!("300K");
     in_gas["accommodation"] = json!(0.8);
-    let gas_flags = [
-        "--gas",
-        "nitrogen",
-        "--gas-pressure",
-        "1atm",
-        "--temperature",
-        "300K",
-        "--accommodation",
-        "0.8",
-    ];
+    let gas_flags = common::gas_at_1atm("nitrogen");
     answers_as_the_cli(
         &in_gas,
         &[&thermal_flags[..], &unload_flags, &gas_flags].concat(),
@@ -390,16 +381,7 @@ fn persson_is_served_as_the_cli_answers_it_and_a_file_is_refused() {
     let (status, _, text) = s.post("/api/persson", gas.to_string().as_bytes());
     assert_eq!(status, 200, "{text}");
     let mut with_gas = args.to_vec();
-    with_gas.extend([
-        "--gas",
-        "air",
-        "--gas-pressure",
-        "1atm",
-        "--temperature",
-        "300K",
-        "--accommodation",
-        "0.8",
-    ]);
+    with_gas.extend(common::gas_at_1atm("air"));
     assert_eq!(text, cli_json(&with_gas));
     // the server reads no spectrum file
     let mut file = case.clone();

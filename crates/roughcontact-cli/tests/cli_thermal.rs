@@ -557,16 +557,7 @@ fn a_coated_joint_unloads_and_its_summary_names_the_layers_and_the_branch() {
 #[test]
 fn a_joint_unloaded_in_a_gas_answers_and_its_summary_names_the_gas_and_the_branch() {
     let thermal = repo("examples/table1-thermal.toml");
-    let gas = [
-        "--gas",
-        "nitrogen",
-        "--gas-pressure",
-        "1atm",
-        "--accommodation",
-        "0.8",
-        "--temperature",
-        "300K",
-    ];
+    let gas = common::gas_at_1atm("nitrogen");
     let with = |extra: &[&'static str]| -> Vec<&str> {
         let mut args = vec!["thermal", thermal.as_str()];
         args.extend_from_slice(extra);

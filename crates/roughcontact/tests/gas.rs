@@ -10,7 +10,10 @@ use roughcontact::gap::{self, GapConductance, GapGas};
 use roughcontact::report;
 use roughcontact::{CaseSpec, EquivalentContact, Problem, Solver, SolverConfig};
 
-use common::{thermal_case as case, thermal_one as thermal, TABLE1_THERMAL as TABLE1};
+use common::{
+    gap_resistances, thermal_case as case, thermal_one as thermal, NITROGEN,
+    TABLE1_THERMAL as TABLE1,
+};
 
 fn json(c: &CaseSpec) -> serde_json::Value {
     serde_json::to_value(report::thermal(c, &Solver::default()).unwrap()).unwrap()
@@ -178,15 +181,7 @@ fn the_continuation_reproduces_the_solver_and_is_smooth_at_the_domain_edge() {
 
 #[test]
 fn gap_integrals_converge_with_the_grid_and_the_domain() {
-    let gas =
-        "gas = \"nitrogen\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
-    let at = |extra: &str| {
-        let r = thermal(&case(&format!("{gas}{extra}"))).resistance.unwrap();
-        (
-            r.microgap_resistance.unwrap(),
-            r.macrogap_resistance.unwrap(),
-        )
-    };
+    let at = |extra: &str| gap_resistances(&case(&format!("{NITROGEN}{extra}")));
     let base = at("");
     let fine = at("grid_points = 800\n");
     let wide = at("edge_pressure = 1e-9\n");
@@ -225,17 +220,7 @@ fn the_gaps_of_graded_rings_are_integrated_over_their_own_widths() {
     // and the gap integrals converge with the grid: the default against accuracy 1e-6
     // (1024 graded rings), to the grids' own difference in a_L (3e-5) and the microgap's
     // midpoint rule at the edge
-    let gas =
-        "gas = \"nitrogen\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
-    let at = |extra: &str| {
-        let r = thermal(&near_hertz(&format!("{gas}{extra}")))
-            .resistance
-            .unwrap();
-        (
-            r.microgap_resistance.unwrap(),
-            r.macrogap_resistance.unwrap(),
-        )
-    };
+    let at = |extra: &str| gap_resistances(&near_hertz(&format!("{NITROGEN}{extra}")));
     let (base, fine) = (at(""), at("accuracy = 1e-6\n"));
     assert!((fine.0 / base.0 - 1.0).abs() < 1e-3, "{base:?} {fine:?}");
     assert!((fine.1 / base.1 - 1.0).abs() < 1e-4, "{base:?} {fine:?}");

@@ -9,7 +9,10 @@ use crate::common;
 use roughcontact::params::Param;
 use roughcontact::Solver;
 
-use common::{refused_by_thermal, thermal_case as case, thermal_one as thermal, TABLE1_THERMAL};
+use common::{
+    gap_resistances, refused_by_thermal, thermal_case as case, thermal_one as thermal, NITROGEN,
+    TABLE1_THERMAL,
+};
 
 #[test]
 fn table1_unloaded_from_ten_times_its_load() {
@@ -206,10 +209,6 @@ fn a_joint_unloaded_nearly_to_nothing_answers() {
     assert!(r_j[0] > 10.0 * r_j[1], "{r_j:?}");
 }
 
-/// Nitrogen at 1 atm and 300 K.
-const NITROGEN: &str =
-    "gas = \"nitrogen\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
-
 #[test]
 fn unloaded_in_a_gas_a_fill_or_with_radiation_from_its_own_load_is_the_loading_result() {
     let grease = "gap_fill = \"grease\"\nfill_conductivity = 0.2\n";
@@ -316,15 +315,8 @@ fn an_unloaded_joints_microgap_in_the_free_molecular_limit_is_its_open_area() {
 fn the_unloaded_gaps_converge_with_the_grid() {
     // the default against accuracy 1e-6 (both solves tighten): the graded rings' own
     // difference in a_L and the microgap's midpoint rule at the edge
-    let at = |extra: &str| {
-        let r = thermal(&case(&format!("{NITROGEN}unload_from = \"500N\"\n{extra}")))
-            .resistance
-            .unwrap();
-        (
-            r.microgap_resistance.unwrap(),
-            r.macrogap_resistance.unwrap(),
-        )
-    };
+    let at =
+        |extra: &str| gap_resistances(&case(&format!("{NITROGEN}unload_from = \"500N\"\n{extra}")));
     let (base, fine) = (at(""), at("accuracy = 1e-6\n"));
     assert!((fine.0 / base.0 - 1.0).abs() < 2e-3, "{base:?} {fine:?}");
     assert!((fine.1 / base.1 - 1.0).abs() < 1e-3, "{base:?} {fine:?}");

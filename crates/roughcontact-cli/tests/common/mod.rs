@@ -46,6 +46,20 @@ pub fn refused_with(args: &[&str], code: i32, needle: &str) {
     assert!(!stderr.contains("RUST_BACKTRACE"), "{stderr}");
 }
 
+/// The flags of `gas` at 1 atm and 300 K, accommodation 0.8.
+pub fn gas_at_1atm(gas: &str) -> [&str; 8] {
+    [
+        "--gas",
+        gas,
+        "--gas-pressure",
+        "1atm",
+        "--temperature",
+        "300K",
+        "--accommodation",
+        "0.8",
+    ]
+}
+
 /// `|a / b - 1|`.
 pub fn rel(a: f64, b: f64) -> f64 {
     (a / b - 1.0).abs()

@@ -67,6 +67,19 @@ pub fn joint_resistance_band(
     (rj["p05"].as_f64().unwrap(), rj["p95"].as_f64().unwrap())
 }
 
+/// Nitrogen at 1 atm and 300 K, accommodation 0.8, as a TOML case's lines.
+pub const NITROGEN: &str =
+    "gas = \"nitrogen\"\ngas_pressure = \"1atm\"\ntemperature = 300\naccommodation = 0.8\n";
+
+/// The microgap and macrogap resistances (K/W) of a case answered by one model.
+pub fn gap_resistances(c: &roughcontact::CaseSpec) -> (f64, f64) {
+    let r = thermal_one(c).resistance.unwrap();
+    (
+        r.microgap_resistance.unwrap(),
+        r.macrogap_resistance.unwrap(),
+    )
+}
+
 /// Table 1 with what the thermal model needs besides (SS 304's k_s 16.6 W/(m K), b_L
 /// 12.5 mm), as a TOML case's lines.
 pub const TABLE1_THERMAL: &str =
